@@ -1,0 +1,43 @@
+# SPDX-License-Identifier: MIT
+# lumigraph: parallel Lumigraph reconstruction (library, CLI, tests, benchmarks).
+cmake_minimum_required(VERSION 3.25)
+project(lumigraph VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(LUMIGRAPH_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(LUMIGRAPH_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
+set(LUMIGRAPH_SANITIZE "" CACHE STRING "Sanitizer build: '' or 'address' (ASan + UBSan) or 'thread'")
+
+add_library(lumigraph_warnings INTERFACE)
+target_compile_options(lumigraph_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+
+if(LUMIGRAPH_SANITIZE STREQUAL "address")
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+elseif(LUMIGRAPH_SANITIZE STREQUAL "thread")
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+endif()
+
+find_package(Threads REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(hwy REQUIRED)
+
+add_subdirectory(src)
+add_subdirectory(apps)
+if(LUMIGRAPH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(LUMIGRAPH_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: MIT
+// Parsing of the shared camera options.
+#include "camera_options.h"
+
+#include "lumigraph/core/camera_json.h"
+#include "lumigraph/core/error.h"
+
+#include <charconv>
+#include <cmath>
+
+namespace lumigraph::cli {
+namespace {
+
+Vec3 parse_vec3(const std::string& text, const char* option) {
+    double v[3];
+    const char* p = text.data();
+    const char* end = text.data() + text.size();
+    for (int i = 0; i < 3; ++i) {
+        auto [next, ec] = std::from_chars(p, end, v[i]);
+        if (ec != std::errc() || !std::isfinite(v[i])) fail("{} '{}': expected x,y,z (three finite numbers)", option, text);
+        p = next;
+        if (i < 2) {
+            if (p == end || *p != ',') fail("{} '{}': expected x,y,z (three finite numbers)", option, text);
+            ++p;
+        }
+    }
+    if (p != end) fail("{} '{}': expected x,y,z (three finite numbers)", option, text);
+    return {v[0], v[1], v[2]};
+}
+
+} // namespace
+
+void CameraOptions::add_to(CLI::App& cmd) {
+    cmd.add_option("--camera", camera_file, "camera JSON file")->check(CLI::ExistingFile);
+    cmd.add_option("--eye", eye, "eye position x,y,z (world space)");
+    cmd.add_option("--look-at", look_at, "point looked at x,y,z (world space)");
+    cmd.add_option("--up", up, "up vector x,y,z")->capture_default_str();
+    cmd.add_option("--fov", fov_deg, "vertical field of view in degrees")->capture_default_str();
+    cmd.add_option("--size", size, "image size WxH");
+}
+
+Camera CameraOptions::resolve() const {
+    if (!camera_file.empty()) {
+        if (!eye.empty() || !look_at.empty()) fail("give either --camera or --eye/--look-at, not both");
+        return read_camera_file(camera_file);
+    }
+    if (eye.empty() || look_at.empty() || size.empty()) fail("a camera needs --camera FILE or --eye, --look-at and --size");
+    int w = 0, h = 0;
+    char x = 0, extra = 0;
+    if (std::sscanf(size.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || x != 'x')
+        fail("--size '{}': expected WxH, e.g. 512x512", size);
+    if (w < 1 || h < 1 || w > max_image_side || h > max_image_side)
+        fail("--size {}: each side must be in 1..{}", size, max_image_side);
+    if (!(fov_deg > 0 && fov_deg < 180)) fail("--fov {} is outside (0, 180)", fov_deg);
+    return Camera::look_at(parse_vec3(eye, "--eye"), parse_vec3(look_at, "--look-at"), parse_vec3(up, "--up"), fov_deg,
+                           w, h);
+}
+
+} // namespace lumigraph::cli

@@ -1,0 +1,22 @@
+// SPDX-License-Identifier: MIT
+// The lumigraph CLI: parses, calls the library, maps every failure to one line on stderr and exit code 1.
+#include "commands.h"
+
+#include "lumigraph/core/error.h"
+
+#include <cstdio>
+#include <exception>
+
+int main(int argc, char** argv) {
+    CLI::App app{"lumigraph: reconstruct new views from 4D light fields (Lumigraphs)"};
+    app.require_subcommand(1);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "lumigraph: %s\n", e.what());
+        return 1;
+    }
+    return 0;
+}

@@ -1,0 +1,30 @@
+// SPDX-License-Identifier: MIT
+// The light field container: one HDF5 file holding every slab's geometry and RGBA8 samples (schema: docs/container.md).
+#pragma once
+
+#include "lumigraph/lightfield/light_field.h"
+
+#include <cstdint>
+#include <string>
+
+namespace lumigraph {
+
+inline constexpr int container_schema_version = 1;
+
+/// Writes `light_field` to `path` atomically (temporary file in the same folder, then rename).
+void write_light_field(const std::string& path, const LightField& light_field);
+
+/// Opens a container: memory-maps each slab's contiguous samples (or reads them in one bulk read where they cannot be
+/// mapped). Validates everything first; throws lumigraph::Error naming the file and the field on any problem.
+LightField read_light_field(const std::string& path);
+
+/// What `lumigraph info` reports, read without touching the samples.
+struct ContainerInfo {
+    int schema_version = 0;
+    std::vector<SlabGeometry> slabs;
+    std::uint64_t file_bytes = 0;
+    std::uint64_t sample_bytes = 0;
+};
+ContainerInfo read_container_info(const std::string& path);
+
+} // namespace lumigraph

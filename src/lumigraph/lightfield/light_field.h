@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: MIT
+// A light field: 1 to 6 slabs, each with its own world_from_slab, and the rule that picks a slab for a ray.
+#pragma once
+
+#include "lumigraph/lightfield/slab.h"
+
+#include <vector>
+
+namespace lumigraph {
+
+class LightField {
+  public:
+    LightField() = default;
+    explicit LightField(std::vector<Slab> slabs);
+
+    const std::vector<Slab>& slabs() const { return m_slabs; }
+    int slab_count() const { return int(m_slabs.size()); }
+    const Slab& slab(int i) const { return m_slabs[i]; }
+    std::size_t sample_bytes() const;
+
+  private:
+    std::vector<Slab> m_slabs;
+};
+
+/// The benchmark slab of the paper's Table 1: UV [-1,1]^2 at z = 0, ST [-1,1]^2 at z = 1, world = slab space.
+SlabGeometry benchmark_slab_geometry(int ns, int nt, int nu, int nv);
+
+/// The geometry of `count` (1..6) slabs around an object inside [-1,1]^2 x [-1,0.8]: count 1 is the benchmark slab;
+/// more slabs face +z, -z, +x, -x, +y, -y in that order, each with its UV plane through the object's centre.
+std::vector<SlabGeometry> box_slab_geometries(int count, int ns, int nt, int nu, int nv);
+
+} // namespace lumigraph

@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: MIT
+// Slab geometry validation and sample storage.
+#include "lumigraph/lightfield/slab.h"
+
+#include "lumigraph/core/error.h"
+
+#include <cmath>
+#include <unistd.h>
+
+namespace lumigraph {
+namespace {
+
+void check_rect(const Rect& r, const std::string& source, const char* name) {
+    if (!std::isfinite(r.x0) || !std::isfinite(r.x1) || !std::isfinite(r.y0) || !std::isfinite(r.y1))
+        fail("{}: {} extent is not finite", source, name);
+    if (!(r.x1 > r.x0) || !(r.y1 > r.y0))
+        fail("{}: {} extent [{}, {}] x [{}, {}] is empty or reversed", source, name, r.x0, r.x1, r.y0, r.y1);
+}
+
+void check_count(int n, int lo, int hi, const std::string& source, const char* name) {
+    if (n < lo || n > hi) fail("{}: {} = {} is outside {}..{}", source, name, n, lo, hi);
+}
+
+std::size_t physical_memory_bytes() {
+    const long pages = ::sysconf(_SC_PHYS_PAGES);
+    const long page = ::sysconf(_SC_PAGE_SIZE);
+    return pages > 0 && page > 0 ? std::size_t(pages) * std::size_t(page) : std::size_t(1) << 40;
+}
+
+} // namespace
+
+void SlabGeometry::validate(const std::string& source) const {
+    check_rect(st, source, "ST");
+    check_rect(uv, source, "UV");
+    if (!std::isfinite(st_z) || !(st_z > 0)) fail("{}: ST plane distance st_z = {} must be finite and > 0", source, st_z);
+    check_count(ns, 2, max_st_nodes_per_axis, source, "ST nodes along s");
+    check_count(nt, 2, max_st_nodes_per_axis, source, "ST nodes along t");
+    check_count(nu, 1, max_uv_samples_per_axis, source, "UV samples along u");
+    check_count(nv, 1, max_uv_samples_per_axis, source, "UV samples along v");
+    if (!world_from_slab.is_finite()) fail("{}: world_from_slab is not finite", source);
+    if (world_from_slab.rotation_error() > 1e-6)
+        fail("{}: world_from_slab is not a rigid transform (rotation error {:.3g})", source,
+             world_from_slab.rotation_error());
+    const std::size_t limit = physical_memory_bytes();
+    if (sample_bytes() > limit)
+        fail("{}: {}x{}x{}x{} samples need {} bytes, more than this machine's memory ({} bytes)", source, ns, nt, nu, nv,
+             sample_bytes(), limit);
+}
+
+bool SlabGeometry::operator==(const SlabGeometry& o) const {
+    return st == o.st && uv == o.uv && st_z == o.st_z && ns == o.ns && nt == o.nt && nu == o.nu && nv == o.nv &&
+           world_from_slab.to_matrix() == o.world_from_slab.to_matrix();
+}
+
+Slab Slab::allocate(const SlabGeometry& geometry) {
+    geometry.validate("slab");
+    auto storage = std::shared_ptr<Rgba8[]>(new Rgba8[geometry.sample_count()]());
+    Slab s;
+    s.m_geometry = geometry;
+    s.m_mutable = storage.get();
+    s.m_samples = storage.get();
+    s.m_owner = std::shared_ptr<const void>(storage, storage.get());
+    return s;
+}
+
+Slab Slab::view(const SlabGeometry& geometry, const Rgba8* samples, std::shared_ptr<const void> owner) {
+    Slab s;
+    s.m_geometry = geometry;
+    s.m_samples = samples;
+    s.m_owner = std::move(owner);
+    return s;
+}
+
+Rgba8* Slab::mutable_node_image(int i, int k) {
+    LUMIGRAPH_CHECK(m_mutable != nullptr);
+    return m_mutable + node_offset(i, k);
+}
+
+} // namespace lumigraph

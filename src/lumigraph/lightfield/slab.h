@@ -1,0 +1,82 @@
+// SPDX-License-Identifier: MIT
+// One two-plane slab: geometry in slab space and its RGBA8 samples L[t][s][v][u].
+#pragma once
+
+#include "lumigraph/core/image.h"
+#include "lumigraph/core/transform.h"
+
+#include <cstddef>
+#include <memory>
+#include <string>
+
+namespace lumigraph {
+
+/// An axis-aligned rectangle [x0, x1] x [y0, y1] on one of the slab's planes (slab space).
+struct Rect {
+    double x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+    double width() const { return x1 - x0; }
+    double height() const { return y1 - y0; }
+    bool operator==(const Rect&) const = default;
+};
+
+/// Limits on any slab, checked before allocation.
+inline constexpr int max_st_nodes_per_axis = 4096;
+inline constexpr int max_uv_samples_per_axis = 16384;
+inline constexpr int max_slabs = 6;
+
+/// Slab geometry (DESIGN.md 1). UV plane at z = 0, ST plane at z = st_z > 0; x along s and u, y along t and v.
+/// ST nodes sit at the corners and inside: s_i = st.x0 + i * st.width() / (ns - 1).
+/// UV samples sit at pixel centres: u_j = uv.x0 + (j + 0.5) * uv.width() / nu.
+struct SlabGeometry {
+    Rect st{-1, 1, -1, 1};
+    Rect uv{-1, 1, -1, 1};
+    double st_z = 1.0;
+    int ns = 0, nt = 0; ///< ST nodes along s and t (>= 2)
+    int nu = 0, nv = 0; ///< UV samples along u and v (>= 1)
+    RigidTransform world_from_slab;
+
+    std::size_t node_pixels() const { return std::size_t(nu) * nv; }
+    std::size_t sample_count() const { return node_pixels() * ns * nt; }
+    std::size_t sample_bytes() const { return sample_count() * sizeof(Rgba8); }
+    /// Continuous node index sigma (tau) of slab-space s (t); nodes are at integers 0..ns-1.
+    double sigma_of(double s) const { return (s - st.x0) / st.width() * (ns - 1); }
+    double tau_of(double t) const { return (t - st.y0) / st.height() * (nt - 1); }
+    /// Continuous sample index mu (nu) of slab-space u (v); sample centres are at integers 0..nu-1.
+    double mu_of(double u) const { return (u - uv.x0) / uv.width() * nu - 0.5; }
+    double nu_of(double v) const { return (v - uv.y0) / uv.height() * nv - 0.5; }
+    /// Slab-space position of ST node (i, k) and of UV sample (j, l).
+    Vec3 node_position(int i, int k) const {
+        return {st.x0 + i * st.width() / (ns - 1), st.y0 + k * st.height() / (nt - 1), st_z};
+    }
+    Vec3 sample_position(int j, int l) const {
+        return {uv.x0 + (j + 0.5) * uv.width() / nu, uv.y0 + (l + 0.5) * uv.height() / nv, 0.0};
+    }
+    /// Throws lumigraph::Error naming `source` and the field if anything is out of range or non-finite.
+    void validate(const std::string& source) const;
+    bool operator==(const SlabGeometry& o) const;
+};
+
+/// Geometry plus samples. Node image (i, k) is nv rows of nu RGBA8 samples, row 0 at v0, contiguous per node.
+class Slab {
+  public:
+    /// A slab owning zeroed storage for its samples.
+    static Slab allocate(const SlabGeometry& geometry);
+    /// A slab viewing samples owned elsewhere (e.g. a memory-mapped file kept alive by `owner`).
+    static Slab view(const SlabGeometry& geometry, const Rgba8* samples, std::shared_ptr<const void> owner);
+
+    const SlabGeometry& geometry() const { return m_geometry; }
+    const Rgba8* samples() const { return m_samples; }
+    const Rgba8* node_image(int i, int k) const { return m_samples + node_offset(i, k); }
+    /// Writable node image; only for slabs made by allocate().
+    Rgba8* mutable_node_image(int i, int k);
+
+  private:
+    std::size_t node_offset(int i, int k) const { return (std::size_t(k) * m_geometry.ns + i) * m_geometry.node_pixels(); }
+
+    SlabGeometry m_geometry;
+    std::shared_ptr<const void> m_owner;
+    const Rgba8* m_samples = nullptr;
+    Rgba8* m_mutable = nullptr;
+};
+
+} // namespace lumigraph
