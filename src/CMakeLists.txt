@@ -9,6 +9,7 @@ add_library(lumigraph
   lumigraph/lightfield/basis.cpp
   lumigraph/lightfield/light_field.cpp
   lumigraph/lightfield/slab.cpp
+  lumigraph/parallel/worker_pool.cpp
 )
 add_library(lumigraph::lumigraph ALIAS lumigraph)
 target_include_directories(lumigraph PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

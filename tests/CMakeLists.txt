@@ -15,3 +15,4 @@ endfunction()
 
 lumigraph_test(basis_test fast)
 lumigraph_test(camera_test fast)
+lumigraph_test(worker_pool_test fast)

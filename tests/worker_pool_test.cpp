@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: MIT
+// Worker pool and guided queue: every item taken exactly once, chunks never grow, many frames in a row, errors.
+#include "lumigraph/parallel/guided_queue.h"
+#include "lumigraph/parallel/worker_pool.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <mutex>
+#include <stdexcept>
+#include <vector>
+
+using namespace lumigraph;
+
+TEST(GuidedQueue, SerialTakesCoverEveryItemOnceInDecreasingChunks) {
+    GuidedQueue q(1000, 4);
+    std::size_t b, e, expected = 0, last = ~std::size_t(0);
+    while (q.take(b, e)) {
+        EXPECT_EQ(b, expected);
+        EXPECT_GT(e, b);
+        EXPECT_LE(e - b, last);
+        last = e - b;
+        expected = e;
+    }
+    EXPECT_EQ(expected, 1000u);
+    EXPECT_EQ(last, 1u);
+}
+
+TEST(WorkerPool, ParallelFramesTakeEveryItemExactlyOnce) {
+    for (int threads : {1, 2, 3, 8}) {
+        WorkerPool pool(threads);
+        for (int frame = 0; frame < 200; ++frame) {
+            const std::size_t n = 37 + frame;
+            std::vector<std::atomic<int>> hits(n);
+            GuidedQueue q(n, pool.thread_count());
+            std::atomic<int> workers_seen{0};
+            pool.run([&](int worker) {
+                EXPECT_GE(worker, 0);
+                EXPECT_LT(worker, threads);
+                workers_seen.fetch_add(1);
+                std::size_t b, e;
+                while (q.take(b, e))
+                    for (std::size_t i = b; i < e; ++i) hits[i].fetch_add(1);
+            });
+            EXPECT_EQ(workers_seen.load(), threads);
+            for (std::size_t i = 0; i < n; ++i) ASSERT_EQ(hits[i].load(), 1) << "item " << i << " frame " << frame;
+        }
+    }
+}
+
+TEST(WorkerPool, ExceptionInAWorkerReachesTheCallerAndThePoolStaysUsable) {
+    WorkerPool pool(3);
+    EXPECT_THROW(pool.run([](int worker) {
+        if (worker == 2) throw std::runtime_error("boom");
+    }),
+                 std::runtime_error);
+    std::atomic<int> n{0};
+    pool.run([&](int) { n.fetch_add(1); });
+    EXPECT_EQ(n.load(), 3);
+}
