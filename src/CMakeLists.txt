@@ -10,6 +10,10 @@ add_library(lumigraph
   lumigraph/lightfield/light_field.cpp
   lumigraph/lightfield/slab.cpp
   lumigraph/parallel/worker_pool.cpp
+  lumigraph/render/cpu/reference_reconstruction.cpp
+  lumigraph/render/cpu/rt_frame.cpp
+  lumigraph/render/cpu/rt_kernel.cpp
+  lumigraph/render/cpu/rt_renderer.cpp
 )
 add_library(lumigraph::lumigraph ALIAS lumigraph)
 target_include_directories(lumigraph PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -32,7 +32,9 @@ SlabGeometry benchmark_slab_geometry(int ns, int nt, int nu, int nv) {
 std::vector<SlabGeometry> box_slab_geometries(int count, int ns, int nt, int nu, int nv) {
     if (count < 1 || count > max_slabs) fail("--slabs {} is outside 1..{}", count, max_slabs);
     if (count == 1) return {benchmark_slab_geometry(ns, nt, nu, nv)};
-    // Each face: slab z along the outward normal, UV plane through the object's centre, ST plane 2.5 out.
+    // Each face: slab z along the outward normal, UV plane through the object's centre, ST plane 2.5 out. The ST
+    // square reaches every ray through the UV square up to 54.8 degrees off its normal (tan = sqrt 2: the cube's
+    // diagonal), so six faces together cover every direction.
     const Vec3 centre{0, 0, -0.1};
     struct Face { Vec3 x, y, z; };
     const Face faces[6] = {
@@ -43,7 +45,7 @@ std::vector<SlabGeometry> box_slab_geometries(int count, int ns, int nt, int nu,
     for (int i = 0; i < count; ++i) {
         SlabGeometry g = benchmark_slab_geometry(ns, nt, nu, nv);
         g.uv = {-1.6, 1.6, -1.6, 1.6};
-        g.st = {-1.6, 1.6, -1.6, 1.6};
+        g.st = {-5.2, 5.2, -5.2, 5.2};
         g.st_z = 2.5;
         g.world_from_slab = RigidTransform::from_axes(faces[i].x, faces[i].y, faces[i].z, centre);
         out.push_back(g);

@@ -26,7 +26,8 @@ class LightField {
 SlabGeometry benchmark_slab_geometry(int ns, int nt, int nu, int nv);
 
 /// The geometry of `count` (1..6) slabs around an object inside [-1,1]^2 x [-1,0.8]: count 1 is the benchmark slab;
-/// more slabs face +z, -z, +x, -x, +y, -y in that order, each with its UV plane through the object's centre.
+/// more slabs face +z, -z, +x, -x, +y, -y in that order, each with its UV plane ([-1.6,1.6]^2) through the
+/// object's centre (0,0,-0.1) and its ST plane ([-5.2,5.2]^2) 2.5 out.
 std::vector<SlabGeometry> box_slab_geometries(int count, int ns, int nt, int nu, int nv);
 
 } // namespace lumigraph

@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: MIT
+// Naive per-ray reconstruction (the test oracle): no incremental set-up, no SIMD, no threads.
+#include "lumigraph/render/cpu/reference_reconstruction.h"
+
+#include "lumigraph/render/slab_rule.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lumigraph {
+namespace {
+
+Color4 bilinear_uv(const Slab& slab, int i, int k, double mu, double nu) {
+    const SlabGeometry& g = slab.geometry();
+    const Rgba8* img = slab.node_image(i, k);
+    mu = std::clamp(mu, 0.0, double(g.nu - 1));
+    nu = std::clamp(nu, 0.0, double(g.nv - 1));
+    const int j0 = int(std::floor(mu)), l0 = int(std::floor(nu));
+    const int j1 = std::min(j0 + 1, g.nu - 1), l1 = std::min(l0 + 1, g.nv - 1);
+    const double fu = mu - j0, fv = nu - l0;
+    Color4 c{};
+    auto add = [&](int j, int l, double w) {
+        const Rgba8 p = img[std::size_t(l) * g.nu + j];
+        c[0] += w * p.r;
+        c[1] += w * p.g;
+        c[2] += w * p.b;
+        c[3] += w * p.a;
+    };
+    add(j0, l0, (1 - fu) * (1 - fv));
+    add(j1, l0, fu * (1 - fv));
+    add(j0, l1, (1 - fu) * fv);
+    add(j1, l1, fu * fv);
+    return c;
+}
+
+} // namespace
+
+std::optional<Color4> reconstruct_ray(const LightField& lf, Basis basis, const Vec3& eye, const Vec3& ray) {
+    int best = -1;
+    double best_score = 0;
+    SlabHit best_hit{};
+    for (int s = 0; s < lf.slab_count(); ++s) {
+        const RigidTransform slab_from_world = lf.slab(s).geometry().world_from_slab.inverse();
+        SlabHit hit;
+        const Vec3 ray_s = slab_from_world.apply_vector(ray);
+        if (!intersect_slab(lf.slab(s).geometry(), slab_from_world.apply_point(eye), ray_s, hit)) continue;
+        const double score = -ray_s.z;
+        if (best < 0 || score > best_score) {
+            best = s;
+            best_score = score;
+            best_hit = hit;
+        }
+    }
+    if (best < 0) return std::nullopt;
+    const Slab& slab = lf.slab(best);
+    NodeWeight w[max_basis_nodes];
+    const int n = st_weights(basis, float(best_hit.sigma), float(best_hit.tau), slab.geometry().ns,
+                             slab.geometry().nt, w);
+    Color4 sum{};
+    for (int j = 0; j < n; ++j) {
+        const Color4 c = bilinear_uv(slab, w[j].i, w[j].k, best_hit.mu, best_hit.nu);
+        for (int ch = 0; ch < 4; ++ch) sum[ch] += w[j].weight * c[ch];
+    }
+    return sum;
+}
+
+Image reconstruct_reference(const LightField& lf, Basis basis, const Camera& camera, Rgba8 background) {
+    Image out(camera.width, camera.height);
+    auto to8 = [](double v) { return std::uint8_t(std::clamp(std::floor(v + 0.5), 0.0, 255.0)); };
+    for (int y = 0; y < camera.height; ++y)
+        for (int x = 0; x < camera.width; ++x) {
+            const auto c = reconstruct_ray(lf, basis, camera.eye, camera.ray_direction(x + 0.5, y + 0.5));
+            out.at(x, y) = c ? Rgba8{to8((*c)[0]), to8((*c)[1]), to8((*c)[2]), to8((*c)[3])} : background;
+        }
+    return out;
+}
+
+} // namespace lumigraph

@@ -1,0 +1,25 @@
+// SPDX-License-Identifier: MIT
+// The naive per-ray reconstruction in double precision: the oracle the fast methods are tested against.
+#pragma once
+
+#include "lumigraph/core/camera.h"
+#include "lumigraph/core/image.h"
+#include "lumigraph/lightfield/basis.h"
+#include "lumigraph/lightfield/light_field.h"
+
+#include <array>
+#include <optional>
+
+namespace lumigraph {
+
+/// RGBA in 0..255 (not rounded).
+using Color4 = std::array<double, 4>;
+
+/// Sum over ST nodes of B(sigma - i, tau - k) * bilinear_UV(node image, mu, nu), by the slab rule of slab_rule.h.
+/// `eye` and `ray` in world space; nullopt where no slab covers the ray.
+std::optional<Color4> reconstruct_ray(const LightField& lf, Basis basis, const Vec3& eye, const Vec3& ray);
+
+/// Every pixel of `camera` through reconstruct_ray, rounded to RGBA8; uncovered pixels get `background`.
+Image reconstruct_reference(const LightField& lf, Basis basis, const Camera& camera, Rgba8 background = {});
+
+} // namespace lumigraph

@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: MIT
+// Which slab covers a ray: the one rule every method follows.
+#pragma once
+
+#include "lumigraph/core/vec.h"
+#include "lumigraph/lightfield/slab.h"
+
+namespace lumigraph {
+
+/// A slab covers the eye ray E + lambda R (slab space) when the eye lies beyond its ST plane (E.z > st_z), the ray
+/// heads towards the UV plane (R.z < 0), its ST point falls on the node grid (sigma in [0, ns-1], tau in [0, nt-1])
+/// and its UV point inside the UV extent. Among the slabs that cover a ray, the one whose planes face it most
+/// squarely wins: the largest -R.z / |R| (the same |R| in every slab: transforms are rigid); ties go to the lower
+/// slab index. Pixels no slab covers get the background.
+struct SlabHit {
+    double sigma, tau; ///< continuous ST node indices
+    double mu, nu;     ///< continuous UV sample indices
+};
+
+/// The intersection of the slab-space ray with slab `g`, or false if `g` does not cover it.
+inline bool intersect_slab(const SlabGeometry& g, const Vec3& eye, const Vec3& ray, SlabHit& hit) {
+    if (!(eye.z > g.st_z) || !(ray.z < 0)) return false;
+    const double lambda_st = (g.st_z - eye.z) / ray.z;
+    const double lambda_uv = -eye.z / ray.z;
+    hit.sigma = g.sigma_of(eye.x + lambda_st * ray.x);
+    hit.tau = g.tau_of(eye.y + lambda_st * ray.y);
+    hit.mu = g.mu_of(eye.x + lambda_uv * ray.x);
+    hit.nu = g.nu_of(eye.y + lambda_uv * ray.y);
+    return hit.sigma >= 0 && hit.sigma <= g.ns - 1 && hit.tau >= 0 && hit.tau <= g.nt - 1 && hit.mu >= -0.5 &&
+           hit.mu <= g.nu - 0.5 && hit.nu >= -0.5 && hit.nu <= g.nv - 0.5;
+}
+
+} // namespace lumigraph
