@@ -1,12 +1,14 @@
 # SPDX-License-Identifier: MIT
 # The lumigraph library. Everything below render/ knows nothing of the CLI.
 add_library(lumigraph
+  lumigraph/analysis/frame_benchmark.cpp
   lumigraph/core/atomic_file.cpp
   lumigraph/core/camera.cpp
   lumigraph/core/camera_json.cpp
   lumigraph/core/error.cpp
   lumigraph/core/transform.cpp
   lumigraph/lightfield/basis.cpp
+  lumigraph/lightfield/camera_paths.cpp
   lumigraph/lightfield/light_field.cpp
   lumigraph/lightfield/slab.cpp
   lumigraph/parallel/worker_pool.cpp
@@ -14,6 +16,7 @@ add_library(lumigraph
   lumigraph/render/cpu/rt_frame.cpp
   lumigraph/render/cpu/rt_kernel.cpp
   lumigraph/render/cpu/rt_renderer.cpp
+  lumigraph/render/renderer_registry.cpp
 )
 add_library(lumigraph::lumigraph ALIAS lumigraph)
 target_include_directories(lumigraph PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,115 @@
+// SPDX-License-Identifier: MIT
+// Frame-rate measurement and the paper's Table 1.
+#include "lumigraph/analysis/frame_benchmark.h"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <set>
+#include <thread>
+
+namespace lumigraph {
+
+FrameBenchResult benchmark_frames(Renderer& renderer, const Camera& camera, Basis basis, int threads, int frames,
+                                  int warmup) {
+    Image image;
+    for (int i = 0; i < warmup; ++i) renderer.render(camera, image);
+    std::vector<double> fps;
+    for (int i = 0; i < frames; ++i) fps.push_back(1000.0 / std::max(1e-6, renderer.render(camera, image).milliseconds));
+    std::sort(fps.begin(), fps.end());
+    FrameBenchResult r;
+    r.method = renderer.method();
+    r.basis = basis;
+    r.width = camera.width;
+    r.height = camera.height;
+    r.threads = threads;
+    r.frames = frames;
+    r.fps_median = fps[fps.size() / 2];
+    r.fps_min = fps.front();
+    r.fps_max = fps.back();
+    return r;
+}
+
+nlohmann::json to_json(const std::vector<FrameBenchResult>& results) {
+    nlohmann::json j = nlohmann::json::array();
+    for (const auto& r : results)
+        j.push_back({{"method", r.method},
+                     {"basis", basis_name(r.basis)},
+                     {"width", r.width},
+                     {"height", r.height},
+                     {"threads", r.threads},
+                     {"frames", r.frames},
+                     {"fps_median", r.fps_median},
+                     {"fps_min", r.fps_min},
+                     {"fps_max", r.fps_max}});
+    return j;
+}
+
+namespace {
+
+/// Paper Table 1 (SGI Origin 2000, 250 MHz R10000): frames/s by method, size and CPU count.
+double paper_table1(const std::string& method, int size, int cpus) {
+    static const std::map<std::pair<std::string, int>, std::map<int, double>> table = {
+        {{"rt", 512}, {{1, 1.24}, {2, 2.46}, {4, 4.78}, {8, 9.56}, {16, 19.11}, {30, 36.65}}},
+        {{"sw", 512}, {{1, 2.18}, {2, 4.31}, {4, 8.35}, {8, 16.56}, {16, 32.77}, {30, 58.88}}},
+        {{"rt", 1024}, {{1, 0.32}, {2, 0.63}, {4, 1.25}, {8, 2.51}, {16, 4.97}, {30, 9.58}}},
+        {{"sw", 1024}, {{1, 0.56}, {2, 1.12}, {4, 2.20}, {8, 4.77}, {16, 9.28}, {30, 15.97}}},
+    };
+    const auto it = table.find({method, size});
+    if (it == table.end()) return 0;
+    const auto jt = it->second.find(cpus);
+    return jt == it->second.end() ? 0 : jt->second;
+}
+
+} // namespace
+
+std::string format_table1(const std::vector<FrameBenchResult>& results) {
+    std::set<int> sizes, threads;
+    std::vector<std::string> methods;
+    for (const auto& r : results) {
+        sizes.insert(r.width);
+        threads.insert(r.threads);
+        if (std::find(methods.begin(), methods.end(), r.method) == methods.end()) methods.push_back(r.method);
+    }
+    std::string out = "Table 1: frames per second, median of each cell's frames: ours (paper's SGI Origin 2000)\n";
+    for (int size : sizes) {
+        out += fmt::format("{:>7}", fmt::format("{}^2", size));
+        for (int t : threads) out += fmt::format("  {:>22}", fmt::format("{} thread{}", t, t == 1 ? "" : "s"));
+        out += fmt::format("  {:>8}\n", "paper 30");
+        for (const std::string& m : methods) {
+            std::string basis;
+            out += fmt::format("{:>7}", m == "rt" ? "RT" : m == "sw" ? "SW" : m);
+            for (int t : threads) {
+                const auto it = std::find_if(results.begin(), results.end(), [&](const FrameBenchResult& r) {
+                    return r.method == m && r.width == size && r.threads == t;
+                });
+                if (it == results.end()) {
+                    out += fmt::format("  {:>22}", "-");
+                    continue;
+                }
+                basis = basis_name(it->basis);
+                const double paper = paper_table1(m, size, t);
+                out += fmt::format("  {:>22}", paper > 0 ? fmt::format("{:.1f} ({:.2f})", it->fps_median, paper)
+                                                          : fmt::format("{:.1f} (-)", it->fps_median));
+            }
+            out += fmt::format("  {:>8.2f}   [{}]\n", paper_table1(m, size, 30), basis);
+        }
+    }
+    return out;
+}
+
+std::string machine_description() {
+    std::ifstream in("/proc/cpuinfo");
+    std::string line, model = "unknown CPU";
+    while (std::getline(in, line))
+        if (line.rfind("model name", 0) == 0) {
+            model = line.substr(line.find(':') + 2);
+            break;
+        }
+    return fmt::format("{}, {} hardware threads", model, std::thread::hardware_concurrency());
+}
+
+} // namespace lumigraph

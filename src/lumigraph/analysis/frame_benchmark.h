@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: MIT
+// Frame-rate measurement of a renderer (median of repeated frames) and the paper's Table 1 layout.
+#pragma once
+
+#include "lumigraph/core/camera.h"
+#include "lumigraph/lightfield/basis.h"
+#include "lumigraph/render/renderer.h"
+
+#include <nlohmann/json_fwd.hpp>
+
+#include <string>
+#include <vector>
+
+namespace lumigraph {
+
+struct FrameBenchResult {
+    std::string method;
+    Basis basis = Basis::bilinear;
+    int width = 0, height = 0, threads = 0, frames = 0;
+    double fps_median = 0, fps_min = 0, fps_max = 0;
+};
+
+/// Renders `camera` `warmup` times unmeasured, then `frames` times; frames/s from each frame's own time.
+FrameBenchResult benchmark_frames(Renderer& renderer, const Camera& camera, Basis basis, int threads, int frames,
+                                  int warmup = 3);
+
+/// {"method","basis","width","height","threads","frames","fps_median","fps_min","fps_max"} per result.
+nlohmann::json to_json(const std::vector<FrameBenchResult>& results);
+
+/// The paper's Table 1 layout (rows per method, columns per thread count, 512^2 and 1024^2 blocks) with our medians
+/// beside the paper's SGI Origin 2000 figures for the same CPU counts.
+std::string format_table1(const std::vector<FrameBenchResult>& results);
+
+/// One line on the machine: CPU model, hardware threads.
+std::string machine_description();
+
+} // namespace lumigraph
