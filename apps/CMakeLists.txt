@@ -1,6 +1,9 @@
 # SPDX-License-Identifier: MIT
 add_executable(lumigraph_cli
   lumigraph/main.cpp
+  lumigraph/bench_command.cpp
+  lumigraph/path_command.cpp
+  lumigraph/render_command.cpp
   lumigraph/camera_options.cpp
 )
 set_target_properties(lumigraph_cli PROPERTIES OUTPUT_NAME lumigraph)

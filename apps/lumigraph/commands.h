@@ -6,5 +6,9 @@
 
 namespace lumigraph::cli {
 
+void add_bench_command(CLI::App& app);
+void add_path_command(CLI::App& app);
+void add_render_command(CLI::App& app);
+
 
 } // namespace lumigraph::cli

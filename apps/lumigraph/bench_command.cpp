@@ -1,0 +1,92 @@
+// SPDX-License-Identifier: MIT
+// `lumigraph bench rt [--json]`: the paper's Table 1 set-up (benchmark view and slab, 512^2 and 1024^2, 1 thread and
+// all threads, median over 50 frames) with the paper's figures beside ours.
+#include "commands.h"
+
+#include "lumigraph/analysis/frame_benchmark.h"
+#include "lumigraph/core/error.h"
+#include "lumigraph/io/container.h"
+#include "lumigraph/render/cpu/rt_frame.h"
+#include "lumigraph/render/renderer_registry.h"
+#include "lumigraph/synth/scene.h"
+#include "lumigraph/synth/synthesize.h"
+
+#include <fmt/core.h>
+#include <nlohmann/json.hpp>
+
+#include <memory>
+#include <set>
+
+namespace lumigraph::cli {
+namespace {
+
+struct BenchArgs {
+    std::string what;
+    bool json = false;
+    int frames = 50;
+    std::string basis = "bilinear";
+    std::string light_field;
+    std::vector<int> sizes{512, 1024};
+    int threads = 0;
+};
+
+void run_bench(const BenchArgs& a) {
+    std::vector<std::string> methods;
+    if (a.what == "rt") methods = {"rt"};
+    else fail("bench '{}' is not one of: rt", a.what);
+    const auto basis = parse_basis(a.basis);
+    if (!basis) fail("--basis '{}' is not one of: constant, linear, bilinear, cubic", a.basis);
+    if (a.frames < 1 || a.frames > 100000) fail("--frames {} is outside 1..100000", a.frames);
+    for (int s : a.sizes)
+        if (s < 1 || s > max_image_side) fail("--sizes {} is outside 1..{}", s, max_image_side);
+    const int all = WorkerPool::resolve_thread_count(a.threads);
+
+    // Reconstruction cost does not depend on the samples' values, so by default the quick-to-make `plane` scene
+    // stands in for the paper's fruit at the paper's size, 32x32x256x256.
+    LightField lf;
+    if (a.light_field.empty()) {
+        WorkerPool pool(all);
+        lf = synthesize_light_field(*make_scene("plane"), {benchmark_slab_geometry(32, 32, 256, 256)}, pool);
+    } else {
+        lf = read_light_field(a.light_field);
+    }
+    std::set<int> thread_counts{1, all};
+    std::vector<FrameBenchResult> results;
+    for (const std::string& method : methods)
+        for (int size : a.sizes)
+            for (int t : thread_counts) {
+                WorkerPool pool(t);
+                const auto renderer = make_renderer(method, lf, RenderOptions{*basis, {}}, pool);
+                results.push_back(benchmark_frames(*renderer, benchmark_camera(size, size), *basis, t, a.frames));
+            }
+    if (a.json) {
+        fmt::print("{}\n", to_json(results).dump(1));
+        return;
+    }
+    fmt::print("machine: {}; SIMD target: {}\n", machine_description(), detail::rt_simd_target());
+    fmt::print("light field: {} ({} slab{}), view: paper's benchmark (every pixel covered)\n",
+               a.light_field.empty() ? "synthesized plane 32x32x256x256" : a.light_field, lf.slab_count(),
+               lf.slab_count() == 1 ? "" : "s");
+    fmt::print("{}", format_table1(results));
+    for (const auto& r : results)
+        fmt::print("  {} {} {}^2 {} thread{}: median {:.1f} fps (min {:.1f}, max {:.1f}) = {:.1f} Mpixel/s\n", r.method,
+                   basis_name(r.basis), r.width, r.threads, r.threads == 1 ? "" : "s", r.fps_median, r.fps_min,
+                   r.fps_max, r.fps_median * r.width * r.height / 1e6);
+}
+
+} // namespace
+
+void add_bench_command(CLI::App& app) {
+    auto args = std::make_shared<BenchArgs>();
+    CLI::App* cmd = app.add_subcommand("bench", "benchmark a method in the paper's Table 1 set-up");
+    cmd->add_option("what", args->what, "rt")->required();
+    cmd->add_flag("--json", args->json, "print one JSON object per measurement");
+    cmd->add_option("--frames", args->frames, "measured frames per cell")->capture_default_str();
+    cmd->add_option("--basis", args->basis, "ST basis")->capture_default_str();
+    cmd->add_option("--light-field", args->light_field, "container to use instead of the synthesized default");
+    cmd->add_option("--sizes", args->sizes, "image sides")->delimiter(',')->capture_default_str();
+    cmd->add_option("--threads", args->threads, "the 'all threads' column (0 = all cores)")->capture_default_str();
+    cmd->callback([args] { run_bench(*args); });
+}
+
+} // namespace lumigraph::cli

@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: MIT
+// `lumigraph path orbit|wobble --frames N [--light-field FILE] -o path.json`: camera paths inside the viewing region.
+#include "commands.h"
+
+#include "lumigraph/core/camera_json.h"
+#include "lumigraph/core/error.h"
+#include "lumigraph/io/container.h"
+#include "lumigraph/lightfield/camera_paths.h"
+
+#include <fmt/core.h>
+
+#include <cstdio>
+#include <memory>
+
+namespace lumigraph::cli {
+namespace {
+
+struct PathArgs {
+    std::string kind;
+    int frames = 60;
+    std::string light_field;
+    std::string size = "512x512";
+    double fov_deg = 36.0;
+    std::string output;
+};
+
+void run_path(const PathArgs& a) {
+    const auto kind = parse_path_kind(a.kind);
+    if (!kind) fail("path kind '{}' is not one of: orbit, wobble", a.kind);
+    int w = 0, h = 0;
+    char x = 0, extra = 0;
+    if (std::sscanf(a.size.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || x != 'x' || w < 1 || h < 1 ||
+        w > max_image_side || h > max_image_side)
+        fail("--size '{}': expected WxH with each side in 1..{}", a.size, max_image_side);
+    // The path frames slab 0 of the light field (its geometry only), or the paper's benchmark slab.
+    const SlabGeometry slab = a.light_field.empty() ? benchmark_slab_geometry(32, 32, 256, 256)
+                                                    : read_container_info(a.light_field).slabs.at(0);
+    write_camera_path_file(a.output, make_camera_path(*kind, slab, a.frames, w, h, a.fov_deg));
+    fmt::print("{}: {} {} cameras, {}x{}, {} deg\n", a.output, a.frames, a.kind, w, h, a.fov_deg);
+}
+
+} // namespace
+
+void add_path_command(CLI::App& app) {
+    auto args = std::make_shared<PathArgs>();
+    CLI::App* cmd = app.add_subcommand("path", "write a deterministic camera path (JSON list of cameras)");
+    cmd->add_option("kind", args->kind, "orbit or wobble")->required();
+    cmd->add_option("--frames", args->frames, "number of cameras")->capture_default_str();
+    cmd->add_option("--light-field", args->light_field, "frame slab 0 of this container (default: benchmark slab)");
+    cmd->add_option("--size", args->size, "image size WxH")->capture_default_str();
+    cmd->add_option("--fov", args->fov_deg, "vertical field of view in degrees")->capture_default_str();
+    cmd->add_option("-o,--output", args->output, "output JSON file")->required();
+    cmd->callback([args] { run_path(*args); });
+}
+
+} // namespace lumigraph::cli

@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: MIT
+// `lumigraph render FILE --method M --basis B <camera> -o OUT.png` or `--path path.json -o DIR/`.
+#include "camera_options.h"
+#include "commands.h"
+
+#include "lumigraph/core/camera_json.h"
+#include "lumigraph/core/error.h"
+#include "lumigraph/io/container.h"
+#include "lumigraph/io/png_file.h"
+#include "lumigraph/render/renderer_registry.h"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <memory>
+
+namespace lumigraph::cli {
+namespace {
+
+struct RenderArgs {
+    std::string input;
+    std::string method = "rt";
+    std::string basis = "bilinear";
+    int threads = 0;
+    std::string path_file;
+    std::string output;
+    CameraOptions camera;
+};
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0 : v[v.size() / 2];
+}
+
+void run_render(const RenderArgs& a) {
+    const auto basis = parse_basis(a.basis);
+    if (!basis) fail("--basis '{}' is not one of: constant, linear, bilinear, cubic", a.basis);
+    if (!a.path_file.empty() && a.camera.given()) fail("give either --path or a camera, not both");
+    const std::vector<Camera> cameras =
+        a.path_file.empty() ? std::vector<Camera>{a.camera.resolve()} : read_camera_path_file(a.path_file);
+    const LightField lf = read_light_field(a.input);
+    WorkerPool pool(WorkerPool::resolve_thread_count(a.threads));
+    const auto renderer = make_renderer(a.method, lf, RenderOptions{*basis, {}}, pool);
+
+    if (!a.path_file.empty() && !std::filesystem::is_directory(a.output)) {
+        std::error_code ec;
+        std::filesystem::create_directories(a.output, ec);
+        if (ec) fail("{}: cannot create the output folder: {}", a.output, ec.message());
+    }
+    Image image;
+    std::vector<double> ms;
+    for (std::size_t i = 0; i < cameras.size(); ++i) {
+        ms.push_back(renderer->render(cameras[i], image).milliseconds);
+        const std::string out = a.path_file.empty()
+                                    ? a.output
+                                    : (std::filesystem::path(a.output) / fmt::format("frame_{:04}.png", i)).string();
+        write_png(out, image);
+    }
+    const double med = median(ms);
+    fmt::print("{} {} {}x{}: {} frame{} on {} thread{}, median {:.3f} ms ({:.1f} frames/s)\n", renderer->method(),
+               basis_name(*basis), cameras[0].width, cameras[0].height, cameras.size(), cameras.size() == 1 ? "" : "s",
+               pool.thread_count(), pool.thread_count() == 1 ? "" : "s", med, med > 0 ? 1000.0 / med : 0.0);
+}
+
+} // namespace
+
+void add_render_command(CLI::App& app) {
+    auto args = std::make_shared<RenderArgs>();
+    CLI::App* cmd = app.add_subcommand("render", "reconstruct a view (or a camera path) from a light field");
+    cmd->add_option("file", args->input, "light field container (.h5)")->required();
+    cmd->add_option("--method", args->method, "reconstruction method: rt")->capture_default_str();
+    cmd->add_option("--basis", args->basis, "ST basis: constant, linear, bilinear, cubic")->capture_default_str();
+    cmd->add_option("--threads", args->threads, "worker threads (0 = all cores)")->capture_default_str();
+    cmd->add_option("--path", args->path_file, "camera path JSON: renders every camera into the -o folder");
+    cmd->add_option("-o,--output", args->output, "output PNG (or folder with --path)")->required();
+    args->camera.add_to(*cmd);
+    cmd->callback([args] { run_render(*args); });
+}
+
+} // namespace lumigraph::cli
