@@ -1,15 +1,23 @@
 # SPDX-License-Identifier: MIT
 # The lumigraph library. Everything below render/ knows nothing of the CLI.
 add_library(lumigraph
+  lumigraph/analysis/image_metrics.cpp
   lumigraph/core/atomic_file.cpp
   lumigraph/core/camera.cpp
   lumigraph/core/camera_json.cpp
   lumigraph/core/error.cpp
+  lumigraph/core/progress_bar.cpp
   lumigraph/core/transform.cpp
+  lumigraph/io/image_file.cpp
+  lumigraph/io/jpeg_file.cpp
+  lumigraph/io/png_file.cpp
   lumigraph/lightfield/basis.cpp
   lumigraph/lightfield/light_field.cpp
   lumigraph/lightfield/slab.cpp
   lumigraph/parallel/worker_pool.cpp
+  lumigraph/synth/scene.cpp
+  lumigraph/synth/synthesize.cpp
+  lumigraph/synth/truth.cpp
 )
 add_library(lumigraph::lumigraph ALIAS lumigraph)
 target_include_directories(lumigraph PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

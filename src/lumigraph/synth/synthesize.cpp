@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: MIT
+// Light field synthesis: node images traced in parallel, one guided-queue item per ST node across all slabs.
+#include "lumigraph/synth/synthesize.h"
+
+#include "lumigraph/core/error.h"
+#include "lumigraph/parallel/guided_queue.h"
+
+#include <atomic>
+
+namespace lumigraph {
+
+Camera node_camera(const SlabGeometry& geometry, int i, int k) {
+    const RigidTransform& world_from_slab = geometry.world_from_slab;
+    Camera c;
+    c.eye = world_from_slab.apply_point(geometry.node_position(i, k));
+    c.film_origin = world_from_slab.apply_point({geometry.uv.x0, geometry.uv.y0, 0});
+    c.film_x = world_from_slab.apply_vector({geometry.uv.width() / geometry.nu, 0, 0});
+    c.film_y = world_from_slab.apply_vector({0, geometry.uv.height() / geometry.nv, 0});
+    c.width = geometry.nu;
+    c.height = geometry.nv;
+    return c;
+}
+
+void synthesize_node_image(const Scene& scene, const SlabGeometry& geometry, int i, int k, Rgba8* samples) {
+    const Camera camera = node_camera(geometry, i, k);
+    for (int l = 0; l < geometry.nv; ++l)
+        for (int j = 0; j < geometry.nu; ++j)
+            samples[std::size_t(l) * geometry.nu + j] = scene.trace(camera.eye, camera.ray_direction(j + 0.5, l + 0.5));
+}
+
+LightField synthesize_light_field(const Scene& scene, const std::vector<SlabGeometry>& geometries, WorkerPool& pool,
+                                  const std::function<void(double fraction)>& progress) {
+    if (geometries.empty() || int(geometries.size()) > max_slabs)
+        fail("synthesize: {} slab geometries, expected 1..{}", geometries.size(), max_slabs);
+    std::vector<Slab> slabs;
+    std::vector<std::size_t> first_node; // global index of each slab's node (0, 0)
+    std::size_t nodes = 0;
+    for (const SlabGeometry& g : geometries) {
+        slabs.push_back(Slab::allocate(g));
+        first_node.push_back(nodes);
+        nodes += std::size_t(g.ns) * g.nt;
+    }
+
+    GuidedQueue queue(nodes, pool.thread_count());
+    std::atomic<std::size_t> done{0};
+    pool.run([&](int worker) {
+        std::size_t begin, end;
+        while (queue.take(begin, end)) {
+            for (std::size_t node = begin; node < end; ++node) {
+                std::size_t s = 0;
+                while (s + 1 < slabs.size() && node >= first_node[s + 1]) ++s;
+                const SlabGeometry& g = slabs[s].geometry();
+                const std::size_t local = node - first_node[s];
+                const int i = int(local % std::size_t(g.ns)), k = int(local / std::size_t(g.ns));
+                synthesize_node_image(scene, g, i, k, slabs[s].mutable_node_image(i, k));
+            }
+            const std::size_t finished = done.fetch_add(end - begin) + (end - begin);
+            if (worker == 0 && progress) progress(double(finished) / double(nodes));
+        }
+    });
+    if (progress) progress(1.0);
+    return LightField(std::move(slabs));
+}
+
+} // namespace lumigraph

@@ -1,0 +1,25 @@
+// SPDX-License-Identifier: MIT
+// Ground-truth rendering: one ray per pixel centre, rows handed out by a guided queue.
+#include "lumigraph/synth/truth.h"
+
+#include "lumigraph/parallel/guided_queue.h"
+
+namespace lumigraph {
+
+Image render_truth(const Scene& scene, const Camera& camera, WorkerPool& pool) {
+    camera.validate("truth camera");
+    Image image(camera.width, camera.height);
+    GuidedQueue rows(std::size_t(camera.height), pool.thread_count());
+    pool.run([&](int) {
+        std::size_t begin, end;
+        while (rows.take(begin, end))
+            for (std::size_t y = begin; y < end; ++y) {
+                Rgba8* row = image.row(int(y));
+                for (int x = 0; x < camera.width; ++x)
+                    row[x] = scene.trace(camera.eye, camera.ray_direction(x + 0.5, double(y) + 0.5));
+            }
+    });
+    return image;
+}
+
+} // namespace lumigraph
