@@ -62,7 +62,7 @@ Image read_png(const std::string& path) {
 
     PngImage png;
     if (!png_image_begin_read_from_stdio(&png.image, file.get()))
-        fail("{}: corrupt PNG header: {}", path, png.image.message);
+        fail("{}: truncated or corrupt PNG header: {}", path, png.image.message);
     const png_uint_32 w = png.image.width, h = png.image.height;
     if (w < 1 || h < 1 || w > png_uint_32(max_image_side) || h > png_uint_32(max_image_side))
         fail("{}: PNG size {}x{} is outside 1..{} per side", path, w, h, max_image_side);
