@@ -6,5 +6,11 @@
 
 namespace lumigraph::cli {
 
+/// `synth --scene NAME --st NSxNT --uv NUxNV [--slabs K] [--threads N] -o FILE`: ray-trace a light field.
+void add_synth_command(CLI::App& app);
+/// `truth --scene NAME <camera options> [--threads N] -o OUT.png`: ray-trace the ground-truth view.
+void add_truth_command(CLI::App& app);
+/// `compare A B [--json]`: PSNR and SSIM between two images.
+void add_compare_command(CLI::App& app);
 
 } // namespace lumigraph::cli

@@ -10,6 +10,9 @@
 int main(int argc, char** argv) {
     CLI::App app{"lumigraph: reconstruct new views from 4D light fields (Lumigraphs)"};
     app.require_subcommand(1);
+    lumigraph::cli::add_synth_command(app);
+    lumigraph::cli::add_truth_command(app);
+    lumigraph::cli::add_compare_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

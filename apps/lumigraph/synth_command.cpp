@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: MIT
+// `lumigraph synth`: ray-trace a procedural scene into a light field container.
+#include "commands.h"
+
+#include "lumigraph/core/error.h"
+#include "lumigraph/core/progress_bar.h"
+#include "lumigraph/io/container.h"
+#include "lumigraph/synth/synthesize.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+namespace lumigraph::cli {
+namespace {
+
+struct SynthOptions {
+    std::string scene;
+    std::string st = "32x32";
+    std::string uv = "256x256";
+    int slabs = 1;
+    int threads = 0;
+    std::string output;
+};
+
+// Parses "AxB" with both counts in lo..hi; errors name the option and the value.
+void parse_counts(const std::string& text, const char* option, int lo, int hi, int& a, int& b) {
+    char x = 0, extra = 0;
+    if (std::sscanf(text.c_str(), "%d%c%d%c", &a, &x, &b, &extra) != 3 || x != 'x')
+        fail("{} '{}': expected two counts AxB, e.g. {}", option, text, lo >= 2 ? "32x32" : "256x256");
+    if (a < lo || a > hi || b < lo || b > hi) fail("{} {}: each count must be in {}..{}", option, text, lo, hi);
+}
+
+void run_synth(const SynthOptions& opts) {
+    int ns = 0, nt = 0, nu = 0, nv = 0;
+    parse_counts(opts.st, "--st", 2, max_st_nodes_per_axis, ns, nt);
+    parse_counts(opts.uv, "--uv", 1, max_uv_samples_per_axis, nu, nv);
+    if (opts.slabs < 1 || opts.slabs > max_slabs) fail("--slabs {} is outside 1..{}", opts.slabs, max_slabs);
+    std::unique_ptr<Scene> scene;
+    try {
+        scene = make_scene(opts.scene);
+    } catch (const Error& e) {
+        fail("--scene: {}", e.what());
+    }
+    const int threads = WorkerPool::resolve_thread_count(opts.threads);
+    const std::vector<SlabGeometry> geometries = box_slab_geometries(opts.slabs, ns, nt, nu, nv);
+
+    WorkerPool pool(threads);
+    const auto start = std::chrono::steady_clock::now();
+    LightField light_field;
+    {
+        ProgressBar bar("synth " + opts.scene);
+        light_field = synthesize_light_field(*scene, geometries, pool, [&](double f) { bar.update(f); });
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double rays = double(light_field.sample_bytes() / sizeof(Rgba8));
+    fmt::print("synthesized scene {}: {} slab(s) of {}x{}x{}x{}, {:.0f} rays in {:.2f} s ({:.2f} Mrays/s, {} threads)\n",
+               opts.scene, opts.slabs, ns, nt, nu, nv, rays, seconds, rays / seconds / 1e6, threads);
+    write_light_field(opts.output, light_field);
+    fmt::print("wrote {} ({} bytes of samples)\n", opts.output, light_field.sample_bytes());
+}
+
+} // namespace
+
+void add_synth_command(CLI::App& app) {
+    auto opts = std::make_shared<SynthOptions>();
+    CLI::App* cmd = app.add_subcommand("synth", "ray-trace a procedural scene into a light field container");
+    cmd->add_option("--scene", opts->scene, "scene name: fruit, plane or depth")->required();
+    cmd->add_option("--st", opts->st, "ST nodes per slab, NSxNT (each >= 2)")->capture_default_str();
+    cmd->add_option("--uv", opts->uv, "UV samples per node image, NUxNV (each >= 1)")->capture_default_str();
+    cmd->add_option("--slabs", opts->slabs, "slabs around the object, 1..6 (1 = the paper's benchmark slab)")
+        ->capture_default_str();
+    cmd->add_option("--threads", opts->threads, "worker threads (0 = all hardware threads)")->capture_default_str();
+    cmd->add_option("-o,--output", opts->output, "output container file")->required();
+    cmd->callback([opts] { run_synth(*opts); });
+}
+
+} // namespace lumigraph::cli
