@@ -198,6 +198,10 @@ void Scene::add_sphere(const Vec3& centre, double radius, const Texture& texture
 
 void Scene::add_ellipsoid(const Vec3& centre, const Vec3& radii, const Vec3& x_axis, const Vec3& y_axis,
                           const Texture& texture) {
+    if (std::abs(length(x_axis) - 1) > 1e-9 || std::abs(length(y_axis) - 1) > 1e-9 || std::abs(dot(x_axis, y_axis)) > 1e-9)
+        fail("ellipsoid axes ({}, {}, {}) and ({}, {}, {}) are not orthonormal", x_axis.x, x_axis.y, x_axis.z, y_axis.x,
+             y_axis.y, y_axis.z);
+    if (!(radii.x > 0 && radii.y > 0 && radii.z > 0)) fail("ellipsoid radii must be > 0");
     Primitive p;
     p.shape = Primitive::Shape::ellipsoid;
     p.centre = centre;

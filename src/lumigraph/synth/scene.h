@@ -61,7 +61,8 @@ struct Primitive {
 class Scene {
   public:
     void add_sphere(const Vec3& centre, double radius, const Texture& texture);
-    /// Semi-axes `radii` along unit, orthogonal `x_axis` and `y_axis` (and their cross product).
+    /// Semi-axes `radii` (> 0) along unit, orthogonal `x_axis` and `y_axis` (and their cross product); throws
+    /// lumigraph::Error otherwise.
     void add_ellipsoid(const Vec3& centre, const Vec3& radii, const Vec3& x_axis, const Vec3& y_axis,
                        const Texture& texture);
     void add_box(const Vec3& lo, const Vec3& hi, const Texture& texture);
