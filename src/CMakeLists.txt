@@ -2,11 +2,16 @@
 # The lumigraph library. Everything below render/ knows nothing of the CLI.
 add_library(lumigraph
   lumigraph/analysis/frame_benchmark.cpp
+  lumigraph/analysis/image_metrics.cpp
   lumigraph/core/atomic_file.cpp
   lumigraph/core/camera.cpp
   lumigraph/core/camera_json.cpp
   lumigraph/core/error.cpp
+  lumigraph/core/progress_bar.cpp
   lumigraph/core/transform.cpp
+  lumigraph/io/image_file.cpp
+  lumigraph/io/jpeg_file.cpp
+  lumigraph/io/png_file.cpp
   lumigraph/lightfield/basis.cpp
   lumigraph/lightfield/camera_paths.cpp
   lumigraph/lightfield/light_field.cpp
@@ -17,6 +22,9 @@ add_library(lumigraph
   lumigraph/render/cpu/rt_kernel.cpp
   lumigraph/render/cpu/rt_renderer.cpp
   lumigraph/render/renderer_registry.cpp
+  lumigraph/synth/scene.cpp
+  lumigraph/synth/synthesize.cpp
+  lumigraph/synth/truth.cpp
 )
 add_library(lumigraph::lumigraph ALIAS lumigraph)
 target_include_directories(lumigraph PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -13,6 +13,9 @@ int main(int argc, char** argv) {
     lumigraph::cli::add_render_command(app);
     lumigraph::cli::add_path_command(app);
     lumigraph::cli::add_bench_command(app);
+    lumigraph::cli::add_synth_command(app);
+    lumigraph::cli::add_truth_command(app);
+    lumigraph::cli::add_compare_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
