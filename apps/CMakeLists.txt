@@ -2,6 +2,8 @@
 add_executable(lumigraph_cli
   lumigraph/main.cpp
   lumigraph/bench_command.cpp
+  lumigraph/frame_sequence.cpp
+  lumigraph/montage_command.cpp
   lumigraph/path_command.cpp
   lumigraph/render_command.cpp
   lumigraph/camera_options.cpp

@@ -6,6 +6,7 @@ add_library(lumigraph
   lumigraph/core/atomic_file.cpp
   lumigraph/core/camera.cpp
   lumigraph/core/camera_json.cpp
+  lumigraph/core/contact_sheet.cpp
   lumigraph/core/error.cpp
   lumigraph/core/progress_bar.cpp
   lumigraph/core/transform.cpp

@@ -7,6 +7,7 @@ include(GoogleTest)
 function(lumigraph_test name label)
   add_executable(${name} ${name}.cpp ${ARGN})
   target_link_libraries(${name} PRIVATE lumigraph::lumigraph lumigraph_warnings GTest::gtest_main)
+  add_dependencies(${name} lumigraph_cli)
   target_compile_definitions(${name} PRIVATE
     LUMIGRAPH_CLI="$<TARGET_FILE:lumigraph_cli>"
     LUMIGRAPH_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")

@@ -33,8 +33,8 @@ inline bool cli_built() { return std::filesystem::exists(LUMIGRAPH_CLI); }
 
 } // namespace lumigraph::test
 
-/// Skips the test (with the reason) when the CLI has not been built, e.g. before the container code is merged.
+/// Every test target depends on the CLI (tests/CMakeLists.txt), so a missing CLI is a failure, not a skip.
 #define LUMIGRAPH_REQUIRE_CLI()                                                                                \
     do {                                                                                                       \
-        if (!::lumigraph::test::cli_built()) GTEST_SKIP() << "lumigraph CLI not built at " << LUMIGRAPH_CLI;   \
+        ASSERT_TRUE(::lumigraph::test::cli_built()) << "lumigraph CLI not built at " << LUMIGRAPH_CLI;         \
     } while (0)

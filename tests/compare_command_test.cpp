@@ -5,6 +5,7 @@
 #include "lumigraph/io/png_file.h"
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 using namespace lumigraph::test;
 
@@ -32,9 +33,37 @@ TEST(CompareCommand, PrintsPsnrAndSsim) {
     r = run_cli("compare " + a + " " + b + " --json");
     EXPECT_EQ(r.output.rfind("{\"psnr\":32.902", 0), 0u) << r.output;
     r = run_cli("compare " + a + " " + a + " --json");
-    EXPECT_EQ(r.output, "{\"psnr\":\"inf\",\"ssim\":1.000000}\n");
+    const auto j = nlohmann::json::parse(r.output);
+    EXPECT_EQ(j.at("psnr"), "inf");
+    EXPECT_EQ(j.at("ssim").get<double>(), 1.0);
     std::filesystem::remove(a);
     std::filesystem::remove(b);
+}
+
+TEST(CompareCommand, FoldersCompareSameNamedImagesAndReportTheMean) {
+    LUMIGRAPH_REQUIRE_CLI();
+    namespace fs = std::filesystem;
+    const fs::path dir_a = fs::temp_directory_path() / "lumigraph_compare_dir_a";
+    const fs::path dir_b = fs::temp_directory_path() / "lumigraph_compare_dir_b";
+    fs::remove_all(dir_a);
+    fs::remove_all(dir_b);
+    fs::create_directories(dir_a);
+    fs::create_directories(dir_b);
+    for (const char* name : {"frame_0000.png", "frame_0001.png"}) {
+        fs::rename(write_test_image("lumigraph_compare_tmp_a.png", 100), dir_a / name);
+        fs::rename(write_test_image("lumigraph_compare_tmp_b.png", 110), dir_b / name);
+    }
+    CliResult r = run_cli("compare " + dir_a.string() + " " + dir_b.string() + " --json");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto j = nlohmann::json::parse(r.output);
+    EXPECT_NEAR(j.at("mean_psnr").get<double>(), 32.902, 1e-3);
+    EXPECT_EQ(j.at("frames").size(), 2u);
+    fs::remove(dir_b / "frame_0001.png");
+    r = run_cli("compare " + dir_a.string() + " " + dir_b.string());
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.output.find("frame_0001.png"), std::string::npos) << r.output;
+    fs::remove_all(dir_a);
+    fs::remove_all(dir_b);
 }
 
 TEST(CompareCommand, MissingFileIsNamed) {

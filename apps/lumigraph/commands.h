@@ -7,6 +7,7 @@
 namespace lumigraph::cli {
 
 void add_bench_command(CLI::App& app);
+void add_montage_command(CLI::App& app);
 void add_path_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 

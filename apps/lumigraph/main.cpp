@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
     lumigraph::cli::add_render_command(app);
     lumigraph::cli::add_path_command(app);
     lumigraph::cli::add_bench_command(app);
+    lumigraph::cli::add_montage_command(app);
     lumigraph::cli::add_synth_command(app);
     lumigraph::cli::add_truth_command(app);
     lumigraph::cli::add_compare_command(app);

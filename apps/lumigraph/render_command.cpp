@@ -2,8 +2,8 @@
 // `lumigraph render FILE --method M --basis B <camera> -o OUT.png` or `--path path.json -o DIR/`.
 #include "camera_options.h"
 #include "commands.h"
+#include "frame_sequence.h"
 
-#include "lumigraph/core/camera_json.h"
 #include "lumigraph/core/error.h"
 #include "lumigraph/io/container.h"
 #include "lumigraph/io/png_file.h"
@@ -12,7 +12,6 @@
 #include <fmt/core.h>
 
 #include <algorithm>
-#include <filesystem>
 #include <memory>
 
 namespace lumigraph::cli {
@@ -36,27 +35,17 @@ double median(std::vector<double> v) {
 void run_render(const RenderArgs& a) {
     const auto basis = parse_basis(a.basis);
     if (!basis) fail("--basis '{}' is not one of: constant, linear, bilinear, cubic", a.basis);
-    if (!a.path_file.empty() && a.camera.given()) fail("give either --path or a camera, not both");
-    const std::vector<Camera> cameras =
-        a.path_file.empty() ? std::vector<Camera>{a.camera.resolve()} : read_camera_path_file(a.path_file);
+    const FrameSequence seq = resolve_frame_sequence(a.camera, a.path_file, a.output);
     const LightField lf = read_light_field(a.input);
     WorkerPool pool(WorkerPool::resolve_thread_count(a.threads));
     const auto renderer = make_renderer(a.method, lf, RenderOptions{*basis, {}}, pool);
-
-    if (!a.path_file.empty() && !std::filesystem::is_directory(a.output)) {
-        std::error_code ec;
-        std::filesystem::create_directories(a.output, ec);
-        if (ec) fail("{}: cannot create the output folder: {}", a.output, ec.message());
-    }
     Image image;
     std::vector<double> ms;
-    for (std::size_t i = 0; i < cameras.size(); ++i) {
-        ms.push_back(renderer->render(cameras[i], image).milliseconds);
-        const std::string out = a.path_file.empty()
-                                    ? a.output
-                                    : (std::filesystem::path(a.output) / fmt::format("frame_{:04}.png", i)).string();
-        write_png(out, image);
+    for (std::size_t i = 0; i < seq.cameras.size(); ++i) {
+        ms.push_back(renderer->render(seq.cameras[i], image).milliseconds);
+        write_png(seq.outputs[i], image);
     }
+    const auto& cameras = seq.cameras;
     const double med = median(ms);
     fmt::print("{} {} {}x{}: {} frame{} on {} thread{}, median {:.3f} ms ({:.1f} frames/s)\n", renderer->method(),
                basis_name(*basis), cameras[0].width, cameras[0].height, cameras.size(), cameras.size() == 1 ? "" : "s",

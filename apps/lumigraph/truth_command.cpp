@@ -3,6 +3,7 @@
 #include "commands.h"
 
 #include "camera_options.h"
+#include "frame_sequence.h"
 #include "lumigraph/core/error.h"
 #include "lumigraph/io/png_file.h"
 #include "lumigraph/synth/truth.h"
@@ -19,6 +20,7 @@ namespace {
 struct TruthOptions {
     std::string scene;
     CameraOptions camera;
+    std::string path_file;
     int threads = 0;
     std::string output;
 };
@@ -30,13 +32,16 @@ void run_truth(const TruthOptions& opts) {
     } catch (const Error& e) {
         fail("--scene: {}", e.what());
     }
-    const Camera camera = opts.camera.resolve();
+    const FrameSequence seq = resolve_frame_sequence(opts.camera, opts.path_file, opts.output);
     WorkerPool pool(WorkerPool::resolve_thread_count(opts.threads));
     const auto start = std::chrono::steady_clock::now();
-    const Image image = render_truth(*scene, camera, pool);
+    for (std::size_t i = 0; i < seq.cameras.size(); ++i) write_png(seq.outputs[i], render_truth(*scene, seq.cameras[i], pool));
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    write_png(opts.output, image);
-    fmt::print("wrote {} ({}x{}, traced in {:.3f} s)\n", opts.output, image.width(), image.height(), seconds);
+    if (seq.cameras.size() == 1)
+        fmt::print("wrote {} ({}x{}, traced in {:.3f} s)\n", opts.output, seq.cameras[0].width, seq.cameras[0].height, seconds);
+    else
+        fmt::print("wrote {} frames to {} ({}x{}, traced in {:.3f} s)\n", seq.cameras.size(), opts.output,
+                   seq.cameras[0].width, seq.cameras[0].height, seconds);
 }
 
 } // namespace
@@ -47,7 +52,8 @@ void add_truth_command(CLI::App& app) {
     cmd->add_option("--scene", opts->scene, "scene name: fruit, plane or depth")->required();
     opts->camera.add_to(*cmd);
     cmd->add_option("--threads", opts->threads, "worker threads (0 = all hardware threads)")->capture_default_str();
-    cmd->add_option("-o,--output", opts->output, "output PNG file")->required();
+    cmd->add_option("--path", opts->path_file, "camera path JSON: traces every camera into the -o folder");
+    cmd->add_option("-o,--output", opts->output, "output PNG file (or folder with --path)")->required();
     cmd->callback([opts] { run_truth(*opts); });
 }
 
