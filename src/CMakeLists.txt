@@ -6,6 +6,9 @@ add_library(lumigraph
   lumigraph/core/camera_json.cpp
   lumigraph/core/error.cpp
   lumigraph/core/transform.cpp
+  lumigraph/io/container.cpp
+  lumigraph/io/hdf5_handle.cpp
+  lumigraph/io/mapped_file.cpp
   lumigraph/lightfield/basis.cpp
   lumigraph/lightfield/light_field.cpp
   lumigraph/lightfield/slab.cpp

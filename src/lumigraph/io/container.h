@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace lumigraph {
 
@@ -22,8 +23,9 @@ LightField read_light_field(const std::string& path);
 struct ContainerInfo {
     int schema_version = 0;
     std::vector<SlabGeometry> slabs;
-    std::uint64_t file_bytes = 0;
-    std::uint64_t sample_bytes = 0;
+    std::vector<std::uint64_t> slab_stored_bytes; ///< bytes each slab's samples occupy in the file (compressed or not)
+    std::uint64_t file_bytes = 0;                 ///< size of the file
+    std::uint64_t sample_bytes = 0;               ///< all slabs' samples in memory (RGBA8)
 };
 ContainerInfo read_container_info(const std::string& path);
 

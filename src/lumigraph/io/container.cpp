@@ -1,0 +1,495 @@
+// SPDX-License-Identifier: MIT
+// The HDF5 light field container: writing, validation, memory-mapped loading (schema: docs/container.md).
+#include "lumigraph/io/container.h"
+
+#include "lumigraph/core/atomic_file.h"
+#include "lumigraph/core/error.h"
+#include "lumigraph/io/hdf5_handle.h"
+#include "lumigraph/io/mapped_file.h"
+
+#include <fmt/ranges.h>
+
+#include <array>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fcntl.h>
+#include <filesystem>
+#include <optional>
+#include <unistd.h>
+#include <vector>
+
+namespace lumigraph {
+namespace {
+
+using detail::Hdf5Handle;
+using detail::hdf5_error_text;
+
+constexpr const char* format_name = "lumigraph";
+constexpr const char* slabs_group = "slabs";
+constexpr const char* samples_name = "samples";
+constexpr std::array<unsigned char, 8> hdf5_signature{0x89, 'H', 'D', 'F', '\r', '\n', 0x1a, '\n'};
+// Longest fixed-length string attribute we read; ours are a few bytes.
+constexpr std::size_t max_string_bytes = 4096;
+
+std::string slab_path(int i) { return fmt::format("/{}/{}", slabs_group, i); }
+
+// ---- Reading -------------------------------------------------------------------------------------------------------
+
+/// One open container being read: the file name for messages and the open HDF5 file.
+struct Reader {
+    std::string path;
+    Hdf5Handle file;
+
+    [[noreturn]] void hdf5_failed(const std::string& field, const char* what) const {
+        fail("{}: {}: cannot {}: {}", path, field, what, hdf5_error_text());
+    }
+    template <typename T> T checked(T rc, const std::string& field, const char* what) const {
+        if (rc < 0) hdf5_failed(field, what);
+        return rc;
+    }
+    Hdf5Handle handle(hid_t id, Hdf5Handle::Closer closer, const std::string& field, const char* what) const {
+        if (id < 0) hdf5_failed(field, what);
+        return {id, closer};
+    }
+};
+
+std::string attribute_field(const std::string& object, const char* name) {
+    return object == "/" ? fmt::format("attribute '{}'", name) : fmt::format("{} attribute '{}'", object, name);
+}
+
+const char* type_class_name(H5T_class_t c) {
+    switch (c) {
+    case H5T_INTEGER: return "integer";
+    case H5T_FLOAT: return "float";
+    case H5T_STRING: return "string";
+    case H5T_COMPOUND: return "compound";
+    case H5T_ARRAY: return "array";
+    case H5T_ENUM: return "enum";
+    case H5T_VLEN: return "variable-length sequence";
+    default: return "other";
+    }
+}
+
+/// Dimensions of a dataspace: empty for a scalar; fails for a null dataspace or rank above `max_rank`.
+std::vector<hsize_t> extent_of(const Reader& r, hid_t space, const std::string& field, int max_rank) {
+    const H5S_class_t kind = H5Sget_simple_extent_type(space);
+    if (kind == H5S_SCALAR) return {};
+    if (kind != H5S_SIMPLE) fail("{}: {}: holds no data (null or unknown dataspace)", r.path, field);
+    const int rank = r.checked(H5Sget_simple_extent_ndims(space), field, "read the shape");
+    if (rank > max_rank) fail("{}: {}: rank {} is too high, expected at most {}", r.path, field, rank, max_rank);
+    std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
+    r.checked(H5Sget_simple_extent_dims(space, dims.data(), nullptr), field, "read the shape");
+    return dims;
+}
+
+std::string shape_text(const std::vector<hsize_t>& dims) {
+    return dims.empty() ? std::string("scalar") : fmt::format("[{}]", fmt::join(dims, ", "));
+}
+
+struct OpenAttribute {
+    Hdf5Handle attribute, type, space;
+    H5T_class_t type_class = H5T_NO_CLASS;
+    std::vector<hsize_t> dims;
+};
+
+OpenAttribute open_attribute(const Reader& r, hid_t object, const std::string& object_path, const char* name) {
+    const std::string field = attribute_field(object_path, name);
+    if (r.checked(H5Aexists(object, name), field, "look up") == 0) fail("{}: {}: missing", r.path, field);
+    OpenAttribute a;
+    a.attribute = r.handle(H5Aopen(object, name, H5P_DEFAULT), H5Aclose, field, "open");
+    a.type = r.handle(H5Aget_type(a.attribute.get()), H5Tclose, field, "read the type");
+    a.space = r.handle(H5Aget_space(a.attribute.get()), H5Sclose, field, "read the shape");
+    a.type_class = H5Tget_class(a.type.get());
+    a.dims = extent_of(r, a.space.get(), field, 8);
+    return a;
+}
+
+std::size_t element_count(const std::vector<hsize_t>& dims) {
+    std::size_t n = 1;
+    for (hsize_t d : dims) n = d > 64 || n * d > 64 ? 65 : n * std::size_t(d); // only small attributes are valid
+    return n;
+}
+
+void expect_one_value(const Reader& r, const OpenAttribute& a, const std::string& field) {
+    if (element_count(a.dims) != 1)
+        fail("{}: {}: shape {}, expected a single value", r.path, field, shape_text(a.dims));
+}
+
+std::string read_string_attribute(const Reader& r, hid_t object, const std::string& object_path, const char* name) {
+    const std::string field = attribute_field(object_path, name);
+    OpenAttribute a = open_attribute(r, object, object_path, name);
+    if (a.type_class != H5T_STRING) fail("{}: {}: {} value, expected a string", r.path, field, type_class_name(a.type_class));
+    expect_one_value(r, a, field);
+    const htri_t variable = r.checked(H5Tis_variable_str(a.type.get()), field, "read the type");
+    if (variable > 0) {
+        Hdf5Handle memory = r.handle(H5Tcopy(H5T_C_S1), H5Tclose, field, "make a string type");
+        r.checked(H5Tset_size(memory.get(), H5T_VARIABLE), field, "make a string type");
+        r.checked(H5Tset_cset(memory.get(), H5Tget_cset(a.type.get())), field, "make a string type");
+        char* text = nullptr;
+        r.checked(H5Aread(a.attribute.get(), memory.get(), &text), field, "read");
+        std::string value = text ? text : "";
+        H5free_memory(text);
+        return value;
+    }
+    const std::size_t size = H5Tget_size(a.type.get());
+    if (size == 0 || size > max_string_bytes)
+        fail("{}: {}: string of {} bytes, expected 1..{}", r.path, field, size, max_string_bytes);
+    std::string value(size, '\0');
+    r.checked(H5Aread(a.attribute.get(), a.type.get(), value.data()), field, "read");
+    value.resize(std::strlen(value.c_str()));                    // null-terminated
+    while (!value.empty() && value.back() == ' ') value.pop_back(); // space-padded (MATLAB, Fortran)
+    return value;
+}
+
+std::int64_t read_int_attribute(const Reader& r, hid_t object, const std::string& object_path, const char* name) {
+    const std::string field = attribute_field(object_path, name);
+    OpenAttribute a = open_attribute(r, object, object_path, name);
+    if (a.type_class != H5T_INTEGER)
+        fail("{}: {}: {} value, expected an integer", r.path, field, type_class_name(a.type_class));
+    expect_one_value(r, a, field);
+    std::int64_t value = 0;
+    r.checked(H5Aread(a.attribute.get(), H5T_NATIVE_INT64, &value), field, "read");
+    return value;
+}
+
+/// Reads a float attribute of exactly `shape` (empty: one value, scalar or [1]) as float64.
+std::vector<double> read_float_attribute(const Reader& r, hid_t object, const std::string& object_path, const char* name,
+                                         const std::vector<hsize_t>& shape) {
+    const std::string field = attribute_field(object_path, name);
+    OpenAttribute a = open_attribute(r, object, object_path, name);
+    if (a.type_class != H5T_FLOAT)
+        fail("{}: {}: {} values, expected float64", r.path, field, type_class_name(a.type_class));
+    if (shape.empty())
+        expect_one_value(r, a, field);
+    else if (a.dims != shape)
+        fail("{}: {}: shape {}, expected {}", r.path, field, shape_text(a.dims), shape_text(shape));
+    std::vector<double> values(element_count(a.dims));
+    r.checked(H5Aread(a.attribute.get(), H5T_NATIVE_DOUBLE, values.data()), field, "read");
+    return values;
+}
+
+Rect read_extent(const Reader& r, hid_t group, const std::string& group_path, const char* name, const char* axes) {
+    const std::string field = attribute_field(group_path, name);
+    const std::vector<double> e = read_float_attribute(r, group, group_path, name, {4});
+    for (double x : e)
+        if (!std::isfinite(x)) fail("{}: {}: [{}] is not finite", r.path, field, fmt::join(e, ", "));
+    if (!(e[1] > e[0]) || !(e[3] > e[2]))
+        fail("{}: {}: [{}] is empty or reversed, expected {}0 < {}1 and {}0 < {}1", r.path, field, fmt::join(e, ", "),
+             axes[0], axes[0], axes[1], axes[1]);
+    return {e[0], e[1], e[2], e[3]};
+}
+
+/// What we learnt about one slab's samples dataset without reading it.
+struct SlabRecord {
+    SlabGeometry geometry;
+    Hdf5Handle dataset;
+    std::optional<std::uint64_t> file_offset; ///< set where the samples are contiguous, uncompressed and in the file
+    std::uint64_t stored_bytes = 0;
+};
+
+void check_dataset_storage(const Reader& r, SlabRecord& slab, const std::string& field, std::uint64_t file_bytes) {
+    const hid_t ds = slab.dataset.get();
+    Hdf5Handle dcpl = r.handle(H5Dget_create_plist(ds), H5Pclose, field, "read the storage properties");
+    const H5D_layout_t layout = H5Pget_layout(dcpl.get());
+    if (layout != H5D_CONTIGUOUS && layout != H5D_CHUNKED && layout != H5D_COMPACT)
+        fail("{}: {}: unsupported storage layout (virtual or unknown), expected contiguous", r.path, field);
+    if (r.checked(H5Pget_external_count(dcpl.get()), field, "read the storage properties") > 0)
+        fail("{}: {}: samples stored in external files, expected them inside this file", r.path, field);
+    const int filters = r.checked(H5Pget_nfilters(dcpl.get()), field, "read the filters");
+    for (int i = 0; i < filters; ++i) {
+        unsigned flags = 0;
+        std::size_t n_values = 0;
+        char name[64] = {};
+        unsigned config = 0;
+        const H5Z_filter_t id = H5Pget_filter2(dcpl.get(), unsigned(i), &flags, &n_values, nullptr, sizeof name, name, &config);
+        if (id < 0) r.hdf5_failed(field, "read the filters");
+        if (H5Zfilter_avail(id) <= 0)
+            fail("{}: {}: compressed with filter {} '{}', which this HDF5 library lacks", r.path, field, id, name);
+    }
+    slab.stored_bytes = H5Dget_storage_size(ds);
+    const std::uint64_t bytes = slab.geometry.sample_bytes();
+    if (layout != H5D_CONTIGUOUS) return;
+    const haddr_t offset = H5Dget_offset(ds);
+    if (offset == HADDR_UNDEF) return; // never written: reads give the fill value
+    if (slab.stored_bytes != bytes)
+        fail("{}: {}: storage holds {} bytes, but shape {}x{}x{}x{}x4 needs {}", r.path, field, slab.stored_bytes,
+             slab.geometry.nt, slab.geometry.ns, slab.geometry.nv, slab.geometry.nu, bytes);
+    if (offset > file_bytes || bytes > file_bytes - offset)
+        fail("{}: {}: truncated: samples occupy bytes {}..{} but the file has only {} bytes", r.path, field, offset,
+             offset + bytes, file_bytes);
+    slab.file_offset = offset;
+}
+
+SlabRecord read_slab(const Reader& r, int index, std::uint64_t file_bytes) {
+    const std::string group_path = slab_path(index);
+    SlabRecord slab;
+    SlabGeometry& g = slab.geometry;
+    Hdf5Handle group = r.handle(H5Gopen2(r.file.get(), group_path.c_str(), H5P_DEFAULT), H5Gclose, group_path,
+                                "open as a group");
+    g.st = read_extent(r, group.get(), group_path, "st_extent", "st");
+    g.uv = read_extent(r, group.get(), group_path, "uv_extent", "uv");
+    g.st_z = read_float_attribute(r, group.get(), group_path, "st_z", {})[0];
+    if (!std::isfinite(g.st_z) || !(g.st_z > 0))
+        fail("{}: {}: {} must be finite and > 0", r.path, attribute_field(group_path, "st_z"), g.st_z);
+    const std::vector<double> m = read_float_attribute(r, group.get(), group_path, "world_from_slab", {3, 4});
+    std::array<double, 12> matrix{};
+    for (std::size_t i = 0; i < 12; ++i) {
+        if (!std::isfinite(m[i]))
+            fail("{}: {}: [{}] is not finite", r.path, attribute_field(group_path, "world_from_slab"), fmt::join(m, ", "));
+        matrix[i] = m[i];
+    }
+    g.world_from_slab = RigidTransform::from_matrix(matrix);
+
+    // The samples: uint8 [nt, ns, nv, nu, 4].
+    const std::string field = group_path + "/" + samples_name;
+    if (r.checked(H5Lexists(group.get(), samples_name, H5P_DEFAULT), field, "look up") == 0)
+        fail("{}: {}: missing", r.path, field);
+    slab.dataset = r.handle(H5Dopen2(group.get(), samples_name, H5P_DEFAULT), H5Dclose, field, "open as a dataset");
+    Hdf5Handle type = r.handle(H5Dget_type(slab.dataset.get()), H5Tclose, field, "read the type");
+    const H5T_class_t type_class = H5Tget_class(type.get());
+    if (type_class != H5T_INTEGER || H5Tget_size(type.get()) != 1 || H5Tget_sign(type.get()) != H5T_SGN_NONE)
+        fail("{}: {}: {} values of {} bytes, expected uint8", r.path, field, type_class_name(type_class),
+             H5Tget_size(type.get()));
+    Hdf5Handle space = r.handle(H5Dget_space(slab.dataset.get()), H5Sclose, field, "read the shape");
+    const std::vector<hsize_t> dims = extent_of(r, space.get(), field, 32);
+    if (dims.size() != 5 || dims[4] != 4)
+        fail("{}: {}: shape {}, expected [nt, ns, nv, nu, 4]", r.path, field, shape_text(dims));
+    // Range-check before converting to int: every product below then fits in 64 bits.
+    const auto check_count = [&](hsize_t n, hsize_t lo, hsize_t hi, const char* name) {
+        if (n < lo || n > hi)
+            fail("{}: {}: shape {}: {} = {} is outside {}..{}", r.path, field, shape_text(dims), name, n, lo, hi);
+        return int(n);
+    };
+    g.nt = check_count(dims[0], 2, max_st_nodes_per_axis, "nt");
+    g.ns = check_count(dims[1], 2, max_st_nodes_per_axis, "ns");
+    g.nv = check_count(dims[2], 1, max_uv_samples_per_axis, "nv");
+    g.nu = check_count(dims[3], 1, max_uv_samples_per_axis, "nu");
+    g.validate(fmt::format("{}: {}", r.path, group_path));
+    check_dataset_storage(r, slab, field, file_bytes);
+    return slab;
+}
+
+/// Checks that `path` is a readable, non-empty regular file that starts like HDF5; returns its size in bytes.
+std::uint64_t check_file(const std::string& path) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::file_status status = fs::status(path, ec);
+    if (ec || !fs::exists(status)) {
+        if (ec && ec != std::errc::no_such_file_or_directory) fail("{}: cannot open: {}", path, ec.message());
+        fail("{}: cannot open: no such file", path);
+    }
+    if (fs::is_directory(status)) fail("{}: is a folder, expected a light field file", path);
+    if (!fs::is_regular_file(status)) fail("{}: not a regular file", path);
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) fail("{}: cannot open: {}", path, std::strerror(errno));
+    struct Closer {
+        int fd;
+        ~Closer() { ::close(fd); }
+    } closer{fd};
+    const off_t end = ::lseek(fd, 0, SEEK_END);
+    if (end < 0) fail("{}: cannot read: {}", path, std::strerror(errno));
+    const auto size = std::uint64_t(end);
+    if (size == 0) fail("{}: file is empty, expected an HDF5 light field container", path);
+    // HDF5 looks for its signature at 0 and at 512, 1024, 2048, ... (after a user block).
+    for (std::uint64_t at = 0; at + hdf5_signature.size() <= size; at = at == 0 ? 512 : at * 2) {
+        std::array<unsigned char, 8> head{};
+        if (::pread(fd, head.data(), head.size(), off_t(at)) != ssize_t(head.size()))
+            fail("{}: cannot read: {}", path, std::strerror(errno));
+        if (head == hdf5_signature) return size;
+    }
+    fail("{}: not an HDF5 file (no HDF5 signature), expected a lumigraph light field container", path);
+}
+
+/// Everything read_light_field needs, validated, samples untouched.
+struct OpenedContainer {
+    Reader reader;
+    std::uint64_t file_bytes = 0;
+    std::vector<SlabRecord> slabs;
+};
+
+void open_container(const std::string& path, OpenedContainer& c) {
+    Reader& r = c.reader;
+    r.path = path;
+    c.file_bytes = check_file(path);
+    Hdf5Handle fapl = r.handle(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "file", "make access properties");
+    H5Pset_file_locking(fapl.get(), false, true); // read-only use; locks fail on some network file systems
+    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.get());
+    if (file < 0) {
+        const std::string why = hdf5_error_text();
+        if (why.find("truncated") != std::string::npos)
+            fail("{}: file is truncated (cut short while written or copied): {}", path, why);
+        fail("{}: corrupt HDF5 file, cannot open it: {}", path, why);
+    }
+    r.file = Hdf5Handle(file, H5Fclose);
+
+    // Root: what and which version, then how many slabs.
+    const std::string format = [&] {
+        if (r.checked(H5Aexists(file, "format"), "attribute 'format'", "look up") == 0)
+            fail("{}: attribute 'format': missing: an HDF5 file, but not a lumigraph light field", path);
+        return read_string_attribute(r, file, "/", "format");
+    }();
+    if (format != format_name)
+        fail("{}: attribute 'format': '{}', expected '{}': not a lumigraph light field", path, format, format_name);
+    const std::int64_t version = read_int_attribute(r, file, "/", "schema_version");
+    if (version != container_schema_version)
+        fail("{}: attribute 'schema_version': found {}, expected {} (this build reads schema version {} only)", path,
+             version, container_schema_version, container_schema_version);
+    const std::int64_t count = read_int_attribute(r, file, "/", "slab_count");
+    if (count < 1 || count > max_slabs) fail("{}: attribute 'slab_count': {} is outside 1..{}", path, count, max_slabs);
+
+    const std::string slabs_path = std::string("/") + slabs_group;
+    if (r.checked(H5Lexists(file, slabs_group, H5P_DEFAULT), slabs_path, "look up") == 0)
+        fail("{}: {}: missing group", path, slabs_path);
+    Hdf5Handle slabs = r.handle(H5Gopen2(file, slabs_group, H5P_DEFAULT), H5Gclose, slabs_path, "open as a group");
+    H5G_info_t info{};
+    r.checked(H5Gget_info(slabs.get(), &info), slabs_path, "list");
+    if (info.nlinks != hsize_t(count))
+        fail("{}: attribute 'slab_count': {}, but {} holds {} entries", path, count, slabs_path, info.nlinks);
+    for (int i = 0; i < int(count); ++i) {
+        const std::string name = std::to_string(i);
+        if (r.checked(H5Lexists(slabs.get(), name.c_str(), H5P_DEFAULT), slab_path(i), "look up") == 0)
+            fail("{}: {}: missing (slab_count = {} needs /{}/0 .. /{}/{})", path, slab_path(i), count, slabs_group,
+                 slabs_group, count - 1);
+        c.slabs.push_back(read_slab(r, i, c.file_bytes));
+    }
+}
+
+// ---- Writing -------------------------------------------------------------------------------------------------------
+
+struct Writer {
+    std::string path; ///< the destination, for messages
+
+    [[noreturn]] void hdf5_failed(const std::string& what) const {
+        fail("{}: cannot write {}: {}", path, what, hdf5_error_text());
+    }
+    Hdf5Handle handle(hid_t id, Hdf5Handle::Closer closer, const std::string& what) const {
+        if (id < 0) hdf5_failed(what);
+        return {id, closer};
+    }
+    void checked(herr_t rc, const std::string& what) const {
+        if (rc < 0) hdf5_failed(what);
+    }
+
+    void attribute(hid_t object, const char* name, hid_t file_type, hid_t memory_type, const std::vector<hsize_t>& dims,
+                   const void* data) const {
+        Hdf5Handle space = dims.empty() ? handle(H5Screate(H5S_SCALAR), H5Sclose, name)
+                                        : handle(H5Screate_simple(int(dims.size()), dims.data(), nullptr), H5Sclose, name);
+        Hdf5Handle a = handle(H5Acreate2(object, name, file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose, name);
+        checked(H5Awrite(a.get(), memory_type, data), name);
+    }
+    void string_attribute(hid_t object, const char* name, const char* value) const {
+        Hdf5Handle type = handle(H5Tcopy(H5T_C_S1), H5Tclose, name);
+        checked(H5Tset_size(type.get(), H5T_VARIABLE), name);
+        checked(H5Tset_cset(type.get(), H5T_CSET_UTF8), name);
+        attribute(object, name, type.get(), type.get(), {}, &value);
+    }
+    void int_attribute(hid_t object, const char* name, std::int64_t value) const {
+        attribute(object, name, H5T_STD_I64LE, H5T_NATIVE_INT64, {}, &value);
+    }
+    void float_attribute(hid_t object, const char* name, const std::vector<hsize_t>& dims, const double* values) const {
+        attribute(object, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, dims, values);
+    }
+};
+
+void write_slab(const Writer& w, hid_t slabs, int index, const Slab& slab) {
+    const SlabGeometry& g = slab.geometry();
+    g.validate(fmt::format("{}: slab {}", w.path, index));
+    if (!slab.samples()) fail("{}: slab {}: has no samples", w.path, index);
+    const std::string name = std::to_string(index);
+    Hdf5Handle group = w.handle(H5Gcreate2(slabs, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
+                                slab_path(index));
+    const double st[4] = {g.st.x0, g.st.x1, g.st.y0, g.st.y1};
+    const double uv[4] = {g.uv.x0, g.uv.x1, g.uv.y0, g.uv.y1};
+    const std::array<double, 12> m = g.world_from_slab.to_matrix();
+    w.float_attribute(group.get(), "st_extent", {4}, st);
+    w.float_attribute(group.get(), "uv_extent", {4}, uv);
+    w.float_attribute(group.get(), "st_z", {}, &g.st_z);
+    w.float_attribute(group.get(), "world_from_slab", {3, 4}, m.data());
+
+    // Contiguous, allocated at creation, no fill: the samples are one plain byte range that readers can map.
+    const std::string what = slab_path(index) + "/" + samples_name;
+    const hsize_t dims[5] = {hsize_t(g.nt), hsize_t(g.ns), hsize_t(g.nv), hsize_t(g.nu), 4};
+    Hdf5Handle space = w.handle(H5Screate_simple(5, dims, nullptr), H5Sclose, what);
+    Hdf5Handle dcpl = w.handle(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, what);
+    w.checked(H5Pset_layout(dcpl.get(), H5D_CONTIGUOUS), what);
+    w.checked(H5Pset_alloc_time(dcpl.get(), H5D_ALLOC_TIME_EARLY), what);
+    w.checked(H5Pset_fill_time(dcpl.get(), H5D_FILL_TIME_NEVER), what);
+    w.checked(H5Pset_obj_track_times(dcpl.get(), false), what); // same light field, same bytes
+    Hdf5Handle ds = w.handle(H5Dcreate2(group.get(), samples_name, H5T_STD_U8LE, space.get(), H5P_DEFAULT, dcpl.get(),
+                                        H5P_DEFAULT),
+                             H5Dclose, what);
+    w.checked(H5Dwrite(ds.get(), H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, slab.samples()), what);
+    if (!ds.close()) w.hdf5_failed(what);
+}
+
+void write_container(const std::string& path, const std::string& tmp, const LightField& light_field) {
+    const Writer w{path};
+    Hdf5Handle file = w.handle(H5Fcreate(tmp.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, "the file");
+    w.string_attribute(file.get(), "format", format_name);
+    w.int_attribute(file.get(), "schema_version", container_schema_version);
+    w.int_attribute(file.get(), "slab_count", light_field.slab_count());
+    {
+        Hdf5Handle slabs = w.handle(H5Gcreate2(file.get(), slabs_group, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
+                                    std::string("/") + slabs_group);
+        for (int i = 0; i < light_field.slab_count(); ++i) write_slab(w, slabs.get(), i, light_field.slab(i));
+    }
+    if (!file.close()) w.hdf5_failed("the file (flush and close)");
+}
+
+} // namespace
+
+void write_light_field(const std::string& path, const LightField& light_field) {
+    if (light_field.slab_count() < 1 || light_field.slab_count() > max_slabs)
+        fail("{}: light field has {} slabs, expected 1..{}", path, light_field.slab_count(), max_slabs);
+    const detail::Hdf5Lock lock;
+    write_file_atomically(path, [&](const std::string& tmp) { write_container(path, tmp, light_field); });
+}
+
+LightField read_light_field(const std::string& path) {
+    const detail::Hdf5Lock lock;
+    OpenedContainer c;
+    open_container(path, c);
+    std::shared_ptr<const detail::MappedFile> mapping;
+    std::vector<Slab> slabs;
+    for (std::size_t i = 0; i < c.slabs.size(); ++i) {
+        SlabRecord& record = c.slabs[i];
+        const SlabGeometry& g = record.geometry;
+        if (record.file_offset) {
+            if (!mapping) mapping = detail::MappedFile::open(path);
+            const std::uint64_t offset = *record.file_offset;
+            // The file may have changed since HDF5 looked at it: check against what is mapped.
+            if (offset > mapping->size() || g.sample_bytes() > mapping->size() - offset)
+                fail("{}: {}/{}: truncated: samples end at byte {} but {} bytes are mapped", path, slab_path(int(i)),
+                     samples_name, offset + g.sample_bytes(), mapping->size());
+            const auto* samples = reinterpret_cast<const Rgba8*>(mapping->data() + offset);
+            slabs.push_back(Slab::view(g, samples, mapping));
+        } else {
+            // Chunked, compressed or compact (e.g. written by h5py with compression): one bulk read.
+            Slab slab = Slab::allocate(g);
+            const std::string field = slab_path(int(i)) + "/" + samples_name;
+            c.reader.checked(H5Dread(record.dataset.get(), H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT,
+                                     slab.mutable_node_image(0, 0)),
+                             field, "read the samples");
+            slabs.push_back(std::move(slab));
+        }
+    }
+    return LightField(std::move(slabs));
+}
+
+ContainerInfo read_container_info(const std::string& path) {
+    const detail::Hdf5Lock lock;
+    OpenedContainer c;
+    open_container(path, c);
+    ContainerInfo info;
+    info.schema_version = container_schema_version;
+    info.file_bytes = c.file_bytes;
+    for (const SlabRecord& s : c.slabs) {
+        info.slabs.push_back(s.geometry);
+        info.slab_stored_bytes.push_back(s.stored_bytes);
+        info.sample_bytes += s.geometry.sample_bytes();
+    }
+    return info;
+}
+
+} // namespace lumigraph

@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: MIT
+// HDF5 identifier ownership and error text.
+#include "lumigraph/io/hdf5_handle.h"
+
+namespace lumigraph::detail {
+namespace {
+
+std::recursive_mutex& hdf5_mutex() {
+    static std::recursive_mutex m;
+    return m;
+}
+
+herr_t keep_innermost(unsigned n, const H5E_error2_t* e, void* data) {
+    if (n == 0 && e && e->desc) *static_cast<std::string*>(data) = e->desc;
+    return 0;
+}
+
+} // namespace
+
+Hdf5Handle& Hdf5Handle::operator=(Hdf5Handle&& o) noexcept {
+    if (this != &o) {
+        close();
+        m_id = o.m_id;
+        m_close = o.m_close;
+        o.m_id = H5I_INVALID_HID;
+    }
+    return *this;
+}
+
+bool Hdf5Handle::close() {
+    if (m_id < 0) return true;
+    const herr_t rc = m_close(m_id);
+    m_id = H5I_INVALID_HID;
+    return rc >= 0;
+}
+
+std::string hdf5_error_text() {
+    std::string text;
+    H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, keep_innermost, &text);
+    H5Eclear2(H5E_DEFAULT);
+    return text.empty() ? std::string("unknown HDF5 error") : text;
+}
+
+Hdf5Lock::Hdf5Lock() : m_lock(hdf5_mutex()) { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+
+} // namespace lumigraph::detail
