@@ -15,3 +15,6 @@ endfunction()
 
 lumigraph_test(basis_test fast)
 lumigraph_test(camera_test fast)
+lumigraph_test(container_test fast)
+target_link_libraries(container_test PRIVATE hdf5::hdf5)
+add_dependencies(container_test lumigraph_cli)

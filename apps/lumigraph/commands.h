@@ -6,5 +6,7 @@
 
 namespace lumigraph::cli {
 
+/// `lumigraph info FILE [--json]`: a container's schema version, slab geometry and sizes.
+void add_info_command(CLI::App& app);
 
 } // namespace lumigraph::cli

@@ -10,6 +10,7 @@
 int main(int argc, char** argv) {
     CLI::App app{"lumigraph: reconstruct new views from 4D light fields (Lumigraphs)"};
     app.require_subcommand(1);
+    lumigraph::cli::add_info_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -319,7 +319,7 @@ void open_container(const std::string& path, OpenedContainer& c) {
         const std::string why = hdf5_error_text();
         if (why.find("truncated") != std::string::npos)
             fail("{}: file is truncated (cut short while written or copied): {}", path, why);
-        fail("{}: corrupt HDF5 file, cannot open it: {}", path, why);
+        fail("{}: corrupt or truncated HDF5 file ({} bytes), cannot open it: {}", path, c.file_bytes, why);
     }
     r.file = Hdf5Handle(file, H5Fclose);
 
