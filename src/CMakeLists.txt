@@ -13,6 +13,9 @@ add_library(lumigraph
   lumigraph/io/image_file.cpp
   lumigraph/io/jpeg_file.cpp
   lumigraph/io/png_file.cpp
+  lumigraph/io/container.cpp
+  lumigraph/io/hdf5_handle.cpp
+  lumigraph/io/mapped_file.cpp
   lumigraph/lightfield/basis.cpp
   lumigraph/lightfield/camera_paths.cpp
   lumigraph/lightfield/light_field.cpp

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
     lumigraph::cli::add_synth_command(app);
     lumigraph::cli::add_truth_command(app);
     lumigraph::cli::add_compare_command(app);
+    lumigraph::cli::add_info_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
