@@ -2,6 +2,7 @@
 // Contact sheets.
 #include "lumigraph/core/contact_sheet.h"
 
+#include "lumigraph/core/camera.h"
 #include "lumigraph/core/error.h"
 
 #include <algorithm>
@@ -21,7 +22,7 @@ Image make_contact_sheet(const std::vector<Image>& images, int columns, int gap,
     const int rows = (int(images.size()) + columns - 1) / columns;
     const long long w = (long long)columns * (cell_w + gap) + gap, h = (long long)rows * (cell_h + gap) + gap;
     if (w > max_image_side || h > max_image_side) fail("contact sheet: {}x{} exceeds {} pixels a side", w, h, max_image_side);
-    Image sheet(int(w), int(h));
+    Image sheet{int(w), int(h)};
     std::fill(sheet.data(), sheet.data() + std::size_t(w) * h, gap_colour);
     for (std::size_t n = 0; n < images.size(); ++n) {
         const Image& im = images[n];
