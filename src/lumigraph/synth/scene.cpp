@@ -68,22 +68,26 @@ void add_long_ellipsoid(Scene& scene, const Vec3& centre, const Vec3& radii, con
 
 std::unique_ptr<Scene> fruit_scene() {
     auto scene = std::make_unique<Scene>();
-    // Table top (checkered) and a shallow glazed bowl.
-    scene->add_box({-1, -1, -1}, {1, 1, -0.9}, checker({0.92, 0.86, 0.70}, {0.55, 0.14, 0.12}, {0.25, 0.25, 0}));
-    scene->add_ellipsoid({0, 0, -0.74}, {0.8, 0.8, 0.2}, {1, 0, 0}, {0, 1, 0},
+    // The bowl sits around the UV plane (z = 0), from the table top at z = -0.28 to the pear's tip at z = 0.16: the
+    // nearer a surface lies to the UV plane, the less the ST grid ghosts it (the disparity between neighbouring
+    // nodes is ds * |z| / (d - z): at most 2 UV samples for 32x32 nodes and 256x256 samples).
+    scene->add_box({-1, -1, -0.38}, {1, 1, -0.28}, checker({0.92, 0.86, 0.70}, {0.55, 0.14, 0.12}, {0.4, 0.4, 0}));
+    scene->add_ellipsoid({0, 0, -0.26}, {0.8, 0.8, 0.06}, {1, 0, 0}, {0, 1, 0},
                          waves({0.25, 0.45, 0.75}, {0.08, 0.10, 0.12}, {1.5, 1.5, 4}));
-    // Orange, apple, lemon, a bunch of grapes, a banana and a tall pear reaching z = 0.8.
-    scene->add_sphere({-0.32, -0.22, -0.3}, 0.3, waves({0.95, 0.55, 0.12}, {0.05, 0.04, 0.02}, {6, 6, 6}));
-    scene->add_sphere({0.36, -0.22, -0.32}, 0.28, waves({0.78, 0.16, 0.12}, {0.15, 0.18, 0.04}, {0.5, 3, 0.7}));
-    add_long_ellipsoid(*scene, {0.02, 0.42, -0.36}, {0.3, 0.19, 0.19}, heading(20, 0),
+    // Orange, apple, lemon, a bunch of grapes, a banana and an upright pear (squat: a bowl seen from above).
+    scene->add_ellipsoid({-0.32, -0.22, -0.12}, {0.22, 0.22, 0.12}, {1, 0, 0}, {0, 1, 0},
+                         waves({0.95, 0.55, 0.12}, {0.05, 0.04, 0.02}, {6, 6, 6}));
+    scene->add_ellipsoid({0.36, -0.22, -0.13}, {0.21, 0.21, 0.11}, {1, 0, 0}, {0, 1, 0},
+                         waves({0.78, 0.16, 0.12}, {0.15, 0.18, 0.04}, {0.5, 3, 0.7}));
+    add_long_ellipsoid(*scene, {0.02, 0.42, -0.15}, {0.28, 0.17, 0.1}, heading(20, 0),
                        waves({0.95, 0.85, 0.25}, {0.04, 0.05, 0.03}, {5, 5, 5}));
-    const Vec3 grape_centres[] = {{-0.5, 0.3, -0.42},  {-0.62, 0.18, -0.44}, {-0.42, 0.16, -0.42},
-                                  {-0.56, 0.42, -0.44}, {-0.5, 0.26, -0.28},  {-0.4, 0.34, -0.3}};
+    const Vec3 grape_centres[] = {{-0.5, 0.3, -0.2},   {-0.62, 0.18, -0.21}, {-0.42, 0.16, -0.2},
+                                  {-0.56, 0.42, -0.21}, {-0.5, 0.26, -0.1},   {-0.4, 0.34, -0.12}};
     for (const Vec3& c : grape_centres)
-        scene->add_sphere(c, 0.09, waves({0.42, 0.18, 0.45}, {0.08, 0.04, 0.08}, {3, 3, 3}));
-    add_long_ellipsoid(*scene, {0.45, 0.3, -0.2}, {0.5, 0.11, 0.11}, heading(-60, 20),
+        scene->add_sphere(c, 0.08, waves({0.42, 0.18, 0.45}, {0.08, 0.04, 0.08}, {3, 3, 3}));
+    add_long_ellipsoid(*scene, {0.45, 0.3, -0.1}, {0.45, 0.1, 0.08}, heading(-60, 6),
                        waves({0.93, 0.80, 0.22}, {0.06, 0.08, 0.06}, {2, 2, 2}));
-    add_long_ellipsoid(*scene, {0.0, -0.02, 0.25}, {0.55, 0.24, 0.24}, {0, 0, 1},
+    add_long_ellipsoid(*scene, {0.0, -0.02, -0.04}, {0.2, 0.17, 0.17}, {0, 0, 1},
                        waves({0.55, 0.72, 0.22}, {0.10, 0.08, 0.05}, {2, 2, 1.5}));
     return scene;
 }
