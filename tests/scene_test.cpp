@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -106,7 +108,11 @@ TEST(Scene, FruitAndDepthLieInTheirBoxes) {
         }
         EXPECT_GE(z_min, -1 - 1e-9) << name;
         EXPECT_LE(z_max, 0.8 + 1e-9) << name;
-        EXPECT_GT(z_max, 0.7) << name;
+        if (std::string(name) == "depth") {
+            EXPECT_GT(z_max, 0.7) << name; // depth fills the box: it exists to show ghosting
+        } else {
+            EXPECT_LE(z_max - z_min, 0.6) << name; // fruit stays near the UV plane: little ghosting at 32x32
+        }
     }
 }
 
