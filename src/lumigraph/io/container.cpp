@@ -378,11 +378,13 @@ struct Writer {
         Hdf5Handle a = handle(H5Acreate2(object, name, file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose, name);
         checked(H5Awrite(a.get(), memory_type, data), name);
     }
+    // Fixed length, null-terminated ASCII: a variable-length string would live in the global heap, and HDF5 1.10
+    // crashes reading a damaged global heap.
     void string_attribute(hid_t object, const char* name, const char* value) const {
         Hdf5Handle type = handle(H5Tcopy(H5T_C_S1), H5Tclose, name);
-        checked(H5Tset_size(type.get(), H5T_VARIABLE), name);
-        checked(H5Tset_cset(type.get(), H5T_CSET_UTF8), name);
-        attribute(object, name, type.get(), type.get(), {}, &value);
+        checked(H5Tset_size(type.get(), std::strlen(value) + 1), name);
+        checked(H5Tset_strpad(type.get(), H5T_STR_NULLTERM), name);
+        attribute(object, name, type.get(), type.get(), {}, value);
     }
     void int_attribute(hid_t object, const char* name, std::int64_t value) const {
         attribute(object, name, H5T_STD_I64LE, H5T_NATIVE_INT64, {}, &value);
