@@ -427,7 +427,11 @@ void write_slab(const Writer& w, hid_t slabs, int index, const Slab& slab) {
 
 void write_container(const std::string& path, const std::string& tmp, const LightField& light_field) {
     const Writer w{path};
-    Hdf5Handle file = w.handle(H5Fcreate(tmp.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, "the file");
+    // One 64 KiB metadata block ahead of the samples: the geometry survives a cut in the samples, so a truncated file
+    // reports which slab lost data.
+    Hdf5Handle fapl = w.handle(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "the file");
+    w.checked(H5Pset_meta_block_size(fapl.get(), 64 * 1024), "the file");
+    Hdf5Handle file = w.handle(H5Fcreate(tmp.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, fapl.get()), H5Fclose, "the file");
     w.string_attribute(file.get(), "format", format_name);
     w.int_attribute(file.get(), "schema_version", container_schema_version);
     w.int_attribute(file.get(), "slab_count", light_field.slab_count());
