@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Tests of the HDF5 light field container: exact round trips, info, and a clear error for every kind of bad file.
+// Tests of the HDF5 light field container: exact round trips, info, and a clear error for every kind of bad
+// file.
 #include "lumigraph/io/container.h"
 
 #include "lumigraph/core/error.h"
@@ -24,7 +25,9 @@ namespace {
 namespace fs = std::filesystem;
 
 // A sample value that differs between neighbours on every axis and channel.
-std::uint8_t pattern(std::size_t slab, std::size_t byte) { return std::uint8_t((byte * 2654435761u + slab * 97u) >> 7); }
+std::uint8_t pattern(std::size_t slab, std::size_t byte) {
+    return std::uint8_t((byte * 2654435761u + slab * 97u) >> 7);
+}
 
 LightField make_light_field(const std::vector<SlabGeometry>& geometries) {
     std::vector<Slab> slabs;
@@ -66,12 +69,14 @@ void expect_error(const std::function<void()>& f, const std::vector<std::string>
         f();
         ADD_FAILURE() << "no error; expected one mentioning " << parts.front();
     } catch (const Error& e) {
-        for (const std::string& p : parts) EXPECT_NE(std::string(e.what()).find(p), std::string::npos)
-            << "message: " << e.what() << "\nmissing: " << p;
+        for (const std::string& p : parts)
+            EXPECT_NE(std::string(e.what()).find(p), std::string::npos)
+                << "message: " << e.what() << "\nmissing: " << p;
     }
 }
 
-// ---- HDF5 surgery on existing files, to make bad ones ---------------------------------------------------------------
+// ---- HDF5 surgery on existing files, to make bad ones
+// ---------------------------------------------------------------
 
 class H5File {
   public:
@@ -89,14 +94,18 @@ class H5File {
     void set_attribute(const char* object, const char* name, hid_t type, const std::vector<hsize_t>& dims,
                        const void* data) {
         if (H5Aexists_by_name(m_id, object, name, H5P_DEFAULT) > 0) delete_attribute(object, name);
-        const hid_t space = dims.empty() ? H5Screate(H5S_SCALAR) : H5Screate_simple(int(dims.size()), dims.data(), nullptr);
-        const hid_t a = H5Acreate_by_name(m_id, object, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+        const hid_t space =
+            dims.empty() ? H5Screate(H5S_SCALAR) : H5Screate_simple(int(dims.size()), dims.data(), nullptr);
+        const hid_t a =
+            H5Acreate_by_name(m_id, object, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
         EXPECT_GE(a, 0);
         EXPECT_GE(H5Awrite(a, type, data), 0);
         H5Aclose(a);
         H5Sclose(space);
     }
-    void set_int(const char* object, const char* name, long long v) { set_attribute(object, name, H5T_NATIVE_LLONG, {}, &v); }
+    void set_int(const char* object, const char* name, long long v) {
+        set_attribute(object, name, H5T_NATIVE_LLONG, {}, &v);
+    }
     void set_doubles(const char* object, const char* name, std::vector<double> v, std::vector<hsize_t> dims) {
         set_attribute(object, name, H5T_NATIVE_DOUBLE, dims, v.data());
     }
@@ -127,7 +136,8 @@ class ContainerTest : public testing::Test {
     void SetUp() override {
         H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
         const auto* info = testing::UnitTest::GetInstance()->current_test_info();
-        m_dir = fs::temp_directory_path() / fmt::format("lumigraph_container_test_{}_{}", ::getpid(), info->name());
+        m_dir = fs::temp_directory_path() /
+                fmt::format("lumigraph_container_test_{}_{}", ::getpid(), info->name());
         fs::remove_all(m_dir);
         fs::create_directories(m_dir);
     }
@@ -150,7 +160,8 @@ class ContainerTest : public testing::Test {
     fs::path m_dir;
 };
 
-// ---- Round trips and info -------------------------------------------------------------------------------------------
+// ---- Round trips and info
+// -------------------------------------------------------------------------------------------
 
 TEST_F(ContainerTest, RoundTripOneOddSlabExactly) {
     const LightField lf = make_light_field({odd_geometry()});
@@ -165,7 +176,8 @@ TEST_F(ContainerTest, RoundTripThreeSlabsExactly) {
     write_light_field(path("three.h5"), lf);
     const LightField back = read_light_field(path("three.h5"));
     expect_same(lf, back);
-    EXPECT_FALSE(back.slab(2).geometry().world_from_slab.to_matrix() == RigidTransform::identity().to_matrix());
+    EXPECT_FALSE(back.slab(2).geometry().world_from_slab.to_matrix() ==
+                 RigidTransform::identity().to_matrix());
 }
 
 TEST_F(ContainerTest, MappedSlabsOutliveEachOtherAndTheFileName) {
@@ -222,7 +234,8 @@ TEST_F(ContainerTest, InfoReportsGeometryAndSizes) {
     EXPECT_EQ(info.slab_stored_bytes, (std::vector<std::uint64_t>{g[0].sample_bytes(), g[1].sample_bytes()}));
 }
 
-// ---- Failed writes --------------------------------------------------------------------------------------------------
+// ---- Failed writes
+// --------------------------------------------------------------------------------------------------
 
 TEST_F(ContainerTest, WriteIntoMissingFolderFailsCleanly) {
     const std::string p = path("no/such/folder/lf.h5");
@@ -240,14 +253,16 @@ TEST_F(ContainerTest, FailedWriteLeavesExistingFileAndNoTemporary) {
     SlabGeometry bad = odd_geometry();
     bad.nu = 0;
     std::vector<Slab> slabs{make_light_field({odd_geometry()}).slab(0), Slab::view(bad, nullptr, nullptr)};
-    expect_error([&] { write_light_field(p, LightField(std::move(slabs))); }, {p, "slab 1", "UV samples along u"});
+    expect_error([&] { write_light_field(p, LightField(std::move(slabs))); },
+                 {p, "slab 1", "UV samples along u"});
     expect_error([&] { write_light_field(p, LightField()); }, {p, "0 slabs"});
     std::ifstream in(p, std::ios::binary);
     EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), before);
     EXPECT_EQ(files_in_dir(), std::vector<std::string>{"lf.h5"});
 }
 
-// ---- Bad files: each error names the file and the field --------------------------------------------------------------
+// ---- Bad files: each error names the file and the field
+// --------------------------------------------------------------
 
 TEST_F(ContainerTest, MissingFile) {
     expect_error([&] { read_light_field(path("absent.h5")); }, {path("absent.h5"), "no such file"});
@@ -281,12 +296,14 @@ TEST_F(ContainerTest, Hdf5SignatureFollowedByGarbage) {
 
 TEST_F(ContainerTest, Hdf5ButNotALightField) {
     { H5File f(path("other.h5"), true); }
-    expect_error([&] { read_light_field(path("other.h5")); }, {path("other.h5"), "'format'", "not a lumigraph light field"});
+    expect_error([&] { read_light_field(path("other.h5")); },
+                 {path("other.h5"), "'format'", "not a lumigraph light field"});
     {
         H5File f(path("other.h5"));
         f.set_string("/", "format", "something else");
     }
-    expect_error([&] { read_light_field(path("other.h5")); }, {path("other.h5"), "'format'", "'something else'"});
+    expect_error([&] { read_light_field(path("other.h5")); },
+                 {path("other.h5"), "'format'", "'something else'"});
 }
 
 TEST_F(ContainerTest, FormatOfWrongType) {
@@ -324,7 +341,8 @@ TEST_F(ContainerTest, MissingAttribute) {
     for (const char* name : {"st_extent", "uv_extent", "st_z", "world_from_slab"}) {
         const std::string p = good_file(std::string(name) + ".h5");
         H5File(p).delete_attribute("/slabs/0", name);
-        expect_error([&] { read_light_field(p); }, {p, fmt::format("/slabs/0 attribute '{}'", name), "missing"});
+        expect_error([&] { read_light_field(p); },
+                     {p, fmt::format("/slabs/0 attribute '{}'", name), "missing"});
     }
     const std::string p = good_file();
     H5File(p).delete_attribute("/", "slab_count");
@@ -390,8 +408,8 @@ TEST_F(ContainerTest, WrongDatasetShapeOrType) {
 
 TEST_F(ContainerTest, SamplesTooBigForMemory) {
     const std::string p = good_file();
-    // 4096^2 nodes of 16384^2 samples: 2^54 bytes, rejected before anything is allocated. Late allocation keeps the
-    // file small.
+    // 4096^2 nodes of 16384^2 samples: 2^54 bytes, rejected before anything is allocated. Late allocation
+    // keeps the file small.
     H5File(p).replace_samples("/slabs/0", H5T_STD_U8LE, {4096, 4096, 16384, 16384, 4});
     expect_error([&] { read_light_field(p); }, {p, "/slabs/0", "more than this machine's memory"});
 }
@@ -414,8 +432,8 @@ TEST_F(ContainerTest, TruncatedFiles) {
     const std::string good = good_file();
     const auto size = fs::file_size(good);
     const SlabGeometry g = odd_geometry();
-    for (std::uintmax_t cut : {std::uintmax_t(8), std::uintmax_t(40), std::uintmax_t(100), std::uintmax_t(800),
-                               size - g.sample_bytes() / 2, size - 1}) {
+    for (std::uintmax_t cut : {std::uintmax_t(8), std::uintmax_t(40), std::uintmax_t(100),
+                               std::uintmax_t(800), size - g.sample_bytes() / 2, size - 1}) {
         const std::string p = path(fmt::format("cut_{}.h5", cut));
         fs::copy_file(good, p);
         fs::resize_file(p, cut);
@@ -424,7 +442,8 @@ TEST_F(ContainerTest, TruncatedFiles) {
             read_light_field(p);
         } catch (const Error& e) {
             const std::string m = e.what();
-            EXPECT_TRUE(m.find("truncated") != std::string::npos || m.find("corrupt") != std::string::npos) << m;
+            EXPECT_TRUE(m.find("truncated") != std::string::npos || m.find("corrupt") != std::string::npos)
+                << m;
         }
     }
 }
@@ -455,7 +474,8 @@ TEST_F(ContainerTest, TruncatedSamplesBehindAConsistentSuperblock) {
     expect_error([&] { read_light_field(p); }, {p, "/slabs/0/samples", "truncated", std::to_string(cut)});
 }
 
-// ---- The CLI ----------------------------------------------------------------------------------------------------------
+// ---- The CLI
+// ----------------------------------------------------------------------------------------------------------
 
 struct CliResult {
     int exit_code = -1;
@@ -464,7 +484,8 @@ struct CliResult {
 
 CliResult run_cli(const std::string& args, const fs::path& dir) {
     const std::string out = (dir / "stdout.txt").string(), err = (dir / "stderr.txt").string();
-    const int status = std::system(fmt::format("'{}' {} >'{}' 2>'{}'", LUMIGRAPH_CLI, args, out, err).c_str());
+    const int status =
+        std::system(fmt::format("'{}' {} >'{}' 2>'{}'", LUMIGRAPH_CLI, args, out, err).c_str());
     const auto slurp = [](const std::string& p) {
         std::ifstream in(p);
         return std::string(std::istreambuf_iterator<char>(in), {});
@@ -485,7 +506,9 @@ void expect_one_line_error(const CliResult& r, const std::string& file) {
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
 
-TEST_F(ContainerTest, CliInfoOnMissingFile) { expect_one_line_error(run_cli("info " + path("absent.h5"), m_dir), path("absent.h5")); }
+TEST_F(ContainerTest, CliInfoOnMissingFile) {
+    expect_one_line_error(run_cli("info " + path("absent.h5"), m_dir), path("absent.h5"));
+}
 
 TEST_F(ContainerTest, CliInfoOnCorruptFile) {
     const std::string p = good_file();

@@ -19,7 +19,9 @@ struct InfoOptions {
     bool json = false;
 };
 
-std::string bytes_text(std::uint64_t bytes) { return fmt::format("{:.1f} MiB ({} bytes)", double(bytes) / (1 << 20), bytes); }
+std::string bytes_text(std::uint64_t bytes) {
+    return fmt::format("{:.1f} MiB ({} bytes)", double(bytes) / (1 << 20), bytes);
+}
 
 nlohmann::json info_json(const std::string& file, const ContainerInfo& info) {
     nlohmann::json slabs = nlohmann::json::array();
@@ -47,17 +49,19 @@ nlohmann::json info_json(const std::string& file, const ContainerInfo& info) {
 }
 
 void print_text(const std::string& file, const ContainerInfo& info) {
-    fmt::print("{}: lumigraph light field, schema version {}, {} slab{}\n", file, info.schema_version, info.slabs.size(),
-               info.slabs.size() == 1 ? "" : "s");
-    fmt::print("  on disk:   {}\n  in memory: {}\n", bytes_text(info.file_bytes), bytes_text(info.sample_bytes));
+    fmt::print("{}: lumigraph light field, schema version {}, {} slab{}\n", file, info.schema_version,
+               info.slabs.size(), info.slabs.size() == 1 ? "" : "s");
+    fmt::print("  on disk:   {}\n  in memory: {}\n", bytes_text(info.file_bytes),
+               bytes_text(info.sample_bytes));
     for (std::size_t i = 0; i < info.slabs.size(); ++i) {
         const SlabGeometry& g = info.slabs[i];
         const auto m = g.world_from_slab.to_matrix();
         fmt::print("slab {}:\n", i);
         fmt::print("  resolution      ns x nt x nu x nv = {} x {} x {} x {}\n", g.ns, g.nt, g.nu, g.nv);
-        fmt::print("  ST extent       s [{}, {}] x t [{}, {}] at z = st_z = {}\n", g.st.x0, g.st.x1, g.st.y0, g.st.y1,
-                   g.st_z);
-        fmt::print("  UV extent       u [{}, {}] x v [{}, {}] at z = 0\n", g.uv.x0, g.uv.x1, g.uv.y0, g.uv.y1);
+        fmt::print("  ST extent       s [{}, {}] x t [{}, {}] at z = st_z = {}\n", g.st.x0, g.st.x1, g.st.y0,
+                   g.st.y1, g.st_z);
+        fmt::print("  UV extent       u [{}, {}] x v [{}, {}] at z = 0\n", g.uv.x0, g.uv.x1, g.uv.y0,
+                   g.uv.y1);
         fmt::print("  world_from_slab");
         for (int r = 0; r < 3; ++r)
             fmt::print("{}[{:>10.6g} {:>10.6g} {:>10.6g} | {:>10.6g}]\n", r == 0 ? " " : "                  ",

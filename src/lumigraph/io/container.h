@@ -23,9 +23,10 @@ LightField read_light_field(const std::string& path);
 struct ContainerInfo {
     int schema_version = 0;
     std::vector<SlabGeometry> slabs;
-    std::vector<std::uint64_t> slab_stored_bytes; ///< bytes each slab's samples occupy in the file (compressed or not)
-    std::uint64_t file_bytes = 0;                 ///< size of the file
-    std::uint64_t sample_bytes = 0;               ///< all slabs' samples in memory (RGBA8)
+    /// Bytes each slab's samples occupy in the file (less than in memory where compressed).
+    std::vector<std::uint64_t> slab_stored_bytes;
+    std::uint64_t file_bytes = 0;   ///< size of the file
+    std::uint64_t sample_bytes = 0; ///< all slabs' samples in memory (RGBA8)
 };
 ContainerInfo read_container_info(const std::string& path);
 

@@ -41,6 +41,8 @@ std::string hdf5_error_text() {
     return text.empty() ? std::string("unknown HDF5 error") : text;
 }
 
-Hdf5Lock::Hdf5Lock() : m_lock(hdf5_mutex()) { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+Hdf5Lock::Hdf5Lock() : m_lock(hdf5_mutex()) {
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+}
 
 } // namespace lumigraph::detail

@@ -34,7 +34,8 @@ class Hdf5Handle {
 /// The innermost message on HDF5's error stack (what went wrong first), then clears the stack.
 std::string hdf5_error_text();
 
-/// Held while calling HDF5, which is not thread-safe in the serial build. Also turns off HDF5's own error printing.
+/// Held while calling HDF5, which is not thread-safe in the serial build. Also turns off HDF5's own error
+/// printing.
 class Hdf5Lock {
   public:
     Hdf5Lock();

@@ -11,8 +11,8 @@ namespace lumigraph::detail {
 class MappedFile {
   public:
     /// Maps all of `path` read-only (MAP_PRIVATE). Throws lumigraph::Error naming the file on failure.
-    /// The file must not be truncated in place while mapped (readers would get SIGBUS); our writers replace files
-    /// by rename, which leaves the mapped inode intact.
+    /// The file must not be truncated in place while mapped (readers would get SIGBUS); our writers replace
+    /// files by rename, which leaves the mapped inode intact.
     static std::shared_ptr<const MappedFile> open(const std::string& path);
 
     MappedFile(const MappedFile&) = delete;
