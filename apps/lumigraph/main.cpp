@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: MIT
-// The lumigraph CLI: parses, calls the library, maps every failure to one line on stderr and exit code 1.
+// The lumigraph CLI: parses, calls the library, maps every failure to one line on stderr and exit code 1
+// (130 after Ctrl-C, which stops long work at the next block).
 #include "commands.h"
 
 #include "lumigraph/core/error.h"
+#include "lumigraph/core/interrupt.h"
 
 #include <cstdio>
 #include <exception>
@@ -18,10 +20,14 @@ int main(int argc, char** argv) {
     lumigraph::cli::add_truth_command(app);
     lumigraph::cli::add_compare_command(app);
     lumigraph::cli::add_info_command(app);
+    lumigraph::install_interrupt_handlers();
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         return app.exit(e);
+    } catch (const lumigraph::Interrupted& e) {
+        std::fprintf(stderr, "lumigraph: %s\n", e.what());
+        return 130;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "lumigraph: %s\n", e.what());
         return 1;

@@ -5,6 +5,7 @@
 #include "frame_sequence.h"
 
 #include "lumigraph/core/error.h"
+#include "lumigraph/core/interrupt.h"
 #include "lumigraph/io/container.h"
 #include "lumigraph/io/png_file.h"
 #include "lumigraph/render/renderer_registry.h"
@@ -42,6 +43,7 @@ void run_render(const RenderArgs& a) {
     Image image;
     std::vector<double> ms;
     for (std::size_t i = 0; i < seq.cameras.size(); ++i) {
+        throw_if_interrupted(fmt::format("stopped before frame {} of {}; the frames before it are written", i, seq.cameras.size()));
         ms.push_back(renderer->render(seq.cameras[i], image).milliseconds);
         write_png(seq.outputs[i], image);
     }

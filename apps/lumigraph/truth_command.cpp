@@ -5,6 +5,7 @@
 #include "camera_options.h"
 #include "frame_sequence.h"
 #include "lumigraph/core/error.h"
+#include "lumigraph/core/interrupt.h"
 #include "lumigraph/io/png_file.h"
 #include "lumigraph/synth/truth.h"
 
@@ -35,7 +36,10 @@ void run_truth(const TruthOptions& opts) {
     const FrameSequence seq = resolve_frame_sequence(opts.camera, opts.path_file, opts.output);
     WorkerPool pool(WorkerPool::resolve_thread_count(opts.threads));
     const auto start = std::chrono::steady_clock::now();
-    for (std::size_t i = 0; i < seq.cameras.size(); ++i) write_png(seq.outputs[i], render_truth(*scene, seq.cameras[i], pool));
+    for (std::size_t i = 0; i < seq.cameras.size(); ++i) {
+        throw_if_interrupted(fmt::format("stopped before frame {} of {}; the frames before it are written", i, seq.cameras.size()));
+        write_png(seq.outputs[i], render_truth(*scene, seq.cameras[i], pool));
+    }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (seq.cameras.size() == 1)
         fmt::print("wrote {} ({}x{}, traced in {:.3f} s)\n", opts.output, seq.cameras[0].width, seq.cameras[0].height, seconds);

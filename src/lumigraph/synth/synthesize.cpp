@@ -3,6 +3,7 @@
 #include "lumigraph/synth/synthesize.h"
 
 #include "lumigraph/core/error.h"
+#include "lumigraph/core/interrupt.h"
 #include "lumigraph/parallel/guided_queue.h"
 
 #include <atomic>
@@ -47,6 +48,7 @@ LightField synthesize_light_field(const Scene& scene, const std::vector<SlabGeom
         std::size_t begin, end;
         while (queue.take(begin, end)) {
             for (std::size_t node = begin; node < end; ++node) {
+                if (interrupt_requested()) return; // stop at the next node image
                 std::size_t s = 0;
                 while (s + 1 < slabs.size() && node >= first_node[s + 1]) ++s;
                 const SlabGeometry& g = slabs[s].geometry();
@@ -58,6 +60,7 @@ LightField synthesize_light_field(const Scene& scene, const std::vector<SlabGeom
             if (worker == 0 && progress) progress(double(finished) / double(nodes));
         }
     });
+    throw_if_interrupted(fmt::format("synthesis stopped after {} of {} node images; nothing written", done.load(), nodes));
     if (progress) progress(1.0);
     return LightField(std::move(slabs));
 }
