@@ -21,6 +21,9 @@ add_library(lumigraph
   lumigraph/render/cpu/rt_frame.cpp
   lumigraph/render/cpu/rt_kernel.cpp
   lumigraph/render/cpu/rt_renderer.cpp
+  lumigraph/render/cpu/sw_frame.cpp
+  lumigraph/render/cpu/sw_kernel.cpp
+  lumigraph/render/cpu/sw_renderer.cpp
   lumigraph/render/renderer_registry.cpp
   lumigraph/synth/scene.cpp
   lumigraph/synth/synthesize.cpp

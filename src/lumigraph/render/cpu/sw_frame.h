@@ -1,0 +1,57 @@
+// SPDX-License-Identifier: MIT
+// Per-frame set-up of the shear-warp method: the sheared intermediate grid on each slab's ST plane and its warp.
+#pragma once
+
+#include "lumigraph/core/camera.h"
+#include "lumigraph/lightfield/basis.h"
+#include "lumigraph/lightfield/light_field.h"
+#include "lumigraph/render/cpu/rt_frame.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace lumigraph::detail {
+
+/// Intermediate texels reconstructed beyond the contributing region on every side, so that the bilinear warp of a
+/// film pixel at the region's edge finds both of its neighbours (reconstructed with indices clamped to the grid).
+inline constexpr int sw_margin_texels = 2;
+
+/// Largest intermediate side; a finer request (huge --sw-scale) widens the pitch to fit.
+inline constexpr int sw_max_intermediate_side = 8192;
+
+/// One slab's intermediate image for one frame. Texel (i, j) sits on the ST plane (slab space) at
+/// (origin_x + i * pitch_x, origin_y + j * pitch_y); the eye ray through it meets the UV plane at a point that is affine
+/// in (i, j) too (a uniform scale about the eye's projection), so all four continuous indices are affine:
+/// sigma = sigma_a + sigma_b i, mu = mu_a + mu_b i, and tau, nu likewise in j. No division, no coverage test.
+struct SwSlabSetup {
+    Rect region;                      ///< ST region that can contribute (slab space, before the margin)
+    int width = 0, height = 0;        ///< intermediate texels; 0 when the slab cannot cover any pixel this frame
+    double origin_x = 0, origin_y = 0; ///< ST position of texel (0, 0)
+    double pitch_x = 0, pitch_y = 0;  ///< ST distance between neighbouring texels
+    double footprint = 0;             ///< finest film-pixel footprint on the ST plane (0 if none was measured)
+    float sigma_a = 0, sigma_b = 0, tau_a = 0, tau_b = 0;
+    float mu_a = 0, mu_b = 0, nu_a = 0, nu_b = 0;
+    /// The warp: intermediate column gx = gx_a + gx_b sigma and row gy = gy_a + gy_b tau of a film pixel's ray.
+    float gx_a = 0, gx_b = 0, gy_a = 0, gy_b = 0;
+    std::uint32_t* pixels = nullptr; ///< width * height RGBA8 words, row 0 at the lowest t; set by the renderer
+};
+
+struct SwFrame {
+    RtFrame rt; ///< per-slab ray set-up: the warp decides coverage and the slab exactly as rt does
+    std::vector<SwSlabSetup> slabs;
+};
+
+/// Builds the frame set-up of `camera` (world space) for every slab of `lf`. `scale` multiplies the intermediate
+/// resolution that the rule in docs/architecture.md ("sw") picks.
+SwFrame make_sw_frame(const LightField& lf, const Camera& camera, Basis basis, std::uint32_t background, double scale);
+
+/// Reconstructs intermediate texels [x0, x1) x [y0, y1) of slab `slab` into frame.slabs[slab].pixels.
+void sw_reconstruct_block(const SwFrame& frame, int slab, int x0, int x1, int y0, int y1);
+
+/// Warps the intermediates onto film pixels [x0, x1) x [y0, y1) of `out` (frame.rt.width words per row).
+void sw_warp_block(const SwFrame& frame, int x0, int x1, int y0, int y1, std::uint32_t* out);
+
+/// Name of the SIMD target the sw kernels dispatch to on this CPU.
+const char* sw_simd_target();
+
+} // namespace lumigraph::detail

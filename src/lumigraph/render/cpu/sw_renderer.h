@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: MIT
+// `sw`: shear-warp reconstruction (paper 4.1, figure 6): reconstruct on the ST plane, then warp once to the film.
+#pragma once
+
+#include "lumigraph/lightfield/light_field.h"
+#include "lumigraph/parallel/worker_pool.h"
+#include "lumigraph/render/renderer.h"
+
+#include <vector>
+
+namespace lumigraph {
+
+class SwRenderer final : public Renderer {
+  public:
+    /// Intermediate tile size in texels (the unit of the reconstruction's work queue).
+    static constexpr int tile_width = 64, tile_height = 16;
+    /// Film-plane block size in pixels (the unit of the warp's work queue), as rt.
+    static constexpr int block_width = 64, block_height = 16;
+
+    /// `light_field` and `pool` must outlive the renderer. Throws lumigraph::Error if options.sw_scale is outside
+    /// [1/16, 16] or a slab is too large for 32-bit gather indices.
+    SwRenderer(const LightField& light_field, const RenderOptions& options, WorkerPool& pool);
+
+    const char* method() const override { return "sw"; }
+    FrameStats render(const Camera& camera, Image& out) override;
+    const Image* intermediate() const override;
+
+  private:
+    const LightField& m_light_field;
+    RenderOptions m_options;
+    WorkerPool& m_pool;
+    std::vector<Image> m_intermediates; ///< one per slab, reused across frames
+    int m_shown = -1;                   ///< slab whose intermediate intermediate() returns, -1 if none
+};
+
+} // namespace lumigraph
