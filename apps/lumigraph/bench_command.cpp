@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: MIT
-// `lumigraph bench rt [--json]`: the paper's Table 1 set-up (benchmark view and slab, 512^2 and 1024^2, 1 thread and
-// all threads, median over 50 frames) with the paper's figures beside ours.
+// `lumigraph bench rt|sw|table1 [--json]`: the paper's Table 1 set-up (benchmark view and slab, 512^2 and 1024^2,
+// 1 thread and all threads, median over 50 frames) with the paper's figures beside ours.
 #include "commands.h"
 
 #include "lumigraph/analysis/frame_benchmark.h"
 #include "lumigraph/core/error.h"
 #include "lumigraph/io/container.h"
 #include "lumigraph/render/cpu/rt_frame.h"
+#include "lumigraph/render/cpu/sw_frame.h"
 #include "lumigraph/render/renderer_registry.h"
 #include "lumigraph/synth/scene.h"
 #include "lumigraph/synth/synthesize.h"
@@ -14,6 +15,7 @@
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <memory>
 #include <set>
 
@@ -28,12 +30,45 @@ struct BenchArgs {
     std::string light_field;
     std::vector<int> sizes{512, 1024};
     int threads = 0;
+    double sw_scale = 1.0;
 };
+
+/// Where an sw frame's time goes: medians over `frames` frames of reconstruction on the ST plane and of the warp.
+struct SwSplit {
+    std::string method;
+    int size = 0, threads = 0;
+    double intermediate_ms = 0, warp_ms = 0, total_ms = 0;
+    long long texels = 0;
+};
+
+double median_of(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0 : v[v.size() / 2];
+}
+
+SwSplit measure_split(Renderer& renderer, const Camera& camera, int threads, int frames) {
+    Image image;
+    std::vector<double> inter, warp, total;
+    SwSplit s{renderer.method(), camera.width, threads};
+    for (int i = 0; i < frames; ++i) {
+        const FrameStats st = renderer.render(camera, image);
+        inter.push_back(st.intermediate_ms);
+        warp.push_back(st.warp_ms);
+        total.push_back(st.milliseconds);
+        s.texels = st.intermediate_texels;
+    }
+    s.intermediate_ms = median_of(inter);
+    s.warp_ms = median_of(warp);
+    s.total_ms = median_of(total);
+    return s;
+}
 
 void run_bench(const BenchArgs& a) {
     std::vector<std::string> methods;
     if (a.what == "rt") methods = {"rt"};
-    else fail("bench '{}' is not one of: rt", a.what);
+    else if (a.what == "sw") methods = {"sw"};
+    else if (a.what == "table1") methods = {"rt", "sw"};
+    else fail("bench '{}' is not one of: rt, sw, table1", a.what);
     const auto basis = parse_basis(a.basis);
     if (!basis) fail("--basis '{}' is not one of: constant, linear, bilinear, cubic", a.basis);
     if (a.frames < 1 || a.frames > 100000) fail("--frames {} is outside 1..100000", a.frames);
@@ -52,18 +87,26 @@ void run_bench(const BenchArgs& a) {
     }
     std::set<int> thread_counts{1, all};
     std::vector<FrameBenchResult> results;
-    for (const std::string& method : methods)
-        for (int size : a.sizes)
-            for (int t : thread_counts) {
+    std::vector<SwSplit> splits;
+    RenderOptions options;
+    options.basis = *basis;
+    options.sw_scale = a.sw_scale;
+    // Sizes outermost and the methods side by side, so each rt/sw pair is measured close together in time.
+    for (int size : a.sizes)
+        for (int t : thread_counts)
+            for (const std::string& method : methods) {
                 WorkerPool pool(t);
-                const auto renderer = make_renderer(method, lf, RenderOptions{*basis, {}}, pool);
-                results.push_back(benchmark_frames(*renderer, benchmark_camera(size, size), *basis, t, a.frames));
+                const auto renderer = make_renderer(method, lf, options, pool);
+                const Camera camera = benchmark_camera(size, size);
+                results.push_back(benchmark_frames(*renderer, camera, *basis, t, a.frames));
+                if (method == "sw") splits.push_back(measure_split(*renderer, camera, t, a.frames));
             }
     if (a.json) {
         fmt::print("{}\n", to_json(results).dump(1));
         return;
     }
-    fmt::print("machine: {}; SIMD target: {}\n", machine_description(), detail::rt_simd_target());
+    fmt::print("machine: {}; SIMD target: {} (rt), {} (sw)\n", machine_description(), detail::rt_simd_target(),
+               detail::sw_simd_target());
     fmt::print("light field: {} ({} slab{}), view: paper's benchmark (every pixel covered)\n",
                a.light_field.empty() ? "synthesized plane 32x32x256x256" : a.light_field, lf.slab_count(),
                lf.slab_count() == 1 ? "" : "s");
@@ -72,6 +115,23 @@ void run_bench(const BenchArgs& a) {
         fmt::print("  {} {} {}^2 {} thread{}: median {:.1f} fps (min {:.1f}, max {:.1f}) = {:.1f} Mpixel/s\n", r.method,
                    basis_name(r.basis), r.width, r.threads, r.threads == 1 ? "" : "s", r.fps_median, r.fps_min,
                    r.fps_max, r.fps_median * r.width * r.height / 1e6);
+    for (const SwSplit& s : splits)
+        fmt::print("  sw {}^2 {} thread{}: scan conversion on the ST plane {:.2f} ms ({} texels), warp {:.2f} ms, "
+                   "frame {:.2f} ms (medians; --sw-scale {})\n",
+                   s.size, s.threads, s.threads == 1 ? "" : "s", s.intermediate_ms, s.texels, s.warp_ms, s.total_ms,
+                   a.sw_scale);
+    for (int size : a.sizes)
+        for (int t : thread_counts) {
+            auto find = [&](const char* m) {
+                return std::find_if(results.begin(), results.end(), [&](const FrameBenchResult& r) {
+                    return r.method == m && r.width == size && r.threads == t;
+                });
+            };
+            const auto rt = find("rt"), sw = find("sw");
+            if (rt != results.end() && sw != results.end() && rt->fps_median > 0)
+                fmt::print("  SW/RT {}^2 {} thread{}: {:.2f}x (paper: {})\n", size, t, t == 1 ? "" : "s",
+                           sw->fps_median / rt->fps_median, "about 1.8x");
+        }
 }
 
 } // namespace
@@ -79,13 +139,14 @@ void run_bench(const BenchArgs& a) {
 void add_bench_command(CLI::App& app) {
     auto args = std::make_shared<BenchArgs>();
     CLI::App* cmd = app.add_subcommand("bench", "benchmark a method in the paper's Table 1 set-up");
-    cmd->add_option("what", args->what, "rt")->required();
+    cmd->add_option("what", args->what, "rt, sw, or table1 (both, the paper's Table 1)")->required();
     cmd->add_flag("--json", args->json, "print one JSON object per measurement");
     cmd->add_option("--frames", args->frames, "measured frames per cell")->capture_default_str();
     cmd->add_option("--basis", args->basis, "ST basis")->capture_default_str();
     cmd->add_option("--light-field", args->light_field, "container to use instead of the synthesized default");
     cmd->add_option("--sizes", args->sizes, "image sides")->delimiter(',')->capture_default_str();
     cmd->add_option("--threads", args->threads, "the 'all threads' column (0 = all cores)")->capture_default_str();
+    cmd->add_option("--sw-scale", args->sw_scale, "sw: intermediate resolution factor")->capture_default_str();
     cmd->callback([args] { run_bench(*args); });
 }
 

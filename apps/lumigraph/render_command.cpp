@@ -25,6 +25,8 @@ struct RenderArgs {
     int threads = 0;
     std::string path_file;
     std::string output;
+    double sw_scale = 1.0;
+    std::string dump_intermediate;
     CameraOptions camera;
 };
 
@@ -41,7 +43,12 @@ void run_render(const RenderArgs& a) {
         a.path_file.empty() ? std::vector<Camera>{a.camera.resolve()} : read_camera_path_file(a.path_file);
     const LightField lf = read_light_field(a.input);
     WorkerPool pool(WorkerPool::resolve_thread_count(a.threads));
-    const auto renderer = make_renderer(a.method, lf, RenderOptions{*basis, {}}, pool);
+    RenderOptions options;
+    options.basis = *basis;
+    options.sw_scale = a.sw_scale;
+    const auto renderer = make_renderer(a.method, lf, options, pool);
+    if (!a.dump_intermediate.empty() && a.method != "sw")
+        fail("--dump-intermediate needs --method sw (method '{}' has no intermediate image)", a.method);
 
     if (!a.path_file.empty() && !std::filesystem::is_directory(a.output)) {
         std::error_code ec;
@@ -57,6 +64,11 @@ void run_render(const RenderArgs& a) {
                                     : (std::filesystem::path(a.output) / fmt::format("frame_{:04}.png", i)).string();
         write_png(out, image);
     }
+    if (!a.dump_intermediate.empty()) {
+        const Image* sheared = renderer->intermediate();
+        if (!sheared) fail("--dump-intermediate: no slab could contribute to the view, so there is no sheared image");
+        write_png(a.dump_intermediate, *sheared);
+    }
     const double med = median(ms);
     fmt::print("{} {} {}x{}: {} frame{} on {} thread{}, median {:.3f} ms ({:.1f} frames/s)\n", renderer->method(),
                basis_name(*basis), cameras[0].width, cameras[0].height, cameras.size(), cameras.size() == 1 ? "" : "s",
@@ -69,11 +81,16 @@ void add_render_command(CLI::App& app) {
     auto args = std::make_shared<RenderArgs>();
     CLI::App* cmd = app.add_subcommand("render", "reconstruct a view (or a camera path) from a light field");
     cmd->add_option("file", args->input, "light field container (.h5)")->required();
-    cmd->add_option("--method", args->method, "reconstruction method: rt")->capture_default_str();
+    cmd->add_option("--method", args->method, "reconstruction method: rt, sw")->capture_default_str();
     cmd->add_option("--basis", args->basis, "ST basis: constant, linear, bilinear, cubic")->capture_default_str();
     cmd->add_option("--threads", args->threads, "worker threads (0 = all cores)")->capture_default_str();
     cmd->add_option("--path", args->path_file, "camera path JSON: renders every camera into the -o folder");
     cmd->add_option("-o,--output", args->output, "output PNG (or folder with --path)")->required();
+    cmd->add_option("--sw-scale", args->sw_scale,
+                    "sw: multiplies the intermediate resolution the rule picks (docs/architecture.md), 1/16..16")
+        ->capture_default_str();
+    cmd->add_option("--dump-intermediate", args->dump_intermediate,
+                    "sw: also write the sheared image on the ST plane (paper figure 7a; the last frame's) to this PNG");
     args->camera.add_to(*cmd);
     cmd->callback([args] { run_render(*args); });
 }
