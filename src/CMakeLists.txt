@@ -6,12 +6,16 @@ add_library(lumigraph
   lumigraph/core/atomic_file.cpp
   lumigraph/core/camera.cpp
   lumigraph/core/camera_json.cpp
+  lumigraph/core/contact_sheet.cpp
   lumigraph/core/error.cpp
   lumigraph/core/progress_bar.cpp
   lumigraph/core/transform.cpp
   lumigraph/io/image_file.cpp
   lumigraph/io/jpeg_file.cpp
   lumigraph/io/png_file.cpp
+  lumigraph/io/container.cpp
+  lumigraph/io/hdf5_handle.cpp
+  lumigraph/io/mapped_file.cpp
   lumigraph/lightfield/basis.cpp
   lumigraph/lightfield/camera_paths.cpp
   lumigraph/lightfield/light_field.cpp

@@ -7,6 +7,7 @@
 namespace lumigraph::cli {
 
 void add_bench_command(CLI::App& app);
+void add_montage_command(CLI::App& app);
 void add_path_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 
@@ -16,5 +17,7 @@ void add_synth_command(CLI::App& app);
 void add_truth_command(CLI::App& app);
 /// `compare A B [--json]`: PSNR and SSIM between two images.
 void add_compare_command(CLI::App& app);
+/// `lumigraph info FILE [--json]`: a container's schema version, slab geometry and sizes.
+void add_info_command(CLI::App& app);
 
 } // namespace lumigraph::cli
