@@ -15,6 +15,8 @@
 HWY_BEFORE_NAMESPACE();
 namespace lumigraph::detail::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
+// Helpers live in their own namespace: rt_kernel.cpp defines look-alikes in the same per-target namespace.
+namespace sw {
 
 /// Weighted sum of gathered RGBA8 words, per lane, in float.
 template <class DF> struct RgbaSum {
@@ -196,14 +198,18 @@ template <Basis B> void reconstruct_block_for(const SwFrame& f, int slab, int x0
     }
 }
 
-void ReconstructBlock(const SwFrame& f, int slab, int x0, int x1, int y0, int y1) {
+} // namespace sw
+
+void SwReconstructBlock(const SwFrame& f, int slab, int x0, int x1, int y0, int y1) {
     switch (f.rt.basis) {
-    case Basis::constant: return reconstruct_block_for<Basis::constant>(f, slab, x0, x1, y0, y1);
-    case Basis::linear: return reconstruct_block_for<Basis::linear>(f, slab, x0, x1, y0, y1);
-    case Basis::bilinear: return reconstruct_block_for<Basis::bilinear>(f, slab, x0, x1, y0, y1);
-    case Basis::cubic: return reconstruct_block_for<Basis::cubic>(f, slab, x0, x1, y0, y1);
+    case Basis::constant: return sw::reconstruct_block_for<Basis::constant>(f, slab, x0, x1, y0, y1);
+    case Basis::linear: return sw::reconstruct_block_for<Basis::linear>(f, slab, x0, x1, y0, y1);
+    case Basis::bilinear: return sw::reconstruct_block_for<Basis::bilinear>(f, slab, x0, x1, y0, y1);
+    case Basis::cubic: return sw::reconstruct_block_for<Basis::cubic>(f, slab, x0, x1, y0, y1);
     }
 }
+
+namespace sw {
 
 // ---- The warp --------------------------------------------------------------------------------------------------------
 
@@ -304,19 +310,21 @@ template <class DF> HWY_INLINE void warp_lanes(DF df, const SwFrame& f, int x, i
     hn::StoreU(result, du, out);
 }
 
-void WarpBlock(const SwFrame& f, int x0, int x1, int y0, int y1, std::uint32_t* out) {
+} // namespace sw
+
+void SwWarpBlock(const SwFrame& f, int x0, int x1, int y0, int y1, std::uint32_t* out) {
     const hn::ScalableTag<float> df;
     const hn::CappedTag<float, 1> d1;
     const int n = int(hn::Lanes(df));
     for (int y = y0; y < y1; ++y) {
         std::uint32_t* row = out + std::size_t(y) * std::size_t(f.rt.width);
         int x = x0;
-        for (; x + n <= x1; x += n) warp_lanes(df, f, x, y, row + x);
-        for (; x < x1; ++x) warp_lanes(d1, f, x, y, row + x);
+        for (; x + n <= x1; x += n) sw::warp_lanes(df, f, x, y, row + x);
+        for (; x < x1; ++x) sw::warp_lanes(d1, f, x, y, row + x);
     }
 }
 
-const char* TargetName() { return hwy::TargetName(HWY_TARGET); }
+const char* SwTargetName() { return hwy::TargetName(HWY_TARGET); }
 
 } // namespace lumigraph::detail::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
@@ -324,19 +332,19 @@ HWY_AFTER_NAMESPACE();
 #if HWY_ONCE
 namespace lumigraph::detail {
 
-HWY_EXPORT(ReconstructBlock);
-HWY_EXPORT(WarpBlock);
-HWY_EXPORT(TargetName);
+HWY_EXPORT(SwReconstructBlock);
+HWY_EXPORT(SwWarpBlock);
+HWY_EXPORT(SwTargetName);
 
 void sw_reconstruct_block(const SwFrame& frame, int slab, int x0, int x1, int y0, int y1) {
-    HWY_DYNAMIC_DISPATCH(ReconstructBlock)(frame, slab, x0, x1, y0, y1);
+    HWY_DYNAMIC_DISPATCH(SwReconstructBlock)(frame, slab, x0, x1, y0, y1);
 }
 
 void sw_warp_block(const SwFrame& frame, int x0, int x1, int y0, int y1, std::uint32_t* out) {
-    HWY_DYNAMIC_DISPATCH(WarpBlock)(frame, x0, x1, y0, y1, out);
+    HWY_DYNAMIC_DISPATCH(SwWarpBlock)(frame, x0, x1, y0, y1, out);
 }
 
-const char* sw_simd_target() { return HWY_DYNAMIC_DISPATCH(TargetName)(); }
+const char* sw_simd_target() { return HWY_DYNAMIC_DISPATCH(SwTargetName)(); }
 
 } // namespace lumigraph::detail
 #endif
