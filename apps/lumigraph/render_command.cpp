@@ -25,6 +25,8 @@ struct RenderArgs {
     int threads = 0;
     std::string path_file;
     std::string output;
+    double sw_scale = 1.0;
+    std::string dump_intermediate;
     CameraOptions camera;
 };
 
@@ -39,13 +41,23 @@ void run_render(const RenderArgs& a) {
     const FrameSequence seq = resolve_frame_sequence(a.camera, a.path_file, a.output);
     const LightField lf = read_light_field(a.input);
     WorkerPool pool(WorkerPool::resolve_thread_count(a.threads));
-    const auto renderer = make_renderer(a.method, lf, RenderOptions{*basis, {}}, pool);
+    RenderOptions options;
+    options.basis = *basis;
+    options.sw_scale = a.sw_scale;
+    const auto renderer = make_renderer(a.method, lf, options, pool);
+    if (!a.dump_intermediate.empty() && a.method != "sw")
+        fail("--dump-intermediate needs --method sw (method '{}' has no intermediate image)", a.method);
     Image image;
     std::vector<double> ms;
     for (std::size_t i = 0; i < seq.cameras.size(); ++i) {
         throw_if_interrupted(fmt::format("stopped before frame {} of {}; the frames before it are written", i, seq.cameras.size()));
         ms.push_back(renderer->render(seq.cameras[i], image).milliseconds);
         write_png(seq.outputs[i], image);
+    }
+    if (!a.dump_intermediate.empty()) {
+        const Image* sheared = renderer->intermediate();
+        if (!sheared) fail("--dump-intermediate: no slab could contribute to the view, so there is no sheared image");
+        write_png(a.dump_intermediate, *sheared);
     }
     const auto& cameras = seq.cameras;
     const double med = median(ms);
@@ -60,11 +72,16 @@ void add_render_command(CLI::App& app) {
     auto args = std::make_shared<RenderArgs>();
     CLI::App* cmd = app.add_subcommand("render", "reconstruct a view (or a camera path) from a light field");
     cmd->add_option("file", args->input, "light field container (.h5)")->required();
-    cmd->add_option("--method", args->method, "reconstruction method: rt")->capture_default_str();
+    cmd->add_option("--method", args->method, "reconstruction method: rt, sw")->capture_default_str();
     cmd->add_option("--basis", args->basis, "ST basis: constant, linear, bilinear, cubic")->capture_default_str();
     cmd->add_option("--threads", args->threads, "worker threads (0 = all cores)")->capture_default_str();
     cmd->add_option("--path", args->path_file, "camera path JSON: renders every camera into the -o folder");
     cmd->add_option("-o,--output", args->output, "output PNG (or folder with --path)")->required();
+    cmd->add_option("--sw-scale", args->sw_scale,
+                    "sw: multiplies the intermediate resolution the rule picks (docs/architecture.md), 1/16..16")
+        ->capture_default_str();
+    cmd->add_option("--dump-intermediate", args->dump_intermediate,
+                    "sw: also write the sheared image on the ST plane (paper figure 7a; the last frame's) to this PNG");
     args->camera.add_to(*cmd);
     cmd->callback([args] { run_render(*args); });
 }
