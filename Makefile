@@ -3,7 +3,7 @@
 # Each target does its own set-up on a fresh Debian bookworm machine (packages, configure, build).
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps configure build demo test test-slow bench clean
+.PHONY: all deps configure build demo test test-slow bench fuzz fuzz-smoke clean
 
 all: build
 
@@ -28,5 +28,15 @@ test-slow: build
 bench: build
 	@build/bin/lumigraph bench rt
 
+# Fuzz targets: a second, standalone build with clang + libFuzzer + ASan/UBSan of the parsers only (fuzz/README.md).
+fuzz: deps
+	@cmake -S fuzz -B build-fuzz -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ >/dev/null
+	@cmake --build build-fuzz -j $(JOBS)
+
+# Each target over its seed corpus plus a fixed number of mutated inputs; fails on any crash, leak or report.
+FUZZ_RUNS ?= 2000
+fuzz-smoke: fuzz
+	@fuzz/smoke.sh build-fuzz/bin $(FUZZ_RUNS)
+
 clean:
-	rm -rf build build-debug build-asan out
+	rm -rf build build-debug build-asan build-fuzz out

@@ -4,6 +4,7 @@
 
 #include "lumigraph/core/atomic_file.h"
 #include "lumigraph/core/error.h"
+#include "lumigraph/io/container_isolation.h"
 #include "lumigraph/io/hdf5_handle.h"
 #include "lumigraph/io/mapped_file.h"
 
@@ -489,7 +490,55 @@ void write_light_field(const std::string& path, const LightField& light_field) {
     write_file_atomically(path, [&](const std::string& tmp) { write_container(path, tmp, light_field); });
 }
 
+namespace {
+
+// Throws unless the child's metadata check passed: HDF5 1.10 crashes on some damaged files, and a crash there must
+// end as an Error here.
+void check_in_child_or_throw(const std::string& path) {
+    check_file(path); // a missing or non-HDF5 file needs no child
+    const detail::IsolatedResult r = detail::check_container_in_child(path);
+    switch (r.outcome) {
+    case detail::IsolatedOutcome::passed: return;
+    case detail::IsolatedOutcome::failed: throw Error(r.message);
+    case detail::IsolatedOutcome::library_crashed:
+        fail("{}: corrupt HDF5 metadata (the HDF5 library crashed reading it)", path);
+    case detail::IsolatedOutcome::hung:
+        fail("{}: corrupt HDF5 metadata (the HDF5 library hung reading it: {})", path, r.message);
+    case detail::IsolatedOutcome::crashed: break;
+    }
+    fail("{}: cannot validate the file: the checking process crashed ({}); this is a lumigraph bug, please report it",
+         path, r.message);
+}
+
+} // namespace
+
 LightField read_light_field(const std::string& path) {
+    const detail::Hdf5Lock lock;
+    check_in_child_or_throw(path);
+    return detail::read_light_field_in_process(path);
+}
+
+ContainerInfo read_container_info(const std::string& path) {
+    const detail::Hdf5Lock lock;
+    check_in_child_or_throw(path);
+    return detail::read_container_info_in_process(path);
+}
+
+namespace detail {
+
+IsolatedResult check_container_in_child(const std::string& path) {
+    const Hdf5Lock lock; // recursive: callers usually hold it already; the child never takes it again
+    // The child gets HDF5 as it is now: drop cached errors so they are not reported twice.
+    H5Eclear2(H5E_DEFAULT);
+    return run_isolated(
+        [&] {
+            OpenedContainer c;
+            open_container(path, c);
+        },
+        "libhdf5", container_check_time_limit_s);
+}
+
+LightField read_light_field_in_process(const std::string& path) {
     const detail::Hdf5Lock lock;
     OpenedContainer c;
     open_container(path, c);
@@ -520,7 +569,7 @@ LightField read_light_field(const std::string& path) {
     return LightField(std::move(slabs));
 }
 
-ContainerInfo read_container_info(const std::string& path) {
+ContainerInfo read_container_info_in_process(const std::string& path) {
     const detail::Hdf5Lock lock;
     OpenedContainer c;
     open_container(path, c);
@@ -534,5 +583,7 @@ ContainerInfo read_container_info(const std::string& path) {
     }
     return info;
 }
+
+} // namespace detail
 
 } // namespace lumigraph

@@ -1,0 +1,180 @@
+// SPDX-License-Identifier: MIT
+// fork()-based isolation of checks that call into libraries which may crash on bad input.
+#include "lumigraph/io/crash_isolation.h"
+
+#include "lumigraph/core/error.h"
+
+#include <cerrno>
+#include <csignal>
+#include <cstring>
+#include <dlfcn.h>
+#include <execinfo.h>
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <ucontext.h>
+#include <unistd.h>
+
+namespace lumigraph::detail {
+namespace {
+
+// Child exit codes. 1 is left to sanitizers (their default exit code after a report).
+constexpr int exit_passed = 0;
+constexpr int exit_failed = 2;
+constexpr int exit_library_crash = 3;
+constexpr int exit_other_crash = 4;
+constexpr int exit_unknown_exception = 5;
+
+// Set in the child only, before the handlers are installed.
+const char* g_library = nullptr;
+
+const void* program_counter(const void* context) {
+    const auto* uc = static_cast<const ucontext_t*>(context);
+#if defined(__x86_64__)
+    return reinterpret_cast<const void*>(uc->uc_mcontext.gregs[REG_RIP]);
+#elif defined(__aarch64__)
+    return reinterpret_cast<const void*>(uc->uc_mcontext.pc);
+#else
+    (void)uc;
+    return nullptr;
+#endif
+}
+
+enum class Frame { in_library, passed_through, elsewhere };
+
+// Where one code address lies: in the library, in code a library call passes through on its way down (libc, the
+// sanitizers' interceptors), or elsewhere (our code).
+Frame classify(const void* pc) {
+    Dl_info info{};
+    if (!pc || dladdr(pc, &info) == 0 || !info.dli_fname) return Frame::elsewhere;
+    if (std::strstr(info.dli_fname, g_library)) return Frame::in_library;
+    if (std::strstr(info.dli_fname, "/libc.so") || std::strstr(info.dli_fname, "/ld-linux")) return Frame::passed_through;
+    const char* name = info.dli_sname ? info.dli_sname : "";
+    for (const char* prefix : {"__interceptor_", "___interceptor_", "__asan", "__ubsan", "__sanitizer"})
+        if (std::strncmp(name, prefix, std::strlen(prefix)) == 0) return Frame::passed_through;
+    return Frame::elsewhere;
+}
+
+// In the dying child: a crash counts as the library's where the innermost frame that is not libc or a sanitizer
+// interceptor lies in the library (HDF5 crashes inside memcpy, for instance). dladdr and backtrace are not formally
+// async-signal-safe, but this process has one thread and ends here whatever happens; backtrace was warmed up.
+extern "C" void on_fatal_signal(int, siginfo_t*, void* context) {
+    Frame where = classify(program_counter(context));
+    if (where == Frame::passed_through) {
+        void* frames[32];
+        const int n = backtrace(frames, 32);
+        // frames[0] is this handler, then the signal trampoline (libc), then the interrupted frames.
+        for (int i = 1; i < n && where == Frame::passed_through; ++i) where = classify(frames[i]);
+    }
+    _exit(where == Frame::in_library ? exit_library_crash : exit_other_crash);
+}
+
+void write_all(int fd, const char* data, std::size_t size) {
+    while (size > 0) {
+        const ssize_t n = ::write(fd, data, size);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) return;
+        data += n;
+        size -= std::size_t(n);
+    }
+}
+
+[[noreturn]] void run_child(int out, const std::function<void()>& check, const char* library, unsigned time_limit_s) {
+    g_library = library;
+    struct sigaction action {};
+    action.sa_sigaction = on_fatal_signal;
+    action.sa_flags = SA_SIGINFO | SA_RESETHAND;
+    sigemptyset(&action.sa_mask);
+    for (int s : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) sigaction(s, &action, nullptr);
+    void* warm_up[2];
+    backtrace(warm_up, 2);         // loads the unwinder now, not inside the signal handler
+    std::signal(SIGINT, SIG_IGN);  // Ctrl-C is the parent's business; the child ends with the time limit
+    std::signal(SIGALRM, SIG_DFL); // the parent's handler (libFuzzer's timeout, say) must not run here
+    alarm(time_limit_s);           // SIGALRM's default action ends a hung child
+    int code = exit_passed;
+    std::string message;
+    try {
+        check();
+    } catch (const Error& e) {
+        code = exit_failed;
+        message = e.what();
+    } catch (const std::exception& e) {
+        code = exit_unknown_exception;
+        message = e.what();
+    } catch (...) {
+        code = exit_unknown_exception;
+    }
+    // One marker byte, so the parent can tell the outcome even where waitpid cannot (SIGCHLD ignored).
+    const char marker = code == exit_passed ? 'P' : code == exit_failed ? 'F' : 'X';
+    write_all(out, &marker, 1);
+    write_all(out, message.data(), message.size());
+    _exit(code);
+}
+
+std::string read_all(int fd) {
+    std::string text;
+    char buffer[4096];
+    for (;;) {
+        const ssize_t n = ::read(fd, buffer, sizeof buffer);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) return text;
+        text.append(buffer, std::size_t(n));
+    }
+}
+
+} // namespace
+
+IsolatedResult run_isolated(const std::function<void()>& check, const char* library, unsigned time_limit_s) {
+    int fds[2];
+    if (::pipe2(fds, O_CLOEXEC) != 0) fail("cannot make a pipe for a child process: {}", std::strerror(errno));
+    const pid_t pid = ::fork();
+    if (pid < 0) {
+        const int e = errno;
+        ::close(fds[0]);
+        ::close(fds[1]);
+        fail("cannot fork a child process: {}", std::strerror(e));
+    }
+    if (pid == 0) {
+        ::close(fds[0]);
+        run_child(fds[1], check, library, time_limit_s);
+    }
+    ::close(fds[1]);
+    const std::string report = read_all(fds[0]); // EOF when the child ends, however it ends
+    ::close(fds[0]);
+    int status = 0;
+    pid_t waited = 0;
+    do waited = ::waitpid(pid, &status, 0);
+    while (waited < 0 && errno == EINTR);
+
+    IsolatedResult r;
+    const char marker = report.empty() ? '\0' : report[0];
+    if (marker == 'P' || marker == 'F' || marker == 'X') r.message = report.substr(1);
+    if (marker == 'P' && (waited < 0 || (WIFEXITED(status) && WEXITSTATUS(status) == exit_passed))) {
+        r.outcome = IsolatedOutcome::passed;
+        return r;
+    }
+    if (marker == 'F') {
+        r.outcome = IsolatedOutcome::failed;
+        return r;
+    }
+    if (waited < 0) {
+        r.message = fmt::format("the child process's end is unknown: {}", std::strerror(errno));
+        return r; // crashed
+    }
+    if (WIFSIGNALED(status) && WTERMSIG(status) == SIGALRM) {
+        r.outcome = IsolatedOutcome::hung;
+        r.message = fmt::format("no result after {} s", time_limit_s);
+    } else if (WIFEXITED(status) && WEXITSTATUS(status) == exit_library_crash) {
+        r.outcome = IsolatedOutcome::library_crashed;
+        r.message = fmt::format("fatal signal inside {}", library);
+    } else if (WIFSIGNALED(status)) {
+        r.message = fmt::format("killed by signal {} ({})", WTERMSIG(status), strsignal(WTERMSIG(status)));
+    } else if (WIFEXITED(status)) {
+        const int code = WEXITSTATUS(status);
+        r.message = code == exit_other_crash         ? std::string("fatal signal outside ") + library
+                    : code == exit_unknown_exception ? "unexpected exception: " + r.message
+                                                     : fmt::format("exit status {} (a sanitizer report?)", code);
+    }
+    return r;
+}
+
+} // namespace lumigraph::detail
