@@ -6,6 +6,7 @@
 #include "lumigraph/io/container_isolation.h"
 #include "lumigraph/io/hdf5_handle.h"
 
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 
@@ -45,6 +46,31 @@ std::string read_in_process(const std::string& path) {
     }
 }
 
+// Open HDF5 identifiers of the kinds we create: each input must close all it opened (LeakSanitizer cannot see this:
+// HDF5 frees everything at exit, and its frames stop the fast unwinder).
+std::array<long long, 7> open_identifiers() {
+    std::array<long long, 7> counts{};
+    const H5I_type_t types[7] = {H5I_FILE,    H5I_GROUP, H5I_DATATYPE,    H5I_DATASPACE,
+                                 H5I_DATASET, H5I_ATTR,  H5I_GENPROP_LST};
+    for (std::size_t i = 0; i < counts.size(); ++i) {
+        hsize_t n = 0;
+        H5Inmembers(types[i], &n);
+        counts[i] = (long long)n;
+    }
+    return counts;
+}
+
+void check_identifiers_closed() {
+    static const std::array<long long, 7> baseline = open_identifiers();
+    if (open_identifiers() != baseline) {
+        std::fprintf(stderr, "container_fuzzer: HDF5 identifiers left open (file, group, type, space, dataset, "
+                             "attribute, property list):");
+        for (long long n : open_identifiers()) std::fprintf(stderr, " %lld", n);
+        std::fprintf(stderr, "\n");
+        std::abort();
+    }
+}
+
 [[noreturn]] void mismatch(const char* what, const std::string& child, const std::string& here) {
     std::fprintf(stderr, "container_fuzzer: %s\n  child: %s\n  here:  %s\n", what, child.c_str(), here.c_str());
     std::abort();
@@ -57,6 +83,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const detail::Hdf5Lock lock;
     if (in_process_only()) {
         read_in_process(path);
+        check_identifiers_closed();
         return 0;
     }
     // The reader's own order: HDF5 first in a child, then here only if the child came back.
@@ -70,5 +97,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // The child runs the same checks: it must agree (read_container_info's checks fail exactly where the child's do).
     if (child.outcome == IsolatedOutcome::failed && here != child.message)
         mismatch("the child and this process disagree", child.message, here);
+    check_identifiers_closed();
     return 0;
 }

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include <hdf5.h>
 #include <jpeglib.h>
 
 using namespace lumigraph;
@@ -65,6 +66,66 @@ void write_jpeg(const std::string& path, int w, int h, bool progressive, bool gr
     std::fclose(f);
 }
 
+enum class Samples { contiguous, chunked_deflate, compact };
+
+// A container written with HDF5's defaults (no 64 KiB metadata block, so a few KiB), the way other tools write one:
+// a variable-length 'format' (as h5py writes str) or a fixed one, and samples in the given layout.
+void write_small_container(const std::string& path, bool variable_format, Samples layout) {
+    const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    if (file < 0) fail("{}: cannot create", path);
+    const auto attribute = [](hid_t object, const char* name, hid_t type, hid_t memory, std::vector<hsize_t> dims,
+                              const void* data) {
+        const hid_t space = dims.empty() ? H5Screate(H5S_SCALAR) : H5Screate_simple(int(dims.size()), dims.data(), nullptr);
+        const hid_t a = H5Acreate2(object, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
+        H5Awrite(a, memory, data);
+        H5Aclose(a);
+        H5Sclose(space);
+    };
+    const hid_t text = H5Tcopy(H5T_C_S1);
+    if (variable_format) {
+        H5Tset_size(text, H5T_VARIABLE);
+        const char* value = "lumigraph";
+        attribute(file, "format", text, text, {}, &value);
+    } else {
+        H5Tset_size(text, 10);
+        attribute(file, "format", text, text, {}, "lumigraph");
+    }
+    H5Tclose(text);
+    const std::int64_t version = 1, count = 1;
+    attribute(file, "schema_version", H5T_STD_I64LE, H5T_NATIVE_INT64, {}, &version);
+    attribute(file, "slab_count", H5T_STD_I32LE, H5T_NATIVE_INT64, {1}, &count);
+    const hid_t group = H5Gcreate2(file, "/slabs/0", [] {
+        const hid_t l = H5Pcreate(H5P_LINK_CREATE);
+        H5Pset_create_intermediate_group(l, 1);
+        return l;
+    }(), H5P_DEFAULT, H5P_DEFAULT);
+    const double st[4] = {-1, 1, -1, 1}, uv[4] = {-0.5, 0.5, -0.5, 0.5}, st_z = 1;
+    const double m[12] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0};
+    attribute(group, "st_extent", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {4}, st);
+    attribute(group, "uv_extent", H5T_IEEE_F32LE, H5T_NATIVE_DOUBLE, {4}, uv);
+    attribute(group, "st_z", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {}, &st_z);
+    attribute(group, "world_from_slab", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {3, 4}, m);
+    const hsize_t dims[5] = {2, 2, 2, 2, 4};
+    std::uint8_t samples[64];
+    for (int i = 0; i < 64; ++i) samples[i] = std::uint8_t(i * 37);
+    const hid_t space = H5Screate_simple(5, dims, nullptr);
+    const hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+    if (layout == Samples::chunked_deflate) {
+        const hsize_t chunk[5] = {1, 2, 2, 2, 4};
+        H5Pset_chunk(dcpl, 5, chunk);
+        H5Pset_deflate(dcpl, 6);
+    } else if (layout == Samples::compact) {
+        H5Pset_layout(dcpl, H5D_COMPACT);
+    }
+    const hid_t ds = H5Dcreate2(group, "samples", H5T_STD_U8LE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
+    H5Dwrite(ds, H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, samples);
+    H5Dclose(ds);
+    H5Pclose(dcpl);
+    H5Sclose(space);
+    H5Gclose(group);
+    if (H5Fclose(file) < 0) fail("{}: cannot write", path);
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -79,6 +140,11 @@ int main(int argc, char** argv) {
         turned.world_from_slab = RigidTransform::from_axes({c, 0, -s}, {0, 1, 0}, {s, 0, c}, {1, 2, 3});
         write_light_field((root / "container_fuzzer/two_slabs.h5").string(),
                           tiny_light_field({benchmark_slab_geometry(2, 2, 2, 2), turned}));
+        write_small_container((root / "container_fuzzer/small_fixed_contiguous.h5").string(), false, Samples::contiguous);
+        write_small_container((root / "container_fuzzer/small_vlen_deflate.h5").string(), true, Samples::chunked_deflate);
+        write_small_container((root / "container_fuzzer/small_fixed_compact.h5").string(), false, Samples::compact);
+        for (const char* name : {"small_fixed_contiguous.h5", "small_vlen_deflate.h5", "small_fixed_compact.h5"})
+            read_light_field((root / "container_fuzzer" / name).string()); // each one a valid light field
         // Images: PNG and JPEG (baseline, progressive, grey).
         write_png((root / "image_fuzzer/rgba_3x2.png").string(), gradient(3, 2));
         write_jpeg((root / "image_fuzzer/rgb_8x8.jpg").string(), 8, 8, false, false);

@@ -85,8 +85,6 @@ void write_all(int fd, const char* data, std::size_t size) {
     action.sa_flags = SA_SIGINFO | SA_RESETHAND;
     sigemptyset(&action.sa_mask);
     for (int s : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) sigaction(s, &action, nullptr);
-    void* warm_up[2];
-    backtrace(warm_up, 2);         // loads the unwinder now, not inside the signal handler
     std::signal(SIGINT, SIG_IGN);  // Ctrl-C is the parent's business; the child ends with the time limit
     std::signal(SIGALRM, SIG_DFL); // the parent's handler (libFuzzer's timeout, say) must not run here
     alarm(time_limit_s);           // SIGALRM's default action ends a hung child
@@ -124,6 +122,11 @@ std::string read_all(int fd) {
 } // namespace
 
 IsolatedResult run_isolated(const std::function<void()>& check, const char* library, unsigned time_limit_s) {
+    static const bool unwinder_loaded = [] {
+        void* frames[2];
+        return backtrace(frames, 2) >= 0; // dlopens libgcc_s once here, not in every child
+    }();
+    (void)unwinder_loaded;
     int fds[2];
     if (::pipe2(fds, O_CLOEXEC) != 0) fail("cannot make a pipe for a child process: {}", std::strerror(errno));
     const pid_t pid = ::fork();
