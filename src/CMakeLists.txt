@@ -15,6 +15,7 @@ add_library(lumigraph
   lumigraph/io/jpeg_file.cpp
   lumigraph/io/png_file.cpp
   lumigraph/io/container.cpp
+  lumigraph/io/crash_isolation.cpp
   lumigraph/io/hdf5_handle.cpp
   lumigraph/io/mapped_file.cpp
   lumigraph/lightfield/basis.cpp

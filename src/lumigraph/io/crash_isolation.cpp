@@ -14,6 +14,18 @@
 #include <ucontext.h>
 #include <unistd.h>
 
+// AddressSanitizer builds (gcc defines __SANITIZE_ADDRESS__, clang has __has_feature).
+#if defined(__SANITIZE_ADDRESS__)
+#define LUMIGRAPH_HAS_SANITIZERS 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define LUMIGRAPH_HAS_SANITIZERS 1
+#endif
+#endif
+#ifdef LUMIGRAPH_HAS_SANITIZERS
+#include <sanitizer/common_interface_defs.h>
+#endif
+
 namespace lumigraph::detail {
 namespace {
 
@@ -39,34 +51,35 @@ const void* program_counter(const void* context) {
 #endif
 }
 
-enum class Frame { in_library, passed_through, elsewhere };
-
-// Where one code address lies: in the library, in code a library call passes through on its way down (libc, the
-// sanitizers' interceptors), or elsewhere (our code).
-Frame classify(const void* pc) {
+bool in_library(const void* pc) {
     Dl_info info{};
-    if (!pc || dladdr(pc, &info) == 0 || !info.dli_fname) return Frame::elsewhere;
-    if (std::strstr(info.dli_fname, g_library)) return Frame::in_library;
-    if (std::strstr(info.dli_fname, "/libc.so") || std::strstr(info.dli_fname, "/ld-linux")) return Frame::passed_through;
-    const char* name = info.dli_sname ? info.dli_sname : "";
-    for (const char* prefix : {"__interceptor_", "___interceptor_", "__asan", "__ubsan", "__sanitizer"})
-        if (std::strncmp(name, prefix, std::strlen(prefix)) == 0) return Frame::passed_through;
-    return Frame::elsewhere;
+    return pc && dladdr(pc, &info) != 0 && info.dli_fname && std::strstr(info.dli_fname, g_library);
 }
 
-// In the dying child: a crash counts as the library's where the innermost frame that is not libc or a sanitizer
-// interceptor lies in the library (HDF5 crashes inside memcpy, for instance). dladdr and backtrace are not formally
-// async-signal-safe, but this process has one thread and ends here whatever happens; backtrace was warmed up.
-extern "C" void on_fatal_signal(int, siginfo_t*, void* context) {
-    Frame where = classify(program_counter(context));
-    if (where == Frame::passed_through) {
-        void* frames[32];
-        const int n = backtrace(frames, 32);
-        // frames[0] is this handler, then the signal trampoline (libc), then the interrupted frames.
-        for (int i = 1; i < n && where == Frame::passed_through; ++i) where = classify(frames[i]);
-    }
-    _exit(where == Frame::in_library ? exit_library_crash : exit_other_crash);
+// Whether the library is on the current call stack: then the crash happened inside a call into it (in its own code
+// or in libc or a sanitizer interceptor it called: HDF5 crashes inside memcpy). Our code gives the library no
+// callbacks that could crash. dladdr and backtrace are not formally async-signal-safe, but this process has one
+// thread and ends here whatever happens; the unwinder was loaded before the fork.
+bool library_on_stack(const void* pc) {
+    if (in_library(pc)) return true;
+    void* frames[64];
+    const int n = backtrace(frames, 64);
+    for (int i = 0; i < n; ++i)
+        if (in_library(frames[i])) return true;
+    return false;
 }
+
+extern "C" void on_fatal_signal(int, siginfo_t*, void* context) {
+    _exit(library_on_stack(program_counter(context)) ? exit_library_crash : exit_other_crash);
+}
+
+#ifdef LUMIGRAPH_HAS_SANITIZERS
+// Sanitizer builds: a report (a heap over-read inside HDF5, say) ends the child through this callback. A report
+// with the library on the stack is the library's; any other keeps the sanitizers' exit status (1): ours.
+extern "C" void on_sanitizer_death() {
+    if (library_on_stack(nullptr)) _exit(exit_library_crash);
+}
+#endif
 
 void write_all(int fd, const char* data, std::size_t size) {
     while (size > 0) {
@@ -85,6 +98,9 @@ void write_all(int fd, const char* data, std::size_t size) {
     action.sa_flags = SA_SIGINFO | SA_RESETHAND;
     sigemptyset(&action.sa_mask);
     for (int s : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) sigaction(s, &action, nullptr);
+#ifdef LUMIGRAPH_HAS_SANITIZERS
+    __sanitizer_set_death_callback(on_sanitizer_death);
+#endif
     std::signal(SIGINT, SIG_IGN);  // Ctrl-C is the parent's business; the child ends with the time limit
     std::signal(SIGALRM, SIG_DFL); // the parent's handler (libFuzzer's timeout, say) must not run here
     alarm(time_limit_s);           // SIGALRM's default action ends a hung child

@@ -1,0 +1,128 @@
+// SPDX-License-Identifier: MIT
+// Inputs the fuzzers found (fuzz/regressions/<target>/) and the crash isolation of the container check: every one
+// must end in a lumigraph::Error or a valid result, never a crash.
+#include "lumigraph/core/camera_json.h"
+#include "lumigraph/core/error.h"
+#include "lumigraph/io/container.h"
+#include "lumigraph/io/container_isolation.h"
+#include "lumigraph/io/crash_isolation.h"
+#include "lumigraph/io/image_file.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <thread>
+
+namespace lumigraph {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path regressions = fs::path(LUMIGRAPH_SOURCE_DIR) / "fuzz" / "regressions";
+const fs::path seeds = fs::path(LUMIGRAPH_SOURCE_DIR) / "fuzz" / "corpus";
+
+std::vector<fs::path> files_in(const fs::path& dir) {
+    std::vector<fs::path> files;
+    if (fs::is_directory(dir))
+        for (const auto& e : fs::directory_iterator(dir))
+            if (e.is_regular_file()) files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+// Runs f; returns the Error text, empty if f returned normally. Any other exception fails the test.
+template <typename F> std::string error_of(F&& f) {
+    try {
+        f();
+        return {};
+    } catch (const Error& e) {
+        return e.what();
+    }
+}
+
+TEST(FuzzRegression, ContainersEndInAnErrorOrALightField) {
+    for (const fs::path& p : files_in(regressions / "container_fuzzer")) {
+        SCOPED_TRACE(p.string());
+        const std::string info_error = error_of([&] { read_container_info(p.string()); });
+        const std::string read_error = error_of([&] { read_light_field(p.string()); });
+        EXPECT_EQ(info_error.empty(), read_error.empty()) << info_error << " / " << read_error;
+        // Files named hdf5_crash_* make HDF5 1.10 itself crash or read out of bounds (under ASan, in the fuzzer):
+        // whatever HDF5 does with them here, the reader must end in an Error.
+        if (p.filename().string().rfind("hdf5_crash_", 0) == 0) EXPECT_FALSE(read_error.empty());
+        EXPECT_EQ(read_error.find("lumigraph bug"), std::string::npos) << read_error;
+    }
+}
+
+TEST(FuzzRegression, SeedContainersAreValid) {
+    for (const fs::path& p : files_in(seeds / "container_fuzzer")) {
+        SCOPED_TRACE(p.string());
+        const LightField lf = read_light_field(p.string());
+        EXPECT_GE(lf.slab_count(), 1);
+        EXPECT_EQ(read_container_info(p.string()).slabs.size(), std::size_t(lf.slab_count()));
+    }
+}
+
+TEST(FuzzRegression, ImagesAndCamerasEndInAnErrorOrAValue) {
+    for (const fs::path& p : files_in(regressions / "image_fuzzer")) {
+        SCOPED_TRACE(p.string());
+        error_of([&] { read_image(p.string()); });
+    }
+    for (const fs::path& p : files_in(regressions / "camera_json_fuzzer")) {
+        SCOPED_TRACE(p.string());
+        error_of([&] { read_camera_file(p.string()); });
+        error_of([&] { read_camera_path_file(p.string()); });
+    }
+}
+
+// ---- The isolation itself: each way a child can end
+// ----------------------------------------------------------------
+
+TEST(CrashIsolation, PassedAndFailed) {
+    EXPECT_EQ(detail::run_isolated([] {}, "libhdf5", 10).outcome, detail::IsolatedOutcome::passed);
+    const detail::IsolatedResult r = detail::run_isolated([] { fail("a.h5: field: {}", 42); }, "libhdf5", 10);
+    EXPECT_EQ(r.outcome, detail::IsolatedOutcome::failed);
+    EXPECT_EQ(r.message, "a.h5: field: 42");
+}
+
+TEST(CrashIsolation, CrashInOurCodeIsNotBlamedOnTheLibrary) {
+    const detail::IsolatedResult r = detail::run_isolated([] { std::raise(SIGSEGV); }, "libhdf5", 10);
+    EXPECT_EQ(r.outcome, detail::IsolatedOutcome::crashed) << r.message;
+    EXPECT_EQ(detail::run_isolated([] { std::abort(); }, "libhdf5", 10).outcome, detail::IsolatedOutcome::crashed);
+}
+
+TEST(CrashIsolation, CrashInsideTheNamedLibraryIsRecognised) {
+    // raise() runs inside libc: naming libc as the library must blame the crash on it.
+    const detail::IsolatedResult r = detail::run_isolated([] { std::raise(SIGSEGV); }, "libc.so", 10);
+    EXPECT_EQ(r.outcome, detail::IsolatedOutcome::library_crashed) << r.message;
+}
+
+TEST(CrashIsolation, HungChildIsKilled) {
+    const auto start = std::chrono::steady_clock::now();
+    const detail::IsolatedResult r =
+        detail::run_isolated([] { std::this_thread::sleep_for(std::chrono::seconds(30)); }, "libhdf5", 1);
+    EXPECT_EQ(r.outcome, detail::IsolatedOutcome::hung);
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));
+}
+
+TEST(CrashIsolation, WorksWhileOtherThreadsRun) {
+    std::atomic<bool> stop{false};
+    std::vector<std::thread> busy;
+    for (int i = 0; i < 4; ++i)
+        busy.emplace_back([&] {
+            while (!stop) { // malloc traffic: the child must not inherit a locked allocator
+                std::vector<int> v(1000);
+                v[0] = int(v.size());
+            }
+        });
+    for (int i = 0; i < 20; ++i)
+        EXPECT_TRUE(read_container_info((seeds / "container_fuzzer" / "small_fixed_contiguous.h5").string()).slabs.size() == 1);
+    stop = true;
+    for (std::thread& t : busy) t.join();
+}
+
+} // namespace
+} // namespace lumigraph
