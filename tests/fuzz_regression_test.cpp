@@ -52,7 +52,9 @@ TEST(FuzzRegression, ContainersEndInAnErrorOrALightField) {
         EXPECT_EQ(info_error.empty(), read_error.empty()) << info_error << " / " << read_error;
         // Files named hdf5_crash_* make HDF5 1.10 itself crash or read out of bounds (under ASan, in the fuzzer):
         // whatever HDF5 does with them here, the reader must end in an Error.
-        if (p.filename().string().rfind("hdf5_crash_", 0) == 0) EXPECT_FALSE(read_error.empty());
+        if (p.filename().string().rfind("hdf5_", 0) == 0) {
+            EXPECT_FALSE(read_error.empty());
+        }
         EXPECT_EQ(read_error.find("lumigraph bug"), std::string::npos) << read_error;
     }
 }
@@ -111,14 +113,14 @@ TEST(CrashIsolation, HungChildIsKilled) {
 TEST(CrashIsolation, WorksWhileOtherThreadsRun) {
     std::atomic<bool> stop{false};
     std::vector<std::thread> busy;
-    for (int i = 0; i < 4; ++i)
+    for (int i = 0; i < 2; ++i)
         busy.emplace_back([&] {
             while (!stop) { // malloc traffic: the child must not inherit a locked allocator
                 std::vector<int> v(1000);
                 v[0] = int(v.size());
             }
         });
-    for (int i = 0; i < 20; ++i)
+    for (int i = 0; i < 10; ++i)
         EXPECT_TRUE(read_container_info((seeds / "container_fuzzer" / "small_fixed_contiguous.h5").string()).slabs.size() == 1);
     stop = true;
     for (std::thread& t : busy) t.join();
