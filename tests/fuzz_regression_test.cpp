@@ -80,6 +80,19 @@ TEST(FuzzRegression, ImagesAndCamerasEndInAnErrorOrAValue) {
     }
 }
 
+// A few hundred bytes that claim 30000x30000 pixels used to cost 3.5 GB and 20 s before failing.
+TEST(FuzzRegression, SizeBombsFailBeforeAllocating) {
+    const fs::path dir = regressions / "image_fuzzer";
+    const std::string png = error_of([&] { read_image((dir / "png_size_bomb_30000x30000.png").string()); });
+    EXPECT_NE(png.find("cannot hold 30000x30000 pixels"), std::string::npos) << png;
+    for (const char* name : {"jpeg_size_bomb_30000x30000.jpg", "jpeg_progressive_size_bomb_30000x30000.jpg"}) {
+        const auto start = std::chrono::steady_clock::now();
+        const std::string jpeg = error_of([&] { read_image((dir / name).string()); });
+        EXPECT_NE(jpeg.find("truncated or corrupt JPEG"), std::string::npos) << jpeg;
+        EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5)) << name; // was 20 s
+    }
+}
+
 // ---- The isolation itself: each way a child can end
 // ----------------------------------------------------------------
 

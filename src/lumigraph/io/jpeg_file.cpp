@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -42,7 +43,9 @@ enum class DecodeStatus { ok, error, too_large };
 // Everything between setjmp and a possible longjmp lives in this function and in libjpeg: only trivially destructible
 // locals here. Output is 4 bytes per pixel: RGBA, or CMYK for CMYK/YCCK files.
 struct DecodeTarget {
-    std::vector<unsigned char>* pixels;
+    // Left uninitialised: pages are only touched as rows decode, so a tiny file that claims a huge size and ends
+    // early costs what it decoded, not gigabytes of zeroes (found by fuzz/image_fuzzer).
+    std::unique_ptr<unsigned char[]>* pixels;
     int width = 0, height = 0;
     bool cmyk = false, adobe_cmyk = false;
 };
@@ -77,7 +80,7 @@ DecodeStatus decode(const unsigned char* bytes, std::size_t size, DecodeTarget& 
     target.cmyk = cmyk;
     target.adobe_cmyk = cmyk && cinfo.saw_Adobe_marker;
     try {
-        target.pixels->resize(std::size_t(target.width) * target.height * 4);
+        target.pixels->reset(new unsigned char[std::size_t(target.width) * target.height * 4]);
     } catch (...) {
         jpeg_destroy_decompress(&cinfo);
         throw;
@@ -85,7 +88,7 @@ DecodeStatus decode(const unsigned char* bytes, std::size_t size, DecodeTarget& 
     jpeg_start_decompress(&cinfo);
     // File rows are top-down; store the top row last so row 0 is the bottom of the picture.
     while (cinfo.output_scanline < cinfo.output_height) {
-        JSAMPROW row = target.pixels->data() +
+        JSAMPROW row = target.pixels->get() +
                        std::size_t(target.height - 1 - int(cinfo.output_scanline)) * std::size_t(target.width) * 4;
         jpeg_read_scanlines(&cinfo, &row, 1);
     }
@@ -105,7 +108,7 @@ Image read_jpeg(const std::string& path) {
     const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
     if (!has_jpeg_signature(data, bytes.size())) fail("{}: not a JPEG file (bad signature)", path);
 
-    std::vector<unsigned char> pixels;
+    std::unique_ptr<unsigned char[]> pixels;
     DecodeTarget target{&pixels};
     char message[JMSG_LENGTH_MAX] = {};
     switch (decode(data, bytes.size(), target, message)) {
@@ -118,7 +121,7 @@ Image read_jpeg(const std::string& path) {
     Image image(target.width, target.height);
     const std::size_t n = std::size_t(target.width) * target.height;
     for (std::size_t p = 0; p < n; ++p) {
-        const unsigned char* s = pixels.data() + 4 * p;
+        const unsigned char* s = pixels.get() + 4 * p;
         Rgba8& d = image.data()[p];
         if (!target.cmyk) {
             d = {s[0], s[1], s[2], 255};

@@ -9,9 +9,11 @@
 #include <png.h>
 
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <sys/stat.h>
 
 namespace lumigraph {
 namespace {
@@ -66,6 +68,16 @@ Image read_png(const std::string& path) {
     const png_uint_32 w = png.image.width, h = png.image.height;
     if (w < 1 || h < 1 || w > png_uint_32(max_image_side) || h > png_uint_32(max_image_side))
         fail("{}: PNG size {}x{} is outside 1..{} per side", path, w, h, max_image_side);
+    // Deflate expands at most about 1032:1 and a PNG row needs at least 1 bit per pixel plus its filter byte: a file too
+    // small to hold the rows it claims is corrupt. Checked before allocating w*h*4 bytes (a 545-byte file claiming
+    // 30000x30000 pixels used to cost 3.5 GB and 20 s; found by fuzz/image_fuzzer).
+    struct stat st {};
+    if (::fstat(::fileno(file.get()), &st) == 0) { // not fseek: libpng goes on reading from where it is
+        const auto file_bytes = std::uint64_t(st.st_size);
+        const std::uint64_t min_raw_bytes = std::uint64_t(h) * (1 + (std::uint64_t(w) + 7) / 8);
+        if (min_raw_bytes > file_bytes * 1100)
+            fail("{}: truncated or corrupt PNG: {} bytes cannot hold {}x{} pixels", path, file_bytes, w, h);
+    }
     png.image.format = PNG_FORMAT_RGBA;
     Image image{static_cast<int>(w), static_cast<int>(h)};
     if (!png_image_finish_read(&png.image, nullptr, image.data(), bottom_up_stride(int(w)), nullptr))
