@@ -6,11 +6,11 @@
 #include "lumigraph/core/camera.h"
 #include "lumigraph/core/error.h"
 
+#include <algorithm>
 #include <csetjmp>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -43,9 +43,7 @@ enum class DecodeStatus { ok, error, too_large };
 // Everything between setjmp and a possible longjmp lives in this function and in libjpeg: only trivially destructible
 // locals here. Output is 4 bytes per pixel: RGBA, or CMYK for CMYK/YCCK files.
 struct DecodeTarget {
-    // Left uninitialised: pages are only touched as rows decode, so a tiny file that claims a huge size and ends
-    // early costs what it decoded, not gigabytes of zeroes (found by fuzz/image_fuzzer).
-    std::unique_ptr<unsigned char[]>* pixels;
+    std::vector<unsigned char>* pixels;
     int width = 0, height = 0;
     bool cmyk = false, adobe_cmyk = false;
 };
@@ -79,17 +77,21 @@ DecodeStatus decode(const unsigned char* bytes, std::size_t size, DecodeTarget& 
     target.height = int(cinfo.output_height);
     target.cmyk = cmyk;
     target.adobe_cmyk = cmyk && cinfo.saw_Adobe_marker;
-    try {
-        target.pixels->reset(new unsigned char[std::size_t(target.width) * target.height * 4]);
-    } catch (...) {
-        jpeg_destroy_decompress(&cinfo);
-        throw;
-    }
     jpeg_start_decompress(&cinfo);
-    // File rows are top-down; store the top row last so row 0 is the bottom of the picture.
+    // Rows in file order (top first). The buffer grows with the rows decoded, so a tiny file that claims a huge size
+    // and ends early costs what it decoded, not gigabytes (found by fuzz/image_fuzzer).
+    const std::size_t row_bytes = std::size_t(target.width) * 4, total_bytes = row_bytes * std::size_t(target.height);
     while (cinfo.output_scanline < cinfo.output_height) {
-        JSAMPROW row = target.pixels->get() +
-                       std::size_t(target.height - 1 - int(cinfo.output_scanline)) * std::size_t(target.width) * 4;
+        try {
+            const std::size_t needed = (std::size_t(cinfo.output_scanline) + 1) * row_bytes;
+            if (needed > target.pixels->capacity()) // doubling, but never past the whole image
+                target.pixels->reserve(std::min(total_bytes, std::max(needed, 2 * target.pixels->capacity())));
+            target.pixels->resize(needed);
+        } catch (...) {
+            jpeg_destroy_decompress(&cinfo);
+            throw;
+        }
+        JSAMPROW row = target.pixels->data() + std::size_t(cinfo.output_scanline) * row_bytes;
         jpeg_read_scanlines(&cinfo, &row, 1);
     }
     jpeg_finish_decompress(&cinfo);
@@ -108,7 +110,7 @@ Image read_jpeg(const std::string& path) {
     const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
     if (!has_jpeg_signature(data, bytes.size())) fail("{}: not a JPEG file (bad signature)", path);
 
-    std::unique_ptr<unsigned char[]> pixels;
+    std::vector<unsigned char> pixels;
     DecodeTarget target{&pixels};
     char message[JMSG_LENGTH_MAX] = {};
     switch (decode(data, bytes.size(), target, message)) {
@@ -120,9 +122,10 @@ Image read_jpeg(const std::string& path) {
 
     Image image(target.width, target.height);
     const std::size_t n = std::size_t(target.width) * target.height;
+    const auto w = std::size_t(target.width), h = std::size_t(target.height);
     for (std::size_t p = 0; p < n; ++p) {
-        const unsigned char* s = pixels.get() + 4 * p;
-        Rgba8& d = image.data()[p];
+        const unsigned char* s = pixels.data() + 4 * p;
+        Rgba8& d = image.data()[(h - 1 - p / w) * w + p % w]; // the top row last: row 0 is the bottom
         if (!target.cmyk) {
             d = {s[0], s[1], s[2], 255};
             continue;
