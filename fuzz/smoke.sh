@@ -18,7 +18,7 @@ for entry in "${targets[@]}"; do
   mkdir -p "$work/$name" && cp "$here/corpus/$name"/* "$work/$name/"
   [ -d "$here/regressions/$name" ] && cp "$here/regressions/$name"/* "$work/$name/" 2>/dev/null || true
   start=$(date +%s)
-  if "$bin/$name" -runs="$n" -seed=1 -max_len=70000 -max_total_time=60 -timeout=20 -rss_limit_mb=4096 \
+  if "$bin/$name" -runs="$n" -seed=1 -max_len=70000 -max_total_time=60 -timeout=20 -rss_limit_mb=2048 \
       -artifact_prefix="$work/" -print_final_stats=1 "$work/$name" >"$work/$name.log" 2>&1; then
     stats=$(grep -E '^stat::(number_of_executed_units|peak_rss_mb)' "$work/$name.log" | tr '\n' ' ')
     cov=$(grep -oE 'cov: [0-9]+ ft: [0-9]+' "$work/$name.log" | tail -1)
