@@ -115,6 +115,18 @@ TEST(CrashIsolation, CrashInsideTheNamedLibraryIsRecognised) {
     EXPECT_EQ(r.outcome, detail::IsolatedOutcome::library_crashed) << r.message;
 }
 
+int recurse(int depth) {
+    volatile char frame[1024];
+    frame[0] = char(depth);
+    return depth > 1 << 30 ? frame[0] : recurse(depth + 1) + frame[0];
+}
+
+TEST(CrashIsolation, StackOverflowIsClassifiedToo) {
+    const detail::IsolatedResult r = detail::run_isolated([] { recurse(0); }, "libhdf5", 10);
+    EXPECT_EQ(r.outcome, detail::IsolatedOutcome::crashed) << r.message;
+    EXPECT_NE(r.message.find("fatal signal outside libhdf5"), std::string::npos) << r.message;
+}
+
 TEST(CrashIsolation, HungChildIsKilled) {
     const auto start = std::chrono::steady_clock::now();
     const detail::IsolatedResult r =

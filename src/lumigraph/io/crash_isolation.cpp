@@ -93,15 +93,21 @@ void write_all(int fd, const char* data, std::size_t size) {
 
 [[noreturn]] void run_child(int out, const std::function<void()>& check, const char* library, unsigned time_limit_s) {
     g_library = library;
+    // The handler runs on its own stack, so a stack overflow (runaway recursion in the library) is classified too.
+    static char signal_stack[64 * 1024];
+    stack_t alternate{};
+    alternate.ss_sp = signal_stack;
+    alternate.ss_size = sizeof signal_stack;
+    sigaltstack(&alternate, nullptr);
     struct sigaction action {};
     action.sa_sigaction = on_fatal_signal;
-    action.sa_flags = SA_SIGINFO | SA_RESETHAND;
+    action.sa_flags = SA_SIGINFO | SA_RESETHAND | SA_ONSTACK;
     sigemptyset(&action.sa_mask);
     for (int s : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) sigaction(s, &action, nullptr);
 #ifdef LUMIGRAPH_HAS_SANITIZERS
     __sanitizer_set_death_callback(on_sanitizer_death);
 #endif
-    std::signal(SIGINT, SIG_IGN);  // Ctrl-C is the parent's business; the child ends with the time limit
+    std::signal(SIGINT, SIG_IGN);  // Ctrl-C is the parent's business; the child finishes its few ms of work
     std::signal(SIGALRM, SIG_DFL); // the parent's handler (libFuzzer's timeout, say) must not run here
     alarm(time_limit_s);           // SIGALRM's default action ends a hung child
     int code = exit_passed;
