@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// libFuzzer target: camera JSON (both forms) and camera-path JSON, from the file readers down to camera_from_json.
+// libFuzzer target: camera JSON (both forms) and camera-path JSON, from the file readers down to
+// camera_from_json.
 #include "fuzz_file.h"
 
 #include "lumigraph/core/camera_json.h"

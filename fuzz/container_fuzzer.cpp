@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// libFuzzer target: the container reader (every attribute, the slabs group, each samples dataset, the mapping).
+// libFuzzer target: the container reader (every attribute, the slabs group, each samples dataset, the
+// mapping).
 #include "fuzz_file.h"
 
 #include "lumigraph/core/error.h"
@@ -14,11 +15,13 @@ using namespace lumigraph;
 
 namespace {
 
-// Larger light fields are only validated, not loaded: a small compressed file may describe gigabytes of samples.
+// Larger light fields are only validated, not loaded: a small compressed file may describe gigabytes of
+// samples.
 constexpr std::uint64_t max_loaded_bytes = 64u << 20;
 volatile unsigned g_sink; // keeps the touched samples alive
 
-// LUMIGRAPH_FUZZ_IN_PROCESS=1 skips the child: faster, and HDF5's own crashes then stop the fuzzer (for triage).
+// LUMIGRAPH_FUZZ_IN_PROCESS=1 skips the child: faster, and HDF5's own crashes then stop the fuzzer (for
+// triage).
 bool in_process_only() {
     static const bool v = [] {
         const char* e = std::getenv("LUMIGRAPH_FUZZ_IN_PROCESS");
@@ -46,11 +49,11 @@ std::string read_in_process(const std::string& path) {
     }
 }
 
-// Open HDF5 identifiers of the kinds we create: each input must close all it opened (LeakSanitizer cannot see this:
-// HDF5 frees everything at exit, and its frames stop the fast unwinder).
+// Open HDF5 identifiers of the kinds we create: each input must close all it opened (LeakSanitizer cannot see
+// this: HDF5 frees everything at exit, and its frames stop the fast unwinder).
 std::array<long long, 7> open_identifiers() {
     std::array<long long, 7> counts{};
-    const H5I_type_t types[7] = {H5I_FILE,    H5I_GROUP, H5I_DATATYPE,    H5I_DATASPACE,
+    const H5I_type_t types[7] = {H5I_FILE,    H5I_GROUP, H5I_DATATYPE,   H5I_DATASPACE,
                                  H5I_DATASET, H5I_ATTR,  H5I_GENPROP_LST};
     for (std::size_t i = 0; i < counts.size(); ++i) {
         hsize_t n = 0;
@@ -63,8 +66,9 @@ std::array<long long, 7> open_identifiers() {
 void check_identifiers_closed() {
     static const std::array<long long, 7> baseline = open_identifiers();
     if (open_identifiers() != baseline) {
-        std::fprintf(stderr, "container_fuzzer: HDF5 identifiers left open (file, group, type, space, dataset, "
-                             "attribute, property list):");
+        std::fprintf(stderr,
+                     "container_fuzzer: HDF5 identifiers left open (file, group, type, space, dataset, "
+                     "attribute, property list):");
         for (long long n : open_identifiers()) std::fprintf(stderr, " %lld", n);
         std::fprintf(stderr, "\n");
         std::abort();
@@ -72,7 +76,8 @@ void check_identifiers_closed() {
 }
 
 [[noreturn]] void mismatch(const char* what, const std::string& child, const std::string& here) {
-    std::fprintf(stderr, "container_fuzzer: %s\n  child: %s\n  here:  %s\n", what, child.c_str(), here.c_str());
+    std::fprintf(stderr, "container_fuzzer: %s\n  child: %s\n  here:  %s\n", what, child.c_str(),
+                 here.c_str());
     std::abort();
 }
 
@@ -93,8 +98,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         return 0; // HDF5's own crash or hang, which read_light_field reports as an Error: known, not ours
     // A crash of our own code in the child shows up here again, in process, with the sanitizers' full report.
     const std::string here = read_in_process(path);
-    if (child.outcome == IsolatedOutcome::crashed) mismatch("the child crashed, this process did not", child.message, here);
-    // The child runs the same checks: it must agree (read_container_info's checks fail exactly where the child's do).
+    if (child.outcome == IsolatedOutcome::crashed)
+        mismatch("the child crashed, this process did not", child.message, here);
+    // The child runs the same checks: it must agree (read_container_info's checks fail exactly where the
+    // child's do).
     if (child.outcome == IsolatedOutcome::failed && here != child.message)
         mismatch("the child and this process disagree", child.message, here);
     check_identifiers_closed();

@@ -42,16 +42,18 @@ const std::string& write_scratch_file(const std::uint8_t* data, std::size_t size
 
 } // namespace lumigraph::fuzz
 
-// Sanitizer settings for every fuzzer: HDF5 (not instrumented) gets NULL for absurd sizes, as glibc's malloc gives it
-// outside the fuzzer; a small quarantine keeps the resident set small, which keeps fork() (the container check) cheap.
+// Sanitizer settings for every fuzzer: HDF5 (not instrumented) gets NULL for absurd sizes, as glibc's malloc
+// gives it outside the fuzzer; a small quarantine keeps the resident set small, which keeps fork() (the
+// container check) cheap.
 extern "C" const char* __asan_default_options() {
     return "allocator_may_return_null=1:quarantine_size_mb=16";
 }
 
-// HDF5 1.10 leaks a few bytes when H5Fopen fails on a damaged object header (malloc from H5FL_blk_malloc under
-// H5C_protect, H5F_open): its bug, not ours, and in read_light_field it happens in the checking child, which ends with
-// _exit. HDF5 has no frame pointers, so the fast unwinder sees only the innermost libhdf5 frame: the suppression has
-// to name the library. Identifiers we forget to close are caught by container_fuzzer's identifier count instead.
+// HDF5 1.10 leaks a few bytes when H5Fopen fails on a damaged object header (malloc from H5FL_blk_malloc
+// under H5C_protect, H5F_open): its bug, not ours, and in read_light_field it happens in the checking child,
+// which ends with _exit. HDF5 has no frame pointers, so the fast unwinder sees only the innermost libhdf5
+// frame: the suppression has to name the library. Identifiers we forget to close are caught by
+// container_fuzzer's identifier count instead.
 extern "C" const char* __lsan_default_suppressions() {
     return "leak:libhdf5_serial.so\n";
 }

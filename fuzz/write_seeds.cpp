@@ -35,7 +35,8 @@ Image gradient(int w, int h) {
     Image image(w, h);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x)
-            image.data()[std::size_t(y) * w + x] = {std::uint8_t(x * 40), std::uint8_t(y * 40), 128, std::uint8_t(200)};
+            image.data()[std::size_t(y) * w + x] = {std::uint8_t(x * 40), std::uint8_t(y * 40), 128,
+                                                    std::uint8_t(200)};
     return image;
 }
 
@@ -57,7 +58,8 @@ void write_jpeg(const std::string& path, int w, int h, bool progressive, bool gr
     jpeg_start_compress(&c, TRUE);
     std::vector<unsigned char> row(std::size_t(w) * 3);
     while (c.next_scanline < c.image_height) {
-        for (int x = 0; x < w * c.input_components; ++x) row[std::size_t(x)] = std::uint8_t(x * 13 + c.next_scanline * 29);
+        for (int x = 0; x < w * c.input_components; ++x)
+            row[std::size_t(x)] = std::uint8_t(x * 13 + c.next_scanline * 29);
         JSAMPROW p = row.data();
         jpeg_write_scanlines(&c, &p, 1);
     }
@@ -68,14 +70,15 @@ void write_jpeg(const std::string& path, int w, int h, bool progressive, bool gr
 
 enum class Samples { contiguous, chunked_deflate, compact };
 
-// A container written with HDF5's defaults (no 64 KiB metadata block, so a few KiB), the way other tools write one:
-// a variable-length 'format' (as h5py writes str) or a fixed one, and samples in the given layout.
+// A container written with HDF5's defaults (no 64 KiB metadata block, so a few KiB), the way other tools
+// write one: a variable-length 'format' (as h5py writes str) or a fixed one, and samples in the given layout.
 void write_small_container(const std::string& path, bool variable_format, Samples layout) {
     const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
     if (file < 0) fail("{}: cannot create", path);
-    const auto attribute = [](hid_t object, const char* name, hid_t type, hid_t memory, std::vector<hsize_t> dims,
-                              const void* data) {
-        const hid_t space = dims.empty() ? H5Screate(H5S_SCALAR) : H5Screate_simple(int(dims.size()), dims.data(), nullptr);
+    const auto attribute = [](hid_t object, const char* name, hid_t type, hid_t memory,
+                              std::vector<hsize_t> dims, const void* data) {
+        const hid_t space =
+            dims.empty() ? H5Screate(H5S_SCALAR) : H5Screate_simple(int(dims.size()), dims.data(), nullptr);
         const hid_t a = H5Acreate2(object, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
         H5Awrite(a, memory, data);
         H5Aclose(a);
@@ -94,11 +97,14 @@ void write_small_container(const std::string& path, bool variable_format, Sample
     const std::int64_t version = 1, count = 1;
     attribute(file, "schema_version", H5T_STD_I64LE, H5T_NATIVE_INT64, {}, &version);
     attribute(file, "slab_count", H5T_STD_I32LE, H5T_NATIVE_INT64, {1}, &count);
-    const hid_t group = H5Gcreate2(file, "/slabs/0", [] {
-        const hid_t l = H5Pcreate(H5P_LINK_CREATE);
-        H5Pset_create_intermediate_group(l, 1);
-        return l;
-    }(), H5P_DEFAULT, H5P_DEFAULT);
+    const hid_t group = H5Gcreate2(
+        file, "/slabs/0",
+        [] {
+            const hid_t l = H5Pcreate(H5P_LINK_CREATE);
+            H5Pset_create_intermediate_group(l, 1);
+            return l;
+        }(),
+        H5P_DEFAULT, H5P_DEFAULT);
     const double st[4] = {-1, 1, -1, 1}, uv[4] = {-0.5, 0.5, -0.5, 0.5}, st_z = 1;
     const double m[12] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0};
     attribute(group, "st_extent", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {4}, st);
@@ -131,7 +137,8 @@ void write_small_container(const std::string& path, bool variable_format, Sample
 int main(int argc, char** argv) {
     const fs::path root = argc > 1 ? argv[1] : "fuzz/corpus";
     try {
-        for (const char* d : {"container_fuzzer", "camera_json_fuzzer", "image_fuzzer"}) fs::create_directories(root / d);
+        for (const char* d : {"container_fuzzer", "camera_json_fuzzer", "image_fuzzer"})
+            fs::create_directories(root / d);
         // Containers: one 2x2x2x2 slab, and two slabs of different shapes around a rotation.
         write_light_field((root / "container_fuzzer/one_slab_2x2x2x2.h5").string(),
                           tiny_light_field({benchmark_slab_geometry(2, 2, 2, 2)}));
@@ -140,10 +147,14 @@ int main(int argc, char** argv) {
         turned.world_from_slab = RigidTransform::from_axes({c, 0, -s}, {0, 1, 0}, {s, 0, c}, {1, 2, 3});
         write_light_field((root / "container_fuzzer/two_slabs.h5").string(),
                           tiny_light_field({benchmark_slab_geometry(2, 2, 2, 2), turned}));
-        write_small_container((root / "container_fuzzer/small_fixed_contiguous.h5").string(), false, Samples::contiguous);
-        write_small_container((root / "container_fuzzer/small_vlen_deflate.h5").string(), true, Samples::chunked_deflate);
-        write_small_container((root / "container_fuzzer/small_fixed_compact.h5").string(), false, Samples::compact);
-        for (const char* name : {"small_fixed_contiguous.h5", "small_vlen_deflate.h5", "small_fixed_compact.h5"})
+        write_small_container((root / "container_fuzzer/small_fixed_contiguous.h5").string(), false,
+                              Samples::contiguous);
+        write_small_container((root / "container_fuzzer/small_vlen_deflate.h5").string(), true,
+                              Samples::chunked_deflate);
+        write_small_container((root / "container_fuzzer/small_fixed_compact.h5").string(), false,
+                              Samples::compact);
+        for (const char* name :
+             {"small_fixed_contiguous.h5", "small_vlen_deflate.h5", "small_fixed_compact.h5"})
             read_light_field((root / "container_fuzzer" / name).string()); // each one a valid light field
         // Images: PNG and JPEG (baseline, progressive, grey).
         write_png((root / "image_fuzzer/rgba_3x2.png").string(), gradient(3, 2));

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Inputs the fuzzers found (fuzz/regressions/<target>/) and the crash isolation of the container check: every one
-// must end in a lumigraph::Error or a valid result, never a crash.
+// Inputs the fuzzers found (fuzz/regressions/<target>/) and the crash isolation of the container check: every
+// one must end in a lumigraph::Error or a valid result, never a crash.
 #include "lumigraph/core/camera_json.h"
 #include "lumigraph/core/error.h"
 #include "lumigraph/io/container.h"
@@ -50,8 +50,8 @@ TEST(FuzzRegression, ContainersEndInAnErrorOrALightField) {
         const std::string info_error = error_of([&] { read_container_info(p.string()); });
         const std::string read_error = error_of([&] { read_light_field(p.string()); });
         EXPECT_EQ(info_error.empty(), read_error.empty()) << info_error << " / " << read_error;
-        // Files named hdf5_crash_* make HDF5 1.10 itself crash or read out of bounds (under ASan, in the fuzzer):
-        // whatever HDF5 does with them here, the reader must end in an Error.
+        // Files named hdf5_crash_* make HDF5 1.10 itself crash or read out of bounds (under ASan, in the
+        // fuzzer): whatever HDF5 does with them here, the reader must end in an Error.
         if (p.filename().string().rfind("hdf5_", 0) == 0) {
             EXPECT_FALSE(read_error.empty());
         }
@@ -85,7 +85,8 @@ TEST(FuzzRegression, SizeBombsFailBeforeAllocating) {
     const fs::path dir = regressions / "image_fuzzer";
     const std::string png = error_of([&] { read_image((dir / "png_size_bomb_30000x30000.png").string()); });
     EXPECT_NE(png.find("cannot hold 30000x30000 pixels"), std::string::npos) << png;
-    for (const char* name : {"jpeg_size_bomb_30000x30000.jpg", "jpeg_progressive_size_bomb_30000x30000.jpg"}) {
+    for (const char* name :
+         {"jpeg_size_bomb_30000x30000.jpg", "jpeg_progressive_size_bomb_30000x30000.jpg"}) {
         const auto start = std::chrono::steady_clock::now();
         const std::string jpeg = error_of([&] { read_image((dir / name).string()); });
         EXPECT_NE(jpeg.find("truncated or corrupt JPEG"), std::string::npos) << jpeg;
@@ -106,7 +107,8 @@ TEST(CrashIsolation, PassedAndFailed) {
 TEST(CrashIsolation, CrashInOurCodeIsNotBlamedOnTheLibrary) {
     const detail::IsolatedResult r = detail::run_isolated([] { std::raise(SIGSEGV); }, "libhdf5", 10);
     EXPECT_EQ(r.outcome, detail::IsolatedOutcome::crashed) << r.message;
-    EXPECT_EQ(detail::run_isolated([] { std::abort(); }, "libhdf5", 10).outcome, detail::IsolatedOutcome::crashed);
+    EXPECT_EQ(detail::run_isolated([] { std::abort(); }, "libhdf5", 10).outcome,
+              detail::IsolatedOutcome::crashed);
 }
 
 TEST(CrashIsolation, CrashInsideTheNamedLibraryIsRecognised) {
@@ -146,7 +148,8 @@ TEST(CrashIsolation, WorksWhileOtherThreadsRun) {
             }
         });
     for (int i = 0; i < 10; ++i)
-        EXPECT_TRUE(read_container_info((seeds / "container_fuzzer" / "small_fixed_contiguous.h5").string()).slabs.size() == 1);
+        EXPECT_TRUE(read_container_info((seeds / "container_fuzzer" / "small_fixed_contiguous.h5").string())
+                        .slabs.size() == 1);
     stop = true;
     for (std::thread& t : busy) t.join();
 }

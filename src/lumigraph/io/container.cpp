@@ -492,21 +492,25 @@ void write_light_field(const std::string& path, const LightField& light_field) {
 
 namespace {
 
-// Throws unless the child's metadata check passed: HDF5 1.10 crashes on some damaged files, and a crash there must
-// end as an Error here.
+// Throws unless the child's metadata check passed: HDF5 1.10 crashes on some damaged files, and a crash there
+// must end as an Error here.
 void check_in_child_or_throw(const std::string& path) {
     check_file(path); // a missing or non-HDF5 file needs no child
     const detail::IsolatedResult r = detail::check_container_in_child(path);
     switch (r.outcome) {
-    case detail::IsolatedOutcome::passed: return;
-    case detail::IsolatedOutcome::failed: throw Error(r.message);
+    case detail::IsolatedOutcome::passed:
+        return;
+    case detail::IsolatedOutcome::failed:
+        throw Error(r.message);
     case detail::IsolatedOutcome::library_crashed:
         fail("{}: corrupt HDF5 metadata (the HDF5 library crashed reading it)", path);
     case detail::IsolatedOutcome::hung:
         fail("{}: corrupt HDF5 metadata (the HDF5 library hung reading it: {})", path, r.message);
-    case detail::IsolatedOutcome::crashed: break;
+    case detail::IsolatedOutcome::crashed:
+        break;
     }
-    fail("{}: cannot validate the file: the checking process crashed ({}); this is a lumigraph bug, please report it",
+    fail("{}: cannot validate the file: the checking process crashed ({}); this is a lumigraph bug, please "
+         "report it",
          path, r.message);
 }
 

@@ -56,10 +56,10 @@ bool in_library(const void* pc) {
     return pc && dladdr(pc, &info) != 0 && info.dli_fname && std::strstr(info.dli_fname, g_library);
 }
 
-// Whether the library is on the current call stack: then the crash happened inside a call into it (in its own code
-// or in libc or a sanitizer interceptor it called: HDF5 crashes inside memcpy). Our code gives the library no
-// callbacks that could crash. dladdr and backtrace are not formally async-signal-safe, but this process has one
-// thread and ends here whatever happens; the unwinder was loaded before the fork.
+// Whether the library is on the current call stack: then the crash happened inside a call into it (in its own
+// code or in libc or a sanitizer interceptor it called: HDF5 crashes inside memcpy). Our code gives the
+// library no callbacks that could crash. dladdr and backtrace are not formally async-signal-safe, but this
+// process has one thread and ends here whatever happens; the unwinder was loaded before the fork.
 bool library_on_stack(const void* pc) {
     if (in_library(pc)) return true;
     void* frames[64];
@@ -74,8 +74,9 @@ extern "C" void on_fatal_signal(int, siginfo_t*, void* context) {
 }
 
 #ifdef LUMIGRAPH_HAS_SANITIZERS
-// Sanitizer builds: a report (a heap over-read inside HDF5, say) ends the child through this callback. A report
-// with the library on the stack is the library's; any other keeps the sanitizers' exit status (1): ours.
+// Sanitizer builds: a report (a heap over-read inside HDF5, say) ends the child through this callback. A
+// report with the library on the stack is the library's; any other keeps the sanitizers' exit status (1):
+// ours.
 extern "C" void on_sanitizer_death() {
     if (library_on_stack(nullptr)) _exit(exit_library_crash);
 }
@@ -91,9 +92,11 @@ void write_all(int fd, const char* data, std::size_t size) {
     }
 }
 
-[[noreturn]] void run_child(int out, const std::function<void()>& check, const char* library, unsigned time_limit_s) {
+[[noreturn]] void run_child(int out, const std::function<void()>& check, const char* library,
+                            unsigned time_limit_s) {
     g_library = library;
-    // The handler runs on its own stack, so a stack overflow (runaway recursion in the library) is classified too.
+    // The handler runs on its own stack, so a stack overflow (runaway recursion in the library) is classified
+    // too.
     static char signal_stack[64 * 1024];
     stack_t alternate{};
     alternate.ss_sp = signal_stack;
@@ -150,7 +153,8 @@ IsolatedResult run_isolated(const std::function<void()>& check, const char* libr
     }();
     (void)unwinder_loaded;
     int fds[2];
-    if (::pipe2(fds, O_CLOEXEC) != 0) fail("cannot make a pipe for a child process: {}", std::strerror(errno));
+    if (::pipe2(fds, O_CLOEXEC) != 0)
+        fail("cannot make a pipe for a child process: {}", std::strerror(errno));
     const pid_t pid = ::fork();
     if (pid < 0) {
         const int e = errno;
@@ -195,9 +199,10 @@ IsolatedResult run_isolated(const std::function<void()>& check, const char* libr
         r.message = fmt::format("killed by signal {} ({})", WTERMSIG(status), strsignal(WTERMSIG(status)));
     } else if (WIFEXITED(status)) {
         const int code = WEXITSTATUS(status);
-        r.message = code == exit_other_crash         ? std::string("fatal signal outside ") + library
-                    : code == exit_unknown_exception ? "unexpected exception: " + r.message
-                                                     : fmt::format("exit status {} (a sanitizer report?)", code);
+        r.message = code == exit_other_crash ? std::string("fatal signal outside ") + library
+                    : code == exit_unknown_exception
+                        ? "unexpected exception: " + r.message
+                        : fmt::format("exit status {} (a sanitizer report?)", code);
     }
     return r;
 }

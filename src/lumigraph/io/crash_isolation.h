@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Runs a check in a forked child process, so that a crash inside a third-party library cannot take the caller down.
+// Runs a check in a forked child process, so that a crash inside a third-party library cannot take the caller
+// down.
 #pragma once
 
 #include <functional>
@@ -12,8 +13,8 @@ enum class IsolatedOutcome {
     passed,          ///< the check returned normally
     failed,          ///< the check threw lumigraph::Error; `message` holds its text
     library_crashed, ///< a fatal signal with the program counter inside the named library
-    crashed,         ///< any other abnormal end: a signal elsewhere, a sanitizer report, an unexpected exit status
-    hung,            ///< still running after the time limit; killed
+    crashed, ///< any other abnormal end: a signal elsewhere, a sanitizer report, an unexpected exit status
+    hung,    ///< still running after the time limit; killed
 };
 
 struct IsolatedResult {
@@ -21,11 +22,12 @@ struct IsolatedResult {
     std::string message; ///< the Error text for `failed`; what happened otherwise (signal, exit status)
 };
 
-/// Runs `check` in a child made with fork() and waits for it. The child never returns: it ends with _exit (no atexit
-/// handlers, no destructors, no stdio flush), after reporting through a pipe. `library` is a substring of the shared
-/// object's file name (e.g. "libhdf5") used to tell crashes inside that library from crashes in our code.
-/// The caller must make sure no other thread holds a lock that `check` needs (the child has only the calling
-/// thread); see docs/container.md for the HDF5 reasoning. Throws lumigraph::Error only if fork or pipe fail.
+/// Runs `check` in a child made with fork() and waits for it. The child never returns: it ends with _exit (no
+/// atexit handlers, no destructors, no stdio flush), after reporting through a pipe. `library` is a substring
+/// of the shared object's file name (e.g. "libhdf5") used to tell crashes inside that library from crashes in
+/// our code. The caller must make sure no other thread holds a lock that `check` needs (the child has only
+/// the calling thread); see docs/container.md for the HDF5 reasoning. Throws lumigraph::Error only if fork or
+/// pipe fail.
 IsolatedResult run_isolated(const std::function<void()>& check, const char* library, unsigned time_limit_s);
 
 } // namespace lumigraph::detail
