@@ -11,6 +11,8 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <csignal>
+#include <cstdlib>
 #include <sstream>
 #include <unistd.h>
 
@@ -20,6 +22,20 @@ namespace {
 std::string temporary_path_beside(const std::string& path) {
     std::random_device rd;
     return fmt::format("{}.tmp.{}.{:08x}", path, ::getpid(), rd());
+}
+
+/// Removes temporary files beside `target` left by writers that died (killed mid-write): their pid is gone.
+void remove_stale_temporaries(const std::filesystem::path& target) {
+    namespace fs = std::filesystem;
+    const std::string prefix = target.filename().string() + ".tmp.";
+    std::error_code ec;
+    const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
+    for (fs::directory_iterator it(parent, ec), end; !ec && it != end; it.increment(ec)) {
+        const std::string name = it->path().filename().string();
+        if (name.rfind(prefix, 0) != 0) continue;
+        const long pid = std::strtol(name.c_str() + prefix.size(), nullptr, 10);
+        if (pid > 0 && ::kill(pid_t(pid), 0) != 0 && errno == ESRCH) fs::remove(it->path(), ec);
+    }
 }
 
 void fsync_path(const std::string& path, bool directory) {
@@ -48,6 +64,7 @@ void write_file_atomically(const std::string& path, const std::function<void(con
         throw;
     }
     fsync_path(parent.string(), true);
+    remove_stale_temporaries(target);
 }
 
 void write_text_atomically(const std::string& path, std::string_view bytes) {

@@ -9,7 +9,8 @@
 namespace lumigraph {
 
 /// Calls write(tmp_path) to produce the file at a temporary path beside `path`, fsyncs it and renames it onto
-/// `path`. If write throws, the temporary file is removed and whatever was at `path` stays untouched.
+/// `path`. If write throws, the temporary file is removed and whatever was at `path` stays untouched. A process
+/// killed mid-write leaves its `path.tmp.<pid>.<random>`; the next successful write of `path` removes it.
 void write_file_atomically(const std::string& path, const std::function<void(const std::string& tmp_path)>& write);
 
 /// Writes `bytes` to `path` atomically.
