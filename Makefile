@@ -3,7 +3,7 @@
 # Each target does its own set-up on a fresh Debian bookworm machine (packages, configure, build).
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps configure build demo test test-slow bench clean
+.PHONY: all deps configure build demo test test-quick test-asan test-tsan test-slow bench clean
 
 all: build
 
@@ -19,8 +19,22 @@ build: configure
 demo: build
 	@scripts/demo.sh
 
-test: build
+# The README's test command: the fast tests, then again under AddressSanitizer + UBSan, then the parallel code under
+# ThreadSanitizer. `make test-quick` runs only the first.
+test: test-quick test-asan test-tsan
+
+test-quick: build
 	@ctest --preset fast -j $(JOBS)
+
+test-asan: deps
+	@cmake --preset asan >/dev/null
+	@cmake --build --preset asan -j $(JOBS)
+	@ctest --preset asan -j $(JOBS)
+
+test-tsan: deps
+	@cmake --preset tsan >/dev/null
+	@cmake --build --preset tsan -j $(JOBS)
+	@ctest --preset tsan -j $(JOBS)
 
 test-slow: build
 	@ctest --preset slow -j $(JOBS)
@@ -29,4 +43,4 @@ bench: build
 	@build/bin/lumigraph bench rt
 
 clean:
-	rm -rf build build-debug build-asan out
+	rm -rf build build-debug build-asan build-tsan out
