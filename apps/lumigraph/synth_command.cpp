@@ -2,6 +2,7 @@
 // `lumigraph synth`: ray-trace a procedural scene into a light field container.
 #include "commands.h"
 
+#include "lumigraph/core/atomic_file.h"
 #include "lumigraph/core/error.h"
 #include "lumigraph/core/progress_bar.h"
 #include "lumigraph/io/container.h"
@@ -52,6 +53,7 @@ void run_synth(const SynthOptions& opts) {
     const auto start = std::chrono::steady_clock::now();
     LightField light_field;
     {
+        check_output_path(opts.output); // before a minute of work, not after
         ProgressBar bar("synth " + opts.scene);
         light_field = synthesize_light_field(*scene, geometries, pool, [&](double f) { bar.update(f); });
     }

@@ -48,12 +48,21 @@ void fsync_path(const std::string& path, bool directory) {
 
 } // namespace
 
-void write_file_atomically(const std::string& path, const std::function<void(const std::string&)>& write) {
+void check_output_path(const std::string& path) {
     namespace fs = std::filesystem;
     const fs::path target(path);
+    if (path.empty()) fail("the output file name is empty");
     if (fs::is_directory(target)) fail("{}: is a folder, expected a file name", path);
     const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
     if (!fs::is_directory(parent)) fail("{}: folder {} does not exist", path, parent.string());
+    if (::access(parent.c_str(), W_OK) != 0) fail("{}: folder {} is not writable", path, parent.string());
+}
+
+void write_file_atomically(const std::string& path, const std::function<void(const std::string&)>& write) {
+    namespace fs = std::filesystem;
+    check_output_path(path);
+    const fs::path target(path);
+    const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
     const std::string tmp = temporary_path_beside(path);
     try {
         write(tmp);

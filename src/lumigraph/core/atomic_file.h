@@ -13,6 +13,10 @@ namespace lumigraph {
 /// killed mid-write leaves its `path.tmp.<pid>.<random>`; the next successful write of `path` removes it.
 void write_file_atomically(const std::string& path, const std::function<void(const std::string& tmp_path)>& write);
 
+/// Throws lumigraph::Error unless `path` can be written by write_file_atomically (its folder exists, it is not a
+/// folder). Call it before long work whose result goes there.
+void check_output_path(const std::string& path);
+
 /// Writes `bytes` to `path` atomically.
 void write_text_atomically(const std::string& path, std::string_view bytes);
 
