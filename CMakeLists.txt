@@ -10,6 +10,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(LUMIGRAPH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(LUMIGRAPH_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
+option(LUMIGRAPH_WITH_GL "Build the OpenGL method `gl` (headless EGL through libepoxy)" ON)
 set(LUMIGRAPH_SANITIZE "" CACHE STRING "Sanitizer build: '' or 'address' (ASan + UBSan) or 'thread'")
 
 add_library(lumigraph_warnings INTERFACE)
@@ -31,6 +32,10 @@ find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(hwy REQUIRED)
+if(LUMIGRAPH_WITH_GL)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+endif()
 
 add_subdirectory(src)
 add_subdirectory(apps)

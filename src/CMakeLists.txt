@@ -3,6 +3,8 @@
 add_library(lumigraph
   lumigraph/analysis/frame_benchmark.cpp
   lumigraph/analysis/image_metrics.cpp
+  lumigraph/analysis/tile_cache.cpp
+  lumigraph/analysis/tile_set.cpp
   lumigraph/core/atomic_file.cpp
   lumigraph/core/camera.cpp
   lumigraph/core/camera_json.cpp
@@ -35,3 +37,13 @@ target_include_directories(lumigraph PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lumigraph
   PUBLIC fmt::fmt nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE lumigraph_warnings PNG::PNG JPEG::JPEG hdf5::hdf5 hwy::hwy)
+if(LUMIGRAPH_WITH_GL)
+  target_sources(lumigraph PRIVATE
+    lumigraph/render/gl/compositor.cpp
+    lumigraph/render/gl/egl_context.cpp
+    lumigraph/render/gl/gl_pipe.cpp
+    lumigraph/render/gl/gl_renderer.cpp
+    lumigraph/render/gl/shaders.cpp)
+  target_link_libraries(lumigraph PRIVATE PkgConfig::EPOXY)
+  target_compile_definitions(lumigraph PUBLIC LUMIGRAPH_WITH_GL=1)
+endif()

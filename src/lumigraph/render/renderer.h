@@ -10,15 +10,40 @@
 
 namespace lumigraph {
 
+/// Options of the object-order GPU method `gl` (docs/gl.md); the other methods ignore them.
+struct GlOptions {
+    int pipes = 1;                   ///< render contexts, one thread each, nodes dealt along a Hilbert curve
+    int tiles = 1;                   ///< every node image split into tiles x tiles UV tiles
+    double cache_mb = 64;            ///< texture cache budget per pipe, MiB (the paper's 64 MB)
+    int max_texture_objects = 4096;  ///< cap on texture objects per pipe (the paper's 4096)
+};
+
 struct RenderOptions {
     Basis basis = Basis::bilinear;
     Rgba8 background{0, 0, 0, 0}; ///< colour of pixels no slab covers
+    GlOptions gl{};
+};
+
+/// Texture-cache statistics of one frame in megatexels (2^20 texels), the paper's tables 4 and 5. Tile texels exclude
+/// the tiles' one-texel filtering border; uploaded counts what was actually sent, border included.
+struct TexelStats {
+    double used = 0;     ///< texels of the tiles drawn this frame
+    double bound = 0;    ///< of those, already bound to a texture object when the frame started
+    double added = 0;    ///< drawn this frame but not in the previous one (the paper's "new")
+    double dropped = 0;  ///< drawn in the previous frame but not in this one (the paper's "old")
+    double uploaded = 0; ///< texels uploaded to texture objects this frame
+    TexelStats& operator+=(const TexelStats& o) {
+        used += o.used, bound += o.bound, added += o.added, dropped += o.dropped, uploaded += o.uploaded;
+        return *this;
+    }
 };
 
 /// What one frame cost. Every render call returns it.
 struct FrameStats {
     double milliseconds = 0;
     std::vector<int> blocks_per_worker; ///< work-queue items each worker rendered
+    bool has_texels = false;            ///< methods with a texture cache (gl) fill `texels`
+    TexelStats texels;
 };
 
 /// Reconstructs images of one light field. Not thread-safe: one frame at a time (it parallelises inside).

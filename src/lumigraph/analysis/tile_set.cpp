@@ -1,0 +1,184 @@
+// SPDX-License-Identifier: MIT
+// The UV tiles a frame draws, computed without GL.
+#include "lumigraph/analysis/tile_set.h"
+
+#include "lumigraph/parallel/hilbert.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace lumigraph {
+
+TileGrid make_tile_grid(int samples, int tiles) {
+    TileGrid g;
+    g.samples = samples;
+    if (samples <= 2) return g; // one footprint position (or none): one tile
+    g.size = (samples - 1 + tiles - 1) / tiles; // footprints j0 = 0 .. samples-2 split into `tiles` runs
+    g.count = (samples - 2) / g.size + 1;
+    return g;
+}
+
+TileLayout::TileLayout(const std::vector<SlabGeometry>& slabs, int tiles) {
+    for (const SlabGeometry& g : slabs) {
+        m_u.push_back(make_tile_grid(g.nu, tiles));
+        m_v.push_back(make_tile_grid(g.nv, tiles));
+        m_ns.push_back(g.ns);
+        m_offset.push_back(m_count);
+        m_count += std::size_t(g.ns) * g.nt * m_u.back().count * m_v.back().count;
+        const std::size_t w = std::size_t(m_u.back().stored_end(0) - m_u.back().begin(0));
+        const std::size_t h = std::size_t(m_v.back().stored_end(0) - m_v.back().begin(0));
+        m_largest_bytes = std::max(m_largest_bytes, w * h * 4);
+    }
+}
+
+std::size_t TileLayout::tile_id(int slab, int i, int k, int tx, int ty) const {
+    const TileGrid &u = m_u[slab], &v = m_v[slab];
+    return m_offset[slab] + ((std::size_t(k) * m_ns[slab] + i) * v.count + ty) * u.count + tx;
+}
+
+std::vector<std::vector<int>> hilbert_pipe_assignment(const std::vector<SlabGeometry>& slabs, int pipes) {
+    std::vector<std::vector<int>> out;
+    for (const SlabGeometry& g : slabs) {
+        std::vector<int> rank = hilbert_ranks(g.ns, g.nt);
+        for (int& r : rank) r %= pipes;
+        out.push_back(std::move(rank));
+    }
+    return out;
+}
+
+namespace {
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+/// Enlargement of every interval, in node or sample index units: keeps pixels exactly on an edge inside some piece.
+constexpr double pad = 1e-3;
+
+struct Interval {
+    double lo = -inf, hi = inf;
+    Interval operator&(const Interval& o) const { return {std::max(lo, o.lo), std::min(hi, o.hi)}; }
+    bool empty() const { return !(lo <= hi); }
+    Interval padded() const { return {lo - pad, hi + pad}; }
+};
+
+/// One axis of a slab as seen from the eye: continuous node index <-> continuous sample index along the ray.
+struct AxisMap {
+    double st0, st_step;  ///< s = st0 + sigma * st_step
+    double uv0, uv_step;  ///< u = uv0 + (mu + 0.5) * uv_step
+    double eye, scale;    ///< u - eye = (s - eye) * scale, scale = E.z / (E.z - d) > 1
+    double mu_of_sigma(double sigma) const { return (eye + (st0 + sigma * st_step - eye) * scale - uv0) / uv_step - 0.5; }
+    double sigma_of_mu(double mu) const {
+        if (std::isinf(mu)) return mu;
+        return (eye + (uv0 + (mu + 0.5) * uv_step - eye) / scale - st0) / st_step;
+    }
+};
+
+/// Lower sample index of the bilinear footprint at mu, clamped as rt clamps it.
+int footprint_of(double mu, int n) {
+    const double m = std::clamp(mu, 0.0, double(n - 1));
+    return std::min(int(std::floor(m)), std::max(n - 2, 0));
+}
+
+using Polygon = std::vector<std::array<double, 2>>;
+
+/// Sutherland-Hodgman: keeps the part of `p` where a * sigma + b * tau <= c.
+Polygon clip(const Polygon& p, double a, double b, double c) {
+    Polygon out;
+    for (std::size_t n = 0; n < p.size(); ++n) {
+        const auto &P = p[n], &Q = p[(n + 1) % p.size()];
+        const double fp = a * P[0] + b * P[1] - c, fq = a * Q[0] + b * Q[1] - c;
+        if (fp <= 0) out.push_back(P);
+        if ((fp < 0 && fq > 0) || (fp > 0 && fq < 0)) {
+            const double t = fp / (fp - fq);
+            out.push_back({P[0] + t * (Q[0] - P[0]), P[1] + t * (Q[1] - P[1])});
+        }
+    }
+    return out;
+}
+
+} // namespace
+
+std::vector<TilePiece> visible_tile_pieces(const std::vector<SlabGeometry>& slabs, const TileLayout& layout,
+                                           const Camera& camera, Basis basis,
+                                           const std::vector<std::vector<int>>& assignment, int pipe) {
+    std::vector<TilePiece> pieces;
+    const double radius = basis == Basis::constant ? 0.5 : basis == Basis::cubic ? 2.0 : 1.0;
+    for (int si = 0; si < int(slabs.size()); ++si) {
+        const SlabGeometry& g = slabs[si];
+        const Camera c = camera.transformed(g.world_from_slab.inverse());
+        if (!(c.eye.z > g.st_z)) continue; // the slab rule: the eye must lie beyond the ST plane
+        const double scale = c.eye.z / (c.eye.z - g.st_z);
+        const AxisMap ax{g.st.x0, g.st.width() / (g.ns - 1), g.uv.x0, g.uv.width() / g.nu, c.eye.x, scale};
+        const AxisMap ay{g.st.y0, g.st.height() / (g.nt - 1), g.uv.y0, g.uv.height() / g.nv, c.eye.y, scale};
+
+        // Visible part of the ST grid: the grid, the preimage of the UV extent and the frustum's footprint.
+        Interval vs{0, double(g.ns - 1)}, vt{0, double(g.nt - 1)};
+        vs = vs & Interval{ax.sigma_of_mu(-0.5), ax.sigma_of_mu(g.nu - 0.5)};
+        vt = vt & Interval{ay.sigma_of_mu(-0.5), ay.sigma_of_mu(g.nv - 0.5)};
+        const Vec3 corners[4] = {c.film_origin, c.film_origin + c.width * c.film_x, c.film_origin + c.height * c.film_y,
+                                 c.film_origin + c.width * c.film_x + c.height * c.film_y};
+        bool all_ahead = true;
+        Interval fs{inf, -inf}, ft{inf, -inf};
+        for (const Vec3& corner : corners) {
+            const Vec3 r = corner - c.eye;
+            if (!(r.z < 0)) {
+                all_ahead = false;
+                break;
+            }
+            const double lambda = (g.st_z - c.eye.z) / r.z;
+            const double sigma = g.sigma_of(c.eye.x + lambda * r.x), tau = g.tau_of(c.eye.y + lambda * r.y);
+            fs = {std::min(fs.lo, sigma), std::max(fs.hi, sigma)};
+            ft = {std::min(ft.lo, tau), std::max(ft.hi, tau)};
+        }
+        if (all_ahead) {
+            vs = vs & fs;
+            vt = vt & ft;
+        }
+        if (vs.empty() || vt.empty()) continue;
+        vs = vs.padded();
+        vt = vt.padded();
+
+        const TileGrid &ug = layout.u_grid(si), &vg = layout.v_grid(si);
+        for (int k = 0; k < g.nt; ++k)
+            for (int i = 0; i < g.ns; ++i) {
+                if (pipe >= 0 && assignment[si][std::size_t(k) * g.ns + i] != pipe) continue;
+                const Interval rs = Interval{i - radius - pad, i + radius + pad} & vs;
+                const Interval rt = Interval{k - radius - pad, k + radius + pad} & vt;
+                if (rs.empty() || rt.empty()) continue;
+                const int tx0 = ug.tile_of(footprint_of(ax.mu_of_sigma(rs.lo), g.nu));
+                const int tx1 = ug.tile_of(footprint_of(ax.mu_of_sigma(rs.hi), g.nu));
+                const int ty0 = vg.tile_of(footprint_of(ay.mu_of_sigma(rt.lo), g.nv));
+                const int ty1 = vg.tile_of(footprint_of(ay.mu_of_sigma(rt.hi), g.nv));
+                for (int ty = ty0; ty <= ty1; ++ty)
+                    for (int tx = tx0; tx <= tx1; ++tx) {
+                        // The node indices whose footprints this tile owns.
+                        const Interval ts{ax.sigma_of_mu(tx == 0 ? -inf : ug.begin(tx)),
+                                          ax.sigma_of_mu(tx == ug.count - 1 ? inf : ug.begin(tx + 1))};
+                        const Interval tt{ay.sigma_of_mu(ty == 0 ? -inf : vg.begin(ty)),
+                                          ay.sigma_of_mu(ty == vg.count - 1 ? inf : vg.begin(ty + 1))};
+                        const Interval ps = rs & ts.padded(), pt = rt & tt.padded();
+                        if (ps.empty() || pt.empty()) continue;
+                        Polygon poly{{ps.lo, pt.lo}, {ps.hi, pt.lo}, {ps.hi, pt.hi}, {ps.lo, pt.hi}};
+                        if (basis == Basis::linear) {
+                            // The hexagon of the six triangles around the node: |(sigma - i) - (tau - k)| <= 1.
+                            poly = clip(poly, 1, -1, i - k + 1 + pad);
+                            poly = clip(poly, -1, 1, k - i + 1 + pad);
+                            if (poly.size() < 3) continue;
+                        }
+                        TilePiece p;
+                        p.slab = si, p.i = i, p.k = k, p.tx = tx, p.ty = ty;
+                        p.tile = layout.tile_id(si, i, k, tx, ty);
+                        p.own_texels = std::int64_t(ug.own_end(tx) - ug.begin(tx)) * (vg.own_end(ty) - vg.begin(ty));
+                        p.stored_x0 = ug.begin(tx);
+                        p.stored_y0 = vg.begin(ty);
+                        p.stored_w = ug.stored_end(tx) - ug.begin(tx);
+                        p.stored_h = vg.stored_end(ty) - vg.begin(ty);
+                        p.vertex_count = int(poly.size());
+                        for (std::size_t n = 0; n < poly.size(); ++n) p.polygon[n] = poly[n];
+                        pieces.push_back(p);
+                    }
+            }
+    }
+    return pieces;
+}
+
+} // namespace lumigraph

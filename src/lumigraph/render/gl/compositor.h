@@ -1,0 +1,19 @@
+// SPDX-License-Identifier: MIT
+// Software compositing of the pipes' partial images (paper 4.2.2): threads sum strips of the frame and resolve RGBA8.
+#pragma once
+
+#include "lumigraph/core/image.h"
+#include "lumigraph/parallel/worker_pool.h"
+#include "lumigraph/render/gl/gl_pipe.h"
+
+#include <vector>
+
+namespace lumigraph::detail {
+
+/// Sums `partials` (same size) pixel by pixel, each worker of `pool` its own strip of rows, and writes `out` (resized):
+/// covered pixels (weight sum above one half; the weights of a covered pixel sum to one) get the sum rounded to
+/// nearest as rt rounds it, the others `background`. The partials hold multiples of 2^-12, so the sum is exact and
+/// independent of the number of pipes.
+void composite_partials(const std::vector<PartialImage>& partials, Rgba8 background, WorkerPool& pool, Image& out);
+
+} // namespace lumigraph::detail

@@ -1,0 +1,298 @@
+// SPDX-License-Identifier: MIT
+// One pipe of the `gl` method: cache-ordered draws of basis-function pieces, additive float targets, PBO read-back.
+#include "lumigraph/render/gl/gl_pipe.h"
+
+#include "lumigraph/core/error.h"
+#include "lumigraph/render/gl/shaders.h"
+
+#include <epoxy/gl.h>
+
+#include <algorithm>
+#include <array>
+#include <string>
+
+namespace lumigraph::detail {
+
+namespace {
+
+GLuint compile(GLenum type, const char* source) {
+    const GLuint s = glCreateShader(type);
+    glShaderSource(s, 1, &source, nullptr);
+    glCompileShader(s);
+    GLint ok = 0;
+    glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        char log[4096];
+        glGetShaderInfoLog(s, sizeof log, nullptr, log);
+        fail("gl: shader does not compile: {}", log);
+    }
+    return s;
+}
+
+GLuint link_program() {
+    const GLuint vs = compile(GL_VERTEX_SHADER, gl_piece_vertex_shader);
+    const GLuint fs = compile(GL_FRAGMENT_SHADER, gl_piece_fragment_shader);
+    const GLuint p = glCreateProgram();
+    glAttachShader(p, vs);
+    glAttachShader(p, fs);
+    glLinkProgram(p);
+    glDeleteShader(vs);
+    glDeleteShader(fs);
+    GLint ok = 0;
+    glGetProgramiv(p, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        char log[4096];
+        glGetProgramInfoLog(p, sizeof log, nullptr, log);
+        fail("gl: program does not link: {}", log);
+    }
+    return p;
+}
+
+/// One vertex of a piece: clip-space position and the piece's flat integers.
+struct PieceVertex {
+    float clip[4];
+    GLint piece[4]; ///< slab, i, k, 0
+    GLint tile[4];  ///< tx, ty, stored x0, stored y0
+};
+
+/// Slab space -> clip space of a camera in slab space: P - E = b X + c Y + a (F - E), pixel (b/a, c/a); clip
+/// (2b/W - a, 2c/H - a, a - 2 near, a) keeps only points at least `near` film distances in front of the eye.
+struct Projection {
+    double inv[3][3];
+    Vec3 eye;
+    double width, height;
+    static constexpr double near = 1e-6;
+
+    explicit Projection(const Camera& c) : eye(c.eye), width(c.width), height(c.height) {
+        const Vec3 cols[3] = {c.film_x, c.film_y, c.film_origin - c.eye};
+        const double m[3][3] = {{cols[0].x, cols[1].x, cols[2].x}, {cols[0].y, cols[1].y, cols[2].y},
+                                {cols[0].z, cols[1].z, cols[2].z}};
+        const double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+                           m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+                           m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+        for (int r = 0; r < 3; ++r)
+            for (int col = 0; col < 3; ++col) {
+                const int r1 = (col + 1) % 3, r2 = (col + 2) % 3, c1 = (r + 1) % 3, c2 = (r + 2) % 3;
+                inv[r][col] = (m[r1][c1] * m[r2][c2] - m[r1][c2] * m[r2][c1]) / det;
+            }
+    }
+    std::array<float, 4> clip(const Vec3& p) const {
+        const Vec3 d = p - eye;
+        const double b = inv[0][0] * d.x + inv[0][1] * d.y + inv[0][2] * d.z;
+        const double c = inv[1][0] * d.x + inv[1][1] * d.y + inv[1][2] * d.z;
+        const double a = inv[2][0] * d.x + inv[2][1] * d.y + inv[2][2] * d.z;
+        return {float(2 * b / width - a), float(2 * c / height - a), float(a - 2 * near), float(a)};
+    }
+};
+
+} // namespace
+
+GlPipe::GlPipe(const LightField& light_field, const RenderOptions& options, const TileLayout& layout,
+               const std::vector<std::vector<int>>& assignment, int pipe)
+    : m_light_field(light_field), m_options(options), m_layout(layout), m_assignment(assignment), m_pipe(pipe),
+      m_cache(layout.tile_count(), options.gl.cache_mb * 1024 * 1024, options.gl.max_texture_objects,
+              layout.largest_tile_bytes()) {
+    for (const Slab& s : light_field.slabs()) m_geometries.push_back(s.geometry());
+    if (light_field.slab_count() > gl_max_slabs) fail("gl: {} slabs, at most {}", light_field.slab_count(), gl_max_slabs);
+    m_context.make_current();
+    m_program = link_program();
+    m_textures.assign(std::size_t(m_cache.slot_count()), 0);
+    m_texture_size.assign(m_textures.size(), 0);
+    glGenTextures(GLsizei(m_textures.size()), m_textures.data());
+
+    glGenVertexArrays(1, &m_vao);
+    glGenBuffers(1, &m_vbo);
+    glBindVertexArray(m_vao);
+    glBindBuffer(GL_ARRAY_BUFFER, m_vbo);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, sizeof(PieceVertex), reinterpret_cast<void*>(offsetof(PieceVertex, clip)));
+    glEnableVertexAttribArray(1);
+    glVertexAttribIPointer(1, 4, GL_INT, sizeof(PieceVertex), reinterpret_cast<void*>(offsetof(PieceVertex, piece)));
+    glEnableVertexAttribArray(2);
+    glVertexAttribIPointer(2, 4, GL_INT, sizeof(PieceVertex), reinterpret_cast<void*>(offsetof(PieceVertex, tile)));
+    glGenFramebuffers(1, &m_fbo);
+    glGenBuffers(2, m_pbo);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+}
+
+GlPipe::~GlPipe() {
+    for (int b = 0; b < 2; ++b)
+        if (m_mapped[b]) {
+            glBindBuffer(GL_PIXEL_PACK_BUFFER, m_pbo[b]);
+            glUnmapBuffer(GL_PIXEL_PACK_BUFFER);
+        }
+    glDeleteBuffers(2, m_pbo);
+    glDeleteTextures(GLsizei(m_textures.size()), m_textures.data());
+    glDeleteTextures(1, &m_color);
+    glDeleteTextures(1, &m_weight);
+    glDeleteFramebuffers(1, &m_fbo);
+    glDeleteBuffers(1, &m_vbo);
+    glDeleteVertexArrays(1, &m_vao);
+    glDeleteProgram(m_program);
+    m_context.release_current();
+}
+
+void GlPipe::resize(int width, int height) {
+    if (width == m_width && height == m_height) return;
+    m_width = width;
+    m_height = height;
+    glDeleteTextures(1, &m_color);
+    glDeleteTextures(1, &m_weight);
+    glGenTextures(1, &m_color);
+    glBindTexture(GL_TEXTURE_2D, m_color);
+    glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA32F, width, height);
+    glGenTextures(1, &m_weight);
+    glBindTexture(GL_TEXTURE_2D, m_weight);
+    glTexStorage2D(GL_TEXTURE_2D, 1, GL_R32F, width, height);
+    glBindFramebuffer(GL_FRAMEBUFFER, m_fbo);
+    glFramebufferTexture(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, m_color, 0);
+    glFramebufferTexture(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, m_weight, 0);
+    const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+    glDrawBuffers(2, buffers);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        fail("gl: the float accumulation framebuffer ({}x{}) is incomplete", width, height);
+    const GLsizeiptr bytes = GLsizeiptr(width) * height * 5 * GLsizeiptr(sizeof(float));
+    for (int b = 0; b < 2; ++b) {
+        glBindBuffer(GL_PIXEL_PACK_BUFFER, m_pbo[b]);
+        if (m_mapped[b]) glUnmapBuffer(GL_PIXEL_PACK_BUFFER);
+        m_mapped[b] = false;
+        glBufferData(GL_PIXEL_PACK_BUFFER, bytes, nullptr, GL_STREAM_READ);
+    }
+}
+
+void GlPipe::set_frame_uniforms(const Camera& camera) {
+    const int n = m_light_field.slab_count();
+    float r0[gl_max_slabs][3] = {}, dx[gl_max_slabs][3] = {}, dy[gl_max_slabs][3] = {};
+    float st[gl_max_slabs][4] = {}, uv[gl_max_slabs][4] = {};
+    GLint grid[gl_max_slabs][4] = {}, tiles[gl_max_slabs][4] = {}, beyond[gl_max_slabs] = {};
+    for (int s = 0; s < n; ++s) {
+        // The same set-up as rt (rt_frame.cpp), so both methods see the same float ray per pixel.
+        const SlabGeometry& g = m_geometries[s];
+        const Camera c = camera.transformed(g.world_from_slab.inverse());
+        const Vec3 r = c.film_origin + 0.5 * c.film_x + 0.5 * c.film_y - c.eye;
+        for (int a = 0; a < 3; ++a) {
+            r0[s][a] = float(r[a]);
+            dx[s][a] = float(c.film_x[a]);
+            dy[s][a] = float(c.film_y[a]);
+        }
+        const double sigma_scale = (g.ns - 1) / g.st.width(), tau_scale = (g.nt - 1) / g.st.height();
+        const double mu_scale = g.nu / g.uv.width(), nu_scale = g.nv / g.uv.height();
+        st[s][0] = float((c.eye.x - g.st.x0) * sigma_scale);
+        st[s][1] = float((g.st_z - c.eye.z) * sigma_scale);
+        st[s][2] = float((c.eye.y - g.st.y0) * tau_scale);
+        st[s][3] = float((g.st_z - c.eye.z) * tau_scale);
+        uv[s][0] = float((c.eye.x - g.uv.x0) * mu_scale - 0.5);
+        uv[s][1] = float(-c.eye.z * mu_scale);
+        uv[s][2] = float((c.eye.y - g.uv.y0) * nu_scale - 0.5);
+        uv[s][3] = float(-c.eye.z * nu_scale);
+        grid[s][0] = g.ns, grid[s][1] = g.nt, grid[s][2] = g.nu, grid[s][3] = g.nv;
+        const TileGrid &ug = m_layout.u_grid(s), &vg = m_layout.v_grid(s);
+        tiles[s][0] = ug.size, tiles[s][1] = vg.size, tiles[s][2] = ug.count, tiles[s][3] = vg.count;
+        beyond[s] = c.eye.z > g.st_z ? 1 : 0;
+    }
+    auto loc = [&](const char* name) { return glGetUniformLocation(m_program, name); };
+    glUniform1i(loc("u_slab_count"), n);
+    glUniform1i(loc("u_basis"), int(m_options.basis));
+    glUniform3fv(loc("u_r0"), n, &r0[0][0]);
+    glUniform3fv(loc("u_dx"), n, &dx[0][0]);
+    glUniform3fv(loc("u_dy"), n, &dy[0][0]);
+    glUniform4fv(loc("u_st_map"), n, &st[0][0]);
+    glUniform4fv(loc("u_uv_map"), n, &uv[0][0]);
+    glUniform4iv(loc("u_grid"), n, &grid[0][0]);
+    glUniform4iv(loc("u_tiles"), n, &tiles[0][0]);
+    glUniform1iv(loc("u_eye_beyond"), n, beyond);
+    glUniform1i(loc("u_texels"), 0);
+}
+
+void GlPipe::upload(int slot, const TilePiece& p) {
+    const GLuint tex = m_textures[std::size_t(slot)];
+    glBindTexture(GL_TEXTURE_2D, tex);
+    const std::int64_t size = (std::int64_t(p.stored_w) << 32) | p.stored_h;
+    if (m_texture_size[std::size_t(slot)] != size) {
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8UI, p.stored_w, p.stored_h, 0, GL_RGBA_INTEGER, GL_UNSIGNED_BYTE, nullptr);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+        m_texture_size[std::size_t(slot)] = size;
+    }
+    // Straight from the node image: rows of nu texels, the tile a sub-rectangle of them.
+    const SlabGeometry& g = m_geometries[p.slab];
+    const Rgba8* image = m_light_field.slab(p.slab).node_image(p.i, p.k);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, g.nu);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, p.stored_w, p.stored_h, GL_RGBA_INTEGER, GL_UNSIGNED_BYTE,
+                    image + std::size_t(p.stored_y0) * g.nu + p.stored_x0);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+}
+
+PartialImage GlPipe::render(const Camera& camera, TexelStats& stats) {
+    resize(camera.width, camera.height);
+    const std::vector<TilePiece> pieces =
+        visible_tile_pieces(m_geometries, m_layout, camera, m_options.basis, m_assignment, m_pipe);
+    const std::vector<CacheStep> steps = m_cache.plan_frame(pieces, stats);
+
+    // Vertices of every piece in draw order: each convex polygon as a triangle fan, in clip space.
+    std::vector<Projection> projections;
+    for (const SlabGeometry& g : m_geometries) projections.emplace_back(camera.transformed(g.world_from_slab.inverse()));
+    std::vector<PieceVertex> vertices;
+    std::vector<GLint> first;
+    for (const CacheStep& st : steps) {
+        const TilePiece& p = pieces[st.piece];
+        const SlabGeometry& g = m_geometries[p.slab];
+        first.push_back(GLint(vertices.size()));
+        auto vertex = [&](int n) {
+            const double sigma = p.polygon[n][0], tau = p.polygon[n][1];
+            const Vec3 at{g.st.x0 + sigma * g.st.width() / (g.ns - 1), g.st.y0 + tau * g.st.height() / (g.nt - 1), g.st_z};
+            const auto c = projections[p.slab].clip(at);
+            vertices.push_back({{c[0], c[1], c[2], c[3]}, {p.slab, p.i, p.k, 0}, {p.tx, p.ty, p.stored_x0, p.stored_y0}});
+        };
+        for (int n = 1; n + 1 < p.vertex_count; ++n) {
+            vertex(0);
+            vertex(n);
+            vertex(n + 1);
+        }
+    }
+    first.push_back(GLint(vertices.size()));
+
+    glBindFramebuffer(GL_FRAMEBUFFER, m_fbo);
+    glViewport(0, 0, m_width, m_height);
+    const float zero[4] = {0, 0, 0, 0};
+    glClearBufferfv(GL_COLOR, 0, zero);
+    glClearBufferfv(GL_COLOR, 1, zero);
+    glUseProgram(m_program);
+    set_frame_uniforms(camera);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE);
+    glBlendEquation(GL_FUNC_ADD);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    glBindVertexArray(m_vao);
+    glBindBuffer(GL_ARRAY_BUFFER, m_vbo);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(PieceVertex)), vertices.data(), GL_STREAM_DRAW);
+    glActiveTexture(GL_TEXTURE0);
+    for (std::size_t n = 0; n < steps.size(); ++n) {
+        if (steps[n].upload) upload(steps[n].slot, pieces[steps[n].piece]);
+        else glBindTexture(GL_TEXTURE_2D, m_textures[std::size_t(steps[n].slot)]);
+        glDrawArrays(GL_TRIANGLES, first[n], first[n + 1] - first[n]);
+    }
+
+    // Read back into the next pixel buffer (its previous frame has been composited by now) and map it.
+    const int b = m_next_pbo;
+    m_next_pbo = 1 - m_next_pbo;
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, m_pbo[b]);
+    if (m_mapped[b]) glUnmapBuffer(GL_PIXEL_PACK_BUFFER);
+    m_mapped[b] = false;
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glReadPixels(0, 0, m_width, m_height, GL_RGBA, GL_FLOAT, nullptr);
+    glReadBuffer(GL_COLOR_ATTACHMENT1);
+    glReadPixels(0, 0, m_width, m_height, GL_RED, GL_FLOAT,
+                 reinterpret_cast<void*>(std::size_t(m_width) * m_height * 4 * sizeof(float)));
+    const std::size_t bytes = std::size_t(m_width) * m_height * 5 * sizeof(float);
+    const auto* data = static_cast<const float*>(glMapBufferRange(GL_PIXEL_PACK_BUFFER, 0, GLsizeiptr(bytes), GL_MAP_READ_BIT));
+    if (!data) fail("gl: mapping the read-back buffer failed (GL error 0x{:x})", unsigned(glGetError()));
+    m_mapped[b] = true;
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+    return {data, data + std::size_t(m_width) * m_height * 4, m_width, m_height};
+}
+
+} // namespace lumigraph::detail

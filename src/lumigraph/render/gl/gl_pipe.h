@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: MIT
+// One pipe of the `gl` method: a GL context with its nodes, its texture cache and its read-back buffers.
+#pragma once
+
+#include "lumigraph/analysis/tile_cache.h"
+#include "lumigraph/analysis/tile_set.h"
+#include "lumigraph/lightfield/light_field.h"
+#include "lumigraph/render/gl/egl_context.h"
+#include "lumigraph/render/renderer.h"
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace lumigraph::detail {
+
+/// A pipe's partial image of one frame, read back: RGBA sums (4 floats per pixel, row 0 at the bottom) and weight
+/// sums (1 float per pixel), both multiples of 2^-12 so that pipes add exactly.
+struct PartialImage {
+    const float* color = nullptr;
+    const float* weight = nullptr;
+    int width = 0, height = 0;
+};
+
+/// Made, used and destroyed on one thread (its context is current there). Draws the pieces of the nodes it owns.
+class GlPipe {
+  public:
+    GlPipe(const LightField& light_field, const RenderOptions& options, const TileLayout& layout,
+           const std::vector<std::vector<int>>& assignment, int pipe);
+    ~GlPipe();
+    GlPipe(const GlPipe&) = delete;
+    GlPipe& operator=(const GlPipe&) = delete;
+
+    /// Draws `camera` (world space) into the accumulation targets and reads them back into the next of two pixel
+    /// buffers; the returned partial stays valid until the call after next. Adds the frame's texel statistics.
+    PartialImage render(const Camera& camera, TexelStats& stats);
+
+  private:
+    void resize(int width, int height);
+    void set_frame_uniforms(const Camera& camera);
+    void upload(int slot, const TilePiece& piece);
+
+    const LightField& m_light_field;
+    RenderOptions m_options;
+    const TileLayout& m_layout;
+    const std::vector<std::vector<int>>& m_assignment;
+    int m_pipe = 0;
+    std::vector<SlabGeometry> m_geometries;
+    EglContext m_context;
+    TileCache m_cache;
+    std::vector<unsigned> m_textures;         ///< one GL texture per cache slot
+    std::vector<std::int64_t> m_texture_size; ///< (w << 32 | h) allocated for each, 0 if none
+    unsigned m_program = 0, m_vao = 0, m_vbo = 0, m_fbo = 0, m_color = 0, m_weight = 0;
+    unsigned m_pbo[2] = {0, 0};
+    int m_next_pbo = 0;
+    bool m_mapped[2] = {false, false};
+    int m_width = 0, m_height = 0;
+};
+
+} // namespace lumigraph::detail

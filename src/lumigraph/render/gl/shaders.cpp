@@ -1,0 +1,151 @@
+// SPDX-License-Identifier: MIT
+// GLSL sources of the `gl` method, as C++ raw strings.
+#include "lumigraph/render/gl/shaders.h"
+
+namespace lumigraph::detail {
+
+const char* const gl_piece_vertex_shader = R"glsl(#version 450 core
+layout(location = 0) in vec4 a_clip;
+layout(location = 1) in ivec4 a_piece; // slab, node i, node k, unused
+layout(location = 2) in ivec4 a_tile;  // tile tx, ty, stored origin x0, y0 (texels of the node image)
+flat out ivec4 v_piece;
+flat out ivec4 v_tile;
+void main() {
+    gl_Position = a_clip;
+    v_piece = a_piece;
+    v_tile = a_tile;
+}
+)glsl";
+
+const char* const gl_piece_fragment_shader = R"glsl(#version 450 core
+const int MAX_SLABS = 6;
+uniform int u_slab_count;
+uniform int u_basis; // 0 constant, 1 linear, 2 bilinear, 3 cubic
+uniform vec3 u_r0[MAX_SLABS];    // slab-space ray through pixel centre (0, 0)
+uniform vec3 u_dx[MAX_SLABS];    // its step per pixel along x
+uniform vec3 u_dy[MAX_SLABS];    // and along y
+uniform vec4 u_st_map[MAX_SLABS]; // sigma = x + y q, tau = z + w p (q = R.x/R.z, p = R.y/R.z)
+uniform vec4 u_uv_map[MAX_SLABS]; // mu = x + y q, nu = z + w p
+uniform ivec4 u_grid[MAX_SLABS];  // ns, nt, nu, nv
+uniform ivec4 u_tiles[MAX_SLABS]; // tile size along u and v, tile count along u and v
+uniform int u_eye_beyond[MAX_SLABS];
+uniform usampler2D u_texels;
+
+flat in ivec4 v_piece;
+flat in ivec4 v_tile;
+layout(location = 0) out vec4 o_color;
+layout(location = 1) out float o_weight;
+
+// Continuous indices (sigma, tau, mu, nu) of the pixel's ray in slab s; false if s does not cover it (slab_rule.h).
+bool intersect(int s, vec2 pixel, out vec4 idx, out float score) {
+    precise vec3 r = fma(vec3(pixel.x), u_dx[s], u_r0[s] + pixel.y * u_dy[s]);
+    score = -r.z;
+    idx = vec4(0.0);
+    if (u_eye_beyond[s] == 0 || !(r.z < 0.0)) return false;
+    precise float inv = 1.0 / r.z;
+    precise float q = r.x * inv, p = r.y * inv;
+    precise vec4 m = vec4(fma(u_st_map[s].y, q, u_st_map[s].x), fma(u_st_map[s].w, p, u_st_map[s].z),
+                          fma(u_uv_map[s].y, q, u_uv_map[s].x), fma(u_uv_map[s].w, p, u_uv_map[s].z));
+    idx = m;
+    ivec4 g = u_grid[s];
+    return m.x >= 0.0 && m.x <= float(g.x - 1) && m.y >= 0.0 && m.y <= float(g.y - 1) && m.z >= -0.5 &&
+           m.z <= float(g.z) - 0.5 && m.w >= -0.5 && m.w <= float(g.w) - 0.5;
+}
+
+void cell_of(float x, int n, out int cell, out float frac) {
+    cell = min(int(floor(x)), n - 2);
+    frac = min(x - float(cell), 1.0);
+}
+
+void cubic_weights(float f, out float w[4]) {
+    float f2 = f * f, f3 = f2 * f, g = 1.0 - f;
+    w[0] = g * g * g / 6.0;
+    w[1] = (3.0 * f3 - 6.0 * f2 + 4.0) / 6.0;
+    w[2] = (-3.0 * f3 + 3.0 * f2 + 3.0 * f + 1.0) / 6.0;
+    w[3] = f3 / 6.0;
+}
+
+// Weight of node (i, k) at (sigma, tau): the sum of the st_weights entries that name it (border clamping folds the
+// weights of nodes outside the grid onto the edge node).
+float node_weight(float sigma, float tau, int ns, int nt, int i, int k) {
+    if (u_basis == 0) {
+        int ci = min(int(floor(sigma + 0.5)), ns - 1), ck = min(int(floor(tau + 0.5)), nt - 1);
+        return (ci == i && ck == k) ? 1.0 : 0.0;
+    }
+    int ci, ck;
+    float fs, ft;
+    cell_of(sigma, ns, ci, fs);
+    cell_of(tau, nt, ck, ft);
+    int di = i - ci, dk = k - ck;
+    if (u_basis == 1) {
+        float w = 0.0;
+        if (fs >= ft) {
+            if (di == 0 && dk == 0) w += 1.0 - fs;
+            if (di == 1 && dk == 0) w += fs - ft;
+        } else {
+            if (di == 0 && dk == 0) w += 1.0 - ft;
+            if (di == 0 && dk == 1) w += ft - fs;
+        }
+        if (di == 1 && dk == 1) w += min(fs, ft);
+        return w;
+    }
+    if (u_basis == 2) {
+        float ws = di == 0 ? 1.0 - fs : di == 1 ? fs : 0.0;
+        float wt = dk == 0 ? 1.0 - ft : dk == 1 ? ft : 0.0;
+        return ws * wt;
+    }
+    float ws[4], wt[4];
+    cubic_weights(fs, ws);
+    cubic_weights(ft, wt);
+    float w = 0.0;
+    for (int b = 0; b < 4; ++b) {
+        if (clamp(ck - 1 + b, 0, nt - 1) != k) continue;
+        for (int a = 0; a < 4; ++a)
+            if (clamp(ci - 1 + a, 0, ns - 1) == i) w += ws[a] * wt[b];
+    }
+    return w;
+}
+
+void main() {
+    vec2 pixel = gl_FragCoord.xy - vec2(0.5); // integer pixel coordinates, as rt's x and y
+    int slab = v_piece.x;
+
+    // The slab rule: the covering slab facing the ray most squarely, ties to the lower index.
+    int best = -1;
+    float best_score = 0.0;
+    vec4 idx = vec4(0.0);
+    for (int s = 0; s < u_slab_count; ++s) {
+        vec4 m;
+        float score;
+        if (intersect(s, pixel, m, score) && (best < 0 || score > best_score)) {
+            best = s;
+            best_score = score;
+            if (s == slab) idx = m;
+        }
+    }
+    if (best != slab) discard;
+
+    ivec4 g = u_grid[slab];
+    float w = node_weight(idx.x, idx.y, g.x, g.y, v_piece.y, v_piece.z);
+    if (!(w > 0.0)) discard;
+
+    // UV: bilinear, clamped to the edge, exactly as rt; the tile owning the footprint's lower-left texel draws it.
+    float mu = clamp(idx.z, 0.0, float(g.z - 1)), nu = clamp(idx.w, 0.0, float(g.w - 1));
+    int j0 = min(int(floor(mu)), max(g.z - 2, 0)), l0 = min(int(floor(nu)), max(g.w - 2, 0));
+    ivec4 t = u_tiles[slab];
+    if (min(j0 / t.x, t.z - 1) != v_tile.x || min(l0 / t.y, t.w - 1) != v_tile.y) discard;
+    float fu = mu - float(j0), fv = nu - float(l0);
+    ivec2 at = ivec2(j0, l0) - v_tile.zw;
+    ivec2 su = ivec2(g.z > 1 ? 1 : 0, 0), sv = ivec2(0, g.w > 1 ? 1 : 0);
+    vec4 c00 = vec4(texelFetch(u_texels, at, 0)), c10 = vec4(texelFetch(u_texels, at + su, 0));
+    vec4 c01 = vec4(texelFetch(u_texels, at + sv, 0)), c11 = vec4(texelFetch(u_texels, at + su + sv, 0));
+    float gu = 1.0 - fu, gv = 1.0 - fv;
+    vec4 c = (w * (gu * gv)) * c00 + (w * (fu * gv)) * c10 + (w * (gu * fv)) * c01 + (w * (fu * fv)) * c11;
+
+    // Multiples of 2^-12 below 2^12 add exactly in float: the sum is the same in any draw, tile or pipe order.
+    o_color = floor(c * 4096.0 + 0.5) / 4096.0;
+    o_weight = floor(w * 4096.0 + 0.5) / 4096.0;
+}
+)glsl";
+
+} // namespace lumigraph::detail
