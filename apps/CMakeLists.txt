@@ -11,6 +11,8 @@ add_executable(lumigraph_cli
   lumigraph/synth_command.cpp
   lumigraph/truth_command.cpp
   lumigraph/info_command.cpp
+  lumigraph/gl_analyze_command.cpp
+  lumigraph/gl_info_command.cpp
 )
 set_target_properties(lumigraph_cli PROPERTIES OUTPUT_NAME lumigraph)
 target_link_libraries(lumigraph_cli PRIVATE lumigraph::lumigraph lumigraph_warnings CLI11::CLI11)

@@ -20,4 +20,9 @@ void add_compare_command(CLI::App& app);
 /// `lumigraph info FILE [--json]`: a container's schema version, slab geometry and sizes.
 void add_info_command(CLI::App& app);
 
+/// `gl-info [--json]`: the headless OpenGL context's vendor, renderer, version and limits.
+void add_gl_info_command(CLI::App& app);
+/// `analyze FILE --path P.json [--tiles T] [--pipes P] ...`: the gl method's tile statistics without GL.
+void add_analyze_command(CLI::App& app);
+
 } // namespace lumigraph::cli

@@ -4,10 +4,14 @@
 #include "commands.h"
 #include "frame_sequence.h"
 
+#include "lumigraph/analysis/tile_cache.h"
 #include "lumigraph/core/error.h"
 #include "lumigraph/io/container.h"
 #include "lumigraph/io/png_file.h"
 #include "lumigraph/render/renderer_registry.h"
+#ifdef LUMIGRAPH_WITH_GL
+#include "lumigraph/render/gl/gl_renderer.h"
+#endif
 
 #include <fmt/core.h>
 
@@ -25,6 +29,8 @@ struct RenderArgs {
     std::string path_file;
     std::string output;
     CameraOptions camera;
+    GlOptions gl;
+    std::string stats_file;
 };
 
 double median(std::vector<double> v) {
@@ -37,14 +43,27 @@ void run_render(const RenderArgs& a) {
     if (!basis) fail("--basis '{}' is not one of: constant, linear, bilinear, cubic", a.basis);
     const FrameSequence seq = resolve_frame_sequence(a.camera, a.path_file, a.output);
     const LightField lf = read_light_field(a.input);
+    validate_gl_options(a.gl);
     WorkerPool pool(WorkerPool::resolve_thread_count(a.threads));
-    const auto renderer = make_renderer(a.method, lf, RenderOptions{*basis, {}}, pool);
+    const auto renderer = make_renderer(a.method, lf, RenderOptions{*basis, {}, a.gl}, pool);
     Image image;
     std::vector<double> ms;
-    for (std::size_t i = 0; i < seq.cameras.size(); ++i) {
-        ms.push_back(renderer->render(seq.cameras[i], image).milliseconds);
-        write_png(seq.outputs[i], image);
-    }
+    std::vector<FrameStats> stats;
+    auto sink = [&](std::size_t i, const Image& frame, const FrameStats& s) {
+        ms.push_back(s.milliseconds);
+        stats.push_back(s);
+        write_png(seq.outputs[i], frame);
+    };
+#ifdef LUMIGRAPH_WITH_GL
+    if (auto* gl = dynamic_cast<GlRenderer*>(renderer.get())) {
+        gl->render_sequence(seq.cameras, sink); // compositing overlapped with the next frame
+    } else
+#endif
+        for (std::size_t i = 0; i < seq.cameras.size(); ++i) {
+            const FrameStats s = renderer->render(seq.cameras[i], image);
+            sink(i, image, s);
+        }
+    if (!a.stats_file.empty()) write_frame_stats_file(a.stats_file, stats);
     const auto& cameras = seq.cameras;
     const double med = median(ms);
     fmt::print("{} {} {}x{}: {} frame{} on {} thread{}, median {:.3f} ms ({:.1f} frames/s)\n", renderer->method(),
@@ -58,11 +77,17 @@ void add_render_command(CLI::App& app) {
     auto args = std::make_shared<RenderArgs>();
     CLI::App* cmd = app.add_subcommand("render", "reconstruct a view (or a camera path) from a light field");
     cmd->add_option("file", args->input, "light field container (.h5)")->required();
-    cmd->add_option("--method", args->method, "reconstruction method: rt")->capture_default_str();
+    cmd->add_option("--method", args->method, "reconstruction method: rt or gl")->capture_default_str();
     cmd->add_option("--basis", args->basis, "ST basis: constant, linear, bilinear, cubic")->capture_default_str();
     cmd->add_option("--threads", args->threads, "worker threads (0 = all cores)")->capture_default_str();
     cmd->add_option("--path", args->path_file, "camera path JSON: renders every camera into the -o folder");
     cmd->add_option("-o,--output", args->output, "output PNG (or folder with --path)")->required();
+    cmd->add_option("--pipes", args->gl.pipes, "gl: render contexts, one thread each")->capture_default_str();
+    cmd->add_option("--tiles", args->gl.tiles, "gl: UV tiles per node image side")->capture_default_str();
+    cmd->add_option("--cache-mb", args->gl.cache_mb, "gl: texture cache budget per pipe, MiB")->capture_default_str();
+    cmd->add_option("--max-textures", args->gl.max_texture_objects, "gl: texture objects per pipe, at most")
+        ->capture_default_str();
+    cmd->add_option("--stats", args->stats_file, "write per-frame statistics (texels, ms) to this JSON file");
     args->camera.add_to(*cmd);
     cmd->callback([args] { run_render(*args); });
 }

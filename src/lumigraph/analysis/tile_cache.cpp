@@ -2,7 +2,10 @@
 // The texture cache's bookkeeping and the GL-free access-pattern study.
 #include "lumigraph/analysis/tile_cache.h"
 
+#include "lumigraph/core/atomic_file.h"
 #include "lumigraph/core/error.h"
+
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -120,6 +123,31 @@ std::vector<TexelStats> analyze_tile_access(const std::vector<SlabGeometry>& sla
         out.push_back(s);
     }
     return out;
+}
+
+nlohmann::json frame_stats_json(const std::vector<FrameStats>& frames) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const FrameStats& f : frames)
+        list.push_back({{"used", f.texels.used},
+                        {"bound", f.texels.bound},
+                        {"new", f.texels.added},
+                        {"old", f.texels.dropped},
+                        {"uploaded", f.texels.uploaded},
+                        {"ms", f.milliseconds}});
+    return {{"frames", list}};
+}
+
+void write_frame_stats_file(const std::string& path, const std::vector<FrameStats>& frames) {
+    write_text_atomically(path, frame_stats_json(frames).dump(1) + "\n");
+}
+
+TexelStats mean_texel_stats(const std::vector<TexelStats>& frames, std::size_t first) {
+    TexelStats m;
+    if (frames.size() <= first) return m;
+    for (std::size_t n = first; n < frames.size(); ++n) m += frames[n];
+    const double k = 1.0 / double(frames.size() - first);
+    m.used *= k, m.bound *= k, m.added *= k, m.dropped *= k, m.uploaded *= k;
+    return m;
 }
 
 } // namespace lumigraph

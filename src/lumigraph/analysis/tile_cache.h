@@ -6,7 +6,10 @@
 #include "lumigraph/analysis/tile_set.h"
 #include "lumigraph/render/renderer.h"
 
+#include <nlohmann/json_fwd.hpp>
+
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace lumigraph {
@@ -49,6 +52,13 @@ class TileCache {
 /// its Hilbert share of the nodes and its own budget. One entry per camera (megatexels, summed over pipes).
 std::vector<TexelStats> analyze_tile_access(const std::vector<SlabGeometry>& slabs, const std::vector<Camera>& cameras,
                                             Basis basis, const GlOptions& options);
+
+/// {"frames":[{"used","bound","new","old","uploaded","ms"}, ...]}: megatexels and milliseconds per frame.
+nlohmann::json frame_stats_json(const std::vector<FrameStats>& frames);
+/// Writes frame_stats_json(frames) to `path` atomically.
+void write_frame_stats_file(const std::string& path, const std::vector<FrameStats>& frames);
+/// Means over frames [first, end) of the texel statistics.
+TexelStats mean_texel_stats(const std::vector<TexelStats>& frames, std::size_t first = 0);
 
 /// Throws lumigraph::Error naming the option if `options` is out of range.
 void validate_gl_options(const GlOptions& options);
