@@ -8,6 +8,7 @@ packages=(
   libhdf5-dev libcli11-dev nlohmann-json3-dev libfmt-dev
   libpng-dev libjpeg62-turbo-dev libhwy-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libepoxy-dev libegl-mesa0 libgl1-mesa-dri
 )
 
 missing=()

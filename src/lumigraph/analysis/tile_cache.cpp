@@ -15,6 +15,8 @@ namespace lumigraph {
 
 namespace {
 constexpr double texels_per_megatexel = 1024.0 * 1024.0;
+/// The valid word of a tile never drawn: not the previous frame of any frame.
+constexpr std::int64_t never = -1000;
 }
 
 void validate_gl_options(const GlOptions& o) {
@@ -26,7 +28,7 @@ void validate_gl_options(const GlOptions& o) {
 }
 
 TileCache::TileCache(std::size_t tile_count, double budget_bytes, int max_slots, std::size_t largest_tile_bytes)
-    : m_valid(tile_count, -1), m_tile_slot(tile_count, -1), m_budget_bytes(budget_bytes) {
+    : m_valid(tile_count, never), m_tile_slot(tile_count, -1), m_budget_bytes(budget_bytes) {
     const double fit = std::floor(2 * budget_bytes / double(std::max<std::size_t>(largest_tile_bytes, 1)));
     const int slots = int(std::clamp(fit, 1.0, double(max_slots)));
     m_slot_tile.assign(std::size_t(slots), -1);

@@ -37,7 +37,7 @@ class TileCache {
     std::vector<CacheStep> plan_frame(const std::vector<TilePiece>& pieces, TexelStats& stats);
 
   private:
-    std::vector<std::int64_t> m_valid;     ///< per tile: last frame drawn, -1 never
+    std::vector<std::int64_t> m_valid;     ///< per tile: last frame drawn (a large negative number if never)
     std::vector<int> m_tile_slot;          ///< per tile: slot, -1 if not bound
     std::vector<std::int64_t> m_slot_tile; ///< per slot: tile it holds, -1 if none
     std::vector<std::int64_t> m_slot_used; ///< per slot: last frame it was drawn from

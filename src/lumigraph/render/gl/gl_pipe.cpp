@@ -229,7 +229,8 @@ PartialImage GlPipe::render(const Camera& camera, TexelStats& stats) {
     resize(camera.width, camera.height);
     const std::vector<TilePiece> pieces =
         visible_tile_pieces(m_geometries, m_layout, camera, m_options.basis, m_assignment, m_pipe);
-    const std::vector<CacheStep> steps = m_cache.plan_frame(pieces, stats);
+    TexelStats planned;
+    const std::vector<CacheStep> steps = m_cache.plan_frame(pieces, planned);
 
     // Vertices of every piece in draw order: each convex polygon as a triangle fan, in clip space.
     std::vector<Projection> projections;
@@ -270,11 +271,25 @@ PartialImage GlPipe::render(const Camera& camera, TexelStats& stats) {
     glBindBuffer(GL_ARRAY_BUFFER, m_vbo);
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(PieceVertex)), vertices.data(), GL_STREAM_DRAW);
     glActiveTexture(GL_TEXTURE0);
+    // Used and uploaded texels are counted here, from what is actually drawn and sent, not taken from the plan.
+    std::int64_t drawn = 0, sent = 0;
     for (std::size_t n = 0; n < steps.size(); ++n) {
-        if (steps[n].upload) upload(steps[n].slot, pieces[steps[n].piece]);
-        else glBindTexture(GL_TEXTURE_2D, m_textures[std::size_t(steps[n].slot)]);
+        const TilePiece& p = pieces[steps[n].piece];
+        if (steps[n].upload) {
+            upload(steps[n].slot, p);
+            sent += std::int64_t(p.stored_w) * p.stored_h;
+        } else {
+            glBindTexture(GL_TEXTURE_2D, m_textures[std::size_t(steps[n].slot)]);
+        }
         glDrawArrays(GL_TRIANGLES, first[n], first[n + 1] - first[n]);
+        drawn += p.own_texels;
     }
+    constexpr double megatexel = 1024.0 * 1024.0;
+    stats.used += double(drawn) / megatexel;
+    stats.uploaded += double(sent) / megatexel;
+    stats.bound += planned.bound;
+    stats.added += planned.added;
+    stats.dropped += planned.dropped;
 
     // Read back into the next pixel buffer (its previous frame has been composited by now) and map it.
     const int b = m_next_pbo;

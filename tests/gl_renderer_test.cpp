@@ -1,0 +1,223 @@
+// SPDX-License-Identifier: MIT
+// `gl` against `rt` for every basis, views over borders and several slabs; plane truth; tiles, pipes and statistics.
+#include "lumigraph/analysis/image_metrics.h"
+#include "lumigraph/analysis/tile_cache.h"
+#include "lumigraph/core/error.h"
+#include "lumigraph/lightfield/camera_paths.h"
+#include "lumigraph/render/cpu/rt_renderer.h"
+#include "lumigraph/render/gl/egl_context.h"
+#include "lumigraph/render/gl/gl_renderer.h"
+#include "lumigraph/synth/scene.h"
+#include "lumigraph/synth/synthesize.h"
+#include "lumigraph/synth/truth.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <random>
+
+using namespace lumigraph;
+
+namespace {
+
+constexpr Basis all_bases[] = {Basis::constant, Basis::linear, Basis::bilinear, Basis::cubic};
+
+#define SKIP_WITHOUT_GL()                                                                                              \
+    do {                                                                                                               \
+        std::string reason;                                                                                            \
+        if (!gl_available(&reason)) GTEST_SKIP() << "no headless EGL/OpenGL here: " << reason;                         \
+    } while (0)
+
+/// Node images of smooth colour ramps plus seeded noise: texture detail that any indexing mistake shows.
+LightField test_light_field(const std::vector<SlabGeometry>& geometries, unsigned seed) {
+    std::vector<Slab> slabs;
+    std::mt19937 rng(seed);
+    for (const SlabGeometry& g : geometries) {
+        Slab s = Slab::allocate(g);
+        for (int k = 0; k < g.nt; ++k)
+            for (int i = 0; i < g.ns; ++i) {
+                Rgba8* img = s.mutable_node_image(i, k);
+                for (int l = 0; l < g.nv; ++l)
+                    for (int j = 0; j < g.nu; ++j) {
+                        auto ch = [&](int base) { return std::uint8_t(std::clamp(base + int(rng() % 64) - 32, 0, 255)); };
+                        img[l * g.nu + j] = {ch(j * 255 / g.nu), ch(l * 255 / g.nv), ch((i + k) * 255 / (g.ns + g.nt)),
+                                             ch(128 + (i - k) * 8)};
+                    }
+            }
+        slabs.push_back(std::move(s));
+    }
+    return LightField(std::move(slabs));
+}
+
+Image render_with(Renderer& r, const Camera& c, FrameStats* stats = nullptr) {
+    Image out;
+    const FrameStats s = r.render(c, out);
+    if (stats) *stats = s;
+    return out;
+}
+
+std::vector<Camera> one_slab_views() {
+    return {
+        benchmark_camera(64, 64),
+        Camera::look_at({0.4, -0.3, 2.6}, {0.1, 0.05, 0}, {0, 1, 0}, 40, 64, 48), // off-axis
+        Camera::look_at({-0.2, 0.3, 3.0}, {0, 0, 0}, {0.5, 1, 0}, 30, 50, 50),    // rolled
+        Camera::look_at({0.0, 0.0, 3.5}, {0, 0, 0}, {0, 1, 0}, 60, 48, 48),       // wider than the slab: borders
+        Camera::look_at({1.6, 0.2, 2.2}, {0.0, 0.0, 0}, {0, 1, 0}, 45, 48, 40),   // oblique, partly uncovered
+    };
+}
+
+std::vector<Camera> box_views() {
+    return {
+        Camera::look_at({0.5, 0.3, 4.0}, {0, 0, -0.1}, {0, 1, 0}, 40, 48, 40),
+        Camera::look_at({4.0, 0.3, 4.0}, {0, 0, -0.1}, {0, 0, 1}, 50, 48, 40),    // between +z and +x
+        Camera::look_at({-3.6, -3.6, -3.6}, {0, 0, -0.1}, {0, 0, 1}, 50, 40, 40), // a corner: three faces
+    };
+}
+
+RenderOptions gl_options(Basis b, int pipes = 1, int tiles = 1, double cache_mb = 64) {
+    RenderOptions o{b, {}};
+    o.gl.pipes = pipes;
+    o.gl.tiles = tiles;
+    o.gl.cache_mb = cache_mb;
+    return o;
+}
+
+} // namespace
+
+TEST(GlRenderer, MatchesRtForEveryBasisOnOneSlabAndOnABoxOfSlabs) {
+    SKIP_WITHOUT_GL();
+    WorkerPool pool(2);
+    const LightField one = test_light_field({benchmark_slab_geometry(8, 8, 32, 32)}, 1);
+    const LightField box = test_light_field(box_slab_geometries(6, 6, 6, 32, 32), 2);
+    for (Basis b : all_bases) {
+        for (const auto& [lf, views] : {std::pair{&one, one_slab_views()}, std::pair{&box, box_views()}}) {
+            RtRenderer rt(*lf, {b, {}}, pool);
+            GlRenderer gl(*lf, gl_options(b, 1, 2), pool);
+            for (const Camera& c : views) {
+                const Image want = render_with(rt, c), got = render_with(gl, c);
+                const double p = psnr(got, want);
+                EXPECT_GE(p, 45.0) << basis_name(b) << " " << lf->slab_count() << " slabs";
+                int covered = 0;
+                for (int y = 0; y < c.height; ++y)
+                    for (int x = 0; x < c.width; ++x) covered += want.at(x, y) == Rgba8{} ? 0 : 1;
+                EXPECT_GT(covered, c.width * c.height / 10);
+            }
+        }
+    }
+}
+
+TEST(GlRenderer, PlaneOnTheUvPlaneReconstructsItsTruthWithinTwoLevels) {
+    SKIP_WITHOUT_GL();
+    WorkerPool pool(2);
+    const auto scene = make_scene("plane");
+    const LightField lf = synthesize_light_field(*scene, {benchmark_slab_geometry(8, 8, 128, 128)}, pool);
+    const Camera cameras[] = {
+        benchmark_camera(64, 64),
+        Camera::look_at({0.5, -0.4, 2.6}, {0.1, 0.1, 0}, {0, 1, 0}, 30, 64, 56),
+    };
+    for (Basis b : all_bases) {
+        GlRenderer gl(lf, gl_options(b, 2, 2), pool);
+        for (const Camera& c : cameras) {
+            const Image truth = render_truth(*scene, c, pool);
+            const Image img = render_with(gl, c);
+            int worst = 0, covered = 0;
+            for (int y = 0; y < c.height; ++y)
+                for (int x = 0; x < c.width; ++x) {
+                    const Rgba8 p = img.at(x, y), q = truth.at(x, y);
+                    if (p.a == 0) continue; // outside the slab
+                    ++covered;
+                    worst = std::max({worst, std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b)});
+                }
+            EXPECT_GT(covered, c.width * c.height / 3) << basis_name(b);
+            EXPECT_LE(worst, 2) << basis_name(b);
+        }
+    }
+}
+
+TEST(GlRenderer, TiledUntiledAndAnyPipeCountGiveIdenticalImages) {
+    SKIP_WITHOUT_GL();
+    WorkerPool pool(2);
+    const LightField lf = test_light_field(box_slab_geometries(2, 8, 8, 32, 32), 3);
+    const std::vector<Camera> views = {Camera::look_at({0.3, -0.2, 3.2}, {0, 0, -0.1}, {0, 1, 0}, 45, 64, 64),
+                                       Camera::look_at({0.0, 0.0, 6.0}, {0, 0, -0.1}, {0, 1, 0}, 60, 48, 48)};
+    for (Basis b : all_bases) {
+        GlRenderer reference(lf, gl_options(b, 1, 1), pool);
+        GlRenderer tiled(lf, gl_options(b, 1, 4), pool);
+        GlRenderer piped(lf, gl_options(b, 3, 3, 1), pool); // 3 pipes, 3x3 tiles, a 1 MiB cache that thrashes
+        for (const Camera& c : views) {
+            const Image want = render_with(reference, c);
+            EXPECT_EQ(render_with(tiled, c), want) << basis_name(b);
+            EXPECT_EQ(render_with(piped, c), want) << basis_name(b);
+        }
+    }
+}
+
+TEST(GlRenderer, StatisticsEqualTheGlFreeAnalysisAlongAPath) {
+    SKIP_WITHOUT_GL();
+    WorkerPool pool(2);
+    const std::vector<SlabGeometry> geometries{benchmark_slab_geometry(8, 8, 32, 32)};
+    const LightField lf = test_light_field(geometries, 4);
+    const std::vector<Camera> path = make_camera_path(PathKind::wobble, geometries[0], 12, 48, 48, 36);
+    for (int pipes : {1, 2}) {
+        RenderOptions o = gl_options(Basis::bilinear, pipes, 4, 1);
+        o.gl.max_texture_objects = 64;
+        GlRenderer gl(lf, o, pool);
+        std::vector<TexelStats> got;
+        gl.render_sequence(path, [&](std::size_t, const Image&, const FrameStats& s) {
+            EXPECT_TRUE(s.has_texels);
+            got.push_back(s.texels);
+        });
+        const std::vector<TexelStats> want = analyze_tile_access(geometries, path, Basis::bilinear, o.gl);
+        ASSERT_EQ(got.size(), want.size());
+        for (std::size_t n = 0; n < got.size(); ++n) {
+            EXPECT_EQ(got[n].used, want[n].used) << n;
+            EXPECT_EQ(got[n].bound, want[n].bound) << n;
+            EXPECT_EQ(got[n].added, want[n].added) << n;
+            EXPECT_EQ(got[n].dropped, want[n].dropped) << n;
+            EXPECT_EQ(got[n].uploaded, want[n].uploaded) << n;
+            EXPECT_GT(got[n].used, 0) << n;
+        }
+    }
+}
+
+TEST(GlRenderer, AStillCameraUsesNoNewOrOldTexelsAfterTheFirstFrame) {
+    SKIP_WITHOUT_GL();
+    WorkerPool pool(2);
+    const LightField lf = test_light_field({benchmark_slab_geometry(8, 8, 32, 32)}, 5);
+    GlRenderer gl(lf, gl_options(Basis::cubic, 2, 4), pool);
+    const std::vector<Camera> still(4, Camera::look_at({0.2, 0.1, 2.8}, {0, 0, 0}, {0, 1, 0}, 36, 48, 48));
+    std::vector<FrameStats> stats;
+    std::vector<Image> images;
+    gl.render_sequence(still, [&](std::size_t, const Image& img, const FrameStats& s) {
+        stats.push_back(s);
+        images.push_back(img);
+    });
+    ASSERT_EQ(stats.size(), 4u);
+    EXPECT_GT(stats[0].texels.used, 0);
+    EXPECT_EQ(stats[0].texels.added, stats[0].texels.used);
+    EXPECT_GT(stats[0].texels.uploaded, 0);
+    for (std::size_t n = 1; n < stats.size(); ++n) {
+        EXPECT_EQ(stats[n].texels.added, 0) << n;
+        EXPECT_EQ(stats[n].texels.dropped, 0) << n;
+        EXPECT_EQ(stats[n].texels.uploaded, 0) << n; // everything fits: the cache holds the frame
+        EXPECT_EQ(stats[n].texels.bound, stats[n].texels.used) << n;
+        EXPECT_EQ(images[n], images[0]) << n;
+    }
+}
+
+TEST(GlRenderer, RejectsAbsurdOptionsNamingThem) {
+    const LightField lf = test_light_field({benchmark_slab_geometry(4, 4, 8, 8)}, 6);
+    WorkerPool pool(1);
+    auto message = [&](const RenderOptions& o) {
+        try {
+            GlRenderer gl(lf, o, pool);
+        } catch (const Error& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    EXPECT_NE(message(gl_options(Basis::bilinear, 0)).find("--pipes 0"), std::string::npos);
+    EXPECT_NE(message(gl_options(Basis::bilinear, 1, 0)).find("--tiles 0"), std::string::npos);
+    EXPECT_NE(message(gl_options(Basis::bilinear, 1, 1, 1e9)).find("--cache-mb"), std::string::npos);
+}
