@@ -12,6 +12,7 @@ add_executable(lumigraph_cli
   lumigraph/truth_command.cpp
   lumigraph/info_command.cpp
   lumigraph/gl_analyze_command.cpp
+  lumigraph/gl_bench_command.cpp
   lumigraph/gl_info_command.cpp
 )
 set_target_properties(lumigraph_cli PROPERTIES OUTPUT_NAME lumigraph)

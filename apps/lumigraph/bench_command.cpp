@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
-// `lumigraph bench rt [--json]`: the paper's Table 1 set-up (benchmark view and slab, 512^2 and 1024^2, 1 thread and
+// `lumigraph bench rt [--json]` and `lumigraph bench gl [--scale S]`: the paper's Table 1 set-up (benchmark view and slab, 512^2 and 1024^2, 1 thread and
 // all threads, median over 50 frames) with the paper's figures beside ours.
 #include "commands.h"
+#include "gl_bench_command.h"
 
 #include "lumigraph/analysis/frame_benchmark.h"
 #include "lumigraph/core/error.h"
@@ -28,12 +29,19 @@ struct BenchArgs {
     std::string light_field;
     std::vector<int> sizes{512, 1024};
     int threads = 0;
+    GlBenchArgs gl;
 };
 
 void run_bench(const BenchArgs& a) {
     std::vector<std::string> methods;
+    if (a.what == "gl") {
+        GlBenchArgs g = a.gl;
+        g.basis = a.basis;
+        g.threads = a.threads;
+        return run_gl_bench(g);
+    }
     if (a.what == "rt") methods = {"rt"};
-    else fail("bench '{}' is not one of: rt", a.what);
+    else fail("bench '{}' is not one of: rt, gl", a.what);
     const auto basis = parse_basis(a.basis);
     if (!basis) fail("--basis '{}' is not one of: constant, linear, bilinear, cubic", a.basis);
     if (a.frames < 1 || a.frames > 100000) fail("--frames {} is outside 1..100000", a.frames);
@@ -79,13 +87,18 @@ void run_bench(const BenchArgs& a) {
 void add_bench_command(CLI::App& app) {
     auto args = std::make_shared<BenchArgs>();
     CLI::App* cmd = app.add_subcommand("bench", "benchmark a method in the paper's Table 1 set-up");
-    cmd->add_option("what", args->what, "rt")->required();
+    cmd->add_option("what", args->what, "rt (Table 1) or gl (tables 2-5)")->required();
     cmd->add_flag("--json", args->json, "print one JSON object per measurement");
     cmd->add_option("--frames", args->frames, "measured frames per cell")->capture_default_str();
     cmd->add_option("--basis", args->basis, "ST basis")->capture_default_str();
     cmd->add_option("--light-field", args->light_field, "container to use instead of the synthesized default");
     cmd->add_option("--sizes", args->sizes, "image sides")->delimiter(',')->capture_default_str();
     cmd->add_option("--threads", args->threads, "the 'all threads' column (0 = all cores)")->capture_default_str();
+    cmd->add_option("--scale", args->gl.scale, "gl: shrink the data sets' node counts and UV sizes")->capture_default_str();
+    cmd->add_option("--views", args->gl.views, "gl: cameras of the replayed path")->capture_default_str();
+    cmd->add_option("--size", args->gl.size, "gl: window side in pixels")->capture_default_str();
+    cmd->add_option("--pipes", args->gl.pipes, "gl: pipe counts (rows)")->delimiter(',')->capture_default_str();
+    cmd->add_option("--cache-mb", args->gl.cache_mb, "gl: texture cache per pipe, MiB")->capture_default_str();
     cmd->callback([args] { run_bench(*args); });
 }
 
