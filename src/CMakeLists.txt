@@ -2,6 +2,7 @@
 # The lumigraph library. Everything below render/ knows nothing of the CLI.
 add_library(lumigraph
   lumigraph/analysis/frame_benchmark.cpp
+  lumigraph/analysis/held_out_evaluation.cpp
   lumigraph/analysis/image_metrics.cpp
   lumigraph/core/atomic_file.cpp
   lumigraph/core/camera.cpp
@@ -14,6 +15,12 @@ add_library(lumigraph
   lumigraph/io/jpeg_file.cpp
   lumigraph/io/png_file.cpp
   lumigraph/io/container.cpp
+  lumigraph/io/import/camera_grid.cpp
+  lumigraph/io/import/grid_import.cpp
+  lumigraph/io/import/hci_import.cpp
+  lumigraph/io/import/light_field_import.cpp
+  lumigraph/io/import/pfm_file.cpp
+  lumigraph/io/import/stanford_import.cpp
   lumigraph/io/hdf5_handle.cpp
   lumigraph/io/mapped_file.cpp
   lumigraph/lightfield/basis.cpp
