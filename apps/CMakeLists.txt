@@ -11,6 +11,8 @@ add_executable(lumigraph_cli
   lumigraph/synth_command.cpp
   lumigraph/truth_command.cpp
   lumigraph/info_command.cpp
+  lumigraph/import_command.cpp
+  lumigraph/evaluate_command.cpp
 )
 set_target_properties(lumigraph_cli PROPERTIES OUTPUT_NAME lumigraph)
 target_link_libraries(lumigraph_cli PRIVATE lumigraph::lumigraph lumigraph_warnings CLI11::CLI11)

@@ -19,5 +19,9 @@ void add_truth_command(CLI::App& app);
 void add_compare_command(CLI::App& app);
 /// `lumigraph info FILE [--json]`: a container's schema version, slab geometry and sizes.
 void add_info_command(CLI::App& app);
+/// `import SRC -o FILE [--format auto|stanford|hci|grid]`: a folder of rectified camera-grid views -> container.
+void add_import_command(CLI::App& app);
+/// `evaluate SRC --hold-out odd [--method M] [--basis B] [--json]`: held-out view quality on real data.
+void add_evaluate_command(CLI::App& app);
 
 } // namespace lumigraph::cli

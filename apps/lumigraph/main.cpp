@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
     lumigraph::cli::add_truth_command(app);
     lumigraph::cli::add_compare_command(app);
     lumigraph::cli::add_info_command(app);
+    lumigraph::cli::add_import_command(app);
+    lumigraph::cli::add_evaluate_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

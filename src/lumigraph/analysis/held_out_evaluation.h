@@ -19,7 +19,8 @@ LightField even_node_light_field(const LightField& light_field);
 
 /// A film-plane camera at slab-space ST position (s, t) that sees the UV rectangle exactly as a node camera does
 /// (film = UV rectangle, nu x nv pixels), mapped to world space. The eye sits 1e-6 st_z beyond the ST plane, where
-/// the slab rule counts it as in front of the slab; its rays cross ST within 1e-6 of a UV width of (s, t).
+/// the slab rule counts it as in front of the slab, and at least 1e-4 node steps inside the grid's border, so that
+/// every ray crosses ST on the grid, within about 1e-4 node steps of (s, t).
 Camera st_plane_camera(const SlabGeometry& geometry, double s, double t);
 
 struct HeldOutView {

@@ -1,0 +1,110 @@
+// SPDX-License-Identifier: MIT
+// `lumigraph evaluate SRC --hold-out odd [--method M] [--basis B] [--json]`: quality on held-out real views.
+#include "commands.h"
+
+#include "lumigraph/analysis/held_out_evaluation.h"
+#include "lumigraph/core/error.h"
+#include "lumigraph/core/progress_bar.h"
+#include "lumigraph/io/container.h"
+#include "lumigraph/io/import/light_field_import.h"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+namespace lumigraph::cli {
+namespace {
+
+struct EvaluateArgs {
+    std::string source;
+    std::string hold_out = "odd";
+    std::string method = "rt";
+    std::string basis = "bilinear";
+    ImportOptions options;
+    int threads = 0;
+    bool json = false;
+};
+
+nlohmann::json number(double v) { return std::isinf(v) ? nlohmann::json("inf") : nlohmann::json(v); }
+
+void run_evaluate(const EvaluateArgs& a) {
+    const auto basis = parse_basis(a.basis);
+    if (!basis) fail("--basis '{}' is not one of: constant, linear, bilinear, cubic", a.basis);
+    WorkerPool pool(WorkerPool::resolve_thread_count(a.threads));
+    // A folder is imported in memory; a file is read as a container
+    LightField lf;
+    if (std::filesystem::is_directory(a.source)) {
+        ProgressBar bar("import " + a.source);
+        lf = import_light_field(a.source, a.options, pool, [&](double f) { bar.update(f); }).light_field;
+    } else {
+        lf = read_light_field(a.source);
+    }
+    HeldOutReport r;
+    {
+        ProgressBar bar("evaluate");
+        r = evaluate_held_out(lf, a.method, *basis, pool, [&](double f) { bar.update(f); });
+    }
+    if (a.json) {
+        nlohmann::json views = nlohmann::json::array();
+        for (const HeldOutView& v : r.views)
+            views.push_back({{"i", v.i},
+                             {"k", v.k},
+                             {"psnr", number(v.psnr)},
+                             {"ssim", v.ssim},
+                             {"baseline_i", v.baseline_i},
+                             {"baseline_k", v.baseline_k},
+                             {"baseline_psnr", number(v.baseline_psnr)},
+                             {"baseline_ssim", v.baseline_ssim}});
+        const nlohmann::json j{{"method", r.method},
+                               {"basis", basis_name(r.basis)},
+                               {"kept_grid", {r.kept_ns, r.kept_nt}},
+                               {"mean_psnr", number(r.mean_psnr)},
+                               {"worst_psnr", number(r.worst_psnr)},
+                               {"mean_ssim", r.mean_ssim},
+                               {"baseline_mean_psnr", number(r.baseline_mean_psnr)},
+                               {"baseline_worst_psnr", number(r.baseline_worst_psnr)},
+                               {"baseline_mean_ssim", r.baseline_mean_ssim},
+                               {"seconds", r.seconds},
+                               {"views", views}};
+        fmt::print("{}\n", j.dump());
+        return;
+    }
+    for (const HeldOutView& v : r.views)
+        fmt::print("node ({:2}, {:2}): PSNR {:6.2f} dB SSIM {:.4f} | nearest kept ({:2}, {:2}) PSNR {:6.2f} dB SSIM "
+                   "{:.4f}\n",
+                   v.i, v.k, v.psnr, v.ssim, v.baseline_i, v.baseline_k, v.baseline_psnr, v.baseline_ssim);
+    fmt::print("{} {}: {} held-out views from a {}x{} kept grid in {:.2f} s\n", r.method, basis_name(r.basis),
+               r.views.size(), r.kept_ns, r.kept_nt, r.seconds);
+    fmt::print("reconstruction:    mean PSNR {:.2f} dB (worst {:.2f}), mean SSIM {:.4f}\n", r.mean_psnr, r.worst_psnr,
+               r.mean_ssim);
+    fmt::print("nearest kept view: mean PSNR {:.2f} dB (worst {:.2f}), mean SSIM {:.4f}\n", r.baseline_mean_psnr,
+               r.baseline_worst_psnr, r.baseline_mean_ssim);
+}
+
+} // namespace
+
+void add_evaluate_command(CLI::App& app) {
+    auto args = std::make_shared<EvaluateArgs>();
+    CLI::App* cmd = app.add_subcommand(
+        "evaluate", "reconstruct held-out camera views of a real light field and score them (PSNR, SSIM)");
+    cmd->add_option("source", args->source, "source folder (imported in memory) or light field container")
+        ->required();
+    cmd->add_option("--hold-out", args->hold_out, "odd: keep even (row, column), reconstruct the others")
+        ->check(CLI::IsMember({"odd"}))
+        ->capture_default_str();
+    cmd->add_option("--method", args->method, "reconstruction method (rt, sw, gl where built)")->capture_default_str();
+    cmd->add_option("--basis", args->basis, "ST basis: constant, linear, bilinear, cubic")->capture_default_str();
+    cmd->add_option("--format", args->options.format, "source format: auto, stanford, hci or grid")
+        ->check(CLI::IsMember({"auto", "stanford", "hci", "grid"}))
+        ->capture_default_str();
+    cmd->add_option("--threads", args->threads, "worker threads (0 = all cores)")->capture_default_str();
+    cmd->add_flag("--json", args->json,
+                  "print one JSON object: mean_psnr, worst_psnr, mean_ssim, baseline_mean_psnr, views, ...");
+    cmd->callback([args] { run_evaluate(*args); });
+}
+
+} // namespace lumigraph::cli
