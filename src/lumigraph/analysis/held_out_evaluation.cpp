@@ -4,9 +4,11 @@
 
 #include "lumigraph/analysis/image_metrics.h"
 #include "lumigraph/core/error.h"
+#include "lumigraph/parallel/guided_queue.h"
 #include "lumigraph/render/renderer_registry.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -85,33 +87,47 @@ HeldOutReport evaluate_held_out(const LightField& light_field, const std::string
         for (int i = 0; i <= 2 * (kg.ns - 1); ++i)
             if (i % 2 || k % 2) held_out.emplace_back(i, k);
 
-    Image rendered;
-    double sum_psnr = 0, sum_ssim = 0, sum_base_psnr = 0, sum_base_ssim = 0;
-    r.worst_psnr = r.baseline_worst_psnr = std::numeric_limits<double>::infinity();
+    // Render every view (each frame parallel inside), then score them in parallel across views
+    std::vector<Image> rendered(held_out.size());
     for (std::size_t n = 0; n < held_out.size(); ++n) {
         const auto [i, k] = held_out[n];
-        HeldOutView v;
-        v.i = i;
-        v.k = k;
         const Vec3 p = g.node_position(i, k);
-        renderer->render(st_plane_camera(g, p.x, p.y), rendered);
-        const Image truth = node_as_image(full, i, k);
-        v.psnr = psnr(rendered, truth);
-        v.ssim = ssim(rendered, truth);
-        // Nearest kept node: odd indices round down (equal distance either way on a regular grid)
-        v.baseline_i = i - i % 2;
-        v.baseline_k = k - k % 2;
-        const Image nearest = node_as_image(full, v.baseline_i, v.baseline_k);
-        v.baseline_psnr = psnr(nearest, truth);
-        v.baseline_ssim = ssim(nearest, truth);
+        renderer->render(st_plane_camera(g, p.x, p.y), rendered[n]);
+        if (progress) progress(0.5 * double(n + 1) / double(held_out.size()));
+    }
+    r.views.resize(held_out.size());
+    GuidedQueue queue(held_out.size(), pool.thread_count());
+    std::atomic<std::size_t> done{0};
+    pool.run([&](int worker) {
+        std::size_t begin, end;
+        while (queue.take(begin, end)) {
+            for (std::size_t n = begin; n < end; ++n) {
+                HeldOutView& v = r.views[n];
+                v.i = held_out[n].first;
+                v.k = held_out[n].second;
+                const Image truth = node_as_image(full, v.i, v.k);
+                v.psnr = psnr(rendered[n], truth);
+                v.ssim = ssim(rendered[n], truth);
+                // Nearest kept node: odd indices round down (equal distance either way on a regular grid)
+                v.baseline_i = v.i - v.i % 2;
+                v.baseline_k = v.k - v.k % 2;
+                const Image nearest = node_as_image(full, v.baseline_i, v.baseline_k);
+                v.baseline_psnr = psnr(nearest, truth);
+                v.baseline_ssim = ssim(nearest, truth);
+            }
+            const std::size_t finished = done.fetch_add(end - begin) + (end - begin);
+            if (worker == 0 && progress) progress(0.5 + 0.5 * double(finished) / double(held_out.size()));
+        }
+    });
+    double sum_psnr = 0, sum_ssim = 0, sum_base_psnr = 0, sum_base_ssim = 0;
+    r.worst_psnr = r.baseline_worst_psnr = std::numeric_limits<double>::infinity();
+    for (const HeldOutView& v : r.views) {
         sum_psnr += v.psnr;
         sum_ssim += v.ssim;
         sum_base_psnr += v.baseline_psnr;
         sum_base_ssim += v.baseline_ssim;
         r.worst_psnr = std::min(r.worst_psnr, v.psnr);
         r.baseline_worst_psnr = std::min(r.baseline_worst_psnr, v.baseline_psnr);
-        r.views.push_back(v);
-        if (progress) progress(double(n + 1) / double(held_out.size()));
     }
     const double count = double(r.views.size());
     r.mean_psnr = sum_psnr / count;

@@ -42,7 +42,8 @@ struct HeldOutReport {
 
 /// Holds out every node with odd i or odd k (inside the kept grid's extent), reconstructs its view with `method`
 /// (through make_renderer, so unknown names throw) from the even-node light field at the node's own position, and
-/// scores it against the held-out node image. Views are rendered one after another, each in parallel on `pool`.
+/// scores it against the held-out node image. Views are rendered one after another, each in parallel on `pool`;
+/// the metrics then run in parallel across views.
 /// `progress(fraction)` is called from the calling thread.
 HeldOutReport evaluate_held_out(const LightField& light_field, const std::string& method, Basis basis, WorkerPool& pool,
                                 const std::function<void(double fraction)>& progress = {});
