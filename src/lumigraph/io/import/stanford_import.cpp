@@ -63,12 +63,12 @@ CameraGrid scan_stanford(const std::string& folder, const StanfordOptions& optio
                 fail("{}: missing view out_{:02}_{:02}_*: the names span a {}x{} grid", folder, r, c, cols, rows);
     if (rows < 2 || cols < 2) fail("{}: a {}x{} grid: a light field needs at least 2x2 cameras", folder, cols, rows);
 
-    // ST: s = -X, t = Y (see the header); nodes in the order of the fitted regular grid
+    // ST: s = X, t = -Y (see the header); nodes in the order of the fitted regular grid
     std::vector<double> s, t;
     std::vector<int> col_index, row_index;
     for (const auto& [path, n] : files) {
-        s.push_back(-n.x);
-        t.push_back(n.y);
+        s.push_back(n.x);
+        t.push_back(-n.y);
         col_index.push_back(n.col);
         row_index.push_back(n.row);
     }
