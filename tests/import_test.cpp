@@ -6,7 +6,9 @@
 #include "lumigraph/io/import/light_field_import.h"
 #include "lumigraph/io/png_file.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -28,7 +30,7 @@ const fs::path shared_data = LUMIGRAPH_SHARED_DATA;
 struct TempDir {
     fs::path path;
     explicit TempDir(const std::string& name) {
-        path = fs::temp_directory_path() / ("lumigraph_import_test_" + name + "_" + std::to_string(::getpid()));
+        path = fs::temp_directory_path() / fmt::format("lumigraph_import_test_{}_{}", name, ::getpid());
         fs::remove_all(path);
         fs::create_directories(path);
     }
@@ -57,7 +59,7 @@ void write_hci(const fs::path& dir, const std::string& focal = "100.0") {
         << "\nimage_resolution_x_px = 4\nimage_resolution_y_px = 4\nsensor_size_mm = 35.0\n\n[extrinsics]\n"
            "num_cams_x = 2\nnum_cams_y = 2\nbaseline_mm = 30.0\nfocus_distance_m = 8.3\n";
     for (int c = 0; c < 4; ++c)
-        write_png((dir / ("input_Cam00" + std::to_string(c) + ".png")).string(), tiny_image(4, 4, std::uint8_t(c)));
+        write_png((dir / fmt::format("input_Cam{:03}.png", c)).string(), tiny_image(4, 4, std::uint8_t(c)));
 }
 
 // Runs import of `dir` to dir/out.h5 and expects exit 1, a message naming `culprit`, and no output file.
@@ -138,7 +140,7 @@ TEST(Import, HciBackgammonIsA9x9GridOf512x512WithMetricGeometry) {
 TEST(Import, GenericGridPlacesTheFirstImageAtTheTopLeft) {
     TempDir dir("grid");
     for (int n = 0; n < 6; ++n)
-        write_png((dir.path / ("v" + std::to_string(n) + ".png")).string(), tiny_image(5, 4, std::uint8_t(40 * n)));
+        write_png((dir.path / fmt::format("v{}.png", n)).string(), tiny_image(5, 4, std::uint8_t(40 * n)));
     std::ofstream(dir.path / "grid.json") << R"({"columns": 3, "rows": 2, "spacing": [0.5, 0.25],
         "focal_plane_distance": 2.0, "fov_deg": 90, "order": "row_major", "first": "top_left"})";
     WorkerPool pool(2);
