@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <unistd.h>
 #include <fstream>
 
 using namespace lumigraph;
@@ -22,7 +23,7 @@ namespace fs = std::filesystem;
 namespace {
 
 struct Fixture {
-    fs::path dir = fs::temp_directory_path() / "lumigraph_render_command_test";
+    fs::path dir = fs::temp_directory_path() / ("lumigraph_render_command_test_" + std::to_string(::getpid()));
     fs::path lf = dir / "fruit.h5";
     Fixture() {
         fs::remove_all(dir);
