@@ -2,7 +2,10 @@
 # The lumigraph library. Everything below render/ knows nothing of the CLI.
 add_library(lumigraph
   lumigraph/analysis/frame_benchmark.cpp
+  lumigraph/analysis/held_out_evaluation.cpp
   lumigraph/analysis/image_metrics.cpp
+  lumigraph/analysis/tile_cache.cpp
+  lumigraph/analysis/tile_set.cpp
   lumigraph/core/atomic_file.cpp
   lumigraph/core/camera.cpp
   lumigraph/core/camera_json.cpp
@@ -16,6 +19,12 @@ add_library(lumigraph
   lumigraph/io/png_file.cpp
   lumigraph/io/container.cpp
   lumigraph/io/crash_isolation.cpp
+  lumigraph/io/import/camera_grid.cpp
+  lumigraph/io/import/grid_import.cpp
+  lumigraph/io/import/hci_import.cpp
+  lumigraph/io/import/light_field_import.cpp
+  lumigraph/io/import/pfm_file.cpp
+  lumigraph/io/import/stanford_import.cpp
   lumigraph/io/hdf5_handle.cpp
   lumigraph/io/mapped_file.cpp
   lumigraph/lightfield/basis.cpp
@@ -40,3 +49,13 @@ target_include_directories(lumigraph PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lumigraph
   PUBLIC fmt::fmt nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE lumigraph_warnings PNG::PNG JPEG::JPEG hdf5::hdf5 hwy::hwy)
+if(LUMIGRAPH_WITH_GL)
+  target_sources(lumigraph PRIVATE
+    lumigraph/render/gl/compositor.cpp
+    lumigraph/render/gl/egl_context.cpp
+    lumigraph/render/gl/gl_pipe.cpp
+    lumigraph/render/gl/gl_renderer.cpp
+    lumigraph/render/gl/shaders.cpp)
+  target_link_libraries(lumigraph PRIVATE PkgConfig::EPOXY)
+  target_compile_definitions(lumigraph PUBLIC LUMIGRAPH_WITH_GL=1)
+endif()

@@ -19,5 +19,14 @@ void add_truth_command(CLI::App& app);
 void add_compare_command(CLI::App& app);
 /// `lumigraph info FILE [--json]`: a container's schema version, slab geometry and sizes.
 void add_info_command(CLI::App& app);
+/// `import SRC -o FILE [--format auto|stanford|hci|grid]`: a folder of rectified camera-grid views -> container.
+void add_import_command(CLI::App& app);
+/// `evaluate SRC --hold-out odd [--method M] [--basis B] [--json]`: held-out view quality on real data.
+void add_evaluate_command(CLI::App& app);
+
+/// `gl-info [--json]`: the headless OpenGL context's vendor, renderer, version and limits.
+void add_gl_info_command(CLI::App& app);
+/// `analyze FILE --path P.json [--tiles T] [--pipes P] ...`: the gl method's tile statistics without GL.
+void add_analyze_command(CLI::App& app);
 
 } // namespace lumigraph::cli

@@ -21,6 +21,10 @@ int main(int argc, char** argv) {
     lumigraph::cli::add_compare_command(app);
     lumigraph::cli::add_info_command(app);
     lumigraph::install_interrupt_handlers();
+    lumigraph::cli::add_gl_info_command(app);
+    lumigraph::cli::add_analyze_command(app);
+    lumigraph::cli::add_import_command(app);
+    lumigraph::cli::add_evaluate_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
