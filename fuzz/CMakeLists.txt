@@ -40,11 +40,16 @@ add_library(lumigraph_io STATIC
   ${lumigraph_src}/lumigraph/io/crash_isolation.cpp
   ${lumigraph_src}/lumigraph/io/hdf5_handle.cpp
   ${lumigraph_src}/lumigraph/io/image_file.cpp
+  ${lumigraph_src}/lumigraph/io/import/camera_grid.cpp
+  ${lumigraph_src}/lumigraph/io/import/grid_import.cpp
+  ${lumigraph_src}/lumigraph/io/import/hci_import.cpp
+  ${lumigraph_src}/lumigraph/io/import/stanford_import.cpp
   ${lumigraph_src}/lumigraph/io/jpeg_file.cpp
   ${lumigraph_src}/lumigraph/io/mapped_file.cpp
   ${lumigraph_src}/lumigraph/io/png_file.cpp
   ${lumigraph_src}/lumigraph/lightfield/light_field.cpp
   ${lumigraph_src}/lumigraph/lightfield/slab.cpp
+  ${lumigraph_src}/lumigraph/parallel/worker_pool.cpp
 )
 target_include_directories(lumigraph_io PUBLIC ${lumigraph_src})
 target_compile_options(lumigraph_io PRIVATE -fsanitize=fuzzer-no-link ${sanitizers})
@@ -63,6 +68,9 @@ endfunction()
 lumigraph_fuzzer(container_fuzzer)
 lumigraph_fuzzer(camera_json_fuzzer)
 lumigraph_fuzzer(image_fuzzer)
+lumigraph_fuzzer(stanford_name_fuzzer)
+lumigraph_fuzzer(hci_parameters_fuzzer)
+lumigraph_fuzzer(grid_json_fuzzer)
 
 # Writes the generated seeds (run by hand: build-fuzz/bin/write_seeds fuzz/corpus); not built by `make fuzz`.
 add_executable(write_seeds EXCLUDE_FROM_ALL write_seeds.cpp)

@@ -10,7 +10,8 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
 # target:runs — the container check forks a child per input (about 15 ms under ASan), so it gets fewer runs.
-targets=("container_fuzzer:$((runs / 8))" "camera_json_fuzzer:$runs" "image_fuzzer:$runs")
+targets=("container_fuzzer:$((runs / 8))" "camera_json_fuzzer:$runs" "image_fuzzer:$runs" "stanford_name_fuzzer:$runs"
+         "hci_parameters_fuzzer:$runs" "grid_json_fuzzer:$runs")
 status=0
 for entry in "${targets[@]}"; do
   name=${entry%%:*} n=${entry##*:}

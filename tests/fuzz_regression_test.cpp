@@ -7,6 +7,8 @@
 #include "lumigraph/io/container_isolation.h"
 #include "lumigraph/io/crash_isolation.h"
 #include "lumigraph/io/image_file.h"
+#include "lumigraph/io/import/hci_import.h"
+#include "lumigraph/io/import/stanford_import.h"
 
 #include <gtest/gtest.h>
 
@@ -15,6 +17,7 @@
 #include <chrono>
 #include <csignal>
 #include <filesystem>
+#include <fstream>
 #include <thread>
 
 namespace lumigraph {
@@ -78,6 +81,30 @@ TEST(FuzzRegression, ImagesAndCamerasEndInAnErrorOrAValue) {
         error_of([&] { read_camera_file(p.string()); });
         error_of([&] { read_camera_path_file(p.string()); });
     }
+}
+
+TEST(FuzzRegression, ImporterMetadataEndsInAnErrorOrAValue) {
+    for (const fs::path& p : files_in(regressions / "stanford_name_fuzzer")) {
+        SCOPED_TRACE(p.string());
+        std::ifstream in(p, std::ios::binary);
+        const std::string name((std::istreambuf_iterator<char>(in)), {});
+        EXPECT_NO_THROW(parse_stanford_name(name));
+    }
+    for (const fs::path& p : files_in(regressions / "hci_parameters_fuzzer")) {
+        SCOPED_TRACE(p.string());
+        error_of([&] { read_hci_parameters(p.string()); });
+    }
+}
+
+// A coordinate beyond double's range used to escape as std::out_of_range from std::stod.
+TEST(FuzzRegression, StanfordNameOutOfRangeIsNotAName) {
+    EXPECT_FALSE(parse_stanford_name("out_16_16_-518.74122_9" + std::string(400, '0') + ".jpg"));
+    EXPECT_FALSE(
+        parse_stanford_name("out_00_00_1_2" + std::string(300, '0') + ".png")); // longer than NAME_MAX
+    const auto n = parse_stanford_name("out_00_01_-382.679993_1095.175903.jpg");
+    ASSERT_TRUE(n);
+    EXPECT_EQ(n->col, 1);
+    EXPECT_DOUBLE_EQ(n->x, 1095.175903);
 }
 
 // A few hundred bytes that claim 30000x30000 pixels used to cost 3.5 GB and 20 s before failing.

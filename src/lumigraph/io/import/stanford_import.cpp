@@ -15,13 +15,19 @@ namespace lumigraph {
 std::optional<StanfordName> parse_stanford_name(const std::string& name) {
     static const std::regex pattern(R"(out_(\d{1,4})_(\d{1,4})_(-?\d+(?:\.\d+)?)_(-?\d+(?:\.\d+)?)_?\.(?:png|jpg|jpeg))",
                                     std::regex::icase);
+    // File names have at most 255 bytes (NAME_MAX); longer strings would only deepen libstdc++'s recursive matcher.
+    if (name.size() > 255) return std::nullopt;
     std::smatch m;
     if (!std::regex_match(name, m, pattern)) return std::nullopt;
+    // from_chars, not stod: a coordinate beyond double's range is "not a name", not a std::out_of_range escaping
+    // (found by fuzz/stanford_name_fuzzer).
+    const auto number = [&](int group, auto& value) {
+        const std::string text = m[group].str();
+        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+        return ec == std::errc() && end == text.data() + text.size();
+    };
     StanfordName n;
-    n.row = std::stoi(m[1].str());
-    n.col = std::stoi(m[2].str());
-    n.y = std::stod(m[3].str());
-    n.x = std::stod(m[4].str());
+    if (!number(1, n.row) || !number(2, n.col) || !number(3, n.y) || !number(4, n.x)) return std::nullopt;
     if (!std::isfinite(n.x) || !std::isfinite(n.y)) return std::nullopt;
     return n;
 }
