@@ -16,6 +16,11 @@ set(LUMIGRAPH_SANITIZE "" CACHE STRING "Sanitizer build: '' or 'address' (ASan +
 add_library(lumigraph_warnings INTERFACE)
 target_compile_options(lumigraph_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
+if(LUMIGRAPH_SANITIZE)
+  # Sanitizer builds compile the SIMD kernels for the targets this machine and CI dispatch to (AVX2, AVX-512) and the
+  # portable fallback, not the SSE ones: half the compile time of the Highway kernels.
+  add_compile_definitions("HWY_DISABLED_TARGETS=(HWY_SSSE3|HWY_SSE4|HWY_AVX3_DL)")
+endif()
 if(LUMIGRAPH_SANITIZE STREQUAL "address")
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
