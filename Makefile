@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-# Entry points of the README: `make` builds, `make demo` runs the demo, `make test` runs the fast tests.
+# Entry points of the README: `make` builds, `make demo` runs the demo, `make test` runs the tests (and sanitizers).
 # Each target does its own set-up on a fresh Debian bookworm machine (packages, configure, build).
 JOBS ?= $(shell nproc)
 
@@ -20,8 +20,8 @@ demo: build
 	@scripts/demo.sh
 
 # The README's test command: the fast tests, then again under AddressSanitizer + UBSan, then the parallel code under
-# ThreadSanitizer. `make test-quick` runs only the first.
-test: test-quick test-asan test-tsan
+# ThreadSanitizer, then a fixed number of runs of every fuzz target. `make test-quick` runs only the first.
+test: test-quick test-asan test-tsan fuzz-smoke
 
 test-quick: build
 	@ctest --preset fast -j $(JOBS)
