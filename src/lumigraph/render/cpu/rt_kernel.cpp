@@ -8,41 +8,11 @@
 #include <hwy/highway.h>
 
 #include "lumigraph/render/cpu/rt_frame.h"
+#include "lumigraph/render/cpu/slab_lanes-inl.h"
 
 HWY_BEFORE_NAMESPACE();
 namespace lumigraph::detail::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
-
-/// Lanes' reconstruction state for one slab: where each lane's ray meets it and which lanes it covers.
-template <class DF> struct SlabLanes {
-    using VF = hn::Vec<DF>;
-    VF sigma, tau, mu, nu;
-    hn::Mask<DF> covered;
-};
-
-template <class DF>
-HWY_INLINE SlabLanes<DF> intersect(DF df, const RtSlabSetup& s, hn::Vec<DF> rx, hn::Vec<DF> ry, hn::Vec<DF> rz) {
-    SlabLanes<DF> l;
-    const auto inv = hn::Div(hn::Set(df, 1.0f), rz);
-    const auto q = hn::Mul(rx, inv), p = hn::Mul(ry, inv);
-    l.sigma = hn::MulAdd(hn::Set(df, s.sigma_b), q, hn::Set(df, s.sigma_a));
-    l.tau = hn::MulAdd(hn::Set(df, s.tau_b), p, hn::Set(df, s.tau_a));
-    l.mu = hn::MulAdd(hn::Set(df, s.mu_b), q, hn::Set(df, s.mu_a));
-    l.nu = hn::MulAdd(hn::Set(df, s.nu_b), p, hn::Set(df, s.nu_a));
-    const auto zero = hn::Zero(df), half = hn::Set(df, 0.5f);
-    auto m = hn::Lt(rz, zero);
-    m = hn::And(m, hn::And(hn::Ge(l.sigma, zero), hn::Le(l.sigma, hn::Set(df, float(s.ns - 1)))));
-    m = hn::And(m, hn::And(hn::Ge(l.tau, zero), hn::Le(l.tau, hn::Set(df, float(s.nt - 1)))));
-    m = hn::And(m, hn::And(hn::Ge(l.mu, hn::Neg(half)), hn::Le(l.mu, hn::Set(df, float(s.nu) - 0.5f))));
-    m = hn::And(m, hn::And(hn::Ge(l.nu, hn::Neg(half)), hn::Le(l.nu, hn::Set(df, float(s.nv) - 0.5f))));
-    l.covered = m;
-    // Uncovered lanes (possibly NaN or huge) are pinned to index 0 so every later gather stays in bounds.
-    l.sigma = hn::IfThenElseZero(m, l.sigma);
-    l.tau = hn::IfThenElseZero(m, l.tau);
-    l.mu = hn::IfThenElseZero(m, l.mu);
-    l.nu = hn::IfThenElseZero(m, l.nu);
-    return l;
-}
 
 /// Cell index (clamped so that cell + 1 is a node) and fraction, as lumigraph::st_weights does.
 template <class DF> HWY_INLINE void cell_of(DF df, hn::Vec<DF> x, int n, hn::Vec<DF>& cell, hn::Vec<DF>& frac) {
@@ -91,17 +61,6 @@ template <class DF> struct Accumulator {
         return hn::Or(hn::Or(to8(r), hn::ShiftLeft<8>(to8(g))), hn::Or(hn::ShiftLeft<16>(to8(b)), hn::ShiftLeft<24>(to8(a))));
     }
 };
-
-template <class DF> HWY_INLINE void cubic_weights(DF df, hn::Vec<DF> f, hn::Vec<DF> w[4]) {
-    const auto sixth = hn::Set(df, 1.0f / 6.0f);
-    const auto one = hn::Set(df, 1.0f), three = hn::Set(df, 3.0f);
-    const auto f2 = hn::Mul(f, f), f3 = hn::Mul(f2, f), g = hn::Sub(one, f);
-    w[0] = hn::Mul(hn::Mul(hn::Mul(g, g), g), sixth);
-    // (3f^3 - 6f^2 + 4) / 6 and (-3f^3 + 3f^2 + 3f + 1) / 6
-    w[1] = hn::Mul(hn::MulAdd(three, f3, hn::MulAdd(hn::Set(df, -6.0f), f2, hn::Set(df, 4.0f))), sixth);
-    w[2] = hn::Mul(hn::MulAdd(hn::Set(df, -3.0f), f3, hn::MulAdd(three, f2, hn::MulAdd(three, f, one))), sixth);
-    w[3] = hn::Mul(f3, sixth);
-}
 
 /// RGBA8 words of the lanes that slab `s` covers (other lanes: unspecified), for basis B.
 template <Basis B, class DF> HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> shade(DF df, const RtSlabSetup& s, const SlabLanes<DF>& l) {
@@ -177,42 +136,22 @@ template <Basis B, class DF> HWY_INLINE void render_lanes(DF df, const RtFrame& 
     const DU du;
     const auto xf = hn::Add(hn::Iota(df, 0.0f), hn::Set(df, float(x)));
     const float yf = float(y);
-    auto ray = [&](const RtSlabSetup& s, int a) {
-        return hn::MulAdd(xf, hn::Set(df, s.dx[a]), hn::Set(df, s.r0[a] + yf * s.dy[a]));
-    };
+    auto result = hn::Set(du, f.background);
     if (f.slabs.size() == 1) {
         const RtSlabSetup& s = f.slabs[0];
-        auto result = hn::Set(du, f.background);
         if (s.eye_beyond_st) {
-            const auto l = intersect(df, s, ray(s, 0), ray(s, 1), ray(s, 2));
+            const auto l = intersect(df, s, film_ray(df, s, xf, yf, 0), film_ray(df, s, xf, yf, 1), film_ray(df, s, xf, yf, 2));
             if (!hn::AllFalse(df, l.covered))
                 result = hn::IfThenElse(hn::RebindMask(du, l.covered), shade<B>(df, s, l), result);
         }
         hn::StoreU(result, du, out);
         return;
     }
-    // Several slabs: each lane takes the covering slab that faces its ray most squarely (largest -R.z, rigid
-    // transforms keep |R|), ties to the lower index; then each chosen slab shades its own lanes.
-    auto result = hn::Set(du, f.background);
-    auto best_score = hn::Zero(df);
-    auto any = hn::FirstN(df, 0);
-    SlabLanes<DF> lanes[8];
-    hn::Mask<DF> chosen[8];
-    const int count = int(f.slabs.size());
-    for (int i = 0; i < count; ++i) {
-        const RtSlabSetup& s = f.slabs[i];
-        chosen[i] = hn::FirstN(df, 0);
-        if (!s.eye_beyond_st) continue;
-        const auto rz = ray(s, 2);
-        lanes[i] = intersect(df, s, ray(s, 0), ray(s, 1), rz);
-        const auto score = hn::Neg(rz);
-        const auto better = hn::And(lanes[i].covered, hn::Or(hn::Not(any), hn::Gt(score, best_score)));
-        best_score = hn::IfThenElse(better, score, best_score);
-        for (int j = 0; j < i; ++j) chosen[j] = hn::AndNot(better, chosen[j]);
-        chosen[i] = better;
-        any = hn::Or(any, better);
-    }
-    for (int i = 0; i < count; ++i) {
+    // Several slabs: the slab rule picks each lane's slab; then each chosen slab shades its own lanes.
+    SlabLanes<DF> lanes[max_slabs];
+    hn::Mask<DF> chosen[max_slabs];
+    choose_slabs(df, f.slabs, xf, yf, [](std::size_t) { return true; }, lanes, chosen);
+    for (std::size_t i = 0; i < f.slabs.size(); ++i) {
         if (hn::AllFalse(df, chosen[i])) continue;
         result = hn::IfThenElse(hn::RebindMask(du, chosen[i]), shade<B>(df, f.slabs[i], lanes[i]), result);
     }

@@ -8,6 +8,7 @@
 #include <hwy/highway.h>
 
 #include "lumigraph/render/cpu/sw_frame.h"
+#include "lumigraph/render/cpu/slab_lanes-inl.h"
 
 #include <algorithm>
 #include <cmath>
@@ -78,7 +79,7 @@ template <Basis B> RowSetup row_setup(const RtSlabSetup& s, const SwSlabSetup& w
         r.ft = ft;
         if constexpr (B == Basis::cubic) {
             const float g = 1.0f - ft, f2 = ft * ft, f3 = f2 * ft;
-            // The same polynomials, in the same order, as the vector cubic_weights below.
+            // The same polynomials, in the same order, as the vector cubic_weights (slab_lanes-inl.h).
             r.row_weight[0] = g * g * g * (1.0f / 6.0f);
             r.row_weight[1] = (3.0f * f3 + (-6.0f * f2 + 4.0f)) * (1.0f / 6.0f);
             r.row_weight[2] = (-3.0f * f3 + (3.0f * f2 + (3.0f * ft + 1.0f))) * (1.0f / 6.0f);
@@ -94,15 +95,6 @@ template <Basis B> RowSetup row_setup(const RtSlabSetup& s, const SwSlabSetup& w
     return r;
 }
 
-template <class DF> HWY_INLINE void cubic_weights(DF df, hn::Vec<DF> f, hn::Vec<DF> w[4]) {
-    const auto sixth = hn::Set(df, 1.0f / 6.0f);
-    const auto one = hn::Set(df, 1.0f), three = hn::Set(df, 3.0f);
-    const auto f2 = hn::Mul(f, f), f3 = hn::Mul(f2, f), g = hn::Sub(one, f);
-    w[0] = hn::Mul(hn::Mul(hn::Mul(g, g), g), sixth);
-    w[1] = hn::Mul(hn::MulAdd(three, f3, hn::MulAdd(hn::Set(df, -6.0f), f2, hn::Set(df, 4.0f))), sixth);
-    w[2] = hn::Mul(hn::MulAdd(hn::Set(df, -3.0f), f3, hn::MulAdd(three, f2, hn::MulAdd(three, f, one))), sixth);
-    w[3] = hn::Mul(f3, sixth);
-}
 
 /// Intermediate texels i .. i + Lanes(df) - 1 of the row described by `row`, for basis B.
 template <Basis B, class DF>
@@ -213,36 +205,8 @@ namespace sw {
 
 // ---- The warp --------------------------------------------------------------------------------------------------------
 
-/// Where the lanes' rays meet one slab and which lanes it covers: the same operations, in the same order and
-/// precision, as rt's kernel, so that sw covers exactly the pixels rt covers.
-template <class DF> struct Hit {
-    hn::Vec<DF> sigma, tau;
-    hn::Mask<DF> covered;
-};
-
-template <class DF>
-HWY_INLINE Hit<DF> intersect(DF df, const RtSlabSetup& s, hn::Vec<DF> rx, hn::Vec<DF> ry, hn::Vec<DF> rz) {
-    Hit<DF> h;
-    const auto inv = hn::Div(hn::Set(df, 1.0f), rz);
-    const auto q = hn::Mul(rx, inv), p = hn::Mul(ry, inv);
-    h.sigma = hn::MulAdd(hn::Set(df, s.sigma_b), q, hn::Set(df, s.sigma_a));
-    h.tau = hn::MulAdd(hn::Set(df, s.tau_b), p, hn::Set(df, s.tau_a));
-    const auto mu = hn::MulAdd(hn::Set(df, s.mu_b), q, hn::Set(df, s.mu_a));
-    const auto nu = hn::MulAdd(hn::Set(df, s.nu_b), p, hn::Set(df, s.nu_a));
-    const auto zero = hn::Zero(df), half = hn::Set(df, 0.5f);
-    auto m = hn::Lt(rz, zero);
-    m = hn::And(m, hn::And(hn::Ge(h.sigma, zero), hn::Le(h.sigma, hn::Set(df, float(s.ns - 1)))));
-    m = hn::And(m, hn::And(hn::Ge(h.tau, zero), hn::Le(h.tau, hn::Set(df, float(s.nt - 1)))));
-    m = hn::And(m, hn::And(hn::Ge(mu, hn::Neg(half)), hn::Le(mu, hn::Set(df, float(s.nu) - 0.5f))));
-    m = hn::And(m, hn::And(hn::Ge(nu, hn::Neg(half)), hn::Le(nu, hn::Set(df, float(s.nv) - 0.5f))));
-    h.covered = m;
-    h.sigma = hn::IfThenElseZero(m, h.sigma);
-    h.tau = hn::IfThenElseZero(m, h.tau);
-    return h;
-}
-
 /// Bilinear sample of slab `w`'s intermediate at the lanes' rays (clamped to its texels).
-template <class DF> HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> sample(DF df, const SwSlabSetup& w, const Hit<DF>& h) {
+template <class DF> HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> sample(DF df, const SwSlabSetup& w, const SlabLanes<DF>& h) {
     using DI = hn::RebindToSigned<DF>;
     const DI di;
     const auto zero = hn::Zero(df), one = hn::Set(df, 1.0f);
@@ -270,42 +234,24 @@ template <class DF> HWY_INLINE void warp_lanes(DF df, const SwFrame& f, int x, i
     const DU du;
     const auto xf = hn::Add(hn::Iota(df, 0.0f), hn::Set(df, float(x)));
     const float yf = float(y);
-    auto ray = [&](const RtSlabSetup& s, int a) {
-        return hn::MulAdd(xf, hn::Set(df, s.dx[a]), hn::Set(df, s.r0[a] + yf * s.dy[a]));
-    };
     auto result = hn::Set(du, f.rt.background);
     if (f.rt.slabs.size() == 1) {
         const RtSlabSetup& s = f.rt.slabs[0];
         if (s.eye_beyond_st && f.slabs[0].width > 0) {
-            const auto h = intersect(df, s, ray(s, 0), ray(s, 1), ray(s, 2));
+            const auto h = intersect(df, s, film_ray(df, s, xf, yf, 0), film_ray(df, s, xf, yf, 1), film_ray(df, s, xf, yf, 2));
             if (!hn::AllFalse(df, h.covered))
                 result = hn::IfThenElse(hn::RebindMask(du, h.covered), sample(df, f.slabs[0], h), result);
         }
         hn::StoreU(result, du, out);
         return;
     }
-    // Several slabs: the slab rule of rt (largest -R.z among covering slabs, ties to the lower index).
-    auto best_score = hn::Zero(df);
-    auto any = hn::FirstN(df, 0);
-    Hit<DF> hits[max_slabs];
+    // Several slabs: the slab rule of rt, the same code (slab_lanes-inl.h).
+    SlabLanes<DF> hits[max_slabs];
     hn::Mask<DF> chosen[max_slabs];
-    const int count = int(f.rt.slabs.size());
-    for (int i = 0; i < count; ++i) {
-        const RtSlabSetup& s = f.rt.slabs[std::size_t(i)];
-        chosen[i] = hn::FirstN(df, 0);
-        if (!s.eye_beyond_st || f.slabs[std::size_t(i)].width == 0) continue;
-        const auto rz = ray(s, 2);
-        hits[i] = intersect(df, s, ray(s, 0), ray(s, 1), rz);
-        const auto score = hn::Neg(rz);
-        const auto better = hn::And(hits[i].covered, hn::Or(hn::Not(any), hn::Gt(score, best_score)));
-        best_score = hn::IfThenElse(better, score, best_score);
-        for (int j = 0; j < i; ++j) chosen[j] = hn::AndNot(better, chosen[j]);
-        chosen[i] = better;
-        any = hn::Or(any, better);
-    }
-    for (int i = 0; i < count; ++i) {
+    choose_slabs(df, f.rt.slabs, xf, yf, [&](std::size_t i) { return f.slabs[i].width > 0; }, hits, chosen);
+    for (std::size_t i = 0; i < f.rt.slabs.size(); ++i) {
         if (hn::AllFalse(df, chosen[i])) continue;
-        result = hn::IfThenElse(hn::RebindMask(du, chosen[i]), sample(df, f.slabs[std::size_t(i)], hits[i]), result);
+        result = hn::IfThenElse(hn::RebindMask(du, chosen[i]), sample(df, f.slabs[i], hits[i]), result);
     }
     hn::StoreU(result, du, out);
 }

@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: MIT
+// The slab rule over SIMD lanes, shared by the rt and sw kernels: one intersection and one slab choice, so both
+// methods cover exactly the same pixels. Highway per-target header: include it after <hwy/highway.h> in a kernel.
+
+// Re-included once per target by foreach_target: the guard toggles with HWY_TARGET_TOGGLE.
+#if defined(LUMIGRAPH_RENDER_CPU_SLAB_LANES_INL_H_) == defined(HWY_TARGET_TOGGLE)
+#ifdef LUMIGRAPH_RENDER_CPU_SLAB_LANES_INL_H_
+#undef LUMIGRAPH_RENDER_CPU_SLAB_LANES_INL_H_
+#else
+#define LUMIGRAPH_RENDER_CPU_SLAB_LANES_INL_H_
+#endif
+
+#include <hwy/highway.h>
+
+#include "lumigraph/render/cpu/rt_frame.h"
+
+HWY_BEFORE_NAMESPACE();
+namespace lumigraph::detail::HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+/// Lanes' intersection with one slab (continuous indices) and which lanes it covers (slab_rule.h).
+template <class DF> struct SlabLanes {
+    hn::Vec<DF> sigma, tau, mu, nu;
+    hn::Mask<DF> covered;
+};
+
+/// Component `axis` of the slab-space rays through pixel centres (xf, y): r0 + x dx + y dy.
+template <class DF>
+HWY_INLINE hn::Vec<DF> film_ray(DF df, const RtSlabSetup& s, hn::Vec<DF> xf, float y, int axis) {
+    return hn::MulAdd(xf, hn::Set(df, s.dx[axis]), hn::Set(df, s.r0[axis] + y * s.dy[axis]));
+}
+
+template <class DF>
+HWY_INLINE SlabLanes<DF> intersect(DF df, const RtSlabSetup& s, hn::Vec<DF> rx, hn::Vec<DF> ry, hn::Vec<DF> rz) {
+    SlabLanes<DF> l;
+    const auto inv = hn::Div(hn::Set(df, 1.0f), rz);
+    const auto q = hn::Mul(rx, inv), p = hn::Mul(ry, inv);
+    l.sigma = hn::MulAdd(hn::Set(df, s.sigma_b), q, hn::Set(df, s.sigma_a));
+    l.tau = hn::MulAdd(hn::Set(df, s.tau_b), p, hn::Set(df, s.tau_a));
+    l.mu = hn::MulAdd(hn::Set(df, s.mu_b), q, hn::Set(df, s.mu_a));
+    l.nu = hn::MulAdd(hn::Set(df, s.nu_b), p, hn::Set(df, s.nu_a));
+    const auto zero = hn::Zero(df), half = hn::Set(df, 0.5f);
+    auto m = hn::Lt(rz, zero);
+    m = hn::And(m, hn::And(hn::Ge(l.sigma, zero), hn::Le(l.sigma, hn::Set(df, float(s.ns - 1)))));
+    m = hn::And(m, hn::And(hn::Ge(l.tau, zero), hn::Le(l.tau, hn::Set(df, float(s.nt - 1)))));
+    m = hn::And(m, hn::And(hn::Ge(l.mu, hn::Neg(half)), hn::Le(l.mu, hn::Set(df, float(s.nu) - 0.5f))));
+    m = hn::And(m, hn::And(hn::Ge(l.nu, hn::Neg(half)), hn::Le(l.nu, hn::Set(df, float(s.nv) - 0.5f))));
+    l.covered = m;
+    // Uncovered lanes (possibly NaN or huge) are pinned to index 0 so every later load stays in bounds.
+    l.sigma = hn::IfThenElseZero(m, l.sigma);
+    l.tau = hn::IfThenElseZero(m, l.tau);
+    l.mu = hn::IfThenElseZero(m, l.mu);
+    l.nu = hn::IfThenElseZero(m, l.nu);
+    return l;
+}
+
+/// The slab rule for several slabs: chosen[i] holds the lanes whose ray slab i covers and faces most squarely
+/// (largest -R.z; rigid transforms keep |R|), ties to the lower index; lanes[i] is slab i's intersection. Slabs for
+/// which usable(i) is false (eye not beyond the ST plane, nothing to sample) choose no lane.
+template <class DF, class Usable>
+HWY_INLINE void choose_slabs(DF df, const std::vector<RtSlabSetup>& slabs, hn::Vec<DF> xf, float y, Usable usable,
+                             SlabLanes<DF>* lanes, hn::Mask<DF>* chosen) {
+    auto best_score = hn::Zero(df);
+    auto any = hn::FirstN(df, 0);
+    for (std::size_t i = 0; i < slabs.size(); ++i) {
+        const RtSlabSetup& s = slabs[i];
+        chosen[i] = hn::FirstN(df, 0);
+        if (!s.eye_beyond_st || !usable(i)) continue;
+        const auto rz = film_ray(df, s, xf, y, 2);
+        lanes[i] = intersect(df, s, film_ray(df, s, xf, y, 0), film_ray(df, s, xf, y, 1), rz);
+        const auto score = hn::Neg(rz);
+        const auto better = hn::And(lanes[i].covered, hn::Or(hn::Not(any), hn::Gt(score, best_score)));
+        best_score = hn::IfThenElse(better, score, best_score);
+        for (std::size_t j = 0; j < i; ++j) chosen[j] = hn::AndNot(better, chosen[j]);
+        chosen[i] = better;
+        any = hn::Or(any, better);
+    }
+}
+
+/// Uniform cubic B-spline weights of nodes floor-1 .. floor+2 at fraction f (lumigraph::cubic_bspline_weights).
+template <class DF> HWY_INLINE void cubic_weights(DF df, hn::Vec<DF> f, hn::Vec<DF> w[4]) {
+    const auto sixth = hn::Set(df, 1.0f / 6.0f);
+    const auto one = hn::Set(df, 1.0f), three = hn::Set(df, 3.0f);
+    const auto f2 = hn::Mul(f, f), f3 = hn::Mul(f2, f), g = hn::Sub(one, f);
+    w[0] = hn::Mul(hn::Mul(hn::Mul(g, g), g), sixth);
+    // (3f^3 - 6f^2 + 4) / 6 and (-3f^3 + 3f^2 + 3f + 1) / 6
+    w[1] = hn::Mul(hn::MulAdd(three, f3, hn::MulAdd(hn::Set(df, -6.0f), f2, hn::Set(df, 4.0f))), sixth);
+    w[2] = hn::Mul(hn::MulAdd(hn::Set(df, -3.0f), f3, hn::MulAdd(three, f2, hn::MulAdd(three, f, one))), sixth);
+    w[3] = hn::Mul(f3, sixth);
+}
+
+} // namespace lumigraph::detail::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#endif
