@@ -178,3 +178,31 @@ TEST(RtRenderer, BenchmarkViewCoversEveryPixel) {
             ASSERT_TRUE(reconstruct_ray(lf, Basis::bilinear, c.eye, c.ray_direction(x + 0.5, y + 0.5)).has_value());
     EXPECT_LE(diff(render_rt(lf, Basis::bilinear, c, 1), reconstruct_reference(lf, Basis::bilinear, c)).max_channel, 1);
 }
+
+TEST(RtRenderer, WindowedFetchesGiveTheBitsOfGathers) {
+    // Windows replace gathers only where every active lane's texels fit one; the integer sums make both paths equal
+    // bit for bit, except cubic at the grid border, where a window sums the folded weights before rounding.
+    const LightField lf = noise_light_field({benchmark_slab_geometry(9, 7, 24, 20)}, 6);
+    std::vector<Camera> cams = test_cameras();
+    cams.push_back(benchmark_camera(96, 80));
+    cams.push_back(Camera::look_at({0.0, 0.0, 3.5}, {0, 0, 0}, {0, 1, 0}, 60, 40, 40)); // node images end inside vectors
+    for (Basis b : all_bases)
+        for (const Camera& c : cams) {
+            detail::RtFrame f = detail::make_rt_frame(lf, c, b, 0);
+            std::vector<std::uint32_t> windowed(std::size_t(c.width) * c.height), gathered(windowed.size());
+            const std::int64_t used = detail::rt_render_block(f, 0, c.width, 0, c.height, windowed.data());
+            f.texel_windows = false;
+            EXPECT_EQ(detail::rt_render_block(f, 0, c.width, 0, c.height, gathered.data()), 0);
+            int worst = 0;
+            for (std::size_t p = 0; p < windowed.size(); ++p)
+                for (int ch = 0; ch < 4; ++ch)
+                    worst = std::max(worst, std::abs(int((windowed[p] >> (8 * ch)) & 0xFF) - int((gathered[p] >> (8 * ch)) & 0xFF)));
+            EXPECT_LE(worst, b == Basis::cubic ? 1 : 0) << basis_name(b);
+            if (b == Basis::constant || b == Basis::bilinear) {
+                EXPECT_EQ(windowed, gathered) << basis_name(b);
+            }
+            if (b != Basis::linear && c.height == 80) {
+                EXPECT_GT(used, c.width * c.height / 16 / 2) << basis_name(b); // most vectors of the benchmark view
+            }
+        }
+}

@@ -29,13 +29,15 @@ struct RtFrame {
     Basis basis = Basis::bilinear;
     std::uint32_t background = 0;
     int width = 0, height = 0;
+    bool texel_windows = true; ///< fetch by windows where a vector fits one (node_sums-inl.h); false: always gather
 };
 
 /// Builds the frame set-up of `camera` (world space) for every slab of `lf`.
 RtFrame make_rt_frame(const LightField& lf, const Camera& camera, Basis basis, std::uint32_t background);
 
-/// Reconstructs pixels [x0, x1) x [y0, y1) into `out` (frame.width words per row, row 0 at the bottom).
-void rt_render_block(const RtFrame& frame, int x0, int x1, int y0, int y1, std::uint32_t* out);
+/// Reconstructs pixels [x0, x1) x [y0, y1) into `out` (frame.width words per row, row 0 at the bottom); returns how
+/// many SIMD vectors fetched their texels by windows.
+std::int64_t rt_render_block(const RtFrame& frame, int x0, int x1, int y0, int y1, std::uint32_t* out);
 
 /// Name of the SIMD target rt_render_block dispatches to on this CPU.
 const char* rt_simd_target();

@@ -77,18 +77,6 @@ HWY_INLINE void choose_slabs(DF df, const std::vector<RtSlabSetup>& slabs, hn::V
     }
 }
 
-/// Uniform cubic B-spline weights of nodes floor-1 .. floor+2 at fraction f (lumigraph::cubic_bspline_weights).
-template <class DF> HWY_INLINE void cubic_weights(DF df, hn::Vec<DF> f, hn::Vec<DF> w[4]) {
-    const auto sixth = hn::Set(df, 1.0f / 6.0f);
-    const auto one = hn::Set(df, 1.0f), three = hn::Set(df, 3.0f);
-    const auto f2 = hn::Mul(f, f), f3 = hn::Mul(f2, f), g = hn::Sub(one, f);
-    w[0] = hn::Mul(hn::Mul(hn::Mul(g, g), g), sixth);
-    // (3f^3 - 6f^2 + 4) / 6 and (-3f^3 + 3f^2 + 3f + 1) / 6
-    w[1] = hn::Mul(hn::MulAdd(three, f3, hn::MulAdd(hn::Set(df, -6.0f), f2, hn::Set(df, 4.0f))), sixth);
-    w[2] = hn::Mul(hn::MulAdd(hn::Set(df, -3.0f), f3, hn::MulAdd(three, f2, hn::MulAdd(three, f, one))), sixth);
-    w[3] = hn::Mul(f3, sixth);
-}
-
 } // namespace lumigraph::detail::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 

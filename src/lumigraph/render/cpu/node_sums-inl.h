@@ -1,0 +1,119 @@
+// SPDX-License-Identifier: MIT
+// A vector's reconstruction from one slab, shared by the rt and sw kernels: the weighted sum over the ST nodes its lanes
+// weight, by windows when the lanes' nodes and UV footprint stay close together (separable bases), else by gathers,
+// the same bits either way. Highway per-target header: include it after <hwy/highway.h> in a kernel.
+
+// Re-included once per target by foreach_target: the guard toggles with HWY_TARGET_TOGGLE.
+#if defined(LUMIGRAPH_RENDER_CPU_NODE_SUMS_INL_H_) == defined(HWY_TARGET_TOGGLE)
+#ifdef LUMIGRAPH_RENDER_CPU_NODE_SUMS_INL_H_
+#undef LUMIGRAPH_RENDER_CPU_NODE_SUMS_INL_H_
+#else
+#define LUMIGRAPH_RENDER_CPU_NODE_SUMS_INL_H_
+#endif
+
+#include <hwy/highway.h>
+
+#include "lumigraph/render/cpu/basis_lanes-inl.h"
+#include "lumigraph/render/cpu/rt_frame.h"
+#include "lumigraph/render/cpu/slab_lanes-inl.h"
+#include "lumigraph/render/cpu/texel_sums-inl.h"
+
+#include <cstddef>
+#include <cstdint>
+
+HWY_BEFORE_NAMESPACE();
+namespace lumigraph::detail::HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+/// The window path for a separable basis: every node that any active lane weights, each read from one window per UV
+/// row. False (nothing added) when the lanes' nodes or UV footprint spread too far for it to pay.
+template <Basis B, class DF>
+HWY_INLINE bool add_nodes_windowed(DF df, const RtSlabSetup& s, const StAxis<B, DF>& sa, const StAxis<B, DF>& ta,
+                                   const UvTaps<DF>& uv, hn::Mask<DF> active, RgbaQ15<DF>& acc) {
+    const hn::RebindToSigned<DF> di;
+    const auto first = hn::FindFirstTrue(df, active);
+    if (first < 0) return false;
+    const std::size_t f = std::size_t(first), last = f + hn::CountTrue(df, active) - 1;
+    UvWindow win;
+    if (!find_uv_window(df, uv, active, f, last, s.nu, win)) return false;
+    const LaneRange cols{end_lanes_range(di, sa.lowest(), f, last).lo, end_lanes_range(di, sa.highest(), f, last).hi};
+    const LaneRange rows{end_lanes_range(di, ta.lowest(), f, last).lo, end_lanes_range(di, ta.highest(), f, last).hi};
+    constexpr int most = StAxis<B, DF>::taps + 1; // one cell boundary inside the vector
+    if (cols.hi - cols.lo >= most || rows.hi - rows.lo >= most || cols.lo < 0 || rows.lo < 0) return false;
+    const auto act = hn::RebindMask(di, active);
+    if (!all_within(di, act, sa.lowest(), cols) || !all_within(di, act, sa.highest(), cols) ||
+        !all_within(di, act, ta.lowest(), rows) || !all_within(di, act, ta.highest(), rows))
+        return false;
+    const std::int64_t last_texel = (std::int64_t(rows.hi) * s.ns + cols.hi) * s.node_texels + win.offset + uv.step_v +
+                                    2 * std::int64_t(hn::Lanes(df));
+    if (last_texel > std::int64_t(s.ns) * s.nt * s.node_texels) return false;
+
+    const auto idx0 = hn::Sub(uv.j0, hn::Set(di, win.j_lo)), idx1 = hn::Add(idx0, hn::Set(di, uv.step_u));
+    for (int k = rows.lo; k <= rows.hi; ++k) {
+        const auto wt = ta.weight_of(k);
+        for (int i = cols.lo; i <= cols.hi; ++i) {
+            const std::uint32_t* row0 = s.texels + (std::size_t(k) * std::size_t(s.ns) + std::size_t(i)) *
+                                                       std::size_t(s.node_texels) + std::size_t(win.offset);
+            const auto wn = q15_mul(sa.weight_of(i), wt);
+            add_quad_windowed(df, row0, uv.step_v, idx0, idx1, q15_mul(wn, uv.w00), q15_mul(wn, uv.w10),
+                              q15_mul(wn, uv.w01), q15_mul(wn, uv.w11), acc);
+        }
+    }
+    return true;
+}
+
+/// Adds every node of slab `s` that the active lanes weight (ST axes sa along s and ta along t, UV footprint uv).
+/// Gathers unless `windows` allows windows and the lanes fit them.
+template <Basis B, class DF>
+HWY_INLINE void add_nodes(DF df, const RtSlabSetup& s, const StAxis<B, DF>& sa, const StAxis<B, DF>& ta,
+                          const UvTaps<DF>& uv, hn::Mask<DF> active, WindowUse& windows, RgbaQ15<DF>& acc) {
+    if constexpr (hn::MaxLanes(df) >= 4) {
+        if (windows.enabled && add_nodes_windowed(df, s, sa, ta, uv, active, acc)) {
+            ++windows.vectors;
+            return;
+        }
+    }
+    const hn::RebindToSigned<DF> di;
+    const auto node_texels = hn::Set(di, s.node_texels), ns = hn::Set(di, s.ns);
+    for (int b = 0; b < StAxis<B, DF>::taps; ++b) {
+        const auto row = hn::Mul(ta.node[b], ns);
+        for (int a = 0; a < StAxis<B, DF>::taps; ++a)
+            add_node_gathered(df, s.texels, uv, hn::Mul(hn::Add(row, sa.node[a]), node_texels), q15_mul(sa.w[a], ta.w[b]),
+                              acc);
+    }
+}
+
+/// Reconstruction of the lanes that slab `s` covers (`active`, with their indices in l; other lanes: unspecified) with
+/// basis B, as RGBA8 words.
+template <Basis B, class DF>
+HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> reconstruct_lanes(DF df, const RtSlabSetup& s, const SlabLanes<DF>& l,
+                                                                hn::Mask<DF> active, WindowUse& windows) {
+    RgbaQ15<DF> acc(df);
+    const UvTaps<DF> uv = bilinear_taps(df, l.mu, l.nu, s.nu, s.nv);
+    if constexpr (B == Basis::linear) {
+        // Each cell split along its diagonal from (i, k) to (i+1, k+1); barycentric weights. Not separable: gathers.
+        using DI = hn::RebindToSigned<DF>;
+        const DI di;
+        const auto node_texels = hn::Set(di, s.node_texels), ns = hn::Set(di, s.ns);
+        auto node = [&](hn::Vec<DI> i, hn::Vec<DI> k) { return hn::Mul(hn::Add(hn::Mul(k, ns), i), node_texels); };
+        const auto one = hn::Set(df, 1.0f);
+        hn::Vec<DF> ic, kc, fs, ft;
+        cell_of(df, l.sigma, s.ns, ic, fs);
+        cell_of(df, l.tau, s.nt, kc, ft);
+        const auto i = hn::ConvertTo(di, ic), k = hn::ConvertTo(di, kc);
+        const auto i1 = hn::Add(i, hn::Set(di, 1)), k1 = hn::Add(k, hn::Set(di, 1));
+        const auto below = hn::Ge(fs, ft);
+        const auto mid = hn::IfThenElse(hn::RebindMask(di, below), node(i1, k), node(i, k1));
+        add_node_gathered(df, s.texels, uv, node(i, k), q15(df, hn::Sub(one, hn::IfThenElse(below, fs, ft))), acc);
+        add_node_gathered(df, s.texels, uv, mid, q15(df, hn::Abs(hn::Sub(fs, ft))), acc);
+        add_node_gathered(df, s.texels, uv, node(i1, k1), q15(df, hn::Min(fs, ft)), acc);
+    } else {
+        add_nodes(df, s, StAxis<B, DF>(df, l.sigma, s.ns), StAxis<B, DF>(df, l.tau, s.nt), uv, active, windows, acc);
+    }
+    return acc.pack();
+}
+
+} // namespace lumigraph::detail::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#endif

@@ -1,0 +1,227 @@
+// SPDX-License-Identifier: MIT
+// Weighted sums of RGBA8 texels in 16-bit fixed point, shared by the rt and sw kernels, with the texels fetched either
+// by gathers or, when a vector's lanes all fall in one row of a few node images, by permutes of one contiguous window
+// of each row. Highway per-target header: include it after <hwy/highway.h> in a kernel.
+//
+// Fixed point (docs/architecture.md "Fixed-point sums"): weights are Q15 (w * 32767, rounded), duplicated into both
+// 16-bit halves of a 32-bit lane; a texel's channels are split into (R, B) and (G, A) pairs scaled by 2^7 so that one
+// 16-bit multiply with rounding (pmulhrsw) weights two channels at once and 32-bit adds sum them without carries.
+// Integer sums do not depend on the order of the terms, so every fetch path gives the same bits.
+
+// Re-included once per target by foreach_target: the guard toggles with HWY_TARGET_TOGGLE.
+#if defined(LUMIGRAPH_RENDER_CPU_TEXEL_SUMS_INL_H_) == defined(HWY_TARGET_TOGGLE)
+#ifdef LUMIGRAPH_RENDER_CPU_TEXEL_SUMS_INL_H_
+#undef LUMIGRAPH_RENDER_CPU_TEXEL_SUMS_INL_H_
+#else
+#define LUMIGRAPH_RENDER_CPU_TEXEL_SUMS_INL_H_
+#endif
+
+#include <hwy/highway.h>
+
+#include <cstddef>
+#include <cstdint>
+
+HWY_BEFORE_NAMESPACE();
+namespace lumigraph::detail::HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+/// Weights in [0, 1] as Q15 in both 16-bit halves of each lane.
+template <class DF> HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> q15(DF df, hn::Vec<DF> w) {
+    const hn::RebindToUnsigned<DF> du;
+    const auto q = hn::BitCast(du, hn::NearestInt(hn::Mul(w, hn::Set(df, 32767.0f))));
+    return hn::Or(q, hn::ShiftLeft<16>(q));
+}
+
+/// Both 16-bit halves of a times those of b, Q15 with rounding: (a * b + 2^14) >> 15 per half (pmulhrsw). Every
+/// operand here is non-negative and below 2^15.
+template <class VU> HWY_INLINE VU q15_mul(VU a, VU b) {
+    const hn::DFromV<VU> du;
+#if HWY_TARGET == HWY_SCALAR
+    // One 32-bit lane has no 16-bit view here: the same arithmetic, half by half.
+    const auto low = hn::Set(du, 0xFFFFu), round = hn::Set(du, 1u << 14);
+    const auto lo = hn::ShiftRight<15>(hn::Add(hn::Mul(hn::And(a, low), hn::And(b, low)), round));
+    const auto hi = hn::ShiftRight<15>(hn::Add(hn::Mul(hn::ShiftRight<16>(a), hn::ShiftRight<16>(b)), round));
+    return hn::Or(lo, hn::ShiftLeft<16>(hi));
+#else
+    const hn::Repartition<std::int16_t, decltype(du)> d16;
+    return hn::BitCast(du, hn::MulFixedPoint15(hn::BitCast(d16, a), hn::BitCast(d16, b)));
+#endif
+}
+
+/// RGBA sums of weighted RGBA8 words (little-endian R, G, B, A), 1/128 of a level per unit.
+template <class DF> struct RgbaQ15 {
+    using DU = hn::RebindToUnsigned<DF>;
+    using VU = hn::Vec<DU>;
+    VU rb, ga; ///< R and B, G and A: one 16-bit sum per half
+
+    explicit RgbaQ15(DF) : rb(hn::Zero(DU())), ga(hn::Zero(DU())) {}
+
+    /// Adds t weighted by w (Q15 in both halves).
+    HWY_INLINE void add(VU t, VU w) {
+        const DU du;
+        const auto m = hn::Set(du, 0x7F807F80u); // bits 7..14 of each half
+        rb = hn::Add(rb, q15_mul(hn::And(hn::ShiftLeft<7>(t), m), w));
+        ga = hn::Add(ga, q15_mul(hn::And(hn::ShiftRight<1>(t), m), w));
+    }
+
+    /// RGBA8 words, rounded to nearest. Rounded weights may sum to a little over one: a sum that rounds to 256
+    /// saturates to 255 (every sum stays below 256.1 levels).
+    HWY_INLINE VU pack() const {
+        const DU du;
+        const auto round = hn::Set(du, 0x00400040u), m = hn::Set(du, 0x01FF01FFu), carry = hn::Set(du, 0x00010001u);
+        auto to8 = [&](VU v) {
+            const auto x = hn::And(hn::ShiftRight<7>(hn::Add(v, round)), m);
+            return hn::Sub(x, hn::And(hn::ShiftRight<8>(x), carry));
+        };
+        return hn::Or(to8(rb), hn::ShiftLeft<8>(to8(ga)));
+    }
+};
+
+/// The lanes' bilinear UV footprint, the same in every node image of a slab.
+template <class DF> struct UvTaps {
+    using VI = hn::Vec<hn::RebindToSigned<DF>>;
+    using VU = hn::Vec<hn::RebindToUnsigned<DF>>;
+    VU w00, w10, w01, w11;     ///< Q15 weights of texels (j0, l0), (j0+1, l0), (j0, l0+1), (j0+1, l0+1)
+    VI j0, l0;                 ///< the lower texel column and row
+    VI index;                  ///< l0 * nu + j0
+    std::int32_t step_u = 0;   ///< to texel j0 + 1: 0 where the image has one column
+    std::int32_t step_v = 0;   ///< to texel l0 + 1: 0 where the image has one row, else nu
+};
+
+/// The bilinear footprint at continuous texel coordinates (x, y) of an nx x ny image, clamped to its edge.
+template <class DF> HWY_INLINE UvTaps<DF> bilinear_taps(DF df, hn::Vec<DF> x, hn::Vec<DF> y, int nx, int ny) {
+    const hn::RebindToSigned<DF> di;
+    UvTaps<DF> t;
+    const auto cx = hn::Min(hn::Max(x, hn::Zero(df)), hn::Set(df, float(nx - 1)));
+    const auto cy = hn::Min(hn::Max(y, hn::Zero(df)), hn::Set(df, float(ny - 1)));
+    const auto x0 = hn::Min(hn::Floor(cx), hn::Set(df, float(nx > 1 ? nx - 2 : 0)));
+    const auto y0 = hn::Min(hn::Floor(cy), hn::Set(df, float(ny > 1 ? ny - 2 : 0)));
+    const auto fx = hn::Sub(cx, x0), fy = hn::Sub(cy, y0);
+    const auto one = hn::Set(df, 1.0f);
+    const auto gx = hn::Sub(one, fx), gy = hn::Sub(one, fy);
+    t.w00 = q15(df, hn::Mul(gx, gy));
+    t.w10 = q15(df, hn::Mul(fx, gy));
+    t.w01 = q15(df, hn::Mul(gx, fy));
+    t.w11 = q15(df, hn::Mul(fx, fy));
+    t.j0 = hn::ConvertTo(di, x0);
+    t.l0 = hn::ConvertTo(di, y0);
+    t.index = hn::Add(hn::Mul(t.l0, hn::Set(di, nx)), t.j0);
+    t.step_u = nx > 1 ? 1 : 0;
+    t.step_v = ny > 1 ? nx : 0;
+    return t;
+}
+
+/// Adds the bilinear footprint whose texel (j0, l0) is index i00 (per lane) of `texels`, with Q15 weights w00 .. w11,
+/// by gathers; su and sv step to the next column and row.
+template <class DF>
+HWY_INLINE void add_quad_gathered(DF, const std::uint32_t* texels, hn::Vec<hn::RebindToSigned<DF>> i00,
+                                  std::int32_t su, std::int32_t sv, hn::Vec<hn::RebindToUnsigned<DF>> w00,
+                                  hn::Vec<hn::RebindToUnsigned<DF>> w10, hn::Vec<hn::RebindToUnsigned<DF>> w01,
+                                  hn::Vec<hn::RebindToUnsigned<DF>> w11, RgbaQ15<DF>& acc) {
+    const hn::RebindToSigned<DF> di;
+    const hn::RebindToUnsigned<DF> du;
+    const auto i10 = hn::Add(i00, hn::Set(di, su)), i01 = hn::Add(i00, hn::Set(di, sv));
+    acc.add(hn::GatherIndex(du, texels, i00), w00);
+    acc.add(hn::GatherIndex(du, texels, i10), w10);
+    acc.add(hn::GatherIndex(du, texels, i01), w01);
+    acc.add(hn::GatherIndex(du, texels, hn::Add(i10, hn::Set(di, sv))), w11);
+}
+
+/// Adds the node whose image starts at texel `node_offset` (per lane), with Q15 ST weight w, by gathers.
+template <class DF>
+HWY_INLINE void add_node_gathered(DF df, const std::uint32_t* texels, const UvTaps<DF>& uv,
+                                  hn::Vec<hn::RebindToSigned<DF>> node_offset, hn::Vec<hn::RebindToUnsigned<DF>> w,
+                                  RgbaQ15<DF>& acc) {
+    add_quad_gathered(df, texels, hn::Add(node_offset, uv.index), uv.step_u, uv.step_v, q15_mul(w, uv.w00),
+                      q15_mul(w, uv.w10), q15_mul(w, uv.w01), q15_mul(w, uv.w11), acc);
+}
+
+/// Whether vectors may fetch by windows, and how many did (tests and benchmarks read it).
+struct WindowUse {
+    bool enabled = true;
+    std::int64_t vectors = 0;
+};
+
+/// 2 * Lanes consecutive texels of one row, and the texel of each lane's index into them.
+template <class DU> struct TexelWindow {
+    hn::Vec<DU> lo, hi;
+
+    static HWY_INLINE TexelWindow load(DU du, const std::uint32_t* p) {
+        return {hn::LoadU(du, p), hn::LoadU(du, p + hn::Lanes(du))};
+    }
+
+    /// Texel idx (0 <= idx < 2 * Lanes) of the window in every lane.
+    HWY_INLINE hn::Vec<DU> pick(hn::Vec<hn::RebindToSigned<DU>> idx) const {
+        const DU du;
+#if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX3
+        if constexpr (hn::MaxLanes(du) == 16) return hn::Vec<DU>{_mm512_permutex2var_epi32(lo.raw, idx.raw, hi.raw)};
+#endif
+        const hn::RebindToSigned<DU> di;
+        const int n = int(hn::Lanes(du));
+        const auto ix = hn::IndicesFromVec(du, hn::And(idx, hn::Set(di, n - 1)));
+        return hn::IfThenElse(hn::RebindMask(du, hn::Lt(idx, hn::Set(di, n))), hn::TableLookupLanes(lo, ix),
+                              hn::TableLookupLanes(hi, ix));
+    }
+};
+
+/// Where a vector's UV footprint lies in every node image: one UV row l0 and columns j_lo .. j_lo + 2 * Lanes - 1.
+/// Found from the first and last active lanes (the indices are monotonic along a film or intermediate row) and then
+/// checked over every active lane, so a vector that does not fit simply takes the gather path.
+struct UvWindow {
+    std::int32_t offset = 0; ///< l0 * nu + j_lo: the window's first texel within a node image
+    std::int32_t j_lo = 0;
+};
+
+/// Lowest and highest value of v over the first and last active lanes (lane values stored in `lanes`).
+struct LaneRange {
+    std::int32_t lo = 0, hi = 0;
+};
+
+template <class DI> HWY_INLINE LaneRange end_lanes_range(DI di, hn::Vec<DI> v, std::size_t first, std::size_t last) {
+    HWY_ALIGN std::int32_t lanes[hn::MaxLanes(di)];
+    hn::Store(v, di, lanes);
+    const std::int32_t a = lanes[first], b = lanes[last];
+    return {a < b ? a : b, a < b ? b : a};
+}
+
+/// Whether every active lane of v lies in [r.lo, r.hi].
+template <class DI> HWY_INLINE bool all_within(DI di, hn::Mask<DI> active, hn::Vec<DI> v, LaneRange r) {
+    const auto outside = hn::Or(hn::Lt(v, hn::Set(di, r.lo)), hn::Gt(v, hn::Set(di, r.hi)));
+    return hn::AllFalse(di, hn::And(outside, active));
+}
+
+/// The window of uv for the active lanes (first and last given), if one row and 2 * Lanes columns hold them all.
+template <class DF>
+HWY_INLINE bool find_uv_window(DF df, const UvTaps<DF>& uv, hn::Mask<DF> active_f, std::size_t first, std::size_t last,
+                               std::int32_t nu, UvWindow& out) {
+    const hn::RebindToSigned<DF> di;
+    const auto active = hn::RebindMask(di, active_f);
+    const LaneRange rows = end_lanes_range(di, uv.l0, first, last);
+    const LaneRange cols = end_lanes_range(di, uv.j0, first, last);
+    if (rows.lo != rows.hi || cols.hi + uv.step_u - cols.lo >= std::int32_t(2 * hn::Lanes(df))) return false;
+    if (!all_within(di, active, uv.l0, rows) || !all_within(di, active, uv.j0, cols)) return false;
+    out.offset = rows.lo * nu + cols.lo;
+    out.j_lo = cols.lo;
+    return true;
+}
+
+/// Adds the bilinear footprint of the window starting at row0 (and row0 + sv for the upper row), the lanes' columns
+/// idx0 and idx1 within it, with Q15 weights w00 .. w11.
+template <class DF>
+HWY_INLINE void add_quad_windowed(DF, const std::uint32_t* row0, std::int32_t sv, hn::Vec<hn::RebindToSigned<DF>> idx0,
+                                  hn::Vec<hn::RebindToSigned<DF>> idx1, hn::Vec<hn::RebindToUnsigned<DF>> w00,
+                                  hn::Vec<hn::RebindToUnsigned<DF>> w10, hn::Vec<hn::RebindToUnsigned<DF>> w01,
+                                  hn::Vec<hn::RebindToUnsigned<DF>> w11, RgbaQ15<DF>& acc) {
+    const hn::RebindToUnsigned<DF> du;
+    const auto lower = TexelWindow<decltype(du)>::load(du, row0);
+    const auto upper = TexelWindow<decltype(du)>::load(du, row0 + sv);
+    acc.add(lower.pick(idx0), w00);
+    acc.add(lower.pick(idx1), w10);
+    acc.add(upper.pick(idx0), w01);
+    acc.add(upper.pick(idx1), w11);
+}
+
+} // namespace lumigraph::detail::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#endif
