@@ -190,9 +190,9 @@ TEST(RtRenderer, WindowedFetchesGiveTheBitsOfGathers) {
         for (const Camera& c : cams) {
             detail::RtFrame f = detail::make_rt_frame(lf, c, b, 0);
             std::vector<std::uint32_t> windowed(std::size_t(c.width) * c.height), gathered(windowed.size());
-            const std::int64_t used = detail::rt_render_block(f, 0, c.width, 0, c.height, windowed.data());
+            const std::int64_t used = detail::rt_render_block(f, 0, c.width, 0, c.height, windowed.data()).windowed;
             f.texel_windows = false;
-            EXPECT_EQ(detail::rt_render_block(f, 0, c.width, 0, c.height, gathered.data()), 0);
+            EXPECT_EQ(detail::rt_render_block(f, 0, c.width, 0, c.height, gathered.data()).windowed, 0);
             int worst = 0;
             for (std::size_t p = 0; p < windowed.size(); ++p)
                 for (int ch = 0; ch < 4; ++ch)

@@ -46,14 +46,17 @@ LightField smooth_light_field(const std::vector<SlabGeometry>& geometries) {
     return LightField(std::move(slabs));
 }
 
-Image render(const char* method, const LightField& lf, Basis basis, const Camera& c, int threads, double scale = 1.0) {
+Image render(const char* method, const LightField& lf, Basis basis, const Camera& c, int threads, double scale = 1.0,
+             bool windows = true, FrameStats* stats = nullptr) {
     WorkerPool pool(threads);
     RenderOptions o;
     o.basis = basis;
     o.sw_scale = scale;
+    o.texel_windows = windows;
     const auto r = make_renderer(method, lf, o, pool);
     Image out;
-    r->render(c, out);
+    const FrameStats st = r->render(c, out);
+    if (stats) *stats = st;
     return out;
 }
 
@@ -83,6 +86,29 @@ TEST(SwRenderer, MatchesRtForEveryBasisAndView) {
         for (const Camera& c : test_cameras()) {
             const Image rt = render("rt", lf, b, c, 2), sw = render("sw", lf, b, c, 2);
             EXPECT_GE(psnr(rt, sw), 40.0) << basis_name(b) << " " << c.width << "x" << c.height;
+        }
+}
+
+TEST(SwRenderer, WindowsAndTheSeparableWarpAgreeWithGathersAndTheGeneralWarp) {
+    // Reconstruction by windows gives the bits of gathers (rt_renderer_test); the separable warp blends rows, then
+    // columns, so it rounds twice where the general warp rounds once: at most one level apart, same coverage.
+    const LightField lf = smooth_light_field({benchmark_slab_geometry(9, 7, 24, 20)});
+    for (Basis b : all_bases)
+        for (const Camera& c : test_cameras()) {
+            FrameStats fast, slow;
+            const Image a = render("sw", lf, b, c, 2, 1.0, true, &fast), g = render("sw", lf, b, c, 2, 1.0, false, &slow);
+            EXPECT_EQ(coverage_mismatches(a, g), 0) << basis_name(b);
+            int worst = 0;
+            for (int y = 0; y < c.height; ++y)
+                for (int x = 0; x < c.width; ++x) {
+                    const Rgba8 p = a.at(x, y), q = g.at(x, y);
+                    worst = std::max({worst, std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b), std::abs(p.a - q.a)});
+                }
+            EXPECT_LE(worst, 1) << basis_name(b);
+            EXPECT_EQ(slow.windowed_vectors, 0);
+            if (c.width == 97 && b != Basis::linear) {
+                EXPECT_GT(fast.windowed_vectors, fast.simd_vectors * 3 / 4) << basis_name(b); // the paper's view
+            }
         }
 }
 

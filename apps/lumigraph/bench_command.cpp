@@ -33,6 +33,7 @@ struct BenchArgs {
     std::vector<int> sizes{512, 1024};
     int threads = 0;
     double sw_scale = 1.0;
+    bool gathers = false;
     GlBenchArgs gl;
 };
 
@@ -100,6 +101,7 @@ void run_bench(const BenchArgs& a) {
     RenderOptions options;
     options.basis = *basis;
     options.sw_scale = a.sw_scale;
+    options.texel_windows = !a.gathers;
     // Sizes outermost and the methods side by side, so each rt/sw pair is measured close together in time.
     for (int size : a.sizes)
         for (int t : thread_counts)
@@ -121,9 +123,10 @@ void run_bench(const BenchArgs& a) {
                lf.slab_count() == 1 ? "" : "s");
     fmt::print("{}", format_table1(results));
     for (const auto& r : results)
-        fmt::print("  {} {} {}^2 {} thread{}: median {:.1f} fps (min {:.1f}, max {:.1f}) = {:.1f} Mpixel/s\n", r.method,
-                   basis_name(r.basis), r.width, r.threads, r.threads == 1 ? "" : "s", r.fps_median, r.fps_min,
-                   r.fps_max, r.fps_median * r.width * r.height / 1e6);
+        fmt::print("  {} {} {}^2 {} thread{}: median {:.1f} fps (min {:.1f}, max {:.1f}) = {:.1f} Mpixel/s; {:.0f}% of "
+                   "SIMD vectors fetched by windows\n",
+                   r.method, basis_name(r.basis), r.width, r.threads, r.threads == 1 ? "" : "s", r.fps_median, r.fps_min,
+                   r.fps_max, r.fps_median * r.width * r.height / 1e6, 100 * r.windowed_fraction);
     for (const SwSplit& s : splits)
         fmt::print("  sw {}^2 {} thread{}: scan conversion on the ST plane {:.2f} ms ({} texels), warp {:.2f} ms, "
                    "frame {:.2f} ms (medians; --sw-scale {})\n",
@@ -156,6 +159,7 @@ void add_bench_command(CLI::App& app) {
     cmd->add_option("--sizes", args->sizes, "image sides")->delimiter(',')->capture_default_str();
     cmd->add_option("--threads", args->threads, "the 'all threads' column (0 = all cores)")->capture_default_str();
     cmd->add_option("--sw-scale", args->sw_scale, "sw: intermediate resolution factor")->capture_default_str();
+    cmd->add_flag("--gathers", args->gathers, "rt, sw: fetch every texel by gathers (and sw: the general warp), to see what windows gain");
     cmd->add_option("--scale", args->gl.scale, "gl: shrink the data sets' node counts and UV sizes")->capture_default_str();
     cmd->add_option("--views", args->gl.views, "gl: cameras of the replayed path")->capture_default_str();
     cmd->add_option("--size", args->gl.size, "gl: window side in pixels")->capture_default_str();

@@ -18,9 +18,14 @@ FrameBenchResult benchmark_frames(Renderer& renderer, const Camera& camera, Basi
     Image image;
     for (int i = 0; i < warmup; ++i) renderer.render(camera, image);
     std::vector<double> fps;
-    for (int i = 0; i < frames; ++i) fps.push_back(1000.0 / std::max(1e-6, renderer.render(camera, image).milliseconds));
+    FrameStats last;
+    for (int i = 0; i < frames; ++i) {
+        last = renderer.render(camera, image);
+        fps.push_back(1000.0 / std::max(1e-6, last.milliseconds));
+    }
     std::sort(fps.begin(), fps.end());
     FrameBenchResult r;
+    if (last.simd_vectors > 0) r.windowed_fraction = double(last.windowed_vectors) / double(last.simd_vectors);
     r.method = renderer.method();
     r.basis = basis;
     r.width = camera.width;

@@ -18,6 +18,7 @@ struct FrameBenchResult {
     Basis basis = Basis::bilinear;
     int width = 0, height = 0, threads = 0, frames = 0;
     double fps_median = 0, fps_min = 0, fps_max = 0;
+    double windowed_fraction = 0; ///< rt, sw: share of SIMD vectors that fetched by windows (FrameStats)
 };
 
 /// Renders `camera` `warmup` times unmeasured, then `frames` times; frames/s from each frame's own time.

@@ -22,6 +22,7 @@ struct RenderOptions {
     Basis basis = Basis::bilinear;
     Rgba8 background{0, 0, 0, 0}; ///< colour of pixels no slab covers
     double sw_scale = 1.0;        ///< sw: multiplies the intermediate resolution its rule picks (docs/architecture.md)
+    bool texel_windows = true;    ///< rt, sw: window fetches where they fit; false: gathers (and sw's general warp) only
     GlOptions gl{};
 };
 
@@ -46,6 +47,8 @@ struct FrameStats {
     double intermediate_ms = 0;         ///< sw: set-up and reconstruction on the ST plane (0 for other methods)
     double warp_ms = 0;                 ///< sw: the warp onto the film plane (0 for other methods)
     long long intermediate_texels = 0;  ///< sw: intermediate texels reconstructed, every slab (0 for other methods)
+    long long simd_vectors = 0;         ///< rt, sw: full SIMD vectors computed (sw: both phases)
+    long long windowed_vectors = 0;     ///< rt, sw: those that fetched texels by windows instead of gathers
     bool has_texels = false;            ///< methods with a texture cache (gl) fill `texels`
     TexelStats texels;
 };

@@ -67,8 +67,8 @@ template <Basis B, class DF> struct StAxis {
             } else {
                 node[0] = i;
                 node[1] = hn::Add(i, hn::Set(di, 1));
-                w[0] = q15(df, hn::Sub(hn::Set(df, 1.0f), f));
                 w[1] = q15(df, f);
+                w[0] = q15_complement(w[1]);
             }
         }
     }

@@ -29,20 +29,20 @@ namespace hn = hwy::HWY_NAMESPACE;
 /// row. False (nothing added) when the lanes' nodes or UV footprint spread too far for it to pay.
 template <Basis B, class DF>
 HWY_INLINE bool add_nodes_windowed(DF df, const RtSlabSetup& s, const StAxis<B, DF>& sa, const StAxis<B, DF>& ta,
-                                   const UvTaps<DF>& uv, hn::Mask<DF> active, RgbaQ15<DF>& acc) {
+                                   const UvTaps<DF>& uv, hn::Mask<DF> active, bool monotone, RgbaQ15<DF>& acc) {
     const hn::RebindToSigned<DF> di;
     const auto first = hn::FindFirstTrue(df, active);
     if (first < 0) return false;
     const std::size_t f = std::size_t(first), last = f + hn::CountTrue(df, active) - 1;
     UvWindow win;
-    if (!find_uv_window(df, uv, active, f, last, s.nu, win)) return false;
+    if (!find_uv_window(df, uv, active, f, last, s.nu, monotone, win)) return false;
     const LaneRange cols{end_lanes_range(di, sa.lowest(), f, last).lo, end_lanes_range(di, sa.highest(), f, last).hi};
     const LaneRange rows{end_lanes_range(di, ta.lowest(), f, last).lo, end_lanes_range(di, ta.highest(), f, last).hi};
-    constexpr int most = StAxis<B, DF>::taps + 1; // one cell boundary inside the vector
+    constexpr int most = StAxis<B, DF>::taps + 2; // up to two cell boundaries inside the vector
     if (cols.hi - cols.lo >= most || rows.hi - rows.lo >= most || cols.lo < 0 || rows.lo < 0) return false;
     const auto act = hn::RebindMask(di, active);
-    if (!all_within(di, act, sa.lowest(), cols) || !all_within(di, act, sa.highest(), cols) ||
-        !all_within(di, act, ta.lowest(), rows) || !all_within(di, act, ta.highest(), rows))
+    if (!monotone && (!all_within(di, act, sa.lowest(), cols) || !all_within(di, act, sa.highest(), cols) ||
+        !all_within(di, act, ta.lowest(), rows) || !all_within(di, act, ta.highest(), rows)))
         return false;
     const std::int64_t last_texel = (std::int64_t(rows.hi) * s.ns + cols.hi) * s.node_texels + win.offset + uv.step_v +
                                     2 * std::int64_t(hn::Lanes(df));
@@ -68,7 +68,7 @@ template <Basis B, class DF>
 HWY_INLINE void add_nodes(DF df, const RtSlabSetup& s, const StAxis<B, DF>& sa, const StAxis<B, DF>& ta,
                           const UvTaps<DF>& uv, hn::Mask<DF> active, WindowUse& windows, RgbaQ15<DF>& acc) {
     if constexpr (hn::MaxLanes(df) >= 4) {
-        if (windows.enabled && add_nodes_windowed(df, s, sa, ta, uv, active, acc)) {
+        if (windows.enabled && add_nodes_windowed(df, s, sa, ta, uv, active, windows.monotone, acc)) {
             ++windows.vectors;
             return;
         }

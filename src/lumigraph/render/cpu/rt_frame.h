@@ -24,6 +24,16 @@ struct RtSlabSetup {
     bool eye_beyond_st = false;   ///< the slab can cover rays from this eye at all
 };
 
+/// What a block's SIMD vectors did: how many full vectors there were and how many of them fetched by windows.
+struct FetchCounts {
+    std::int64_t vectors = 0, windowed = 0;
+    FetchCounts& operator+=(const FetchCounts& o) {
+        vectors += o.vectors;
+        windowed += o.windowed;
+        return *this;
+    }
+};
+
 struct RtFrame {
     std::vector<RtSlabSetup> slabs;
     Basis basis = Basis::bilinear;
@@ -35,9 +45,8 @@ struct RtFrame {
 /// Builds the frame set-up of `camera` (world space) for every slab of `lf`.
 RtFrame make_rt_frame(const LightField& lf, const Camera& camera, Basis basis, std::uint32_t background);
 
-/// Reconstructs pixels [x0, x1) x [y0, y1) into `out` (frame.width words per row, row 0 at the bottom); returns how
-/// many SIMD vectors fetched their texels by windows.
-std::int64_t rt_render_block(const RtFrame& frame, int x0, int x1, int y0, int y1, std::uint32_t* out);
+/// Reconstructs pixels [x0, x1) x [y0, y1) into `out` (frame.width words per row, row 0 at the bottom).
+FetchCounts rt_render_block(const RtFrame& frame, int x0, int x1, int y0, int y1, std::uint32_t* out);
 
 /// Name of the SIMD target rt_render_block dispatches to on this CPU.
 const char* rt_simd_target();

@@ -44,7 +44,7 @@ HWY_INLINE void render_lanes(DF df, const RtFrame& f, int x, int y, std::uint32_
     hn::StoreU(result, du, out);
 }
 
-template <Basis B> std::int64_t render_block_for(const RtFrame& f, int x0, int x1, int y0, int y1, std::uint32_t* out) {
+template <Basis B> FetchCounts render_block_for(const RtFrame& f, int x0, int x1, int y0, int y1, std::uint32_t* out) {
     WindowUse windows{f.texel_windows};
     const hn::ScalableTag<float> df;
     const hn::CappedTag<float, 1> d1;
@@ -55,17 +55,17 @@ template <Basis B> std::int64_t render_block_for(const RtFrame& f, int x0, int x
         for (; x + n <= x1; x += n) render_lanes<B>(df, f, x, y, row + x, windows);
         for (; x < x1; ++x) render_lanes<B>(d1, f, x, y, row + x, windows);
     }
-    return windows.vectors;
+    return {std::int64_t(y1 - y0) * ((x1 - x0) / n), windows.vectors};
 }
 
-std::int64_t RenderBlock(const RtFrame& f, int x0, int x1, int y0, int y1, std::uint32_t* out) {
+FetchCounts RenderBlock(const RtFrame& f, int x0, int x1, int y0, int y1, std::uint32_t* out) {
     switch (f.basis) {
     case Basis::constant: return render_block_for<Basis::constant>(f, x0, x1, y0, y1, out);
     case Basis::linear: return render_block_for<Basis::linear>(f, x0, x1, y0, y1, out);
     case Basis::bilinear: return render_block_for<Basis::bilinear>(f, x0, x1, y0, y1, out);
     case Basis::cubic: return render_block_for<Basis::cubic>(f, x0, x1, y0, y1, out);
     }
-    return 0;
+    return {};
 }
 
 const char* TargetName() { return hwy::TargetName(HWY_TARGET); }
@@ -79,7 +79,7 @@ namespace lumigraph::detail {
 HWY_EXPORT(RenderBlock);
 HWY_EXPORT(TargetName);
 
-std::int64_t rt_render_block(const RtFrame& frame, int x0, int x1, int y0, int y1, std::uint32_t* out) {
+FetchCounts rt_render_block(const RtFrame& frame, int x0, int x1, int y0, int y1, std::uint32_t* out) {
     return HWY_DYNAMIC_DISPATCH(RenderBlock)(frame, x0, x1, y0, y1, out);
 }
 

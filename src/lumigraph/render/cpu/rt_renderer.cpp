@@ -24,7 +24,8 @@ FrameStats RtRenderer::render(const Camera& camera, Image& out) {
     if (out.width() != camera.width || out.height() != camera.height) out = Image(camera.width, camera.height);
     const Rgba8 bg = m_options.background;
     const std::uint32_t background = bg.r | (bg.g << 8) | (bg.b << 16) | (std::uint32_t(bg.a) << 24);
-    const detail::RtFrame frame = detail::make_rt_frame(m_light_field, camera, m_options.basis, background);
+    detail::RtFrame frame = detail::make_rt_frame(m_light_field, camera, m_options.basis, background);
+    frame.texel_windows = m_options.texel_windows;
 
     const int blocks_x = (camera.width + block_width - 1) / block_width;
     const int blocks_y = (camera.height + block_height - 1) / block_height;
@@ -32,6 +33,7 @@ FrameStats RtRenderer::render(const Camera& camera, Image& out) {
     FrameStats stats;
     stats.blocks_per_worker.assign(m_pool.thread_count(), 0);
     auto* pixels = reinterpret_cast<std::uint32_t*>(out.data());
+    std::vector<detail::FetchCounts> fetches(std::size_t(m_pool.thread_count()));
     m_pool.run([&](int worker) {
         std::size_t begin, end;
         int done = 0;
@@ -39,13 +41,17 @@ FrameStats RtRenderer::render(const Camera& camera, Image& out) {
             for (std::size_t b = begin; b < end; ++b) {
                 const int bx = int(b % blocks_x), by = int(b / blocks_x);
                 const int x0 = bx * block_width, y0 = by * block_height;
-                detail::rt_render_block(frame, x0, std::min(x0 + block_width, camera.width), y0,
-                                        std::min(y0 + block_height, camera.height), pixels);
+                fetches[std::size_t(worker)] += detail::rt_render_block(
+                    frame, x0, std::min(x0 + block_width, camera.width), y0, std::min(y0 + block_height, camera.height), pixels);
             }
             done += int(end - begin);
         }
         stats.blocks_per_worker[worker] = done;
     });
+    for (const detail::FetchCounts& c : fetches) {
+        stats.simd_vectors += c.vectors;
+        stats.windowed_vectors += c.windowed;
+    }
     stats.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return stats;
 }

@@ -30,6 +30,25 @@ HWY_INLINE hn::Vec<DF> film_ray(DF df, const RtSlabSetup& s, hn::Vec<DF> xf, flo
     return hn::MulAdd(xf, hn::Set(df, s.dx[axis]), hn::Set(df, s.r0[axis] + y * s.dy[axis]));
 }
 
+/// The slab rule's conditions on sigma and mu (slab_rule.h): the ST point on the node grid and the UV point inside the
+/// UV extent, along s.
+template <class DF>
+HWY_INLINE hn::Mask<DF> covers_along_s(DF df, const RtSlabSetup& s, hn::Vec<DF> sigma, hn::Vec<DF> mu) {
+    const auto zero = hn::Zero(df), half = hn::Set(df, 0.5f);
+    return hn::And(hn::And(hn::Ge(sigma, zero), hn::Le(sigma, hn::Set(df, float(s.ns - 1)))),
+                   hn::And(hn::Ge(mu, hn::Neg(half)), hn::Le(mu, hn::Set(df, float(s.nu) - 0.5f))));
+}
+
+/// The rest of the slab rule: the ray leaving through the ST plane towards the UV plane (R.z < 0), and the same
+/// conditions along t.
+template <class DF>
+HWY_INLINE hn::Mask<DF> covers_along_t(DF df, const RtSlabSetup& s, hn::Vec<DF> rz, hn::Vec<DF> tau, hn::Vec<DF> nu) {
+    const auto zero = hn::Zero(df), half = hn::Set(df, 0.5f);
+    return hn::And(hn::Lt(rz, zero), hn::And(hn::And(hn::Ge(tau, zero), hn::Le(tau, hn::Set(df, float(s.nt - 1)))),
+                                             hn::And(hn::Ge(nu, hn::Neg(half)), hn::Le(nu, hn::Set(df, float(s.nv) - 0.5f)))));
+}
+
+/// The lanes' indices in slab `s` for rays (rx, ry, rz) and which lanes it covers; uncovered lanes are pinned to index 0.
 template <class DF>
 HWY_INLINE SlabLanes<DF> intersect(DF df, const RtSlabSetup& s, hn::Vec<DF> rx, hn::Vec<DF> ry, hn::Vec<DF> rz) {
     SlabLanes<DF> l;
@@ -39,12 +58,7 @@ HWY_INLINE SlabLanes<DF> intersect(DF df, const RtSlabSetup& s, hn::Vec<DF> rx, 
     l.tau = hn::MulAdd(hn::Set(df, s.tau_b), p, hn::Set(df, s.tau_a));
     l.mu = hn::MulAdd(hn::Set(df, s.mu_b), q, hn::Set(df, s.mu_a));
     l.nu = hn::MulAdd(hn::Set(df, s.nu_b), p, hn::Set(df, s.nu_a));
-    const auto zero = hn::Zero(df), half = hn::Set(df, 0.5f);
-    auto m = hn::Lt(rz, zero);
-    m = hn::And(m, hn::And(hn::Ge(l.sigma, zero), hn::Le(l.sigma, hn::Set(df, float(s.ns - 1)))));
-    m = hn::And(m, hn::And(hn::Ge(l.tau, zero), hn::Le(l.tau, hn::Set(df, float(s.nt - 1)))));
-    m = hn::And(m, hn::And(hn::Ge(l.mu, hn::Neg(half)), hn::Le(l.mu, hn::Set(df, float(s.nu) - 0.5f))));
-    m = hn::And(m, hn::And(hn::Ge(l.nu, hn::Neg(half)), hn::Le(l.nu, hn::Set(df, float(s.nv) - 0.5f))));
+    const auto m = hn::And(covers_along_t(df, s, rz, l.tau, l.nu), covers_along_s(df, s, l.sigma, l.mu));
     l.covered = m;
     // Uncovered lanes (possibly NaN or huge) are pinned to index 0 so every later load stays in bounds.
     l.sigma = hn::IfThenElseZero(m, l.sigma);

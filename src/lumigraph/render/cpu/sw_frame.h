@@ -45,13 +45,11 @@ struct SwFrame {
 /// resolution that the rule in docs/architecture.md ("sw") picks.
 SwFrame make_sw_frame(const LightField& lf, const Camera& camera, Basis basis, std::uint32_t background, double scale);
 
-/// Reconstructs intermediate texels [x0, x1) x [y0, y1) of slab `slab` into frame.slabs[slab].pixels; returns how many
-/// SIMD vectors fetched their texels by windows.
-std::int64_t sw_reconstruct_block(const SwFrame& frame, int slab, int x0, int x1, int y0, int y1);
+/// Reconstructs intermediate texels [x0, x1) x [y0, y1) of slab `slab` into frame.slabs[slab].pixels.
+FetchCounts sw_reconstruct_block(const SwFrame& frame, int slab, int x0, int x1, int y0, int y1);
 
-/// Warps the intermediates onto film pixels [x0, x1) x [y0, y1) of `out` (frame.rt.width words per row); returns how
-/// many SIMD vectors sampled by windows.
-std::int64_t sw_warp_block(const SwFrame& frame, int x0, int x1, int y0, int y1, std::uint32_t* out);
+/// Warps the intermediates onto film pixels [x0, x1) x [y0, y1) of `out` (frame.rt.width words per row).
+FetchCounts sw_warp_block(const SwFrame& frame, int x0, int x1, int y0, int y1, std::uint32_t* out);
 
 /// Name of the SIMD target the sw kernels dispatch to on this CPU.
 const char* sw_simd_target();

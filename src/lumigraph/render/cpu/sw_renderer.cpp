@@ -35,6 +35,7 @@ FrameStats SwRenderer::render(const Camera& camera, Image& out) {
     const Rgba8 bg = m_options.background;
     const std::uint32_t background = bg.r | (bg.g << 8) | (bg.b << 16) | (std::uint32_t(bg.a) << 24);
     detail::SwFrame frame = detail::make_sw_frame(m_light_field, camera, m_options.basis, background, m_options.sw_scale);
+    frame.rt.texel_windows = m_options.texel_windows;
 
     // Intermediate tiles of every slab, numbered slab by slab.
     FrameStats stats;
@@ -58,6 +59,7 @@ FrameStats SwRenderer::render(const Camera& camera, Image& out) {
     }
     stats.blocks_per_worker.assign(std::size_t(m_pool.thread_count()), 0);
 
+    std::vector<detail::FetchCounts> fetches(std::size_t(m_pool.thread_count())); // per worker: no sharing
     GuidedQueue tiles(first_tile.back(), m_pool.thread_count());
     m_pool.run([&](int worker) {
         std::size_t begin, end;
@@ -69,8 +71,8 @@ FrameStats SwRenderer::render(const Camera& camera, Image& out) {
                 const std::size_t local = b - first_tile[std::size_t(slab)];
                 const int x0 = int(local % std::size_t(tiles_x[std::size_t(slab)])) * tile_width;
                 const int y0 = int(local / std::size_t(tiles_x[std::size_t(slab)])) * tile_height;
-                detail::sw_reconstruct_block(frame, slab, x0, std::min(x0 + tile_width, w.width), y0,
-                                             std::min(y0 + tile_height, w.height));
+                fetches[std::size_t(worker)] += detail::sw_reconstruct_block(
+                    frame, slab, x0, std::min(x0 + tile_width, w.width), y0, std::min(y0 + tile_height, w.height));
             }
             stats.blocks_per_worker[std::size_t(worker)] += int(end - begin);
         }
@@ -87,13 +89,17 @@ FrameStats SwRenderer::render(const Camera& camera, Image& out) {
             for (std::size_t b = begin; b < end; ++b) {
                 const int x0 = int(b % std::size_t(blocks_x)) * block_width;
                 const int y0 = int(b / std::size_t(blocks_x)) * block_height;
-                detail::sw_warp_block(frame, x0, std::min(x0 + block_width, camera.width), y0,
-                                      std::min(y0 + block_height, camera.height), pixels);
+                fetches[std::size_t(worker)] += detail::sw_warp_block(
+                    frame, x0, std::min(x0 + block_width, camera.width), y0, std::min(y0 + block_height, camera.height), pixels);
             }
             stats.blocks_per_worker[std::size_t(worker)] += int(end - begin);
         }
     });
     const auto done = clock::now();
+    for (const detail::FetchCounts& c : fetches) {
+        stats.simd_vectors += c.vectors;
+        stats.windowed_vectors += c.windowed;
+    }
     stats.intermediate_ms = std::chrono::duration<double, std::milli>(middle - start).count();
     stats.warp_ms = std::chrono::duration<double, std::milli>(done - middle).count();
     stats.milliseconds = std::chrono::duration<double, std::milli>(done - start).count();

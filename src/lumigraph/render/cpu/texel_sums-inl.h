@@ -32,6 +32,9 @@ template <class DF> HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> q15(DF df, hn::
     return hn::Or(q, hn::ShiftLeft<16>(q));
 }
 
+/// One minus Q15 weights (both halves): the two weights of a linear blend then sum to exactly 32767.
+template <class VU> HWY_INLINE VU q15_complement(VU w) { return hn::Sub(hn::Set(hn::DFromV<VU>(), 0x7FFF7FFFu), w); }
+
 /// Both 16-bit halves of a times those of b, Q15 with rounding: (a * b + 2^14) >> 15 per half (pmulhrsw). Every
 /// operand here is non-negative and below 2^15.
 template <class VU> HWY_INLINE VU q15_mul(VU a, VU b) {
@@ -56,23 +59,33 @@ template <class DF> struct RgbaQ15 {
 
     explicit RgbaQ15(DF) : rb(hn::Zero(DU())), ga(hn::Zero(DU())) {}
 
+    /// R and B of RGBA8 words, each times 2^7 in its own 16-bit half (bits 7..14).
+    static HWY_INLINE VU rb_of(VU t) { return hn::And(hn::ShiftLeft<7>(t), hn::Set(DU(), 0x7F807F80u)); }
+    /// G and A likewise.
+    static HWY_INLINE VU ga_of(VU t) { return hn::And(hn::ShiftRight<1>(t), hn::Set(DU(), 0x7F807F80u)); }
+
     /// Adds t weighted by w (Q15 in both halves).
     HWY_INLINE void add(VU t, VU w) {
-        const DU du;
-        const auto m = hn::Set(du, 0x7F807F80u); // bits 7..14 of each half
-        rb = hn::Add(rb, q15_mul(hn::And(hn::ShiftLeft<7>(t), m), w));
-        ga = hn::Add(ga, q15_mul(hn::And(hn::ShiftRight<1>(t), m), w));
+        rb = hn::Add(rb, q15_mul(rb_of(t), w));
+        ga = hn::Add(ga, q15_mul(ga_of(t), w));
     }
 
     /// RGBA8 words, rounded to nearest. Rounded weights may sum to a little over one: a sum that rounds to 256
     /// saturates to 255 (every sum stays below 256.1 levels).
     HWY_INLINE VU pack() const {
         const DU du;
+#if HWY_TARGET == HWY_SCALAR
         const auto round = hn::Set(du, 0x00400040u), m = hn::Set(du, 0x01FF01FFu), carry = hn::Set(du, 0x00010001u);
         auto to8 = [&](VU v) {
             const auto x = hn::And(hn::ShiftRight<7>(hn::Add(v, round)), m);
             return hn::Sub(x, hn::And(hn::ShiftRight<8>(x), carry));
         };
+#else
+        // (v + 64) >> 7 per half is v * 2^8 in Q15 with rounding.
+        const hn::Repartition<std::uint16_t, DU> d16;
+        const auto scale = hn::Set(du, 0x01000100u);
+        auto to8 = [&](VU v) { return hn::BitCast(du, hn::Min(hn::BitCast(d16, q15_mul(v, scale)), hn::Set(d16, 255))); };
+#endif
         return hn::Or(to8(rb), hn::ShiftLeft<8>(to8(ga)));
     }
 };
@@ -96,13 +109,12 @@ template <class DF> HWY_INLINE UvTaps<DF> bilinear_taps(DF df, hn::Vec<DF> x, hn
     const auto cy = hn::Min(hn::Max(y, hn::Zero(df)), hn::Set(df, float(ny - 1)));
     const auto x0 = hn::Min(hn::Floor(cx), hn::Set(df, float(nx > 1 ? nx - 2 : 0)));
     const auto y0 = hn::Min(hn::Floor(cy), hn::Set(df, float(ny > 1 ? ny - 2 : 0)));
-    const auto fx = hn::Sub(cx, x0), fy = hn::Sub(cy, y0);
-    const auto one = hn::Set(df, 1.0f);
-    const auto gx = hn::Sub(one, fx), gy = hn::Sub(one, fy);
-    t.w00 = q15(df, hn::Mul(gx, gy));
-    t.w10 = q15(df, hn::Mul(fx, gy));
-    t.w01 = q15(df, hn::Mul(gx, fy));
-    t.w11 = q15(df, hn::Mul(fx, fy));
+    const auto fx = q15(df, hn::Sub(cx, x0)), fy = q15(df, hn::Sub(cy, y0));
+    const auto gx = q15_complement(fx), gy = q15_complement(fy);
+    t.w00 = q15_mul(gx, gy);
+    t.w10 = q15_mul(fx, gy);
+    t.w01 = q15_mul(gx, fy);
+    t.w11 = q15_mul(fx, fy);
     t.j0 = hn::ConvertTo(di, x0);
     t.l0 = hn::ConvertTo(di, y0);
     t.index = hn::Add(hn::Mul(t.l0, hn::Set(di, nx)), t.j0);
@@ -139,7 +151,10 @@ HWY_INLINE void add_node_gathered(DF df, const std::uint32_t* texels, const UvTa
 /// Whether vectors may fetch by windows, and how many did (tests and benchmarks read it).
 struct WindowUse {
     bool enabled = true;
-    std::int64_t vectors = 0;
+    /// Every index is monotonic across a vector's lanes, all lanes active (sw's intermediate rows: affine indices), so
+    /// the end lanes bound them without a check.
+    bool monotone = false;
+    std::int64_t vectors = 0; ///< SIMD vectors that fetched by windows
 };
 
 /// 2 * Lanes consecutive texels of one row, and the texel of each lane's index into them.
@@ -193,13 +208,13 @@ template <class DI> HWY_INLINE bool all_within(DI di, hn::Mask<DI> active, hn::V
 /// The window of uv for the active lanes (first and last given), if one row and 2 * Lanes columns hold them all.
 template <class DF>
 HWY_INLINE bool find_uv_window(DF df, const UvTaps<DF>& uv, hn::Mask<DF> active_f, std::size_t first, std::size_t last,
-                               std::int32_t nu, UvWindow& out) {
+                               std::int32_t nu, bool monotone, UvWindow& out) {
     const hn::RebindToSigned<DF> di;
     const auto active = hn::RebindMask(di, active_f);
     const LaneRange rows = end_lanes_range(di, uv.l0, first, last);
     const LaneRange cols = end_lanes_range(di, uv.j0, first, last);
     if (rows.lo != rows.hi || cols.hi + uv.step_u - cols.lo >= std::int32_t(2 * hn::Lanes(df))) return false;
-    if (!all_within(di, active, uv.l0, rows) || !all_within(di, active, uv.j0, cols)) return false;
+    if (!monotone && (!all_within(di, active, uv.l0, rows) || !all_within(di, active, uv.j0, cols))) return false;
     out.offset = rows.lo * nu + cols.lo;
     out.j_lo = cols.lo;
     return true;
