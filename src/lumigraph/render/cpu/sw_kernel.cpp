@@ -10,6 +10,7 @@
 #include "lumigraph/render/cpu/sw_frame.h"
 #include "lumigraph/render/cpu/node_sums-inl.h"
 #include "lumigraph/render/cpu/slab_lanes-inl.h"
+#include "lumigraph/render/cpu/sw_separable_warp-inl.h"
 #include "lumigraph/render/cpu/texel_sums-inl.h"
 
 #include <algorithm>
@@ -134,132 +135,6 @@ HWY_INLINE void warp_lanes(DF df, const SwFrame& f, int x, int y, std::uint32_t*
     hn::StoreU(result, du, out);
 }
 
-/// Widest intermediate column span that one block row of the separable warp blends; wider rows take the general warp.
-constexpr int separable_max_columns = 1024;
-
-/// Film pixels [x0, x1) of row y of a one-slab frame whose film rows run along the slab's s axis (the rays' y and z
-/// constant along a row, as for any view square to the slab). tau, nu, the intermediate row pair and the row's coverage
-/// are found once; the two intermediate rows are blended once per column; each pixel then blends two columns. Coverage
-/// is intersect()'s, bit for bit: the same operations on the same values. False (nothing written) when the row does
-/// not qualify.
-template <class DF>
-HWY_INLINE bool warp_row_separable(DF df, const SwFrame& f, int x0, int x1, int y, std::uint32_t* out,
-                                   WindowUse& windows) {
-    using DU = hn::RebindToUnsigned<DF>;
-    using VU = hn::Vec<DU>;
-    const DU du;
-    const RtSlabSetup& s = f.rt.slabs[0];
-    const SwSlabSetup& w = f.slabs[0];
-    if (s.dx[1] != 0.0f || s.dx[2] != 0.0f || w.width < 2) return false;
-    const float yf = float(y);
-
-    // Row constants, by the vector code on one lane: the very values intersect() computes in every lane.
-    const hn::CappedTag<float, 1> d1;
-    const auto rz1 = film_ray(d1, s, hn::Zero(d1), yf, 2);
-    const auto inv1 = hn::Div(hn::Set(d1, 1.0f), rz1);
-    const auto p1 = hn::Mul(film_ray(d1, s, hn::Zero(d1), yf, 1), inv1);
-    const auto tau1 = hn::MulAdd(hn::Set(d1, s.tau_b), p1, hn::Set(d1, s.tau_a));
-    const auto nu1 = hn::MulAdd(hn::Set(d1, s.nu_b), p1, hn::Set(d1, s.nu_a));
-    const float inv = hn::GetLane(inv1);
-    if (hn::AllFalse(d1, covers_along_t(d1, s, rz1, tau1, nu1))) {
-        for (int x = x0; x < x1; ++x) out[x] = f.rt.background;
-        return true;
-    }
-    const auto gy = hn::Min(hn::Max(hn::MulAdd(tau1, hn::Set(d1, w.gy_b), hn::Set(d1, w.gy_a)), hn::Zero(d1)),
-                            hn::Set(d1, float(w.height - 1)));
-    const auto row0 = hn::Min(hn::Floor(gy), hn::Set(d1, float(w.height > 1 ? w.height - 2 : 0)));
-    const auto fy = hn::Sub(gy, row0);
-    const auto wy1 = hn::Set(du, hn::GetLane(q15(d1, fy))), wy0 = q15_complement(wy1);
-    const std::uint32_t* lower = w.pixels + std::size_t(hn::GetLane(row0)) * std::size_t(w.width);
-    const std::uint32_t* upper = lower + (w.height > 1 ? w.width : 0);
-
-    // Intermediate column of the lanes' rays (clamped), and the block row's span of columns: monotonic in x.
-    auto column = [&](auto d, hn::Vec<decltype(d)> xf, hn::Vec<decltype(d)>& sigma, hn::Vec<decltype(d)>& mu) {
-        const auto q = hn::Mul(film_ray(d, s, xf, yf, 0), hn::Set(d, inv));
-        sigma = hn::MulAdd(hn::Set(d, s.sigma_b), q, hn::Set(d, s.sigma_a));
-        mu = hn::MulAdd(hn::Set(d, s.mu_b), q, hn::Set(d, s.mu_a));
-        return hn::Min(hn::Max(hn::MulAdd(sigma, hn::Set(d, w.gx_b), hn::Set(d, w.gx_a)), hn::Zero(d)),
-                       hn::Set(d, float(w.width - 1)));
-    };
-    auto first_column = [&](auto d, hn::Vec<decltype(d)> gx) { return hn::Min(hn::Floor(gx), hn::Set(d, float(w.width - 2))); };
-    hn::Vec<decltype(d1)> unused_sigma, unused_mu;
-    const float ends[2] = {hn::GetLane(first_column(d1, column(d1, hn::Set(d1, float(x0)), unused_sigma, unused_mu))),
-                           hn::GetLane(first_column(d1, column(d1, hn::Set(d1, float(x1 - 1)), unused_sigma, unused_mu)))};
-    const int c_lo = int(std::min(ends[0], ends[1])), columns = int(std::max(ends[0], ends[1])) + 2 - c_lo;
-    if (columns > separable_max_columns) return false;
-
-    // The two intermediate rows blended, per column: (R, B) and (G, A) sums as RgbaQ15 keeps them.
-    constexpr std::size_t pad = 2 * hn::MaxLanes(df);
-    HWY_ALIGN std::uint32_t rb[separable_max_columns + pad], ga[separable_max_columns + pad];
-    std::fill(rb + columns, rb + columns + pad, 0u); // windows read past the last column
-    std::fill(ga + columns, ga + columns + pad, 0u);
-    using Sum = RgbaQ15<DF>;
-    const int n = int(hn::Lanes(df));
-    int c = 0;
-    for (; c + n <= columns; c += n) {
-        const VU t0 = hn::LoadU(du, lower + c_lo + c), t1 = hn::LoadU(du, upper + c_lo + c);
-        hn::Store(hn::Add(q15_mul(Sum::rb_of(t0), wy0), q15_mul(Sum::rb_of(t1), wy1)), du, rb + c);
-        hn::Store(hn::Add(q15_mul(Sum::ga_of(t0), wy0), q15_mul(Sum::ga_of(t1), wy1)), du, ga + c);
-    }
-    for (; c < columns; ++c) {
-        const std::uint32_t m = 0x7F807F80u, a = lower[c_lo + c], b = upper[c_lo + c];
-        auto blend = [&](std::uint32_t p, std::uint32_t q) {
-            const hn::RebindToUnsigned<decltype(d1)> du1;
-            return hn::GetLane(hn::Add(q15_mul(hn::Set(du1, p), hn::Set(du1, hn::GetLane(wy0))),
-                                       q15_mul(hn::Set(du1, q), hn::Set(du1, hn::GetLane(wy1)))));
-        };
-        rb[c] = blend((a << 7) & m, (b << 7) & m);
-        ga[c] = blend((a >> 1) & m, (b >> 1) & m);
-    }
-
-    // Each pixel: two blended columns.
-    auto pixels = [&](auto d, int x) {
-        using D = decltype(d);
-        const hn::RebindToUnsigned<D> dun;
-        const hn::RebindToSigned<D> din;
-        const auto xf = hn::Add(hn::Iota(d, 0.0f), hn::Set(d, float(x)));
-        hn::Vec<D> sigma, mu;
-        const auto gx = column(d, xf, sigma, mu);
-        const auto covered = covers_along_s(d, s, sigma, mu); // covers_along_t holds for the whole row
-        const auto bg = hn::Set(dun, f.rt.background);
-        if (hn::AllFalse(d, covered)) {
-            hn::StoreU(bg, dun, out + x);
-            return;
-        }
-        const auto x0f = first_column(d, gx);
-        const auto fx = hn::Sub(gx, x0f);
-        const auto w1 = q15(d, fx), w0 = q15_complement(w1);
-        const auto i0 = hn::Sub(hn::ConvertTo(din, x0f), hn::Set(din, c_lo));
-        RgbaQ15<D> acc(d);
-        bool windowed = false;
-        if constexpr (hn::MaxLanes(d) >= 4) {
-            HWY_ALIGN std::int32_t lanes[hn::MaxLanes(d)];
-            hn::Store(i0, din, lanes);
-            const int nl = int(hn::Lanes(d));
-            const std::int32_t lo = std::min(lanes[0], lanes[nl - 1]), hi = std::max(lanes[0], lanes[nl - 1]);
-            if (hi + 1 - lo < 2 * nl) {
-                const auto idx0 = hn::Sub(i0, hn::Set(din, lo)), idx1 = hn::Add(idx0, hn::Set(din, 1));
-                const auto rbw = TexelWindow<decltype(dun)>::load(dun, rb + lo);
-                const auto gaw = TexelWindow<decltype(dun)>::load(dun, ga + lo);
-                acc.rb = hn::Add(q15_mul(rbw.pick(idx0), w0), q15_mul(rbw.pick(idx1), w1));
-                acc.ga = hn::Add(q15_mul(gaw.pick(idx0), w0), q15_mul(gaw.pick(idx1), w1));
-                windowed = true;
-                ++windows.vectors;
-            }
-        }
-        if (!windowed) {
-            const auto i1 = hn::Add(i0, hn::Set(din, 1));
-            acc.rb = hn::Add(q15_mul(hn::GatherIndex(dun, rb, i0), w0), q15_mul(hn::GatherIndex(dun, rb, i1), w1));
-            acc.ga = hn::Add(q15_mul(hn::GatherIndex(dun, ga, i0), w0), q15_mul(hn::GatherIndex(dun, ga, i1), w1));
-        }
-        hn::StoreU(hn::IfThenElse(hn::RebindMask(dun, covered), acc.pack(), bg), dun, out + x);
-    };
-    int x = x0;
-    for (; x + n <= x1; x += n) pixels(df, x);
-    for (; x < x1; ++x) pixels(d1, x);
-    return true;
-}
-
 } // namespace sw
 
 FetchCounts SwWarpBlock(const SwFrame& f, int x0, int x1, int y0, int y1, std::uint32_t* out) {
@@ -267,14 +142,17 @@ FetchCounts SwWarpBlock(const SwFrame& f, int x0, int x1, int y0, int y1, std::u
     const hn::ScalableTag<float> df;
     const hn::CappedTag<float, 1> d1;
     const int n = int(hn::Lanes(df));
-    // One slab seen square: the separable warp (texel_windows off: the general one everywhere, for tests).
-    const bool separable = f.rt.slabs.size() == 1 && f.rt.slabs[0].eye_beyond_st && f.slabs[0].width > 0 && windows.enabled;
-    for (int y = y0; y < y1; ++y) {
+    auto general_row = [&](int y) {
         std::uint32_t* row = out + std::size_t(y) * std::size_t(f.rt.width);
-        if (separable && sw::warp_row_separable(df, f, x0, x1, y, row, windows)) continue;
         int x = x0;
         for (; x + n <= x1; x += n) sw::warp_lanes(df, f, x, y, row + x, windows);
         for (; x < x1; ++x) sw::warp_lanes(d1, f, x, y, row + x, windows);
+    };
+    // A view square to the slab: the separable warp (texel_windows off: the general one everywhere, for tests).
+    if (windows.enabled && sw::separable_warp_applies(f, x0, x1)) {
+        sw::warp_block_separable(df, f, x0, x1, y0, y1, out, windows, general_row);
+    } else {
+        for (int y = y0; y < y1; ++y) general_row(y);
     }
     return {std::int64_t(y1 - y0) * ((x1 - x0) / n), windows.vectors};
 }
