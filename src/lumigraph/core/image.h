@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
-// RGBA8 images in film space: pixel (x, y) with y up, so row 0 is the bottom row (files flip it on write).
+// RGBA8 images in film space: pixel (x, y) with y up, so row 0 is the bottom row (files flip it on write). Pixels
+// are stored cache-line aligned, so that kernels can stream whole lines.
 #pragma once
+
+#include "lumigraph/core/cache_aligned.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -33,7 +36,7 @@ class Image {
   private:
     int m_width = 0;
     int m_height = 0;
-    std::vector<Rgba8> m_pixels;
+    std::vector<Rgba8, CacheAlignedAllocator<Rgba8>> m_pixels; ///< rows start on cache lines when width % 16 == 0
 };
 
 static_assert(sizeof(Rgba8) == 4);

@@ -25,10 +25,47 @@ HWY_BEFORE_NAMESPACE();
 namespace lumigraph::detail::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
+/// The t axis as each lane sees it (rt: tau varies along a film row in general).
+template <Basis B, class DF> struct LaneRows {
+    using DI = hn::RebindToSigned<DF>;
+    const StAxis<B, DF>& along_t;
+
+    const StAxis<B, DF>& axis() const { return along_t; }
+    /// Lowest and highest node over the lanes, from the first and last active lane.
+    HWY_INLINE LaneRange range(std::size_t first, std::size_t last) const {
+        const DI di;
+        return {end_lanes_range(di, along_t.lowest(), first, last).lo, end_lanes_range(di, along_t.highest(), first, last).hi};
+    }
+    /// Whether every active lane's nodes lie in r.
+    HWY_INLINE bool within(hn::Mask<DI> active, LaneRange r) const {
+        const DI di;
+        return all_within(di, active, along_t.lowest(), r) && all_within(di, active, along_t.highest(), r);
+    }
+    HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> weight(int k) const { return along_t.weight_of(k); }
+};
+
+/// The t axis shared by every lane (sw: tau is constant along an intermediate row), evaluated once per row.
+template <Basis B, class DF> struct UniformRows {
+    using DI = hn::RebindToSigned<DF>;
+    StAxis<B, DF> along_t;
+    LaneRange nodes;
+    hn::Vec<hn::RebindToUnsigned<DF>> weights[StAxis<B, DF>::taps]; ///< of nodes nodes.lo .. nodes.hi
+
+    UniformRows(DF df, float tau, int nt) : along_t(df, hn::Set(df, tau), nt) {
+        nodes = {hn::GetLane(along_t.lowest()), hn::GetLane(along_t.highest())};
+        for (int k = nodes.lo; k <= nodes.hi; ++k) weights[k - nodes.lo] = along_t.weight_of(k);
+    }
+    const StAxis<B, DF>& axis() const { return along_t; }
+    HWY_INLINE LaneRange range(std::size_t, std::size_t) const { return nodes; }
+    HWY_INLINE bool within(hn::Mask<DI>, LaneRange) const { return true; }
+    HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> weight(int k) const { return weights[k - nodes.lo]; }
+};
+
 /// The window path for a separable basis: every node that any active lane weights, each read from one window per UV
-/// row. False (nothing added) when the lanes' nodes or UV footprint spread too far for it to pay.
-template <Basis B, class DF>
-HWY_INLINE bool add_nodes_windowed(DF df, const RtSlabSetup& s, const StAxis<B, DF>& sa, const StAxis<B, DF>& ta,
+/// row. False (nothing added) when the lanes' nodes or UV footprint spread too far for it to pay. `rows` is LaneRows
+/// or UniformRows.
+template <Basis B, class DF, class Rows>
+HWY_INLINE bool add_nodes_windowed(DF df, const RtSlabSetup& s, const StAxis<B, DF>& sa, const Rows& rows_t,
                                    const UvTaps<DF>& uv, hn::Mask<DF> active, bool monotone, RgbaQ15<DF>& acc) {
     const hn::RebindToSigned<DF> di;
     const auto first = hn::FindFirstTrue(df, active);
@@ -37,12 +74,12 @@ HWY_INLINE bool add_nodes_windowed(DF df, const RtSlabSetup& s, const StAxis<B, 
     UvWindow win;
     if (!find_uv_window(df, uv, active, f, last, s.nu, monotone, win)) return false;
     const LaneRange cols{end_lanes_range(di, sa.lowest(), f, last).lo, end_lanes_range(di, sa.highest(), f, last).hi};
-    const LaneRange rows{end_lanes_range(di, ta.lowest(), f, last).lo, end_lanes_range(di, ta.highest(), f, last).hi};
+    const LaneRange rows = rows_t.range(f, last);
     constexpr int most = StAxis<B, DF>::taps + 2; // up to two cell boundaries inside the vector
     if (cols.hi - cols.lo >= most || rows.hi - rows.lo >= most || cols.lo < 0 || rows.lo < 0) return false;
     const auto act = hn::RebindMask(di, active);
-    if (!monotone && (!all_within(di, act, sa.lowest(), cols) || !all_within(di, act, sa.highest(), cols) ||
-        !all_within(di, act, ta.lowest(), rows) || !all_within(di, act, ta.highest(), rows)))
+    if (!monotone &&
+        (!all_within(di, act, sa.lowest(), cols) || !all_within(di, act, sa.highest(), cols) || !rows_t.within(act, rows)))
         return false;
     const std::int64_t last_texel = (std::int64_t(rows.hi) * s.ns + cols.hi) * s.node_texels + win.offset + uv.step_v +
                                     2 * std::int64_t(hn::Lanes(df));
@@ -50,7 +87,7 @@ HWY_INLINE bool add_nodes_windowed(DF df, const RtSlabSetup& s, const StAxis<B, 
 
     const auto idx0 = hn::Sub(uv.j0, hn::Set(di, win.j_lo)), idx1 = hn::Add(idx0, hn::Set(di, uv.step_u));
     for (int k = rows.lo; k <= rows.hi; ++k) {
-        const auto wt = ta.weight_of(k);
+        const auto wt = rows_t.weight(k);
         for (int i = cols.lo; i <= cols.hi; ++i) {
             const std::uint32_t* row0 = s.texels + (std::size_t(k) * std::size_t(s.ns) + std::size_t(i)) *
                                                        std::size_t(s.node_texels) + std::size_t(win.offset);
@@ -62,17 +99,18 @@ HWY_INLINE bool add_nodes_windowed(DF df, const RtSlabSetup& s, const StAxis<B, 
     return true;
 }
 
-/// Adds every node of slab `s` that the active lanes weight (ST axes sa along s and ta along t, UV footprint uv).
+/// Adds every node of slab `s` that the active lanes weight (ST axis sa along s, rows along t, UV footprint uv).
 /// Gathers unless `windows` allows windows and the lanes fit them.
-template <Basis B, class DF>
-HWY_INLINE void add_nodes(DF df, const RtSlabSetup& s, const StAxis<B, DF>& sa, const StAxis<B, DF>& ta,
-                          const UvTaps<DF>& uv, hn::Mask<DF> active, WindowUse& windows, RgbaQ15<DF>& acc) {
+template <Basis B, class DF, class Rows>
+HWY_INLINE void add_nodes(DF df, const RtSlabSetup& s, const StAxis<B, DF>& sa, const Rows& rows, const UvTaps<DF>& uv,
+                          hn::Mask<DF> active, WindowUse& windows, RgbaQ15<DF>& acc) {
     if constexpr (hn::MaxLanes(df) >= 4) {
-        if (windows.enabled && add_nodes_windowed(df, s, sa, ta, uv, active, windows.monotone, acc)) {
+        if (windows.enabled && add_nodes_windowed(df, s, sa, rows, uv, active, windows.monotone, acc)) {
             ++windows.vectors;
             return;
         }
     }
+    const StAxis<B, DF>& ta = rows.axis();
     const hn::RebindToSigned<DF> di;
     const auto node_texels = hn::Set(di, s.node_texels), ns = hn::Set(di, s.ns);
     for (int b = 0; b < StAxis<B, DF>::taps; ++b) {
@@ -84,10 +122,10 @@ HWY_INLINE void add_nodes(DF df, const RtSlabSetup& s, const StAxis<B, DF>& sa, 
 }
 
 /// Reconstruction of the lanes that slab `s` covers (`active`, with their indices in l; other lanes: unspecified) with
-/// basis B, as RGBA8 words.
-template <Basis B, class DF>
+/// basis B, as RGBA8 words. `rows`: the t axis as LaneRows or UniformRows (unused by the linear basis).
+template <Basis B, class DF, class Rows>
 HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> reconstruct_lanes(DF df, const RtSlabSetup& s, const SlabLanes<DF>& l,
-                                                                hn::Mask<DF> active, WindowUse& windows) {
+                                                                hn::Mask<DF> active, WindowUse& windows, const Rows& rows) {
     RgbaQ15<DF> acc(df);
     const UvTaps<DF> uv = bilinear_taps(df, l.mu, l.nu, s.nu, s.nv);
     if constexpr (B == Basis::linear) {
@@ -108,9 +146,17 @@ HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> reconstruct_lanes(DF df, const RtSl
         add_node_gathered(df, s.texels, uv, mid, q15(df, hn::Abs(hn::Sub(fs, ft))), acc);
         add_node_gathered(df, s.texels, uv, node(i1, k1), q15(df, hn::Min(fs, ft)), acc);
     } else {
-        add_nodes(df, s, StAxis<B, DF>(df, l.sigma, s.ns), StAxis<B, DF>(df, l.tau, s.nt), uv, active, windows, acc);
+        add_nodes(df, s, StAxis<B, DF>(df, l.sigma, s.ns), rows, uv, active, windows, acc);
     }
     return acc.pack();
+}
+
+/// The same with the t axis from each lane's tau (rt).
+template <Basis B, class DF>
+HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> reconstruct_lanes(DF df, const RtSlabSetup& s, const SlabLanes<DF>& l,
+                                                                hn::Mask<DF> active, WindowUse& windows) {
+    const StAxis<B, DF> along_t(df, l.tau, s.nt);
+    return reconstruct_lanes<B>(df, s, l, active, windows, LaneRows<B, DF>{along_t});
 }
 
 } // namespace lumigraph::detail::HWY_NAMESPACE

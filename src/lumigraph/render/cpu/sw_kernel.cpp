@@ -26,11 +26,11 @@ namespace sw {
 
 /// Intermediate texels i .. i + Lanes(df) - 1 of row j: the indices are affine in the column (no division), tau and nu
 /// constant along the row, and every lane is reconstructed with rt's code (node_sums-inl.h). Indices clamp to the grid
-/// (the margin lies partly outside it).
+/// (the margin lies partly outside it). `rows`: the row's node rows and weights, found once per row.
 template <Basis B, class DF>
-HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> intermediate_lanes(DF df, const RtSlabSetup& s,
-                                                                 const SwSlabSetup& w, float tau, float nu, int i,
-                                                                 WindowUse& windows) {
+HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> intermediate_lanes(DF df, const RtSlabSetup& s, const SwSlabSetup& w,
+                                                                 const UniformRows<B, DF>& rows, float tau, float nu,
+                                                                 int i, WindowUse& windows) {
     const auto zero = hn::Zero(df);
     const auto fi = hn::Add(hn::Iota(df, 0.0f), hn::Set(df, float(i)));
     SlabLanes<DF> l;
@@ -40,7 +40,7 @@ HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> intermediate_lanes(DF df, const RtS
     l.tau = hn::Set(df, tau);
     l.nu = hn::Set(df, nu);
     l.covered = hn::FirstN(df, hn::Lanes(df));
-    return reconstruct_lanes<B>(df, s, l, l.covered, windows);
+    return reconstruct_lanes<B>(df, s, l, l.covered, windows, rows);
 }
 
 template <Basis B> FetchCounts reconstruct_block_for(const SwFrame& f, int slab, int x0, int x1, int y0, int y1) {
@@ -55,10 +55,12 @@ template <Basis B> FetchCounts reconstruct_block_for(const SwFrame& f, int slab,
     for (int y = y0; y < y1; ++y) {
         const float tau = std::min(std::max(w.tau_a + w.tau_b * float(y), 0.0f), float(s.nt - 1));
         const float nu = w.nu_a + w.nu_b * float(y);
+        const UniformRows<B, hn::ScalableTag<float>> rows(df, tau, s.nt);
+        const UniformRows<B, hn::CappedTag<float, 1>> rows1(d1, tau, s.nt);
         std::uint32_t* out = w.pixels + std::size_t(y) * std::size_t(w.width);
         int x = x0;
-        for (; x + n <= x1; x += n) hn::StoreU(intermediate_lanes<B>(df, s, w, tau, nu, x, windows), du, out + x);
-        for (; x < x1; ++x) hn::StoreU(intermediate_lanes<B>(d1, s, w, tau, nu, x, windows), du1, out + x);
+        for (; x + n <= x1; x += n) hn::StoreU(intermediate_lanes<B>(df, s, w, rows, tau, nu, x, windows), du, out + x);
+        for (; x < x1; ++x) hn::StoreU(intermediate_lanes<B>(d1, s, w, rows1, tau, nu, x, windows), du1, out + x);
     }
     return {std::int64_t(y1 - y0) * ((x1 - x0) / n), windows.vectors};
 }

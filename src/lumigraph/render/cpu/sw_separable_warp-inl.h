@@ -14,6 +14,7 @@
 
 #include <hwy/highway.h>
 
+#include "lumigraph/core/cache_aligned.h"
 #include "lumigraph/render/cpu/slab_lanes-inl.h"
 #include "lumigraph/render/cpu/sw_frame.h"
 #include "lumigraph/render/cpu/texel_sums-inl.h"
@@ -177,7 +178,12 @@ HWY_INLINE void warp_row_separable(DF df, const SwFrame& f, const SeparableRow& 
             acc.rb = hn::Add(q15_mul(hn::GatherIndex(dun, rb, i0), wl), q15_mul(hn::GatherIndex(dun, rb, i1), wr));
             acc.ga = hn::Add(q15_mul(hn::GatherIndex(dun, ga, i0), wl), q15_mul(hn::GatherIndex(dun, ga, i1), wr));
         }
-        hn::StoreU(hn::IfThenElse(covered, acc.pack(), bg), dun, out + x);
+        const auto result = hn::IfThenElse(covered, acc.pack(), bg);
+        if constexpr (hn::MaxLanes(d) * 4 == cache_line_bytes) {
+            // Whole cache lines of film: stream them past the caches (nothing here reads them again).
+            if (reinterpret_cast<std::uintptr_t>(out + x) % cache_line_bytes == 0) return hn::Stream(result, dun, out + x);
+        }
+        hn::StoreU(result, dun, out + x);
     };
     int x = x0;
     for (; x + n <= x1; x += n) pixels(df, x);
