@@ -9,6 +9,7 @@
 
 #include "lumigraph/render/cpu/rt_frame.h"
 #include "lumigraph/render/cpu/node_sums-inl.h"
+#include "lumigraph/render/cpu/row_vectors-inl.h"
 #include "lumigraph/render/cpu/slab_lanes-inl.h"
 
 HWY_BEFORE_NAMESPACE();
@@ -46,16 +47,11 @@ HWY_INLINE void render_lanes(DF df, const RtFrame& f, int x, int y, std::uint32_
 
 template <Basis B> FetchCounts render_block_for(const RtFrame& f, int x0, int x1, int y0, int y1, std::uint32_t* out) {
     WindowUse windows{f.texel_windows};
-    const hn::ScalableTag<float> df;
-    const hn::CappedTag<float, 1> d1;
-    const int n = int(hn::Lanes(df));
-    for (int y = y0; y < y1; ++y) {
-        std::uint32_t* row = out + std::size_t(y) * f.width;
-        int x = x0;
-        for (; x + n <= x1; x += n) render_lanes<B>(df, f, x, y, row + x, windows);
-        for (; x < x1; ++x) render_lanes<B>(d1, f, x, y, row + x, windows);
-    }
-    return {std::int64_t(y1 - y0) * ((x1 - x0) / n), windows.vectors};
+    std::int64_t vectors = 0;
+    for (int y = y0; y < y1; ++y)
+        vectors += for_row_vectors(hn::ScalableTag<float>(), x0, x1, out + std::size_t(y) * f.width,
+                                   [&](auto d, int x, std::uint32_t* dst) { render_lanes<B>(d, f, x, y, dst, windows); });
+    return {vectors, windows.vectors};
 }
 
 FetchCounts RenderBlock(const RtFrame& f, int x0, int x1, int y0, int y1, std::uint32_t* out) {

@@ -9,6 +9,7 @@
 
 #include "lumigraph/render/cpu/sw_frame.h"
 #include "lumigraph/render/cpu/node_sums-inl.h"
+#include "lumigraph/render/cpu/row_vectors-inl.h"
 #include "lumigraph/render/cpu/slab_lanes-inl.h"
 #include "lumigraph/render/cpu/sw_separable_warp-inl.h"
 #include "lumigraph/render/cpu/texel_sums-inl.h"
@@ -47,22 +48,26 @@ template <Basis B> FetchCounts reconstruct_block_for(const SwFrame& f, int slab,
     WindowUse windows{f.rt.texel_windows, true};
     const hn::ScalableTag<float> df;
     const hn::CappedTag<float, 1> d1;
-    const hn::RebindToUnsigned<decltype(df)> du;
-    const hn::RebindToUnsigned<decltype(d1)> du1;
     const RtSlabSetup& s = f.rt.slabs[std::size_t(slab)];
     const SwSlabSetup& w = f.slabs[std::size_t(slab)];
-    const int n = int(hn::Lanes(df));
+    std::int64_t vectors = 0;
     for (int y = y0; y < y1; ++y) {
         const float tau = std::min(std::max(w.tau_a + w.tau_b * float(y), 0.0f), float(s.nt - 1));
         const float nu = w.nu_a + w.nu_b * float(y);
         const UniformRows<B, hn::ScalableTag<float>> rows(df, tau, s.nt);
         const UniformRows<B, hn::CappedTag<float, 1>> rows1(d1, tau, s.nt);
-        std::uint32_t* out = w.pixels + std::size_t(y) * std::size_t(w.width);
-        int x = x0;
-        for (; x + n <= x1; x += n) hn::StoreU(intermediate_lanes<B>(df, s, w, rows, tau, nu, x, windows), du, out + x);
-        for (; x < x1; ++x) hn::StoreU(intermediate_lanes<B>(d1, s, w, rows1, tau, nu, x, windows), du1, out + x);
+        // Lanes past the row's end compute texels that exist only as clamped indices.
+        vectors += for_row_vectors(df, x0, x1, w.pixels + std::size_t(y) * std::size_t(w.width),
+                                   [&](auto d, int x, std::uint32_t* dst) {
+                                       const hn::RebindToUnsigned<decltype(d)> du;
+                                       if constexpr (hn::MaxLanes(d) == 1) {
+                                           hn::StoreU(intermediate_lanes<B>(d, s, w, rows1, tau, nu, x, windows), du, dst);
+                                       } else {
+                                           hn::StoreU(intermediate_lanes<B>(d, s, w, rows, tau, nu, x, windows), du, dst);
+                                       }
+                                   });
     }
-    return {std::int64_t(y1 - y0) * ((x1 - x0) / n), windows.vectors};
+    return {vectors, windows.vectors};
 }
 
 } // namespace sw
@@ -142,21 +147,18 @@ HWY_INLINE void warp_lanes(DF df, const SwFrame& f, int x, int y, std::uint32_t*
 FetchCounts SwWarpBlock(const SwFrame& f, int x0, int x1, int y0, int y1, std::uint32_t* out) {
     WindowUse windows{f.rt.texel_windows};
     const hn::ScalableTag<float> df;
-    const hn::CappedTag<float, 1> d1;
-    const int n = int(hn::Lanes(df));
+    std::int64_t vectors = 0;
     auto general_row = [&](int y) {
-        std::uint32_t* row = out + std::size_t(y) * std::size_t(f.rt.width);
-        int x = x0;
-        for (; x + n <= x1; x += n) sw::warp_lanes(df, f, x, y, row + x, windows);
-        for (; x < x1; ++x) sw::warp_lanes(d1, f, x, y, row + x, windows);
+        vectors += for_row_vectors(df, x0, x1, out + std::size_t(y) * std::size_t(f.rt.width),
+                                   [&](auto d, int x, std::uint32_t* dst) { sw::warp_lanes(d, f, x, y, dst, windows); });
     };
     // A view square to the slab: the separable warp (texel_windows off: the general one everywhere, for tests).
     if (windows.enabled && sw::separable_warp_applies(f, x0, x1)) {
-        sw::warp_block_separable(df, f, x0, x1, y0, y1, out, windows, general_row);
+        vectors += sw::warp_block_separable(df, f, x0, x1, y0, y1, out, windows, general_row);
     } else {
         for (int y = y0; y < y1; ++y) general_row(y);
     }
-    return {std::int64_t(y1 - y0) * ((x1 - x0) / n), windows.vectors};
+    return {vectors, windows.vectors};
 }
 
 const char* SwTargetName() { return hwy::TargetName(HWY_TARGET); }

@@ -15,6 +15,7 @@
 #include <hwy/highway.h>
 
 #include "lumigraph/core/cache_aligned.h"
+#include "lumigraph/render/cpu/row_vectors-inl.h"
 #include "lumigraph/render/cpu/slab_lanes-inl.h"
 #include "lumigraph/render/cpu/sw_frame.h"
 #include "lumigraph/render/cpu/texel_sums-inl.h"
@@ -32,14 +33,17 @@ namespace sw {
 constexpr int separable_max_columns = 1024;
 /// Film columns per call: sw_renderer's block width.
 constexpr int separable_max_pixels = 64;
+/// Table entries: a row's tail is computed as one full vector (row_vectors-inl.h).
+constexpr int separable_table_size = separable_max_pixels + 16;
+static_assert(hn::MaxLanes(hn::ScalableTag<float>()) <= 16);
 
 /// What each film column of a block needs: its left intermediate column (minus `c_lo`), the Q15 weights of that
 /// column and the next, and whether the s half of the slab rule covers it. The same for every row when the film is
 /// parallel to the slab planes (the rays' x and z do not change along a film column either).
 struct SeparableColumns {
-    alignas(64) std::int32_t left[separable_max_pixels];
-    alignas(64) std::uint32_t w_left[separable_max_pixels], w_right[separable_max_pixels];
-    alignas(64) std::uint32_t covered[separable_max_pixels]; ///< all ones or zero
+    alignas(64) std::int32_t left[separable_table_size];
+    alignas(64) std::uint32_t w_left[separable_table_size], w_right[separable_table_size];
+    alignas(64) std::uint32_t covered[separable_table_size]; ///< all ones or zero
     int c_lo = 0, columns = 0;                                 ///< intermediate columns [c_lo, c_lo + columns)
 };
 
@@ -109,21 +113,23 @@ HWY_INLINE bool separable_columns(DF df, const SwFrame& f, int x0, int x1, float
         hn::StoreU(hn::VecFromMask(du, hn::RebindMask(du, covers_along_s(d, s, sigma, mu))), du, c.covered + i);
     };
     const int n = int(hn::Lanes(df));
-    int x = x0;
-    for (; x + n <= x1; x += n) fill(df, x);
-    for (; x < x1; ++x) fill(hn::CappedTag<float, 1>(), x);
-    // The left column is monotonic in x: the ends bound it.
+    for (int x = x0; x < x1; x += n) fill(df, x); // whole vectors: the tail's lanes past x1 too
+    // The left column is monotonic in x: the ends bound it. Entries past x1 repeat the last one, uncovered.
     const int last = x1 - 1 - x0;
     c.c_lo = std::min(c.left[0], c.left[last]);
     c.columns = std::max(c.left[0], c.left[last]) + 2 - c.c_lo;
     if (c.columns > separable_max_columns) return false;
     for (int i = 0; i <= last; ++i) c.left[i] -= c.c_lo;
+    for (int i = last + 1; i < separable_table_size; ++i) {
+        c.left[i] = c.left[last];
+        c.w_left[i] = c.w_right[i] = c.covered[i] = 0;
+    }
     return true;
 }
 
-/// Film pixels [x0, x1) of a row whose t half of the slab rule holds.
+/// Film pixels [x0, x1) of a row whose t half of the slab rule holds; returns the vectors of df run.
 template <class DF>
-HWY_INLINE void warp_row_separable(DF df, const SwFrame& f, const SeparableRow& row, const SeparableColumns& c, int x0,
+HWY_INLINE std::int64_t warp_row_separable(DF df, const SwFrame& f, const SeparableRow& row, const SeparableColumns& c, int x0,
                                    int x1, std::uint32_t* out, WindowUse& windows) {
     // The two intermediate rows blended, per column: (R, B) and (G, A) sums as RgbaQ15 keeps them.
     constexpr std::size_t pad = 2 * hn::MaxLanes(df);
@@ -145,7 +151,7 @@ HWY_INLINE void warp_row_separable(DF df, const SwFrame& f, const SeparableRow& 
     for (; i < c.columns; ++i) blend(hn::CappedTag<float, 1>(), i);
 
     // Each pixel: two blended columns.
-    auto pixels = [&](auto d, int x) {
+    auto pixels = [&](auto d, int x, std::uint32_t* dst) {
         using D = decltype(d);
         const hn::RebindToUnsigned<D> dun;
         const hn::RebindToSigned<D> din;
@@ -153,7 +159,7 @@ HWY_INLINE void warp_row_separable(DF df, const SwFrame& f, const SeparableRow& 
         const auto bg = hn::Set(dun, f.rt.background);
         const auto covered = hn::Ne(hn::LoadU(dun, c.covered + k), hn::Zero(dun));
         if (hn::AllFalse(dun, covered)) {
-            hn::StoreU(bg, dun, out + x);
+            hn::StoreU(bg, dun, dst);
             return;
         }
         const auto i0 = hn::LoadU(din, c.left + k), wl = hn::LoadU(dun, c.w_left + k), wr = hn::LoadU(dun, c.w_right + k);
@@ -181,25 +187,24 @@ HWY_INLINE void warp_row_separable(DF df, const SwFrame& f, const SeparableRow& 
         const auto result = hn::IfThenElse(covered, acc.pack(), bg);
         if constexpr (hn::MaxLanes(d) * 4 == cache_line_bytes) {
             // Whole cache lines of film: stream them past the caches (nothing here reads them again).
-            if (reinterpret_cast<std::uintptr_t>(out + x) % cache_line_bytes == 0) return hn::Stream(result, dun, out + x);
+            if (reinterpret_cast<std::uintptr_t>(dst) % cache_line_bytes == 0) return hn::Stream(result, dun, dst);
         }
-        hn::StoreU(result, dun, out + x);
+        hn::StoreU(result, dun, dst);
     };
-    int x = x0;
-    for (; x + n <= x1; x += n) pixels(df, x);
-    for (; x < x1; ++x) pixels(hn::CappedTag<float, 1>(), x);
+    return for_row_vectors(df, x0, x1, out, pixels);
 }
 
 /// Film block [x0, x1) x [y0, y1) by the separable warp where it applies (separable_warp_applies), row by row;
-/// `general_row(y)` warps a row it cannot take.
+/// `general_row(y)` warps a row it cannot take. Returns the vectors of df run.
 template <class DF, class GeneralRow>
-HWY_INLINE void warp_block_separable(DF df, const SwFrame& f, int x0, int x1, int y0, int y1, std::uint32_t* out,
+HWY_INLINE std::int64_t warp_block_separable(DF df, const SwFrame& f, int x0, int x1, int y0, int y1, std::uint32_t* out,
                                      WindowUse& windows, GeneralRow general_row) {
     const RtSlabSetup& s = f.rt.slabs[0];
     // Film parallel to the slab planes: the columns' rays, hence their tables, do not change from row to row.
     const bool parallel = s.dy[0] == 0.0f && s.dy[2] == 0.0f;
     SeparableColumns c;
     bool columns_ok = false;
+    std::int64_t vectors = 0;
     if (parallel) columns_ok = separable_columns(df, f, x0, x1, float(y0), separable_row(f, float(y0)).inv_rz, c);
     for (int y = y0; y < y1; ++y) {
         std::uint32_t* row_out = out + std::size_t(y) * std::size_t(f.rt.width);
@@ -209,9 +214,10 @@ HWY_INLINE void warp_block_separable(DF df, const SwFrame& f, int x0, int x1, in
             continue;
         }
         if (!parallel) columns_ok = separable_columns(df, f, x0, x1, float(y), row.inv_rz, c);
-        if (columns_ok) warp_row_separable(df, f, row, c, x0, x1, row_out, windows);
+        if (columns_ok) vectors += warp_row_separable(df, f, row, c, x0, x1, row_out, windows);
         else general_row(y);
     }
+    return vectors;
 }
 
 } // namespace sw
