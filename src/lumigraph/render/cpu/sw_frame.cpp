@@ -16,9 +16,10 @@ double smallest_singular_value(double a, double b, double c, double d) {
 }
 
 /// The finest footprint (ST distance per film pixel, smallest singular value of d(ST)/d(pixel)) over film positions
-/// on a 33x33 grid whose rays meet the ST plane inside `region`; 0 if none does.
+/// on a 17x17 grid whose rays meet the ST plane inside `region`; 0 if none does. (The scale of a projective map varies
+/// smoothly and monotonically across the film: a coarse grid with the film's edges and corners finds its finest.)
 double finest_footprint(const Camera& c, double st_z, const Rect& region) {
-    constexpr int n = 33;
+    constexpr int n = 17;
     double finest = std::numeric_limits<double>::infinity();
     for (int b = 0; b < n; ++b)
         for (int a = 0; a < n; ++a) {
