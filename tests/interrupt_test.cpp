@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: MIT
-// Kill tests: Ctrl-C (SIGINT) and SIGKILL in the middle of each writing command leave the earlier output intact,
-// no half-written file at the destination, and (after SIGINT) no temporary file; SIGINT exits 130 and says so.
+// Kill tests: Ctrl-C (SIGINT) and SIGKILL in the middle of each writing command (synth, truth, render, import, and
+// sequences) leave the earlier output intact, no half-written file at the destination, and (after SIGINT) no temporary
+// file; SIGINT exits 130 and says so.
 #include "cli_run.h"
 
 #include "lumigraph/core/atomic_file.h"
+#include "lumigraph/core/image.h"
+#include "lumigraph/io/png_file.h"
 
 #include <gtest/gtest.h>
 
@@ -13,8 +16,10 @@
 #include <fstream>
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <thread>
+#include <unistd.h>
 
 extern char** environ;
 
@@ -30,8 +35,10 @@ struct Outcome {
     std::string output;
 };
 
-/// Runs the CLI with `args`, sends `signal` after `delay`, waits, returns how it ended and what it printed.
-Outcome run_and_signal(const std::vector<std::string>& args, int signal, std::chrono::milliseconds delay) {
+/// Runs the CLI with `args`; `when()` returns once the signal is due (false: give up), then `signal` is sent and
+/// `after()` runs. Waits and returns how the process ended and what it printed.
+template <class When, class After>
+Outcome run_and_signal_when(const std::vector<std::string>& args, int signal, When when, After after) {
     const fs::path log = fs::temp_directory_path() / ("lumigraph_interrupt_" + std::to_string(::getpid()) + ".log");
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
@@ -45,8 +52,9 @@ Outcome run_and_signal(const std::vector<std::string>& args, int signal, std::ch
     pid_t pid = 0;
     EXPECT_EQ(posix_spawn(&pid, LUMIGRAPH_CLI, &actions, nullptr, argv.data(), environ), 0);
     posix_spawn_file_actions_destroy(&actions);
-    std::this_thread::sleep_for(delay);
+    EXPECT_TRUE(when()) << "the moment to signal never came";
     ::kill(pid, signal);
+    after();
     int status = 0;
     ::waitpid(pid, &status, 0);
     Outcome o;
@@ -56,6 +64,17 @@ Outcome run_and_signal(const std::vector<std::string>& args, int signal, std::ch
     o.output.assign(std::istreambuf_iterator<char>(in), {});
     fs::remove(log);
     return o;
+}
+
+/// The same, `signal` after `delay`.
+Outcome run_and_signal(const std::vector<std::string>& args, int signal, std::chrono::milliseconds delay) {
+    return run_and_signal_when(
+        args, signal,
+        [&] {
+            std::this_thread::sleep_for(delay);
+            return true;
+        },
+        [] {});
 }
 
 std::string slurp(const fs::path& p) {
@@ -134,3 +153,103 @@ TEST(Interrupt, CtrlCStopsASequenceBetweenFrames) {
     }
     EXPECT_LT(frames, 400);
 }
+
+TEST(Interrupt, CtrlCStopsASingleTruthFrameAndWritesNothing) {
+    LUMIGRAPH_REQUIRE_CLI();
+    Folder f;
+    const fs::path out = f.dir / "truth.png";
+    write_text_atomically(out.string(), "earlier contents");
+    // About two seconds of tracing on two cores: the signal lands mid-frame.
+    const Outcome o = run_and_signal({"truth", "--scene", "fruit", "--eye", "0,0,3", "--look-at", "0,0,0", "--fov", "40",
+                                      "--size", "3000x3000", "-o", out.string()},
+                                     SIGINT, std::chrono::milliseconds(400));
+    EXPECT_EQ(o.code, 130) << o.output;
+    EXPECT_NE(o.output.find("interrupted: tracing of a 3000x3000 frame stopped; nothing written"), std::string::npos)
+        << o.output;
+    EXPECT_EQ(slurp(out), "earlier contents");
+    EXPECT_EQ(temporaries_in(f.dir), 0);
+}
+
+TEST(Interrupt, SigkillWhileARenderIsWrittenKeepsTheEarlierImage) {
+    LUMIGRAPH_REQUIRE_CLI();
+    Folder f;
+    const fs::path lf = f.dir / "plane.h5", out = f.dir / "render.png";
+    ASSERT_EQ(run_cli("synth --scene plane --st 4x4 --uv 64x64 -o " + lf.string()).exit_code, 0);
+    write_text_atomically(out.string(), "earlier contents");
+    // A 36-Mpixel frame: rendered in a fraction of a second, then seconds of PNG encoding, where the kill lands.
+    const Outcome o = run_and_signal({"render", lf.string(), "--method", "rt", "--eye", "0,0,3", "--look-at", "0,0,0",
+                                      "--fov", "40", "--size", "6000x6000", "-o", out.string()},
+                                     SIGKILL, std::chrono::milliseconds(1200));
+    EXPECT_TRUE(o.signalled) << o.output;
+    EXPECT_EQ(slurp(out), "earlier contents");
+    const CliResult r = run_cli("render " + lf.string() + " --method rt --eye 0,0,3 --look-at 0,0,0 --fov 40 --size 64x64 -o " +
+                                out.string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(temporaries_in(f.dir), 0) << "the next write sweeps what the killed one left";
+    EXPECT_NE(slurp(out), "earlier contents");
+}
+
+namespace {
+
+/// An HCI-layout folder of 3x3 views, 16x16 pixels, whose view 4 is a named pipe: the importer blocks on it until the
+/// test has opened its writing end, which tells the test that the import is under way.
+fs::path hci_folder_with_a_pipe(const fs::path& root) {
+    const fs::path dir = root / "hci";
+    fs::create_directories(dir);
+    std::ofstream(dir / "parameters.cfg")
+        << "[intrinsics]\nfocal_length_mm = 100.0\nimage_resolution_x_px = 16\nimage_resolution_y_px = 16\n"
+           "sensor_size_mm = 35.0\n\n[extrinsics]\nnum_cams_x = 3\nnum_cams_y = 3\nbaseline_mm = 30.0\n"
+           "focus_distance_m = 8.3\n";
+    Image img(16, 16);
+    for (int y = 0; y < 16; ++y)
+        for (int x = 0; x < 16; ++x) img.at(x, y) = {std::uint8_t(16 * x), std::uint8_t(16 * y), 128, 255};
+    for (int c = 0; c < 9; ++c) {
+        const fs::path view = dir / ("input_Cam00" + std::to_string(c) + ".png");
+        if (c == 4) EXPECT_EQ(::mkfifo(view.c_str(), 0644), 0);
+        else write_png(view.string(), img);
+    }
+    return dir;
+}
+
+/// Waits (up to 20 s) until a reader has the pipe open, then returns its writing end (or -1).
+int open_pipe_once_read(const fs::path& pipe) {
+    for (int i = 0; i < 2000; ++i) {
+        const int fd = ::open(pipe.c_str(), O_WRONLY | O_NONBLOCK);
+        if (fd >= 0) return fd;
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    return -1;
+}
+
+} // namespace
+
+TEST(Interrupt, CtrlCStopsAnImportCleanlyAndSigkillKeepsTheEarlierFile) {
+    LUMIGRAPH_REQUIRE_CLI();
+    Folder f;
+    const fs::path dir = hci_folder_with_a_pipe(f.dir), pipe = dir / "input_Cam004.png", out = f.dir / "imported.h5";
+    for (int signal : {SIGINT, SIGKILL}) {
+        write_text_atomically(out.string(), "earlier contents");
+        int fd = -1;
+        const Outcome o = run_and_signal_when(
+            {"import", dir.string(), "-o", out.string(), "--threads", "1"}, signal,
+            [&] {
+                fd = open_pipe_once_read(pipe);
+                return fd >= 0;
+            },
+            [&] {
+                // Give the signal time to land, then end the blocked read (an empty file).
+                std::this_thread::sleep_for(std::chrono::milliseconds(100));
+                if (fd >= 0) ::close(fd);
+            });
+        if (signal == SIGINT) {
+            EXPECT_EQ(o.code, 130) << o.output;
+            EXPECT_NE(o.output.find("interrupted: import stopped after"), std::string::npos) << o.output;
+            EXPECT_NE(o.output.find("nothing written"), std::string::npos) << o.output;
+        } else {
+            EXPECT_TRUE(o.signalled) << o.output;
+        }
+        EXPECT_EQ(slurp(out), "earlier contents");
+        EXPECT_EQ(temporaries_in(f.dir), 0);
+    }
+}
+

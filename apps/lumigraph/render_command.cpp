@@ -61,6 +61,8 @@ void run_render(const RenderArgs& a) {
     auto sink = [&](std::size_t i, const Image& frame, const FrameStats& s) {
         ms.push_back(s.milliseconds);
         stats.push_back(s);
+        throw_if_interrupted(fmt::format("stopped before writing frame {} of {}; the frames before it are written", i,
+                                         seq.cameras.size()));
         write_png(seq.outputs[i], frame);
     };
 #ifdef LUMIGRAPH_WITH_GL

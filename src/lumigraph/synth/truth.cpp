@@ -2,7 +2,10 @@
 // Ground-truth rendering: one ray per pixel centre, rows handed out by a guided queue.
 #include "lumigraph/synth/truth.h"
 
+#include "lumigraph/core/interrupt.h"
 #include "lumigraph/parallel/guided_queue.h"
+
+#include <fmt/format.h>
 
 namespace lumigraph {
 
@@ -14,11 +17,13 @@ Image render_truth(const Scene& scene, const Camera& camera, WorkerPool& pool) {
         std::size_t begin, end;
         while (rows.take(begin, end))
             for (std::size_t y = begin; y < end; ++y) {
+                if (interrupt_requested()) return; // stop at the next row
                 Rgba8* row = image.row(int(y));
                 for (int x = 0; x < camera.width; ++x)
                     row[x] = scene.trace(camera.eye, camera.ray_direction(x + 0.5, double(y) + 0.5));
             }
     });
+    throw_if_interrupted(fmt::format("tracing of a {}x{} frame stopped; nothing written for it", camera.width, camera.height));
     return image;
 }
 

@@ -3,8 +3,11 @@
 #include "lumigraph/io/import/camera_grid.h"
 
 #include "lumigraph/core/error.h"
+#include "lumigraph/core/interrupt.h"
 #include "lumigraph/io/image_file.h"
 #include "lumigraph/parallel/guided_queue.h"
+
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <atomic>
@@ -113,6 +116,7 @@ LightField load_camera_grid(const CameraGrid& grid, WorkerPool& pool, const std:
         std::size_t begin, end;
         while (queue.take(begin, end)) {
             for (std::size_t q = begin; q < end && !failed.load(std::memory_order_relaxed); ++q) {
+                if (interrupt_requested()) return; // stop at the next view
                 const GridView& view = grid.views[q + 1];
                 try {
                     const Image image = read_image(view.path);
@@ -128,6 +132,8 @@ LightField load_camera_grid(const CameraGrid& grid, WorkerPool& pool, const std:
             if (worker == 0 && progress) progress(double(finished) / double(count));
         }
     });
+    // An interrupt wins over a view that failed meanwhile: the user asked to stop.
+    throw_if_interrupted(fmt::format("import stopped after {} of {} views; nothing written", done.load(), count));
     for (const auto& e : errors)
         if (e) throw Error(*e);
     if (progress) progress(1.0);
