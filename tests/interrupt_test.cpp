@@ -143,7 +143,10 @@ TEST(Interrupt, CtrlCStopsASequenceBetweenFrames) {
     const Outcome o = run_and_signal({"truth", "--scene", "fruit", "--path", path.string(), "-o", (f.dir / "frames").string()},
                                      SIGINT, std::chrono::milliseconds(700));
     EXPECT_EQ(o.code, 130) << o.output;
-    EXPECT_NE(o.output.find("interrupted: stopped before frame"), std::string::npos) << o.output;
+    // Between frames or inside one (tracing stops at the next row): either way the frames before it are written.
+    EXPECT_TRUE(o.output.find("interrupted: stopped before frame") != std::string::npos ||
+                o.output.find("interrupted: stopped in frame") != std::string::npos)
+        << o.output;
     // Every frame on disk is complete: each one reads back as a PNG of the right size.
     int frames = 0;
     for (const auto& e : fs::directory_iterator(f.dir / "frames")) {

@@ -38,7 +38,15 @@ void run_truth(const TruthOptions& opts) {
     const auto start = std::chrono::steady_clock::now();
     for (std::size_t i = 0; i < seq.cameras.size(); ++i) {
         throw_if_interrupted(fmt::format("stopped before frame {} of {}; the frames before it are written", i, seq.cameras.size()));
-        write_png(seq.outputs[i], render_truth(*scene, seq.cameras[i], pool));
+        Image frame;
+        try {
+            frame = render_truth(*scene, seq.cameras[i], pool);
+        } catch (const Interrupted&) {
+            if (seq.cameras.size() == 1) throw;
+            throw Interrupted(fmt::format("interrupted: stopped in frame {} of {}; the frames before it are written", i,
+                                          seq.cameras.size()));
+        }
+        write_png(seq.outputs[i], frame);
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (seq.cameras.size() == 1)
