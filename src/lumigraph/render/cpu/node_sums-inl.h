@@ -68,11 +68,9 @@ template <Basis B, class DF, class Rows>
 HWY_INLINE bool add_nodes_windowed(DF df, const RtSlabSetup& s, const StAxis<B, DF>& sa, const Rows& rows_t,
                                    const UvTaps<DF>& uv, hn::Mask<DF> active, bool monotone, RgbaQ15<DF>& acc) {
     const hn::RebindToSigned<DF> di;
-    const auto first = hn::FindFirstTrue(df, active);
-    if (first < 0) return false;
-    const std::size_t f = std::size_t(first), last = f + hn::CountTrue(df, active) - 1;
     UvWindow win;
-    if (!find_uv_window(df, uv, active, f, last, s.nu, monotone, win)) return false;
+    std::size_t f = 0, last = 0;
+    if (!find_active_uv_window(df, uv, active, s.nu, monotone, win, f, last)) return false;
     const LaneRange cols{end_lanes_range(di, sa.lowest(), f, last).lo, end_lanes_range(di, sa.highest(), f, last).hi};
     const LaneRange rows = rows_t.range(f, last);
     constexpr int most = StAxis<B, DF>::taps + 2; // up to two cell boundaries inside the vector

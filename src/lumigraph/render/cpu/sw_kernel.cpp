@@ -97,11 +97,9 @@ HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> sample(DF df, const SwSlabSetup& w,
                                        hn::MulAdd(h.tau, hn::Set(df, w.gy_b), hn::Set(df, w.gy_a)), w.width, w.height);
     RgbaQ15<DF> acc(df);
     if constexpr (hn::MaxLanes(df) >= 4) {
-        const auto first = hn::FindFirstTrue(df, active);
         UvWindow win;
-        if (windows.enabled && first >= 0 &&
-            find_uv_window(df, q, active, std::size_t(first), std::size_t(first) + hn::CountTrue(df, active) - 1, w.width,
-                           false, win) &&
+        std::size_t first = 0, last = 0;
+        if (windows.enabled && find_active_uv_window(df, q, active, w.width, false, win, first, last) &&
             std::int64_t(win.offset) + q.step_v + 2 * std::int64_t(hn::Lanes(df)) <= std::int64_t(w.width) * w.height) {
             const auto idx0 = hn::Sub(q.j0, hn::Set(di, win.j_lo)), idx1 = hn::Add(idx0, hn::Set(di, q.step_u));
             add_quad_windowed(df, w.pixels + win.offset, q.step_v, idx0, idx1, q.w00, q.w10, q.w01, q.w11, acc);

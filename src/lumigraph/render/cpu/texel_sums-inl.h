@@ -187,11 +187,12 @@ struct UvWindow {
     std::int32_t j_lo = 0;
 };
 
-/// Lowest and highest value of v over the first and last active lanes (lane values stored in `lanes`).
+/// Lowest and highest value of some index over a vector's lanes.
 struct LaneRange {
     std::int32_t lo = 0, hi = 0;
 };
 
+/// Lowest and highest value of v over lanes `first` and `last`.
 template <class DI> HWY_INLINE LaneRange end_lanes_range(DI di, hn::Vec<DI> v, std::size_t first, std::size_t last) {
     HWY_ALIGN std::int32_t lanes[hn::MaxLanes(di)];
     hn::Store(v, di, lanes);
@@ -218,6 +219,17 @@ HWY_INLINE bool find_uv_window(DF df, const UvTaps<DF>& uv, hn::Mask<DF> active_
     out.offset = rows.lo * nu + cols.lo;
     out.j_lo = cols.lo;
     return true;
+}
+
+/// find_uv_window over the active lanes, whose first and last it also returns; false when none is active.
+template <class DF>
+HWY_INLINE bool find_active_uv_window(DF df, const UvTaps<DF>& uv, hn::Mask<DF> active, std::int32_t nu, bool monotone,
+                                      UvWindow& out, std::size_t& first, std::size_t& last) {
+    const auto f = hn::FindFirstTrue(df, active);
+    if (f < 0) return false;
+    first = std::size_t(f);
+    last = first + hn::CountTrue(df, active) - 1;
+    return find_uv_window(df, uv, active, first, last, nu, monotone, out);
 }
 
 /// Adds the bilinear footprint of the window starting at row0 (and row0 + sv for the upper row), the lanes' columns
