@@ -4,6 +4,7 @@ add_executable(lumigraph_cli
   lumigraph/bench_command.cpp
   lumigraph/frame_sequence.cpp
   lumigraph/montage_command.cpp
+  lumigraph/option_values.cpp
   lumigraph/path_command.cpp
   lumigraph/render_command.cpp
   lumigraph/camera_options.cpp

@@ -2,10 +2,10 @@
 # The lumigraph library. Everything below render/ knows nothing of the CLI.
 add_library(lumigraph
   lumigraph/analysis/frame_benchmark.cpp
+  lumigraph/analysis/frame_stats_json.cpp
   lumigraph/analysis/held_out_evaluation.cpp
   lumigraph/analysis/image_metrics.cpp
-  lumigraph/analysis/tile_cache.cpp
-  lumigraph/analysis/tile_set.cpp
+  lumigraph/analysis/tile_access.cpp
   lumigraph/core/atomic_file.cpp
   lumigraph/core/camera.cpp
   lumigraph/core/camera_json.cpp
@@ -31,6 +31,7 @@ add_library(lumigraph
   lumigraph/lightfield/camera_paths.cpp
   lumigraph/lightfield/light_field.cpp
   lumigraph/lightfield/slab.cpp
+  lumigraph/parallel/node_assignment.cpp
   lumigraph/parallel/worker_pool.cpp
   lumigraph/render/cpu/reference_reconstruction.cpp
   lumigraph/render/cpu/rt_frame.cpp
@@ -39,7 +40,13 @@ add_library(lumigraph
   lumigraph/render/cpu/sw_frame.cpp
   lumigraph/render/cpu/sw_kernel.cpp
   lumigraph/render/cpu/sw_renderer.cpp
+  lumigraph/render/method_options.cpp
+  lumigraph/render/renderer.cpp
   lumigraph/render/renderer_registry.cpp
+  lumigraph/render/tiled/gl_options.cpp
+  lumigraph/render/tiled/tile_cache.cpp
+  lumigraph/render/tiled/tile_layout.cpp
+  lumigraph/render/tiled/tile_pieces.cpp
   lumigraph/synth/scene.cpp
   lumigraph/synth/synthesize.cpp
   lumigraph/synth/truth.cpp

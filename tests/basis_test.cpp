@@ -11,7 +11,6 @@ using namespace lumigraph;
 
 namespace {
 
-constexpr Basis all_bases[] = {Basis::constant, Basis::linear, Basis::bilinear, Basis::cubic};
 
 /// The weight that the basis gives node (i, k) at (sigma, tau), summed over duplicate entries.
 double weight_of(Basis b, float sigma, float tau, int ns, int nt, int i, int k) {

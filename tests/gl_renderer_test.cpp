@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `gl` against `rt` for every basis, views over borders and several slabs; plane truth; tiles, pipes and statistics.
 #include "lumigraph/analysis/image_metrics.h"
-#include "lumigraph/analysis/tile_cache.h"
+#include "lumigraph/analysis/tile_access.h"
 #include "lumigraph/core/error.h"
 #include "lumigraph/lightfield/camera_paths.h"
 #include "lumigraph/render/cpu/rt_renderer.h"
@@ -21,7 +21,6 @@ using namespace lumigraph;
 
 namespace {
 
-constexpr Basis all_bases[] = {Basis::constant, Basis::linear, Basis::bilinear, Basis::cubic};
 
 #define SKIP_WITHOUT_GL()                                                                                              \
     do {                                                                                                               \
@@ -75,12 +74,16 @@ std::vector<Camera> box_views() {
     };
 }
 
-RenderOptions gl_options(Basis b, int pipes = 1, int tiles = 1, double cache_mb = 64) {
-    RenderOptions o{b, {}};
-    o.gl.pipes = pipes;
-    o.gl.tiles = tiles;
-    o.gl.cache_mb = cache_mb;
+GlOptions gl_options(int pipes = 1, int tiles = 1, double cache_mb = 64) {
+    GlOptions o;
+    o.pipes = pipes;
+    o.tiles = tiles;
+    o.cache_mb = cache_mb;
     return o;
+}
+
+RenderOptions gl_options(Basis b, int pipes = 1, int tiles = 1, double cache_mb = 64) {
+    return {b, {}, gl_options(pipes, tiles, cache_mb).values()};
 }
 
 } // namespace
@@ -160,15 +163,15 @@ TEST(GlRenderer, StatisticsEqualTheGlFreeAnalysisAlongAPath) {
     const LightField lf = test_light_field(geometries, 4);
     const std::vector<Camera> path = make_camera_path(PathKind::wobble, geometries[0], 12, 48, 48, 36);
     for (int pipes : {1, 2}) {
-        RenderOptions o = gl_options(Basis::bilinear, pipes, 4, 1);
-        o.gl.max_texture_objects = 64;
-        GlRenderer gl(lf, o, pool);
+        GlOptions o = gl_options(pipes, 4, 1);
+        o.max_texture_objects = 64;
+        GlRenderer gl(lf, {Basis::bilinear, {}, o.values()}, pool);
         std::vector<TexelStats> got;
         gl.render_sequence(path, [&](std::size_t, const Image&, const FrameStats& s) {
-            EXPECT_TRUE(s.has_texels);
-            got.push_back(s.texels);
+            EXPECT_TRUE(s.counters.has("used"));
+            got.push_back(TexelStats::from(s.counters));
         });
-        const std::vector<TexelStats> want = analyze_tile_access(geometries, path, Basis::bilinear, o.gl);
+        const std::vector<TexelStats> want = analyze_tile_access(geometries, path, Basis::bilinear, o);
         ASSERT_EQ(got.size(), want.size());
         for (std::size_t n = 0; n < got.size(); ++n) {
             EXPECT_EQ(got[n].used, want[n].used) << n;
@@ -194,14 +197,14 @@ TEST(GlRenderer, AStillCameraUsesNoNewOrOldTexelsAfterTheFirstFrame) {
         images.push_back(img);
     });
     ASSERT_EQ(stats.size(), 4u);
-    EXPECT_GT(stats[0].texels.used, 0);
-    EXPECT_EQ(stats[0].texels.added, stats[0].texels.used);
-    EXPECT_GT(stats[0].texels.uploaded, 0);
+    EXPECT_GT(TexelStats::from(stats[0].counters).used, 0);
+    EXPECT_EQ(TexelStats::from(stats[0].counters).added, TexelStats::from(stats[0].counters).used);
+    EXPECT_GT(TexelStats::from(stats[0].counters).uploaded, 0);
     for (std::size_t n = 1; n < stats.size(); ++n) {
-        EXPECT_EQ(stats[n].texels.added, 0) << n;
-        EXPECT_EQ(stats[n].texels.dropped, 0) << n;
-        EXPECT_EQ(stats[n].texels.uploaded, 0) << n; // everything fits: the cache holds the frame
-        EXPECT_EQ(stats[n].texels.bound, stats[n].texels.used) << n;
+        EXPECT_EQ(TexelStats::from(stats[n].counters).added, 0) << n;
+        EXPECT_EQ(TexelStats::from(stats[n].counters).dropped, 0) << n;
+        EXPECT_EQ(TexelStats::from(stats[n].counters).uploaded, 0) << n; // everything fits: the cache holds the frame
+        EXPECT_EQ(TexelStats::from(stats[n].counters).bound, TexelStats::from(stats[n].counters).used) << n;
         EXPECT_EQ(images[n], images[0]) << n;
     }
 }
@@ -217,7 +220,8 @@ TEST(GlRenderer, RejectsAbsurdOptionsNamingThem) {
         }
         return std::string();
     };
-    EXPECT_NE(message(gl_options(Basis::bilinear, 0)).find("--pipes 0"), std::string::npos);
-    EXPECT_NE(message(gl_options(Basis::bilinear, 1, 0)).find("--tiles 0"), std::string::npos);
-    EXPECT_NE(message(gl_options(Basis::bilinear, 1, 1, 1e9)).find("--cache-mb"), std::string::npos);
+    // The library names the option and the value; the CLI names its flag (bad_input_test).
+    EXPECT_NE(message(gl_options(Basis::bilinear, 0)).find("pipes = 0 is outside [1, 64]"), std::string::npos);
+    EXPECT_NE(message(gl_options(Basis::bilinear, 1, 0)).find("tiles = 0"), std::string::npos);
+    EXPECT_NE(message(gl_options(Basis::bilinear, 1, 1, 1e9)).find("cache-mb = 1000000000"), std::string::npos);
 }

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 // The GL-free parts of `gl`: Hilbert curve, tile grids, visible pieces and the texture cache's statistics.
-#include "lumigraph/analysis/tile_cache.h"
-#include "lumigraph/analysis/tile_set.h"
+#include "lumigraph/analysis/tile_access.h"
+#include "lumigraph/parallel/node_assignment.h"
+#include "lumigraph/render/tiled/tile_cache.h"
+#include "lumigraph/render/tiled/tile_pieces.h"
 #include "lumigraph/core/error.h"
 #include "lumigraph/lightfield/camera_paths.h"
 #include "lumigraph/lightfield/light_field.h"
@@ -53,7 +55,7 @@ TEST(TileSet, MoreTilesUseFewerTexelsAndPipesSplitTheNodes) {
     double last = 1e30;
     for (int tiles : {1, 2, 4, 8}) {
         const TileLayout layout(g, tiles);
-        const auto one = hilbert_pipe_assignment(g, 1);
+        const auto one = hilbert_node_assignment(g, 1);
         const auto pieces = visible_tile_pieces(g, layout, c, Basis::bilinear, one, -1);
         double used = 0;
         std::set<std::size_t> ids;
@@ -65,7 +67,7 @@ TEST(TileSet, MoreTilesUseFewerTexelsAndPipesSplitTheNodes) {
         EXPECT_EQ(ids.size(), pieces.size()); // each tile once
         EXPECT_LT(used, last);
         last = used;
-        const auto three = hilbert_pipe_assignment(g, 3);
+        const auto three = hilbert_node_assignment(g, 3);
         std::size_t split = 0;
         for (int p = 0; p < 3; ++p) split += visible_tile_pieces(g, layout, c, Basis::bilinear, three, p).size();
         EXPECT_EQ(split, pieces.size());

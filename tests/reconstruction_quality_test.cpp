@@ -14,7 +14,6 @@ using namespace lumigraph;
 
 namespace {
 
-constexpr Basis all_bases[] = {Basis::constant, Basis::linear, Basis::bilinear, Basis::cubic};
 
 Image render(const LightField& lf, Basis basis, const Camera& camera, WorkerPool& pool) {
     RtRenderer r(lf, {basis, {}}, pool);

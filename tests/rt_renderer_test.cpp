@@ -14,7 +14,6 @@ using namespace lumigraph;
 
 namespace {
 
-constexpr Basis all_bases[] = {Basis::constant, Basis::linear, Basis::bilinear, Basis::cubic};
 
 /// Node images of seeded noise: every sample independent, so any indexing mistake shows.
 LightField noise_light_field(const std::vector<SlabGeometry>& geometries, unsigned seed) {
@@ -126,9 +125,12 @@ TEST(RtRenderer, SequenceOfFramesEqualsSingleRenders) {
     for (const Camera& c : test_cameras()) {
         const FrameStats stats = r.render(c, frame);
         EXPECT_EQ(frame, render_rt(lf, Basis::bilinear, c, 1));
-        int blocks = 0;
-        for (int n : stats.blocks_per_worker) blocks += n;
-        EXPECT_EQ(blocks, ((c.width + 63) / 64) * ((c.height + 15) / 16));
+        EXPECT_EQ(stats.counters.get("blocks"), ((c.width + 63) / 64) * ((c.height + 15) / 16));
+        EXPECT_EQ(stats.pixels, std::int64_t(c.width) * c.height);
+        std::int64_t covered = 0;
+        for (int y = 0; y < c.height; ++y)
+            for (int x = 0; x < c.width; ++x) covered += frame.at(x, y).a != 0; // the noise field is opaque
+        EXPECT_EQ(stats.covered, covered);
     }
 }
 

@@ -15,7 +15,6 @@ using namespace lumigraph;
 
 namespace {
 
-constexpr Basis all_bases[] = {Basis::constant, Basis::linear, Basis::bilinear, Basis::cubic};
 
 std::uint8_t to8(double v) { return std::uint8_t(std::lround(std::clamp(v, 0.0, 255.0))); }
 
@@ -51,8 +50,8 @@ Image render(const char* method, const LightField& lf, Basis basis, const Camera
     WorkerPool pool(threads);
     RenderOptions o;
     o.basis = basis;
-    o.sw_scale = scale;
-    o.texel_windows = windows;
+    if (std::string_view(method) == "sw") o.method.set("sw-scale", scale);
+    o.method.set("windows", windows ? 1 : 0);
     const auto r = make_renderer(method, lf, o, pool);
     Image out;
     const FrameStats st = r->render(c, out);
@@ -105,9 +104,10 @@ TEST(SwRenderer, WindowsAndTheSeparableWarpAgreeWithGathersAndTheGeneralWarp) {
                     worst = std::max({worst, std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b), std::abs(p.a - q.a)});
                 }
             EXPECT_LE(worst, 1) << basis_name(b);
-            EXPECT_EQ(slow.windowed_vectors, 0);
-            if (c.width == 97 && b != Basis::linear) {
-                EXPECT_GT(fast.windowed_vectors, fast.simd_vectors * 3 / 4) << basis_name(b); // the paper's view
+            EXPECT_EQ(slow.counters.get("windowed_vectors"), 0);
+            EXPECT_EQ(fast.covered, slow.covered);
+            if (c.width == 97 && b != Basis::linear) { // the paper's view
+                EXPECT_GT(fast.counters.get("windowed_vectors"), fast.counters.get("simd_vectors") * 3 / 4) << basis_name(b);
             }
         }
 }
@@ -227,16 +227,22 @@ TEST(SwRenderer, ReportsTheIntermediateAndTheTimeSplit) {
     const LightField lf = smooth_light_field({benchmark_slab_geometry(8, 8, 32, 32)});
     WorkerPool pool(2);
     SwRenderer r(lf, {}, pool);
-    EXPECT_EQ(r.intermediate(), nullptr);
+    EXPECT_EQ(r.layer("intermediate"), nullptr);
     Image out;
     const FrameStats s = r.render(benchmark_camera(64, 64), out);
-    ASSERT_NE(r.intermediate(), nullptr);
-    EXPECT_EQ(s.intermediate_texels, (long long)r.intermediate()->width() * r.intermediate()->height());
-    EXPECT_GT(s.intermediate_ms, 0);
-    EXPECT_GT(s.warp_ms, 0);
-    EXPECT_NEAR(s.milliseconds, s.intermediate_ms + s.warp_ms, 1e-6);
-    EXPECT_EQ(r.intermediate()->at(r.intermediate()->width() / 2, r.intermediate()->height() / 2).a, 255);
+    const Image* inter = r.layer("intermediate");
+    ASSERT_NE(inter, nullptr);
+    EXPECT_EQ(r.layer("sheared"), nullptr);
+    EXPECT_EQ(s.counters.get("intermediate_texels"), double(inter->width()) * inter->height());
+    EXPECT_GT(s.counters.get("intermediate_ms"), 0);
+    EXPECT_GT(s.counters.get("warp_ms"), 0);
+    EXPECT_NEAR(s.milliseconds, s.counters.get("intermediate_ms") + s.counters.get("warp_ms"), 1e-6);
+    EXPECT_EQ(s.covered, s.pixels); // the benchmark view: every pixel
+    EXPECT_EQ(inter->at(inter->width() / 2, inter->height() / 2).a, 255);
     RenderOptions bad;
-    bad.sw_scale = 100;
+    bad.method.set("sw-scale", 100);
     EXPECT_ANY_THROW(SwRenderer(lf, bad, pool));
+    RenderOptions foreign;
+    foreign.method.set("pipes", 2);
+    EXPECT_ANY_THROW(SwRenderer(lf, foreign, pool));
 }

@@ -4,6 +4,7 @@
 // [--scale S]`: tables 2-5 (docs/gl.md).
 #include "commands.h"
 #include "gl_bench_command.h"
+#include "option_values.h"
 
 #include "lumigraph/analysis/frame_benchmark.h"
 #include "lumigraph/core/error.h"
@@ -32,40 +33,10 @@ struct BenchArgs {
     std::string light_field;
     std::vector<int> sizes{512, 1024};
     int threads = 0;
-    double sw_scale = 1.0;
+    MethodFlags method_flags{{renderer_method("rt"), renderer_method("sw")}};
     bool gathers = false;
     GlBenchArgs gl;
 };
-
-/// Where an sw frame's time goes: medians over `frames` frames of reconstruction on the ST plane and of the warp.
-struct SwSplit {
-    std::string method;
-    int size = 0, threads = 0;
-    double intermediate_ms = 0, warp_ms = 0, total_ms = 0;
-    long long texels = 0;
-};
-
-double median_of(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    return v.empty() ? 0 : v[v.size() / 2];
-}
-
-SwSplit measure_split(Renderer& renderer, const Camera& camera, int threads, int frames) {
-    Image image;
-    std::vector<double> inter, warp, total;
-    SwSplit s{renderer.method(), camera.width, threads};
-    for (int i = 0; i < frames; ++i) {
-        const FrameStats st = renderer.render(camera, image);
-        inter.push_back(st.intermediate_ms);
-        warp.push_back(st.warp_ms);
-        total.push_back(st.milliseconds);
-        s.texels = st.intermediate_texels;
-    }
-    s.intermediate_ms = median_of(inter);
-    s.warp_ms = median_of(warp);
-    s.total_ms = median_of(total);
-    return s;
-}
 
 void run_bench(const BenchArgs& a) {
     std::vector<std::string> methods;
@@ -79,8 +50,7 @@ void run_bench(const BenchArgs& a) {
     else if (a.what == "sw") methods = {"sw"};
     else if (a.what == "table1") methods = {"rt", "sw"};
     else fail("bench '{}' is not one of: rt, sw, table1, gl", a.what);
-    const auto basis = parse_basis(a.basis);
-    if (!basis) fail("--basis '{}' is not one of: constant, linear, bilinear, cubic", a.basis);
+    const Basis basis = basis_option(a.basis);
     if (a.frames < 1 || a.frames > 100000) fail("--frames {} is outside 1..100000", a.frames);
     for (int s : a.sizes)
         if (s < 1 || s > max_image_side) fail("--sizes {} is outside 1..{}", s, max_image_side);
@@ -97,20 +67,17 @@ void run_bench(const BenchArgs& a) {
     }
     std::set<int> thread_counts{1, all};
     std::vector<FrameBenchResult> results;
-    std::vector<SwSplit> splits;
-    RenderOptions options;
-    options.basis = *basis;
-    options.sw_scale = a.sw_scale;
-    options.texel_windows = !a.gathers;
     // Sizes outermost and the methods side by side, so each rt/sw pair is measured close together in time.
     for (int size : a.sizes)
         for (int t : thread_counts)
             for (const std::string& method : methods) {
+                RenderOptions options;
+                options.basis = basis;
+                options.method = a.method_flags.values_for(renderer_method(method), true);
+                if (a.gathers) options.method.set("windows", 0);
                 WorkerPool pool(t);
                 const auto renderer = make_renderer(method, lf, options, pool);
-                const Camera camera = benchmark_camera(size, size);
-                results.push_back(benchmark_frames(*renderer, camera, *basis, t, a.frames));
-                if (method == "sw") splits.push_back(measure_split(*renderer, camera, t, a.frames));
+                results.push_back(benchmark_frames(*renderer, benchmark_camera(size, size), basis, t, a.frames));
             }
     if (a.json) {
         fmt::print("{}\n", to_json(results).dump(1));
@@ -127,11 +94,13 @@ void run_bench(const BenchArgs& a) {
                    "SIMD vectors fetched by windows\n",
                    r.method, basis_name(r.basis), r.width, r.threads, r.threads == 1 ? "" : "s", r.fps_median, r.fps_min,
                    r.fps_max, r.fps_median * r.width * r.height / 1e6, 100 * r.windowed_fraction);
-    for (const SwSplit& s : splits)
-        fmt::print("  sw {}^2 {} thread{}: scan conversion on the ST plane {:.2f} ms ({} texels), warp {:.2f} ms, "
-                   "frame {:.2f} ms (medians; --sw-scale {})\n",
-                   s.size, s.threads, s.threads == 1 ? "" : "s", s.intermediate_ms, s.texels, s.warp_ms, s.total_ms,
-                   a.sw_scale);
+    // Methods with two phases (sw) say where the frame's time goes.
+    for (const auto& r : results)
+        if (r.counters.has("intermediate_ms"))
+            fmt::print("  {} {}^2 {} thread{}: scan conversion on the ST plane {:.2f} ms ({:.0f} texels), warp {:.2f} ms, "
+                       "frame {:.2f} ms (medians)\n",
+                       r.method, r.width, r.threads, r.threads == 1 ? "" : "s", r.counters.get("intermediate_ms"),
+                       r.counters.get("intermediate_texels"), r.counters.get("warp_ms"), 1000.0 / r.fps_median);
     for (int size : a.sizes)
         for (int t : thread_counts) {
             auto find = [&](const char* m) {
@@ -158,8 +127,8 @@ void add_bench_command(CLI::App& app) {
     cmd->add_option("--light-field", args->light_field, "container to use instead of the synthesized default");
     cmd->add_option("--sizes", args->sizes, "image sides")->delimiter(',')->capture_default_str();
     cmd->add_option("--threads", args->threads, "the 'all threads' column (0 = all cores)")->capture_default_str();
-    cmd->add_option("--sw-scale", args->sw_scale, "sw: intermediate resolution factor")->capture_default_str();
-    cmd->add_flag("--gathers", args->gathers, "rt, sw: fetch every texel by gathers (and sw: the general warp), to see what windows gain");
+    args->method_flags.add_to(*cmd);
+    cmd->add_flag("--gathers", args->gathers, "rt, sw: --windows 0 (gathers only, and sw's general warp), to see what windows gain");
     cmd->add_option("--scale", args->gl.scale, "gl: shrink the data sets' node counts and UV sizes")->capture_default_str();
     cmd->add_option("--views", args->gl.views, "gl: cameras of the replayed path")->capture_default_str();
     cmd->add_option("--size", args->gl.size, "gl: window side in pixels")->capture_default_str();

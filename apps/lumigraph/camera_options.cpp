@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Parsing of the shared camera options.
 #include "camera_options.h"
+#include "option_values.h"
 
 #include "lumigraph/core/camera_json.h"
 #include "lumigraph/core/error.h"
@@ -45,12 +46,7 @@ Camera CameraOptions::resolve() const {
         return read_camera_file(camera_file);
     }
     if (eye.empty() || look_at.empty() || size.empty()) fail("a camera needs --camera FILE or --eye, --look-at and --size");
-    int w = 0, h = 0;
-    char x = 0, extra = 0;
-    if (std::sscanf(size.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || x != 'x')
-        fail("--size '{}': expected WxH, e.g. 512x512", size);
-    if (w < 1 || h < 1 || w > max_image_side || h > max_image_side)
-        fail("--size {}: each side must be in 1..{}", size, max_image_side);
+    const auto [w, h] = count_pair_option(size, "--size", 1, max_image_side, "512x512");
     if (!(fov_deg > 0 && fov_deg < 180)) fail("--fov {} is outside (0, 180)", fov_deg);
     return Camera::look_at(parse_vec3(eye, "--eye"), parse_vec3(look_at, "--look-at"), parse_vec3(up, "--up"), fov_deg,
                            w, h);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `lumigraph evaluate SRC --hold-out odd [--method M] [--basis B] [--json]`: quality on held-out real views.
 #include "commands.h"
+#include "option_values.h"
 
 #include "lumigraph/analysis/held_out_evaluation.h"
 #include "lumigraph/core/error.h"
@@ -32,8 +33,7 @@ struct EvaluateArgs {
 nlohmann::json number(double v) { return std::isinf(v) ? nlohmann::json("inf") : nlohmann::json(v); }
 
 void run_evaluate(const EvaluateArgs& a) {
-    const auto basis = parse_basis(a.basis);
-    if (!basis) fail("--basis '{}' is not one of: constant, linear, bilinear, cubic", a.basis);
+    const Basis basis = basis_option(a.basis);
     WorkerPool pool(WorkerPool::resolve_thread_count(a.threads));
     // A folder is imported in memory; a file is read as a container
     LightField lf;
@@ -46,7 +46,7 @@ void run_evaluate(const EvaluateArgs& a) {
     HeldOutReport r;
     {
         ProgressBar bar("evaluate");
-        r = evaluate_held_out(lf, a.method, *basis, pool, [&](double f) { bar.update(f); });
+        r = evaluate_held_out(lf, a.method, basis, pool, [&](double f) { bar.update(f); });
     }
     if (a.json) {
         nlohmann::json views = nlohmann::json::array();
@@ -97,7 +97,7 @@ void add_evaluate_command(CLI::App& app) {
         ->check(CLI::IsMember({"odd"}))
         ->capture_default_str();
     cmd->add_option("--method", args->method, "reconstruction method (rt, sw, gl where built)")->capture_default_str();
-    cmd->add_option("--basis", args->basis, "ST basis: constant, linear, bilinear, cubic")->capture_default_str();
+    cmd->add_option("--basis", args->basis, "ST basis: " + basis_names())->capture_default_str();
     cmd->add_option("--format", args->options.format, "source format: auto, stanford, hci or grid")
         ->check(CLI::IsMember({"auto", "stanford", "hci", "grid"}))
         ->capture_default_str();

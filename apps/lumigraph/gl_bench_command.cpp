@@ -2,15 +2,17 @@
 // `lumigraph bench gl`: the paper's tables 2-5 (fps by pipes x tiles, megatexels by tiles) on its two data sets,
 // synthesized, replaying a deterministic interactive-like camera path.
 #include "gl_bench_command.h"
+#include "option_values.h"
 
 #include "lumigraph/analysis/frame_benchmark.h"
-#include "lumigraph/analysis/tile_cache.h"
+#include "lumigraph/analysis/tile_access.h"
 #include "lumigraph/core/error.h"
 #include "lumigraph/lightfield/camera_paths.h"
 #include "lumigraph/lightfield/light_field.h"
+#include "lumigraph/render/renderer_registry.h"
+#include "lumigraph/render/tiled/gl_options.h"
 #ifdef LUMIGRAPH_WITH_GL
 #include "lumigraph/render/gl/egl_context.h"
-#include "lumigraph/render/gl/gl_renderer.h"
 #endif
 
 #include <fmt/core.h>
@@ -80,8 +82,7 @@ struct Cell {
 
 void run_gl_bench([[maybe_unused]] const GlBenchArgs& a) {
 #ifdef LUMIGRAPH_WITH_GL
-    const auto basis = parse_basis(a.basis);
-    if (!basis) fail("--basis '{}' is not one of: constant, linear, bilinear, cubic", a.basis);
+    const Basis basis = basis_option(a.basis);
     if (!(a.scale > 0 && a.scale <= 1)) fail("--scale {} is outside (0, 1]", a.scale);
     if (a.views < 2 || a.views > 100000) fail("--views {} is outside 2..100000", a.views);
     if (a.size < 1 || a.size > max_image_side) fail("--size {} is outside 1..{}", a.size, max_image_side);
@@ -93,7 +94,7 @@ void run_gl_bench([[maybe_unused]] const GlBenchArgs& a) {
     fmt::print("machine: {}\nGL: {} | {} ({})\n", machine_description(), info.renderer, info.version, info.platform);
     fmt::print("{} basis, {}x{} window, {} views of a wobble path (averages over the last {}), scale {}, {} MiB "
                "cache per pipe, {} compositing threads\n",
-               basis_name(*basis), a.size, a.size, a.views, a.views - 1, a.scale, a.cache_mb, pool.thread_count());
+               basis_name(basis), a.size, a.size, a.views, a.views - 1, a.scale, a.cache_mb, pool.thread_count());
     int table = 2; // tables 2 and 4 for the first data set, 3 and 5 for the second
     for (const DataSet& d : paper_data_sets()) {
         const int nodes = std::max(2, int(std::lround(d.nodes * a.scale)));
@@ -106,13 +107,12 @@ void run_gl_bench([[maybe_unused]] const GlBenchArgs& a) {
         std::map<std::pair<int, int>, Cell> cells;
         for (int pipes : a.pipes)
             for (int tiles : d.tiles) {
-                RenderOptions o{*basis, {}};
-                o.gl = {pipes, tiles, a.cache_mb, 4096};
-                GlRenderer gl(lf, o, pool);
+                const RenderOptions o{basis, {}, GlOptions{pipes, tiles, a.cache_mb, 4096}.values()};
+                const auto gl = make_renderer("gl", lf, o, pool);
                 std::vector<TexelStats> texels;
                 std::chrono::steady_clock::time_point first, last;
-                gl.render_sequence(path, [&](std::size_t n, const Image&, const FrameStats& s) {
-                    texels.push_back(s.texels);
+                gl->render_sequence(path, [&](std::size_t n, const Image&, const FrameStats& s) {
+                    texels.push_back(TexelStats::from(s.counters));
                     (n == 0 ? first : last) = std::chrono::steady_clock::now();
                 });
                 Cell& c = cells[{pipes, tiles}];

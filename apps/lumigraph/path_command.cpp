@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `lumigraph path orbit|wobble --frames N [--light-field FILE] -o path.json`: camera paths inside the viewing region.
 #include "commands.h"
+#include "option_values.h"
 
 #include "lumigraph/core/camera_json.h"
 #include "lumigraph/core/error.h"
@@ -27,11 +28,7 @@ struct PathArgs {
 void run_path(const PathArgs& a) {
     const auto kind = parse_path_kind(a.kind);
     if (!kind) fail("path kind '{}' is not one of: orbit, wobble", a.kind);
-    int w = 0, h = 0;
-    char x = 0, extra = 0;
-    if (std::sscanf(a.size.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || x != 'x' || w < 1 || h < 1 ||
-        w > max_image_side || h > max_image_side)
-        fail("--size '{}': expected WxH with each side in 1..{}", a.size, max_image_side);
+    const auto [w, h] = count_pair_option(a.size, "--size", 1, max_image_side, "512x512");
     // The path frames slab 0 of the light field (its geometry only), or the paper's benchmark slab.
     const SlabGeometry slab = a.light_field.empty() ? benchmark_slab_geometry(32, 32, 256, 256)
                                                     : read_container_info(a.light_field).slabs.at(0);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `lumigraph synth`: ray-trace a procedural scene into a light field container.
 #include "commands.h"
+#include "option_values.h"
 
 #include "lumigraph/core/atomic_file.h"
 #include "lumigraph/core/error.h"
@@ -27,18 +28,9 @@ struct SynthOptions {
     std::string output;
 };
 
-// Parses "AxB" with both counts in lo..hi; errors name the option and the value.
-void parse_counts(const std::string& text, const char* option, int lo, int hi, int& a, int& b) {
-    char x = 0, extra = 0;
-    if (std::sscanf(text.c_str(), "%d%c%d%c", &a, &x, &b, &extra) != 3 || x != 'x')
-        fail("{} '{}': expected two counts AxB, e.g. {}", option, text, lo >= 2 ? "32x32" : "256x256");
-    if (a < lo || a > hi || b < lo || b > hi) fail("{} {}: each count must be in {}..{}", option, text, lo, hi);
-}
-
 void run_synth(const SynthOptions& opts) {
-    int ns = 0, nt = 0, nu = 0, nv = 0;
-    parse_counts(opts.st, "--st", 2, max_st_nodes_per_axis, ns, nt);
-    parse_counts(opts.uv, "--uv", 1, max_uv_samples_per_axis, nu, nv);
+    const auto [ns, nt] = count_pair_option(opts.st, "--st", 2, max_st_nodes_per_axis, "32x32");
+    const auto [nu, nv] = count_pair_option(opts.uv, "--uv", 1, max_uv_samples_per_axis, "256x256");
     if (opts.slabs < 1 || opts.slabs > max_slabs) fail("--slabs {} is outside 1..{}", opts.slabs, max_slabs);
     std::unique_ptr<Scene> scene;
     try {

@@ -18,14 +18,26 @@ FrameBenchResult benchmark_frames(Renderer& renderer, const Camera& camera, Basi
     Image image;
     for (int i = 0; i < warmup; ++i) renderer.render(camera, image);
     std::vector<double> fps;
+    std::map<std::string, std::vector<double>> counters;
+    std::vector<std::string> order;
     FrameStats last;
     for (int i = 0; i < frames; ++i) {
         last = renderer.render(camera, image);
         fps.push_back(1000.0 / std::max(1e-6, last.milliseconds));
+        for (const auto& [name, value] : last.counters.entries()) {
+            if (!counters.count(name)) order.push_back(name);
+            counters[name].push_back(value);
+        }
     }
     std::sort(fps.begin(), fps.end());
     FrameBenchResult r;
-    if (last.simd_vectors > 0) r.windowed_fraction = double(last.windowed_vectors) / double(last.simd_vectors);
+    for (const std::string& name : order) {
+        std::vector<double>& v = counters[name];
+        std::sort(v.begin(), v.end());
+        r.counters.add(name, v[v.size() / 2]);
+    }
+    const double vectors = last.counters.get("simd_vectors");
+    if (vectors > 0) r.windowed_fraction = last.counters.get("windowed_vectors") / vectors;
     r.method = renderer.method();
     r.basis = basis;
     r.width = camera.width;
@@ -38,6 +50,14 @@ FrameBenchResult benchmark_frames(Renderer& renderer, const Camera& camera, Basi
     return r;
 }
 
+namespace {
+nlohmann::json counters_json(const FrameCounters& counters) {
+    nlohmann::json j = nlohmann::json::object();
+    for (const auto& [name, value] : counters.entries()) j[name] = value;
+    return j;
+}
+} // namespace
+
 nlohmann::json to_json(const std::vector<FrameBenchResult>& results) {
     nlohmann::json j = nlohmann::json::array();
     for (const auto& r : results)
@@ -49,7 +69,8 @@ nlohmann::json to_json(const std::vector<FrameBenchResult>& results) {
                      {"frames", r.frames},
                      {"fps_median", r.fps_median},
                      {"fps_min", r.fps_min},
-                     {"fps_max", r.fps_max}});
+                     {"fps_max", r.fps_max},
+                     {"counters", counters_json(r.counters)}});
     return j;
 }
 

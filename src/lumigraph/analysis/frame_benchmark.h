@@ -18,14 +18,16 @@ struct FrameBenchResult {
     Basis basis = Basis::bilinear;
     int width = 0, height = 0, threads = 0, frames = 0;
     double fps_median = 0, fps_min = 0, fps_max = 0;
-    double windowed_fraction = 0; ///< rt, sw: share of SIMD vectors that fetched by windows (FrameStats)
+    double windowed_fraction = 0; ///< share of SIMD vectors that fetched by windows (counters of rt, sw), else 0
+    FrameCounters counters;       ///< the median of each of the method's counters over the measured frames
 };
 
 /// Renders `camera` `warmup` times unmeasured, then `frames` times; frames/s from each frame's own time.
 FrameBenchResult benchmark_frames(Renderer& renderer, const Camera& camera, Basis basis, int threads, int frames,
                                   int warmup = 3);
 
-/// {"method","basis","width","height","threads","frames","fps_median","fps_min","fps_max"} per result.
+/// {"method","basis","width","height","threads","frames","fps_median","fps_min","fps_max","counters":{...}} per
+/// result.
 nlohmann::json to_json(const std::vector<FrameBenchResult>& results);
 
 /// The paper's Table 1 layout (rows per method, columns per thread count, 512^2 and 1024^2 blocks) with our medians

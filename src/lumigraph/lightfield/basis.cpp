@@ -8,11 +8,15 @@
 namespace lumigraph {
 
 std::optional<Basis> parse_basis(std::string_view name) {
-    if (name == "constant") return Basis::constant;
-    if (name == "linear") return Basis::linear;
-    if (name == "bilinear") return Basis::bilinear;
-    if (name == "cubic") return Basis::cubic;
+    for (const Basis b : all_bases)
+        if (name == basis_name(b)) return b;
     return std::nullopt;
+}
+
+std::string basis_names() {
+    std::string names;
+    for (const Basis b : all_bases) names += (names.empty() ? "" : ", ") + std::string(basis_name(b));
+    return names;
 }
 
 const char* basis_name(Basis basis) {

@@ -2,15 +2,22 @@
 // ST basis functions (constant, linear, bilinear, cubic B-spline): each non-negative and a partition of unity.
 #pragma once
 
+#include <array>
 #include <optional>
+#include <string>
 #include <string_view>
 
 namespace lumigraph {
 
 enum class Basis { constant, linear, bilinear, cubic };
 
+/// Every basis, in the enum's order (the GLSL code and the CLI list them in this order too).
+inline constexpr std::array<Basis, 4> all_bases{Basis::constant, Basis::linear, Basis::bilinear, Basis::cubic};
+
 std::optional<Basis> parse_basis(std::string_view name);
 const char* basis_name(Basis basis);
+/// "constant, linear, bilinear, cubic".
+std::string basis_names();
 
 /// Most nodes any basis weights at one point (cubic: 4x4).
 inline constexpr int max_basis_nodes = 16;

@@ -1,68 +1,85 @@
 // SPDX-License-Identifier: MIT
-// The Renderer interface shared by every reconstruction method, and per-frame statistics.
+// The interface every reconstruction method implements, and what a frame cost. Nothing here knows a backend: each
+// method declares its own options and counters (renderer_registry.h) and keeps its types to itself.
 #pragma once
 
 #include "lumigraph/core/camera.h"
 #include "lumigraph/core/image.h"
 #include "lumigraph/lightfield/basis.h"
+#include "lumigraph/render/method_options.h"
 
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 namespace lumigraph {
 
-/// Options of the object-order GPU method `gl` (docs/gl.md); the other methods ignore them.
-struct GlOptions {
-    int pipes = 1;                   ///< render contexts, one thread each, nodes dealt along a Hilbert curve
-    int tiles = 1;                   ///< every node image split into tiles x tiles UV tiles
-    double cache_mb = 64;            ///< texture cache budget per pipe, MiB (the paper's 64 MB)
-    int max_texture_objects = 4096;  ///< cap on texture objects per pipe (the paper's 4096)
-};
-
+/// What every method takes, plus the values of the method's own options (validated by make_renderer).
 struct RenderOptions {
     Basis basis = Basis::bilinear;
     Rgba8 background{0, 0, 0, 0}; ///< colour of pixels no slab covers
-    double sw_scale = 1.0;        ///< sw: multiplies the intermediate resolution its rule picks (docs/architecture.md)
-    bool texel_windows = true;    ///< rt, sw: window fetches where they fit; false: gathers (and sw's general warp) only
-    GlOptions gl{};
+    MethodOptions method{};       ///< the method's own options by name (renderer_registry.h lists them)
 };
 
-/// Texture-cache statistics of one frame in megatexels (2^20 texels), the paper's tables 4 and 5. Tile texels exclude
-/// the tiles' one-texel filtering border; uploaded counts what was actually sent, border included.
-struct TexelStats {
-    double used = 0;     ///< texels of the tiles drawn this frame
-    double bound = 0;    ///< of those, already bound to a texture object when the frame started
-    double added = 0;    ///< drawn this frame but not in the previous one (the paper's "new")
-    double dropped = 0;  ///< drawn in the previous frame but not in this one (the paper's "old")
-    double uploaded = 0; ///< texels uploaded to texture objects this frame
-    TexelStats& operator+=(const TexelStats& o) {
-        used += o.used, bound += o.bound, added += o.added, dropped += o.dropped, uploaded += o.uploaded;
-        return *this;
-    }
+/// A method's own per-frame figures by name, in the order it first set them (printed by --stats and bench --json).
+class FrameCounters {
+  public:
+    void add(std::string_view name, double value);
+    /// The value of `name`, 0 if the method did not set it.
+    double get(std::string_view name) const;
+    bool has(std::string_view name) const;
+    const std::vector<std::pair<std::string, double>>& entries() const { return m_entries; }
+
+  private:
+    std::vector<std::pair<std::string, double>> m_entries;
 };
 
-/// What one frame cost. Every render call returns it.
+/// What one frame cost. Every render returns it.
 struct FrameStats {
-    double milliseconds = 0;
-    std::vector<int> blocks_per_worker; ///< work-queue items each worker rendered
-    double intermediate_ms = 0;         ///< sw: set-up and reconstruction on the ST plane (0 for other methods)
-    double warp_ms = 0;                 ///< sw: the warp onto the film plane (0 for other methods)
-    long long intermediate_texels = 0;  ///< sw: intermediate texels reconstructed, every slab (0 for other methods)
-    long long simd_vectors = 0;         ///< rt, sw: full SIMD vectors computed (sw: both phases)
-    long long windowed_vectors = 0;     ///< rt, sw: those that fetched texels by windows instead of gathers
-    bool has_texels = false;            ///< methods with a texture cache (gl) fill `texels`
-    TexelStats texels;
+    double milliseconds = 0;  ///< from the frame's start to its finished image
+    std::int64_t pixels = 0;  ///< film pixels
+    std::int64_t covered = 0; ///< of those, covered by some slab (the others got the background)
+    FrameCounters counters;   ///< the method's own
 };
 
-/// Reconstructs images of one light field. Not thread-safe: one frame at a time (it parallelises inside).
+/// Receives frame `n` of a sequence, in order.
+using FrameSink = std::function<void(std::size_t n, const Image& image, const FrameStats& stats)>;
+
+/// Reconstructs images of one light field. Not thread-safe: one caller at a time (it parallelises inside).
 class Renderer {
   public:
     virtual ~Renderer() = default;
     virtual const char* method() const = 0;
+
     /// Renders `camera` (world space) into `out`, resized to the camera's size.
     virtual FrameStats render(const Camera& camera, Image& out) = 0;
-    /// The last frame's intermediate image (sw: the sheared image on the ST plane of the first slab that had one,
-    /// paper figure 7a), or nullptr for methods without one.
-    virtual const Image* intermediate() const { return nullptr; }
+
+    /// The asynchronous form: submit() starts a frame and returns as soon as the method can take another (methods
+    /// that overlap frames, as gl's pipes do, keep up to max_in_flight() frames going); collect() returns the oldest
+    /// submitted frame, waiting for it. The default renders at collect().
+    virtual void submit(const Camera& camera);
+    /// False if no frame is pending; otherwise the oldest frame's image and stats.
+    virtual bool collect(Image& out, FrameStats& stats);
+    virtual std::size_t in_flight() const { return m_submitted.size(); }
+    /// Most frames submitted and not yet collected; submit() beyond it throws lumigraph::Error.
+    virtual std::size_t max_in_flight() const { return 1; }
+
+    /// Renders `cameras` in order into `sink`, through submit/collect (so overlapped where the method overlaps).
+    void render_sequence(const std::vector<Camera>& cameras, const FrameSink& sink);
+
+    /// An image the last frame made besides the frame itself, by name (sw: "intermediate", the sheared image on the
+    /// ST plane, paper figure 7a), or nullptr if this method has no such layer or the frame made none.
+    virtual const Image* layer(std::string_view name) const {
+        (void)name;
+        return nullptr;
+    }
+
+  private:
+    std::deque<Camera> m_submitted; ///< the default's pending cameras
 };
 
 } // namespace lumigraph

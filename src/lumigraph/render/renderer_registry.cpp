@@ -13,22 +13,32 @@
 
 namespace lumigraph {
 
-std::vector<std::string> renderer_methods() {
-    std::vector<std::string> methods{"rt", "sw"};
+const std::vector<MethodSpec>& renderer_methods() {
+    static const std::vector<MethodSpec> methods = [] {
+        std::vector<MethodSpec> m{rt_method(), sw_method()};
 #ifdef LUMIGRAPH_WITH_GL
-    methods.push_back("gl");
+        m.push_back(gl_method());
 #endif
+        return m;
+    }();
     return methods;
+}
+
+std::string renderer_method_names() {
+    std::vector<std::string> names;
+    for (const MethodSpec& m : renderer_methods()) names.push_back(m.name);
+    return fmt::format("{}", fmt::join(names, ", "));
+}
+
+const MethodSpec& renderer_method(std::string_view name) {
+    for (const MethodSpec& m : renderer_methods())
+        if (m.name == name) return m;
+    fail("method '{}' is not one of: {}", name, renderer_method_names());
 }
 
 std::unique_ptr<Renderer> make_renderer(std::string_view method, const LightField& light_field,
                                         const RenderOptions& options, WorkerPool& pool) {
-    if (method == "rt") return std::make_unique<RtRenderer>(light_field, options, pool);
-    if (method == "sw") return std::make_unique<SwRenderer>(light_field, options, pool);
-#ifdef LUMIGRAPH_WITH_GL
-    if (method == "gl") return std::make_unique<GlRenderer>(light_field, options, pool);
-#endif
-    fail("--method '{}' is not one of: {}", method, fmt::join(renderer_methods(), ", "));
+    return renderer_method(method).make(light_field, options, pool);
 }
 
 } // namespace lumigraph

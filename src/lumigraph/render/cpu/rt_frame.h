@@ -24,12 +24,14 @@ struct RtSlabSetup {
     bool eye_beyond_st = false;   ///< the slab can cover rays from this eye at all
 };
 
-/// What a block's SIMD vectors did: how many full vectors there were and how many of them fetched by windows.
+/// What a block's SIMD vectors did: how many full vectors there were, how many of them fetched by windows, and how
+/// many of the block's pixels some slab covered (film passes only).
 struct FetchCounts {
-    std::int64_t vectors = 0, windowed = 0;
+    std::int64_t vectors = 0, windowed = 0, covered = 0;
     FetchCounts& operator+=(const FetchCounts& o) {
         vectors += o.vectors;
         windowed += o.windowed;
+        covered += o.covered;
         return *this;
     }
 };

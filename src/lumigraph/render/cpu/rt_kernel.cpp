@@ -16,42 +16,50 @@ HWY_BEFORE_NAMESPACE();
 namespace lumigraph::detail::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-/// Pixels x .. x + Lanes(df) - 1 of row y.
+/// Pixels x .. x + Lanes(df) - 1 of row y; returns how many of those before x_end some slab covers.
 template <Basis B, class DF>
-HWY_INLINE void render_lanes(DF df, const RtFrame& f, int x, int y, std::uint32_t* out, WindowUse& windows) {
+HWY_INLINE std::int64_t render_lanes(DF df, const RtFrame& f, int x, int x_end, int y, std::uint32_t* out,
+                                     WindowUse& windows) {
     using DU = hn::RebindToUnsigned<DF>;
     const DU du;
     const auto xf = hn::Add(hn::Iota(df, 0.0f), hn::Set(df, float(x)));
     const float yf = float(y);
     auto result = hn::Set(du, f.background);
+    const auto in_row = hn::FirstN(df, std::size_t(x_end - x));
     if (f.slabs.size() == 1) {
         const RtSlabSetup& s = f.slabs[0];
+        std::int64_t covered = 0;
         if (s.eye_beyond_st) {
             const auto l = intersect(df, s, film_ray(df, s, xf, yf, 0), film_ray(df, s, xf, yf, 1), film_ray(df, s, xf, yf, 2));
-            if (!hn::AllFalse(df, l.covered))
+            if (!hn::AllFalse(df, l.covered)) {
                 result = hn::IfThenElse(hn::RebindMask(du, l.covered), reconstruct_lanes<B>(df, s, l, l.covered, windows), result);
+                covered = std::int64_t(hn::CountTrue(df, hn::And(l.covered, in_row)));
+            }
         }
         hn::StoreU(result, du, out);
-        return;
+        return covered;
     }
     // Several slabs: the slab rule picks each lane's slab; then each chosen slab shades its own lanes.
     SlabLanes<DF> lanes[max_slabs];
     hn::Mask<DF> chosen[max_slabs];
     choose_slabs(df, f.slabs, xf, yf, [](std::size_t) { return true; }, lanes, chosen);
+    std::int64_t covered = 0;
     for (std::size_t i = 0; i < f.slabs.size(); ++i) {
         if (hn::AllFalse(df, chosen[i])) continue;
         result = hn::IfThenElse(hn::RebindMask(du, chosen[i]), reconstruct_lanes<B>(df, f.slabs[i], lanes[i], chosen[i], windows), result);
+        covered += std::int64_t(hn::CountTrue(df, hn::And(chosen[i], in_row)));
     }
     hn::StoreU(result, du, out);
+    return covered;
 }
 
 template <Basis B> FetchCounts render_block_for(const RtFrame& f, int x0, int x1, int y0, int y1, std::uint32_t* out) {
     WindowUse windows{f.texel_windows};
-    std::int64_t vectors = 0;
+    std::int64_t vectors = 0, covered = 0;
     for (int y = y0; y < y1; ++y)
         vectors += for_row_vectors(hn::ScalableTag<float>(), x0, x1, out + std::size_t(y) * f.width,
-                                   [&](auto d, int x, std::uint32_t* dst) { render_lanes<B>(d, f, x, y, dst, windows); });
-    return {vectors, windows.vectors};
+                                   [&](auto d, int x, std::uint32_t* dst) { covered += render_lanes<B>(d, f, x, x1, y, dst, windows); });
+    return {vectors, windows.vectors, covered};
 }
 
 FetchCounts RenderBlock(const RtFrame& f, int x0, int x1, int y0, int y1, std::uint32_t* out) {

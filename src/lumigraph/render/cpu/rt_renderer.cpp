@@ -3,7 +3,8 @@
 #include "lumigraph/render/cpu/rt_renderer.h"
 
 #include "lumigraph/core/error.h"
-#include "lumigraph/parallel/guided_queue.h"
+#include "lumigraph/parallel/guided_for.h"
+#include "lumigraph/render/cpu/cpu_options.h"
 #include "lumigraph/render/cpu/rt_frame.h"
 
 #include <chrono>
@@ -11,8 +12,21 @@
 
 namespace lumigraph {
 
+MethodSpec rt_method() {
+    MethodSpec m;
+    m.name = "rt";
+    m.summary = "image order: ray/two-plane intersection per pixel, film blocks from a guided queue (paper 4.1)";
+    m.options = {detail::texel_windows_option()};
+    m.make = [](const LightField& lf, const RenderOptions& o, WorkerPool& pool) {
+        return std::make_unique<RtRenderer>(lf, o, pool);
+    };
+    return m;
+}
+
 RtRenderer::RtRenderer(const LightField& light_field, const RenderOptions& options, WorkerPool& pool)
     : m_light_field(light_field), m_options(options), m_pool(pool) {
+    m_options.method = resolve_method_options("rt", {detail::texel_windows_option()}, options.method);
+    m_texel_windows = m_options.method.get_flag("windows");
     for (const Slab& s : light_field.slabs())
         if (s.geometry().sample_count() > std::size_t(std::numeric_limits<std::int32_t>::max()))
             fail("rt: a slab of {} samples exceeds the 2^31 that 32-bit gather indices reach", s.geometry().sample_count());
@@ -22,36 +36,26 @@ FrameStats RtRenderer::render(const Camera& camera, Image& out) {
     const auto start = std::chrono::steady_clock::now();
     camera.validate("rt camera");
     if (out.width() != camera.width || out.height() != camera.height) out = Image(camera.width, camera.height);
-    const Rgba8 bg = m_options.background;
-    const std::uint32_t background = bg.r | (bg.g << 8) | (bg.b << 16) | (std::uint32_t(bg.a) << 24);
-    detail::RtFrame frame = detail::make_rt_frame(m_light_field, camera, m_options.basis, background);
-    frame.texel_windows = m_options.texel_windows;
+    detail::RtFrame frame = detail::make_rt_frame(m_light_field, camera, m_options.basis, pack_rgba(m_options.background));
+    frame.texel_windows = m_texel_windows;
 
     const int blocks_x = (camera.width + block_width - 1) / block_width;
     const int blocks_y = (camera.height + block_height - 1) / block_height;
-    GuidedQueue queue(std::size_t(blocks_x) * blocks_y, m_pool.thread_count());
-    FrameStats stats;
-    stats.blocks_per_worker.assign(m_pool.thread_count(), 0);
     auto* pixels = reinterpret_cast<std::uint32_t*>(out.data());
     std::vector<detail::FetchCounts> fetches(std::size_t(m_pool.thread_count()));
-    m_pool.run([&](int worker) {
-        std::size_t begin, end;
-        int done = 0;
-        while (queue.take(begin, end)) {
-            for (std::size_t b = begin; b < end; ++b) {
-                const int bx = int(b % blocks_x), by = int(b / blocks_x);
-                const int x0 = bx * block_width, y0 = by * block_height;
-                fetches[std::size_t(worker)] += detail::rt_render_block(
-                    frame, x0, std::min(x0 + block_width, camera.width), y0, std::min(y0 + block_height, camera.height), pixels);
-            }
-            done += int(end - begin);
-        }
-        stats.blocks_per_worker[worker] = done;
+    const GuidedForResult run = guided_for(m_pool, std::size_t(blocks_x) * std::size_t(blocks_y), [&](std::size_t b, int worker) {
+        const int x0 = int(b % std::size_t(blocks_x)) * block_width, y0 = int(b / std::size_t(blocks_x)) * block_height;
+        fetches[std::size_t(worker)] += detail::rt_render_block(frame, x0, std::min(x0 + block_width, camera.width), y0,
+                                                                std::min(y0 + block_height, camera.height), pixels);
     });
-    for (const detail::FetchCounts& c : fetches) {
-        stats.simd_vectors += c.vectors;
-        stats.windowed_vectors += c.windowed;
-    }
+    detail::FetchCounts all;
+    for (const detail::FetchCounts& c : fetches) all += c;
+    FrameStats stats;
+    stats.pixels = std::int64_t(camera.width) * camera.height;
+    stats.covered = all.covered;
+    stats.counters.add("blocks", double(run.finished));
+    stats.counters.add("simd_vectors", double(all.vectors));
+    stats.counters.add("windowed_vectors", double(all.windowed));
     stats.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return stats;
 }

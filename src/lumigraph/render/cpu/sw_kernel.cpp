@@ -111,33 +111,41 @@ HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> sample(DF df, const SwSlabSetup& w,
     return acc.pack();
 }
 
-/// Film pixels x .. x + Lanes(df) - 1 of row y.
+/// Film pixels x .. x + Lanes(df) - 1 of row y; returns how many of those before x_end some slab covers.
 template <class DF>
-HWY_INLINE void warp_lanes(DF df, const SwFrame& f, int x, int y, std::uint32_t* out, WindowUse& windows) {
+HWY_INLINE std::int64_t warp_lanes(DF df, const SwFrame& f, int x, int x_end, int y, std::uint32_t* out,
+                                   WindowUse& windows) {
     using DU = hn::RebindToUnsigned<DF>;
     const DU du;
     const auto xf = hn::Add(hn::Iota(df, 0.0f), hn::Set(df, float(x)));
     const float yf = float(y);
     auto result = hn::Set(du, f.rt.background);
+    const auto in_row = hn::FirstN(df, std::size_t(x_end - x));
     if (f.rt.slabs.size() == 1) {
         const RtSlabSetup& s = f.rt.slabs[0];
+        std::int64_t covered = 0;
         if (s.eye_beyond_st && f.slabs[0].width > 0) {
             const auto h = intersect(df, s, film_ray(df, s, xf, yf, 0), film_ray(df, s, xf, yf, 1), film_ray(df, s, xf, yf, 2));
-            if (!hn::AllFalse(df, h.covered))
+            if (!hn::AllFalse(df, h.covered)) {
                 result = hn::IfThenElse(hn::RebindMask(du, h.covered), sample(df, f.slabs[0], h, h.covered, windows), result);
+                covered = std::int64_t(hn::CountTrue(df, hn::And(h.covered, in_row)));
+            }
         }
         hn::StoreU(result, du, out);
-        return;
+        return covered;
     }
     // Several slabs: the slab rule of rt, the same code (slab_lanes-inl.h).
     SlabLanes<DF> hits[max_slabs];
     hn::Mask<DF> chosen[max_slabs];
     choose_slabs(df, f.rt.slabs, xf, yf, [&](std::size_t i) { return f.slabs[i].width > 0; }, hits, chosen);
+    std::int64_t covered = 0;
     for (std::size_t i = 0; i < f.rt.slabs.size(); ++i) {
         if (hn::AllFalse(df, chosen[i])) continue;
         result = hn::IfThenElse(hn::RebindMask(du, chosen[i]), sample(df, f.slabs[i], hits[i], chosen[i], windows), result);
+        covered += std::int64_t(hn::CountTrue(df, hn::And(chosen[i], in_row)));
     }
     hn::StoreU(result, du, out);
+    return covered;
 }
 
 } // namespace sw
@@ -145,18 +153,19 @@ HWY_INLINE void warp_lanes(DF df, const SwFrame& f, int x, int y, std::uint32_t*
 FetchCounts SwWarpBlock(const SwFrame& f, int x0, int x1, int y0, int y1, std::uint32_t* out) {
     WindowUse windows{f.rt.texel_windows};
     const hn::ScalableTag<float> df;
-    std::int64_t vectors = 0;
+    std::int64_t vectors = 0, covered = 0;
     auto general_row = [&](int y) {
-        vectors += for_row_vectors(df, x0, x1, out + std::size_t(y) * std::size_t(f.rt.width),
-                                   [&](auto d, int x, std::uint32_t* dst) { sw::warp_lanes(d, f, x, y, dst, windows); });
+        vectors += for_row_vectors(df, x0, x1, out + std::size_t(y) * std::size_t(f.rt.width), [&](auto d, int x, std::uint32_t* dst) {
+            covered += sw::warp_lanes(d, f, x, x1, y, dst, windows);
+        });
     };
     // A view square to the slab: the separable warp (texel_windows off: the general one everywhere, for tests).
     if (windows.enabled && sw::separable_warp_applies(f, x0, x1)) {
-        vectors += sw::warp_block_separable(df, f, x0, x1, y0, y1, out, windows, general_row);
+        vectors += sw::warp_block_separable(df, f, x0, x1, y0, y1, out, windows, covered, general_row);
     } else {
         for (int y = y0; y < y1; ++y) general_row(y);
     }
-    return {vectors, windows.vectors};
+    return {vectors, windows.vectors, covered};
 }
 
 const char* SwTargetName() { return hwy::TargetName(HWY_TARGET); }

@@ -4,7 +4,8 @@
 #include "lumigraph/render/cpu/sw_renderer.h"
 
 #include "lumigraph/core/error.h"
-#include "lumigraph/parallel/guided_queue.h"
+#include "lumigraph/parallel/guided_for.h"
+#include "lumigraph/render/cpu/cpu_options.h"
 #include "lumigraph/render/cpu/sw_frame.h"
 
 #include <algorithm>
@@ -14,17 +15,38 @@
 
 namespace lumigraph {
 
+namespace {
+std::vector<OptionSpec> sw_options() {
+    return {{"sw-scale", "sw: multiplies the intermediate resolution its rule picks (docs/architecture.md)",
+             OptionSpec::Kind::real, 1.0, 1.0 / 16, 16},
+            detail::texel_windows_option()};
+}
+} // namespace
+
+MethodSpec sw_method() {
+    MethodSpec m;
+    m.name = "sw";
+    m.summary = "shear-warp: reconstruct on each slab's ST plane, then one 2D warp to the film (paper 4.1)";
+    m.options = sw_options();
+    m.layers = {"intermediate"};
+    m.make = [](const LightField& lf, const RenderOptions& o, WorkerPool& pool) {
+        return std::make_unique<SwRenderer>(lf, o, pool);
+    };
+    return m;
+}
+
 SwRenderer::SwRenderer(const LightField& light_field, const RenderOptions& options, WorkerPool& pool)
     : m_light_field(light_field), m_options(options), m_pool(pool), m_intermediates(std::size_t(light_field.slab_count())) {
-    if (!(std::isfinite(options.sw_scale) && options.sw_scale >= 1.0 / 16 && options.sw_scale <= 16))
-        fail("--sw-scale {} is outside [1/16, 16]", options.sw_scale);
+    m_options.method = resolve_method_options("sw", sw_options(), options.method);
+    m_scale = m_options.method.get("sw-scale");
+    m_texel_windows = m_options.method.get_flag("windows");
     for (const Slab& s : light_field.slabs())
         if (s.geometry().sample_count() > std::size_t(std::numeric_limits<std::int32_t>::max()))
             fail("sw: a slab of {} samples exceeds the 2^31 that 32-bit gather indices reach", s.geometry().sample_count());
 }
 
-const Image* SwRenderer::intermediate() const {
-    return m_shown < 0 ? nullptr : &m_intermediates[std::size_t(m_shown)];
+const Image* SwRenderer::layer(std::string_view name) const {
+    return name != "intermediate" || m_shown < 0 ? nullptr : &m_intermediates[std::size_t(m_shown)];
 }
 
 FrameStats SwRenderer::render(const Camera& camera, Image& out) {
@@ -32,15 +54,14 @@ FrameStats SwRenderer::render(const Camera& camera, Image& out) {
     const auto start = clock::now();
     camera.validate("sw camera");
     if (out.width() != camera.width || out.height() != camera.height) out = Image(camera.width, camera.height);
-    const Rgba8 bg = m_options.background;
-    const std::uint32_t background = bg.r | (bg.g << 8) | (bg.b << 16) | (std::uint32_t(bg.a) << 24);
-    detail::SwFrame frame = detail::make_sw_frame(m_light_field, camera, m_options.basis, background, m_options.sw_scale);
-    frame.rt.texel_windows = m_options.texel_windows;
+    detail::SwFrame frame =
+        detail::make_sw_frame(m_light_field, camera, m_options.basis, pack_rgba(m_options.background), m_scale);
+    frame.rt.texel_windows = m_texel_windows;
 
     // Intermediate tiles of every slab, numbered slab by slab.
-    FrameStats stats;
     std::vector<std::size_t> first_tile{0};
     std::vector<int> tiles_x;
+    long long intermediate_texels = 0;
     m_shown = -1;
     for (std::size_t n = 0; n < frame.slabs.size(); ++n) {
         detail::SwSlabSetup& w = frame.slabs[n];
@@ -51,57 +72,46 @@ FrameStats SwRenderer::render(const Camera& camera, Image& out) {
             w.pixels = reinterpret_cast<std::uint32_t*>(img.data());
             tx = (w.width + tile_width - 1) / tile_width;
             ty = (w.height + tile_height - 1) / tile_height;
-            stats.intermediate_texels += (long long)w.width * w.height;
+            intermediate_texels += (long long)w.width * w.height;
             if (m_shown < 0) m_shown = int(n);
         }
         tiles_x.push_back(tx);
         first_tile.push_back(first_tile.back() + std::size_t(tx) * std::size_t(ty));
     }
-    stats.blocks_per_worker.assign(std::size_t(m_pool.thread_count()), 0);
 
     std::vector<detail::FetchCounts> fetches(std::size_t(m_pool.thread_count())); // per worker: no sharing
-    GuidedQueue tiles(first_tile.back(), m_pool.thread_count());
-    m_pool.run([&](int worker) {
-        std::size_t begin, end;
-        while (tiles.take(begin, end)) {
-            for (std::size_t b = begin; b < end; ++b) {
-                const auto it = std::upper_bound(first_tile.begin(), first_tile.end(), b);
-                const int slab = int(it - first_tile.begin()) - 1;
-                const detail::SwSlabSetup& w = frame.slabs[std::size_t(slab)];
-                const std::size_t local = b - first_tile[std::size_t(slab)];
-                const int x0 = int(local % std::size_t(tiles_x[std::size_t(slab)])) * tile_width;
-                const int y0 = int(local / std::size_t(tiles_x[std::size_t(slab)])) * tile_height;
-                fetches[std::size_t(worker)] += detail::sw_reconstruct_block(
-                    frame, slab, x0, std::min(x0 + tile_width, w.width), y0, std::min(y0 + tile_height, w.height));
-            }
-            stats.blocks_per_worker[std::size_t(worker)] += int(end - begin);
-        }
+    const GuidedForResult tiles = guided_for(m_pool, first_tile.back(), [&](std::size_t b, int worker) {
+        const auto it = std::upper_bound(first_tile.begin(), first_tile.end(), b);
+        const int slab = int(it - first_tile.begin()) - 1;
+        const detail::SwSlabSetup& w = frame.slabs[std::size_t(slab)];
+        const std::size_t local = b - first_tile[std::size_t(slab)];
+        const int x0 = int(local % std::size_t(tiles_x[std::size_t(slab)])) * tile_width;
+        const int y0 = int(local / std::size_t(tiles_x[std::size_t(slab)])) * tile_height;
+        fetches[std::size_t(worker)] += detail::sw_reconstruct_block(frame, slab, x0, std::min(x0 + tile_width, w.width),
+                                                                     y0, std::min(y0 + tile_height, w.height));
     });
     const auto middle = clock::now();
 
     const int blocks_x = (camera.width + block_width - 1) / block_width;
     const int blocks_y = (camera.height + block_height - 1) / block_height;
-    GuidedQueue blocks(std::size_t(blocks_x) * std::size_t(blocks_y), m_pool.thread_count());
     auto* pixels = reinterpret_cast<std::uint32_t*>(out.data());
-    m_pool.run([&](int worker) {
-        std::size_t begin, end;
-        while (blocks.take(begin, end)) {
-            for (std::size_t b = begin; b < end; ++b) {
-                const int x0 = int(b % std::size_t(blocks_x)) * block_width;
-                const int y0 = int(b / std::size_t(blocks_x)) * block_height;
-                fetches[std::size_t(worker)] += detail::sw_warp_block(
-                    frame, x0, std::min(x0 + block_width, camera.width), y0, std::min(y0 + block_height, camera.height), pixels);
-            }
-            stats.blocks_per_worker[std::size_t(worker)] += int(end - begin);
-        }
+    const GuidedForResult blocks = guided_for(m_pool, std::size_t(blocks_x) * std::size_t(blocks_y), [&](std::size_t b, int worker) {
+        const int x0 = int(b % std::size_t(blocks_x)) * block_width, y0 = int(b / std::size_t(blocks_x)) * block_height;
+        fetches[std::size_t(worker)] += detail::sw_warp_block(frame, x0, std::min(x0 + block_width, camera.width), y0,
+                                                              std::min(y0 + block_height, camera.height), pixels);
     });
     const auto done = clock::now();
-    for (const detail::FetchCounts& c : fetches) {
-        stats.simd_vectors += c.vectors;
-        stats.windowed_vectors += c.windowed;
-    }
-    stats.intermediate_ms = std::chrono::duration<double, std::milli>(middle - start).count();
-    stats.warp_ms = std::chrono::duration<double, std::milli>(done - middle).count();
+    detail::FetchCounts all;
+    for (const detail::FetchCounts& c : fetches) all += c;
+    FrameStats stats;
+    stats.pixels = std::int64_t(camera.width) * camera.height;
+    stats.covered = all.covered;
+    stats.counters.add("intermediate_ms", std::chrono::duration<double, std::milli>(middle - start).count());
+    stats.counters.add("warp_ms", std::chrono::duration<double, std::milli>(done - middle).count());
+    stats.counters.add("intermediate_texels", double(intermediate_texels));
+    stats.counters.add("blocks", double(tiles.finished + blocks.finished));
+    stats.counters.add("simd_vectors", double(all.vectors));
+    stats.counters.add("windowed_vectors", double(all.windowed));
     stats.milliseconds = std::chrono::duration<double, std::milli>(done - start).count();
     return stats;
 }

@@ -4,12 +4,18 @@
 
 #include "lumigraph/lightfield/light_field.h"
 #include "lumigraph/parallel/worker_pool.h"
+#include "lumigraph/render/method_spec.h"
 #include "lumigraph/render/renderer.h"
 
 #include <vector>
 
 namespace lumigraph {
 
+/// sw's description, options ("sw-scale", "windows"), layer ("intermediate") and factory.
+MethodSpec sw_method();
+
+/// Counters: "intermediate_ms" (set-up and reconstruction on the ST plane), "warp_ms", "intermediate_texels" (every
+/// slab), "blocks" (tiles and film blocks), "simd_vectors" (both phases), "windowed_vectors".
 class SwRenderer final : public Renderer {
   public:
     /// Intermediate tile size in texels (the unit of the reconstruction's work queue).
@@ -17,17 +23,20 @@ class SwRenderer final : public Renderer {
     /// Film-plane block size in pixels (the unit of the warp's work queue), as rt.
     static constexpr int block_width = 64, block_height = 16;
 
-    /// `light_field` and `pool` must outlive the renderer. Throws lumigraph::Error if options.sw_scale is outside
-    /// [1/16, 16] or a slab is too large for 32-bit gather indices.
+    /// `light_field` and `pool` must outlive the renderer. Throws lumigraph::Error on a bad option ("sw-scale" outside
+    /// [1/16, 16]) or a slab too large for 32-bit gather indices.
     SwRenderer(const LightField& light_field, const RenderOptions& options, WorkerPool& pool);
 
     const char* method() const override { return "sw"; }
     FrameStats render(const Camera& camera, Image& out) override;
-    const Image* intermediate() const override;
+    /// "intermediate": the last frame's sheared image on the ST plane of the first slab that had one (paper 7a).
+    const Image* layer(std::string_view name) const override;
 
   private:
     const LightField& m_light_field;
     RenderOptions m_options;
+    double m_scale = 1;
+    bool m_texel_windows = true;
     WorkerPool& m_pool;
     std::vector<Image> m_intermediates; ///< one per slab, reused across frames
     int m_shown = -1;                   ///< slab whose intermediate intermediate() returns, -1 if none

@@ -195,17 +195,23 @@ HWY_INLINE std::int64_t warp_row_separable(DF df, const SwFrame& f, const Separa
 }
 
 /// Film block [x0, x1) x [y0, y1) by the separable warp where it applies (separable_warp_applies), row by row;
-/// `general_row(y)` warps a row it cannot take. Returns the vectors of df run.
+/// `general_row(y)` warps a row it cannot take (and counts its covered pixels itself). Returns the vectors of df run
+/// and adds the covered pixels of the rows it warps to `covered`.
 template <class DF, class GeneralRow>
 HWY_INLINE std::int64_t warp_block_separable(DF df, const SwFrame& f, int x0, int x1, int y0, int y1, std::uint32_t* out,
-                                     WindowUse& windows, GeneralRow general_row) {
+                                             WindowUse& windows, std::int64_t& covered, GeneralRow general_row) {
     const RtSlabSetup& s = f.rt.slabs[0];
     // Film parallel to the slab planes: the columns' rays, hence their tables, do not change from row to row.
     const bool parallel = s.dy[0] == 0.0f && s.dy[2] == 0.0f;
     SeparableColumns c;
     bool columns_ok = false;
     std::int64_t vectors = 0;
-    if (parallel) columns_ok = separable_columns(df, f, x0, x1, float(y0), separable_row(f, float(y0)).inv_rz, c);
+    std::int64_t columns_covered = 0; // covered entries of the table c, counted when it is built
+    auto build_columns = [&](float y, float inv_rz) {
+        columns_ok = separable_columns(df, f, x0, x1, y, inv_rz, c);
+        columns_covered = std::count_if(c.covered, c.covered + (x1 - x0), [](std::uint32_t m) { return m != 0; });
+    };
+    if (parallel) build_columns(float(y0), separable_row(f, float(y0)).inv_rz);
     for (int y = y0; y < y1; ++y) {
         std::uint32_t* row_out = out + std::size_t(y) * std::size_t(f.rt.width);
         const SeparableRow row = separable_row(f, float(y));
@@ -213,9 +219,13 @@ HWY_INLINE std::int64_t warp_block_separable(DF df, const SwFrame& f, int x0, in
             std::fill(row_out + x0, row_out + x1, f.rt.background);
             continue;
         }
-        if (!parallel) columns_ok = separable_columns(df, f, x0, x1, float(y), row.inv_rz, c);
-        if (columns_ok) vectors += warp_row_separable(df, f, row, c, x0, x1, row_out, windows);
-        else general_row(y);
+        if (!parallel) build_columns(float(y), row.inv_rz);
+        if (columns_ok) {
+            vectors += warp_row_separable(df, f, row, c, x0, x1, row_out, windows);
+            covered += columns_covered;
+        } else {
+            general_row(y);
+        }
     }
     return vectors;
 }

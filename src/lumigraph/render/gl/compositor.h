@@ -6,6 +6,7 @@
 #include "lumigraph/parallel/worker_pool.h"
 #include "lumigraph/render/gl/gl_pipe.h"
 
+#include <cstdint>
 #include <vector>
 
 namespace lumigraph::detail {
@@ -13,7 +14,7 @@ namespace lumigraph::detail {
 /// Sums `partials` (same size) pixel by pixel, each worker of `pool` its own strip of rows, and writes `out` (resized):
 /// covered pixels (weight sum above one half; the weights of a covered pixel sum to one) get the sum rounded to
 /// nearest as rt rounds it, the others `background`. The partials hold multiples of 2^-12, so the sum is exact and
-/// independent of the number of pipes.
-void composite_partials(const std::vector<PartialImage>& partials, Rgba8 background, WorkerPool& pool, Image& out);
+/// independent of the number of pipes. Returns the covered pixels.
+std::int64_t composite_partials(const std::vector<PartialImage>& partials, Rgba8 background, WorkerPool& pool, Image& out);
 
 } // namespace lumigraph::detail

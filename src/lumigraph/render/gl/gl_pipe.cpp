@@ -87,10 +87,10 @@ struct Projection {
 
 } // namespace
 
-GlPipe::GlPipe(const LightField& light_field, const RenderOptions& options, const TileLayout& layout,
+GlPipe::GlPipe(const LightField& light_field, Basis basis, const GlOptions& options, const TileLayout& layout,
                const std::vector<std::vector<int>>& assignment, int pipe)
-    : m_light_field(light_field), m_options(options), m_layout(layout), m_assignment(assignment), m_pipe(pipe),
-      m_cache(layout.tile_count(), options.gl.cache_mb * 1024 * 1024, options.gl.max_texture_objects,
+    : m_light_field(light_field), m_basis(basis), m_layout(layout), m_assignment(assignment), m_pipe(pipe),
+      m_cache(layout.tile_count(), options.cache_mb * 1024 * 1024, options.max_texture_objects,
               layout.largest_tile_bytes()) {
     for (const Slab& s : light_field.slabs()) m_geometries.push_back(s.geometry());
     if (light_field.slab_count() > gl_max_slabs) fail("gl: {} slabs, at most {}", light_field.slab_count(), gl_max_slabs);
@@ -193,7 +193,7 @@ void GlPipe::set_frame_uniforms(const Camera& camera) {
     }
     auto loc = [&](const char* name) { return glGetUniformLocation(m_program, name); };
     glUniform1i(loc("u_slab_count"), n);
-    glUniform1i(loc("u_basis"), int(m_options.basis));
+    glUniform1i(loc("u_basis"), int(m_basis));
     glUniform3fv(loc("u_r0"), n, &r0[0][0]);
     glUniform3fv(loc("u_dx"), n, &dx[0][0]);
     glUniform3fv(loc("u_dy"), n, &dy[0][0]);
@@ -228,7 +228,7 @@ void GlPipe::upload(int slot, const TilePiece& p) {
 PartialImage GlPipe::render(const Camera& camera, TexelStats& stats) {
     resize(camera.width, camera.height);
     const std::vector<TilePiece> pieces =
-        visible_tile_pieces(m_geometries, m_layout, camera, m_options.basis, m_assignment, m_pipe);
+        visible_tile_pieces(m_geometries, m_layout, camera, m_basis, m_assignment, m_pipe);
     TexelStats planned;
     const std::vector<CacheStep> steps = m_cache.plan_frame(pieces, planned);
 
@@ -284,9 +284,8 @@ PartialImage GlPipe::render(const Camera& camera, TexelStats& stats) {
         glDrawArrays(GL_TRIANGLES, first[n], first[n + 1] - first[n]);
         drawn += p.own_texels;
     }
-    constexpr double megatexel = 1024.0 * 1024.0;
-    stats.used += double(drawn) / megatexel;
-    stats.uploaded += double(sent) / megatexel;
+    stats.used += double(drawn) / texels_per_megatexel;
+    stats.uploaded += double(sent) / texels_per_megatexel;
     stats.bound += planned.bound;
     stats.added += planned.added;
     stats.dropped += planned.dropped;

@@ -2,11 +2,14 @@
 // One pipe of the `gl` method: a GL context with its nodes, its texture cache and its read-back buffers.
 #pragma once
 
-#include "lumigraph/analysis/tile_cache.h"
-#include "lumigraph/analysis/tile_set.h"
+#include "lumigraph/lightfield/basis.h"
 #include "lumigraph/lightfield/light_field.h"
 #include "lumigraph/render/gl/egl_context.h"
-#include "lumigraph/render/renderer.h"
+#include "lumigraph/render/tiled/gl_options.h"
+#include "lumigraph/render/tiled/texel_stats.h"
+#include "lumigraph/render/tiled/tile_cache.h"
+#include "lumigraph/render/tiled/tile_layout.h"
+#include "lumigraph/render/tiled/tile_pieces.h"
 
 #include <cstdint>
 #include <memory>
@@ -25,7 +28,7 @@ struct PartialImage {
 /// Made, used and destroyed on one thread (its context is current there). Draws the pieces of the nodes it owns.
 class GlPipe {
   public:
-    GlPipe(const LightField& light_field, const RenderOptions& options, const TileLayout& layout,
+    GlPipe(const LightField& light_field, Basis basis, const GlOptions& options, const TileLayout& layout,
            const std::vector<std::vector<int>>& assignment, int pipe);
     ~GlPipe();
     GlPipe(const GlPipe&) = delete;
@@ -41,7 +44,7 @@ class GlPipe {
     void upload(int slot, const TilePiece& piece);
 
     const LightField& m_light_field;
-    RenderOptions m_options;
+    Basis m_basis;
     const TileLayout& m_layout;
     const std::vector<std::vector<int>>& m_assignment;
     int m_pipe = 0;

@@ -2,10 +2,11 @@
 // `gl`: pipe threads driven frame by frame, partial images composited while the next frame renders.
 #include "lumigraph/render/gl/gl_renderer.h"
 
-#include "lumigraph/analysis/tile_cache.h"
 #include "lumigraph/core/error.h"
+#include "lumigraph/parallel/node_assignment.h"
 #include "lumigraph/render/gl/compositor.h"
 #include "lumigraph/render/gl/gl_pipe.h"
+#include "lumigraph/render/tiled/texel_stats.h"
 
 #include <chrono>
 #include <condition_variable>
@@ -23,6 +24,28 @@ std::vector<SlabGeometry> geometries_of(const LightField& lf) {
     return g;
 }
 } // namespace
+
+MethodSpec gl_method() {
+    MethodSpec m;
+    m.name = "gl";
+    m.summary = "object order: per-node basis pieces drawn through OpenGL, tiled textures, pipes (paper 4.2)";
+    m.options = GlOptions::specs();
+    m.make = [](const LightField& lf, const RenderOptions& o, WorkerPool& pool) {
+        return std::make_unique<GlRenderer>(lf, o, pool);
+    };
+    return m;
+}
+
+struct GlRenderer::Frame {
+    enum class State { posted, read_back, composited };
+    Camera camera;
+    std::chrono::steady_clock::time_point start;
+    State state = State::posted;
+    std::vector<detail::PartialImage> partials;
+    TexelStats texels;
+    FrameStats stats;
+    Image image;
+};
 
 /// One thread per pipe; the master posts a frame number and camera, each pipe renders and publishes its partial.
 struct GlRenderer::Pipes {
@@ -45,7 +68,7 @@ struct GlRenderer::Pipes {
     void run(GlRenderer& r, int pipe) {
         std::unique_ptr<detail::GlPipe> gl;
         try {
-            gl = std::make_unique<detail::GlPipe>(r.m_light_field, r.m_options, r.m_layout, r.m_assignment, pipe);
+            gl = std::make_unique<detail::GlPipe>(r.m_light_field, r.m_basis, r.m_gl, r.m_layout, r.m_assignment, pipe);
         } catch (...) {
             std::lock_guard lock(mutex);
             if (!start_error) start_error = std::current_exception();
@@ -112,13 +135,12 @@ struct GlRenderer::Pipes {
 };
 
 GlRenderer::GlRenderer(const LightField& light_field, const RenderOptions& options, WorkerPool& pool)
-    : m_light_field(light_field), m_options(options), m_pool(pool),
-      m_layout(geometries_of(light_field), (validate_gl_options(options.gl), options.gl.tiles)),
-      m_assignment(hilbert_pipe_assignment(geometries_of(light_field), options.gl.pipes)),
-      m_pipes(std::make_unique<Pipes>()) {
+    : m_light_field(light_field), m_basis(options.basis), m_background(options.background),
+      m_gl(GlOptions::from(options.method)), m_pool(pool), m_layout(geometries_of(light_field), m_gl.tiles),
+      m_assignment(hilbert_node_assignment(geometries_of(light_field), m_gl.pipes)), m_pipes(std::make_unique<Pipes>()) {
     Pipes& p = *m_pipes;
-    p.slots.resize(std::size_t(options.gl.pipes));
-    for (int i = 0; i < options.gl.pipes; ++i) p.slots[std::size_t(i)].thread = std::thread([this, i] { m_pipes->run(*this, i); });
+    p.slots.resize(std::size_t(m_gl.pipes));
+    for (int i = 0; i < m_gl.pipes; ++i) p.slots[std::size_t(i)].thread = std::thread([this, i] { m_pipes->run(*this, i); });
     std::unique_lock lock(p.mutex);
     p.done.wait(lock, [&] { return p.started == int(p.slots.size()); });
     if (p.start_error) {
@@ -133,48 +155,67 @@ GlRenderer::~GlRenderer() {
     if (m_pipes) m_pipes->stop_all();
 }
 
-void GlRenderer::render_sequence(const std::vector<Camera>& cameras,
-                                 const std::function<void(std::size_t, const Image&, const FrameStats&)>& sink) {
-    using clock = std::chrono::steady_clock;
+void GlRenderer::wait_for_pipes(Frame& f) {
     Pipes& p = *m_pipes;
-    Image image;
-    std::vector<clock::time_point> start(cameras.size());
-    std::vector<FrameStats> stats(cameras.size());
-    std::vector<detail::PartialImage> partials(p.slots.size());
-    auto composite = [&](std::size_t n) {
-        detail::composite_partials(partials, m_options.background, m_pool, image);
-        stats[n].milliseconds = std::chrono::duration<double, std::milli>(clock::now() - start[n]).count();
-        sink(n, image, stats[n]);
-    };
-    bool pending = false; // frame n-1 read back, not yet composited
-    for (std::size_t n = 0; n < cameras.size(); ++n) {
-        cameras[n].validate("gl camera");
-        // A size change re-allocates the pipes' buffers: composite what they hold first.
-        if (pending && (cameras[n].width != cameras[n - 1].width || cameras[n].height != cameras[n - 1].height)) {
-            composite(n - 1);
-            pending = false;
-        }
-        start[n] = clock::now();
-        p.post(cameras[n]);
-        if (pending) composite(n - 1); // overlapped with the pipes drawing frame n
-        p.wait();
-        stats[n].has_texels = true;
-        for (std::size_t i = 0; i < p.slots.size(); ++i) {
-            partials[i] = p.slots[i].partial;
-            stats[n].texels += p.slots[i].stats;
-        }
-        pending = true;
+    p.wait();
+    f.partials.resize(p.slots.size());
+    for (std::size_t i = 0; i < p.slots.size(); ++i) {
+        f.partials[i] = p.slots[i].partial;
+        f.texels += p.slots[i].stats;
     }
-    if (pending) composite(cameras.size() - 1);
+    f.state = Frame::State::read_back;
+}
+
+void GlRenderer::composite(Frame& f) {
+    f.stats.covered = detail::composite_partials(f.partials, m_background, m_pool, f.image);
+    f.stats.pixels = std::int64_t(f.camera.width) * f.camera.height;
+    f.texels.add_to(f.stats.counters);
+    f.stats.milliseconds =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - f.start).count();
+    f.partials.clear();
+    f.state = Frame::State::composited;
+}
+
+std::size_t GlRenderer::in_flight() const { return m_frames.size(); }
+
+void GlRenderer::submit(const Camera& camera) {
+    if (m_frames.size() >= max_in_flight())
+        fail("gl: {} frames submitted and not collected, at most {}", m_frames.size(), max_in_flight());
+    camera.validate("gl camera");
+    if (!m_frames.empty()) {
+        // The pipes take one frame at a time; the one they hold must be read back before the next is posted.
+        Frame& last = m_frames.back();
+        if (last.state == Frame::State::posted) wait_for_pipes(last);
+        // A size change re-allocates the pipes' buffers: composite what they hold first.
+        if (last.state == Frame::State::read_back &&
+            (camera.width != last.camera.width || camera.height != last.camera.height))
+            composite(last);
+    }
+    Frame f;
+    f.camera = camera;
+    f.start = std::chrono::steady_clock::now();
+    m_frames.push_back(std::move(f));
+    m_pipes->post(camera);
+}
+
+bool GlRenderer::collect(Image& out, FrameStats& stats) {
+    if (m_frames.empty()) return false;
+    Frame& f = m_frames.front();
+    if (f.state == Frame::State::posted) wait_for_pipes(f);
+    if (f.state == Frame::State::read_back) composite(f); // overlapped with the pipes drawing the next frame, if any
+    out = std::move(f.image);
+    stats = std::move(f.stats);
+    m_frames.erase(m_frames.begin());
+    return true;
 }
 
 FrameStats GlRenderer::render(const Camera& camera, Image& out) {
-    FrameStats result;
-    render_sequence({camera}, [&](std::size_t, const Image& image, const FrameStats& s) {
-        out = image;
-        result = s;
-    });
-    return result;
+    submit(camera);
+    FrameStats stats;
+    // Every frame before this one was collected or is collected first: render() returns this camera's frame.
+    while (collect(out, stats)) {
+    }
+    return stats;
 }
 
 } // namespace lumigraph

@@ -2,20 +2,27 @@
 // `gl`: object-order reconstruction on the graphics pipeline (paper 4.2): pipes, tiled UV textures, compositing.
 #pragma once
 
-#include "lumigraph/analysis/tile_set.h"
 #include "lumigraph/lightfield/light_field.h"
 #include "lumigraph/parallel/worker_pool.h"
+#include "lumigraph/render/method_spec.h"
 #include "lumigraph/render/renderer.h"
+#include "lumigraph/render/tiled/gl_options.h"
+#include "lumigraph/render/tiled/tile_layout.h"
 
-#include <functional>
+#include <chrono>
 #include <memory>
 #include <vector>
 
 namespace lumigraph {
 
-/// options.gl.pipes GL contexts, one thread each, each drawing the ST nodes dealt to it along a Hilbert curve through
-/// its own texture cache; the pool's threads composite the partial images in strips. Any number of pipes and tiles
-/// gives the same image bit for bit (docs/gl.md). Throws lumigraph::Error if no headless GL context can be made.
+/// gl's description, options (GlOptions::specs) and factory.
+MethodSpec gl_method();
+
+/// `pipes` GL contexts, one thread each, each drawing the ST nodes dealt to it along a Hilbert curve through its own
+/// texture cache; the pool's threads composite the partial images in strips. Any number of pipes and tiles gives the
+/// same image bit for bit (docs/gl.md). Up to two frames in flight: frame n is composited while the pipes draw frame
+/// n+1. Counters: the texel statistics (TexelStats: "used", "bound", "new", "old", "uploaded", megatexels).
+/// Throws lumigraph::Error if no headless GL context can be made.
 class GlRenderer final : public Renderer {
   public:
     /// `light_field` and `pool` must outlive the renderer.
@@ -24,21 +31,28 @@ class GlRenderer final : public Renderer {
 
     const char* method() const override { return "gl"; }
     FrameStats render(const Camera& camera, Image& out) override;
-
-    /// Renders a camera sequence with compositing of frame n overlapped with the pipes rendering frame n+1 (one frame
-    /// of latency); `sink(n, image, stats)` receives the frames in order. stats.milliseconds is the time from the
-    /// frame's start to its image.
-    void render_sequence(const std::vector<Camera>& cameras,
-                         const std::function<void(std::size_t, const Image&, const FrameStats&)>& sink);
+    void submit(const Camera& camera) override;
+    bool collect(Image& out, FrameStats& stats) override;
+    std::size_t in_flight() const override;
+    std::size_t max_in_flight() const override { return 2; }
 
   private:
     struct Pipes;
+    /// A submitted frame: posted to the pipes, then read back (its partials valid until the pipes' next frame but
+    /// one), then composited.
+    struct Frame;
+    void wait_for_pipes(Frame& f);
+    void composite(Frame& f);
+
     const LightField& m_light_field;
-    RenderOptions m_options;
+    Basis m_basis;
+    Rgba8 m_background;
+    GlOptions m_gl;
     WorkerPool& m_pool;
     TileLayout m_layout;
     std::vector<std::vector<int>> m_assignment;
     std::unique_ptr<Pipes> m_pipes;
+    std::vector<Frame> m_frames; ///< oldest first, at most max_in_flight()
 };
 
 } // namespace lumigraph

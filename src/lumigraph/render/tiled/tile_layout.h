@@ -1,12 +1,9 @@
 // SPDX-License-Identifier: MIT
-// The UV tiles a frame draws (paper 4.2.1), computed without GL: shared by the `gl` renderer and `lumigraph analyze`.
+// UV tiles of node images (paper 4.2.1): how every node image of every slab is cut into tiles, without GL.
 #pragma once
 
-#include "lumigraph/core/camera.h"
-#include "lumigraph/lightfield/basis.h"
 #include "lumigraph/lightfield/slab.h"
 
-#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -49,28 +46,5 @@ class TileLayout {
     std::vector<std::size_t> m_offset;
     std::size_t m_count = 0, m_largest_bytes = 0;
 };
-
-/// The part of one node's basis support that one tile serves, as a convex polygon on the ST plane in continuous node
-/// indices (sigma, tau) of its slab. Drawing the polygons of all pieces covers every pixel of the frame that has a
-/// non-zero weight (each slightly enlarged; the fragment test then decides exactly).
-struct TilePiece {
-    int slab = 0, i = 0, k = 0;   ///< slab and ST node
-    int tx = 0, ty = 0;           ///< UV tile
-    std::size_t tile = 0;         ///< TileLayout::tile_id
-    std::int64_t own_texels = 0;  ///< texels the tile owns (statistics)
-    int stored_x0 = 0, stored_y0 = 0, stored_w = 0, stored_h = 0; ///< stored texel rectangle in the node image
-    int vertex_count = 0;
-    std::array<std::array<double, 2>, 8> polygon{}; ///< (sigma, tau), counter-clockwise
-};
-
-/// Which pipe draws node (i, k) of each slab: Hilbert rank modulo `pipes` ([slab][k * ns + i]).
-std::vector<std::vector<int>> hilbert_pipe_assignment(const std::vector<SlabGeometry>& slabs, int pipes);
-
-/// The pieces `camera` (world space) needs this frame for nodes that `pipe` owns under `assignment` (pipe < 0: all):
-/// nodes whose support meets the visible part of the ST plane, and of each only the tiles that support maps onto.
-/// Ordered by slab, node row, node, tile row, tile.
-std::vector<TilePiece> visible_tile_pieces(const std::vector<SlabGeometry>& slabs, const TileLayout& layout,
-                                           const Camera& camera, Basis basis,
-                                           const std::vector<std::vector<int>>& assignment, int pipe);
 
 } // namespace lumigraph

@@ -1,11 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The texture cache's bookkeeping and the GL-free access-pattern study.
-#include "lumigraph/analysis/tile_cache.h"
-
-#include "lumigraph/core/atomic_file.h"
-#include "lumigraph/core/error.h"
-
-#include <nlohmann/json.hpp>
+// The texture cache's bookkeeping.
+#include "lumigraph/render/tiled/tile_cache.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,17 +9,8 @@
 namespace lumigraph {
 
 namespace {
-constexpr double texels_per_megatexel = 1024.0 * 1024.0;
 /// The valid word of a tile never drawn: not the previous frame of any frame.
 constexpr std::int64_t never = -1000;
-}
-
-void validate_gl_options(const GlOptions& o) {
-    if (o.pipes < 1 || o.pipes > 64) fail("--pipes {} is outside 1..64", o.pipes);
-    if (o.tiles < 1 || o.tiles > 256) fail("--tiles {} is outside 1..256", o.tiles);
-    if (!(o.cache_mb >= 1 && o.cache_mb <= 65536)) fail("--cache-mb {} is outside 1..65536", o.cache_mb);
-    if (o.max_texture_objects < 1 || o.max_texture_objects > 65536)
-        fail("--max-textures {} is outside 1..65536", o.max_texture_objects);
 }
 
 TileCache::TileCache(std::size_t tile_count, double budget_bytes, int max_slots, std::size_t largest_tile_bytes)
@@ -106,50 +92,6 @@ std::vector<CacheStep> TileCache::plan_frame(const std::vector<TilePiece>& piece
     stats.dropped += double(dropped) / texels_per_megatexel;
     stats.uploaded += double(uploaded) / texels_per_megatexel;
     return steps;
-}
-
-std::vector<TexelStats> analyze_tile_access(const std::vector<SlabGeometry>& slabs, const std::vector<Camera>& cameras,
-                                            Basis basis, const GlOptions& options) {
-    validate_gl_options(options);
-    const TileLayout layout(slabs, options.tiles);
-    const auto assignment = hilbert_pipe_assignment(slabs, options.pipes);
-    std::vector<TileCache> caches;
-    for (int p = 0; p < options.pipes; ++p)
-        caches.emplace_back(layout.tile_count(), options.cache_mb * 1024 * 1024, options.max_texture_objects,
-                            layout.largest_tile_bytes());
-    std::vector<TexelStats> out;
-    for (const Camera& camera : cameras) {
-        TexelStats s;
-        for (int p = 0; p < options.pipes; ++p)
-            caches[p].plan_frame(visible_tile_pieces(slabs, layout, camera, basis, assignment, p), s);
-        out.push_back(s);
-    }
-    return out;
-}
-
-nlohmann::json frame_stats_json(const std::vector<FrameStats>& frames) {
-    nlohmann::json list = nlohmann::json::array();
-    for (const FrameStats& f : frames)
-        list.push_back({{"used", f.texels.used},
-                        {"bound", f.texels.bound},
-                        {"new", f.texels.added},
-                        {"old", f.texels.dropped},
-                        {"uploaded", f.texels.uploaded},
-                        {"ms", f.milliseconds}});
-    return {{"frames", list}};
-}
-
-void write_frame_stats_file(const std::string& path, const std::vector<FrameStats>& frames) {
-    write_text_atomically(path, frame_stats_json(frames).dump(1) + "\n");
-}
-
-TexelStats mean_texel_stats(const std::vector<TexelStats>& frames, std::size_t first) {
-    TexelStats m;
-    if (frames.size() <= first) return m;
-    for (std::size_t n = first; n < frames.size(); ++n) m += frames[n];
-    const double k = 1.0 / double(frames.size() - first);
-    m.used *= k, m.bound *= k, m.added *= k, m.dropped *= k, m.uploaded *= k;
-    return m;
 }
 
 } // namespace lumigraph

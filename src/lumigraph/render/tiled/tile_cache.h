@@ -3,13 +3,10 @@
 // uses, in which order tiles are drawn, and the per-frame statistics of tables 4 and 5.
 #pragma once
 
-#include "lumigraph/analysis/tile_set.h"
-#include "lumigraph/render/renderer.h"
-
-#include <nlohmann/json_fwd.hpp>
+#include "lumigraph/render/tiled/texel_stats.h"
+#include "lumigraph/render/tiled/tile_pieces.h"
 
 #include <cstdint>
-#include <string>
 #include <vector>
 
 namespace lumigraph {
@@ -47,20 +44,5 @@ class TileCache {
     double m_budget_bytes = 0;
     std::int64_t m_frame = 0;
 };
-
-/// Tile statistics of a camera path without GL, exactly as the `gl` renderer counts them: `pipes` caches, each with
-/// its Hilbert share of the nodes and its own budget. One entry per camera (megatexels, summed over pipes).
-std::vector<TexelStats> analyze_tile_access(const std::vector<SlabGeometry>& slabs, const std::vector<Camera>& cameras,
-                                            Basis basis, const GlOptions& options);
-
-/// {"frames":[{"used","bound","new","old","uploaded","ms"}, ...]}: megatexels and milliseconds per frame.
-nlohmann::json frame_stats_json(const std::vector<FrameStats>& frames);
-/// Writes frame_stats_json(frames) to `path` atomically.
-void write_frame_stats_file(const std::string& path, const std::vector<FrameStats>& frames);
-/// Means over frames [first, end) of the texel statistics.
-TexelStats mean_texel_stats(const std::vector<TexelStats>& frames, std::size_t first = 0);
-
-/// Throws lumigraph::Error naming the option if `options` is out of range.
-void validate_gl_options(const GlOptions& options);
 
 } // namespace lumigraph

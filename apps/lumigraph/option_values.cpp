@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: MIT
+// Values the subcommands share.
+#include "option_values.h"
+
+#include "lumigraph/core/error.h"
+
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <cstdio>
+
+namespace lumigraph::cli {
+
+Basis basis_option(const std::string& text, const char* option) {
+    const auto basis = parse_basis(text);
+    if (!basis) fail("{} '{}' is not one of: {}", option, text, basis_names());
+    return *basis;
+}
+
+CountPair count_pair_option(const std::string& text, const char* option, int lo, int hi, const char* example) {
+    CountPair p;
+    char x = 0, extra = 0;
+    if (std::sscanf(text.c_str(), "%d%c%d%c", &p.a, &x, &p.b, &extra) != 3 || x != 'x')
+        fail("{} '{}': expected two numbers AxB, e.g. {}", option, text, example);
+    if (p.a < lo || p.a > hi || p.b < lo || p.b > hi) fail("{} {}: each number must be in {}..{}", option, text, lo, hi);
+    return p;
+}
+
+MethodFlags::MethodFlags(const std::vector<MethodSpec>& methods) {
+    for (const MethodSpec& m : methods)
+        for (const OptionSpec& o : m.options) {
+            Flag& f = m_flags[o.name];
+            if (f.methods.empty()) f.spec = o;
+            f.methods.push_back(m.name);
+        }
+}
+
+void MethodFlags::add_to(CLI::App& cmd) {
+    for (auto& [name, f] : m_flags) {
+        f.value = f.spec.default_value;
+        f.option = cmd.add_option("--" + name, f.value, f.spec.help)->capture_default_str();
+    }
+}
+
+MethodOptions MethodFlags::values_for(const MethodSpec& method, bool skip_foreign) const {
+    MethodOptions values;
+    for (const auto& [name, f] : m_flags) {
+        if (!f.option || f.option->count() == 0) continue;
+        if (std::find(f.methods.begin(), f.methods.end(), method.name) == f.methods.end()) {
+            if (skip_foreign) continue;
+            fail("--{} is an option of method {}, not of {}", name, fmt::join(f.methods, ", "), method.name);
+        }
+        for (const OptionSpec& o : method.options)
+            if (o.name == name)
+                if (const auto p = o.problem(f.value)) fail("--{} {} {}", name, f.value, *p);
+        values.set(name, f.value);
+    }
+    return values;
+}
+
+} // namespace lumigraph::cli

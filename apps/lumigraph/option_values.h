@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: MIT
+// Values the subcommands share, parsed once: a basis, a WxH pair, and every method's own options as flags.
+#pragma once
+
+#include "lumigraph/lightfield/basis.h"
+#include "lumigraph/render/method_spec.h"
+
+#include <CLI/CLI.hpp>
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace lumigraph::cli {
+
+/// The basis `text` names; throws lumigraph::Error naming `option` and listing the bases otherwise.
+Basis basis_option(const std::string& text, const char* option = "--basis");
+
+/// "AxB" (a size WxH, node counts NSxNT) with both numbers in lo..hi; throws lumigraph::Error naming `option`.
+struct CountPair {
+    int a = 0, b = 0;
+};
+CountPair count_pair_option(const std::string& text, const char* option, int lo, int hi, const char* example);
+
+/// The methods' own options as command-line flags: each option once (--pipes, --sw-scale, ...), whichever methods
+/// declare it, so a method added to the registry brings its flags with it.
+class MethodFlags {
+  public:
+    /// The options of every method in `methods`.
+    explicit MethodFlags(const std::vector<MethodSpec>& methods);
+    void add_to(CLI::App& cmd);
+    /// The values given for `method`; throws lumigraph::Error naming the flag if one fails its spec, or if one given
+    /// does not belong to the method unless `skip_foreign` (a command that runs several methods).
+    MethodOptions values_for(const MethodSpec& method, bool skip_foreign = false) const;
+
+  private:
+    struct Flag {
+        OptionSpec spec;
+        std::vector<std::string> methods;
+        double value = 0;
+        CLI::Option* option = nullptr;
+    };
+    std::map<std::string, Flag> m_flags;
+};
+
+} // namespace lumigraph::cli

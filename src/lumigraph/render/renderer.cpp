@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: MIT
+// The Renderer interface's default sequence and asynchronous forms, and per-frame counters.
+#include "lumigraph/render/renderer.h"
+
+#include "lumigraph/core/error.h"
+
+#include <algorithm>
+
+namespace lumigraph {
+
+void FrameCounters::add(std::string_view name, double value) {
+    for (auto& [n, v] : m_entries)
+        if (n == name) {
+            v += value;
+            return;
+        }
+    m_entries.emplace_back(std::string(name), value);
+}
+
+double FrameCounters::get(std::string_view name) const {
+    for (const auto& [n, v] : m_entries)
+        if (n == name) return v;
+    return 0;
+}
+
+bool FrameCounters::has(std::string_view name) const {
+    return std::any_of(m_entries.begin(), m_entries.end(), [&](const auto& e) { return e.first == name; });
+}
+
+void Renderer::submit(const Camera& camera) {
+    if (in_flight() >= max_in_flight())
+        fail("{}: {} frames submitted and not collected, at most {}", method(), in_flight(), max_in_flight());
+    m_submitted.push_back(camera);
+}
+
+bool Renderer::collect(Image& out, FrameStats& stats) {
+    if (m_submitted.empty()) return false;
+    const Camera camera = m_submitted.front();
+    m_submitted.pop_front();
+    stats = render(camera, out);
+    return true;
+}
+
+void Renderer::render_sequence(const std::vector<Camera>& cameras, const FrameSink& sink) {
+    Image image;
+    FrameStats stats;
+    std::size_t next = 0;
+    for (std::size_t n = 0; n < cameras.size(); ++n) {
+        while (next < cameras.size() && in_flight() < max_in_flight()) submit(cameras[next++]);
+        if (!collect(image, stats)) fail("{}: frame {} of {} was submitted but not returned", method(), n, cameras.size());
+        sink(n, image, stats);
+    }
+}
+
+} // namespace lumigraph
