@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: MIT
-// Worker pool and guided queue: every item taken exactly once, chunks never grow, many frames in a row, errors.
+// Worker pool, guided queue and guided_for: every item taken exactly once, chunks never grow, many frames in a row,
+// early stops, progress, errors.
+#include "lumigraph/parallel/guided_for.h"
 #include "lumigraph/parallel/guided_queue.h"
 #include "lumigraph/parallel/worker_pool.h"
 
@@ -57,4 +59,39 @@ TEST(WorkerPool, ExceptionInAWorkerReachesTheCallerAndThePoolStaysUsable) {
     std::atomic<int> n{0};
     pool.run([&](int) { n.fetch_add(1); });
     EXPECT_EQ(n.load(), 3);
+}
+
+TEST(GuidedFor, RunsEveryItemOnceAndCountsThemPerWorker) {
+    for (int threads : {1, 2, 5}) {
+        WorkerPool pool(threads);
+        const std::size_t n = 1003;
+        std::vector<std::atomic<int>> hits(n);
+        std::vector<std::size_t> progress;
+        const GuidedForResult r = guided_for(
+            pool, n, [&](std::size_t i, int worker) {
+                EXPECT_LT(worker, threads);
+                hits[i].fetch_add(1);
+            },
+            [&](std::size_t finished) { progress.push_back(finished); }); // worker 0 only: no lock needed
+        for (std::size_t i = 0; i < n; ++i) ASSERT_EQ(hits[i].load(), 1) << i;
+        EXPECT_EQ(r.finished, n);
+        std::size_t sum = 0;
+        for (const std::size_t c : r.items_per_worker) sum += c;
+        EXPECT_EQ(sum, n);
+        ASSERT_FALSE(progress.empty());
+        for (std::size_t k = 1; k < progress.size(); ++k) EXPECT_GT(progress[k], progress[k - 1]);
+        EXPECT_LE(progress.back(), n);
+    }
+}
+
+TEST(GuidedFor, ABodyReturningFalseStopsItsWorker) {
+    WorkerPool pool(3);
+    std::atomic<int> runs{0};
+    // Every worker stops at its first item: at most one item per worker runs, and the count says so.
+    const GuidedForResult r = guided_for(pool, 500, [&](std::size_t, int) {
+        runs.fetch_add(1);
+        return false;
+    });
+    EXPECT_LE(runs.load(), 3);
+    EXPECT_EQ(r.finished, 0u); // a stopped item is not finished
 }

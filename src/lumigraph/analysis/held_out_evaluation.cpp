@@ -4,7 +4,7 @@
 
 #include "lumigraph/analysis/image_metrics.h"
 #include "lumigraph/core/error.h"
-#include "lumigraph/parallel/guided_queue.h"
+#include "lumigraph/parallel/guided_for.h"
 #include "lumigraph/render/renderer_registry.h"
 
 #include <algorithm>
@@ -96,29 +96,25 @@ HeldOutReport evaluate_held_out(const LightField& light_field, const std::string
         if (progress) progress(0.5 * double(n + 1) / double(held_out.size()));
     }
     r.views.resize(held_out.size());
-    GuidedQueue queue(held_out.size(), pool.thread_count());
-    std::atomic<std::size_t> done{0};
-    pool.run([&](int worker) {
-        std::size_t begin, end;
-        while (queue.take(begin, end)) {
-            for (std::size_t n = begin; n < end; ++n) {
-                HeldOutView& v = r.views[n];
-                v.i = held_out[n].first;
-                v.k = held_out[n].second;
-                const Image truth = node_as_image(full, v.i, v.k);
-                v.psnr = psnr(rendered[n], truth);
-                v.ssim = ssim(rendered[n], truth);
-                // Nearest kept node: odd indices round down (equal distance either way on a regular grid)
-                v.baseline_i = v.i - v.i % 2;
-                v.baseline_k = v.k - v.k % 2;
-                const Image nearest = node_as_image(full, v.baseline_i, v.baseline_k);
-                v.baseline_psnr = psnr(nearest, truth);
-                v.baseline_ssim = ssim(nearest, truth);
-            }
-            const std::size_t finished = done.fetch_add(end - begin) + (end - begin);
-            if (worker == 0 && progress) progress(0.5 + 0.5 * double(finished) / double(held_out.size()));
-        }
-    });
+    guided_for(
+        pool, held_out.size(),
+        [&](std::size_t n, int) {
+            HeldOutView& v = r.views[n];
+            v.i = held_out[n].first;
+            v.k = held_out[n].second;
+            const Image truth = node_as_image(full, v.i, v.k);
+            v.psnr = psnr(rendered[n], truth);
+            v.ssim = ssim(rendered[n], truth);
+            // Nearest kept node: odd indices round down (equal distance either way on a regular grid)
+            v.baseline_i = v.i - v.i % 2;
+            v.baseline_k = v.k - v.k % 2;
+            const Image nearest = node_as_image(full, v.baseline_i, v.baseline_k);
+            v.baseline_psnr = psnr(nearest, truth);
+            v.baseline_ssim = ssim(nearest, truth);
+        },
+        [&](std::size_t finished) {
+            if (progress) progress(0.5 + 0.5 * double(finished) / double(held_out.size()));
+        });
     double sum_psnr = 0, sum_ssim = 0, sum_base_psnr = 0, sum_base_ssim = 0;
     r.worst_psnr = r.baseline_worst_psnr = std::numeric_limits<double>::infinity();
     for (const HeldOutView& v : r.views) {

@@ -76,4 +76,8 @@ Rgba8* Slab::mutable_node_image(int i, int k) {
     return m_mutable + node_offset(i, k);
 }
 
+Camera slab_camera(const SlabGeometry& g, const Camera& world_camera) {
+    return world_camera.transformed(g.world_from_slab.inverse());
+}
+
 } // namespace lumigraph

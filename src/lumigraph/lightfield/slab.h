@@ -2,6 +2,7 @@
 // One two-plane slab: geometry in slab space and its RGBA8 samples L[t][s][v][u].
 #pragma once
 
+#include "lumigraph/core/camera.h"
 #include "lumigraph/core/image.h"
 #include "lumigraph/core/transform.h"
 
@@ -55,6 +56,9 @@ struct SlabGeometry {
     void validate(const std::string& source) const;
     bool operator==(const SlabGeometry& o) const;
 };
+
+/// `world_camera` in the slab space of `g` (every method maps the camera into each slab once per frame).
+Camera slab_camera(const SlabGeometry& g, const Camera& world_camera);
 
 /// Geometry plus samples. Node image (i, k) is nv rows of nu RGBA8 samples, row 0 at v0, contiguous per node.
 class Slab {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "lumigraph/core/vec.h"
+#include "lumigraph/lightfield/light_field.h"
 #include "lumigraph/lightfield/slab.h"
 
 namespace lumigraph {
@@ -17,9 +18,12 @@ struct SlabHit {
     double mu, nu;     ///< continuous UV sample indices
 };
 
+/// Whether slab `g` can cover any ray from `eye` (slab space): the eye lies beyond its ST plane.
+inline bool eye_can_see_slab(const SlabGeometry& g, const Vec3& eye) { return eye.z > g.st_z; }
+
 /// The intersection of the slab-space ray with slab `g`, or false if `g` does not cover it.
 inline bool intersect_slab(const SlabGeometry& g, const Vec3& eye, const Vec3& ray, SlabHit& hit) {
-    if (!(eye.z > g.st_z) || !(ray.z < 0)) return false;
+    if (!eye_can_see_slab(g, eye) || !(ray.z < 0)) return false;
     const double lambda_st = (g.st_z - eye.z) / ray.z;
     const double lambda_uv = -eye.z / ray.z;
     hit.sigma = g.sigma_of(eye.x + lambda_st * ray.x);
@@ -28,6 +32,26 @@ inline bool intersect_slab(const SlabGeometry& g, const Vec3& eye, const Vec3& r
     hit.nu = g.nu_of(eye.y + lambda_uv * ray.y);
     return hit.sigma >= 0 && hit.sigma <= g.ns - 1 && hit.tau >= 0 && hit.tau <= g.nt - 1 && hit.mu >= -0.5 &&
            hit.mu <= g.nu - 0.5 && hit.nu >= -0.5 && hit.nu <= g.nv - 0.5;
+}
+
+/// The slab rule over every slab of `lf` for a world-space ray: the index of the slab that covers it and faces it most
+/// squarely, ties to the lower index, with its intersection in `hit`; -1 if none covers it. (The SIMD kernels'
+/// choose_slabs and the gl shader's loop apply the same rule per lane and per fragment.)
+inline int choose_slab(const LightField& lf, const Vec3& world_eye, const Vec3& world_ray, SlabHit& hit) {
+    int best = -1;
+    double best_score = 0;
+    for (int s = 0; s < lf.slab_count(); ++s) {
+        const RigidTransform slab_from_world = lf.slab(s).geometry().world_from_slab.inverse();
+        const Vec3 ray = slab_from_world.apply_vector(world_ray);
+        SlabHit h;
+        if (!intersect_slab(lf.slab(s).geometry(), slab_from_world.apply_point(world_eye), ray, h)) continue;
+        if (best < 0 || -ray.z > best_score) {
+            best = s;
+            best_score = -ray.z;
+            hit = h;
+        }
+    }
+    return best;
 }
 
 } // namespace lumigraph

@@ -4,9 +4,7 @@
 
 #include "lumigraph/core/error.h"
 #include "lumigraph/core/interrupt.h"
-#include "lumigraph/parallel/guided_queue.h"
-
-#include <atomic>
+#include "lumigraph/parallel/guided_for.h"
 
 namespace lumigraph {
 
@@ -42,25 +40,22 @@ LightField synthesize_light_field(const Scene& scene, const std::vector<SlabGeom
         nodes += std::size_t(g.ns) * g.nt;
     }
 
-    GuidedQueue queue(nodes, pool.thread_count());
-    std::atomic<std::size_t> done{0};
-    pool.run([&](int worker) {
-        std::size_t begin, end;
-        while (queue.take(begin, end)) {
-            for (std::size_t node = begin; node < end; ++node) {
-                if (interrupt_requested()) return; // stop at the next node image
-                std::size_t s = 0;
-                while (s + 1 < slabs.size() && node >= first_node[s + 1]) ++s;
-                const SlabGeometry& g = slabs[s].geometry();
-                const std::size_t local = node - first_node[s];
-                const int i = int(local % std::size_t(g.ns)), k = int(local / std::size_t(g.ns));
-                synthesize_node_image(scene, g, i, k, slabs[s].mutable_node_image(i, k));
-            }
-            const std::size_t finished = done.fetch_add(end - begin) + (end - begin);
-            if (worker == 0 && progress) progress(double(finished) / double(nodes));
-        }
-    });
-    throw_if_interrupted(fmt::format("synthesis stopped after {} of {} node images; nothing written", done.load(), nodes));
+    const GuidedForResult run = guided_for(
+        pool, nodes,
+        [&](std::size_t node, int) {
+            if (interrupt_requested()) return false; // stop at the next node image
+            std::size_t s = 0;
+            while (s + 1 < slabs.size() && node >= first_node[s + 1]) ++s;
+            const SlabGeometry& g = slabs[s].geometry();
+            const std::size_t local = node - first_node[s];
+            const int i = int(local % std::size_t(g.ns)), k = int(local / std::size_t(g.ns));
+            synthesize_node_image(scene, g, i, k, slabs[s].mutable_node_image(i, k));
+            return true;
+        },
+        [&](std::size_t finished) {
+            if (progress) progress(double(finished) / double(nodes));
+        });
+    throw_if_interrupted(fmt::format("synthesis stopped after {} of {} node images; nothing written", run.finished, nodes));
     if (progress) progress(1.0);
     return LightField(std::move(slabs));
 }

@@ -5,7 +5,7 @@
 #include "lumigraph/core/error.h"
 #include "lumigraph/core/interrupt.h"
 #include "lumigraph/io/image_file.h"
-#include "lumigraph/parallel/guided_queue.h"
+#include "lumigraph/parallel/guided_for.h"
 
 #include <fmt/format.h>
 
@@ -110,30 +110,28 @@ LightField load_camera_grid(const CameraGrid& grid, WorkerPool& pool, const std:
     const std::size_t count = grid.views.size();
     std::vector<std::optional<std::string>> errors(count);
     std::atomic<bool> failed{false};
-    std::atomic<std::size_t> done{1};
-    GuidedQueue queue(count - 1, pool.thread_count());
-    pool.run([&](int worker) {
-        std::size_t begin, end;
-        while (queue.take(begin, end)) {
-            for (std::size_t q = begin; q < end && !failed.load(std::memory_order_relaxed); ++q) {
-                if (interrupt_requested()) return; // stop at the next view
-                const GridView& view = grid.views[q + 1];
-                try {
-                    const Image image = read_image(view.path);
-                    if (image.width() != nu || image.height() != nv)
-                        throw Error(size_mismatch(view.path, image, nu, nv, reference));
-                    copy_node_image(image, slab.mutable_node_image(view.i, view.k));
-                } catch (const std::exception& e) {
-                    errors[q + 1] = e.what();
-                    failed = true;
-                }
+    const GuidedForResult run = guided_for(
+        pool, count - 1,
+        [&](std::size_t q, int) {
+            // Stop at the next view on an interrupt or once any view failed.
+            if (interrupt_requested() || failed.load(std::memory_order_relaxed)) return false;
+            const GridView& view = grid.views[q + 1];
+            try {
+                const Image image = read_image(view.path);
+                if (image.width() != nu || image.height() != nv)
+                    throw Error(size_mismatch(view.path, image, nu, nv, reference));
+                copy_node_image(image, slab.mutable_node_image(view.i, view.k));
+            } catch (const std::exception& e) {
+                errors[q + 1] = e.what();
+                failed = true;
             }
-            const std::size_t finished = done.fetch_add(end - begin) + (end - begin);
-            if (worker == 0 && progress) progress(double(finished) / double(count));
-        }
-    });
+            return true;
+        },
+        [&](std::size_t finished) {
+            if (progress) progress(double(1 + finished) / double(count));
+        });
     // An interrupt wins over a view that failed meanwhile: the user asked to stop.
-    throw_if_interrupted(fmt::format("import stopped after {} of {} views; nothing written", done.load(), count));
+    throw_if_interrupted(fmt::format("import stopped after {} of {} views; nothing written", 1 + run.finished, count));
     for (const auto& e : errors)
         if (e) throw Error(*e);
     if (progress) progress(1.0);

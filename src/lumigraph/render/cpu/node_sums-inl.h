@@ -65,7 +65,7 @@ template <Basis B, class DF> struct UniformRows {
 /// row. False (nothing added) when the lanes' nodes or UV footprint spread too far for it to pay. `rows` is LaneRows
 /// or UniformRows.
 template <Basis B, class DF, class Rows>
-HWY_INLINE bool add_nodes_windowed(DF df, const RtSlabSetup& s, const StAxis<B, DF>& sa, const Rows& rows_t,
+HWY_INLINE bool add_nodes_windowed(DF df, const SlabRaySetup& s, const StAxis<B, DF>& sa, const Rows& rows_t,
                                    const UvTaps<DF>& uv, hn::Mask<DF> active, bool monotone, RgbaQ15<DF>& acc) {
     const hn::RebindToSigned<DF> di;
     UvWindow win;
@@ -100,7 +100,7 @@ HWY_INLINE bool add_nodes_windowed(DF df, const RtSlabSetup& s, const StAxis<B, 
 /// Adds every node of slab `s` that the active lanes weight (ST axis sa along s, rows along t, UV footprint uv).
 /// Gathers unless `windows` allows windows and the lanes fit them.
 template <Basis B, class DF, class Rows>
-HWY_INLINE void add_nodes(DF df, const RtSlabSetup& s, const StAxis<B, DF>& sa, const Rows& rows, const UvTaps<DF>& uv,
+HWY_INLINE void add_nodes(DF df, const SlabRaySetup& s, const StAxis<B, DF>& sa, const Rows& rows, const UvTaps<DF>& uv,
                           hn::Mask<DF> active, WindowUse& windows, RgbaQ15<DF>& acc) {
     if constexpr (hn::MaxLanes(df) >= 4) {
         if (windows.enabled && add_nodes_windowed(df, s, sa, rows, uv, active, windows.monotone, acc)) {
@@ -122,7 +122,7 @@ HWY_INLINE void add_nodes(DF df, const RtSlabSetup& s, const StAxis<B, DF>& sa, 
 /// Reconstruction of the lanes that slab `s` covers (`active`, with their indices in l; other lanes: unspecified) with
 /// basis B, as RGBA8 words. `rows`: the t axis as LaneRows or UniformRows (unused by the linear basis).
 template <Basis B, class DF, class Rows>
-HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> reconstruct_lanes(DF df, const RtSlabSetup& s, const SlabLanes<DF>& l,
+HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> reconstruct_lanes(DF df, const SlabRaySetup& s, const SlabLanes<DF>& l,
                                                                 hn::Mask<DF> active, WindowUse& windows, const Rows& rows) {
     RgbaQ15<DF> acc(df);
     const UvTaps<DF> uv = bilinear_taps(df, l.mu, l.nu, s.nu, s.nv);
@@ -151,7 +151,7 @@ HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> reconstruct_lanes(DF df, const RtSl
 
 /// The same with the t axis from each lane's tau (rt).
 template <Basis B, class DF>
-HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> reconstruct_lanes(DF df, const RtSlabSetup& s, const SlabLanes<DF>& l,
+HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> reconstruct_lanes(DF df, const SlabRaySetup& s, const SlabLanes<DF>& l,
                                                                 hn::Mask<DF> active, WindowUse& windows) {
     const StAxis<B, DF> along_t(df, l.tau, s.nt);
     return reconstruct_lanes<B>(df, s, l, active, windows, LaneRows<B, DF>{along_t});

@@ -36,21 +36,8 @@ Color4 bilinear_uv(const Slab& slab, int i, int k, double mu, double nu) {
 } // namespace
 
 std::optional<Color4> reconstruct_ray(const LightField& lf, Basis basis, const Vec3& eye, const Vec3& ray) {
-    int best = -1;
-    double best_score = 0;
     SlabHit best_hit{};
-    for (int s = 0; s < lf.slab_count(); ++s) {
-        const RigidTransform slab_from_world = lf.slab(s).geometry().world_from_slab.inverse();
-        SlabHit hit;
-        const Vec3 ray_s = slab_from_world.apply_vector(ray);
-        if (!intersect_slab(lf.slab(s).geometry(), slab_from_world.apply_point(eye), ray_s, hit)) continue;
-        const double score = -ray_s.z;
-        if (best < 0 || score > best_score) {
-            best = s;
-            best_score = score;
-            best_hit = hit;
-        }
-    }
+    const int best = choose_slab(lf, eye, ray, best_hit);
     if (best < 0) return std::nullopt;
     const Slab& slab = lf.slab(best);
     NodeWeight w[max_basis_nodes];

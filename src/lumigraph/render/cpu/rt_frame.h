@@ -5,24 +5,12 @@
 #include "lumigraph/core/camera.h"
 #include "lumigraph/lightfield/basis.h"
 #include "lumigraph/lightfield/light_field.h"
+#include "lumigraph/render/slab_ray_setup.h"
 
 #include <cstdint>
 #include <vector>
 
 namespace lumigraph::detail {
-
-/// One slab's mapping for one frame. The slab-space ray through pixel centre (x, y) is R = r0 + x*dx + y*dy, and with
-/// q = R.x/R.z, p = R.y/R.z the four continuous indices are affine in q and p (paper 4.1: N.E is constant in a frame and
-/// N.R is shared by both planes): sigma = sigma_a + sigma_b q, mu = mu_a + mu_b q, tau and nu likewise in p.
-struct RtSlabSetup {
-    const std::uint32_t* texels = nullptr; ///< the slab's samples, RGBA8 as little-endian words
-    float r0[3] = {}, dx[3] = {}, dy[3] = {};
-    float sigma_a = 0, sigma_b = 0, tau_a = 0, tau_b = 0;
-    float mu_a = 0, mu_b = 0, nu_a = 0, nu_b = 0;
-    int ns = 0, nt = 0, nu = 0, nv = 0;
-    std::int32_t node_texels = 0; ///< texels per node image
-    bool eye_beyond_st = false;   ///< the slab can cover rays from this eye at all
-};
 
 /// What a block's SIMD vectors did: how many full vectors there were, how many of them fetched by windows, and how
 /// many of the block's pixels some slab covered (film passes only).
@@ -37,7 +25,7 @@ struct FetchCounts {
 };
 
 struct RtFrame {
-    std::vector<RtSlabSetup> slabs;
+    std::vector<SlabRaySetup> slabs;
     Basis basis = Basis::bilinear;
     std::uint32_t background = 0;
     int width = 0, height = 0;

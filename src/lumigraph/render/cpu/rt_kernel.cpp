@@ -27,7 +27,7 @@ HWY_INLINE std::int64_t render_lanes(DF df, const RtFrame& f, int x, int x_end, 
     auto result = hn::Set(du, f.background);
     const auto in_row = hn::FirstN(df, std::size_t(x_end - x));
     if (f.slabs.size() == 1) {
-        const RtSlabSetup& s = f.slabs[0];
+        const SlabRaySetup& s = f.slabs[0];
         std::int64_t covered = 0;
         if (s.eye_beyond_st) {
             const auto l = intersect(df, s, film_ray(df, s, xf, yf, 0), film_ray(df, s, xf, yf, 1), film_ray(df, s, xf, yf, 2));

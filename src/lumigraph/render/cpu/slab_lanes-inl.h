@@ -26,14 +26,14 @@ template <class DF> struct SlabLanes {
 
 /// Component `axis` of the slab-space rays through pixel centres (xf, y): r0 + x dx + y dy.
 template <class DF>
-HWY_INLINE hn::Vec<DF> film_ray(DF df, const RtSlabSetup& s, hn::Vec<DF> xf, float y, int axis) {
+HWY_INLINE hn::Vec<DF> film_ray(DF df, const SlabRaySetup& s, hn::Vec<DF> xf, float y, int axis) {
     return hn::MulAdd(xf, hn::Set(df, s.dx[axis]), hn::Set(df, s.r0[axis] + y * s.dy[axis]));
 }
 
 /// The slab rule's conditions on sigma and mu (slab_rule.h): the ST point on the node grid and the UV point inside the
 /// UV extent, along s.
 template <class DF>
-HWY_INLINE hn::Mask<DF> covers_along_s(DF df, const RtSlabSetup& s, hn::Vec<DF> sigma, hn::Vec<DF> mu) {
+HWY_INLINE hn::Mask<DF> covers_along_s(DF df, const SlabRaySetup& s, hn::Vec<DF> sigma, hn::Vec<DF> mu) {
     const auto zero = hn::Zero(df), half = hn::Set(df, 0.5f);
     return hn::And(hn::And(hn::Ge(sigma, zero), hn::Le(sigma, hn::Set(df, float(s.ns - 1)))),
                    hn::And(hn::Ge(mu, hn::Neg(half)), hn::Le(mu, hn::Set(df, float(s.nu) - 0.5f))));
@@ -42,7 +42,7 @@ HWY_INLINE hn::Mask<DF> covers_along_s(DF df, const RtSlabSetup& s, hn::Vec<DF> 
 /// The rest of the slab rule: the ray leaving through the ST plane towards the UV plane (R.z < 0), and the same
 /// conditions along t.
 template <class DF>
-HWY_INLINE hn::Mask<DF> covers_along_t(DF df, const RtSlabSetup& s, hn::Vec<DF> rz, hn::Vec<DF> tau, hn::Vec<DF> nu) {
+HWY_INLINE hn::Mask<DF> covers_along_t(DF df, const SlabRaySetup& s, hn::Vec<DF> rz, hn::Vec<DF> tau, hn::Vec<DF> nu) {
     const auto zero = hn::Zero(df), half = hn::Set(df, 0.5f);
     return hn::And(hn::Lt(rz, zero), hn::And(hn::And(hn::Ge(tau, zero), hn::Le(tau, hn::Set(df, float(s.nt - 1)))),
                                              hn::And(hn::Ge(nu, hn::Neg(half)), hn::Le(nu, hn::Set(df, float(s.nv) - 0.5f)))));
@@ -50,7 +50,7 @@ HWY_INLINE hn::Mask<DF> covers_along_t(DF df, const RtSlabSetup& s, hn::Vec<DF> 
 
 /// The lanes' indices in slab `s` for rays (rx, ry, rz) and which lanes it covers; uncovered lanes are pinned to index 0.
 template <class DF>
-HWY_INLINE SlabLanes<DF> intersect(DF df, const RtSlabSetup& s, hn::Vec<DF> rx, hn::Vec<DF> ry, hn::Vec<DF> rz) {
+HWY_INLINE SlabLanes<DF> intersect(DF df, const SlabRaySetup& s, hn::Vec<DF> rx, hn::Vec<DF> ry, hn::Vec<DF> rz) {
     SlabLanes<DF> l;
     const auto inv = hn::Div(hn::Set(df, 1.0f), rz);
     const auto q = hn::Mul(rx, inv), p = hn::Mul(ry, inv);
@@ -72,12 +72,12 @@ HWY_INLINE SlabLanes<DF> intersect(DF df, const RtSlabSetup& s, hn::Vec<DF> rx, 
 /// (largest -R.z; rigid transforms keep |R|), ties to the lower index; lanes[i] is slab i's intersection. Slabs for
 /// which usable(i) is false (eye not beyond the ST plane, nothing to sample) choose no lane.
 template <class DF, class Usable>
-HWY_INLINE void choose_slabs(DF df, const std::vector<RtSlabSetup>& slabs, hn::Vec<DF> xf, float y, Usable usable,
+HWY_INLINE void choose_slabs(DF df, const std::vector<SlabRaySetup>& slabs, hn::Vec<DF> xf, float y, Usable usable,
                              SlabLanes<DF>* lanes, hn::Mask<DF>* chosen) {
     auto best_score = hn::Zero(df);
     auto any = hn::FirstN(df, 0);
     for (std::size_t i = 0; i < slabs.size(); ++i) {
-        const RtSlabSetup& s = slabs[i];
+        const SlabRaySetup& s = slabs[i];
         chosen[i] = hn::FirstN(df, 0);
         if (!s.eye_beyond_st || !usable(i)) continue;
         const auto rz = film_ray(df, s, xf, y, 2);

@@ -2,6 +2,8 @@
 // Per-frame set-up of the shear-warp method: contributing ST region, intermediate resolution and the warp's mapping.
 #include "lumigraph/render/cpu/sw_frame.h"
 
+#include "lumigraph/render/slab_rule.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -77,11 +79,11 @@ SwFrame make_sw_frame(const LightField& lf, const Camera& camera, Basis basis, s
     f.rt = make_rt_frame(lf, camera, basis, background);
     for (const Slab& slab : lf.slabs()) {
         const SlabGeometry& g = slab.geometry();
-        const Camera c = camera.transformed(g.world_from_slab.inverse());
+        const Camera c = slab_camera(g, camera);
         SwSlabSetup w;
         const Vec3 e = c.eye;
         const double d = g.st_z;
-        if (!(e.z > d)) {
+        if (!eye_can_see_slab(g, e)) {
             f.slabs.push_back(w);
             continue;
         }

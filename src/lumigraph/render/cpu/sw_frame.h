@@ -16,6 +16,9 @@ namespace lumigraph::detail {
 /// film pixel at the region's edge finds both of its neighbours (reconstructed with indices clamped to the grid).
 inline constexpr int sw_margin_texels = 2;
 
+/// Film block size of the warp, in pixels (the unit of its work queue; the separable warp's tables hold one row).
+inline constexpr int sw_film_block_width = 64, sw_film_block_height = 16;
+
 /// Largest intermediate side; a finer request (huge --sw-scale) widens the pitch to fit.
 inline constexpr int sw_max_intermediate_side = 8192;
 

@@ -29,7 +29,7 @@ namespace sw {
 /// constant along the row, and every lane is reconstructed with rt's code (node_sums-inl.h). Indices clamp to the grid
 /// (the margin lies partly outside it). `rows`: the row's node rows and weights, found once per row.
 template <Basis B, class DF>
-HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> intermediate_lanes(DF df, const RtSlabSetup& s, const SwSlabSetup& w,
+HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> intermediate_lanes(DF df, const SlabRaySetup& s, const SwSlabSetup& w,
                                                                  const UniformRows<B, DF>& rows, float tau, float nu,
                                                                  int i, WindowUse& windows) {
     const auto zero = hn::Zero(df);
@@ -48,7 +48,7 @@ template <Basis B> FetchCounts reconstruct_block_for(const SwFrame& f, int slab,
     WindowUse windows{f.rt.texel_windows, true};
     const hn::ScalableTag<float> df;
     const hn::CappedTag<float, 1> d1;
-    const RtSlabSetup& s = f.rt.slabs[std::size_t(slab)];
+    const SlabRaySetup& s = f.rt.slabs[std::size_t(slab)];
     const SwSlabSetup& w = f.slabs[std::size_t(slab)];
     std::int64_t vectors = 0;
     for (int y = y0; y < y1; ++y) {
@@ -122,7 +122,7 @@ HWY_INLINE std::int64_t warp_lanes(DF df, const SwFrame& f, int x, int x_end, in
     auto result = hn::Set(du, f.rt.background);
     const auto in_row = hn::FirstN(df, std::size_t(x_end - x));
     if (f.rt.slabs.size() == 1) {
-        const RtSlabSetup& s = f.rt.slabs[0];
+        const SlabRaySetup& s = f.rt.slabs[0];
         std::int64_t covered = 0;
         if (s.eye_beyond_st && f.slabs[0].width > 0) {
             const auto h = intersect(df, s, film_ray(df, s, xf, yf, 0), film_ray(df, s, xf, yf, 1), film_ray(df, s, xf, yf, 2));

@@ -4,6 +4,7 @@
 
 #include "lumigraph/lightfield/light_field.h"
 #include "lumigraph/parallel/worker_pool.h"
+#include "lumigraph/render/cpu/sw_frame.h"
 #include "lumigraph/render/method_spec.h"
 #include "lumigraph/render/renderer.h"
 
@@ -21,7 +22,7 @@ class SwRenderer final : public Renderer {
     /// Intermediate tile size in texels (the unit of the reconstruction's work queue).
     static constexpr int tile_width = 64, tile_height = 16;
     /// Film-plane block size in pixels (the unit of the warp's work queue), as rt.
-    static constexpr int block_width = 64, block_height = 16;
+    static constexpr int block_width = detail::sw_film_block_width, block_height = detail::sw_film_block_height;
 
     /// `light_field` and `pool` must outlive the renderer. Throws lumigraph::Error on a bad option ("sw-scale" outside
     /// [1/16, 16]) or a slab too large for 32-bit gather indices.

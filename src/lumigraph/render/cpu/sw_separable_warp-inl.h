@@ -31,8 +31,8 @@ namespace sw {
 
 /// Widest span of intermediate columns one block row blends; a wider one takes the general warp.
 constexpr int separable_max_columns = 1024;
-/// Film columns per call: sw_renderer's block width.
-constexpr int separable_max_pixels = 64;
+/// Film columns per call: the warp's block width.
+constexpr int separable_max_pixels = sw_film_block_width;
 /// Table entries: a row's tail is computed as one full vector (row_vectors-inl.h).
 constexpr int separable_table_size = separable_max_pixels + 16;
 static_assert(hn::MaxLanes(hn::ScalableTag<float>()) <= 16);
@@ -59,13 +59,13 @@ struct SeparableRow {
 /// Whether frame f's warp factors (see the top), for film columns [x0, x1).
 inline bool separable_warp_applies(const SwFrame& f, int x0, int x1) {
     if (f.rt.slabs.size() != 1 || !f.rt.slabs[0].eye_beyond_st || f.slabs[0].width < 2) return false;
-    const RtSlabSetup& s = f.rt.slabs[0];
+    const SlabRaySetup& s = f.rt.slabs[0];
     return s.dx[1] == 0.0f && s.dx[2] == 0.0f && x1 - x0 <= separable_max_pixels;
 }
 
 /// Row y's constants, by the vector code on one lane: the very values intersect() computes in every lane.
 HWY_INLINE SeparableRow separable_row(const SwFrame& f, float y) {
-    const RtSlabSetup& s = f.rt.slabs[0];
+    const SlabRaySetup& s = f.rt.slabs[0];
     const SwSlabSetup& w = f.slabs[0];
     const hn::CappedTag<float, 1> d1;
     const auto rz = film_ray(d1, s, hn::Zero(d1), y, 2);
@@ -91,7 +91,7 @@ HWY_INLINE SeparableRow separable_row(const SwFrame& f, float y) {
 /// columns.
 template <class DF>
 HWY_INLINE bool separable_columns(DF df, const SwFrame& f, int x0, int x1, float y, float inv_rz, SeparableColumns& c) {
-    const RtSlabSetup& s = f.rt.slabs[0];
+    const SlabRaySetup& s = f.rt.slabs[0];
     const SwSlabSetup& w = f.slabs[0];
     auto fill = [&](auto d, int x) {
         using D = decltype(d);
@@ -200,7 +200,7 @@ HWY_INLINE std::int64_t warp_row_separable(DF df, const SwFrame& f, const Separa
 template <class DF, class GeneralRow>
 HWY_INLINE std::int64_t warp_block_separable(DF df, const SwFrame& f, int x0, int x1, int y0, int y1, std::uint32_t* out,
                                              WindowUse& windows, std::int64_t& covered, GeneralRow general_row) {
-    const RtSlabSetup& s = f.rt.slabs[0];
+    const SlabRaySetup& s = f.rt.slabs[0];
     // Film parallel to the slab planes: the columns' rays, hence their tables, do not change from row to row.
     const bool parallel = s.dy[0] == 0.0f && s.dy[2] == 0.0f;
     SeparableColumns c;

@@ -4,6 +4,7 @@
 
 #include "lumigraph/core/error.h"
 #include "lumigraph/render/gl/shaders.h"
+#include "lumigraph/render/slab_ray_setup.h"
 
 #include <epoxy/gl.h>
 
@@ -31,7 +32,8 @@ GLuint compile(GLenum type, const char* source) {
 
 GLuint link_program() {
     const GLuint vs = compile(GL_VERTEX_SHADER, gl_piece_vertex_shader);
-    const GLuint fs = compile(GL_FRAGMENT_SHADER, gl_piece_fragment_shader);
+    const std::string fragment = gl_piece_fragment_shader();
+    const GLuint fs = compile(GL_FRAGMENT_SHADER, fragment.c_str());
     const GLuint p = glCreateProgram();
     glAttachShader(p, vs);
     glAttachShader(p, fs);
@@ -93,7 +95,6 @@ GlPipe::GlPipe(const LightField& light_field, Basis basis, const GlOptions& opti
       m_cache(layout.tile_count(), options.cache_mb * 1024 * 1024, options.max_texture_objects,
               layout.largest_tile_bytes()) {
     for (const Slab& s : light_field.slabs()) m_geometries.push_back(s.geometry());
-    if (light_field.slab_count() > gl_max_slabs) fail("gl: {} slabs, at most {}", light_field.slab_count(), gl_max_slabs);
     m_context.make_current();
     m_program = link_program();
     m_textures.assign(std::size_t(m_cache.slot_count()), 0);
@@ -163,33 +164,24 @@ void GlPipe::resize(int width, int height) {
 
 void GlPipe::set_frame_uniforms(const Camera& camera) {
     const int n = m_light_field.slab_count();
-    float r0[gl_max_slabs][3] = {}, dx[gl_max_slabs][3] = {}, dy[gl_max_slabs][3] = {};
-    float st[gl_max_slabs][4] = {}, uv[gl_max_slabs][4] = {};
-    GLint grid[gl_max_slabs][4] = {}, tiles[gl_max_slabs][4] = {}, beyond[gl_max_slabs] = {};
+    float r0[max_slabs][3] = {}, dx[max_slabs][3] = {}, dy[max_slabs][3] = {};
+    float st[max_slabs][4] = {}, uv[max_slabs][4] = {};
+    GLint grid[max_slabs][4] = {}, tiles[max_slabs][4] = {}, beyond[max_slabs] = {};
     for (int s = 0; s < n; ++s) {
-        // The same set-up as rt (rt_frame.cpp), so both methods see the same float ray per pixel.
-        const SlabGeometry& g = m_geometries[s];
-        const Camera c = camera.transformed(g.world_from_slab.inverse());
-        const Vec3 r = c.film_origin + 0.5 * c.film_x + 0.5 * c.film_y - c.eye;
+        // rt's set-up, so both methods see the same float ray per pixel.
+        const SlabRaySetup r = make_slab_ray_setup(m_geometries[s], camera);
         for (int a = 0; a < 3; ++a) {
-            r0[s][a] = float(r[a]);
-            dx[s][a] = float(c.film_x[a]);
-            dy[s][a] = float(c.film_y[a]);
+            r0[s][a] = r.r0[a];
+            dx[s][a] = r.dx[a];
+            dy[s][a] = r.dy[a];
         }
-        const double sigma_scale = (g.ns - 1) / g.st.width(), tau_scale = (g.nt - 1) / g.st.height();
-        const double mu_scale = g.nu / g.uv.width(), nu_scale = g.nv / g.uv.height();
-        st[s][0] = float((c.eye.x - g.st.x0) * sigma_scale);
-        st[s][1] = float((g.st_z - c.eye.z) * sigma_scale);
-        st[s][2] = float((c.eye.y - g.st.y0) * tau_scale);
-        st[s][3] = float((g.st_z - c.eye.z) * tau_scale);
-        uv[s][0] = float((c.eye.x - g.uv.x0) * mu_scale - 0.5);
-        uv[s][1] = float(-c.eye.z * mu_scale);
-        uv[s][2] = float((c.eye.y - g.uv.y0) * nu_scale - 0.5);
-        uv[s][3] = float(-c.eye.z * nu_scale);
-        grid[s][0] = g.ns, grid[s][1] = g.nt, grid[s][2] = g.nu, grid[s][3] = g.nv;
+        const float st_map[4] = {r.sigma_a, r.sigma_b, r.tau_a, r.tau_b}, uv_map[4] = {r.mu_a, r.mu_b, r.nu_a, r.nu_b};
+        std::copy(st_map, st_map + 4, st[s]);
+        std::copy(uv_map, uv_map + 4, uv[s]);
+        grid[s][0] = r.ns, grid[s][1] = r.nt, grid[s][2] = r.nu, grid[s][3] = r.nv;
         const TileGrid &ug = m_layout.u_grid(s), &vg = m_layout.v_grid(s);
         tiles[s][0] = ug.size, tiles[s][1] = vg.size, tiles[s][2] = ug.count, tiles[s][3] = vg.count;
-        beyond[s] = c.eye.z > g.st_z ? 1 : 0;
+        beyond[s] = r.eye_beyond_st ? 1 : 0;
     }
     auto loc = [&](const char* name) { return glGetUniformLocation(m_program, name); };
     glUniform1i(loc("u_slab_count"), n);
@@ -234,7 +226,7 @@ PartialImage GlPipe::render(const Camera& camera, TexelStats& stats) {
 
     // Vertices of every piece in draw order: each convex polygon as a triangle fan, in clip space.
     std::vector<Projection> projections;
-    for (const SlabGeometry& g : m_geometries) projections.emplace_back(camera.transformed(g.world_from_slab.inverse()));
+    for (const SlabGeometry& g : m_geometries) projections.emplace_back(slab_camera(g, camera));
     std::vector<PieceVertex> vertices;
     std::vector<GLint> first;
     for (const CacheStep& st : steps) {

@@ -2,6 +2,11 @@
 // GLSL sources of the `gl` method, as C++ raw strings.
 #include "lumigraph/render/gl/shaders.h"
 
+#include "lumigraph/lightfield/basis.h"
+#include "lumigraph/lightfield/light_field.h"
+
+#include <fmt/format.h>
+
 namespace lumigraph::detail {
 
 const char* const gl_piece_vertex_shader = R"glsl(#version 450 core
@@ -17,10 +22,10 @@ void main() {
 }
 )glsl";
 
-const char* const gl_piece_fragment_shader = R"glsl(#version 450 core
-const int MAX_SLABS = 6;
+namespace {
+const char* const fragment_body = R"glsl(
 uniform int u_slab_count;
-uniform int u_basis; // 0 constant, 1 linear, 2 bilinear, 3 cubic
+uniform int u_basis; // BASIS_CONSTANT, ...
 uniform vec3 u_r0[MAX_SLABS];    // slab-space ray through pixel centre (0, 0)
 uniform vec3 u_dx[MAX_SLABS];    // its step per pixel along x
 uniform vec3 u_dy[MAX_SLABS];    // and along y
@@ -68,7 +73,7 @@ void cubic_weights(float f, out float w[4]) {
 // Weight of node (i, k) at (sigma, tau): the sum of the st_weights entries that name it (border clamping folds the
 // weights of nodes outside the grid onto the edge node).
 float node_weight(float sigma, float tau, int ns, int nt, int i, int k) {
-    if (u_basis == 0) {
+    if (u_basis == BASIS_CONSTANT) {
         int ci = min(int(floor(sigma + 0.5)), ns - 1), ck = min(int(floor(tau + 0.5)), nt - 1);
         return (ci == i && ck == k) ? 1.0 : 0.0;
     }
@@ -77,7 +82,7 @@ float node_weight(float sigma, float tau, int ns, int nt, int i, int k) {
     cell_of(sigma, ns, ci, fs);
     cell_of(tau, nt, ck, ft);
     int di = i - ci, dk = k - ck;
-    if (u_basis == 1) {
+    if (u_basis == BASIS_LINEAR) {
         float w = 0.0;
         if (fs >= ft) {
             if (di == 0 && dk == 0) w += 1.0 - fs;
@@ -89,7 +94,7 @@ float node_weight(float sigma, float tau, int ns, int nt, int i, int k) {
         if (di == 1 && dk == 1) w += min(fs, ft);
         return w;
     }
-    if (u_basis == 2) {
+    if (u_basis == BASIS_BILINEAR) {
         float ws = di == 0 ? 1.0 - fs : di == 1 ? fs : 0.0;
         float wt = dk == 0 ? 1.0 - ft : dk == 1 ? ft : 0.0;
         return ws * wt;
@@ -143,9 +148,19 @@ void main() {
     vec4 c = (w * (gu * gv)) * c00 + (w * (fu * gv)) * c10 + (w * (gu * fv)) * c01 + (w * (fu * fv)) * c11;
 
     // Multiples of 2^-12 below 2^12 add exactly in float: the sum is the same in any draw, tile or pipe order.
-    o_color = floor(c * 4096.0 + 0.5) / 4096.0;
-    o_weight = floor(w * 4096.0 + 0.5) / 4096.0;
+    o_color = floor(c * QUANTA + 0.5) / QUANTA;
+    o_weight = floor(w * QUANTA + 0.5) / QUANTA;
 }
 )glsl";
+
+} // namespace
+
+std::string gl_piece_fragment_shader() {
+    return fmt::format("#version 450 core\nconst int MAX_SLABS = {};\nconst int BASIS_CONSTANT = {}, BASIS_LINEAR = {}, "
+                       "BASIS_BILINEAR = {}, BASIS_CUBIC = {};\nconst float QUANTA = {:.1f};\n",
+                       max_slabs, int(Basis::constant), int(Basis::linear), int(Basis::bilinear), int(Basis::cubic),
+                       gl_partial_quanta) +
+           fragment_body;
+}
 
 } // namespace lumigraph::detail

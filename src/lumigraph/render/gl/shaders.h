@@ -2,16 +2,20 @@
 // GLSL sources of the `gl` method (GLSL 4.50 core).
 #pragma once
 
+#include <string>
+
 namespace lumigraph::detail {
 
-/// Most slabs the fragment shader's slab rule handles (the light field's limit).
-inline constexpr int gl_max_slabs = 6;
+/// Every contribution a pipe adds is a multiple of 1 / gl_partial_quanta (2^-12): exact in float in any order.
+inline constexpr double gl_partial_quanta = 4096;
 
 /// Passes clip-space positions and the piece's flat integers (slab, node, tile) through.
 extern const char* const gl_piece_vertex_shader;
 /// Per fragment: the pixel's ray exactly as rt computes it, the slab rule over every slab, the node's basis weight
 /// (the st_weights rule with border clamping), the tile-ownership test, four texelFetch()es with rt's bilinear
 /// weights, and the contribution quantised to 2^-12 so that additive blending is exact in any order.
-extern const char* const gl_piece_fragment_shader;
+/// The constants it shares with the C++ side (max_slabs, the Basis values, the 2^-12 quantum) are written into its
+/// prelude from their C++ definitions.
+std::string gl_piece_fragment_shader();
 
 } // namespace lumigraph::detail

@@ -2,6 +2,8 @@
 // The tile pieces a frame draws, computed without GL.
 #include "lumigraph/render/tiled/tile_pieces.h"
 
+#include "lumigraph/render/slab_rule.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -65,8 +67,8 @@ std::vector<TilePiece> visible_tile_pieces(const std::vector<SlabGeometry>& slab
     const double radius = basis == Basis::constant ? 0.5 : basis == Basis::cubic ? 2.0 : 1.0;
     for (int si = 0; si < int(slabs.size()); ++si) {
         const SlabGeometry& g = slabs[si];
-        const Camera c = camera.transformed(g.world_from_slab.inverse());
-        if (!(c.eye.z > g.st_z)) continue; // the slab rule: the eye must lie beyond the ST plane
+        const Camera c = slab_camera(g, camera);
+        if (!eye_can_see_slab(g, c.eye)) continue;
         const double scale = c.eye.z / (c.eye.z - g.st_z);
         const AxisMap ax{g.st.x0, g.st.width() / (g.ns - 1), g.uv.x0, g.uv.width() / g.nu, c.eye.x, scale};
         const AxisMap ay{g.st.y0, g.st.height() / (g.nt - 1), g.uv.y0, g.uv.height() / g.nv, c.eye.y, scale};
