@@ -44,6 +44,7 @@ add_library(lumigraph
   lumigraph/render/renderer.cpp
   lumigraph/render/renderer_registry.cpp
   lumigraph/render/slab_ray_setup.cpp
+  lumigraph/render/visible_region.cpp
   lumigraph/render/tiled/gl_options.cpp
   lumigraph/render/tiled/tile_cache.cpp
   lumigraph/render/tiled/tile_layout.cpp

@@ -3,6 +3,7 @@
 #include "lumigraph/render/cpu/sw_frame.h"
 
 #include "lumigraph/render/slab_rule.h"
+#include "lumigraph/render/visible_region.h"
 
 #include <algorithm>
 #include <cmath>
@@ -89,34 +90,8 @@ SwFrame make_sw_frame(const LightField& lf, const Camera& camera, Basis basis, s
         }
         // The ST point S of a ray from E meets the UV plane at U = E + k (S - E), k = E.z / (E.z - d) > 1.
         const double k = e.z / (e.z - d);
-        // Greatest minimum / least maximum of: the ST extent, the UV extent projected onto the ST plane through the
-        // eye, and the bounding box of the view frustum (the rays of the corner pixel centres) on the ST plane.
-        Rect r = g.st;
-        r.x0 = std::max(r.x0, e.x + (g.uv.x0 - e.x) / k);
-        r.x1 = std::min(r.x1, e.x + (g.uv.x1 - e.x) / k);
-        r.y0 = std::max(r.y0, e.y + (g.uv.y0 - e.y) / k);
-        r.y1 = std::min(r.y1, e.y + (g.uv.y1 - e.y) / k);
-        Rect box{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
-                 std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
-        bool bounded = true;
-        for (const double py : {0.5, c.height - 0.5})
-            for (const double px : {0.5, c.width - 0.5}) {
-                const Vec3 ray = c.ray_direction(px, py);
-                // A corner ray that never reaches the plane leaves the frustum's footprint unbounded.
-                if (!(ray.z < 0)) bounded = false;
-                if (!bounded) continue;
-                const double t = (d - e.z) / ray.z;
-                box.x0 = std::min(box.x0, e.x + t * ray.x);
-                box.x1 = std::max(box.x1, e.x + t * ray.x);
-                box.y0 = std::min(box.y0, e.y + t * ray.y);
-                box.y1 = std::max(box.y1, e.y + t * ray.y);
-            }
-        if (bounded) {
-            r.x0 = std::max(r.x0, box.x0);
-            r.x1 = std::min(r.x1, box.x1);
-            r.y0 = std::max(r.y0, box.y0);
-            r.y1 = std::min(r.y1, box.y1);
-        }
+        // The visible ST region; the corner pixel centres bound the frustum (the margin covers the rest).
+        Rect r = visible_st_region(g, c, 0.5);
         w.region = r;
         // An empty region still gets a minimal grid: a ray that float rounding lets in samples a sensible texel.
         if (r.x0 > r.x1) r.x0 = r.x1 = std::clamp(0.5 * (r.x0 + r.x1), g.st.x0, g.st.x1);

@@ -3,6 +3,7 @@
 #include "lumigraph/render/tiled/tile_pieces.h"
 
 #include "lumigraph/render/slab_rule.h"
+#include "lumigraph/render/visible_region.h"
 
 #include <algorithm>
 #include <cmath>
@@ -73,29 +74,9 @@ std::vector<TilePiece> visible_tile_pieces(const std::vector<SlabGeometry>& slab
         const AxisMap ax{g.st.x0, g.st.width() / (g.ns - 1), g.uv.x0, g.uv.width() / g.nu, c.eye.x, scale};
         const AxisMap ay{g.st.y0, g.st.height() / (g.nt - 1), g.uv.y0, g.uv.height() / g.nv, c.eye.y, scale};
 
-        // Visible part of the ST grid: the grid, the preimage of the UV extent and the frustum's footprint.
-        Interval vs{0, double(g.ns - 1)}, vt{0, double(g.nt - 1)};
-        vs = vs & Interval{ax.sigma_of_mu(-0.5), ax.sigma_of_mu(g.nu - 0.5)};
-        vt = vt & Interval{ay.sigma_of_mu(-0.5), ay.sigma_of_mu(g.nv - 0.5)};
-        const Vec3 corners[4] = {c.film_origin, c.film_origin + c.width * c.film_x, c.film_origin + c.height * c.film_y,
-                                 c.film_origin + c.width * c.film_x + c.height * c.film_y};
-        bool all_ahead = true;
-        Interval fs{inf, -inf}, ft{inf, -inf};
-        for (const Vec3& corner : corners) {
-            const Vec3 r = corner - c.eye;
-            if (!(r.z < 0)) {
-                all_ahead = false;
-                break;
-            }
-            const double lambda = (g.st_z - c.eye.z) / r.z;
-            const double sigma = g.sigma_of(c.eye.x + lambda * r.x), tau = g.tau_of(c.eye.y + lambda * r.y);
-            fs = {std::min(fs.lo, sigma), std::max(fs.hi, sigma)};
-            ft = {std::min(ft.lo, tau), std::max(ft.hi, tau)};
-        }
-        if (all_ahead) {
-            vs = vs & fs;
-            vt = vt & ft;
-        }
+        // Visible part of the ST grid, in node indices; the film's edges, so that every pixel's support is drawn.
+        const Rect visible = visible_st_region(g, c, 0.0);
+        Interval vs{g.sigma_of(visible.x0), g.sigma_of(visible.x1)}, vt{g.tau_of(visible.y0), g.tau_of(visible.y1)};
         if (vs.empty() || vt.empty()) continue;
         vs = vs.padded();
         vt = vt.padded();

@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: MIT
+// The part of a slab's ST plane a frame can see.
+#include "lumigraph/render/visible_region.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace lumigraph {
+
+Rect visible_st_region(const SlabGeometry& g, const Camera& c, double inset) {
+    const Vec3 e = c.eye;
+    const double d = g.st_z;
+    // The ST point S of a ray from E meets the UV plane at U = E + k (S - E), k = E.z / (E.z - d) > 1.
+    const double k = e.z / (e.z - d);
+    Rect r = g.st;
+    r.x0 = std::max(r.x0, e.x + (g.uv.x0 - e.x) / k);
+    r.x1 = std::min(r.x1, e.x + (g.uv.x1 - e.x) / k);
+    r.y0 = std::max(r.y0, e.y + (g.uv.y0 - e.y) / k);
+    r.y1 = std::min(r.y1, e.y + (g.uv.y1 - e.y) / k);
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    Rect box{inf, -inf, inf, -inf};
+    for (const double py : {inset, c.height - inset})
+        for (const double px : {inset, c.width - inset}) {
+            const Vec3 ray = c.ray_direction(px, py);
+            // A corner ray that never reaches the plane leaves the frustum's footprint unbounded.
+            if (!(ray.z < 0)) return r;
+            const double t = (d - e.z) / ray.z;
+            box.x0 = std::min(box.x0, e.x + t * ray.x);
+            box.x1 = std::max(box.x1, e.x + t * ray.x);
+            box.y0 = std::min(box.y0, e.y + t * ray.y);
+            box.y1 = std::max(box.y1, e.y + t * ray.y);
+        }
+    r.x0 = std::max(r.x0, box.x0);
+    r.x1 = std::min(r.x1, box.x1);
+    r.y0 = std::max(r.y0, box.y0);
+    r.y1 = std::min(r.y1, box.y1);
+    return r;
+}
+
+} // namespace lumigraph

@@ -1,0 +1,17 @@
+// SPDX-License-Identifier: MIT
+// The part of a slab's ST plane a frame can see: sw reconstructs its intermediate over it, gl draws the tile pieces
+// over it.
+#pragma once
+
+#include "lumigraph/core/camera.h"
+#include "lumigraph/lightfield/slab.h"
+
+namespace lumigraph {
+
+/// The ST region (slab space) that can contribute to the film of `c` (slab space; eye_can_see_slab must hold): the
+/// intersection of the ST extent, the UV extent projected onto the ST plane through the eye, and the bounding box of
+/// the rays through the film rectangle shrunk by `inset` pixels on every side (0: the film's edges, 0.5: the corner
+/// pixel centres) where all four corner rays reach the plane. x0 > x1 or y0 > y1 when nothing can contribute.
+Rect visible_st_region(const SlabGeometry& g, const Camera& c, double inset);
+
+} // namespace lumigraph
