@@ -129,7 +129,7 @@ TEST(RtRenderer, SequenceOfFramesEqualsSingleRenders) {
         EXPECT_EQ(stats.pixels, std::int64_t(c.width) * c.height);
         std::int64_t covered = 0;
         for (int y = 0; y < c.height; ++y)
-            for (int x = 0; x < c.width; ++x) covered += frame.at(x, y).a != 0; // the noise field is opaque
+            for (int x = 0; x < c.width; ++x) covered += frame.at(x, y).a != 0; // seeded alpha never sums to 0
         EXPECT_EQ(stats.covered, covered);
     }
 }
