@@ -41,24 +41,33 @@ std::vector<Camera> mixed_cameras() {
             Camera::look_at({0.3, 0.2, 2.9}, {0, 0, 0}, {0, 1, 0}, 36, 48, 40)};
 }
 
-/// The methods this build can run here (gl only where a GL context can be made).
-std::vector<std::string> runnable_methods() {
+std::vector<std::string> method_names() {
     std::vector<std::string> names;
-    for (const MethodSpec& m : renderer_methods()) {
-#ifdef LUMIGRAPH_WITH_GL
-        if (m.name == "gl" && !gl_available()) continue;
-#endif
-        names.push_back(m.name);
-    }
+    for (const MethodSpec& m : renderer_methods()) names.push_back(m.name);
     return names;
 }
 
+/// One case per method of this build; gl skips with the reason where no GL context can be made.
+class RendererInterface : public testing::TestWithParam<std::string> {
+  protected:
+    void SetUp() override {
+#ifdef LUMIGRAPH_WITH_GL
+        std::string reason;
+        if (GetParam() == "gl" && !gl_available(&reason)) GTEST_SKIP() << "no headless EGL/OpenGL here: " << reason;
+#endif
+    }
+};
+
 } // namespace
 
-TEST(RendererInterface, SubmitAndCollectGiveTheFramesRenderGivesInOrder) {
+INSTANTIATE_TEST_SUITE_P(EveryMethod, RendererInterface, testing::ValuesIn(method_names()),
+                         [](const testing::TestParamInfo<std::string>& p) { return p.param; });
+
+TEST_P(RendererInterface, SubmitAndCollectGiveTheFramesRenderGivesInOrder) {
     const LightField lf = seeded_light_field(3);
     WorkerPool pool(2);
-    for (const std::string& method : runnable_methods()) {
+    {
+        const std::string method = GetParam();
         const auto single = make_renderer(method, lf, {Basis::bilinear, {}}, pool);
         std::vector<Image> want;
         for (const Camera& c : mixed_cameras()) {
@@ -87,10 +96,11 @@ TEST(RendererInterface, SubmitAndCollectGiveTheFramesRenderGivesInOrder) {
     }
 }
 
-TEST(RendererInterface, SequencesWithSizeChangesEqualSingleRenders) {
+TEST_P(RendererInterface, SequencesWithSizeChangesEqualSingleRenders) {
     const LightField lf = seeded_light_field(4);
     WorkerPool pool(2);
-    for (const std::string& method : runnable_methods()) {
+    {
+        const std::string method = GetParam();
         const auto r = make_renderer(method, lf, {Basis::cubic, {}}, pool);
         std::vector<Image> frames;
         std::vector<std::size_t> order;
@@ -111,7 +121,7 @@ TEST(RendererInterface, SequencesWithSizeChangesEqualSingleRenders) {
     }
 }
 
-TEST(RendererInterface, MethodOptionsAreCheckedAgainstEachMethodsDeclaration) {
+TEST(MethodOptions, AreCheckedAgainstEachMethodsDeclaration) {
     const LightField lf = seeded_light_field(5);
     WorkerPool pool(1);
     auto message = [&](const std::string& method, const char* name, double value) {
