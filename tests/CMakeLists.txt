@@ -3,10 +3,21 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# tests/support: light-field makers, standard views, image comparison, temporary folders, the GL skip, the CLI runner.
+add_library(lumigraph_test_support STATIC
+  support/gl.cpp
+  support/image_compare.cpp
+  support/light_fields.cpp
+  support/temp_folder.cpp
+  support/views.cpp)
+target_include_directories(lumigraph_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lumigraph_test_support PUBLIC lumigraph::lumigraph GTest::gtest PRIVATE lumigraph_warnings)
+
 # lumigraph_test(NAME LABEL [extra sources...]): one executable per test file, its cases discovered by CTest.
 function(lumigraph_test name label)
   add_executable(${name} ${name}.cpp ${ARGN})
-  target_link_libraries(${name} PRIVATE lumigraph::lumigraph lumigraph_warnings GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE lumigraph::lumigraph lumigraph_test_support lumigraph_warnings
+                        GTest::gtest_main)
   add_dependencies(${name} lumigraph_cli)
   target_compile_definitions(${name} PRIVATE
     LUMIGRAPH_CLI="$<TARGET_FILE:lumigraph_cli>"

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
-// The bad_input section: every refused input the CLI knows of, each with its exit code (1) and the one line on
-// stderr that names the file or option and what is wrong. Nothing is written for a refused command.
-#include "cli_run.h"
+// The bad_input section: every refused input the CLI knows of, each with its exit code (1) and the one line
+// on stderr that names the file or option and what is wrong. Nothing is written for a refused command.
+#include "support/cli_run.h"
+#include "support/temp_folder.h"
 
 #include "lumigraph/core/atomic_file.h"
 
@@ -9,7 +10,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 
 using namespace lumigraph;
 using namespace lumigraph::test;
@@ -31,25 +31,27 @@ std::string expand(std::string s, const std::string& dir) {
 
 TEST(BadInput, EveryRefusedInputGetsExitOneAndOneLineNamingTheProblem) {
     LUMIGRAPH_REQUIRE_CLI();
-    const fs::path dir = fs::temp_directory_path() / ("lumigraph_bad_input_" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    const TempFolder folder;
+    const fs::path& dir = folder.path();
     const std::string d = dir.string();
     // A valid small light field, and damaged copies of it.
     ASSERT_EQ(run_cli("synth --scene plane --st 4x4 --uv 16x16 -o " + d + "/good.h5").exit_code, 0);
     {
-        std::ifstream in(d + "/good.h5", std::ios::binary);
-        const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+        const std::string bytes = read_bytes(d + "/good.h5");
         write_text_atomically(d + "/truncated.h5", bytes.substr(0, bytes.size() / 2));
         write_text_atomically(d + "/short_by_one.h5", bytes.substr(0, bytes.size() - 1));
     }
     write_text_atomically(d + "/garbage.h5", std::string(4096, '\x5a'));
     write_text_atomically(d + "/empty.h5", "");
     write_text_atomically(d + "/not_json.json", "{eye: oops");
-    write_text_atomically(d + "/fov0.json", R"({"eye":[0,0,3],"look_at":[0,0,0],"fov_deg":0,"width":8,"height":8})");
-    write_text_atomically(d + "/fov180.json", R"({"eye":[0,0,3],"look_at":[0,0,0],"fov_deg":180,"width":8,"height":8})");
-    write_text_atomically(d + "/zero_size.json", R"({"eye":[0,0,3],"look_at":[0,0,0],"fov_deg":30,"width":0,"height":0})");
-    write_text_atomically(d + "/infinite.json", R"({"eye":[0,0,1e999],"look_at":[0,0,0],"fov_deg":30,"width":8,"height":8})");
+    write_text_atomically(d + "/fov0.json",
+                          R"({"eye":[0,0,3],"look_at":[0,0,0],"fov_deg":0,"width":8,"height":8})");
+    write_text_atomically(d + "/fov180.json",
+                          R"({"eye":[0,0,3],"look_at":[0,0,0],"fov_deg":180,"width":8,"height":8})");
+    write_text_atomically(d + "/zero_size.json",
+                          R"({"eye":[0,0,3],"look_at":[0,0,0],"fov_deg":30,"width":0,"height":0})");
+    write_text_atomically(d + "/infinite.json",
+                          R"({"eye":[0,0,1e999],"look_at":[0,0,0],"fov_deg":30,"width":8,"height":8})");
     write_text_atomically(d + "/no_eye.json", R"({"look_at":[0,0,0],"fov_deg":30,"width":8,"height":8})");
     write_text_atomically(d + "/empty_path.json", "[]");
     write_text_atomically(d + "/path_not_list.json", R"({"frames":1})");
@@ -69,12 +71,14 @@ TEST(BadInput, EveryRefusedInputGetsExitOneAndOneLineNamingTheProblem) {
         {"render {dir}/good.h5 --camera {dir}/fov0.json -o {dir}/out.png", "fov_deg"},
         {"render {dir}/good.h5 --camera {dir}/fov180.json -o {dir}/out.png", "fov_deg"},
         {"render {dir}/good.h5 --camera {dir}/zero_size.json -o {dir}/out.png", "width"},
-        {"render {dir}/good.h5 --camera {dir}/infinite.json -o {dir}/out.png", "not valid JSON"}, // 1e999 overflows
+        {"render {dir}/good.h5 --camera {dir}/infinite.json -o {dir}/out.png",
+         "not valid JSON"}, // 1e999 overflows
         {"render {dir}/good.h5 --camera {dir}/no_eye.json -o {dir}/out.png", "'eye' is missing"},
         {"render {dir}/good.h5 --path {dir}/empty_path.json -o {dir}/frames", "empty"},
         {"render {dir}/good.h5 --path {dir}/path_not_list.json -o {dir}/frames", "list of cameras"},
         {"render {dir}/good.h5 --eye 0,0,3 --look-at 0,0,0 --size 0x0 -o {dir}/out.png", "--size 0x0"},
-        {"render {dir}/good.h5 --eye 0,0,3 --look-at 0,0,0 --size 99999x8 -o {dir}/out.png", "--size 99999x8"},
+        {"render {dir}/good.h5 --eye 0,0,3 --look-at 0,0,0 --size 99999x8 -o {dir}/out.png",
+         "--size 99999x8"},
         {"render {dir}/good.h5 --eye 0,0,3 --look-at 0,0,3 --size 8x8 -o {dir}/out.png", "coincide"},
         {"render {dir}/good.h5 --eye nan,0,3 --look-at 0,0,0 --size 8x8 -o {dir}/out.png", "--eye 'nan,0,3'"},
         {"render {dir}/good.h5 --fov 0" + cam, "--fov 0"},
@@ -86,7 +90,8 @@ TEST(BadInput, EveryRefusedInputGetsExitOneAndOneLineNamingTheProblem) {
         {"render {dir}/good.h5 --method sw --sw-scale 100" + cam, "--sw-scale 100"},
         {"render {dir}/good.h5 --method gl --tiles 2.5" + cam, "--tiles 2.5 is not an integer"},
         {"render {dir}/good.h5 --method rt --pipes 2" + cam, "--pipes is an option of method gl, not of rt"},
-        {"render {dir}/good.h5 --method rt --sw-scale 2" + cam, "--sw-scale is an option of method sw, not of rt"},
+        {"render {dir}/good.h5 --method rt --sw-scale 2" + cam,
+         "--sw-scale is an option of method sw, not of rt"},
         {"render {dir}/good.h5 --method rt --dump-intermediate {dir}/i.png" + cam, "--dump-intermediate"},
         {"synth --scene fruit --slabs 7 -o {dir}/x.h5", "--slabs 7"},
         {"synth --scene fruit --slabs 0 -o {dir}/x.h5", "--slabs 0"},
@@ -115,6 +120,6 @@ TEST(BadInput, EveryRefusedInputGetsExitOneAndOneLineNamingTheProblem) {
         EXPECT_NE(r.output.find(expand(c.expected, d)), std::string::npos) << args << "\n" << r.output;
     }
     // Nothing was written by any refused command.
-    for (const char* name : {"out.png", "x.h5", "p.json", "sheet.png", "frames"}) EXPECT_FALSE(fs::exists(dir / name)) << name;
-    fs::remove_all(dir);
+    for (const char* name : {"out.png", "x.h5", "p.json", "sheet.png", "frames"})
+        EXPECT_FALSE(fs::exists(dir / name)) << name;
 }

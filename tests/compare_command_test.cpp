@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `lumigraph compare`: text and JSON output, "inf" for identical images, errors naming the files.
-#include "cli_run.h"
+#include "support/cli_run.h"
+#include "support/temp_folder.h"
 
 #include "lumigraph/io/png_file.h"
 
@@ -11,11 +12,10 @@ using namespace lumigraph::test;
 
 namespace {
 
-std::string write_test_image(const char* name, std::uint8_t red) {
+std::string write_test_image(const std::string& path, std::uint8_t red) {
     lumigraph::Image image(16, 16);
     for (int y = 0; y < 16; ++y)
         for (int x = 0; x < 16; ++x) image.at(x, y) = {red, std::uint8_t(x * 16), std::uint8_t(y * 16), 255};
-    const std::string path = (std::filesystem::temp_directory_path() / name).string();
     lumigraph::write_png(path, image);
     return path;
 }
@@ -24,8 +24,9 @@ std::string write_test_image(const char* name, std::uint8_t red) {
 
 TEST(CompareCommand, PrintsPsnrAndSsim) {
     LUMIGRAPH_REQUIRE_CLI();
-    const std::string a = write_test_image("lumigraph_compare_a.png", 100);
-    const std::string b = write_test_image("lumigraph_compare_b.png", 110); // red off by 10: PSNR 32.902 dB
+    const TempFolder f;
+    const std::string a = write_test_image(f.file("a.png"), 100);
+    const std::string b = write_test_image(f.file("b.png"), 110); // red off by 10: PSNR 32.902 dB
     CliResult r = run_cli("compare " + a + " " + b);
     EXPECT_EQ(r.exit_code, 0) << r.output;
     EXPECT_NE(r.output.find("PSNR 32.902 dB"), std::string::npos) << r.output;
@@ -36,22 +37,18 @@ TEST(CompareCommand, PrintsPsnrAndSsim) {
     const auto j = nlohmann::json::parse(r.output);
     EXPECT_EQ(j.at("psnr"), "inf");
     EXPECT_EQ(j.at("ssim").get<double>(), 1.0);
-    std::filesystem::remove(a);
-    std::filesystem::remove(b);
 }
 
 TEST(CompareCommand, FoldersCompareSameNamedImagesAndReportTheMean) {
     LUMIGRAPH_REQUIRE_CLI();
     namespace fs = std::filesystem;
-    const fs::path dir_a = fs::temp_directory_path() / "lumigraph_compare_dir_a";
-    const fs::path dir_b = fs::temp_directory_path() / "lumigraph_compare_dir_b";
-    fs::remove_all(dir_a);
-    fs::remove_all(dir_b);
+    const TempFolder f;
+    const fs::path dir_a = f / "dir_a", dir_b = f / "dir_b";
     fs::create_directories(dir_a);
     fs::create_directories(dir_b);
     for (const char* name : {"frame_0000.png", "frame_0001.png"}) {
-        fs::rename(write_test_image("lumigraph_compare_tmp_a.png", 100), dir_a / name);
-        fs::rename(write_test_image("lumigraph_compare_tmp_b.png", 110), dir_b / name);
+        write_test_image((dir_a / name).string(), 100);
+        write_test_image((dir_b / name).string(), 110);
     }
     CliResult r = run_cli("compare " + dir_a.string() + " " + dir_b.string() + " --json");
     ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -62,15 +59,13 @@ TEST(CompareCommand, FoldersCompareSameNamedImagesAndReportTheMean) {
     r = run_cli("compare " + dir_a.string() + " " + dir_b.string());
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_NE(r.output.find("frame_0001.png"), std::string::npos) << r.output;
-    fs::remove_all(dir_a);
-    fs::remove_all(dir_b);
 }
 
 TEST(CompareCommand, MissingFileIsNamed) {
     LUMIGRAPH_REQUIRE_CLI();
-    const std::string a = write_test_image("lumigraph_compare_c.png", 1);
-    const CliResult r = run_cli("compare " + a + " /tmp/lumigraph_no_such_image.png");
+    const TempFolder f;
+    const std::string a = write_test_image(f.file("c.png"), 1), missing = f.file("no_such_image.png");
+    const CliResult r = run_cli("compare " + a + " " + missing);
     EXPECT_EQ(r.exit_code, 1);
-    EXPECT_NE(r.output.find("/tmp/lumigraph_no_such_image.png"), std::string::npos) << r.output;
-    std::filesystem::remove(a);
+    EXPECT_NE(r.output.find(missing), std::string::npos) << r.output;
 }

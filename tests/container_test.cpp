@@ -4,6 +4,8 @@
 #include "lumigraph/io/container.h"
 
 #include "lumigraph/core/error.h"
+#include "support/light_fields.h"
+#include "support/temp_folder.h"
 
 #include <gtest/gtest.h>
 #include <hdf5.h>
@@ -17,28 +19,13 @@
 #include <functional>
 #include <random>
 #include <sys/wait.h>
-#include <unistd.h>
 
 namespace lumigraph {
 namespace {
 
 namespace fs = std::filesystem;
 
-// A sample value that differs between neighbours on every axis and channel.
-std::uint8_t pattern(std::size_t slab, std::size_t byte) {
-    return std::uint8_t((byte * 2654435761u + slab * 97u) >> 7);
-}
-
-LightField make_light_field(const std::vector<SlabGeometry>& geometries) {
-    std::vector<Slab> slabs;
-    for (std::size_t s = 0; s < geometries.size(); ++s) {
-        Slab slab = Slab::allocate(geometries[s]);
-        auto* bytes = reinterpret_cast<std::uint8_t*>(slab.mutable_node_image(0, 0));
-        for (std::size_t b = 0; b < geometries[s].sample_bytes(); ++b) bytes[b] = pattern(s, b);
-        slabs.push_back(std::move(slab));
-    }
-    return LightField(std::move(slabs));
-}
+using test::byte_pattern_light_field;
 
 SlabGeometry odd_geometry() {
     SlabGeometry g;
@@ -133,21 +120,13 @@ class H5File {
 
 class ContainerTest : public testing::Test {
   protected:
-    void SetUp() override {
-        H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-        const auto* info = testing::UnitTest::GetInstance()->current_test_info();
-        m_dir = fs::temp_directory_path() /
-                fmt::format("lumigraph_container_test_{}_{}", ::getpid(), info->name());
-        fs::remove_all(m_dir);
-        fs::create_directories(m_dir);
-    }
-    void TearDown() override { fs::remove_all(m_dir); }
+    void SetUp() override { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
 
     std::string path(const std::string& name) const { return (m_dir / name).string(); }
     // A valid one-slab file to spoil.
     std::string good_file(const std::string& name = "good.h5") const {
         const std::string p = path(name);
-        write_light_field(p, make_light_field({odd_geometry()}));
+        write_light_field(p, byte_pattern_light_field({odd_geometry()}));
         return p;
     }
     std::vector<std::string> files_in_dir() const {
@@ -157,14 +136,15 @@ class ContainerTest : public testing::Test {
         return names;
     }
 
-    fs::path m_dir;
+    test::TempFolder m_folder; ///< this test's own, removed at its end
+    fs::path m_dir = m_folder.path();
 };
 
 // ---- Round trips and info
 // -------------------------------------------------------------------------------------------
 
 TEST_F(ContainerTest, RoundTripOneOddSlabExactly) {
-    const LightField lf = make_light_field({odd_geometry()});
+    const LightField lf = byte_pattern_light_field({odd_geometry()});
     write_light_field(path("one.h5"), lf);
     expect_same(lf, read_light_field(path("one.h5")));
 }
@@ -172,7 +152,7 @@ TEST_F(ContainerTest, RoundTripOneOddSlabExactly) {
 TEST_F(ContainerTest, RoundTripThreeSlabsExactly) {
     std::vector<SlabGeometry> g = box_slab_geometries(3, 4, 3, 9, 6);
     g[1] = odd_geometry();
-    const LightField lf = make_light_field(g);
+    const LightField lf = byte_pattern_light_field(g);
     write_light_field(path("three.h5"), lf);
     const LightField back = read_light_field(path("three.h5"));
     expect_same(lf, back);
@@ -181,7 +161,7 @@ TEST_F(ContainerTest, RoundTripThreeSlabsExactly) {
 }
 
 TEST_F(ContainerTest, MappedSlabsOutliveEachOtherAndTheFileName) {
-    const LightField lf = make_light_field(box_slab_geometries(2, 2, 2, 3, 3));
+    const LightField lf = byte_pattern_light_field(box_slab_geometries(2, 2, 2, 3, 3));
     write_light_field(path("lf.h5"), lf);
     Slab kept = read_light_field(path("lf.h5")).slab(1);
     fs::remove(path("lf.h5"));
@@ -189,8 +169,8 @@ TEST_F(ContainerTest, MappedSlabsOutliveEachOtherAndTheFileName) {
 }
 
 TEST_F(ContainerTest, OverwritesAnExistingFile) {
-    write_light_field(path("lf.h5"), make_light_field(box_slab_geometries(2, 2, 2, 3, 3)));
-    const LightField lf = make_light_field({odd_geometry()});
+    write_light_field(path("lf.h5"), byte_pattern_light_field(box_slab_geometries(2, 2, 2, 3, 3)));
+    const LightField lf = byte_pattern_light_field({odd_geometry()});
     write_light_field(path("lf.h5"), lf);
     expect_same(lf, read_light_field(path("lf.h5")));
     EXPECT_EQ(files_in_dir(), std::vector<std::string>{"lf.h5"});
@@ -198,7 +178,7 @@ TEST_F(ContainerTest, OverwritesAnExistingFile) {
 
 TEST_F(ContainerTest, ReadsChunkedCompressedSamplesByBulkRead) {
     const std::string p = good_file();
-    const LightField lf = make_light_field({odd_geometry()});
+    const LightField lf = byte_pattern_light_field({odd_geometry()});
     const SlabGeometry g = odd_geometry();
     {
         H5File f(p);
@@ -223,7 +203,7 @@ TEST_F(ContainerTest, ReadsChunkedCompressedSamplesByBulkRead) {
 
 TEST_F(ContainerTest, InfoReportsGeometryAndSizes) {
     std::vector<SlabGeometry> g = {odd_geometry(), benchmark_slab_geometry(4, 5, 6, 7)};
-    write_light_field(path("lf.h5"), make_light_field(g));
+    write_light_field(path("lf.h5"), byte_pattern_light_field(g));
     const ContainerInfo info = read_container_info(path("lf.h5"));
     EXPECT_EQ(info.schema_version, 1);
     ASSERT_EQ(info.slabs.size(), 2u);
@@ -239,7 +219,8 @@ TEST_F(ContainerTest, InfoReportsGeometryAndSizes) {
 
 TEST_F(ContainerTest, WriteIntoMissingFolderFailsCleanly) {
     const std::string p = path("no/such/folder/lf.h5");
-    expect_error([&] { write_light_field(p, make_light_field({odd_geometry()})); }, {p, "does not exist"});
+    expect_error([&] { write_light_field(p, byte_pattern_light_field({odd_geometry()})); },
+                 {p, "does not exist"});
     EXPECT_TRUE(files_in_dir().empty());
 }
 
@@ -252,7 +233,8 @@ TEST_F(ContainerTest, FailedWriteLeavesExistingFileAndNoTemporary) {
     // The second slab is invalid (no UV samples): the write fails after slab 0 went into the temporary file.
     SlabGeometry bad = odd_geometry();
     bad.nu = 0;
-    std::vector<Slab> slabs{make_light_field({odd_geometry()}).slab(0), Slab::view(bad, nullptr, nullptr)};
+    std::vector<Slab> slabs{byte_pattern_light_field({odd_geometry()}).slab(0),
+                            Slab::view(bad, nullptr, nullptr)};
     expect_error([&] { write_light_field(p, LightField(std::move(slabs))); },
                  {p, "slab 1", "UV samples along u"});
     expect_error([&] { write_light_field(p, LightField()); }, {p, "0 slabs"});
@@ -451,7 +433,7 @@ TEST_F(ContainerTest, TruncatedFiles) {
 // A file cut short whose superblock was patched to match: HDF5 opens it, our own size check must catch it.
 TEST_F(ContainerTest, TruncatedSamplesBehindAConsistentSuperblock) {
     const std::string p = path("lf.h5");
-    write_light_field(p, make_light_field({benchmark_slab_geometry(2, 2, 64, 64)}));
+    write_light_field(p, byte_pattern_light_field({benchmark_slab_geometry(2, 2, 64, 64)}));
     haddr_t offset = HADDR_UNDEF;
     {
         H5File f(p);
@@ -519,7 +501,7 @@ TEST_F(ContainerTest, CliInfoOnCorruptFile) {
 TEST_F(ContainerTest, CliInfoJson) {
     const std::vector<SlabGeometry> g = {odd_geometry(), benchmark_slab_geometry(4, 5, 6, 7)};
     const std::string p = path("lf.h5");
-    write_light_field(p, make_light_field(g));
+    write_light_field(p, byte_pattern_light_field(g));
     const CliResult r = run_cli("info --json " + p, m_dir);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(r.err, "");

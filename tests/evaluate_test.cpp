@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Held-out views of the real data sets: reconstruction beats the nearest kept view; the CLI's JSON report.
-#include "cli_run.h"
+#include "support/cli_run.h"
 
 #include "lumigraph/analysis/held_out_evaluation.h"
 #include "lumigraph/io/import/light_field_import.h"
@@ -25,9 +25,10 @@ void expect_gain(const std::string& name, double min_gain_db) {
         const HeldOutReport r = evaluate_held_out(imported.light_field, "rt", basis, pool);
         const SlabGeometry& g = imported.light_field.slab(0).geometry();
         EXPECT_EQ(r.views.size(), std::size_t(g.ns * g.nt - r.kept_ns * r.kept_nt));
-        std::printf("%s %s: mean PSNR %.2f dB (worst %.2f), SSIM %.4f; nearest kept view %.2f dB, SSIM %.4f\n",
-                    name.c_str(), basis_name(basis), r.mean_psnr, r.worst_psnr, r.mean_ssim, r.baseline_mean_psnr,
-                    r.baseline_mean_ssim);
+        std::printf(
+            "%s %s: mean PSNR %.2f dB (worst %.2f), SSIM %.4f; nearest kept view %.2f dB, SSIM %.4f\n",
+            name.c_str(), basis_name(basis), r.mean_psnr, r.worst_psnr, r.mean_ssim, r.baseline_mean_psnr,
+            r.baseline_mean_ssim);
         EXPECT_GT(r.mean_psnr, r.baseline_mean_psnr + min_gain_db) << basis_name(basis);
         EXPECT_GT(r.worst_psnr, r.baseline_worst_psnr) << basis_name(basis);
         EXPECT_GT(r.mean_ssim, r.baseline_mean_ssim) << basis_name(basis);
@@ -50,9 +51,13 @@ TEST(HeldOutEvaluation, EvenNodeGridHasTwiceTheSpacing) {
     EXPECT_EQ(kept.slab(0).node_image(2, 1)[0], (Rgba8{9, 9, 9, 9}));
 }
 
-TEST(HeldOutEvaluation, LegoKnightsReconstructionBeatsTheNearestKeptView) { expect_gain("lego-knights-17x17", 2.0); }
+TEST(HeldOutEvaluation, LegoKnightsReconstructionBeatsTheNearestKeptView) {
+    expect_gain("lego-knights-17x17", 2.0);
+}
 
-TEST(HeldOutEvaluation, HciBackgammonReconstructionBeatsTheNearestKeptView) { expect_gain("hci-backgammon-9x9", 2.0); }
+TEST(HeldOutEvaluation, HciBackgammonReconstructionBeatsTheNearestKeptView) {
+    expect_gain("hci-backgammon-9x9", 2.0);
+}
 
 TEST(HeldOutEvaluation, CliReportsJsonWithOneEntryPerHeldOutView) {
     LUMIGRAPH_REQUIRE_CLI();
@@ -65,7 +70,8 @@ TEST(HeldOutEvaluation, CliReportsJsonWithOneEntryPerHeldOutView) {
         EXPECT_TRUE(j.contains(key)) << key;
     EXPECT_EQ(j["views"].size(), 17u * 17u - 9u * 9u);
     EXPECT_GT(j["mean_psnr"].get<double>(), j["baseline_mean_psnr"].get<double>());
-    const auto bad = test::run_cli("evaluate '" + (shared_data / "lego-knights-17x17").string() + "' --method nope");
+    const auto bad =
+        test::run_cli("evaluate '" + (shared_data / "lego-knights-17x17").string() + "' --method nope");
     EXPECT_EQ(bad.exit_code, 1);
     EXPECT_NE(bad.output.find("nope"), std::string::npos) << bad.output;
 }

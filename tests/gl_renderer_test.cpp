@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// `gl` against `rt` for every basis, views over borders and several slabs; plane truth; tiles, pipes and statistics.
+// `gl` against `rt` for every basis, views over borders and several slabs; plane truth; tiles, pipes and
+// statistics.
 #include "lumigraph/analysis/image_metrics.h"
 #include "lumigraph/analysis/tile_access.h"
 #include "lumigraph/core/error.h"
@@ -10,44 +11,20 @@
 #include "lumigraph/synth/scene.h"
 #include "lumigraph/synth/synthesize.h"
 #include "lumigraph/synth/truth.h"
+#include "support/gl.h"
+#include "support/image_compare.h"
+#include "support/light_fields.h"
+#include "support/views.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdlib>
-#include <random>
 
 using namespace lumigraph;
+using namespace lumigraph::test;
 
 namespace {
-
-
-#define SKIP_WITHOUT_GL()                                                                                              \
-    do {                                                                                                               \
-        std::string reason;                                                                                            \
-        if (!gl_available(&reason)) GTEST_SKIP() << "no headless EGL/OpenGL here: " << reason;                         \
-    } while (0)
-
-/// Node images of smooth colour ramps plus seeded noise: texture detail that any indexing mistake shows.
-LightField test_light_field(const std::vector<SlabGeometry>& geometries, unsigned seed) {
-    std::vector<Slab> slabs;
-    std::mt19937 rng(seed);
-    for (const SlabGeometry& g : geometries) {
-        Slab s = Slab::allocate(g);
-        for (int k = 0; k < g.nt; ++k)
-            for (int i = 0; i < g.ns; ++i) {
-                Rgba8* img = s.mutable_node_image(i, k);
-                for (int l = 0; l < g.nv; ++l)
-                    for (int j = 0; j < g.nu; ++j) {
-                        auto ch = [&](int base) { return std::uint8_t(std::clamp(base + int(rng() % 64) - 32, 0, 255)); };
-                        img[l * g.nu + j] = {ch(j * 255 / g.nu), ch(l * 255 / g.nv), ch((i + k) * 255 / (g.ns + g.nt)),
-                                             ch(128 + (i - k) * 8)};
-                    }
-            }
-        slabs.push_back(std::move(s));
-    }
-    return LightField(std::move(slabs));
-}
 
 Image render_with(Renderer& r, const Camera& c, FrameStats* stats = nullptr) {
     Image out;
@@ -57,21 +34,7 @@ Image render_with(Renderer& r, const Camera& c, FrameStats* stats = nullptr) {
 }
 
 std::vector<Camera> one_slab_views() {
-    return {
-        benchmark_camera(64, 64),
-        Camera::look_at({0.4, -0.3, 2.6}, {0.1, 0.05, 0}, {0, 1, 0}, 40, 64, 48), // off-axis
-        Camera::look_at({-0.2, 0.3, 3.0}, {0, 0, 0}, {0.5, 1, 0}, 30, 50, 50),    // rolled
-        Camera::look_at({0.0, 0.0, 3.5}, {0, 0, 0}, {0, 1, 0}, 60, 48, 48),       // wider than the slab: borders
-        Camera::look_at({1.6, 0.2, 2.2}, {0.0, 0.0, 0}, {0, 1, 0}, 45, 48, 40),   // oblique, partly uncovered
-    };
-}
-
-std::vector<Camera> box_views() {
-    return {
-        Camera::look_at({0.5, 0.3, 4.0}, {0, 0, -0.1}, {0, 1, 0}, 40, 48, 40),
-        Camera::look_at({4.0, 0.3, 4.0}, {0, 0, -0.1}, {0, 0, 1}, 50, 48, 40),    // between +z and +x
-        Camera::look_at({-3.6, -3.6, -3.6}, {0, 0, -0.1}, {0, 0, 1}, 50, 40, 40), // a corner: three faces
-    };
+    return standard_views({64, 64}, {64, 48}, {50, 50}, {48, 48}, {48, 40});
 }
 
 GlOptions gl_options(int pipes = 1, int tiles = 1, double cache_mb = 64) {
@@ -89,29 +52,34 @@ RenderOptions gl_options(Basis b, int pipes = 1, int tiles = 1, double cache_mb 
 } // namespace
 
 TEST(GlRenderer, MatchesRtForEveryBasisOnOneSlabAndOnABoxOfSlabs) {
-    SKIP_WITHOUT_GL();
+    LUMIGRAPH_SKIP_WITHOUT_GL();
     WorkerPool pool(2);
-    const LightField one = test_light_field({benchmark_slab_geometry(8, 8, 32, 32)}, 1);
-    const LightField box = test_light_field(box_slab_geometries(6, 6, 6, 32, 32), 2);
+    const LightField one = ramp_noise_light_field({benchmark_slab_geometry(8, 8, 32, 32)}, 1);
+    const LightField box = ramp_noise_light_field(box_slab_geometries(6, 6, 6, 32, 32), 2);
     for (Basis b : all_bases) {
-        for (const auto& [lf, views] : {std::pair{&one, one_slab_views()}, std::pair{&box, box_views()}}) {
+        for (const auto& [lf, views] :
+             {std::pair{&one, one_slab_views()}, std::pair{&box, box_views({48, 40})}}) {
             RtRenderer rt(*lf, {b, {}}, pool);
             GlRenderer gl(*lf, gl_options(b, 1, 2), pool);
             for (const Camera& c : views) {
-                const Image want = render_with(rt, c), got = render_with(gl, c);
-                const double p = psnr(got, want);
-                EXPECT_GE(p, 45.0) << basis_name(b) << " " << lf->slab_count() << " slabs";
-                int covered = 0;
-                for (int y = 0; y < c.height; ++y)
-                    for (int x = 0; x < c.width; ++x) covered += want.at(x, y) == Rgba8{} ? 0 : 1;
-                EXPECT_GT(covered, c.width * c.height / 10);
+                FrameStats want_stats, got_stats;
+                const Image want = render_with(rt, c, &want_stats), got = render_with(gl, c, &got_stats);
+                const std::string what =
+                    std::string(basis_name(b)) + " " + std::to_string(lf->slab_count()) + " slabs";
+                // Measured on llvmpipe (Mesa 22.3.6): 60.2 to 77 dB, every difference one level (rounding).
+                EXPECT_GE(psnr(got, want), 57.0) << what;
+                EXPECT_LE(max_channel_difference(got, want), 1) << what;
+                // The same covered pixels, exactly, and the same count of them.
+                EXPECT_EQ(coverage_mask(got, Rgba8{}), coverage_mask(want, Rgba8{})) << what;
+                EXPECT_EQ(got_stats.covered, want_stats.covered) << what;
+                EXPECT_GT(pixels_unlike(want, Rgba8{}), c.width * c.height / 10);
             }
         }
     }
 }
 
 TEST(GlRenderer, PlaneOnTheUvPlaneReconstructsItsTruthWithinTwoLevels) {
-    SKIP_WITHOUT_GL();
+    LUMIGRAPH_SKIP_WITHOUT_GL();
     WorkerPool pool(2);
     const auto scene = make_scene("plane");
     const LightField lf = synthesize_light_field(*scene, {benchmark_slab_geometry(8, 8, 128, 128)}, pool);
@@ -124,24 +92,18 @@ TEST(GlRenderer, PlaneOnTheUvPlaneReconstructsItsTruthWithinTwoLevels) {
         for (const Camera& c : cameras) {
             const Image truth = render_truth(*scene, c, pool);
             const Image img = render_with(gl, c);
-            int worst = 0, covered = 0;
-            for (int y = 0; y < c.height; ++y)
-                for (int x = 0; x < c.width; ++x) {
-                    const Rgba8 p = img.at(x, y), q = truth.at(x, y);
-                    if (p.a == 0) continue; // outside the slab
-                    ++covered;
-                    worst = std::max({worst, std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b)});
-                }
-            EXPECT_GT(covered, c.width * c.height / 3) << basis_name(b);
-            EXPECT_LE(worst, 2) << basis_name(b);
+            const CoveredDifference d =
+                rgb_difference_where_covered(img, truth); // (alpha 0: outside the slab)
+            EXPECT_GT(d.covered, c.width * c.height / 3) << basis_name(b);
+            EXPECT_LE(d.worst, 2) << basis_name(b);
         }
     }
 }
 
 TEST(GlRenderer, TiledUntiledAndAnyPipeCountGiveIdenticalImages) {
-    SKIP_WITHOUT_GL();
+    LUMIGRAPH_SKIP_WITHOUT_GL();
     WorkerPool pool(2);
-    const LightField lf = test_light_field(box_slab_geometries(2, 8, 8, 32, 32), 3);
+    const LightField lf = ramp_noise_light_field(box_slab_geometries(2, 8, 8, 32, 32), 3);
     const std::vector<Camera> views = {Camera::look_at({0.3, -0.2, 3.2}, {0, 0, -0.1}, {0, 1, 0}, 45, 64, 64),
                                        Camera::look_at({0.0, 0.0, 6.0}, {0, 0, -0.1}, {0, 1, 0}, 60, 48, 48)};
     for (Basis b : all_bases) {
@@ -157,10 +119,10 @@ TEST(GlRenderer, TiledUntiledAndAnyPipeCountGiveIdenticalImages) {
 }
 
 TEST(GlRenderer, StatisticsEqualTheGlFreeAnalysisAlongAPath) {
-    SKIP_WITHOUT_GL();
+    LUMIGRAPH_SKIP_WITHOUT_GL();
     WorkerPool pool(2);
     const std::vector<SlabGeometry> geometries{benchmark_slab_geometry(8, 8, 32, 32)};
-    const LightField lf = test_light_field(geometries, 4);
+    const LightField lf = ramp_noise_light_field(geometries, 4);
     const std::vector<Camera> path = make_camera_path(PathKind::wobble, geometries[0], 12, 48, 48, 36);
     for (int pipes : {1, 2}) {
         GlOptions o = gl_options(pipes, 4, 1);
@@ -185,9 +147,9 @@ TEST(GlRenderer, StatisticsEqualTheGlFreeAnalysisAlongAPath) {
 }
 
 TEST(GlRenderer, AStillCameraUsesNoNewOrOldTexelsAfterTheFirstFrame) {
-    SKIP_WITHOUT_GL();
+    LUMIGRAPH_SKIP_WITHOUT_GL();
     WorkerPool pool(2);
-    const LightField lf = test_light_field({benchmark_slab_geometry(8, 8, 32, 32)}, 5);
+    const LightField lf = ramp_noise_light_field({benchmark_slab_geometry(8, 8, 32, 32)}, 5);
     GlRenderer gl(lf, gl_options(Basis::cubic, 2, 4), pool);
     const std::vector<Camera> still(4, Camera::look_at({0.2, 0.1, 2.8}, {0, 0, 0}, {0, 1, 0}, 36, 48, 48));
     std::vector<FrameStats> stats;
@@ -203,14 +165,15 @@ TEST(GlRenderer, AStillCameraUsesNoNewOrOldTexelsAfterTheFirstFrame) {
     for (std::size_t n = 1; n < stats.size(); ++n) {
         EXPECT_EQ(TexelStats::from(stats[n].counters).added, 0) << n;
         EXPECT_EQ(TexelStats::from(stats[n].counters).dropped, 0) << n;
-        EXPECT_EQ(TexelStats::from(stats[n].counters).uploaded, 0) << n; // everything fits: the cache holds the frame
+        EXPECT_EQ(TexelStats::from(stats[n].counters).uploaded, 0)
+            << n; // everything fits: the cache holds the frame
         EXPECT_EQ(TexelStats::from(stats[n].counters).bound, TexelStats::from(stats[n].counters).used) << n;
         EXPECT_EQ(images[n], images[0]) << n;
     }
 }
 
 TEST(GlRenderer, RejectsAbsurdOptionsNamingThem) {
-    const LightField lf = test_light_field({benchmark_slab_geometry(4, 4, 8, 8)}, 6);
+    const LightField lf = ramp_noise_light_field({benchmark_slab_geometry(4, 4, 8, 8)}, 6);
     WorkerPool pool(1);
     auto message = [&](const RenderOptions& o) {
         try {
@@ -221,7 +184,9 @@ TEST(GlRenderer, RejectsAbsurdOptionsNamingThem) {
         return std::string();
     };
     // The library names the option and the value; the CLI names its flag (bad_input_test).
-    EXPECT_NE(message(gl_options(Basis::bilinear, 0)).find("pipes = 0 is outside [1, 64]"), std::string::npos);
+    EXPECT_NE(message(gl_options(Basis::bilinear, 0)).find("pipes = 0 is outside [1, 64]"),
+              std::string::npos);
     EXPECT_NE(message(gl_options(Basis::bilinear, 1, 0)).find("tiles = 0"), std::string::npos);
-    EXPECT_NE(message(gl_options(Basis::bilinear, 1, 1, 1e9)).find("cache-mb = 1000000000"), std::string::npos);
+    EXPECT_NE(message(gl_options(Basis::bilinear, 1, 1, 1e9)).find("cache-mb = 1000000000"),
+              std::string::npos);
 }

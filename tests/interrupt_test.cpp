@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
-// Kill tests: Ctrl-C (SIGINT) and SIGKILL in the middle of each writing command (synth, truth, render, import, and
-// sequences) leave the earlier output intact, no half-written file at the destination, and (after SIGINT) no temporary
-// file; SIGINT exits 130 and says so.
-#include "cli_run.h"
+// Kill tests: Ctrl-C (SIGINT) and SIGKILL in the middle of each writing command (synth, truth, render,
+// import, and sequences) leave the earlier output intact, no half-written file at the destination, and (after
+// SIGINT) no temporary file; SIGINT exits 130 and says so.
+#include "support/cli_run.h"
+#include "support/temp_folder.h"
 
 #include "lumigraph/core/atomic_file.h"
 #include "lumigraph/core/image.h"
@@ -12,9 +13,9 @@
 
 #include <chrono>
 #include <csignal>
+#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
-#include <fcntl.h>
 #include <spawn.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -35,11 +36,12 @@ struct Outcome {
     std::string output;
 };
 
-/// Runs the CLI with `args`; `when()` returns once the signal is due (false: give up), then `signal` is sent and
-/// `after()` runs. Waits and returns how the process ended and what it printed.
+/// Runs the CLI with `args`; `when()` returns once the signal is due (false: give up), then `signal` is sent
+/// and `after()` runs. Waits and returns how the process ended and what it printed.
 template <class When, class After>
 Outcome run_and_signal_when(const std::vector<std::string>& args, int signal, When when, After after) {
-    const fs::path log = fs::temp_directory_path() / ("lumigraph_interrupt_" + std::to_string(::getpid()) + ".log");
+    const TempFolder logs;
+    const fs::path log = logs / "cli.log";
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -62,7 +64,6 @@ Outcome run_and_signal_when(const std::vector<std::string>& args, int signal, Wh
     o.code = o.signalled ? WTERMSIG(status) : WEXITSTATUS(status);
     std::ifstream in(log);
     o.output.assign(std::istreambuf_iterator<char>(in), {});
-    fs::remove(log);
     return o;
 }
 
@@ -77,11 +78,6 @@ Outcome run_and_signal(const std::vector<std::string>& args, int signal, std::ch
         [] {});
 }
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), {}};
-}
-
 int temporaries_in(const fs::path& dir) {
     int n = 0;
     for (const auto& e : fs::directory_iterator(dir))
@@ -89,17 +85,15 @@ int temporaries_in(const fs::path& dir) {
     return n;
 }
 
+/// The test's folder, `dir` for short.
 struct Folder {
-    fs::path dir = fs::temp_directory_path() / ("lumigraph_interrupt_test_" + std::to_string(::getpid()));
-    Folder() {
-        fs::remove_all(dir);
-        fs::create_directories(dir);
-    }
-    ~Folder() { fs::remove_all(dir); }
+    TempFolder folder;
+    fs::path dir = folder.path();
 };
 
 // Long enough (several seconds) that the signal lands mid-run.
-const std::vector<std::string> slow_synth = {"synth", "--scene", "fruit", "--st", "32x32", "--uv", "256x256", "-o"};
+const std::vector<std::string> slow_synth = {"synth", "--scene", "fruit",   "--st",
+                                             "32x32", "--uv",    "256x256", "-o"};
 
 } // namespace
 
@@ -113,8 +107,9 @@ TEST(Interrupt, CtrlCStopsSynthCleanlyAndKeepsTheEarlierFile) {
     const Outcome o = run_and_signal(args, SIGINT, std::chrono::milliseconds(700));
     EXPECT_FALSE(o.signalled) << o.output;
     EXPECT_EQ(o.code, 130) << o.output;
-    EXPECT_NE(o.output.find("lumigraph: interrupted: synthesis stopped after"), std::string::npos) << o.output;
-    EXPECT_EQ(slurp(out), "earlier contents");
+    EXPECT_NE(o.output.find("lumigraph: interrupted: synthesis stopped after"), std::string::npos)
+        << o.output;
+    EXPECT_EQ(read_bytes(out), "earlier contents");
     EXPECT_EQ(temporaries_in(f.dir), 0);
 }
 
@@ -127,12 +122,12 @@ TEST(Interrupt, SigkillMidWriteLeavesTheEarlierFileAndTheNextWriteSweepsTheTempo
     args.push_back(out.string());
     const Outcome o = run_and_signal(args, SIGKILL, std::chrono::milliseconds(700));
     EXPECT_TRUE(o.signalled);
-    EXPECT_EQ(slurp(out), "earlier contents");
+    EXPECT_EQ(read_bytes(out), "earlier contents");
     // The killed writer may have left its temporary; a later complete write of the same file removes it.
     const CliResult r = run_cli("synth --scene plane --st 2x2 --uv 4x4 -o " + out.string());
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_EQ(temporaries_in(f.dir), 0);
-    EXPECT_NE(slurp(out), "earlier contents");
+    EXPECT_NE(read_bytes(out), "earlier contents");
 }
 
 TEST(Interrupt, CtrlCStopsASequenceBetweenFrames) {
@@ -140,10 +135,12 @@ TEST(Interrupt, CtrlCStopsASequenceBetweenFrames) {
     Folder f;
     const fs::path path = f.dir / "orbit.json";
     ASSERT_EQ(run_cli("path orbit --frames 400 --size 256x256 -o " + path.string()).exit_code, 0);
-    const Outcome o = run_and_signal({"truth", "--scene", "fruit", "--path", path.string(), "-o", (f.dir / "frames").string()},
-                                     SIGINT, std::chrono::milliseconds(700));
+    const Outcome o = run_and_signal(
+        {"truth", "--scene", "fruit", "--path", path.string(), "-o", (f.dir / "frames").string()}, SIGINT,
+        std::chrono::milliseconds(700));
     EXPECT_EQ(o.code, 130) << o.output;
-    // Between frames or inside one (tracing stops at the next row): either way the frames before it are written.
+    // Between frames or inside one (tracing stops at the next row): either way the frames before it are
+    // written.
     EXPECT_TRUE(o.output.find("interrupted: stopped before frame") != std::string::npos ||
                 o.output.find("interrupted: stopped in frame") != std::string::npos)
         << o.output;
@@ -163,13 +160,14 @@ TEST(Interrupt, CtrlCStopsASingleTruthFrameAndWritesNothing) {
     const fs::path out = f.dir / "truth.png";
     write_text_atomically(out.string(), "earlier contents");
     // About two seconds of tracing on two cores: the signal lands mid-frame.
-    const Outcome o = run_and_signal({"truth", "--scene", "fruit", "--eye", "0,0,3", "--look-at", "0,0,0", "--fov", "40",
-                                      "--size", "3000x3000", "-o", out.string()},
+    const Outcome o = run_and_signal({"truth", "--scene", "fruit", "--eye", "0,0,3", "--look-at", "0,0,0",
+                                      "--fov", "40", "--size", "3000x3000", "-o", out.string()},
                                      SIGINT, std::chrono::milliseconds(400));
     EXPECT_EQ(o.code, 130) << o.output;
-    EXPECT_NE(o.output.find("interrupted: tracing of a 3000x3000 frame stopped; nothing written"), std::string::npos)
+    EXPECT_NE(o.output.find("interrupted: tracing of a 3000x3000 frame stopped; nothing written"),
+              std::string::npos)
         << o.output;
-    EXPECT_EQ(slurp(out), "earlier contents");
+    EXPECT_EQ(read_bytes(out), "earlier contents");
     EXPECT_EQ(temporaries_in(f.dir), 0);
 }
 
@@ -179,23 +177,25 @@ TEST(Interrupt, SigkillWhileARenderIsWrittenKeepsTheEarlierImage) {
     const fs::path lf = f.dir / "plane.h5", out = f.dir / "render.png";
     ASSERT_EQ(run_cli("synth --scene plane --st 4x4 --uv 64x64 -o " + lf.string()).exit_code, 0);
     write_text_atomically(out.string(), "earlier contents");
-    // A 36-Mpixel frame: rendered in a fraction of a second, then seconds of PNG encoding, where the kill lands.
-    const Outcome o = run_and_signal({"render", lf.string(), "--method", "rt", "--eye", "0,0,3", "--look-at", "0,0,0",
-                                      "--fov", "40", "--size", "6000x6000", "-o", out.string()},
+    // A 36-Mpixel frame: rendered in a fraction of a second, then seconds of PNG encoding, where the kill
+    // lands.
+    const Outcome o = run_and_signal({"render", lf.string(), "--method", "rt", "--eye", "0,0,3", "--look-at",
+                                      "0,0,0", "--fov", "40", "--size", "6000x6000", "-o", out.string()},
                                      SIGKILL, std::chrono::milliseconds(1200));
     EXPECT_TRUE(o.signalled) << o.output;
-    EXPECT_EQ(slurp(out), "earlier contents");
-    const CliResult r = run_cli("render " + lf.string() + " --method rt --eye 0,0,3 --look-at 0,0,0 --fov 40 --size 64x64 -o " +
-                                out.string());
+    EXPECT_EQ(read_bytes(out), "earlier contents");
+    const CliResult r =
+        run_cli("render " + lf.string() +
+                " --method rt --eye 0,0,3 --look-at 0,0,0 --fov 40 --size 64x64 -o " + out.string());
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_EQ(temporaries_in(f.dir), 0) << "the next write sweeps what the killed one left";
-    EXPECT_NE(slurp(out), "earlier contents");
+    EXPECT_NE(read_bytes(out), "earlier contents");
 }
 
 namespace {
 
-/// An HCI-layout folder of 3x3 views, 16x16 pixels, whose view 4 is a named pipe: the importer blocks on it until the
-/// test has opened its writing end, which tells the test that the import is under way.
+/// An HCI-layout folder of 3x3 views, 16x16 pixels, whose view 4 is a named pipe: the importer blocks on it
+/// until the test has opened its writing end, which tells the test that the import is under way.
 fs::path hci_folder_with_a_pipe(const fs::path& root) {
     const fs::path dir = root / "hci";
     fs::create_directories(dir);
@@ -208,8 +208,10 @@ fs::path hci_folder_with_a_pipe(const fs::path& root) {
         for (int x = 0; x < 16; ++x) img.at(x, y) = {std::uint8_t(16 * x), std::uint8_t(16 * y), 128, 255};
     for (int c = 0; c < 9; ++c) {
         const fs::path view = dir / ("input_Cam00" + std::to_string(c) + ".png");
-        if (c == 4) EXPECT_EQ(::mkfifo(view.c_str(), 0644), 0);
-        else write_png(view.string(), img);
+        if (c == 4)
+            EXPECT_EQ(::mkfifo(view.c_str(), 0644), 0);
+        else
+            write_png(view.string(), img);
     }
     return dir;
 }
@@ -229,7 +231,8 @@ int open_pipe_once_read(const fs::path& pipe) {
 TEST(Interrupt, CtrlCStopsAnImportCleanlyAndSigkillKeepsTheEarlierFile) {
     LUMIGRAPH_REQUIRE_CLI();
     Folder f;
-    const fs::path dir = hci_folder_with_a_pipe(f.dir), pipe = dir / "input_Cam004.png", out = f.dir / "imported.h5";
+    const fs::path dir = hci_folder_with_a_pipe(f.dir), pipe = dir / "input_Cam004.png",
+                   out = f.dir / "imported.h5";
     for (int signal : {SIGINT, SIGKILL}) {
         write_text_atomically(out.string(), "earlier contents");
         int fd = -1;
@@ -251,8 +254,7 @@ TEST(Interrupt, CtrlCStopsAnImportCleanlyAndSigkillKeepsTheEarlierFile) {
         } else {
             EXPECT_TRUE(o.signalled) << o.output;
         }
-        EXPECT_EQ(slurp(out), "earlier contents");
+        EXPECT_EQ(read_bytes(out), "earlier contents");
         EXPECT_EQ(temporaries_in(f.dir), 0);
     }
 }
-

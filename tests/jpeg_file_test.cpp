@@ -3,6 +3,7 @@
 #include "lumigraph/core/error.h"
 #include "lumigraph/io/image_file.h"
 #include "lumigraph/io/jpeg_file.h"
+#include "support/temp_folder.h"
 
 #include <gtest/gtest.h>
 
@@ -15,12 +16,9 @@
 #include <jpeglib.h>
 
 using namespace lumigraph;
+using namespace lumigraph::test;
 
 namespace {
-
-std::string temp_path(const std::string& name) {
-    return (std::filesystem::temp_directory_path() / ("lumigraph_jpeg_test_" + name)).string();
-}
 
 // Encodes a picture whose top half (in the file) is white and bottom half black, or a colour gradient.
 std::string encode_jpeg(int w, int h, int components, bool top_white) {
@@ -55,10 +53,6 @@ std::string encode_jpeg(int w, int h, int components, bool top_white) {
     return bytes;
 }
 
-void write_bytes(const std::string& path, const std::string& bytes) {
-    std::ofstream(path, std::ios::binary) << bytes;
-}
-
 template <typename F> void expect_error_naming(const std::string& path, F&& f) {
     try {
         f();
@@ -71,8 +65,9 @@ template <typename F> void expect_error_naming(const std::string& path, F&& f) {
 } // namespace
 
 TEST(JpegFile, TopOfTheFileIsTheLastRow) {
+    const TempFolder f;
     for (int components : {1, 3}) {
-        const std::string path = temp_path("orientation.jpg");
+        const std::string path = f.file("orientation.jpg");
         write_bytes(path, encode_jpeg(32, 32, components, true));
         for (const Image& image : {read_jpeg(path), read_image(path)}) {
             ASSERT_EQ(image.width(), 32);
@@ -82,35 +77,36 @@ TEST(JpegFile, TopOfTheFileIsTheLastRow) {
             EXPECT_LT(image.at(10, 3).g, 15);
             EXPECT_EQ(image.at(10, 3).a, 255);
         }
-        std::filesystem::remove(path);
     }
 }
 
 TEST(JpegFile, ColourIsDecodedNearTheOriginal) {
-    const std::string path = temp_path("colour.jpg");
+    const TempFolder f;
+    const std::string path = f.file("colour.jpg");
     write_bytes(path, encode_jpeg(48, 16, 3, false));
     const Image image = read_jpeg(path);
     // Smooth horizontal ramps survive quality-95 compression to within a few levels.
     EXPECT_NEAR(image.at(20, 8).r, 80, 6);
     EXPECT_NEAR(image.at(20, 8).g, 140, 6);
     EXPECT_NEAR(image.at(20, 8).b, 200, 6);
-    std::filesystem::remove(path);
 }
 
 TEST(JpegFile, MissingAndForeignFilesNameTheFile) {
-    const std::string missing = temp_path("missing.jpg");
+    const TempFolder f;
+    const std::string missing = f.file("missing.jpg");
     expect_error_naming(missing, [&] { read_jpeg(missing); });
-    const std::string text = temp_path("text.jpg");
+    const std::string text = f.file("text.jpg");
     write_bytes(text, "not a jpeg at all");
     expect_error_naming(text, [&] { read_jpeg(text); });
     expect_error_naming(text, [&] { read_image(text); });
-    std::filesystem::remove(text);
 }
 
 TEST(JpegFile, TruncatedAndCorruptFilesGiveErrors) {
+    const TempFolder f;
     const std::string bytes = encode_jpeg(64, 64, 3, false);
-    const std::string bad = temp_path("bad.jpg");
-    for (std::size_t keep : {std::size_t(3), std::size_t(30), std::size_t(200), bytes.size() / 2, bytes.size() - 2}) {
+    const std::string bad = f.file("bad.jpg");
+    for (std::size_t keep :
+         {std::size_t(3), std::size_t(30), std::size_t(200), bytes.size() / 2, bytes.size() - 2}) {
         write_bytes(bad, bytes.substr(0, keep));
         expect_error_naming(bad, [&] { read_jpeg(bad); });
         expect_error_naming(bad, [&] { read_image(bad); });
@@ -121,5 +117,4 @@ TEST(JpegFile, TruncatedAndCorruptFilesGiveErrors) {
     corrupt[bytes.size() / 2 + 1] = char(0xD9);
     write_bytes(bad, corrupt);
     expect_error_naming(bad, [&] { read_jpeg(bad); });
-    std::filesystem::remove(bad);
 }

@@ -3,6 +3,7 @@
 #include "lumigraph/core/error.h"
 #include "lumigraph/io/image_file.h"
 #include "lumigraph/io/png_file.h"
+#include "support/temp_folder.h"
 
 #include <gtest/gtest.h>
 #include <png.h>
@@ -14,28 +15,17 @@
 #include <vector>
 
 using namespace lumigraph;
+using namespace lumigraph::test;
 
 namespace {
-
-std::string temp_path(const std::string& name) {
-    return (std::filesystem::temp_directory_path() / ("lumigraph_png_test_" + name)).string();
-}
 
 Image gradient_image(int w, int h) {
     Image image(w, h);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x)
-            image.at(x, y) = {std::uint8_t(x * 7), std::uint8_t(y * 11), std::uint8_t((x + y) * 3), std::uint8_t(200 + x % 50)};
+            image.at(x, y) = {std::uint8_t(x * 7), std::uint8_t(y * 11), std::uint8_t((x + y) * 3),
+                              std::uint8_t(200 + x % 50)};
     return image;
-}
-
-std::string read_bytes(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), {}};
-}
-
-void write_bytes(const std::string& path, const std::string& bytes) {
-    std::ofstream(path, std::ios::binary) << bytes;
 }
 
 template <typename F> void expect_error_naming(const std::string& path, F&& f) {
@@ -50,16 +40,17 @@ template <typename F> void expect_error_naming(const std::string& path, F&& f) {
 } // namespace
 
 TEST(PngFile, RoundTripIsExact) {
-    const std::string path = temp_path("round_trip.png");
+    const TempFolder f;
+    const std::string path = f.file("round_trip.png");
     const Image image = gradient_image(37, 23);
     write_png(path, image);
     EXPECT_EQ(read_png(path), image);
     EXPECT_EQ(read_image(path), image);
-    std::filesystem::remove(path);
 }
 
 TEST(PngFile, FileFirstRowIsTheImageTopRow) {
-    const std::string path = temp_path("orientation.png");
+    const TempFolder f;
+    const std::string path = f.file("orientation.png");
     const Image image = gradient_image(5, 4);
     write_png(path, image);
     // Decode with libpng directly, top-down as the file stores it.
@@ -77,30 +68,32 @@ TEST(PngFile, FileFirstRowIsTheImageTopRow) {
             const std::uint8_t* p = pixels.data() + (file_row * 5 + x) * 4;
             EXPECT_EQ(Rgba8({p[0], p[1], p[2], p[3]}), expected) << "file row " << file_row << " x " << x;
         }
-    std::filesystem::remove(path);
 }
 
 TEST(PngFile, MissingFileNamesTheFile) {
-    const std::string path = temp_path("does_not_exist.png");
+    const TempFolder f;
+    const std::string path = f.file("does_not_exist.png");
     expect_error_naming(path, [&] { read_png(path); });
     expect_error_naming(path, [&] { read_image(path); });
 }
 
 TEST(PngFile, NotAPngNamesTheFile) {
-    const std::string path = temp_path("not_a.png");
+    const TempFolder f;
+    const std::string path = f.file("not_a.png");
     write_bytes(path, "hello, this is plain text, not an image");
     expect_error_naming(path, [&] { read_png(path); });
     expect_error_naming(path, [&] { read_image(path); });
     write_bytes(path, "");
     expect_error_naming(path, [&] { read_png(path); });
-    std::filesystem::remove(path);
 }
 
 TEST(PngFile, TruncatedAndCorruptFilesGiveErrors) {
-    const std::string good = temp_path("good.png"), bad = temp_path("bad.png");
+    const TempFolder f;
+    const std::string good = f.file("good.png"), bad = f.file("bad.png");
     write_png(good, gradient_image(64, 64));
     const std::string bytes = read_bytes(good);
-    for (std::size_t keep : {std::size_t(8), std::size_t(20), std::size_t(40), bytes.size() / 2, bytes.size() - 13}) {
+    for (std::size_t keep :
+         {std::size_t(8), std::size_t(20), std::size_t(40), bytes.size() / 2, bytes.size() - 13}) {
         write_bytes(bad, bytes.substr(0, keep));
         expect_error_naming(bad, [&] { read_png(bad); });
     }
@@ -109,13 +102,13 @@ TEST(PngFile, TruncatedAndCorruptFilesGiveErrors) {
     for (std::size_t i = 60; i < 80 && i < corrupt.size(); ++i) corrupt[i] = char(corrupt[i] ^ 0x5a);
     write_bytes(bad, corrupt);
     expect_error_naming(bad, [&] { read_png(bad); });
-    std::filesystem::remove(good);
-    std::filesystem::remove(bad);
 }
 
 TEST(PngFile, WriteIsAtomicAndRejectsEmptyImages) {
-    const std::string path = temp_path("empty.png");
+    const TempFolder f;
+    const std::string path = f.file("empty.png");
     EXPECT_THROW(write_png(path, Image()), Error);
     EXPECT_FALSE(std::filesystem::exists(path));
-    expect_error_naming("/nonexistent_dir/x.png", [&] { write_png("/nonexistent_dir/x.png", gradient_image(2, 2)); });
+    expect_error_naming("/nonexistent_dir/x.png",
+                        [&] { write_png("/nonexistent_dir/x.png", gradient_image(2, 2)); });
 }

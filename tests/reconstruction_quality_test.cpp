@@ -5,15 +5,16 @@
 #include "lumigraph/synth/scene.h"
 #include "lumigraph/synth/synthesize.h"
 #include "lumigraph/synth/truth.h"
+#include "support/image_compare.h"
 
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 
 using namespace lumigraph;
+using namespace lumigraph::test;
 
 namespace {
-
 
 Image render(const LightField& lf, Basis basis, const Camera& camera, WorkerPool& pool) {
     RtRenderer r(lf, {basis, {}}, pool);
@@ -37,16 +38,10 @@ TEST(ReconstructionQuality, PlaneOnTheUvPlaneReconstructsItsTruthWithinOneLevelF
         const Image truth = render_truth(*scene, c, pool);
         for (Basis b : all_bases) {
             const Image img = render(lf, b, c, pool);
-            int worst = 0, covered = 0;
-            for (int y = 0; y < c.height; ++y)
-                for (int x = 0; x < c.width; ++x) {
-                    const Rgba8 p = img.at(x, y), q = truth.at(x, y);
-                    if (p.a == 0) continue; // outside the slab; the plane itself reaches further
-                    ++covered;
-                    worst = std::max({worst, std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b)});
-                }
-            EXPECT_GT(covered, c.width * c.height / 3) << basis_name(b);
-            EXPECT_LE(worst, 1) << basis_name(b);
+            // Alpha 0 is outside the slab; the plane itself reaches further.
+            const CoveredDifference d = rgb_difference_where_covered(img, truth);
+            EXPECT_GT(d.covered, c.width * c.height / 3) << basis_name(b);
+            EXPECT_LE(d.worst, 1) << basis_name(b);
         }
     }
 }
@@ -57,10 +52,12 @@ TEST(ReconstructionQuality, FruitAtThePapersSizeMatchesItsTruthAndDenserGridsDoB
     const auto scene = make_scene("fruit");
     const Camera view = benchmark_camera(256, 256);
     const Image truth = render_truth(*scene, view, pool);
-    const LightField paper = synthesize_light_field(*scene, {benchmark_slab_geometry(32, 32, 256, 256)}, pool);
+    const LightField paper =
+        synthesize_light_field(*scene, {benchmark_slab_geometry(32, 32, 256, 256)}, pool);
     const double psnr_32 = psnr(render(paper, Basis::bilinear, view, pool), truth);
     EXPECT_GE(psnr_32, 30.0);
-    const LightField sparse = synthesize_light_field(*scene, {benchmark_slab_geometry(16, 16, 256, 256)}, pool);
+    const LightField sparse =
+        synthesize_light_field(*scene, {benchmark_slab_geometry(16, 16, 256, 256)}, pool);
     const double psnr_16 = psnr(render(sparse, Basis::bilinear, view, pool), truth);
     EXPECT_LT(psnr_16, psnr_32 - 1.0);
     std::printf("fruit bilinear PSNR: 16x16 nodes %.2f dB, 32x32 nodes %.2f dB\n", psnr_16, psnr_32);

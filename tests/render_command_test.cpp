@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
-// `lumigraph render` and `lumigraph path`: a sequence equals single renders, the output equals the library's render,
-// bad input fails with one line naming what is wrong, and a failed render leaves an existing output untouched.
-#include "cli_run.h"
+// `lumigraph render` and `lumigraph path`: a sequence equals single renders, the output equals the library's
+// render, bad input fails with one line naming what is wrong, and a failed render leaves an existing output
+// untouched.
+#include "support/cli_run.h"
+#include "support/temp_folder.h"
 
 #include "lumigraph/core/atomic_file.h"
 #include "lumigraph/core/camera_json.h"
@@ -13,8 +15,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <unistd.h>
-#include <fstream>
 
 using namespace lumigraph;
 using namespace lumigraph::test;
@@ -23,21 +23,14 @@ namespace fs = std::filesystem;
 namespace {
 
 struct Fixture {
-    fs::path dir = fs::temp_directory_path() / ("lumigraph_render_command_test_" + std::to_string(::getpid()));
+    TempFolder folder;
+    fs::path dir = folder.path();
     fs::path lf = dir / "fruit.h5";
     Fixture() {
-        fs::remove_all(dir);
-        fs::create_directories(dir);
         const CliResult r = run_cli("synth --scene fruit --st 6x6 --uv 32x32 -o " + lf.string());
         EXPECT_EQ(r.exit_code, 0) << r.output;
     }
-    ~Fixture() { fs::remove_all(dir); }
 };
-
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), {}};
-}
 
 } // namespace
 
@@ -45,9 +38,11 @@ TEST(RenderCommand, SequenceEqualsSingleRendersAndTheLibrary) {
     LUMIGRAPH_REQUIRE_CLI();
     Fixture f;
     const fs::path path = f.dir / "wobble.json";
-    CliResult r = run_cli("path wobble --frames 3 --size 48x40 --light-field " + f.lf.string() + " -o " + path.string());
+    CliResult r = run_cli("path wobble --frames 3 --size 48x40 --light-field " + f.lf.string() + " -o " +
+                          path.string());
     ASSERT_EQ(r.exit_code, 0) << r.output;
-    r = run_cli("render " + f.lf.string() + " --basis cubic --threads 2 --path " + path.string() + " -o " + (f.dir / "seq").string());
+    r = run_cli("render " + f.lf.string() + " --basis cubic --threads 2 --path " + path.string() + " -o " +
+                (f.dir / "seq").string());
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_NE(r.output.find("frames/s"), std::string::npos) << r.output;
 
@@ -59,11 +54,12 @@ TEST(RenderCommand, SequenceEqualsSingleRendersAndTheLibrary) {
         const fs::path cam = f.dir / ("cam" + std::to_string(i) + ".json");
         write_text_atomically(cam.string(), camera_to_json(cameras[i]).dump());
         const fs::path single = f.dir / ("single" + std::to_string(i) + ".png");
-        r = run_cli("render " + f.lf.string() + " --basis cubic --threads 1 --camera " + cam.string() + " -o " + single.string());
+        r = run_cli("render " + f.lf.string() + " --basis cubic --threads 1 --camera " + cam.string() +
+                    " -o " + single.string());
         ASSERT_EQ(r.exit_code, 0) << r.output;
         char name[32];
         std::snprintf(name, sizeof name, "frame_%04zu.png", i);
-        EXPECT_EQ(slurp(single), slurp(f.dir / "seq" / name)) << name;
+        EXPECT_EQ(read_bytes(single), read_bytes(f.dir / "seq" / name)) << name;
         Image expected;
         renderer.render(cameras[i], expected);
         EXPECT_EQ(read_png(single.string()), expected);
@@ -83,10 +79,13 @@ TEST(RenderCommand, BadInputGetsOneLineAndLeavesTheOutputAlone) {
         {"render " + f.lf.string() + " --basis quadratic" + cam, "--basis 'quadratic'"},
         {"render " + f.lf.string() + " --method xx" + cam, "--method 'xx'"},
         {"render " + f.lf.string() + " --threads -3" + cam, "--threads -3"},
-        {"render " + f.lf.string() + " --eye 0,0,3 --look-at 0,0,0 --size 0x32 -o " + out.string(), "--size 0x32"},
-        {"render " + f.lf.string() + " --eye 0,0 --look-at 0,0,0 --size 32x32 -o " + out.string(), "--eye '0,0'"},
+        {"render " + f.lf.string() + " --eye 0,0,3 --look-at 0,0,0 --size 0x32 -o " + out.string(),
+         "--size 0x32"},
+        {"render " + f.lf.string() + " --eye 0,0 --look-at 0,0,0 --size 32x32 -o " + out.string(),
+         "--eye '0,0'"},
         {"render " + f.lf.string() + " --fov 180" + cam, "--fov 180"},
-        {"render " + f.lf.string() + " --path " + (f.dir / "nope.json").string() + " -o " + f.dir.string(), "nope.json"},
+        {"render " + f.lf.string() + " --path " + (f.dir / "nope.json").string() + " -o " + f.dir.string(),
+         "nope.json"},
     };
     for (const auto& c : cases) {
         const CliResult r = run_cli(c.args);
@@ -94,7 +93,7 @@ TEST(RenderCommand, BadInputGetsOneLineAndLeavesTheOutputAlone) {
         EXPECT_EQ(r.output.rfind("lumigraph: ", 0), 0u) << r.output;
         EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
         EXPECT_NE(r.output.find(c.expected), std::string::npos) << c.args << ": " << r.output;
-        EXPECT_EQ(slurp(out), "precious");
+        EXPECT_EQ(read_bytes(out), "precious");
     }
 }
 

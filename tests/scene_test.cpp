@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
-// Procedural scenes: intersections against analytic answers, scene extents, the plane oracle's smooth texture.
+// Procedural scenes: intersections against analytic answers, scene extents, the plane oracle's smooth
+// texture.
 #include "lumigraph/core/error.h"
 #include "lumigraph/synth/scene.h"
+#include "support/image_compare.h"
 
 #include <gtest/gtest.h>
 
@@ -12,6 +14,7 @@
 #include <random>
 
 using namespace lumigraph;
+using namespace lumigraph::test;
 
 namespace {
 
@@ -27,10 +30,6 @@ bool nearest_hit(const Scene& scene, const Vec3& origin, const Vec3& direction, 
         }
     if (any) point = origin + t_max * direction;
     return any;
-}
-
-int channel_difference(const Rgba8& a, const Rgba8& b) {
-    return std::max({std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b)});
 }
 
 } // namespace
@@ -133,7 +132,9 @@ TEST(Scene, PlaneTextureVariesSmoothlyAndIsViewIndependent) {
     // A 256x256 UV grid over [-1,1]^2 seen from two nodes, as in the benchmark slab.
     constexpr int n = 256;
     const double h = 2.0 / n;
-    const auto sample = [&](const Vec3& eye, double u, double v) { return scene->trace(eye, Vec3{u, v, 0} - eye); };
+    const auto sample = [&](const Vec3& eye, double u, double v) {
+        return scene->trace(eye, Vec3{u, v, 0} - eye);
+    };
     int lo = 255, hi = 0, max_step = 0, max_midpoint_error = 0;
     for (int l = 0; l < n; ++l)
         for (int j = 0; j < n; ++j) {
@@ -142,12 +143,13 @@ TEST(Scene, PlaneTextureVariesSmoothlyAndIsViewIndependent) {
             EXPECT_EQ(c, sample({1, 0.5, 1}, u, v));
             lo = std::min(lo, int(c.g));
             hi = std::max(hi, int(c.g));
-            if (j + 1 < n) max_step = std::max(max_step, channel_difference(c, sample({-1, -1, 1}, u + h, v)));
-            if (l + 1 < n) max_step = std::max(max_step, channel_difference(c, sample({-1, -1, 1}, u, v + h)));
+            if (j + 1 < n) max_step = std::max(max_step, rgb_difference(c, sample({-1, -1, 1}, u + h, v)));
+            if (l + 1 < n) max_step = std::max(max_step, rgb_difference(c, sample({-1, -1, 1}, u, v + h)));
             if (j + 1 < n && l + 1 < n) {
                 // Bilinear reconstruction at the cell centre against the truth there.
                 const Rgba8 c10 = sample({-1, -1, 1}, u + h, v), c01 = sample({-1, -1, 1}, u, v + h),
-                            c11 = sample({-1, -1, 1}, u + h, v + h), truth = sample({0, 0, 1}, u + h / 2, v + h / 2);
+                            c11 = sample({-1, -1, 1}, u + h, v + h),
+                            truth = sample({0, 0, 1}, u + h / 2, v + h / 2);
                 const auto mid = [&](auto get) {
                     return int(std::lround((get(c) + get(c10) + get(c01) + get(c11)) / 4.0));
                 };

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
-// `lumigraph synth`: a small run writes a container; bad values fail with one line naming the option and value.
-#include "cli_run.h"
+// `lumigraph synth`: a small run writes a container; bad values fail with one line naming the option and
+// value.
+#include "support/cli_run.h"
+#include "support/temp_folder.h"
 
 #include <filesystem>
 
@@ -8,13 +10,13 @@ using namespace lumigraph::test;
 
 TEST(SynthCommand, WritesAContainerAndReportsTheRate) {
     LUMIGRAPH_REQUIRE_CLI();
-    const auto path = std::filesystem::temp_directory_path() / "lumigraph_synth_command_test.lf";
-    std::filesystem::remove(path);
-    const CliResult r = run_cli("synth --scene fruit --st 4x4 --uv 16x16 --slabs 2 --threads 2 -o " + path.string());
+    const TempFolder f;
+    const auto path = f / "synth_command_test.lf";
+    const CliResult r =
+        run_cli("synth --scene fruit --st 4x4 --uv 16x16 --slabs 2 --threads 2 -o " + path.string());
     EXPECT_EQ(r.exit_code, 0) << r.output;
     EXPECT_NE(r.output.find("Mrays/s"), std::string::npos) << r.output;
     EXPECT_TRUE(std::filesystem::exists(path));
-    std::filesystem::remove(path);
 }
 
 TEST(SynthCommand, BadValuesNameTheOptionAndValue) {
@@ -34,5 +36,6 @@ TEST(SynthCommand, BadValuesNameTheOptionAndValue) {
         EXPECT_NE(r.output.find(c.expected), std::string::npos) << r.output;
     }
     const CliResult r = run_cli("synth --scene teapot -o /tmp/lumigraph_never_written.lf");
-    for (const char* name : {"fruit", "plane", "depth"}) EXPECT_NE(r.output.find(name), std::string::npos) << r.output;
+    for (const char* name : {"fruit", "plane", "depth"})
+        EXPECT_NE(r.output.find(name), std::string::npos) << r.output;
 }

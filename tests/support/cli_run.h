@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Test helper: run the lumigraph CLI, capturing its exit code and combined output; skip if it was not built.
+// Run the lumigraph CLI, capturing its exit code and combined output; skip if it was not built.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -29,12 +29,14 @@ inline CliResult run_cli(const std::string& args) {
     return r;
 }
 
-inline bool cli_built() { return std::filesystem::exists(LUMIGRAPH_CLI); }
+inline bool cli_built() {
+    return std::filesystem::exists(LUMIGRAPH_CLI);
+}
 
 } // namespace lumigraph::test
 
 /// Every test target depends on the CLI (tests/CMakeLists.txt), so a missing CLI is a failure, not a skip.
-#define LUMIGRAPH_REQUIRE_CLI()                                                                                \
-    do {                                                                                                       \
-        ASSERT_TRUE(::lumigraph::test::cli_built()) << "lumigraph CLI not built at " << LUMIGRAPH_CLI;         \
+#define LUMIGRAPH_REQUIRE_CLI()                                                                              \
+    do {                                                                                                     \
+        ASSERT_TRUE(::lumigraph::test::cli_built()) << "lumigraph CLI not built at " << LUMIGRAPH_CLI;       \
     } while (0)
