@@ -3,6 +3,7 @@
 #include "lumigraph/core/error.h"
 #include "lumigraph/io/image_file.h"
 #include "lumigraph/io/jpeg_file.h"
+#include "support/errors.h"
 #include "support/temp_folder.h"
 
 #include <gtest/gtest.h>
@@ -51,15 +52,6 @@ std::string encode_jpeg(int w, int h, int components, bool top_white) {
     jpeg_destroy_compress(&cinfo);
     std::free(buffer);
     return bytes;
-}
-
-template <typename F> void expect_error_naming(const std::string& path, F&& f) {
-    try {
-        f();
-        ADD_FAILURE() << "no error for " << path;
-    } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
-    }
 }
 
 } // namespace

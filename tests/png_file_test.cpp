@@ -3,6 +3,7 @@
 #include "lumigraph/core/error.h"
 #include "lumigraph/io/image_file.h"
 #include "lumigraph/io/png_file.h"
+#include "support/errors.h"
 #include "support/temp_folder.h"
 
 #include <gtest/gtest.h>
@@ -26,15 +27,6 @@ Image gradient_image(int w, int h) {
             image.at(x, y) = {std::uint8_t(x * 7), std::uint8_t(y * 11), std::uint8_t((x + y) * 3),
                               std::uint8_t(200 + x % 50)};
     return image;
-}
-
-template <typename F> void expect_error_naming(const std::string& path, F&& f) {
-    try {
-        f();
-        ADD_FAILURE() << "no error for " << path;
-    } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
-    }
 }
 
 } // namespace
