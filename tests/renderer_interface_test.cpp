@@ -5,32 +5,17 @@
 #include "lumigraph/core/error.h"
 #include "lumigraph/lightfield/light_field.h"
 #include "lumigraph/render/renderer_registry.h"
-#ifdef LUMIGRAPH_WITH_GL
-#include "lumigraph/render/gl/egl_context.h"
-#endif
+#include "support/gl.h"
+#include "support/light_fields.h"
 
 #include <gtest/gtest.h>
 
-#include <random>
 
 using namespace lumigraph;
 
 namespace {
 
-LightField seeded_light_field(unsigned seed) {
-    const SlabGeometry g = benchmark_slab_geometry(6, 6, 24, 24);
-    Slab s = Slab::allocate(g);
-    std::mt19937 rng(seed);
-    for (int k = 0; k < g.nt; ++k)
-        for (int i = 0; i < g.ns; ++i) {
-            Rgba8* img = s.mutable_node_image(i, k);
-            for (std::size_t p = 0; p < g.node_pixels(); ++p)
-                img[p] = {std::uint8_t(rng()), std::uint8_t(rng()), std::uint8_t(rng()), 255};
-        }
-    std::vector<Slab> slabs;
-    slabs.push_back(std::move(s));
-    return LightField(std::move(slabs));
-}
+LightField seeded_light_field(unsigned seed) { return test::noise_light_field({benchmark_slab_geometry(6, 6, 24, 24)}, seed); }
 
 /// Cameras of three sizes, so that sequences re-size the methods' buffers mid-way.
 std::vector<Camera> mixed_cameras() {
@@ -51,10 +36,7 @@ std::vector<std::string> method_names() {
 class RendererInterface : public testing::TestWithParam<std::string> {
   protected:
     void SetUp() override {
-#ifdef LUMIGRAPH_WITH_GL
-        std::string reason;
-        if (GetParam() == "gl" && !gl_available(&reason)) GTEST_SKIP() << "no headless EGL/OpenGL here: " << reason;
-#endif
+        if (GetParam() == "gl") LUMIGRAPH_SKIP_WITHOUT_GL();
     }
 };
 
