@@ -531,6 +531,12 @@ ContainerInfo read_container_info(const std::string& path) {
 namespace detail {
 
 IsolatedResult check_container_in_child(const std::string& path) {
+    std::error_code ec; // a file that cannot be sized fails in the child with the usual message
+    const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+    return check_container_in_child(path, container_check_time_limit(ec ? 0 : bytes));
+}
+
+IsolatedResult check_container_in_child(const std::string& path, std::chrono::milliseconds time_limit) {
     const Hdf5Lock lock; // recursive: callers usually hold it already; the child never takes it again
     // The child gets HDF5 as it is now: drop cached errors so they are not reported twice.
     H5Eclear2(H5E_DEFAULT);
@@ -539,7 +545,7 @@ IsolatedResult check_container_in_child(const std::string& path) {
             OpenedContainer c;
             open_container(path, c);
         },
-        "libhdf5", container_check_time_limit_s);
+        "libhdf5", time_limit);
 }
 
 LightField read_light_field_in_process(const std::string& path) {

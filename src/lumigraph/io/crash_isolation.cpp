@@ -4,12 +4,15 @@
 
 #include "lumigraph/core/error.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
+#include <cstdint>
 #include <cstring>
 #include <dlfcn.h>
 #include <execinfo.h>
 #include <fcntl.h>
+#include <poll.h>
 #include <sys/wait.h>
 #include <ucontext.h>
 #include <unistd.h>
@@ -29,6 +32,8 @@
 namespace lumigraph::detail {
 namespace {
 
+using Clock = std::chrono::steady_clock;
+
 // Child exit codes. 1 is left to sanitizers (their default exit code after a report).
 constexpr int exit_passed = 0;
 constexpr int exit_failed = 2;
@@ -38,6 +43,12 @@ constexpr int exit_unknown_exception = 5;
 
 // Set in the child only, before the handlers are installed.
 const char* g_library = nullptr;
+int g_report_fd = -1;
+
+// The child's first byte when a sanitizer starts a report: symbolising it can take longer than the check's
+// limit, so the parent then waits up to report_time_limit for the child to end instead.
+constexpr char marker_sanitizer_report = 'R';
+constexpr auto report_time_limit = std::chrono::seconds(60);
 
 const void* program_counter(const void* context) {
     const auto* uc = static_cast<const ucontext_t*>(context);
@@ -93,8 +104,9 @@ void write_all(int fd, const char* data, std::size_t size) {
 }
 
 [[noreturn]] void run_child(int out, const std::function<void()>& check, const char* library,
-                            unsigned time_limit_s) {
+                            std::chrono::milliseconds time_limit) {
     g_library = library;
+    g_report_fd = out;
     // The handler runs on its own stack, so a stack overflow (runaway recursion in the library) is classified
     // too.
     static char signal_stack[64 * 1024];
@@ -112,7 +124,8 @@ void write_all(int fd, const char* data, std::size_t size) {
 #endif
     std::signal(SIGINT, SIG_IGN);  // Ctrl-C is the parent's business; the child finishes its few ms of work
     std::signal(SIGALRM, SIG_DFL); // the parent's handler (libFuzzer's timeout, say) must not run here
-    alarm(time_limit_s);           // SIGALRM's default action ends a hung child
+    // The parent kills the child at the limit; this alarm, a second later, ends it should the parent be gone.
+    alarm(unsigned(std::chrono::ceil<std::chrono::seconds>(time_limit).count()) + 1);
     int code = exit_passed;
     std::string message;
     try {
@@ -126,27 +139,62 @@ void write_all(int fd, const char* data, std::size_t size) {
     } catch (...) {
         code = exit_unknown_exception;
     }
-    // One marker byte, so the parent can tell the outcome even where waitpid cannot (SIGCHLD ignored).
+    // One marker byte, so the parent can tell the outcome even where waitpid cannot (SIGCHLD ignored), and
+    // the message's length, so it knows the report is whole before the child has finished exiting.
     const char marker = code == exit_passed ? 'P' : code == exit_failed ? 'F' : 'X';
+    const std::uint64_t length = message.size();
     write_all(out, &marker, 1);
+    write_all(out, reinterpret_cast<const char*>(&length), sizeof length);
     write_all(out, message.data(), message.size());
     _exit(code);
 }
 
-std::string read_all(int fd) {
-    std::string text;
+constexpr std::size_t report_header = 1 + sizeof(std::uint64_t);
+
+bool report_complete(const std::string& report) {
+    if (!report.empty() && report[0] == marker_sanitizer_report) return false; // until the pipe closes
+    if (report.size() < report_header) return false;
+    std::uint64_t length = 0;
+    std::memcpy(&length, report.data() + 1, sizeof length);
+    return report.size() - report_header >= length;
+}
+
+enum class Wait { reported, pipe_closed, deadline, poll_failed };
+
+// Reads the child's report until it is whole, the pipe closes (the child ended without one) or the deadline.
+Wait read_report(int fd, Clock::time_point deadline, std::string& report) {
     char buffer[4096];
-    for (;;) {
+    bool reporting = false;
+    while (!report_complete(report)) {
+        const auto left = std::chrono::ceil<std::chrono::milliseconds>(deadline - Clock::now()).count();
+        if (left <= 0) return Wait::deadline;
+        pollfd p{fd, POLLIN, 0};
+        const int ready = ::poll(&p, 1, int(std::min<long long>(left, 1 << 30)));
+        if (ready < 0 && errno != EINTR) return Wait::poll_failed;
+        if (ready <= 0) continue;
         const ssize_t n = ::read(fd, buffer, sizeof buffer);
         if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) return text;
-        text.append(buffer, std::size_t(n));
+        if (n <= 0) return Wait::pipe_closed;
+        report.append(buffer, std::size_t(n));
+        if (!reporting && report[0] == marker_sanitizer_report) {
+            reporting = true;
+            deadline = Clock::now() + report_time_limit;
+        }
     }
+    return Wait::reported;
+}
+
+pid_t wait_for(pid_t pid, int& status) {
+    pid_t waited = 0;
+    do waited = ::waitpid(pid, &status, 0);
+    while (waited < 0 && errno == EINTR);
+    return waited;
 }
 
 } // namespace
 
-IsolatedResult run_isolated(const std::function<void()>& check, const char* library, unsigned time_limit_s) {
+IsolatedResult run_isolated(const std::function<void()>& check, const char* library,
+                            std::chrono::milliseconds time_limit) {
     static const bool unwinder_loaded = [] {
         void* frames[2];
         return backtrace(frames, 2) >= 0; // dlopens libgcc_s once here, not in every child
@@ -164,19 +212,21 @@ IsolatedResult run_isolated(const std::function<void()>& check, const char* libr
     }
     if (pid == 0) {
         ::close(fds[0]);
-        run_child(fds[1], check, library, time_limit_s);
+        run_child(fds[1], check, library, time_limit);
     }
     ::close(fds[1]);
-    const std::string report = read_all(fds[0]); // EOF when the child ends, however it ends
+    std::string report;
+    const Wait wait = read_report(fds[0], Clock::now() + time_limit, report);
+    const int poll_error = errno;
     ::close(fds[0]);
+    if (wait == Wait::deadline || wait == Wait::poll_failed) ::kill(pid, SIGKILL);
     int status = 0;
-    pid_t waited = 0;
-    do waited = ::waitpid(pid, &status, 0);
-    while (waited < 0 && errno == EINTR);
+    const pid_t waited = wait_for(pid, status); // reaps the killed child too: no zombie is left
+    if (wait == Wait::poll_failed) fail("cannot wait for a child process: {}", std::strerror(poll_error));
 
     IsolatedResult r;
-    const char marker = report.empty() ? '\0' : report[0];
-    if (marker == 'P' || marker == 'F' || marker == 'X') r.message = report.substr(1);
+    const char marker = report_complete(report) ? report[0] : '\0';
+    if (marker == 'P' || marker == 'F' || marker == 'X') r.message = report.substr(report_header);
     if (marker == 'P' && (waited < 0 || (WIFEXITED(status) && WEXITSTATUS(status) == exit_passed))) {
         r.outcome = IsolatedOutcome::passed;
         return r;
@@ -185,14 +235,17 @@ IsolatedResult run_isolated(const std::function<void()>& check, const char* libr
         r.outcome = IsolatedOutcome::failed;
         return r;
     }
+    if (wait == Wait::deadline || (waited > 0 && WIFSIGNALED(status) && WTERMSIG(status) == SIGALRM)) {
+        r.outcome = IsolatedOutcome::hung;
+        r.message =
+            fmt::format("no result after {:.1f} s", std::chrono::duration<double>(time_limit).count());
+        return r;
+    }
     if (waited < 0) {
         r.message = fmt::format("the child process's end is unknown: {}", std::strerror(errno));
         return r; // crashed
     }
-    if (WIFSIGNALED(status) && WTERMSIG(status) == SIGALRM) {
-        r.outcome = IsolatedOutcome::hung;
-        r.message = fmt::format("no result after {} s", time_limit_s);
-    } else if (WIFEXITED(status) && WEXITSTATUS(status) == exit_library_crash) {
+    if (WIFEXITED(status) && WEXITSTATUS(status) == exit_library_crash) {
         r.outcome = IsolatedOutcome::library_crashed;
         r.message = fmt::format("fatal signal inside {}", library);
     } else if (WIFSIGNALED(status)) {
@@ -208,3 +261,12 @@ IsolatedResult run_isolated(const std::function<void()>& check, const char* libr
 }
 
 } // namespace lumigraph::detail
+
+#ifdef LUMIGRAPH_HAS_SANITIZERS
+// Called by ASan as it starts a report, before it symbolises the stack; in the child only, it tells the
+// parent.
+extern "C" void __asan_on_error() {
+    using namespace lumigraph::detail;
+    if (g_report_fd >= 0) write_all(g_report_fd, &marker_sanitizer_report, 1);
+}
+#endif

@@ -3,6 +3,7 @@
 // down.
 #pragma once
 
+#include <chrono>
 #include <functional>
 #include <string>
 
@@ -14,7 +15,7 @@ enum class IsolatedOutcome {
     failed,          ///< the check threw lumigraph::Error; `message` holds its text
     library_crashed, ///< a fatal signal with the program counter inside the named library
     crashed, ///< any other abnormal end: a signal elsewhere, a sanitizer report, an unexpected exit status
-    hung,    ///< still running after the time limit; killed
+    hung,    ///< no result within the time limit; killed with SIGKILL and reaped
 };
 
 struct IsolatedResult {
@@ -22,12 +23,14 @@ struct IsolatedResult {
     std::string message; ///< the Error text for `failed`; what happened otherwise (signal, exit status)
 };
 
-/// Runs `check` in a child made with fork() and waits for it. The child never returns: it ends with _exit (no
-/// atexit handlers, no destructors, no stdio flush), after reporting through a pipe. `library` is a substring
-/// of the shared object's file name (e.g. "libhdf5") used to tell crashes inside that library from crashes in
-/// our code. The caller must make sure no other thread holds a lock that `check` needs (the child has only
-/// the calling thread); see docs/container.md for the HDF5 reasoning. Throws lumigraph::Error only if fork or
-/// pipe fail.
-IsolatedResult run_isolated(const std::function<void()>& check, const char* library, unsigned time_limit_s);
+/// Runs `check` in a child made with fork() and waits for it, at most `time_limit` from the fork: then the
+/// child is killed (SIGKILL) and reaped. The child never returns: it ends with _exit (no atexit handlers, no
+/// destructors, no stdio flush), after reporting through a pipe. `library` is a substring of the shared
+/// object's file name (e.g. "libhdf5") used to tell crashes inside that library from crashes in our code.
+/// The caller must make sure no other thread holds a lock that `check` needs (the child has only the calling
+/// thread); see docs/container.md for the HDF5 reasoning. Throws lumigraph::Error only if fork, pipe or poll
+/// fail.
+IsolatedResult run_isolated(const std::function<void()>& check, const char* library,
+                            std::chrono::milliseconds time_limit);
 
 } // namespace lumigraph::detail
