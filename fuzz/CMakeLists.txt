@@ -73,8 +73,18 @@ lumigraph_fuzzer(stanford_name_fuzzer)
 lumigraph_fuzzer(hci_parameters_fuzzer)
 lumigraph_fuzzer(grid_json_fuzzer)
 
+# The fixed list of mutated inputs fuzz/smoke.sh replays (plain C++: its output must not depend on the build).
+add_executable(make_inputs make_inputs.cpp)
+target_link_libraries(make_inputs PRIVATE lumigraph_fuzz_warnings)
+
 # Writes the generated seeds (run by hand: build-fuzz/bin/write_seeds fuzz/corpus); not built by `make fuzz`.
 add_executable(write_seeds EXCLUDE_FROM_ALL write_seeds.cpp)
 target_compile_options(write_seeds PRIVATE ${sanitizers})
 target_link_options(write_seeds PRIVATE ${sanitizers})
 target_link_libraries(write_seeds PRIVATE lumigraph_io lumigraph_fuzz_warnings)
+
+# Times the forked container check against its limit (fuzz/README.md, "The check's time limit"); run by hand.
+add_executable(check_time EXCLUDE_FROM_ALL check_time.cpp)
+target_compile_options(check_time PRIVATE ${sanitizers})
+target_link_options(check_time PRIVATE ${sanitizers})
+target_link_libraries(check_time PRIVATE lumigraph_io lumigraph_fuzz_warnings)
