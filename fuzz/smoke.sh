@@ -1,39 +1,51 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# Runs every fuzz target over its seed corpus plus a fixed number of mutated inputs (seed 1, bounded time); fails on
-# any crash, leak, timeout or sanitizer report. Usage: fuzz/smoke.sh BIN_DIR [RUNS]
+# Runs every fuzz target over its seed corpus, its regressions and a fixed list of mutated inputs; fails on any
+# crash, leak, timeout or sanitizer report. The inputs come from make_inputs (seed 1), not from libFuzzer's
+# coverage-guided loop, whose choices follow timing: every run on every machine replays the same bytes, so an
+# input that fails fails every time. Usage: fuzz/smoke.sh BIN_DIR [INPUTS]
 set -euo pipefail
-bin=${1:?usage: fuzz/smoke.sh BIN_DIR [RUNS]}
-runs=${2:-2000}
+bin=${1:?usage: fuzz/smoke.sh BIN_DIR [INPUTS]}
+inputs=${2:-2000}
 here=$(cd "$(dirname "$0")" && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-# target:runs — the container check forks a child per input (about 15 ms under ASan), so it gets fewer runs.
-targets=("container_fuzzer:$((runs / 8))" "camera_json_fuzzer:$runs" "image_fuzzer:$runs" "stanford_name_fuzzer:$runs"
-         "hci_parameters_fuzzer:$runs" "grid_json_fuzzer:$runs")
+# The largest input made, and libFuzzer's limit per input. The container check refuses a file HDF5 hangs on
+# after container_check_time_limit (2 s + 0.1 s per MiB: 2.0 s at this size) and libFuzzer may run an input
+# twice (its leak check), so 60 s leaves a handled hang far inside and still fails on one the product misses.
+max_len=70000
+timeout=60
+
+# target:inputs — the container check forks a child per input (about 15-50 ms under ASan), so it gets fewer.
+targets=("container_fuzzer:$((inputs / 8))" "camera_json_fuzzer:$inputs" "image_fuzzer:$inputs"
+         "stanford_name_fuzzer:$inputs" "hci_parameters_fuzzer:$inputs" "grid_json_fuzzer:$inputs")
 status=0
 for entry in "${targets[@]}"; do
   name=${entry%%:*} n=${entry##*:}
-  # A scratch copy of the seeds (libFuzzer adds what it finds to the first corpus folder). The regressions are replayed
-  # once each, not mutated: some are slow on purpose (a 30000x30000 progressive JPEG takes 7 s under ASan).
-  mkdir -p "$work/$name" && cp "$here/corpus/$name"/* "$work/$name/"
+  start=$(date +%s)
+  # The regressions are replayed once each: some are slow on purpose (a 30000x30000 progressive JPEG takes
+  # 7 s under ASan, an HDF5 hang the container check's limit).
   regressions=()
   [ -d "$here/regressions/$name" ] && regressions=("$here/regressions/$name"/*)
-  if [ ${#regressions[@]} -gt 0 ] && ! "$bin/$name" -rss_limit_mb=2048 "${regressions[@]}" >"$work/$name.replay.log" 2>&1; then
+  if [ ${#regressions[@]} -gt 0 ] && ! "$bin/$name" -timeout=$timeout -rss_limit_mb=2048 "${regressions[@]}" \
+      >"$work/$name.replay.log" 2>&1; then
     echo "fuzz-smoke: $name FAILED on a regression input; last lines of its log:" >&2
     tail -40 "$work/$name.replay.log" >&2
     status=1
     continue
   fi
-  start=$(date +%s)
-  if "$bin/$name" -runs="$n" -seed=1 -max_len=70000 -max_total_time=60 -timeout=20 -rss_limit_mb=2048 \
-      -artifact_prefix="$work/" -print_final_stats=1 "$work/$name" >"$work/$name.log" 2>&1; then
-    stats=$(grep -E '^stat::(number_of_executed_units|peak_rss_mb)' "$work/$name.log" | tr '\n' ' ')
+  # Seeds and generated inputs in one folder, replayed as a corpus with no mutation (-runs=0).
+  mkdir -p "$work/$name" && cp "$here/corpus/$name"/* "$work/$name/"
+  "$bin/make_inputs" "$here/corpus/$name" "$work/$name" "$n" $max_len 1
+  digest=$(cat "$work/$name"/* | sha256sum | cut -c1-12)
+  if "$bin/$name" -runs=0 -max_len=$max_len -timeout=$timeout -rss_limit_mb=2048 -artifact_prefix="$work/" \
+      "$work/$name" >"$work/$name.log" 2>&1; then
     cov=$(grep -oE 'cov: [0-9]+ ft: [0-9]+' "$work/$name.log" | tail -1)
-    echo "fuzz-smoke: $name ok in $(( $(date +%s) - start )) s (${#regressions[@]} regressions replayed; $cov; $stats)"
+    echo "fuzz-smoke: $name ok in $(( $(date +%s) - start )) s ($n inputs, sha256 $digest; ${#regressions[@]}" \
+         "regressions; $cov)"
   else
-    echo "fuzz-smoke: $name FAILED; last lines of its log:" >&2
+    echo "fuzz-smoke: $name FAILED (inputs sha256 $digest); last lines of its log:" >&2
     tail -40 "$work/$name.log" >&2
     mkdir -p build-fuzz/artifacts && cp "$work"/crash-* "$work"/leak-* "$work"/timeout-* "$work"/oom-* build-fuzz/artifacts/ 2>/dev/null || true
     status=1
