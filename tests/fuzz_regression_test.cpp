@@ -16,14 +16,17 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sys/wait.h>
 #include <thread>
 
 namespace lumigraph {
 namespace {
 
 namespace fs = std::filesystem;
+using namespace std::chrono_literals;
 
 const fs::path regressions = fs::path(LUMIGRAPH_SOURCE_DIR) / "fuzz" / "regressions";
 const fs::path seeds = fs::path(LUMIGRAPH_SOURCE_DIR) / "fuzz" / "corpus";
@@ -49,6 +52,7 @@ template <typename F> std::string error_of(F&& f) {
 
 TEST(FuzzRegression, ContainersEndInAnErrorOrALightField) {
     for (const fs::path& p : files_in(regressions / "container_fuzzer")) {
+        if (p.filename().string().rfind("hdf5_hang_", 0) == 0) continue; // HangsAreRefusedWithinTheSizeBound
         SCOPED_TRACE(p.string());
         const std::string info_error = error_of([&] { read_container_info(p.string()); });
         const std::string read_error = error_of([&] { read_light_field(p.string()); });
@@ -59,6 +63,33 @@ TEST(FuzzRegression, ContainersEndInAnErrorOrALightField) {
             EXPECT_FALSE(read_error.empty());
         }
         EXPECT_EQ(read_error.find("lumigraph bug"), std::string::npos) << read_error;
+    }
+}
+
+// HDF5 1.10 loops for ever on these (hdf5_hang_*): the check's limit, set by the file's size, must be what
+// ends it, with the same message, instead of the flat 30 s it used to wait.
+TEST(FuzzRegression, HangsAreRefusedWithinTheSizeBound) {
+    for (const fs::path& p : files_in(regressions / "container_fuzzer")) {
+        if (p.filename().string().rfind("hdf5_hang_", 0) != 0) continue;
+        const auto limit = detail::container_check_time_limit(fs::file_size(p));
+        const std::string expected =
+            p.string() + ": corrupt HDF5 metadata (the HDF5 library hung reading it: no result after " +
+            fmt::format("{:.1f}", std::chrono::duration<double>(limit).count()) + " s)";
+        for (const bool info_only : {true, false}) {
+            const auto start = std::chrono::steady_clock::now();
+            const std::string error = error_of([&] {
+                if (info_only)
+                    read_container_info(p.string());
+                else
+                    read_light_field(p.string());
+            });
+            const auto took = std::chrono::steady_clock::now() - start;
+            EXPECT_EQ(error, expected);
+            std::printf("%s: refused in %.2f s (limit %.1f s)\n", p.filename().c_str(),
+                        std::chrono::duration<double>(took).count(),
+                        std::chrono::duration<double>(limit).count());
+            EXPECT_LT(took, 5 * limit) << "the kill at the limit did not end the wait"; // sanity only
+        }
     }
 }
 
@@ -125,22 +156,23 @@ TEST(FuzzRegression, SizeBombsFailBeforeAllocating) {
 // ----------------------------------------------------------------
 
 TEST(CrashIsolation, PassedAndFailed) {
-    EXPECT_EQ(detail::run_isolated([] {}, "libhdf5", 10).outcome, detail::IsolatedOutcome::passed);
-    const detail::IsolatedResult r = detail::run_isolated([] { fail("a.h5: field: {}", 42); }, "libhdf5", 10);
+    EXPECT_EQ(detail::run_isolated([] {}, "libhdf5", 10s).outcome, detail::IsolatedOutcome::passed);
+    const detail::IsolatedResult r =
+        detail::run_isolated([] { fail("a.h5: field: {}", 42); }, "libhdf5", 10s);
     EXPECT_EQ(r.outcome, detail::IsolatedOutcome::failed);
     EXPECT_EQ(r.message, "a.h5: field: 42");
 }
 
 TEST(CrashIsolation, CrashInOurCodeIsNotBlamedOnTheLibrary) {
-    const detail::IsolatedResult r = detail::run_isolated([] { std::raise(SIGSEGV); }, "libhdf5", 10);
+    const detail::IsolatedResult r = detail::run_isolated([] { std::raise(SIGSEGV); }, "libhdf5", 10s);
     EXPECT_EQ(r.outcome, detail::IsolatedOutcome::crashed) << r.message;
-    EXPECT_EQ(detail::run_isolated([] { std::abort(); }, "libhdf5", 10).outcome,
+    EXPECT_EQ(detail::run_isolated([] { std::abort(); }, "libhdf5", 10s).outcome,
               detail::IsolatedOutcome::crashed);
 }
 
 TEST(CrashIsolation, CrashInsideTheNamedLibraryIsRecognised) {
     // raise() runs inside libc: naming libc as the library must blame the crash on it.
-    const detail::IsolatedResult r = detail::run_isolated([] { std::raise(SIGSEGV); }, "libc.so", 10);
+    const detail::IsolatedResult r = detail::run_isolated([] { std::raise(SIGSEGV); }, "libc.so", 10s);
     EXPECT_EQ(r.outcome, detail::IsolatedOutcome::library_crashed) << r.message;
 }
 
@@ -151,17 +183,38 @@ int recurse(int depth) {
 }
 
 TEST(CrashIsolation, StackOverflowIsClassifiedToo) {
-    const detail::IsolatedResult r = detail::run_isolated([] { recurse(0); }, "libhdf5", 10);
+    const detail::IsolatedResult r = detail::run_isolated([] { recurse(0); }, "libhdf5", 10s);
     EXPECT_EQ(r.outcome, detail::IsolatedOutcome::crashed) << r.message;
     EXPECT_NE(r.message.find("fatal signal outside libhdf5"), std::string::npos) << r.message;
 }
 
-TEST(CrashIsolation, HungChildIsKilled) {
-    const auto start = std::chrono::steady_clock::now();
-    const detail::IsolatedResult r =
-        detail::run_isolated([] { std::this_thread::sleep_for(std::chrono::seconds(30)); }, "libhdf5", 1);
-    EXPECT_EQ(r.outcome, detail::IsolatedOutcome::hung);
-    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));
+// Killed by the parent at the limit (SIGKILL, so even a child that blocks SIGALRM) and reaped: no zombie.
+TEST(CrashIsolation, HungChildIsKilledAndReaped) {
+    for (const bool block_alarm : {false, true}) {
+        const auto start = std::chrono::steady_clock::now();
+        const detail::IsolatedResult r = detail::run_isolated(
+            [&] {
+                if (block_alarm) {
+                    sigset_t alarm_only;
+                    sigemptyset(&alarm_only);
+                    sigaddset(&alarm_only, SIGALRM);
+                    sigprocmask(SIG_BLOCK, &alarm_only, nullptr);
+                }
+                std::this_thread::sleep_for(30s);
+            },
+            "libhdf5", 300ms);
+        EXPECT_EQ(r.outcome, detail::IsolatedOutcome::hung) << r.message;
+        EXPECT_EQ(r.message, "no result after 0.3 s");
+        EXPECT_LT(std::chrono::steady_clock::now() - start, 10s);
+        EXPECT_EQ(::waitpid(-1, nullptr, WNOHANG), -1); // ECHILD: no child left, dead or alive
+    }
+}
+
+// The limit grows with the file: a base for any file plus a share per MiB.
+TEST(CrashIsolation, ContainerCheckLimitGrowsWithTheFile) {
+    EXPECT_EQ(detail::container_check_time_limit(0), 2000ms);
+    EXPECT_EQ(detail::container_check_time_limit(12596), 2001ms);
+    EXPECT_EQ(detail::container_check_time_limit(std::uint64_t(256) << 20), 2000ms + 256 * 100ms);
 }
 
 TEST(CrashIsolation, WorksWhileOtherThreadsRun) {
