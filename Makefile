@@ -20,7 +20,7 @@ demo: build
 	@scripts/demo.sh
 
 # The README's test command: the fast tests, then again under AddressSanitizer + UBSan, then the parallel code under
-# ThreadSanitizer, then a fixed number of runs of every fuzz target. `make test-quick` runs only the first.
+# ThreadSanitizer, then a fixed list of inputs for every fuzz target. `make test-quick` runs only the first.
 test: test-quick test-asan test-tsan fuzz-smoke
 
 test-quick: build
@@ -47,7 +47,8 @@ fuzz: deps
 	@cmake -S fuzz -B build-fuzz -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ >/dev/null
 	@cmake --build build-fuzz -j $(JOBS)
 
-# Each target over its seed corpus plus a fixed number of mutated inputs; fails on any crash, leak or report.
+# Each target over its seed corpus, its regressions and a fixed list of generated inputs (the same on every run);
+# fails on any crash, leak, timeout or report.
 FUZZ_RUNS ?= 2000
 fuzz-smoke: fuzz
 	@fuzz/smoke.sh build-fuzz/bin $(FUZZ_RUNS)
