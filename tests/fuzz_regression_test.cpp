@@ -210,6 +210,20 @@ TEST(CrashIsolation, HungChildIsKilledAndReaped) {
     }
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+// Symbolising a report takes longer than a short limit: the child says a report started, and the parent then
+// waits for it, so a bug of ours is a crash, not a hang.
+TEST(CrashIsolation, SanitizerReportIsACrashNotAHang) {
+    const detail::IsolatedResult r = detail::run_isolated(
+        [] {
+            volatile char* p = new char[4];
+            p[4] = 1; // heap-buffer-overflow
+        },
+        "libhdf5", 20ms);
+    EXPECT_EQ(r.outcome, detail::IsolatedOutcome::crashed) << r.message;
+}
+#endif
+
 // The limit grows with the file: a base for any file plus a share per MiB.
 TEST(CrashIsolation, ContainerCheckLimitGrowsWithTheFile) {
     EXPECT_EQ(detail::container_check_time_limit(0), 2000ms);
