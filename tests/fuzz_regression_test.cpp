@@ -211,16 +211,20 @@ TEST(CrashIsolation, HungChildIsKilledAndReaped) {
 }
 
 #if defined(__SANITIZE_ADDRESS__)
-// Symbolising a report takes longer than a short limit: the child says a report started, and the parent then
-// waits for it, so a bug of ours is a crash, not a hang.
+extern "C" void __asan_on_error(); // crash_isolation.cpp's: ASan calls it as a report starts
+
+// Symbolising a report can take longer than the limit: once the child says a report started, the parent waits
+// for its end (and the child's own alarm, limit + 1 s, moves too), so a bug of ours is a crash, not a hang.
 TEST(CrashIsolation, SanitizerReportIsACrashNotAHang) {
     const detail::IsolatedResult r = detail::run_isolated(
         [] {
-            volatile char* p = new char[4];
-            p[4] = 1; // heap-buffer-overflow
+            __asan_on_error();
+            std::this_thread::sleep_for(3s); // a slow report
+            std::abort();
         },
-        "libhdf5", 20ms);
+        "libhdf5", 1s);
     EXPECT_EQ(r.outcome, detail::IsolatedOutcome::crashed) << r.message;
+    EXPECT_EQ(r.message, "fatal signal outside libhdf5");
 }
 #endif
 

@@ -263,10 +263,12 @@ IsolatedResult run_isolated(const std::function<void()>& check, const char* libr
 } // namespace lumigraph::detail
 
 #ifdef LUMIGRAPH_HAS_SANITIZERS
-// Called by ASan as it starts a report, before it symbolises the stack; in the child only, it tells the
-// parent.
+// Called by ASan as it starts a report, before it symbolises the stack. In the child only: tells the parent,
+// and moves the child's own alarm past the time the parent now waits.
 extern "C" void __asan_on_error() {
     using namespace lumigraph::detail;
-    if (g_report_fd >= 0) write_all(g_report_fd, &marker_sanitizer_report, 1);
+    if (g_report_fd < 0) return;
+    alarm(unsigned(report_time_limit.count()) + 1);
+    write_all(g_report_fd, &marker_sanitizer_report, 1);
 }
 #endif
