@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: MIT
-# libFuzzer targets (clang, ASan + UBSan), built standalone from the library's I/O sources only: see fuzz/README.md.
+# libFuzzer targets (clang, ASan + UBSan), built standalone from the library's foundation layers (their source list is
+# src/lumigraph/sources.cmake): see fuzz/README.md.
 cmake_minimum_required(VERSION 3.25)
 project(lumigraph_fuzz LANGUAGES C CXX)
 
@@ -29,29 +30,10 @@ add_library(lumigraph_fuzz_warnings INTERFACE)
 target_compile_options(lumigraph_fuzz_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                                                          -Wno-sign-conversion)
 
-# The parsers under test, instrumented for coverage (fuzzer-no-link) and sanitized. Only what the targets reach.
-add_library(lumigraph_io STATIC
-  ${lumigraph_src}/lumigraph/core/atomic_file.cpp
-  ${lumigraph_src}/lumigraph/core/camera.cpp
-  ${lumigraph_src}/lumigraph/core/camera_json.cpp
-  ${lumigraph_src}/lumigraph/core/error.cpp
-  ${lumigraph_src}/lumigraph/core/interrupt.cpp
-  ${lumigraph_src}/lumigraph/core/transform.cpp
-  ${lumigraph_src}/lumigraph/io/container.cpp
-  ${lumigraph_src}/lumigraph/io/crash_isolation.cpp
-  ${lumigraph_src}/lumigraph/io/hdf5_handle.cpp
-  ${lumigraph_src}/lumigraph/io/image_file.cpp
-  ${lumigraph_src}/lumigraph/io/import/camera_grid.cpp
-  ${lumigraph_src}/lumigraph/io/import/grid_import.cpp
-  ${lumigraph_src}/lumigraph/io/import/hci_import.cpp
-  ${lumigraph_src}/lumigraph/io/import/stanford_import.cpp
-  ${lumigraph_src}/lumigraph/io/jpeg_file.cpp
-  ${lumigraph_src}/lumigraph/io/mapped_file.cpp
-  ${lumigraph_src}/lumigraph/io/png_file.cpp
-  ${lumigraph_src}/lumigraph/lightfield/light_field.cpp
-  ${lumigraph_src}/lumigraph/lightfield/slab.cpp
-  ${lumigraph_src}/lumigraph/parallel/worker_pool.cpp
-)
+# The parsers under test and the layers below them, instrumented for coverage (fuzzer-no-link) and sanitized.
+include(${lumigraph_src}/lumigraph/sources.cmake)
+list(TRANSFORM LUMIGRAPH_FOUNDATION_SOURCES PREPEND ${lumigraph_src}/lumigraph/)
+add_library(lumigraph_io STATIC ${LUMIGRAPH_FOUNDATION_SOURCES})
 target_include_directories(lumigraph_io PUBLIC ${lumigraph_src})
 target_compile_options(lumigraph_io PRIVATE -fsanitize=fuzzer-no-link ${sanitizers})
 target_link_libraries(lumigraph_io

@@ -23,6 +23,7 @@ struct MontageArgs {
 void run_montage(const MontageArgs& a) {
     std::vector<Image> images;
     for (const std::string& path : a.inputs) images.push_back(read_image(path));
+    if (a.columns < 1) fail("--columns {} must be at least 1", a.columns);
     const Image sheet = make_contact_sheet(images, a.columns, a.gap);
     write_png(a.output, sheet);
     fmt::print("{}: {} images, {}x{}\n", a.output, images.size(), sheet.width(), sheet.height());

@@ -11,7 +11,7 @@ namespace lumigraph {
 
 Image make_contact_sheet(const std::vector<Image>& images, int columns, int gap, Rgba8 gap_colour) {
     if (images.empty()) fail("contact sheet: no images");
-    if (columns < 1) fail("contact sheet: --columns {} must be at least 1", columns);
+    if (columns < 1) fail("contact sheet: {} columns, expected at least 1", columns);
     if (gap < 0 || gap > 1000) fail("contact sheet: gap {} is outside 0..1000", gap);
     int cell_w = 0, cell_h = 0;
     for (const Image& im : images) {

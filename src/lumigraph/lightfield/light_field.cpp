@@ -30,7 +30,7 @@ SlabGeometry benchmark_slab_geometry(int ns, int nt, int nu, int nv) {
 }
 
 std::vector<SlabGeometry> box_slab_geometries(int count, int ns, int nt, int nu, int nv) {
-    if (count < 1 || count > max_slabs) fail("--slabs {} is outside 1..{}", count, max_slabs);
+    if (count < 1 || count > max_slabs) fail("box of slabs: {} slabs, expected 1..{}", count, max_slabs);
     if (count == 1) return {benchmark_slab_geometry(ns, nt, nu, nv)};
     // Each face: slab z along the outward normal, UV plane through the object's centre, ST plane 2.5 out. The ST
     // square reaches every ray through the UV square up to 54.8 degrees off its normal (tan = sqrt 2: the cube's

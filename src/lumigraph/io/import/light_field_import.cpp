@@ -24,7 +24,7 @@ std::string detect_import_format(const std::string& folder) {
     }
     if (!any) fail("{}: empty folder", folder);
     fail("{}: cannot tell the format: no parameters.cfg (hci), {} (grid) or out_RR_CC_Y_X images (stanford); "
-         "pass --format",
+         "name the format",
          folder, grid_description_name);
 }
 
@@ -33,7 +33,7 @@ CameraGrid scan_import_source(const std::string& folder, const ImportOptions& op
     if (format == "stanford") return scan_stanford(folder, options.stanford);
     if (format == "hci") return scan_hci(folder);
     if (format == "grid") return scan_grid(folder);
-    fail("--format '{}': expected auto, stanford, hci or grid", options.format);
+    fail("import format '{}': expected auto, stanford, hci or grid", options.format);
 }
 
 ImportedLightField import_light_field(const std::string& folder, const ImportOptions& options, WorkerPool& pool,
