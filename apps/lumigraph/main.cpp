@@ -8,6 +8,31 @@
 
 #include <cstdio>
 #include <exception>
+#include <string>
+
+namespace {
+
+/// CLI11 turns an empty value of a number option into 0 (`--threads ''`): every valued option refuses ""
+/// instead.
+void refuse_empty_values(CLI::App& app) {
+    for (CLI::Option* option : app.get_options())
+        if (option->get_type_size_max() > 0)
+            option->check(CLI::Validator(
+                [](std::string& value) {
+                    return value.empty() ? std::string("an empty value") : std::string();
+                },
+                "", "not empty"));
+    for (CLI::App* sub : app.get_subcommands({})) refuse_empty_values(*sub);
+}
+
+/// One line: newlines and other control bytes of a message (user paths included) become spaces.
+std::string one_line(std::string text) {
+    for (char& c : text)
+        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = ' ';
+    return text;
+}
+
+} // namespace
 
 int main(int argc, char** argv) {
     CLI::App app{"lumigraph: reconstruct new views from 4D light fields (Lumigraphs)"};
@@ -25,15 +50,19 @@ int main(int argc, char** argv) {
     lumigraph::cli::add_analyze_command(app);
     lumigraph::cli::add_import_command(app);
     lumigraph::cli::add_evaluate_command(app);
+    refuse_empty_values(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        return app.exit(e);
+        if (e.get_exit_code() == 0) return app.exit(e); // --help, --help-all
+        // The README's promise for bad input holds for parser errors too: exit 1, one line naming the option.
+        std::fprintf(stderr, "lumigraph: %s (see --help)\n", one_line(e.what()).c_str());
+        return 1;
     } catch (const lumigraph::Interrupted& e) {
-        std::fprintf(stderr, "lumigraph: %s\n", e.what());
+        std::fprintf(stderr, "lumigraph: %s\n", one_line(e.what()).c_str());
         return 130;
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "lumigraph: %s\n", e.what());
+        std::fprintf(stderr, "lumigraph: %s\n", one_line(e.what()).c_str());
         return 1;
     }
     return 0;
