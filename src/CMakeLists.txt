@@ -12,6 +12,7 @@ add_library(lumigraph
   lumigraph/core/contact_sheet.cpp
   lumigraph/core/error.cpp
   lumigraph/core/interrupt.cpp
+  lumigraph/core/json_file.cpp
   lumigraph/core/progress_bar.cpp
   lumigraph/core/transform.cpp
   lumigraph/io/image_file.cpp

@@ -85,7 +85,7 @@ std::string slurp(const fs::path& p) {
 int temporaries_in(const fs::path& dir) {
     int n = 0;
     for (const auto& e : fs::directory_iterator(dir))
-        if (e.path().filename().string().find(".tmp.") != std::string::npos) ++n;
+        if (e.path().filename().string().find(".lumigraph-tmp.") != std::string::npos) ++n;
     return n;
 }
 
@@ -150,7 +150,7 @@ TEST(Interrupt, CtrlCStopsASequenceBetweenFrames) {
     // Every frame on disk is complete: each one reads back as a PNG of the right size.
     int frames = 0;
     for (const auto& e : fs::directory_iterator(f.dir / "frames")) {
-        EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
+        EXPECT_EQ(e.path().filename().string().find(".lumigraph-tmp."), std::string::npos) << e.path();
         EXPECT_EQ(run_cli("compare " + e.path().string() + " " + e.path().string()).exit_code, 0) << e.path();
         ++frames;
     }

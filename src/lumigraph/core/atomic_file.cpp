@@ -1,39 +1,63 @@
 // SPDX-License-Identifier: MIT
-// Crash-safe output files.
+// Crash-safe output files, and the checks every input and output path goes through.
 #include "lumigraph/core/atomic_file.h"
 
 #include "lumigraph/core/error.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
 #include <filesystem>
-#include <fstream>
 #include <random>
-#include <csignal>
-#include <cstdlib>
-#include <sstream>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace lumigraph {
 namespace {
 
-std::string temporary_path_beside(const std::string& path) {
-    std::random_device rd;
-    return fmt::format("{}.tmp.{}.{:08x}", path, ::getpid(), rd());
+namespace fs = std::filesystem;
+
+/// No user names a file this way by accident; the sweep deletes nothing else.
+constexpr std::string_view temporary_prefix = ".lumigraph-tmp.";
+constexpr std::size_t max_name_bytes = 255;
+
+/// `.lumigraph-tmp.<pid>.<8 hex>.` followed by as much of `name` as fits in 255 bytes.
+std::string temporary_name(const std::string& head, const std::string& name) {
+    return head + name.substr(0, max_name_bytes > head.size() ? max_name_bytes - head.size() : 0);
 }
 
-/// Removes temporary files beside `target` left by writers that died (killed mid-write): their pid is gone.
-void remove_stale_temporaries(const std::filesystem::path& target) {
-    namespace fs = std::filesystem;
-    const std::string prefix = target.filename().string() + ".tmp.";
+fs::path parent_of(const fs::path& target) {
+    return target.has_parent_path() ? target.parent_path() : fs::path(".");
+}
+
+std::string temporary_path_beside(const fs::path& target) {
+    std::random_device rd;
+    const std::string head = fmt::format("{}{}.{:08x}.", temporary_prefix, ::getpid(), rd());
+    return (parent_of(target) / temporary_name(head, target.filename().string())).string();
+}
+
+/// Removes temporary files of `target` left by writers that died (killed mid-write): their pid is gone.
+void remove_stale_temporaries(const fs::path& target) {
+    const std::string base = target.filename().string();
     std::error_code ec;
-    const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
-    for (fs::directory_iterator it(parent, ec), end; !ec && it != end; it.increment(ec)) {
+    for (fs::directory_iterator it(parent_of(target), ec), end; !ec && it != end; it.increment(ec)) {
         const std::string name = it->path().filename().string();
-        if (name.rfind(prefix, 0) != 0) continue;
-        const long pid = std::strtol(name.c_str() + prefix.size(), nullptr, 10);
+        if (name.compare(0, temporary_prefix.size(), temporary_prefix) != 0) continue;
+        std::size_t at = temporary_prefix.size();
+        const std::size_t pid_begin = at;
+        while (at < name.size() && std::isdigit(static_cast<unsigned char>(name[at]))) ++at;
+        if (at == pid_begin || at - pid_begin > 10 || at >= name.size() || name[at] != '.') continue;
+        const long pid = std::strtol(name.c_str() + pid_begin, nullptr, 10);
+        const std::size_t hex_begin = ++at;
+        while (at < name.size() && std::isxdigit(static_cast<unsigned char>(name[at]))) ++at;
+        if (at - hex_begin != 8 || at >= name.size() || name[at] != '.') continue;
+        const std::string head = name.substr(0, at + 1);
+        if (name != temporary_name(head, base)) continue;
         if (pid > 0 && ::kill(pid_t(pid), 0) != 0 && errno == ESRCH) fs::remove(it->path(), ec);
     }
 }
@@ -46,33 +70,79 @@ void fsync_path(const std::string& path, bool directory) {
     if (rc != 0 && !directory) fail("{}: cannot flush to disk: {}", path, std::strerror(errno));
 }
 
+const char* special_kind(mode_t mode) {
+    if (S_ISDIR(mode)) return "a folder";
+    if (S_ISFIFO(mode)) return "a FIFO";
+    if (S_ISCHR(mode) || S_ISBLK(mode)) return "a device";
+    if (S_ISSOCK(mode)) return "a socket";
+    return "not a regular file";
+}
+
+/// Opens a regular file for reading without blocking on a FIFO; throws naming the file otherwise.
+int open_regular_file(const std::string& path, struct stat& st) {
+    if (path.empty()) fail("the input file name is empty");
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) fail("{}: cannot open: {}", path, std::strerror(errno));
+    if (::fstat(fd, &st) != 0) {
+        const int e = errno;
+        ::close(fd);
+        fail("{}: cannot read: {}", path, std::strerror(e));
+    }
+    if (!S_ISREG(st.st_mode)) {
+        ::close(fd);
+        fail("{}: is {}, expected a regular file", path, special_kind(st.st_mode));
+    }
+    return fd;
+}
+
 } // namespace
 
 void check_output_path(const std::string& path) {
-    namespace fs = std::filesystem;
     const fs::path target(path);
     if (path.empty()) fail("the output file name is empty");
-    if (fs::is_directory(target)) fail("{}: is a folder, expected a file name", path);
-    const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
+    struct stat st {};
+    if (::stat(path.c_str(), &st) == 0) {
+        if (S_ISDIR(st.st_mode)) fail("{}: is a folder, expected a file name", path);
+        if (!S_ISREG(st.st_mode))
+            fail("{}: exists and is {}, not a regular file: refusing to replace it", path,
+                 special_kind(st.st_mode));
+    }
+    const fs::path parent = parent_of(target);
     if (!fs::is_directory(parent)) fail("{}: folder {} does not exist", path, parent.string());
     if (::access(parent.c_str(), W_OK) != 0) fail("{}: folder {} is not writable", path, parent.string());
 }
 
+void check_outputs(const std::vector<std::string>& outputs, const std::vector<std::string>& inputs) {
+    std::vector<std::string> named;
+    for (const std::string& out : outputs) {
+        if (out.empty()) continue;
+        check_output_path(out);
+        for (const std::string& in : inputs) {
+            std::error_code ec;
+            if (!in.empty() && fs::equivalent(in, out, ec))
+                fail("{}: is also an input ({}): refusing to overwrite it", out, in);
+        }
+        const std::string normal = fs::absolute(out).lexically_normal().string();
+        if (std::find(named.begin(), named.end(), normal) != named.end())
+            fail("{}: named as two outputs", out);
+        named.push_back(normal);
+    }
+}
+
 void write_file_atomically(const std::string& path, const std::function<void(const std::string&)>& write) {
-    namespace fs = std::filesystem;
     check_output_path(path);
     const fs::path target(path);
-    const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
-    const std::string tmp = temporary_path_beside(path);
+    const std::string tmp = temporary_path_beside(target);
     try {
         write(tmp);
         fsync_path(tmp, false);
-        if (std::rename(tmp.c_str(), path.c_str()) != 0) fail("{}: cannot rename into place: {}", path, std::strerror(errno));
+        if (std::rename(tmp.c_str(), path.c_str()) != 0)
+            fail("{}: cannot rename into place: {}", path, std::strerror(errno));
     } catch (...) {
         std::remove(tmp.c_str());
         throw;
     }
-    fsync_path(parent.string(), true);
+    fsync_path(parent_of(target).string(), true);
     remove_stale_temporaries(target);
 }
 
@@ -85,14 +155,40 @@ void write_text_atomically(const std::string& path, std::string_view bytes) {
     });
 }
 
+void check_input_file(const std::string& path) {
+    struct stat st {};
+    ::close(open_regular_file(path, st));
+}
+
+std::string read_file_bytes(const std::string& path, std::size_t max_bytes) {
+    struct stat st {};
+    const int fd = open_regular_file(path, st);
+    if (std::uint64_t(st.st_size) > max_bytes) {
+        ::close(fd);
+        fail("{}: is {} bytes, more than the {} MiB an input of this kind may have", path, st.st_size,
+             max_bytes >> 20);
+    }
+    std::string bytes(std::size_t(st.st_size), '\0');
+    std::size_t got = 0;
+    // A file that grows while read is cut at its size from fstat: never more than the cap.
+    while (got < bytes.size()) {
+        const ssize_t n = ::read(fd, bytes.data() + got, bytes.size() - got);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) {
+            const int e = errno;
+            ::close(fd);
+            fail("{}: cannot read: {}", path, std::strerror(e));
+        }
+        if (n == 0) break;
+        got += std::size_t(n);
+    }
+    ::close(fd);
+    bytes.resize(got);
+    return bytes;
+}
+
 std::string read_text_file(const std::string& path) {
-    if (std::filesystem::is_directory(path)) fail("{}: is a folder, expected a file", path);
-    std::ifstream in(path, std::ios::binary);
-    if (!in) fail("{}: cannot open: {}", path, std::strerror(errno));
-    std::ostringstream s;
-    s << in.rdbuf();
-    if (in.bad()) fail("{}: cannot read", path);
-    return s.str();
+    return read_file_bytes(path, max_text_input_bytes);
 }
 
 } // namespace lumigraph

@@ -4,6 +4,7 @@
 
 #include "lumigraph/core/atomic_file.h"
 #include "lumigraph/core/error.h"
+#include "lumigraph/core/json_file.h"
 
 #include <nlohmann/json.hpp>
 
@@ -53,7 +54,8 @@ Camera camera_from_json(const json& j, const std::string& source) {
     if (!j.contains("fov_deg")) fail("{}: camera field 'fov_deg' is missing (or give 'film_origin')", source);
     if (!j.at("fov_deg").is_number()) fail("{}: camera field 'fov_deg' must be a number", source);
     const double fov = j.at("fov_deg").get<double>();
-    if (!(fov > 0 && fov < 180)) fail("{}: camera field 'fov_deg' = {} is outside (0, 180)", source, fov);
+    if (!(fov >= min_fov_deg && fov < 180))
+        fail("{}: camera field 'fov_deg' = {} is outside [{}, 180)", source, fov, min_fov_deg);
     const Vec3 up = j.contains("up") ? vec3_field(j, "up", source) : Vec3{0, 1, 0};
     try {
         return Camera::look_at(vec3_field(j, "eye", source), vec3_field(j, "look_at", source), up, fov, width, height);
@@ -68,19 +70,12 @@ json camera_to_json(const Camera& c) {
                 {"film_y", v(c.film_y)}, {"width", c.width},                {"height", c.height}};
 }
 
-namespace {
-json parse_json_file(const std::string& path) {
-    const std::string text = read_text_file(path);
-    json j = json::parse(text, nullptr, false);
-    if (j.is_discarded()) fail("{}: not valid JSON", path);
-    return j;
+Camera read_camera_file(const std::string& path) {
+    return camera_from_json(read_json_file(path), path);
 }
-} // namespace
-
-Camera read_camera_file(const std::string& path) { return camera_from_json(parse_json_file(path), path); }
 
 std::vector<Camera> read_camera_path_file(const std::string& path) {
-    const json j = parse_json_file(path);
+    const json j = read_json_file(path);
     if (!j.is_array()) fail("{}: a camera path must be a JSON list of cameras", path);
     if (j.empty()) fail("{}: the camera path is empty", path);
     std::vector<Camera> cameras;

@@ -6,6 +6,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace lumigraph {
 
@@ -14,6 +15,12 @@ class Error : public std::runtime_error {
   public:
     using std::runtime_error::runtime_error;
 };
+
+/// At most `max` bytes of user text for an error message (cut with "..."): messages never echo unbounded
+/// input.
+inline std::string excerpt(std::string_view text, std::size_t max = 60) {
+    return text.size() <= max ? std::string(text) : std::string(text.substr(0, max - 3)) + "...";
+}
 
 template <typename... Args> [[noreturn]] void fail(fmt::format_string<Args...> f, Args&&... args) {
     throw Error(fmt::format(f, std::forward<Args>(args)...));

@@ -5,6 +5,7 @@
 #include "lumigraph/core/atomic_file.h"
 #include "lumigraph/core/camera.h"
 #include "lumigraph/core/error.h"
+#include "lumigraph/io/image_file.h"
 
 #include <png.h>
 
@@ -55,6 +56,7 @@ void write_png(const std::string& path, const Image& image) {
 }
 
 Image read_png(const std::string& path) {
+    check_input_file(path); // a FIFO would block fopen
     FilePtr file(std::fopen(path.c_str(), "rb"));
     if (!file) fail("{}: cannot open: {}", path, std::strerror(errno));
     unsigned char signature[8];
@@ -78,6 +80,7 @@ Image read_png(const std::string& path) {
         if (min_raw_bytes > file_bytes * 1100)
             fail("{}: truncated or corrupt PNG: {} bytes cannot hold {}x{} pixels", path, file_bytes, w, h);
     }
+    check_decode_budget(path, "PNG", w, h);
     png.image.format = PNG_FORMAT_RGBA;
     Image image{static_cast<int>(w), static_cast<int>(h)};
     if (!png_image_finish_read(&png.image, nullptr, image.data(), bottom_up_stride(int(w)), nullptr))

@@ -2,8 +2,8 @@
 // grid.json -> camera grid.
 #include "lumigraph/io/import/grid_import.h"
 
-#include "lumigraph/core/atomic_file.h"
 #include "lumigraph/core/error.h"
+#include "lumigraph/core/json_file.h"
 
 #include <nlohmann/json.hpp>
 
@@ -18,7 +18,7 @@ double positive(const nlohmann::json& j, const std::string& path, const char* ke
     if (!j.contains(key)) fail("{}: {}: missing", path, key);
     const auto& v = j.at(key);
     if (!v.is_number() || !std::isfinite(v.get<double>()) || !(v.get<double>() > 0))
-        fail("{}: {} = {}: expected a positive number", path, key, v.dump());
+        fail("{}: {} = {}: expected a positive number", path, key, json_excerpt(v));
     return v.get<double>();
 }
 
@@ -26,13 +26,14 @@ int count(const nlohmann::json& j, const std::string& path, const char* key) {
     if (!j.contains(key)) fail("{}: {}: missing", path, key);
     const auto& v = j.at(key);
     if (!v.is_number_integer() || v.get<long long>() < 2 || v.get<long long>() > max_st_nodes_per_axis)
-        fail("{}: {} = {}: expected a whole number in 2..{}", path, key, v.dump(), max_st_nodes_per_axis);
+        fail("{}: {} = {}: expected a whole number in 2..{}", path, key, json_excerpt(v),
+             max_st_nodes_per_axis);
     return v.get<int>();
 }
 
 std::string text(const nlohmann::json& j, const std::string& path, const char* key, const char* fallback) {
     if (!j.contains(key)) return fallback;
-    if (!j.at(key).is_string()) fail("{}: {} = {}: expected a string", path, key, j.at(key).dump());
+    if (!j.at(key).is_string()) fail("{}: {} = {}: expected a string", path, key, json_excerpt(j.at(key)));
     return j.at(key).get<std::string>();
 }
 
@@ -42,12 +43,7 @@ CameraGrid scan_grid(const std::string& folder) {
     namespace fs = std::filesystem;
     if (!fs::is_directory(folder)) fail("{}: not a folder", folder);
     const std::string path = (fs::path(folder) / grid_description_name).string();
-    nlohmann::json j;
-    try {
-        j = nlohmann::json::parse(read_text_file(path));
-    } catch (const nlohmann::json::exception& e) {
-        fail("{}: not valid JSON: {}", path, e.what());
-    }
+    nlohmann::json j = read_json_file(path);
     if (!j.is_object()) fail("{}: expected a JSON object", path);
     const int cols = count(j, path, "columns"), rows = count(j, path, "rows");
     if (!j.contains("spacing") || !j["spacing"].is_array() || j["spacing"].size() != 2 ||
@@ -69,7 +65,7 @@ CameraGrid scan_grid(const std::string& folder) {
     if (j.contains("images")) {
         if (!j["images"].is_array()) fail("{}: images: expected a list of file names", path);
         for (const auto& name : j["images"]) {
-            if (!name.is_string()) fail("{}: images: {} is not a file name", path, name.dump());
+            if (!name.is_string()) fail("{}: images: {} is not a file name", path, json_excerpt(name));
             files.push_back((fs::path(folder) / name.get<std::string>()).string());
         }
     } else {

@@ -33,12 +33,14 @@ Ini parse_ini(const std::string& path) {
         line = trim(line);
         if (line.empty() || line[0] == '#' || line[0] == ';') continue;
         if (line.front() == '[') {
-            if (line.back() != ']') fail("{}: line {}: unterminated section header '{}'", path, number, line);
+            if (line.back() != ']')
+                fail("{}: line {}: unterminated section header '{}'", path, number, excerpt(line));
             section = trim(line.substr(1, line.size() - 2));
             continue;
         }
         const auto eq = line.find('=');
-        if (eq == std::string::npos) fail("{}: line {}: expected key = value, got '{}'", path, number, line);
+        if (eq == std::string::npos)
+            fail("{}: line {}: expected key = value, got '{}'", path, number, excerpt(line));
         ini[section + "." + trim(line.substr(0, eq))] = trim(line.substr(eq + 1));
     }
     return ini;
@@ -54,8 +56,8 @@ double positive_number(const Ini& ini, const std::string& path, const std::strin
     const char* e = b + it->second.size();
     const auto r = std::from_chars(b, e, value);
     if (r.ec != std::errc() || r.ptr != e || !std::isfinite(value))
-        fail("{}: {} = '{}': not a number", path, where, it->second);
-    if (!(value > 0)) fail("{}: {} = '{}': must be positive", path, where, it->second);
+        fail("{}: {} = '{}': not a number", path, where, excerpt(it->second));
+    if (!(value > 0)) fail("{}: {} = '{}': must be positive", path, where, excerpt(it->second));
     return value;
 }
 
@@ -63,8 +65,8 @@ int positive_count(const Ini& ini, const std::string& path, const std::string& k
     const double v = positive_number(ini, path, key);
     const auto dot = key.find('.');
     if (v != std::floor(v) || v > limit)
-        fail("{}: [{}] {} = '{}': expected a whole number in 1..{}", path, key.substr(0, dot), key.substr(dot + 1),
-             ini.at(key), limit);
+        fail("{}: [{}] {} = '{}': expected a whole number in 1..{}", path, key.substr(0, dot),
+             key.substr(dot + 1), excerpt(ini.at(key)), limit);
     return int(v);
 }
 
