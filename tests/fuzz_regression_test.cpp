@@ -116,7 +116,8 @@ TEST(FuzzRegression, SizeBombsFailBeforeAllocating) {
          {"jpeg_size_bomb_30000x30000.jpg", "jpeg_progressive_size_bomb_30000x30000.jpg"}) {
         const auto start = std::chrono::steady_clock::now();
         const std::string jpeg = error_of([&] { read_image((dir / name).string()); });
-        EXPECT_NE(jpeg.find("truncated or corrupt JPEG"), std::string::npos) << jpeg;
+        // Refused from the header now (the decode budget), before any row is decoded.
+        EXPECT_NE(jpeg.find("JPEG of 30000x30000 pixels would take"), std::string::npos) << jpeg;
         EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5)) << name; // was 20 s
     }
 }

@@ -5,6 +5,7 @@
 #include "lumigraph/core/atomic_file.h"
 #include "lumigraph/core/camera.h"
 #include "lumigraph/core/error.h"
+#include "lumigraph/io/image_file.h"
 
 #include <algorithm>
 #include <csetjmp>
@@ -19,6 +20,9 @@
 
 namespace lumigraph {
 namespace {
+
+/// A JPEG of the largest image accepted (16384^2) at top quality stays well below this.
+constexpr std::size_t max_jpeg_file_bytes = std::size_t(1) << 30;
 
 // libjpeg's error manager extended with a jump target and room for the first message.
 struct ErrorManager {
@@ -38,13 +42,14 @@ extern "C" void on_emit_message(j_common_ptr cinfo, int level) {
     if (level < 0) on_error_exit(cinfo);
 }
 
-enum class DecodeStatus { ok, error, too_large };
+enum class DecodeStatus { ok, error, too_large, over_budget };
 
 // Everything between setjmp and a possible longjmp lives in this function and in libjpeg: only trivially destructible
 // locals here. Output is 4 bytes per pixel: RGBA, or CMYK for CMYK/YCCK files.
 struct DecodeTarget {
     std::vector<unsigned char>* pixels;
     int width = 0, height = 0;
+    std::uint64_t budget_bytes = 0; ///< decoded bytes allowed (check_decode_budget says why it is exceeded)
     bool cmyk = false, adobe_cmyk = false;
 };
 
@@ -75,6 +80,10 @@ DecodeStatus decode(const unsigned char* bytes, std::size_t size, DecodeTarget& 
     }
     target.width = int(cinfo.output_width);
     target.height = int(cinfo.output_height);
+    if (std::uint64_t(target.width) * std::uint64_t(target.height) * 4 > target.budget_bytes) {
+        jpeg_destroy_decompress(&cinfo);
+        return DecodeStatus::over_budget;
+    }
     target.cmyk = cmyk;
     target.adobe_cmyk = cmyk && cinfo.saw_Adobe_marker;
     jpeg_start_decompress(&cinfo);
@@ -106,17 +115,21 @@ bool has_jpeg_signature(const unsigned char* bytes, std::size_t size) {
 }
 
 Image read_jpeg(const std::string& path) {
-    const std::string bytes = read_text_file(path);
+    const std::string bytes = read_file_bytes(path, max_jpeg_file_bytes);
     const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
     if (!has_jpeg_signature(data, bytes.size())) fail("{}: not a JPEG file (bad signature)", path);
 
     std::vector<unsigned char> pixels;
     DecodeTarget target{&pixels};
+    target.budget_bytes = decode_budget_bytes();
     char message[JMSG_LENGTH_MAX] = {};
     switch (decode(data, bytes.size(), target, message)) {
     case DecodeStatus::error: fail("{}: truncated or corrupt JPEG: {}", path, message);
     case DecodeStatus::too_large:
         fail("{}: JPEG size {}x{} is outside 1..{} per side", path, target.width, target.height, max_image_side);
+    case DecodeStatus::over_budget:
+        check_decode_budget(path, "JPEG", std::uint64_t(target.width), std::uint64_t(target.height));
+        fail("{}: JPEG of {}x{} pixels is too large to decode", path, target.width, target.height);
     case DecodeStatus::ok: break;
     }
 
