@@ -3,6 +3,8 @@
 // the `gl` method's tile access pattern along a camera path, computed without GL (paper tables 4 and 5).
 #include "commands.h"
 
+#include "lumigraph/core/atomic_file.h"
+
 #include "lumigraph/analysis/tile_cache.h"
 #include "lumigraph/core/camera_json.h"
 #include "lumigraph/core/error.h"
@@ -25,6 +27,7 @@ void run_analyze(const AnalyzeArgs& a) {
     const auto basis = parse_basis(a.basis);
     if (!basis) fail("--basis '{}' is not one of: constant, linear, bilinear, cubic", a.basis);
     validate_gl_options(a.gl);
+    check_outputs({a.stats_file}, {a.input, a.path_file});
     const std::vector<Camera> cameras = read_camera_path_file(a.path_file);
     const ContainerInfo info = read_container_info(a.input);
     const std::vector<TexelStats> texels = analyze_tile_access(info.slabs, cameras, *basis, a.gl);

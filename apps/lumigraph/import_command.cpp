@@ -2,6 +2,8 @@
 // `lumigraph import SRC -o FILE [--format auto|stanford|hci|grid]`: a folder of rectified views -> container.
 #include "commands.h"
 
+#include "lumigraph/core/atomic_file.h"
+
 #include "lumigraph/core/error.h"
 #include "lumigraph/core/progress_bar.h"
 #include "lumigraph/io/container.h"
@@ -24,6 +26,7 @@ struct ImportArgs {
 };
 
 void run_import(const ImportArgs& a) {
+    check_outputs({a.output}, {a.source}); // before minutes of decoding
     WorkerPool pool(WorkerPool::resolve_thread_count(a.threads));
     const auto start = std::chrono::steady_clock::now();
     ImportedLightField imported;

@@ -2,6 +2,8 @@
 // `lumigraph montage A.png B.png ... [--columns N] -o SHEET.png`: a contact sheet of images side by side.
 #include "commands.h"
 
+#include "lumigraph/core/atomic_file.h"
+
 #include "lumigraph/core/contact_sheet.h"
 #include "lumigraph/io/image_file.h"
 #include "lumigraph/io/png_file.h"
@@ -21,6 +23,7 @@ struct MontageArgs {
 };
 
 void run_montage(const MontageArgs& a) {
+    check_outputs({a.output}, a.inputs);
     std::vector<Image> images;
     for (const std::string& path : a.inputs) images.push_back(read_image(path));
     const Image sheet = make_contact_sheet(images, a.columns, a.gap);

@@ -44,7 +44,8 @@ double median(std::vector<double> v) {
 void run_render(const RenderArgs& a) {
     const auto basis = parse_basis(a.basis);
     if (!basis) fail("--basis '{}' is not one of: constant, linear, bilinear, cubic", a.basis);
-    const FrameSequence seq = resolve_frame_sequence(a.camera, a.path_file, a.output);
+    const FrameSequence seq = resolve_frame_sequence(a.camera, a.path_file, a.output,
+                                                     {a.stats_file, a.dump_intermediate}, {a.input});
     const LightField lf = read_light_field(a.input);
     validate_gl_options(a.gl);
     WorkerPool pool(WorkerPool::resolve_thread_count(a.threads));

@@ -33,7 +33,7 @@ void run_truth(const TruthOptions& opts) {
     } catch (const Error& e) {
         fail("--scene: {}", e.what());
     }
-    const FrameSequence seq = resolve_frame_sequence(opts.camera, opts.path_file, opts.output);
+    const FrameSequence seq = resolve_frame_sequence(opts.camera, opts.path_file, opts.output, {}, {});
     WorkerPool pool(WorkerPool::resolve_thread_count(opts.threads));
     const auto start = std::chrono::steady_clock::now();
     for (std::size_t i = 0; i < seq.cameras.size(); ++i) {
