@@ -58,6 +58,18 @@ struct Reader {
     }
 };
 
+/// HDF5 follows soft and external links on open, an external one into another file whose offsets mean nothing
+/// in this one: every group and dataset read must be a hard link, the object itself in this file.
+void require_hard_link(const Reader& r, hid_t parent, const char* name, const std::string& field) {
+    H5L_info_t link{};
+    r.checked(H5Lget_info(parent, name, &link, H5P_DEFAULT), field, "look up");
+    if (link.type == H5L_TYPE_HARD) return;
+    fail("{}: {}: is {} link, expected the object itself stored in this file", r.path, field,
+         link.type == H5L_TYPE_SOFT       ? "a soft"
+         : link.type == H5L_TYPE_EXTERNAL ? "an external"
+                                          : "a user-defined");
+}
+
 std::string attribute_field(const std::string& object, const char* name) {
     return object == "/" ? fmt::format("attribute '{}'", name)
                          : fmt::format("{} attribute '{}'", object, name);
@@ -271,6 +283,7 @@ SlabRecord read_slab(const Reader& r, int index, std::uint64_t file_bytes) {
     const std::string field = group_path + "/" + samples_name;
     if (r.checked(H5Lexists(group.get(), samples_name, H5P_DEFAULT), field, "look up") == 0)
         fail("{}: {}: missing", r.path, field);
+    require_hard_link(r, group.get(), samples_name, field);
     slab.dataset =
         r.handle(H5Dopen2(group.get(), samples_name, H5P_DEFAULT), H5Dclose, field, "open as a dataset");
     Hdf5Handle type = r.handle(H5Dget_type(slab.dataset.get()), H5Tclose, field, "read the type");
@@ -372,6 +385,7 @@ void open_container(const std::string& path, OpenedContainer& c) {
     const std::string slabs_path = std::string("/") + slabs_group;
     if (r.checked(H5Lexists(file, slabs_group, H5P_DEFAULT), slabs_path, "look up") == 0)
         fail("{}: {}: missing group", path, slabs_path);
+    require_hard_link(r, file, slabs_group, slabs_path);
     Hdf5Handle slabs =
         r.handle(H5Gopen2(file, slabs_group, H5P_DEFAULT), H5Gclose, slabs_path, "open as a group");
     H5G_info_t info{};
@@ -383,6 +397,7 @@ void open_container(const std::string& path, OpenedContainer& c) {
         if (r.checked(H5Lexists(slabs.get(), name.c_str(), H5P_DEFAULT), slab_path(i), "look up") == 0)
             fail("{}: {}: missing (slab_count = {} needs /{}/0 .. /{}/{})", path, slab_path(i), count,
                  slabs_group, slabs_group, count - 1);
+        require_hard_link(r, slabs.get(), name.c_str(), slab_path(i));
         c.slabs.push_back(read_slab(r, i, c.file_bytes));
     }
 }

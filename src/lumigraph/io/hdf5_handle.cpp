@@ -42,6 +42,11 @@ std::string hdf5_error_text() {
 }
 
 Hdf5Lock::Hdf5Lock() : m_lock(hdf5_mutex()) {
+    // A write that failed (disk full) leaves a file HDF5 could not close; its shutdown at exit then flushes
+    // it again, prints the error and crashes. Every file we open is closed by its handle, so we skip that
+    // shutdown. Only takes effect before HDF5's first call, which this lock normally is.
+    static const bool no_shutdown_at_exit = [] { return H5dont_atexit() >= 0; }();
+    (void)no_shutdown_at_exit;
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
 }
 
