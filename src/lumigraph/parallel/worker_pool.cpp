@@ -4,6 +4,8 @@
 
 #include "lumigraph/core/error.h"
 
+#include <system_error>
+
 namespace lumigraph {
 namespace {
 
@@ -30,7 +32,15 @@ int WorkerPool::resolve_thread_count(int requested) {
 
 WorkerPool::WorkerPool(int threads) {
     LUMIGRAPH_CHECK(threads >= 1);
-    for (int w = 1; w < threads; ++w) m_threads.emplace_back([this, w] { worker_main(w); });
+    // A thread the system cannot create (address-space, pids or memory limits) leaves fewer workers, not an
+    // abort: every task runs on thread_count() workers, whatever that turns out to be.
+    for (int w = 1; w < threads; ++w) {
+        try {
+            m_threads.emplace_back([this, w] { worker_main(w); });
+        } catch (const std::system_error&) {
+            break;
+        }
+    }
 }
 
 WorkerPool::~WorkerPool() {
