@@ -4,6 +4,7 @@
 
 #include "lumigraph/analysis/image_metrics.h"
 #include "lumigraph/core/error.h"
+#include "lumigraph/core/json_file.h"
 #include "lumigraph/io/image_file.h"
 
 #include <fmt/format.h>
@@ -57,7 +58,7 @@ void compare_folders(const CompareOptions& opts) {
         sum_psnr += s.psnr;
         sum_ssim += s.ssim;
         worst = std::min(worst, s.psnr);
-        frames.push_back({{"name", name}, {"psnr", psnr_json(s.psnr)}, {"ssim", s.ssim}});
+        frames.push_back({{"name", utf8_or_escaped(name)}, {"psnr", psnr_json(s.psnr)}, {"ssim", s.ssim}});
         if (!opts.json) fmt::print("{}: PSNR {} dB, SSIM {:.4f}\n", name, psnr_text(s.psnr), s.ssim);
     }
     const double n = double(names.size());

@@ -2,6 +2,7 @@
 // `lumigraph info FILE [--json]`: what a light field container holds, read without loading its samples.
 #include "commands.h"
 
+#include "lumigraph/core/json_file.h"
 #include "lumigraph/io/container.h"
 
 #include <fmt/format.h>
@@ -41,7 +42,7 @@ nlohmann::json info_json(const std::string& file, const ContainerInfo& info) {
                          {"sample_bytes", g.sample_bytes()},
                          {"stored_bytes", info.slab_stored_bytes[i]}});
     }
-    return {{"file", file},
+    return {{"file", utf8_or_escaped(file)},
             {"schema_version", info.schema_version},
             {"file_bytes", info.file_bytes},
             {"sample_bytes", info.sample_bytes},
