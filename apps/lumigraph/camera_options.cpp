@@ -51,9 +51,17 @@ Camera CameraOptions::resolve() const {
         fail("--size '{}': expected WxH, e.g. 512x512", size);
     if (w < 1 || h < 1 || w > max_image_side || h > max_image_side)
         fail("--size {}: each side must be in 1..{}", size, max_image_side);
-    if (!(fov_deg > 0 && fov_deg < 180)) fail("--fov {} is outside (0, 180)", fov_deg);
-    return Camera::look_at(parse_vec3(eye, "--eye"), parse_vec3(look_at, "--look-at"), parse_vec3(up, "--up"), fov_deg,
-                           w, h);
+    if (!(fov_deg >= min_fov_deg && fov_deg < 180))
+        fail("--fov {} is outside [{}, 180)", fov_deg, min_fov_deg);
+    const Vec3 e = parse_vec3(eye, "--eye"), t = parse_vec3(look_at, "--look-at"), u = parse_vec3(up, "--up");
+    Camera c;
+    try {
+        c = Camera::look_at(e, t, u, fov_deg, w, h);
+        c.validate("camera");
+    } catch (const Error& err) {
+        fail("--eye {} --look-at {} --up {} --fov {}: {}", eye, look_at, up, fov_deg, err.what());
+    }
+    return c;
 }
 
 } // namespace lumigraph::cli

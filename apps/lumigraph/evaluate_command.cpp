@@ -4,6 +4,7 @@
 
 #include "lumigraph/analysis/held_out_evaluation.h"
 #include "lumigraph/core/error.h"
+#include "lumigraph/core/interrupt.h"
 #include "lumigraph/core/progress_bar.h"
 #include "lumigraph/io/container.h"
 #include "lumigraph/io/import/light_field_import.h"
@@ -46,7 +47,13 @@ void run_evaluate(const EvaluateArgs& a) {
     HeldOutReport r;
     {
         ProgressBar bar("evaluate");
-        r = evaluate_held_out(lf, a.method, *basis, pool, [&](double f) { bar.update(f); });
+        try {
+            r = evaluate_held_out(lf, a.method, *basis, pool, [&](double f) { bar.update(f); });
+        } catch (const Interrupted&) {
+            throw;
+        } catch (const Error& e) { // the library's message names no file
+            fail("{}: {}", a.source, e.what());
+        }
     }
     if (a.json) {
         nlohmann::json views = nlohmann::json::array();

@@ -2,6 +2,8 @@
 // `lumigraph path orbit|wobble --frames N [--light-field FILE] -o path.json`: camera paths inside the viewing region.
 #include "commands.h"
 
+#include "lumigraph/core/atomic_file.h"
+
 #include "lumigraph/core/camera_json.h"
 #include "lumigraph/core/error.h"
 #include "lumigraph/io/container.h"
@@ -32,10 +34,18 @@ void run_path(const PathArgs& a) {
     if (std::sscanf(a.size.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || x != 'x' || w < 1 || h < 1 ||
         w > max_image_side || h > max_image_side)
         fail("--size '{}': expected WxH with each side in 1..{}", a.size, max_image_side);
+    check_outputs({a.output}, {a.light_field});
     // The path frames slab 0 of the light field (its geometry only), or the paper's benchmark slab.
     const SlabGeometry slab = a.light_field.empty() ? benchmark_slab_geometry(32, 32, 256, 256)
                                                     : read_container_info(a.light_field).slabs.at(0);
-    write_camera_path_file(a.output, make_camera_path(*kind, slab, a.frames, w, h, a.fov_deg));
+    std::vector<Camera> path;
+    try {
+        path = make_camera_path(*kind, slab, a.frames, w, h, a.fov_deg);
+    } catch (const Error& e) {
+        if (a.light_field.empty()) throw;
+        fail("--light-field {}: {}", a.light_field, e.what());
+    }
+    write_camera_path_file(a.output, path);
     fmt::print("{}: {} {} cameras, {}x{}, {} deg\n", a.output, a.frames, a.kind, w, h, a.fov_deg);
 }
 

@@ -48,19 +48,23 @@ void run_synth(const SynthOptions& opts) {
     }
     const int threads = WorkerPool::resolve_thread_count(opts.threads);
     const std::vector<SlabGeometry> geometries = box_slab_geometries(opts.slabs, ns, nt, nu, nv);
+    check_total_sample_memory(geometries,
+                              fmt::format("--st {} --uv {} --slabs {}", opts.st, opts.uv, opts.slabs));
 
     WorkerPool pool(threads);
     const auto start = std::chrono::steady_clock::now();
     LightField light_field;
     {
-        check_output_path(opts.output); // before a minute of work, not after
+        check_outputs({opts.output}, {}); // before a minute of work, not after
         ProgressBar bar("synth " + opts.scene);
         light_field = synthesize_light_field(*scene, geometries, pool, [&](double f) { bar.update(f); });
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double rays = double(light_field.sample_bytes() / sizeof(Rgba8));
-    fmt::print("synthesized scene {}: {} slab(s) of {}x{}x{}x{}, {:.0f} rays in {:.2f} s ({:.2f} Mrays/s, {} threads)\n",
-               opts.scene, opts.slabs, ns, nt, nu, nv, rays, seconds, rays / seconds / 1e6, threads);
+    fmt::print("synthesized scene {}: {} slab(s) of {}x{}x{}x{}, {:.0f} rays in {:.2f} s ({:.2f} Mrays/s, {} "
+               "threads)\n",
+               opts.scene, opts.slabs, ns, nt, nu, nv, rays, seconds, rays / seconds / 1e6,
+               pool.thread_count());
     write_light_field(opts.output, light_field);
     fmt::print("wrote {} ({} bytes of samples)\n", opts.output, light_field.sample_bytes());
 }

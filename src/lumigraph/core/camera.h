@@ -31,6 +31,8 @@ struct Camera {
 
 /// Largest image side any camera may have.
 inline constexpr int max_image_side = 32768;
+/// Narrowest field of view (degrees) a camera may have: narrower ones give film steps that underflow.
+inline constexpr double min_fov_deg = 1e-3;
 
 /// The paper's benchmark view (Table 1): eye on the axis at z = 1/tan(18 deg), looking down -z, 36 deg field of view.
 Camera benchmark_camera(int width, int height);

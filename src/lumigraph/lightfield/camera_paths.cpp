@@ -19,7 +19,8 @@ std::optional<PathKind> parse_path_kind(std::string_view name) {
 std::vector<Camera> make_camera_path(PathKind kind, const SlabGeometry& g, int frames, int width, int height,
                                      double fov_deg) {
     if (frames < 1 || frames > 1000000) fail("--frames {} is outside 1..1000000", frames);
-    if (!(fov_deg > 0 && fov_deg < 180)) fail("--fov {} is outside (0, 180)", fov_deg);
+    if (!(fov_deg >= min_fov_deg && fov_deg < 180))
+        fail("--fov {} is outside [{}, 180)", fov_deg, min_fov_deg);
     constexpr double pi = std::numbers::pi;
     const double hu = 0.5 * std::max(g.uv.width(), g.uv.height());
     const double hs = 0.5 * std::min(g.st.width(), g.st.height());
@@ -44,6 +45,8 @@ std::vector<Camera> make_camera_path(PathKind kind, const SlabGeometry& g, int f
         const Vec3 eye{st_centre.x + r * std::cos(phi), st_centre.y + r * std::sin(phi), z};
         const Camera slab_camera = Camera::look_at(eye, target, {0, 1, 0}, fov_deg, width, height);
         path.push_back(slab_camera.transformed(g.world_from_slab));
+        // Absurd geometry (extents near 1e300) overflows here; a path that could not be read back is refused.
+        path.back().validate("the slab geometry gives a degenerate camera path: camera");
     }
     return path;
 }

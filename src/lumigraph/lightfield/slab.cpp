@@ -47,6 +47,16 @@ void SlabGeometry::validate(const std::string& source) const {
              sample_bytes(), limit);
 }
 
+void check_total_sample_memory(const std::vector<SlabGeometry>& slabs, const std::string& source) {
+    std::size_t total = 0;
+    for (const SlabGeometry& g : slabs)
+        total += g.sample_bytes(); // each is below physical memory: no overflow
+    const std::size_t limit = physical_memory_bytes();
+    if (total > limit)
+        fail("{}: {} slab(s) of samples need {} bytes in all, more than this machine's memory ({} bytes)",
+             source, slabs.size(), total, limit);
+}
+
 bool SlabGeometry::operator==(const SlabGeometry& o) const {
     return st == o.st && uv == o.uv && st_z == o.st_z && ns == o.ns && nt == o.nt && nu == o.nu && nv == o.nv &&
            world_from_slab.to_matrix() == o.world_from_slab.to_matrix();

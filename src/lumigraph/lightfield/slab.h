@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace lumigraph {
 
@@ -55,6 +56,10 @@ struct SlabGeometry {
     void validate(const std::string& source) const;
     bool operator==(const SlabGeometry& o) const;
 };
+
+/// Throws lumigraph::Error naming `source` if the samples of all `slabs` together exceed this machine's
+/// memory (each one alone may fit: validate() checks one slab).
+void check_total_sample_memory(const std::vector<SlabGeometry>& slabs, const std::string& source);
 
 /// Geometry plus samples. Node image (i, k) is nv rows of nu RGBA8 samples, row 0 at v0, contiguous per node.
 class Slab {

@@ -2,6 +2,7 @@
 // Stanford archive names -> camera grid.
 #include "lumigraph/io/import/stanford_import.h"
 
+#include "lumigraph/core/camera.h"
 #include "lumigraph/core/error.h"
 
 #include <algorithm>
@@ -34,6 +35,10 @@ std::optional<StanfordName> parse_stanford_name(const std::string& name) {
 
 CameraGrid scan_stanford(const std::string& folder, const StanfordOptions& options) {
     namespace fs = std::filesystem;
+    if (!(options.fov_deg >= min_fov_deg && options.fov_deg < 180))
+        fail("--fov {}: expected {} <= fov < 180 degrees", options.fov_deg, min_fov_deg);
+    if (!std::isfinite(options.distance))
+        fail("--distance {}: expected a finite distance (0 or less = 3x the grid width)", options.distance);
     if (!fs::is_directory(folder)) fail("{}: not a folder", folder);
     std::vector<std::pair<std::string, StanfordName>> files;
     for (const auto& entry : fs::directory_iterator(folder)) {
@@ -107,7 +112,6 @@ CameraGrid scan_stanford(const std::string& folder, const StanfordOptions& optio
     grid.st = {fs_.a, fs_.a + fs_.b * (cols - 1), ft.a, ft.a + ft.b * (rows - 1)};
     measure_grid_deviation(grid);
 
-    if (!(options.fov_deg > 0 && options.fov_deg < 180)) fail("--fov {}: expected 0 < fov < 180 degrees", options.fov_deg);
     grid.st_z = options.distance > 0 ? options.distance : 3 * grid.st.width();
     const double cs = 0.5 * (grid.st.x0 + grid.st.x1), ct = 0.5 * (grid.st.y0 + grid.st.y1);
     const double width = 2 * grid.st_z * std::tan(options.fov_deg * 3.14159265358979323846 / 360);
