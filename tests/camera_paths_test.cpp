@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: MIT
 // Camera paths: deterministic, and every ray from each eye through the UV square meets the ST square.
+#include "lumigraph/core/camera_json.h"
+#include "lumigraph/core/error.h"
 #include "lumigraph/lightfield/camera_paths.h"
 #include "lumigraph/lightfield/light_field.h"
 #include "lumigraph/render/slab_rule.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 using namespace lumigraph;
 
@@ -50,4 +53,31 @@ TEST(CameraPaths, AbsurdParametersAreRefused) {
     EXPECT_ANY_THROW(make_camera_path(PathKind::orbit, g, 0, 64, 64, 36));
     EXPECT_ANY_THROW(make_camera_path(PathKind::orbit, g, 10, 64, 64, 180));
     EXPECT_FALSE(parse_path_kind("spiral").has_value());
+}
+
+// Geometry near 1e300: a path is refused, or every camera in it reads back (none with inf, written as null).
+TEST(CameraPaths, AbsurdGeometryIsRefusedOrReadsBack) {
+    for (double big : {1e100, 1e150, 1e160, 1e200, 1e300})
+        for (int which = 0; which < 3; ++which) {
+            SlabGeometry g = benchmark_slab_geometry(4, 4, 4, 4);
+            if (which == 0) g.st = {-big, big, -big, big};
+            if (which == 1) {
+                g.uv = {-big, big, -big, big};
+                g.st_z = big;
+            }
+            if (which == 2)
+                g.world_from_slab =
+                    RigidTransform::from_axes({1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {big, -big, big});
+            std::vector<Camera> path;
+            try {
+                path = make_camera_path(PathKind::orbit, g, 4, 64, 64, 36);
+            } catch (const Error&) {
+                continue;
+            }
+            for (const Camera& c : path)
+                EXPECT_NO_THROW(camera_from_json(nlohmann::json::parse(camera_to_json(c).dump()), "path"))
+                    << big << " " << which;
+        }
+    EXPECT_THROW(make_camera_path(PathKind::orbit, benchmark_slab_geometry(4, 4, 4, 4), 4, 64, 64, 1e-300),
+                 Error);
 }

@@ -428,6 +428,29 @@ TEST_F(ContainerTest, MissingOrMistypedSamples) {
     expect_error([&] { read_light_field(p); }, {p, "/slabs/0/samples", "open as a dataset"});
 }
 
+// HDF5 follows links on open; an external one points into another file, whose offsets mean nothing in this
+// one.
+TEST_F(ContainerTest, LinkedSamplesOrGroupsAreRefused) {
+    const std::string target = good_file("target.h5");
+    const std::string p = good_file("linking.h5");
+    {
+        H5File f(p);
+        ASSERT_GE(H5Ldelete(f.id(), "/slabs/0/samples", H5P_DEFAULT), 0);
+        ASSERT_GE(H5Lcreate_external(target.c_str(), "/slabs/0/samples", f.id(), "/slabs/0/samples",
+                                     H5P_DEFAULT, H5P_DEFAULT),
+                  0);
+    }
+    expect_error([&] { read_light_field(p); }, {p, "/slabs/0/samples", "an external link"});
+    expect_error([&] { read_container_info(p); }, {p, "/slabs/0/samples", "an external link"});
+    const std::string q = good_file("soft.h5");
+    {
+        H5File f(q);
+        ASSERT_GE(H5Lmove(f.id(), "/slabs/0", f.id(), "/elsewhere", H5P_DEFAULT, H5P_DEFAULT), 0);
+        ASSERT_GE(H5Lcreate_soft("/elsewhere", f.id(), "/slabs/0", H5P_DEFAULT, H5P_DEFAULT), 0);
+    }
+    expect_error([&] { read_light_field(q); }, {q, "/slabs/0", "a soft link"});
+}
+
 TEST_F(ContainerTest, TruncatedFiles) {
     const std::string good = good_file();
     const auto size = fs::file_size(good);

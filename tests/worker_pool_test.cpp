@@ -10,6 +10,11 @@
 #include <stdexcept>
 #include <vector>
 
+#include <cstdio>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 using namespace lumigraph;
 
 TEST(GuidedQueue, SerialTakesCoverEveryItemOnceInDecreasingChunks) {
@@ -57,4 +62,41 @@ TEST(WorkerPool, ExceptionInAWorkerReachesTheCallerAndThePoolStaysUsable) {
     std::atomic<int> n{0};
     pool.run([&](int) { n.fetch_add(1); });
     EXPECT_EQ(n.load(), 3);
+}
+
+// `--threads 200` under `ulimit -v`: the pool runs on the threads it could create instead of aborting.
+TEST(WorkerPool, ThreadsTheSystemCannotCreateLeaveFewerWorkers) {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+    GTEST_SKIP() << "sanitizers reserve terabytes of address space: RLIMIT_AS cannot be lowered under them";
+#else
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        long pages = 0;
+        if (std::FILE* f = std::fopen("/proc/self/statm", "r")) {
+            if (std::fscanf(f, "%ld", &pages) != 1) pages = 0;
+            std::fclose(f);
+        }
+        if (pages <= 0) ::_exit(4);
+        // Room for about 16 more thread stacks of 8 MiB: 200 threads cannot all exist.
+        const rlim_t limit = rlim_t(pages) * rlim_t(::sysconf(_SC_PAGE_SIZE)) + (rlim_t(128) << 20);
+        const rlimit rl{limit, limit};
+        if (::setrlimit(RLIMIT_AS, &rl) != 0) ::_exit(5);
+        int code = 0;
+        try {
+            WorkerPool pool(200);
+            std::atomic<int> ran{0};
+            pool.run([&](int) { ran.fetch_add(1); });
+            if (pool.thread_count() >= 200) code = 2; // the limit did not bite: the test holds nothing
+            if (ran.load() != pool.thread_count()) code = 3;
+        } catch (...) {
+            code = 6;
+        }
+        ::_exit(code);
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFEXITED(status)) << "child died by signal " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+    EXPECT_EQ(WEXITSTATUS(status), 0);
+#endif
 }
