@@ -32,6 +32,18 @@ std::string one_line(std::string text) {
     return text;
 }
 
+/// CLI11 says only "A subcommand is required" for `lumigraph typo`: name the word and the choices.
+std::string unknown_subcommand(CLI::App& app, int argc, char** argv) {
+    if (argc < 2 || argv[1][0] == '-') return {};
+    const std::string word = argv[1];
+    std::string names;
+    for (CLI::App* sub : app.get_subcommands({})) {
+        if (sub->check_name(word)) return {};
+        names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    return "'" + word + "' is not a subcommand; expected one of: " + names;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -55,6 +67,10 @@ int main(int argc, char** argv) {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         if (e.get_exit_code() == 0) return app.exit(e); // --help, --help-all
+        if (const std::string what = unknown_subcommand(app, argc, argv); !what.empty()) {
+            std::fprintf(stderr, "lumigraph: %s\n", one_line(what).c_str());
+            return 1;
+        }
         // The README's promise for bad input holds for parser errors too: exit 1, one line naming the option.
         std::fprintf(stderr, "lumigraph: %s (see --help)\n", one_line(e.what()).c_str());
         return 1;
