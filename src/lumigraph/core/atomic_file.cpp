@@ -16,6 +16,7 @@
 #include <random>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <unordered_set>
 
 namespace lumigraph {
 namespace {
@@ -113,7 +114,7 @@ void check_output_path(const std::string& path) {
 }
 
 void check_outputs(const std::vector<std::string>& outputs, const std::vector<std::string>& inputs) {
-    std::vector<std::string> named;
+    std::unordered_set<std::string> named;
     for (const std::string& out : outputs) {
         if (out.empty()) continue;
         check_output_path(out);
@@ -122,10 +123,8 @@ void check_outputs(const std::vector<std::string>& outputs, const std::vector<st
             if (!in.empty() && fs::equivalent(in, out, ec))
                 fail("{}: is also an input ({}): refusing to overwrite it", out, in);
         }
-        const std::string normal = fs::absolute(out).lexically_normal().string();
-        if (std::find(named.begin(), named.end(), normal) != named.end())
+        if (!named.insert(fs::absolute(out).lexically_normal().string()).second)
             fail("{}: named as two outputs", out);
-        named.push_back(normal);
     }
 }
 
