@@ -38,7 +38,17 @@ std::string hdf5_error_text() {
     std::string text;
     H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, keep_innermost, &text);
     H5Eclear2(H5E_DEFAULT);
-    return text.empty() ? std::string("unknown HDF5 error") : text;
+    if (text.empty()) return "unknown HDF5 error";
+    // A failed write says "file write failed: time = ..., buf = 0x..., error message = 'No space left on
+    // device',
+    // ...": keep what happened and the system's reason.
+    const std::string reason_key = "error message = '";
+    const auto reason = text.find(reason_key), colon = text.find(':');
+    if (reason != std::string::npos && colon != std::string::npos) {
+        const auto begin = reason + reason_key.size(), end = text.find('\'', begin);
+        if (end != std::string::npos) return text.substr(0, colon) + ": " + text.substr(begin, end - begin);
+    }
+    return text;
 }
 
 Hdf5Lock::Hdf5Lock() : m_lock(hdf5_mutex()) {
