@@ -64,8 +64,6 @@ std::string slurp(const std::string& p) {
     return {std::istreambuf_iterator<char>(in), {}};
 }
 
-const std::string camera_json = R"({"eye":[0,0,3],"look_at":[0,0,0],"fov_deg":30,"width":8,"height":8})";
-
 } // namespace
 
 TEST(Hostile, EveryParserErrorIsExitOneAndOneLineNamingTheOption) {
