@@ -16,10 +16,11 @@ struct CliResult {
     std::string output; ///< stdout and stderr together
 };
 
-/// Runs `LUMIGRAPH_CLI args 2>&1` through the shell.
-inline CliResult run_cli(const std::string& args) {
+/// Runs `prefix LUMIGRAPH_CLI args redirect` through the shell (a prefix such as `timeout 60 ` bounds it).
+inline CliResult run_cli(const std::string& args, const std::string& prefix = "",
+                         const std::string& redirect = " 2>&1") {
     CliResult r;
-    std::FILE* pipe = ::popen((std::string("'") + LUMIGRAPH_CLI + "' " + args + " 2>&1").c_str(), "r");
+    std::FILE* pipe = ::popen((prefix + "'" + LUMIGRAPH_CLI + "' " + args + redirect).c_str(), "r");
     if (!pipe) return r;
     char buffer[4096];
     std::size_t n;

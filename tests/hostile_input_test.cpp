@@ -36,16 +36,7 @@ struct Folder {
 
 /// The CLI under a 60 s timeout (exit 124 if it hangs), stdout and stderr together.
 CliResult run_bounded(const std::string& args) {
-    CliResult r;
-    std::FILE* pipe =
-        ::popen(("timeout 60 '" + std::string(LUMIGRAPH_CLI) + "' " + args + " 2>&1").c_str(), "r");
-    if (!pipe) return r;
-    char buffer[4096];
-    std::size_t n;
-    while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) r.output.append(buffer, n);
-    const int status = ::pclose(pipe);
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
+    return run_cli(args, "timeout 60 ");
 }
 
 /// Exit code 1 and exactly one line, "lumigraph: ...", that contains `expected`; short (it echoes no input).
@@ -190,18 +181,10 @@ TEST(Hostile, AFullDiskEndsInOneLineAndKeepsTheEarlierFile) {
     for (const char* command :
          {"synth --scene plane --st 8x8 --uv 128x128 --threads 2", "path orbit --frames 20000"}) {
         const std::string target = std::string(command).rfind("path", 0) == 0 ? f / "p.json" : out;
-        CliResult r;
-        std::FILE* pipe =
-            ::popen(("trap '' XFSZ; ulimit -f 1024; exec timeout 60 '" + std::string(LUMIGRAPH_CLI) + "' " +
-                     command + " -o " + target + " 2>&1 >/dev/null")
-                        .c_str(),
-                    "r");
-        ASSERT_TRUE(pipe);
-        char buffer[4096];
-        for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) r.output.append(buffer, n);
-        const int status = ::pclose(pipe);
-        EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 1) << command << ": status " << status << "\n"
-                                                                   << r.output;
+        // stderr only: synth reports on stdout before it writes.
+        const CliResult r = run_cli(std::string(command) + " -o " + target,
+                                    "trap '' XFSZ; ulimit -f 1024; exec timeout 60 ", " 2>&1 >/dev/null");
+        EXPECT_EQ(r.exit_code, 1) << command << "\n" << r.output;
         EXPECT_EQ(r.output.rfind("lumigraph: ", 0), 0u) << r.output;
         EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
         EXPECT_NE(r.output.find(target), std::string::npos) << r.output;
