@@ -115,7 +115,7 @@ TEST(Hostile, SpecialFilesAndEndlessInputsAreRefusedAtOnce) {
     ASSERT_EQ(::mkfifo((f / "hci_fifo/parameters.cfg").c_str(), 0600), 0);
 
     const std::string good = f / "good.h5", o = " -o " + (f / "o.png");
-    for (const std::string special : {f / "fifo", std::string("/dev/zero")}) {
+    for (const std::string& special : {f / "fifo", std::string("/dev/zero")}) {
         const std::string what = special == "/dev/zero" ? "a device" : "a FIFO";
         expect_refused("render " + good + " --camera " + special + o, what);
         expect_refused("render " + good + " --path " + special + " -o " + (f / "frames"), what);

@@ -12,9 +12,10 @@
 
 #include <chrono>
 #include <csignal>
+#include <cstring>
+#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
-#include <fcntl.h>
 #include <spawn.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -196,7 +197,7 @@ namespace {
 
 /// An HCI-layout folder of 3x3 views, 16x16 pixels, whose view 4 is a named pipe: the importer blocks on it until the
 /// test has opened its writing end, which tells the test that the import is under way.
-fs::path hci_folder_with_a_pipe(const fs::path& root) {
+fs::path hci_folder(const fs::path& root) {
     const fs::path dir = root / "hci";
     fs::create_directories(dir);
     std::ofstream(dir / "parameters.cfg")
@@ -206,43 +207,54 @@ fs::path hci_folder_with_a_pipe(const fs::path& root) {
     Image img(16, 16);
     for (int y = 0; y < 16; ++y)
         for (int x = 0; x < 16; ++x) img.at(x, y) = {std::uint8_t(16 * x), std::uint8_t(16 * y), 128, 255};
-    for (int c = 0; c < 9; ++c) {
-        const fs::path view = dir / ("input_Cam00" + std::to_string(c) + ".png");
-        if (c == 4) EXPECT_EQ(::mkfifo(view.c_str(), 0644), 0);
-        else write_png(view.string(), img);
-    }
+    for (int c = 0; c < 9; ++c) write_png((dir / ("input_Cam00" + std::to_string(c) + ".png")).string(), img);
     return dir;
 }
 
-/// Waits (up to 20 s) until a reader has the pipe open, then returns its writing end (or -1).
-int open_pipe_once_read(const fs::path& pipe) {
-    for (int i = 0; i < 2000; ++i) {
-        const int fd = ::open(pipe.c_str(), O_WRONLY | O_NONBLOCK);
-        if (fd >= 0) return fd;
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+/// A write lease on a file: a process that opens it blocks in open() until release() (or the kernel's
+/// lease-break-time, 45 s by default). It holds an import in the middle without a FIFO, which inputs refuse.
+class Lease {
+  public:
+    explicit Lease(const fs::path& file) : m_fd(::open(file.c_str(), O_RDONLY)) {
+        std::signal(SIGIO, SIG_IGN); // a lease break is announced with SIGIO, which would end this test
+        EXPECT_EQ(::fcntl(m_fd, F_SETLEASE, F_WRLCK), 0) << file << ": " << std::strerror(errno);
     }
-    return -1;
-}
+    ~Lease() { release(); }
+    /// Waits (up to 20 s) until another process is blocked opening the file.
+    bool wait_for_opener() const {
+        for (int i = 0; i < 2000; ++i) {
+            if (::fcntl(m_fd, F_GETLEASE) != F_WRLCK) return true;
+            std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        }
+        return false;
+    }
+    void release() {
+        if (m_fd < 0) return;
+        ::fcntl(m_fd, F_SETLEASE, F_UNLCK);
+        ::close(m_fd);
+        m_fd = -1;
+    }
+
+  private:
+    int m_fd;
+};
 
 } // namespace
 
 TEST(Interrupt, CtrlCStopsAnImportCleanlyAndSigkillKeepsTheEarlierFile) {
     LUMIGRAPH_REQUIRE_CLI();
     Folder f;
-    const fs::path dir = hci_folder_with_a_pipe(f.dir), pipe = dir / "input_Cam004.png", out = f.dir / "imported.h5";
+    const fs::path dir = hci_folder(f.dir), held = dir / "input_Cam004.png", out = f.dir / "imported.h5";
     for (int signal : {SIGINT, SIGKILL}) {
         write_text_atomically(out.string(), "earlier contents");
-        int fd = -1;
+        Lease lease(held);
         const Outcome o = run_and_signal_when(
             {"import", dir.string(), "-o", out.string(), "--threads", "1"}, signal,
+            [&] { return lease.wait_for_opener(); },
             [&] {
-                fd = open_pipe_once_read(pipe);
-                return fd >= 0;
-            },
-            [&] {
-                // Give the signal time to land, then end the blocked read (an empty file).
+                // Give the signal time to land, then let the blocked open go on.
                 std::this_thread::sleep_for(std::chrono::milliseconds(100));
-                if (fd >= 0) ::close(fd);
+                lease.release();
             });
         if (signal == SIGINT) {
             EXPECT_EQ(o.code, 130) << o.output;

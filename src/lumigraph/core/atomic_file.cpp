@@ -79,19 +79,23 @@ const char* special_kind(mode_t mode) {
     return "not a regular file";
 }
 
-/// Opens a regular file for reading without blocking on a FIFO; throws naming the file otherwise.
-int open_regular_file(const std::string& path, struct stat& st) {
+/// Throws naming the file unless it is (after symbolic links) a regular file. Only stats: opening a FIFO
+/// blocks.
+void require_regular_file(const std::string& path, struct stat& st) {
     if (path.empty()) fail("the input file name is empty");
-    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (::stat(path.c_str(), &st) != 0) fail("{}: cannot open: {}", path, std::strerror(errno));
+    if (!S_ISREG(st.st_mode)) fail("{}: is {}, expected a regular file", path, special_kind(st.st_mode));
+}
+
+/// Opens a regular file for reading. Not O_NONBLOCK, which would fail on a file under a lease (Samba, NFS
+/// servers) rather than wait; the fstat catches a file swapped for something else since the stat.
+int open_regular_file(const std::string& path, struct stat& st) {
+    require_regular_file(path, st);
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd < 0) fail("{}: cannot open: {}", path, std::strerror(errno));
-    if (::fstat(fd, &st) != 0) {
-        const int e = errno;
+    if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
         ::close(fd);
-        fail("{}: cannot read: {}", path, std::strerror(e));
-    }
-    if (!S_ISREG(st.st_mode)) {
-        ::close(fd);
-        fail("{}: is {}, expected a regular file", path, special_kind(st.st_mode));
+        fail("{}: changed while opened, expected a regular file", path);
     }
     return fd;
 }
@@ -156,7 +160,7 @@ void write_text_atomically(const std::string& path, std::string_view bytes) {
 
 void check_input_file(const std::string& path) {
     struct stat st {};
-    ::close(open_regular_file(path, st));
+    require_regular_file(path, st);
 }
 
 std::string read_file_bytes(const std::string& path, std::size_t max_bytes) {

@@ -39,7 +39,7 @@ inline constexpr std::size_t max_text_input_bytes = std::size_t(64) << 20;
 void check_input_file(const std::string& path);
 
 /// The whole content of a regular file of at most `max_bytes` (the error states the cap); throws
-/// lumigraph::Error naming the file otherwise. Never blocks on a FIFO.
+/// lumigraph::Error naming the file otherwise. Never opens a FIFO.
 std::string read_file_bytes(const std::string& path, std::size_t max_bytes);
 
 /// read_file_bytes(path, max_text_input_bytes).
