@@ -36,6 +36,7 @@ add_library(lumigraph_io STATIC
   ${lumigraph_src}/lumigraph/core/camera_json.cpp
   ${lumigraph_src}/lumigraph/core/error.cpp
   ${lumigraph_src}/lumigraph/core/interrupt.cpp
+  ${lumigraph_src}/lumigraph/core/json_file.cpp
   ${lumigraph_src}/lumigraph/core/transform.cpp
   ${lumigraph_src}/lumigraph/io/container.cpp
   ${lumigraph_src}/lumigraph/io/crash_isolation.cpp
