@@ -63,6 +63,7 @@ TEST(Hostile, EveryParserErrorIsExitOneAndOneLineNamingTheOption) {
     const std::string out = " -o " + (f / "p.json");
     expect_refused("path orbit --frames abc" + out, "--frames");
     expect_refused("path orbit --frames 2147483648" + out, "--frames");
+    expect_refused("path orbit --frames " + std::string(100000, '9') + out, "--frames"); // cut, not echoed
     expect_refused("path orbit --no-such-option 3" + out, "--no-such-option");
     expect_refused("path orbit" + out + " --frames", "--frames");
     expect_refused("path orbit --frames ''" + out, "--frames");

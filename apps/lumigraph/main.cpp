@@ -72,7 +72,9 @@ int main(int argc, char** argv) {
             return 1;
         }
         // The README's promise for bad input holds for parser errors too: exit 1, one line naming the option.
-        std::fprintf(stderr, "lumigraph: %s (see --help)\n", one_line(e.what()).c_str());
+        // CLI11 quotes the value it could not take: a long one is cut (messages never echo unbounded input).
+        std::fprintf(stderr, "lumigraph: %s (see --help)\n",
+                     one_line(lumigraph::excerpt(e.what(), 300)).c_str());
         return 1;
     } catch (const lumigraph::Interrupted& e) {
         std::fprintf(stderr, "lumigraph: %s\n", one_line(e.what()).c_str());
