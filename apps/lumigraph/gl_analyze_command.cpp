@@ -6,6 +6,7 @@
 
 #include "lumigraph/analysis/frame_stats_json.h"
 #include "lumigraph/analysis/tile_access.h"
+#include "lumigraph/core/atomic_file.h"
 #include "lumigraph/core/camera_json.h"
 #include "lumigraph/core/error.h"
 #include "lumigraph/io/container.h"
@@ -27,6 +28,7 @@ struct AnalyzeArgs {
 void run_analyze(const AnalyzeArgs& a) {
     const Basis basis = basis_option(a.basis);
     const GlOptions gl = GlOptions::from(a.gl_flags.values_for(a.gl));
+    check_outputs({a.stats_file}, {a.input, a.path_file});
     const std::vector<Camera> cameras = read_camera_path_file(a.path_file);
     const ContainerInfo info = read_container_info(a.input);
     const std::vector<TexelStats> texels = analyze_tile_access(info.slabs, cameras, basis, gl);

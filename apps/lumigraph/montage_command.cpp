@@ -2,7 +2,9 @@
 // `lumigraph montage A.png B.png ... [--columns N] -o SHEET.png`: a contact sheet of images side by side.
 #include "commands.h"
 
+#include "lumigraph/core/atomic_file.h"
 #include "lumigraph/core/contact_sheet.h"
+#include "lumigraph/core/error.h"
 #include "lumigraph/io/image_file.h"
 #include "lumigraph/io/png_file.h"
 
@@ -21,9 +23,10 @@ struct MontageArgs {
 };
 
 void run_montage(const MontageArgs& a) {
+    if (a.columns < 1) fail("--columns {} must be at least 1", a.columns);
+    check_outputs({a.output}, a.inputs);
     std::vector<Image> images;
     for (const std::string& path : a.inputs) images.push_back(read_image(path));
-    if (a.columns < 1) fail("--columns {} must be at least 1", a.columns);
     const Image sheet = make_contact_sheet(images, a.columns, a.gap);
     write_png(a.output, sheet);
     fmt::print("{}: {} images, {}x{}\n", a.output, images.size(), sheet.width(), sheet.height());

@@ -3,6 +3,8 @@
 #include "commands.h"
 #include "option_values.h"
 
+#include "lumigraph/core/atomic_file.h"
+
 #include "lumigraph/core/camera_json.h"
 #include "lumigraph/core/error.h"
 #include "lumigraph/io/container.h"
@@ -29,10 +31,18 @@ void run_path(const PathArgs& a) {
     const auto kind = parse_path_kind(a.kind);
     if (!kind) fail("path kind '{}' is not one of: orbit, wobble", a.kind);
     const auto [w, h] = count_pair_option(a.size, "--size", 1, max_image_side, "512x512");
+    check_outputs({a.output}, {a.light_field});
     // The path frames slab 0 of the light field (its geometry only), or the paper's benchmark slab.
     const SlabGeometry slab = a.light_field.empty() ? benchmark_slab_geometry(32, 32, 256, 256)
                                                     : read_container_info(a.light_field).slabs.at(0);
-    write_camera_path_file(a.output, make_camera_path(*kind, slab, a.frames, w, h, a.fov_deg));
+    std::vector<Camera> path;
+    try {
+        path = make_camera_path(*kind, slab, a.frames, w, h, a.fov_deg);
+    } catch (const Error& e) {
+        if (a.light_field.empty()) throw;
+        fail("--light-field {}: {}", a.light_field, e.what());
+    }
+    write_camera_path_file(a.output, path);
     fmt::print("{}: {} {} cameras, {}x{}, {} deg\n", a.output, a.frames, a.kind, w, h, a.fov_deg);
 }
 

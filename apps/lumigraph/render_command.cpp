@@ -53,7 +53,8 @@ void run_render(const RenderArgs& a) {
         std::find(method.layers.begin(), method.layers.end(), "intermediate") != method.layers.end();
     if (!a.dump_intermediate.empty() && !has_intermediate)
         fail("--dump-intermediate needs --method sw (method '{}' has no intermediate image)", a.method);
-    const FrameSequence seq = resolve_frame_sequence(a.camera, a.path_file, a.output);
+    const FrameSequence seq = resolve_frame_sequence(a.camera, a.path_file, a.output,
+                                                     {a.stats_file, a.dump_intermediate}, {a.input});
     const LightField lf = read_light_field(a.input);
     WorkerPool pool(WorkerPool::resolve_thread_count(a.threads));
     const auto renderer = make_renderer(method.name, lf, options, pool);

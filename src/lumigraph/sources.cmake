@@ -9,6 +9,7 @@ set(LUMIGRAPH_FOUNDATION_SOURCES
   core/contact_sheet.cpp
   core/error.cpp
   core/interrupt.cpp
+  core/json_file.cpp
   core/progress_bar.cpp
   core/transform.cpp
   io/container.cpp

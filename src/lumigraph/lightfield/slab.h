@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace lumigraph {
 
@@ -59,6 +60,10 @@ struct SlabGeometry {
 
 /// `world_camera` in the slab space of `g` (every method maps the camera into each slab once per frame).
 Camera slab_camera(const SlabGeometry& g, const Camera& world_camera);
+
+/// Throws lumigraph::Error naming `source` if the samples of all `slabs` together exceed this machine's
+/// memory (each one alone may fit: validate() checks one slab).
+void check_total_sample_memory(const std::vector<SlabGeometry>& slabs, const std::string& source);
 
 /// Geometry plus samples. Node image (i, k) is nv rows of nu RGBA8 samples, row 0 at v0, contiguous per node.
 class Slab {

@@ -40,7 +40,7 @@ class SwRenderer final : public Renderer {
     bool m_texel_windows = true;
     WorkerPool& m_pool;
     std::vector<Image> m_intermediates; ///< one per slab, reused across frames
-    int m_shown = -1;                   ///< slab whose intermediate intermediate() returns, -1 if none
+    int m_shown = -1;                   ///< slab whose intermediate layer("intermediate") returns, -1 if none
 };
 
 } // namespace lumigraph
