@@ -54,7 +54,7 @@ void run_bench(const BenchArgs& a) {
     if (a.frames < 1 || a.frames > 100000) fail("--frames {} is outside 1..100000", a.frames);
     for (int s : a.sizes)
         if (s < 1 || s > max_image_side) fail("--sizes {} is outside 1..{}", s, max_image_side);
-    const int all = WorkerPool::resolve_thread_count(a.threads);
+    const int all = threads_option(a.threads);
 
     // Reconstruction cost does not depend on the samples' values, so by default the quick-to-make `plane` scene
     // stands in for the paper's fruit at the paper's size, 32x32x256x256.

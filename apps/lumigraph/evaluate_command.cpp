@@ -35,7 +35,7 @@ nlohmann::json number(double v) { return std::isinf(v) ? nlohmann::json("inf") :
 
 void run_evaluate(const EvaluateArgs& a) {
     const Basis basis = basis_option(a.basis);
-    WorkerPool pool(WorkerPool::resolve_thread_count(a.threads));
+    WorkerPool pool(threads_option(a.threads));
     // A folder is imported in memory; a file is read as a container
     LightField lf;
     if (std::filesystem::is_directory(a.source)) {

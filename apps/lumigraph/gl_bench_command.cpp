@@ -90,7 +90,7 @@ void run_gl_bench([[maybe_unused]] const GlBenchArgs& a) {
         if (p < 1 || p > 64) fail("--pipes {} is outside 1..64", p);
     if (!(a.cache_mb >= 1 && a.cache_mb <= 65536)) fail("--cache-mb {} is outside 1..65536", a.cache_mb);
     const GlInfo info = query_gl_info();
-    WorkerPool pool(WorkerPool::resolve_thread_count(a.threads));
+    WorkerPool pool(threads_option(a.threads));
     fmt::print("machine: {}\nGL: {} | {} ({})\n", machine_description(), info.renderer, info.version, info.platform);
     fmt::print("{} basis, {}x{} window, {} views of a wobble path (averages over the last {}), scale {}, {} MiB "
                "cache per pipe, {} compositing threads\n",

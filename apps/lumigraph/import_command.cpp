@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `lumigraph import SRC -o FILE [--format auto|stanford|hci|grid]`: a folder of rectified views -> container.
 #include "commands.h"
+#include "option_values.h"
 
 #include "lumigraph/core/atomic_file.h"
 
@@ -10,6 +11,8 @@
 #include "lumigraph/io/import/light_field_import.h"
 
 #include <fmt/format.h>
+
+#include <cmath>
 
 #include <chrono>
 #include <memory>
@@ -26,8 +29,11 @@ struct ImportArgs {
 };
 
 void run_import(const ImportArgs& a) {
+    const StanfordOptions& st = a.options.stanford;
+    if (!(st.fov_deg >= min_fov_deg && st.fov_deg < 180)) fail("--fov {} is outside [{}, 180)", st.fov_deg, min_fov_deg);
+    if (!std::isfinite(st.distance)) fail("--distance {}: expected a finite distance (0 or less = 3x the grid width)", st.distance);
     check_outputs({a.output}, {a.source}); // before minutes of decoding
-    WorkerPool pool(WorkerPool::resolve_thread_count(a.threads));
+    WorkerPool pool(threads_option(a.threads));
     const auto start = std::chrono::steady_clock::now();
     ImportedLightField imported;
     {

@@ -3,6 +3,7 @@
 #include "option_values.h"
 
 #include "lumigraph/core/error.h"
+#include "lumigraph/parallel/worker_pool.h"
 
 #include <fmt/ranges.h>
 
@@ -24,6 +25,12 @@ CountPair count_pair_option(const std::string& text, const char* option, int lo,
         fail("{} '{}': expected two numbers AxB, e.g. {}", option, text, example);
     if (p.a < lo || p.a > hi || p.b < lo || p.b > hi) fail("{} {}: each number must be in {}..{}", option, text, lo, hi);
     return p;
+}
+
+int threads_option(int requested) {
+    if (requested < 0 || requested > WorkerPool::max_threads)
+        fail("--threads {} is outside 0..{} (0 = all hardware threads)", requested, WorkerPool::max_threads);
+    return WorkerPool::resolve_thread_count(requested);
 }
 
 MethodFlags::MethodFlags(const std::vector<MethodSpec>& methods) {

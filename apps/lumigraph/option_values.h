@@ -22,6 +22,9 @@ struct CountPair {
 };
 CountPair count_pair_option(const std::string& text, const char* option, int lo, int hi, const char* example);
 
+/// The pool size for --threads `requested` (0 = all hardware threads); the error names --threads.
+int threads_option(int requested);
+
 /// The methods' own options as command-line flags: each option once (--pipes, --sw-scale, ...), whichever methods
 /// declare it, so a method added to the registry brings its flags with it.
 class MethodFlags {

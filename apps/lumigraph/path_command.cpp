@@ -31,6 +31,8 @@ void run_path(const PathArgs& a) {
     const auto kind = parse_path_kind(a.kind);
     if (!kind) fail("path kind '{}' is not one of: orbit, wobble", a.kind);
     const auto [w, h] = count_pair_option(a.size, "--size", 1, max_image_side, "512x512");
+    if (a.frames < 1 || a.frames > max_path_frames) fail("--frames {} is outside 1..{}", a.frames, max_path_frames);
+    if (!(a.fov_deg >= min_fov_deg && a.fov_deg < 180)) fail("--fov {} is outside [{}, 180)", a.fov_deg, min_fov_deg);
     check_outputs({a.output}, {a.light_field});
     // The path frames slab 0 of the light field (its geometry only), or the paper's benchmark slab.
     const SlabGeometry slab = a.light_field.empty() ? benchmark_slab_geometry(32, 32, 256, 256)

@@ -56,7 +56,7 @@ void run_render(const RenderArgs& a) {
     const FrameSequence seq = resolve_frame_sequence(a.camera, a.path_file, a.output,
                                                      {a.stats_file, a.dump_intermediate}, {a.input});
     const LightField lf = read_light_field(a.input);
-    WorkerPool pool(WorkerPool::resolve_thread_count(a.threads));
+    WorkerPool pool(threads_option(a.threads));
     const auto renderer = make_renderer(method.name, lf, options, pool);
     std::vector<double> ms;
     std::vector<FrameStats> stats;

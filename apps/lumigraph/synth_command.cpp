@@ -38,7 +38,7 @@ void run_synth(const SynthOptions& opts) {
     } catch (const Error& e) {
         fail("--scene: {}", e.what());
     }
-    const int threads = WorkerPool::resolve_thread_count(opts.threads);
+    const int threads = threads_option(opts.threads);
     const std::vector<SlabGeometry> geometries = box_slab_geometries(opts.slabs, ns, nt, nu, nv);
     check_total_sample_memory(geometries,
                               fmt::format("--st {} --uv {} --slabs {}", opts.st, opts.uv, opts.slabs));

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `lumigraph truth`: ray-trace the ground-truth image of a procedural scene for a camera.
 #include "commands.h"
+#include "option_values.h"
 
 #include "camera_options.h"
 #include "frame_sequence.h"
@@ -34,7 +35,7 @@ void run_truth(const TruthOptions& opts) {
         fail("--scene: {}", e.what());
     }
     const FrameSequence seq = resolve_frame_sequence(opts.camera, opts.path_file, opts.output, {}, {});
-    WorkerPool pool(WorkerPool::resolve_thread_count(opts.threads));
+    WorkerPool pool(threads_option(opts.threads));
     const auto start = std::chrono::steady_clock::now();
     for (std::size_t i = 0; i < seq.cameras.size(); ++i) {
         throw_if_interrupted(fmt::format("stopped before frame {} of {}; the frames before it are written", i, seq.cameras.size()));

@@ -18,9 +18,9 @@ std::optional<PathKind> parse_path_kind(std::string_view name) {
 
 std::vector<Camera> make_camera_path(PathKind kind, const SlabGeometry& g, int frames, int width, int height,
                                      double fov_deg) {
-    if (frames < 1 || frames > 1000000) fail("--frames {} is outside 1..1000000", frames);
+    if (frames < 1 || frames > max_path_frames) fail("camera path: {} frames, expected 1..{}", frames, max_path_frames);
     if (!(fov_deg >= min_fov_deg && fov_deg < 180))
-        fail("--fov {} is outside [{}, 180)", fov_deg, min_fov_deg);
+        fail("camera path: field of view {} degrees is outside [{}, 180)", fov_deg, min_fov_deg);
     constexpr double pi = std::numbers::pi;
     const double hu = 0.5 * std::max(g.uv.width(), g.uv.height());
     const double hs = 0.5 * std::min(g.st.width(), g.st.height());

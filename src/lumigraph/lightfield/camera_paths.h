@@ -14,6 +14,9 @@ namespace lumigraph {
 enum class PathKind { orbit, wobble };
 std::optional<PathKind> parse_path_kind(std::string_view name);
 
+/// Most cameras a path may have.
+inline constexpr int max_path_frames = 1000000;
+
 /// `frames` cameras looking at the centre of `slab`'s UV square from the distance that frames it in `fov_deg`.
 /// The eye stays within the radius around the slab's axis from which every ray through the UV square meets the ST
 /// square: |E.xy - c_st| * d / E.z + h_uv * (1 - d / E.z) <= h_st per axis (slab space), with a 20% margin.

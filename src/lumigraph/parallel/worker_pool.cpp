@@ -26,7 +26,7 @@ template <typename T, typename Pred> void spin_then_wait(const std::atomic<T>& a
 
 int WorkerPool::resolve_thread_count(int requested) {
     const int hardware = int(std::max(1u, std::thread::hardware_concurrency()));
-    if (requested < 0 || requested > 1024) fail("--threads {} is outside 0..1024 (0 = all {} hardware threads)", requested, hardware);
+    if (requested < 0 || requested > max_threads) fail("thread count {} is outside 0..{} (0 = all {} hardware threads)", requested, max_threads, hardware);
     return requested == 0 ? hardware : requested;
 }
 

@@ -24,7 +24,9 @@ class WorkerPool {
     /// Calls task(worker) once on each worker 0 .. thread_count()-1, concurrently; rethrows the first exception.
     void run(const std::function<void(int worker)>& task);
 
-    /// Threads to use for `requested` (0 = all hardware threads); throws lumigraph::Error if absurd.
+    /// Most threads a pool may be asked for.
+    static constexpr int max_threads = 1024;
+    /// Threads to use for `requested` (0 = all hardware threads); throws lumigraph::Error if outside 0..max_threads.
     static int resolve_thread_count(int requested);
 
   private:

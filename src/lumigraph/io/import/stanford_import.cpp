@@ -36,9 +36,10 @@ std::optional<StanfordName> parse_stanford_name(const std::string& name) {
 CameraGrid scan_stanford(const std::string& folder, const StanfordOptions& options) {
     namespace fs = std::filesystem;
     if (!(options.fov_deg >= min_fov_deg && options.fov_deg < 180))
-        fail("--fov {}: expected {} <= fov < 180 degrees", options.fov_deg, min_fov_deg);
+        fail("Stanford import: field of view {} degrees is outside [{}, 180)", options.fov_deg, min_fov_deg);
     if (!std::isfinite(options.distance))
-        fail("--distance {}: expected a finite distance (0 or less = 3x the grid width)", options.distance);
+        fail("Stanford import: reference-plane distance {} is not finite (0 or less = 3x the grid width)",
+             options.distance);
     if (!fs::is_directory(folder)) fail("{}: not a folder", folder);
     std::vector<std::pair<std::string, StanfordName>> files;
     for (const auto& entry : fs::directory_iterator(folder)) {
