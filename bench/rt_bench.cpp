@@ -17,7 +17,8 @@ const LightField& benchmark_light_field() {
         for (int k = 0; k < 32; ++k)
             for (int i = 0; i < 32; ++i) {
                 Rgba8* p = s.mutable_node_image(i, k);
-                for (int j = 0; j < 256 * 256; ++j) p[j] = {std::uint8_t(j), std::uint8_t(j >> 8), std::uint8_t(i * 8), 255};
+                for (int j = 0; j < 256 * 256; ++j)
+                    p[j] = {std::uint8_t(j), std::uint8_t(j >> 8), std::uint8_t(i * 8), 255};
             }
         std::vector<Slab> slabs;
         slabs.push_back(std::move(s));
@@ -41,7 +42,9 @@ void rt_frame(benchmark::State& state) {
 } // namespace
 
 BENCHMARK(rt_frame)
-    ->ArgsProduct({{int(Basis::constant), int(Basis::linear), int(Basis::bilinear), int(Basis::cubic)}, {512, 1024}, {1, 2}})
+    ->ArgsProduct({{int(Basis::constant), int(Basis::linear), int(Basis::bilinear), int(Basis::cubic)},
+                   {512, 1024},
+                   {1, 2}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

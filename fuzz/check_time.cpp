@@ -69,18 +69,16 @@ int main(int argc, char** argv) {
             const auto start = std::chrono::steady_clock::now();
             r = limit_ms > 0 ? detail::check_container_in_child(f, std::chrono::milliseconds(limit_ms))
                              : detail::check_container_in_child(f);
-            ms.push_back(
-                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+            ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
             hung += r.outcome == detail::IsolatedOutcome::hung;
         }
         std::sort(ms.begin(), ms.end());
         const auto bytes = fs::file_size(f);
-        std::printf(
-            "%s: %ju bytes, limit %lld ms, check median %.1f ms, max %.1f ms (%d runs, heap %zu MiB), "
-            "%d hung, last: %d %s\n",
-            f.c_str(), bytes,
-            limit_ms > 0 ? limit_ms : (long long)detail::container_check_time_limit(bytes).count(),
-            ms[ms.size() / 2], ms.back(), runs, heap.size() >> 20, hung, int(r.outcome), r.message.c_str());
+        std::printf("%s: %ju bytes, limit %lld ms, check median %.1f ms, max %.1f ms (%d runs, heap %zu MiB), "
+                    "%d hung, last: %d %s\n",
+                    f.c_str(), bytes,
+                    limit_ms > 0 ? limit_ms : (long long)detail::container_check_time_limit(bytes).count(),
+                    ms[ms.size() / 2], ms.back(), runs, heap.size() >> 20, hung, int(r.outcome), r.message.c_str());
     }
     return 0;
 }

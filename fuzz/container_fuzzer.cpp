@@ -66,9 +66,8 @@ std::array<long long, 7> open_identifiers() {
 void check_identifiers_closed() {
     static const std::array<long long, 7> baseline = open_identifiers();
     if (open_identifiers() != baseline) {
-        std::fprintf(stderr,
-                     "container_fuzzer: HDF5 identifiers left open (file, group, type, space, dataset, "
-                     "attribute, property list):");
+        std::fprintf(stderr, "container_fuzzer: HDF5 identifiers left open (file, group, type, space, dataset, "
+                             "attribute, property list):");
         for (long long n : open_identifiers()) std::fprintf(stderr, " %lld", n);
         std::fprintf(stderr, "\n");
         std::abort();
@@ -76,8 +75,7 @@ void check_identifiers_closed() {
 }
 
 [[noreturn]] void mismatch(const char* what, const std::string& child, const std::string& here) {
-    std::fprintf(stderr, "container_fuzzer: %s\n  child: %s\n  here:  %s\n", what, child.c_str(),
-                 here.c_str());
+    std::fprintf(stderr, "container_fuzzer: %s\n  child: %s\n  here:  %s\n", what, child.c_str(), here.c_str());
     std::abort();
 }
 

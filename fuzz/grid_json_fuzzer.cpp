@@ -41,8 +41,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     try {
         const CameraGrid grid = scan_grid(folder.path.string());
         if (grid.views.empty() || grid.ns < 2 || grid.nt < 2) {
-            std::fprintf(stderr, "grid_json_fuzzer: accepted a grid of %dx%d with %zu views\n", grid.ns,
-                         grid.nt, grid.views.size());
+            std::fprintf(stderr, "grid_json_fuzzer: accepted a grid of %dx%d with %zu views\n", grid.ns, grid.nt,
+                         grid.views.size());
             std::abort();
         }
         if (grid.uv_extent) (void)grid.uv_extent(64, 48); // the UV rectangle for some image size

@@ -17,9 +17,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const HciParameters p = read_hci_parameters(path);
         // Documented: every value positive and finite, counts integers.
         if (!(p.focal_length_mm > 0 && p.sensor_size_mm > 0 && p.baseline_mm > 0 && p.focus_distance_m > 0 &&
-              std::isfinite(p.focal_length_mm) && std::isfinite(p.sensor_size_mm) &&
-              std::isfinite(p.baseline_mm) && std::isfinite(p.focus_distance_m) && p.resolution_x > 0 &&
-              p.resolution_y > 0 && p.cams_x > 0 && p.cams_y > 0)) {
+              std::isfinite(p.focal_length_mm) && std::isfinite(p.sensor_size_mm) && std::isfinite(p.baseline_mm) &&
+              std::isfinite(p.focus_distance_m) && p.resolution_x > 0 && p.resolution_y > 0 && p.cams_x > 0 &&
+              p.cams_y > 0)) {
             std::fprintf(stderr, "hci_parameters_fuzzer: accepted a non-positive or non-finite value\n");
             std::abort();
         }

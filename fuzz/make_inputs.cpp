@@ -32,9 +32,8 @@ struct Random {
 // Values that sit on parsers' edges; written as 1, 2, 4 or 8 little-endian bytes (HDF5's sizes and
 // addresses).
 constexpr std::uint64_t interesting[] = {
-    0,      1,      2,       0x7f,       0x80,       0xff,       0x100,      0x7fff,
-    0x8000, 0xffff, 0x10000, 0x7fffffff, 0x80000000, 0xffffffff, 1ull << 32, ~0ull >> 1,
-    ~0ull,  16,     64,      512,        4096,       65536,      1ull << 20, 1ull << 40};
+    0,          1,          2,          0x7f,       0x80,  0xff, 0x100, 0x7fff, 0x8000, 0xffff, 0x10000,    0x7fffffff,
+    0x80000000, 0xffffffff, 1ull << 32, ~0ull >> 1, ~0ull, 16,   64,    512,    4096,   65536,  1ull << 20, 1ull << 40};
 
 void mutate(Bytes& b, const std::vector<Bytes>& seeds, Random& r) {
     const std::size_t at = r.below(b.size());
@@ -55,8 +54,7 @@ void mutate(Bytes& b, const std::vector<Bytes>& seeds, Random& r) {
         if (!b.empty()) b[at] = std::uint8_t(b[at] + std::uint8_t(r.below(33)) - 16);
         break;
     case 4: // erase a run
-        b.erase(b.begin() + std::ptrdiff_t(at),
-                b.begin() + std::ptrdiff_t(std::min(b.size(), at + 1 + r.below(32))));
+        b.erase(b.begin() + std::ptrdiff_t(at), b.begin() + std::ptrdiff_t(std::min(b.size(), at + 1 + r.below(32))));
         break;
     case 5: { // insert random bytes
         Bytes run(1 + r.below(16));

@@ -13,10 +13,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string name(reinterpret_cast<const char*>(data), size);
     const std::optional<StanfordName> parsed = parse_stanford_name(name);
     // A parsed name has indices and a camera position the importer can use as they are.
-    if (parsed &&
-        (parsed->row < 0 || parsed->col < 0 || !std::isfinite(parsed->x) || !std::isfinite(parsed->y))) {
-        std::fprintf(stderr, "stanford_name_fuzzer: accepted row %d col %d y %g x %g\n", parsed->row,
-                     parsed->col, parsed->y, parsed->x);
+    if (parsed && (parsed->row < 0 || parsed->col < 0 || !std::isfinite(parsed->x) || !std::isfinite(parsed->y))) {
+        std::fprintf(stderr, "stanford_name_fuzzer: accepted row %d col %d y %g x %g\n", parsed->row, parsed->col,
+                     parsed->y, parsed->x);
         std::abort();
     }
     return 0;

@@ -35,8 +35,7 @@ Image gradient(int w, int h) {
     Image image(w, h);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x)
-            image.data()[std::size_t(y) * w + x] = {std::uint8_t(x * 40), std::uint8_t(y * 40), 128,
-                                                    std::uint8_t(200)};
+            image.data()[std::size_t(y) * w + x] = {std::uint8_t(x * 40), std::uint8_t(y * 40), 128, std::uint8_t(200)};
     return image;
 }
 
@@ -75,8 +74,8 @@ enum class Samples { contiguous, chunked_deflate, compact };
 void write_small_container(const std::string& path, bool variable_format, Samples layout) {
     const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
     if (file < 0) fail("{}: cannot create", path);
-    const auto attribute = [](hid_t object, const char* name, hid_t type, hid_t memory,
-                              std::vector<hsize_t> dims, const void* data) {
+    const auto attribute = [](hid_t object, const char* name, hid_t type, hid_t memory, std::vector<hsize_t> dims,
+                              const void* data) {
         const hid_t space =
             dims.empty() ? H5Screate(H5S_SCALAR) : H5Screate_simple(int(dims.size()), dims.data(), nullptr);
         const hid_t a = H5Acreate2(object, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
@@ -151,10 +150,8 @@ int main(int argc, char** argv) {
                               Samples::contiguous);
         write_small_container((root / "container_fuzzer/small_vlen_deflate.h5").string(), true,
                               Samples::chunked_deflate);
-        write_small_container((root / "container_fuzzer/small_fixed_compact.h5").string(), false,
-                              Samples::compact);
-        for (const char* name :
-             {"small_fixed_contiguous.h5", "small_vlen_deflate.h5", "small_fixed_compact.h5"})
+        write_small_container((root / "container_fuzzer/small_fixed_compact.h5").string(), false, Samples::compact);
+        for (const char* name : {"small_fixed_contiguous.h5", "small_vlen_deflate.h5", "small_fixed_compact.h5"})
             read_light_field((root / "container_fuzzer" / name).string()); // each one a valid light field
         // Images: PNG and JPEG (baseline, progressive, grey).
         write_png((root / "image_fuzzer/rgba_3x2.png").string(), gradient(3, 2));

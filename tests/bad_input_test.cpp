@@ -44,8 +44,7 @@ TEST(BadInput, EveryRefusedInputGetsExitOneAndOneLineNamingTheProblem) {
     write_text_atomically(d + "/garbage.h5", std::string(4096, '\x5a'));
     write_text_atomically(d + "/empty.h5", "");
     write_text_atomically(d + "/not_json.json", "{eye: oops");
-    write_text_atomically(d + "/fov0.json",
-                          R"({"eye":[0,0,3],"look_at":[0,0,0],"fov_deg":0,"width":8,"height":8})");
+    write_text_atomically(d + "/fov0.json", R"({"eye":[0,0,3],"look_at":[0,0,0],"fov_deg":0,"width":8,"height":8})");
     write_text_atomically(d + "/fov180.json",
                           R"({"eye":[0,0,3],"look_at":[0,0,0],"fov_deg":180,"width":8,"height":8})");
     write_text_atomically(d + "/zero_size.json",
@@ -71,14 +70,12 @@ TEST(BadInput, EveryRefusedInputGetsExitOneAndOneLineNamingTheProblem) {
         {"render {dir}/good.h5 --camera {dir}/fov0.json -o {dir}/out.png", "fov_deg"},
         {"render {dir}/good.h5 --camera {dir}/fov180.json -o {dir}/out.png", "fov_deg"},
         {"render {dir}/good.h5 --camera {dir}/zero_size.json -o {dir}/out.png", "width"},
-        {"render {dir}/good.h5 --camera {dir}/infinite.json -o {dir}/out.png",
-         "not valid JSON"}, // 1e999 overflows
+        {"render {dir}/good.h5 --camera {dir}/infinite.json -o {dir}/out.png", "not valid JSON"}, // 1e999 overflows
         {"render {dir}/good.h5 --camera {dir}/no_eye.json -o {dir}/out.png", "'eye' is missing"},
         {"render {dir}/good.h5 --path {dir}/empty_path.json -o {dir}/frames", "empty"},
         {"render {dir}/good.h5 --path {dir}/path_not_list.json -o {dir}/frames", "list of cameras"},
         {"render {dir}/good.h5 --eye 0,0,3 --look-at 0,0,0 --size 0x0 -o {dir}/out.png", "--size 0x0"},
-        {"render {dir}/good.h5 --eye 0,0,3 --look-at 0,0,0 --size 99999x8 -o {dir}/out.png",
-         "--size 99999x8"},
+        {"render {dir}/good.h5 --eye 0,0,3 --look-at 0,0,0 --size 99999x8 -o {dir}/out.png", "--size 99999x8"},
         {"render {dir}/good.h5 --eye 0,0,3 --look-at 0,0,3 --size 8x8 -o {dir}/out.png", "coincide"},
         {"render {dir}/good.h5 --eye nan,0,3 --look-at 0,0,0 --size 8x8 -o {dir}/out.png", "--eye 'nan,0,3'"},
         {"render {dir}/good.h5 --fov 0" + cam, "--fov 0"},
@@ -90,8 +87,7 @@ TEST(BadInput, EveryRefusedInputGetsExitOneAndOneLineNamingTheProblem) {
         {"render {dir}/good.h5 --method sw --sw-scale 100" + cam, "--sw-scale 100"},
         {"render {dir}/good.h5 --method gl --tiles 2.5" + cam, "--tiles 2.5 is not an integer"},
         {"render {dir}/good.h5 --method rt --pipes 2" + cam, "--pipes is an option of method gl, not of rt"},
-        {"render {dir}/good.h5 --method rt --sw-scale 2" + cam,
-         "--sw-scale is an option of method sw, not of rt"},
+        {"render {dir}/good.h5 --method rt --sw-scale 2" + cam, "--sw-scale is an option of method sw, not of rt"},
         {"render {dir}/good.h5 --method rt --dump-intermediate {dir}/i.png" + cam, "--dump-intermediate"},
         {"synth --scene fruit --slabs 7 -o {dir}/x.h5", "--slabs 7"},
         {"synth --scene fruit --slabs 0 -o {dir}/x.h5", "--slabs 0"},

@@ -11,7 +11,6 @@ using namespace lumigraph;
 
 namespace {
 
-
 /// The weight that the basis gives node (i, k) at (sigma, tau), summed over duplicate entries.
 double weight_of(Basis b, float sigma, float tau, int ns, int nt, int i, int k) {
     NodeWeight w[max_basis_nodes];

@@ -45,7 +45,8 @@ TEST(CameraPaths, OrbitAndWobbleStayInsideTheBenchmarkSlabsViewingRegion) {
 
 TEST(CameraPaths, FollowSlabZeroOfABox) {
     const auto slabs = box_slab_geometries(3, 8, 8, 16, 16);
-    for (PathKind k : {PathKind::orbit, PathKind::wobble}) expect_inside_viewing_region(make_camera_path(k, slabs[0], 40, 64, 64, 40), slabs[0]);
+    for (PathKind k : {PathKind::orbit, PathKind::wobble})
+        expect_inside_viewing_region(make_camera_path(k, slabs[0], 40, 64, 64, 40), slabs[0]);
 }
 
 TEST(CameraPaths, AbsurdParametersAreRefused) {
@@ -66,8 +67,7 @@ TEST(CameraPaths, AbsurdGeometryIsRefusedOrReadsBack) {
                 g.st_z = big;
             }
             if (which == 2)
-                g.world_from_slab =
-                    RigidTransform::from_axes({1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {big, -big, big});
+                g.world_from_slab = RigidTransform::from_axes({1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {big, -big, big});
             std::vector<Camera> path;
             try {
                 path = make_camera_path(PathKind::orbit, g, 4, 64, 64, 36);
@@ -78,6 +78,5 @@ TEST(CameraPaths, AbsurdGeometryIsRefusedOrReadsBack) {
                 EXPECT_NO_THROW(camera_from_json(nlohmann::json::parse(camera_to_json(c).dump()), "path"))
                     << big << " " << which;
         }
-    EXPECT_THROW(make_camera_path(PathKind::orbit, benchmark_slab_geometry(4, 4, 4, 4), 4, 64, 64, 1e-300),
-                 Error);
+    EXPECT_THROW(make_camera_path(PathKind::orbit, benchmark_slab_geometry(4, 4, 4, 4), 4, 64, 64, 1e-300), Error);
 }

@@ -36,8 +36,8 @@ TEST(Camera, JsonRoundTripIsExactInFilmPlaneForm) {
 }
 
 TEST(Camera, LookAtJsonMatchesConstructor) {
-    const auto j = nlohmann::json::parse(
-        R"({"eye":[0,0,3],"look_at":[0,0,0],"up":[0,1,0],"fov_deg":36,"width":64,"height":32})");
+    const auto j =
+        nlohmann::json::parse(R"({"eye":[0,0,3],"look_at":[0,0,0],"up":[0,1,0],"fov_deg":36,"width":64,"height":32})");
     const Camera c = camera_from_json(j, "test");
     const Camera d = Camera::look_at({0, 0, 3}, {0, 0, 0}, {0, 1, 0}, 36, 64, 32);
     EXPECT_EQ(c.film_origin, d.film_origin);

@@ -83,8 +83,7 @@ class H5File {
         if (H5Aexists_by_name(m_id, object, name, H5P_DEFAULT) > 0) delete_attribute(object, name);
         const hid_t space =
             dims.empty() ? H5Screate(H5S_SCALAR) : H5Screate_simple(int(dims.size()), dims.data(), nullptr);
-        const hid_t a =
-            H5Acreate_by_name(m_id, object, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+        const hid_t a = H5Acreate_by_name(m_id, object, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
         EXPECT_GE(a, 0);
         EXPECT_GE(H5Awrite(a, type, data), 0);
         H5Aclose(a);
@@ -156,8 +155,7 @@ TEST_F(ContainerTest, RoundTripThreeSlabsExactly) {
     write_light_field(path("three.h5"), lf);
     const LightField back = read_light_field(path("three.h5"));
     expect_same(lf, back);
-    EXPECT_FALSE(back.slab(2).geometry().world_from_slab.to_matrix() ==
-                 RigidTransform::identity().to_matrix());
+    EXPECT_FALSE(back.slab(2).geometry().world_from_slab.to_matrix() == RigidTransform::identity().to_matrix());
 }
 
 TEST_F(ContainerTest, MappedSlabsOutliveEachOtherAndTheFileName) {
@@ -219,8 +217,7 @@ TEST_F(ContainerTest, InfoReportsGeometryAndSizes) {
 
 TEST_F(ContainerTest, WriteIntoMissingFolderFailsCleanly) {
     const std::string p = path("no/such/folder/lf.h5");
-    expect_error([&] { write_light_field(p, byte_pattern_light_field({odd_geometry()})); },
-                 {p, "does not exist"});
+    expect_error([&] { write_light_field(p, byte_pattern_light_field({odd_geometry()})); }, {p, "does not exist"});
     EXPECT_TRUE(files_in_dir().empty());
 }
 
@@ -233,10 +230,8 @@ TEST_F(ContainerTest, FailedWriteLeavesExistingFileAndNoTemporary) {
     // The second slab is invalid (no UV samples): the write fails after slab 0 went into the temporary file.
     SlabGeometry bad = odd_geometry();
     bad.nu = 0;
-    std::vector<Slab> slabs{byte_pattern_light_field({odd_geometry()}).slab(0),
-                            Slab::view(bad, nullptr, nullptr)};
-    expect_error([&] { write_light_field(p, LightField(std::move(slabs))); },
-                 {p, "slab 1", "UV samples along u"});
+    std::vector<Slab> slabs{byte_pattern_light_field({odd_geometry()}).slab(0), Slab::view(bad, nullptr, nullptr)};
+    expect_error([&] { write_light_field(p, LightField(std::move(slabs))); }, {p, "slab 1", "UV samples along u"});
     expect_error([&] { write_light_field(p, LightField()); }, {p, "0 slabs"});
     std::ifstream in(p, std::ios::binary);
     EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), before);
@@ -284,8 +279,7 @@ TEST_F(ContainerTest, Hdf5ButNotALightField) {
         H5File f(path("other.h5"));
         f.set_string("/", "format", "something else");
     }
-    expect_error([&] { read_light_field(path("other.h5")); },
-                 {path("other.h5"), "'format'", "'something else'"});
+    expect_error([&] { read_light_field(path("other.h5")); }, {path("other.h5"), "'format'", "'something else'"});
 }
 
 TEST_F(ContainerTest, FormatOfWrongType) {
@@ -323,8 +317,7 @@ TEST_F(ContainerTest, MissingAttribute) {
     for (const char* name : {"st_extent", "uv_extent", "st_z", "world_from_slab"}) {
         const std::string p = good_file(std::string(name) + ".h5");
         H5File(p).delete_attribute("/slabs/0", name);
-        expect_error([&] { read_light_field(p); },
-                     {p, fmt::format("/slabs/0 attribute '{}'", name), "missing"});
+        expect_error([&] { read_light_field(p); }, {p, fmt::format("/slabs/0 attribute '{}'", name), "missing"});
     }
     const std::string p = good_file();
     H5File(p).delete_attribute("/", "slab_count");
@@ -418,8 +411,8 @@ TEST_F(ContainerTest, LinkedSamplesOrGroupsAreRefused) {
     {
         H5File f(p);
         ASSERT_GE(H5Ldelete(f.id(), "/slabs/0/samples", H5P_DEFAULT), 0);
-        ASSERT_GE(H5Lcreate_external(target.c_str(), "/slabs/0/samples", f.id(), "/slabs/0/samples",
-                                     H5P_DEFAULT, H5P_DEFAULT),
+        ASSERT_GE(H5Lcreate_external(target.c_str(), "/slabs/0/samples", f.id(), "/slabs/0/samples", H5P_DEFAULT,
+                                     H5P_DEFAULT),
                   0);
     }
     expect_error([&] { read_light_field(p); }, {p, "/slabs/0/samples", "an external link"});
@@ -437,8 +430,8 @@ TEST_F(ContainerTest, TruncatedFiles) {
     const std::string good = good_file();
     const auto size = fs::file_size(good);
     const SlabGeometry g = odd_geometry();
-    for (std::uintmax_t cut : {std::uintmax_t(8), std::uintmax_t(40), std::uintmax_t(100),
-                               std::uintmax_t(800), size - g.sample_bytes() / 2, size - 1}) {
+    for (std::uintmax_t cut : {std::uintmax_t(8), std::uintmax_t(40), std::uintmax_t(100), std::uintmax_t(800),
+                               size - g.sample_bytes() / 2, size - 1}) {
         const std::string p = path(fmt::format("cut_{}.h5", cut));
         fs::copy_file(good, p);
         fs::resize_file(p, cut);
@@ -447,8 +440,7 @@ TEST_F(ContainerTest, TruncatedFiles) {
             read_light_field(p);
         } catch (const Error& e) {
             const std::string m = e.what();
-            EXPECT_TRUE(m.find("truncated") != std::string::npos || m.find("corrupt") != std::string::npos)
-                << m;
+            EXPECT_TRUE(m.find("truncated") != std::string::npos || m.find("corrupt") != std::string::npos) << m;
         }
     }
 }
@@ -489,8 +481,7 @@ struct CliResult {
 
 CliResult run_cli(const std::string& args, const fs::path& dir) {
     const std::string out = (dir / "stdout.txt").string(), err = (dir / "stderr.txt").string();
-    const int status =
-        std::system(fmt::format("'{}' {} >'{}' 2>'{}'", LUMIGRAPH_CLI, args, out, err).c_str());
+    const int status = std::system(fmt::format("'{}' {} >'{}' 2>'{}'", LUMIGRAPH_CLI, args, out, err).c_str());
     const auto slurp = [](const std::string& p) {
         std::ifstream in(p);
         return std::string(std::istreambuf_iterator<char>(in), {});

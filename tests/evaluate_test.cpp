@@ -25,10 +25,9 @@ void expect_gain(const std::string& name, double min_gain_db) {
         const HeldOutReport r = evaluate_held_out(imported.light_field, "rt", basis, pool);
         const SlabGeometry& g = imported.light_field.slab(0).geometry();
         EXPECT_EQ(r.views.size(), std::size_t(g.ns * g.nt - r.kept_ns * r.kept_nt));
-        std::printf(
-            "%s %s: mean PSNR %.2f dB (worst %.2f), SSIM %.4f; nearest kept view %.2f dB, SSIM %.4f\n",
-            name.c_str(), basis_name(basis), r.mean_psnr, r.worst_psnr, r.mean_ssim, r.baseline_mean_psnr,
-            r.baseline_mean_ssim);
+        std::printf("%s %s: mean PSNR %.2f dB (worst %.2f), SSIM %.4f; nearest kept view %.2f dB, SSIM %.4f\n",
+                    name.c_str(), basis_name(basis), r.mean_psnr, r.worst_psnr, r.mean_ssim, r.baseline_mean_psnr,
+                    r.baseline_mean_ssim);
         EXPECT_GT(r.mean_psnr, r.baseline_mean_psnr + min_gain_db) << basis_name(basis);
         EXPECT_GT(r.worst_psnr, r.baseline_worst_psnr) << basis_name(basis);
         EXPECT_GT(r.mean_ssim, r.baseline_mean_ssim) << basis_name(basis);
@@ -70,8 +69,7 @@ TEST(HeldOutEvaluation, CliReportsJsonWithOneEntryPerHeldOutView) {
         EXPECT_TRUE(j.contains(key)) << key;
     EXPECT_EQ(j["views"].size(), 17u * 17u - 9u * 9u);
     EXPECT_GT(j["mean_psnr"].get<double>(), j["baseline_mean_psnr"].get<double>());
-    const auto bad =
-        test::run_cli("evaluate '" + (shared_data / "lego-knights-17x17").string() + "' --method nope");
+    const auto bad = test::run_cli("evaluate '" + (shared_data / "lego-knights-17x17").string() + "' --method nope");
     EXPECT_EQ(bad.exit_code, 1);
     EXPECT_NE(bad.output.find("nope"), std::string::npos) << bad.output;
 }

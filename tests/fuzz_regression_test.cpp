@@ -72,9 +72,9 @@ TEST(FuzzRegression, HangsAreRefusedWithinTheSizeBound) {
     for (const fs::path& p : files_in(regressions / "container_fuzzer")) {
         if (p.filename().string().rfind("hdf5_hang_", 0) != 0) continue;
         const auto limit = detail::container_check_time_limit(fs::file_size(p));
-        const std::string expected =
-            p.string() + ": corrupt HDF5 metadata (the HDF5 library hung reading it: no result after " +
-            fmt::format("{:.1f}", std::chrono::duration<double>(limit).count()) + " s)";
+        const std::string expected = p.string() +
+                                     ": corrupt HDF5 metadata (the HDF5 library hung reading it: no result after " +
+                                     fmt::format("{:.1f}", std::chrono::duration<double>(limit).count()) + " s)";
         for (const bool info_only : {true, false}) {
             const auto start = std::chrono::steady_clock::now();
             const std::string error = error_of([&] {
@@ -86,8 +86,7 @@ TEST(FuzzRegression, HangsAreRefusedWithinTheSizeBound) {
             const auto took = std::chrono::steady_clock::now() - start;
             EXPECT_EQ(error, expected);
             std::printf("%s: refused in %.2f s (limit %.1f s)\n", p.filename().c_str(),
-                        std::chrono::duration<double>(took).count(),
-                        std::chrono::duration<double>(limit).count());
+                        std::chrono::duration<double>(took).count(), std::chrono::duration<double>(limit).count());
             EXPECT_LT(took, 5 * limit) << "the kill at the limit did not end the wait"; // sanity only
         }
     }
@@ -130,8 +129,7 @@ TEST(FuzzRegression, ImporterMetadataEndsInAnErrorOrAValue) {
 // A coordinate beyond double's range used to escape as std::out_of_range from std::stod.
 TEST(FuzzRegression, StanfordNameOutOfRangeIsNotAName) {
     EXPECT_FALSE(parse_stanford_name("out_16_16_-518.74122_9" + std::string(400, '0') + ".jpg"));
-    EXPECT_FALSE(
-        parse_stanford_name("out_00_00_1_2" + std::string(300, '0') + ".png")); // longer than NAME_MAX
+    EXPECT_FALSE(parse_stanford_name("out_00_00_1_2" + std::string(300, '0') + ".png")); // longer than NAME_MAX
     const auto n = parse_stanford_name("out_00_01_-382.679993_1095.175903.jpg");
     ASSERT_TRUE(n);
     EXPECT_EQ(n->col, 1);
@@ -143,8 +141,7 @@ TEST(FuzzRegression, SizeBombsFailBeforeAllocating) {
     const fs::path dir = regressions / "image_fuzzer";
     const std::string png = error_of([&] { read_image((dir / "png_size_bomb_30000x30000.png").string()); });
     EXPECT_NE(png.find("cannot hold 30000x30000 pixels"), std::string::npos) << png;
-    for (const char* name :
-         {"jpeg_size_bomb_30000x30000.jpg", "jpeg_progressive_size_bomb_30000x30000.jpg"}) {
+    for (const char* name : {"jpeg_size_bomb_30000x30000.jpg", "jpeg_progressive_size_bomb_30000x30000.jpg"}) {
         const auto start = std::chrono::steady_clock::now();
         const std::string jpeg = error_of([&] { read_image((dir / name).string()); });
         // Refused from the header now (the decode budget), before any row is decoded.
@@ -158,8 +155,7 @@ TEST(FuzzRegression, SizeBombsFailBeforeAllocating) {
 
 TEST(CrashIsolation, PassedAndFailed) {
     EXPECT_EQ(detail::run_isolated([] {}, "libhdf5", 10s).outcome, detail::IsolatedOutcome::passed);
-    const detail::IsolatedResult r =
-        detail::run_isolated([] { fail("a.h5: field: {}", 42); }, "libhdf5", 10s);
+    const detail::IsolatedResult r = detail::run_isolated([] { fail("a.h5: field: {}", 42); }, "libhdf5", 10s);
     EXPECT_EQ(r.outcome, detail::IsolatedOutcome::failed);
     EXPECT_EQ(r.message, "a.h5: field: 42");
 }
@@ -167,8 +163,7 @@ TEST(CrashIsolation, PassedAndFailed) {
 TEST(CrashIsolation, CrashInOurCodeIsNotBlamedOnTheLibrary) {
     const detail::IsolatedResult r = detail::run_isolated([] { std::raise(SIGSEGV); }, "libhdf5", 10s);
     EXPECT_EQ(r.outcome, detail::IsolatedOutcome::crashed) << r.message;
-    EXPECT_EQ(detail::run_isolated([] { std::abort(); }, "libhdf5", 10s).outcome,
-              detail::IsolatedOutcome::crashed);
+    EXPECT_EQ(detail::run_isolated([] { std::abort(); }, "libhdf5", 10s).outcome, detail::IsolatedOutcome::crashed);
 }
 
 TEST(CrashIsolation, CrashInsideTheNamedLibraryIsRecognised) {
@@ -247,8 +242,8 @@ TEST(CrashIsolation, WorksWhileOtherThreadsRun) {
             }
         });
     for (int i = 0; i < 10; ++i)
-        EXPECT_TRUE(read_container_info((seeds / "container_fuzzer" / "small_fixed_contiguous.h5").string())
-                        .slabs.size() == 1);
+        EXPECT_TRUE(
+            read_container_info((seeds / "container_fuzzer" / "small_fixed_contiguous.h5").string()).slabs.size() == 1);
     stop = true;
     for (std::thread& t : busy) t.join();
 }

@@ -57,15 +57,13 @@ TEST(GlRenderer, MatchesRtForEveryBasisOnOneSlabAndOnABoxOfSlabs) {
     const LightField one = ramp_noise_light_field({benchmark_slab_geometry(8, 8, 32, 32)}, 1);
     const LightField box = ramp_noise_light_field(box_slab_geometries(6, 6, 6, 32, 32), 2);
     for (Basis b : all_bases) {
-        for (const auto& [lf, views] :
-             {std::pair{&one, one_slab_views()}, std::pair{&box, box_views({48, 40})}}) {
+        for (const auto& [lf, views] : {std::pair{&one, one_slab_views()}, std::pair{&box, box_views({48, 40})}}) {
             RtRenderer rt(*lf, {b, {}}, pool);
             GlRenderer gl(*lf, gl_options(b, 1, 2), pool);
             for (const Camera& c : views) {
                 FrameStats want_stats, got_stats;
                 const Image want = render_with(rt, c, &want_stats), got = render_with(gl, c, &got_stats);
-                const std::string what =
-                    std::string(basis_name(b)) + " " + std::to_string(lf->slab_count()) + " slabs";
+                const std::string what = std::string(basis_name(b)) + " " + std::to_string(lf->slab_count()) + " slabs";
                 // Measured on llvmpipe (Mesa 22.3.6): 60.2 to 77 dB, every difference one level (rounding).
                 EXPECT_GE(psnr(got, want), 57.0) << what;
                 EXPECT_LE(max_channel_difference(got, want), 1) << what;
@@ -92,8 +90,7 @@ TEST(GlRenderer, PlaneOnTheUvPlaneReconstructsItsTruthWithinTwoLevels) {
         for (const Camera& c : cameras) {
             const Image truth = render_truth(*scene, c, pool);
             const Image img = render_with(gl, c);
-            const CoveredDifference d =
-                rgb_difference_where_covered(img, truth); // (alpha 0: outside the slab)
+            const CoveredDifference d = rgb_difference_where_covered(img, truth); // (alpha 0: outside the slab)
             EXPECT_GT(d.covered, c.width * c.height / 3) << basis_name(b);
             EXPECT_LE(d.worst, 2) << basis_name(b);
         }
@@ -165,8 +162,7 @@ TEST(GlRenderer, AStillCameraUsesNoNewOrOldTexelsAfterTheFirstFrame) {
     for (std::size_t n = 1; n < stats.size(); ++n) {
         EXPECT_EQ(TexelStats::from(stats[n].counters).added, 0) << n;
         EXPECT_EQ(TexelStats::from(stats[n].counters).dropped, 0) << n;
-        EXPECT_EQ(TexelStats::from(stats[n].counters).uploaded, 0)
-            << n; // everything fits: the cache holds the frame
+        EXPECT_EQ(TexelStats::from(stats[n].counters).uploaded, 0) << n; // everything fits: the cache holds the frame
         EXPECT_EQ(TexelStats::from(stats[n].counters).bound, TexelStats::from(stats[n].counters).used) << n;
         EXPECT_EQ(images[n], images[0]) << n;
     }
@@ -184,9 +180,7 @@ TEST(GlRenderer, RejectsAbsurdOptionsNamingThem) {
         return std::string();
     };
     // The library names the option and the value; the CLI names its flag (bad_input_test).
-    EXPECT_NE(message(gl_options(Basis::bilinear, 0)).find("pipes = 0 is outside [1, 64]"),
-              std::string::npos);
+    EXPECT_NE(message(gl_options(Basis::bilinear, 0)).find("pipes = 0 is outside [1, 64]"), std::string::npos);
     EXPECT_NE(message(gl_options(Basis::bilinear, 1, 0)).find("tiles = 0"), std::string::npos);
-    EXPECT_NE(message(gl_options(Basis::bilinear, 1, 1, 1e9)).find("cache-mb = 1000000000"),
-              std::string::npos);
+    EXPECT_NE(message(gl_options(Basis::bilinear, 1, 1, 1e9)).find("cache-mb = 1000000000"), std::string::npos);
 }

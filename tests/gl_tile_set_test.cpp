@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: MIT
 // The GL-free parts of `gl`: Hilbert curve, tile grids, visible pieces and the texture cache's statistics.
 #include "lumigraph/analysis/tile_access.h"
-#include "lumigraph/parallel/node_assignment.h"
-#include "lumigraph/render/tiled/tile_cache.h"
-#include "lumigraph/render/tiled/tile_pieces.h"
 #include "lumigraph/core/error.h"
 #include "lumigraph/lightfield/camera_paths.h"
 #include "lumigraph/lightfield/light_field.h"
 #include "lumigraph/parallel/hilbert.h"
+#include "lumigraph/parallel/node_assignment.h"
+#include "lumigraph/render/tiled/tile_cache.h"
+#include "lumigraph/render/tiled/tile_pieces.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The HCI import's geometry against the benchmark's ground-truth disparity: parallax between nodes as the slab predicts.
+// The HCI import's geometry against the benchmark's ground-truth disparity: parallax between nodes as the slab
+// predicts.
 #include "lumigraph/io/import/hci_import.h"
 #include "lumigraph/io/import/light_field_import.h"
 #include "lumigraph/io/import/pfm_file.h"
@@ -17,7 +18,9 @@ namespace {
 
 const fs::path hci = fs::path(LUMIGRAPH_SHARED_DATA) / "hci-backgammon-9x9";
 
-double luminance(const Rgba8& p) { return 0.299 * p.r + 0.587 * p.g + 0.114 * p.b; }
+double luminance(const Rgba8& p) {
+    return 0.299 * p.r + 0.587 * p.g + 0.114 * p.b;
+}
 
 // Luminance of node (i, k) at continuous pixel position (x, y) (bilinear; pixel centres at integers).
 double sample(const Slab& slab, int i, int k, double x, double y) {
@@ -26,7 +29,8 @@ double sample(const Slab& slab, int i, int k, double x, double y) {
     const double fx = x - x0, fy = y - y0;
     const Rgba8* img = slab.node_image(i, k);
     auto at = [&](int xx, int yy) { return luminance(img[std::size_t(yy) * g.nu + xx]); };
-    return (1 - fy) * ((1 - fx) * at(x0, y0) + fx * at(x0 + 1, y0)) + fy * ((1 - fx) * at(x0, y0 + 1) + fx * at(x0 + 1, y0 + 1));
+    return (1 - fy) * ((1 - fx) * at(x0, y0) + fx * at(x0 + 1, y0)) +
+           fy * ((1 - fx) * at(x0, y0 + 1) + fx * at(x0 + 1, y0 + 1));
 }
 
 } // namespace
@@ -71,7 +75,8 @@ TEST(HciImport, ParallaxBetweenNodesMatchesTheGroundTruthDisparityThroughTheSlab
                 for (int xx = -r; xx <= r; ++xx) {
                     lo = std::min(lo, disparity.at(x + xx, y + yy));
                     hi = std::max(hi, disparity.at(x + xx, y + yy));
-                    contrast = std::max(contrast, std::abs(sample(slab, c, c, x + xx, y + yy) - sample(slab, c, c, x, y)));
+                    contrast =
+                        std::max(contrast, std::abs(sample(slab, c, c, x + xx, y + yy) - sample(slab, c, c, x, y)));
                 }
             if (hi - lo > 0.05f || contrast < 20) continue;
             const double z = hci_z_of_disparity(p, disparity.at(x, y));

@@ -46,8 +46,7 @@ void expect_refused(const std::string& args, const std::string& expected) {
     EXPECT_EQ(r.output.rfind("lumigraph: ", 0), 0u) << args << "\n" << r.output;
     EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << args << "\n" << r.output;
     EXPECT_LT(r.output.size(), 1000u) << args;
-    EXPECT_NE(r.output.find(expected), std::string::npos) << args << "\nexpected: " << expected << "\n"
-                                                          << r.output;
+    EXPECT_NE(r.output.find(expected), std::string::npos) << args << "\nexpected: " << expected << "\n" << r.output;
 }
 
 std::string slurp(const std::string& p) {
@@ -90,8 +89,7 @@ TEST(Hostile, JsonNestedWithoutBoundIsRefusedInOneLine) {
     write_text_atomically(f / "rig/grid.json", R"({"columns":)" + deep + R"(,"rows":2})");
     // A long value inside an error message is shortened: messages never echo unbounded input.
     fs::create_directories(f.dir / "rig_long");
-    write_text_atomically(f / "rig_long/grid.json",
-                          R"({"columns":")" + std::string(100000, 'x') + R"(","rows":2})");
+    write_text_atomically(f / "rig_long/grid.json", R"({"columns":")" + std::string(100000, 'x') + R"(","rows":2})");
     const std::string o = " -o " + (f / "o.png");
     expect_refused("render x.h5 --camera " + (f / "deep.json") + o, "nested deeper");
     expect_refused("render x.h5 --camera " + (f / "deep_field.json") + o, "nested deeper");
@@ -140,8 +138,7 @@ TEST(Hostile, OutputsAreCheckedBeforeAnyWrite) {
     write_text_atomically(f / "side.png", "the user's earlier file");
     const std::string cam = " --eye 0,0,3 --look-at 0,0,0 --size 8x8";
     // A later output that cannot be written: the first one is not replaced.
-    expect_refused("render " + good + cam + " -o " + (f / "side.png") + " --stats /nonexistent/s.json",
-                   "/nonexistent");
+    expect_refused("render " + good + cam + " -o " + (f / "side.png") + " --stats /nonexistent/s.json", "/nonexistent");
     expect_refused("render " + good + " --method sw" + cam + " -o " + (f / "side.png") +
                        " --dump-intermediate /nonexistent/d.png",
                    "/nonexistent");
@@ -158,16 +155,15 @@ TEST(Hostile, OutputsAreCheckedBeforeAnyWrite) {
     expect_refused("path orbit --light-field " + good + " -o " + good, "also an input");
     expect_refused("render " + good + cam + " -o " + good, "also an input");
     expect_refused("montage " + (f / "side.png") + " -o " + (f / "side.png"), "also an input");
-    expect_refused("render " + good + " --path " + (f / "p.json") + " -o " + (f.dir / "frames").string() +
-                       " --stats " + (f / "p.json"),
+    expect_refused("render " + good + " --path " + (f / "p.json") + " -o " + (f.dir / "frames").string() + " --stats " +
+                       (f / "p.json"),
                    "also an input");
     EXPECT_EQ(fs::file_size(good), h5_bytes);
     EXPECT_EQ(slurp(f / "side.png"), "the user's earlier file");
     // A failed sequence leaves no folder it made (nested ones included).
     expect_refused("render " + (f / "missing.h5") + " --path " + (f / "p.json") + " -o " + (f / "newframes"),
                    "missing.h5");
-    expect_refused("render " + (f / "missing.h5") + " --path " + (f / "p.json") + " -o " + (f / "a/b/c"),
-                   "missing.h5");
+    expect_refused("render " + (f / "missing.h5") + " --path " + (f / "p.json") + " -o " + (f / "a/b/c"), "missing.h5");
     EXPECT_FALSE(fs::exists(f / "newframes"));
     EXPECT_FALSE(fs::exists(f / "a"));
 }
@@ -179,8 +175,7 @@ TEST(Hostile, AFullDiskEndsInOneLineAndKeepsTheEarlierFile) {
     const std::string out = f / "out.h5";
     ASSERT_EQ(run_cli("synth --scene plane --st 2x2 --uv 8x8 -o " + out).exit_code, 0);
     const std::string before = slurp(out);
-    for (const char* command :
-         {"synth --scene plane --st 8x8 --uv 128x128 --threads 2", "path orbit --frames 20000"}) {
+    for (const char* command : {"synth --scene plane --st 8x8 --uv 128x128 --threads 2", "path orbit --frames 20000"}) {
         const std::string target = std::string(command).rfind("path", 0) == 0 ? f / "p.json" : out;
         // stderr only: synth reports on stdout before it writes.
         const CliResult r = run_cli(std::string(command) + " -o " + target,
@@ -216,8 +211,7 @@ TEST(Hostile, TemporaryNamesFitAndOnlyTheProjectsOwnAreSwept) {
     EXPECT_EQ(r.exit_code, 0) << r.output;
     EXPECT_TRUE(fs::exists(long_name));
     for (const auto& e : fs::directory_iterator(f.dir))
-        EXPECT_EQ(e.path().filename().string().find(".lumigraph-tmp.999999999.0123abcd.p"),
-                  std::string::npos);
+        EXPECT_EQ(e.path().filename().string().find(".lumigraph-tmp.999999999.0123abcd.p"), std::string::npos);
 }
 
 TEST(Hostile, JsonOutputEscapesNamesThatAreNotUtf8) {
@@ -232,10 +226,10 @@ TEST(Hostile, JsonOutputEscapesNamesThatAreNotUtf8) {
     fs::create_directories(f.dir / "a");
     fs::create_directories(f.dir / "b");
     for (const char* side : {"a", "b"})
-        ASSERT_EQ(run_cli("truth --scene plane --eye 0,0,3 --look-at 0,0,0 --size 8x8 -o '" + (f / side) +
-                          "/x\xff.png'")
-                      .exit_code,
-                  0);
+        ASSERT_EQ(
+            run_cli("truth --scene plane --eye 0,0,3 --look-at 0,0,0 --size 8x8 -o '" + (f / side) + "/x\xff.png'")
+                .exit_code,
+            0);
     const CliResult cmp = run_bounded("compare --json " + (f / "a") + " " + (f / "b"));
     ASSERT_EQ(cmp.exit_code, 0) << cmp.output;
     EXPECT_EQ(nlohmann::json::parse(cmp.output).at("frames").at(0).at("name"), "x\\xFF.png") << cmp.output;
@@ -259,15 +253,13 @@ std::string big_endian(std::uint32_t v) {
 TEST(Hostile, ImagesAreBudgetedFromTheHeaderBeforeDecoding) {
     LUMIGRAPH_REQUIRE_CLI();
     Folder f("budget");
-    const std::string ihdr =
-        "IHDR" + big_endian(20000) + big_endian(20000) + std::string("\x08\x06\x00\x00\x00", 5);
+    const std::string ihdr = "IHDR" + big_endian(20000) + big_endian(20000) + std::string("\x08\x06\x00\x00\x00", 5);
     std::string png = "\x89PNG\r\n\x1a\n" + big_endian(13) + ihdr + big_endian(crc32_of(ihdr));
     const std::uint32_t idat = 2u << 20; // junk data: the header alone must refuse it
     png += big_endian(idat) + "IDAT" + std::string(idat + 4, '\0');
     write_text_atomically(f / "claims.png", png);
     const auto start = std::chrono::steady_clock::now();
-    expect_refused("compare " + (f / "claims.png") + " " + (f / "claims.png"),
-                   "20000x20000 pixels would take");
+    expect_refused("compare " + (f / "claims.png") + " " + (f / "claims.png"), "20000x20000 pixels would take");
     EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
 }
 

@@ -22,11 +22,10 @@ namespace {
 
 const fs::path shared_data = LUMIGRAPH_SHARED_DATA;
 
-#define REQUIRE_DATA(name)                                                                                   \
-    do {                                                                                                     \
-        if (!fs::is_directory(shared_data / name))                                                           \
-            GTEST_SKIP() << "real data set " << (shared_data / name)                                         \
-                         << " is absent (see shared/data/README.md)";                                        \
+#define REQUIRE_DATA(name)                                                                                             \
+    do {                                                                                                               \
+        if (!fs::is_directory(shared_data / name))                                                                     \
+            GTEST_SKIP() << "real data set " << (shared_data / name) << " is absent (see shared/data/README.md)";      \
     } while (0)
 
 // A fresh folder `path` named after `name` (inside the test's own temporary folder), removed at the end of
@@ -40,15 +39,14 @@ struct TempDir {
 Image tiny_image(int w, int h, std::uint8_t seed) {
     Image img(w, h);
     for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x)
-            img.at(x, y) = {std::uint8_t(seed + 10 * x), std::uint8_t(20 * y), 7, 255};
+        for (int x = 0; x < w; ++x) img.at(x, y) = {std::uint8_t(seed + 10 * x), std::uint8_t(20 * y), 7, 255};
     return img;
 }
 
 // A 2x2 Stanford folder of 4x3 PNGs.
 void write_stanford(const fs::path& dir) {
-    const char* names[] = {"out_00_00_-10.0_20.0_.png", "out_00_01_-10.0_10.0_.png",
-                           "out_01_00_-20.0_20.0_.png", "out_01_01_-20.0_10.0_.png"};
+    const char* names[] = {"out_00_00_-10.0_20.0_.png", "out_00_01_-10.0_10.0_.png", "out_01_00_-20.0_20.0_.png",
+                           "out_01_01_-20.0_10.0_.png"};
     std::uint8_t seed = 0;
     for (const char* n : names) write_png((dir / n).string(), tiny_image(4, 3, seed += 30));
 }
@@ -70,13 +68,11 @@ void expect_import_fails(const TempDir& dir, const std::string& culprit, const s
     fs::remove(out);
     const auto r = test::run_cli("import '" + dir.path.string() + "' -o '" + out.string() + "' " + extra);
     EXPECT_EQ(r.exit_code, 1) << r.output;
-    EXPECT_NE(r.output.find(culprit), std::string::npos)
-        << "message should name " << culprit << ": " << r.output;
+    EXPECT_NE(r.output.find(culprit), std::string::npos) << "message should name " << culprit << ": " << r.output;
     EXPECT_FALSE(fs::exists(out)) << "a failed import left " << out;
     // Nothing else (temporary files) left beside it either
     for (const auto& e : fs::directory_iterator(dir.path.parent_path()))
-        EXPECT_EQ(e.path().filename().string().find(out.filename().string() + "."), std::string::npos)
-            << e.path();
+        EXPECT_EQ(e.path().filename().string().find(out.filename().string() + "."), std::string::npos) << e.path();
 }
 
 } // namespace

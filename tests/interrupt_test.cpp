@@ -93,8 +93,7 @@ struct Folder {
 };
 
 // Long enough (several seconds) that the signal lands mid-run.
-const std::vector<std::string> slow_synth = {"synth", "--scene", "fruit",   "--st",
-                                             "32x32", "--uv",    "256x256", "-o"};
+const std::vector<std::string> slow_synth = {"synth", "--scene", "fruit", "--st", "32x32", "--uv", "256x256", "-o"};
 
 } // namespace
 
@@ -108,8 +107,7 @@ TEST(Interrupt, CtrlCStopsSynthCleanlyAndKeepsTheEarlierFile) {
     const Outcome o = run_and_signal(args, SIGINT, std::chrono::milliseconds(700));
     EXPECT_FALSE(o.signalled) << o.output;
     EXPECT_EQ(o.code, 130) << o.output;
-    EXPECT_NE(o.output.find("lumigraph: interrupted: synthesis stopped after"), std::string::npos)
-        << o.output;
+    EXPECT_NE(o.output.find("lumigraph: interrupted: synthesis stopped after"), std::string::npos) << o.output;
     EXPECT_EQ(read_bytes(out), "earlier contents");
     EXPECT_EQ(temporaries_in(f.dir), 0);
 }
@@ -136,9 +134,9 @@ TEST(Interrupt, CtrlCStopsASequenceBetweenFrames) {
     Folder f;
     const fs::path path = f.dir / "orbit.json";
     ASSERT_EQ(run_cli("path orbit --frames 400 --size 256x256 -o " + path.string()).exit_code, 0);
-    const Outcome o = run_and_signal(
-        {"truth", "--scene", "fruit", "--path", path.string(), "-o", (f.dir / "frames").string()}, SIGINT,
-        std::chrono::milliseconds(700));
+    const Outcome o =
+        run_and_signal({"truth", "--scene", "fruit", "--path", path.string(), "-o", (f.dir / "frames").string()},
+                       SIGINT, std::chrono::milliseconds(700));
     EXPECT_EQ(o.code, 130) << o.output;
     // Between frames or inside one (tracing stops at the next row): either way the frames before it are
     // written.
@@ -161,12 +159,11 @@ TEST(Interrupt, CtrlCStopsASingleTruthFrameAndWritesNothing) {
     const fs::path out = f.dir / "truth.png";
     write_text_atomically(out.string(), "earlier contents");
     // About two seconds of tracing on two cores: the signal lands mid-frame.
-    const Outcome o = run_and_signal({"truth", "--scene", "fruit", "--eye", "0,0,3", "--look-at", "0,0,0",
-                                      "--fov", "40", "--size", "3000x3000", "-o", out.string()},
+    const Outcome o = run_and_signal({"truth", "--scene", "fruit", "--eye", "0,0,3", "--look-at", "0,0,0", "--fov",
+                                      "40", "--size", "3000x3000", "-o", out.string()},
                                      SIGINT, std::chrono::milliseconds(400));
     EXPECT_EQ(o.code, 130) << o.output;
-    EXPECT_NE(o.output.find("interrupted: tracing of a 3000x3000 frame stopped; nothing written"),
-              std::string::npos)
+    EXPECT_NE(o.output.find("interrupted: tracing of a 3000x3000 frame stopped; nothing written"), std::string::npos)
         << o.output;
     EXPECT_EQ(read_bytes(out), "earlier contents");
     EXPECT_EQ(temporaries_in(f.dir), 0);
@@ -180,14 +177,13 @@ TEST(Interrupt, SigkillWhileARenderIsWrittenKeepsTheEarlierImage) {
     write_text_atomically(out.string(), "earlier contents");
     // A 36-Mpixel frame: rendered in a fraction of a second, then seconds of PNG encoding, where the kill
     // lands.
-    const Outcome o = run_and_signal({"render", lf.string(), "--method", "rt", "--eye", "0,0,3", "--look-at",
-                                      "0,0,0", "--fov", "40", "--size", "6000x6000", "-o", out.string()},
+    const Outcome o = run_and_signal({"render", lf.string(), "--method", "rt", "--eye", "0,0,3", "--look-at", "0,0,0",
+                                      "--fov", "40", "--size", "6000x6000", "-o", out.string()},
                                      SIGKILL, std::chrono::milliseconds(1200));
     EXPECT_TRUE(o.signalled) << o.output;
     EXPECT_EQ(read_bytes(out), "earlier contents");
-    const CliResult r =
-        run_cli("render " + lf.string() +
-                " --method rt --eye 0,0,3 --look-at 0,0,0 --fov 40 --size 64x64 -o " + out.string());
+    const CliResult r = run_cli("render " + lf.string() +
+                                " --method rt --eye 0,0,3 --look-at 0,0,0 --fov 40 --size 64x64 -o " + out.string());
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_EQ(temporaries_in(f.dir), 0) << "the next write sweeps what the killed one left";
     EXPECT_NE(read_bytes(out), "earlier contents");

@@ -97,8 +97,7 @@ TEST(JpegFile, TruncatedAndCorruptFilesGiveErrors) {
     const TempFolder f;
     const std::string bytes = encode_jpeg(64, 64, 3, false);
     const std::string bad = f.file("bad.jpg");
-    for (std::size_t keep :
-         {std::size_t(3), std::size_t(30), std::size_t(200), bytes.size() / 2, bytes.size() - 2}) {
+    for (std::size_t keep : {std::size_t(3), std::size_t(30), std::size_t(200), bytes.size() / 2, bytes.size() - 2}) {
         write_bytes(bad, bytes.substr(0, keep));
         expect_error_naming(bad, [&] { read_jpeg(bad); });
         expect_error_naming(bad, [&] { read_image(bad); });

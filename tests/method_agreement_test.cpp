@@ -128,9 +128,8 @@ TEST_P(MethodAgreement, CoversWhatRtCoversAndMatchesItsColours) {
     EXPECT_EQ(stats.covered, rt_stats.covered);
     const double p = psnr(got, want);
     std::printf("[ PSNR ] %s vs rt %-8s %-8s %-10s %7.2f dB, max difference %d, %d of %d pixels differ\n",
-                method.c_str(), basis_name(basis), layout_name(view_case.layout), view_case.view.name.c_str(),
-                p, max_channel_difference(got, want), pixels_off_by_more_than(got, want, 0),
-                c.width * c.height);
+                method.c_str(), basis_name(basis), layout_name(view_case.layout), view_case.view.name.c_str(), p,
+                max_channel_difference(got, want), pixels_off_by_more_than(got, want, 0), c.width * c.height);
     EXPECT_GE(p, psnr_bound(method, view_case.layout));
     if (method == "gl") {
         EXPECT_LE(max_channel_difference(got, want), 1);

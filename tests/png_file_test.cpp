@@ -84,8 +84,7 @@ TEST(PngFile, TruncatedAndCorruptFilesGiveErrors) {
     const std::string good = f.file("good.png"), bad = f.file("bad.png");
     write_png(good, gradient_image(64, 64));
     const std::string bytes = read_bytes(good);
-    for (std::size_t keep :
-         {std::size_t(8), std::size_t(20), std::size_t(40), bytes.size() / 2, bytes.size() - 13}) {
+    for (std::size_t keep : {std::size_t(8), std::size_t(20), std::size_t(40), bytes.size() / 2, bytes.size() - 13}) {
         write_bytes(bad, bytes.substr(0, keep));
         expect_error_naming(bad, [&] { read_png(bad); });
     }
@@ -101,6 +100,5 @@ TEST(PngFile, WriteIsAtomicAndRejectsEmptyImages) {
     const std::string path = f.file("empty.png");
     EXPECT_THROW(write_png(path, Image()), Error);
     EXPECT_FALSE(std::filesystem::exists(path));
-    expect_error_naming("/nonexistent_dir/x.png",
-                        [&] { write_png("/nonexistent_dir/x.png", gradient_image(2, 2)); });
+    expect_error_naming("/nonexistent_dir/x.png", [&] { write_png("/nonexistent_dir/x.png", gradient_image(2, 2)); });
 }

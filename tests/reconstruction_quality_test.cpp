@@ -52,12 +52,10 @@ TEST(ReconstructionQuality, FruitAtThePapersSizeMatchesItsTruthAndDenserGridsDoB
     const auto scene = make_scene("fruit");
     const Camera view = benchmark_camera(256, 256);
     const Image truth = render_truth(*scene, view, pool);
-    const LightField paper =
-        synthesize_light_field(*scene, {benchmark_slab_geometry(32, 32, 256, 256)}, pool);
+    const LightField paper = synthesize_light_field(*scene, {benchmark_slab_geometry(32, 32, 256, 256)}, pool);
     const double psnr_32 = psnr(render(paper, Basis::bilinear, view, pool), truth);
     EXPECT_GE(psnr_32, 30.0);
-    const LightField sparse =
-        synthesize_light_field(*scene, {benchmark_slab_geometry(16, 16, 256, 256)}, pool);
+    const LightField sparse = synthesize_light_field(*scene, {benchmark_slab_geometry(16, 16, 256, 256)}, pool);
     const double psnr_16 = psnr(render(sparse, Basis::bilinear, view, pool), truth);
     EXPECT_LT(psnr_16, psnr_32 - 1.0);
     std::printf("fruit bilinear PSNR: 16x16 nodes %.2f dB, 32x32 nodes %.2f dB\n", psnr_16, psnr_32);

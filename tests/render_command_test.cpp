@@ -38,8 +38,8 @@ TEST(RenderCommand, SequenceEqualsSingleRendersAndTheLibrary) {
     LUMIGRAPH_REQUIRE_CLI();
     Fixture f;
     const fs::path path = f.dir / "wobble.json";
-    CliResult r = run_cli("path wobble --frames 3 --size 48x40 --light-field " + f.lf.string() + " -o " +
-                          path.string());
+    CliResult r =
+        run_cli("path wobble --frames 3 --size 48x40 --light-field " + f.lf.string() + " -o " + path.string());
     ASSERT_EQ(r.exit_code, 0) << r.output;
     r = run_cli("render " + f.lf.string() + " --basis cubic --threads 2 --path " + path.string() + " -o " +
                 (f.dir / "seq").string());
@@ -54,8 +54,8 @@ TEST(RenderCommand, SequenceEqualsSingleRendersAndTheLibrary) {
         const fs::path cam = f.dir / ("cam" + std::to_string(i) + ".json");
         write_text_atomically(cam.string(), camera_to_json(cameras[i]).dump());
         const fs::path single = f.dir / ("single" + std::to_string(i) + ".png");
-        r = run_cli("render " + f.lf.string() + " --basis cubic --threads 1 --camera " + cam.string() +
-                    " -o " + single.string());
+        r = run_cli("render " + f.lf.string() + " --basis cubic --threads 1 --camera " + cam.string() + " -o " +
+                    single.string());
         ASSERT_EQ(r.exit_code, 0) << r.output;
         char name[32];
         std::snprintf(name, sizeof name, "frame_%04zu.png", i);
@@ -79,10 +79,8 @@ TEST(RenderCommand, BadInputGetsOneLineAndLeavesTheOutputAlone) {
         {"render " + f.lf.string() + " --basis quadratic" + cam, "--basis 'quadratic'"},
         {"render " + f.lf.string() + " --method xx" + cam, "--method 'xx'"},
         {"render " + f.lf.string() + " --threads -3" + cam, "--threads -3"},
-        {"render " + f.lf.string() + " --eye 0,0,3 --look-at 0,0,0 --size 0x32 -o " + out.string(),
-         "--size 0x32"},
-        {"render " + f.lf.string() + " --eye 0,0 --look-at 0,0,0 --size 32x32 -o " + out.string(),
-         "--eye '0,0'"},
+        {"render " + f.lf.string() + " --eye 0,0,3 --look-at 0,0,0 --size 0x32 -o " + out.string(), "--size 0x32"},
+        {"render " + f.lf.string() + " --eye 0,0 --look-at 0,0,0 --size 32x32 -o " + out.string(), "--eye '0,0'"},
         {"render " + f.lf.string() + " --fov 180" + cam, "--fov 180"},
         {"render " + f.lf.string() + " --path " + (f.dir / "nope.json").string() + " -o " + f.dir.string(),
          "nope.json"},

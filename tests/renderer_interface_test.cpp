@@ -10,12 +10,13 @@
 
 #include <gtest/gtest.h>
 
-
 using namespace lumigraph;
 
 namespace {
 
-LightField seeded_light_field(unsigned seed) { return test::noise_light_field({benchmark_slab_geometry(6, 6, 24, 24)}, seed); }
+LightField seeded_light_field(unsigned seed) {
+    return test::noise_light_field({benchmark_slab_geometry(6, 6, 24, 24)}, seed);
+}
 
 /// Cameras of three sizes, so that sequences re-size the methods' buffers mid-way.
 std::vector<Camera> mixed_cameras() {
@@ -116,7 +117,8 @@ TEST(MethodOptions, AreCheckedAgainstEachMethodsDeclaration) {
         }
         return std::string();
     };
-    EXPECT_NE(message("rt", "sw-scale", 2).find("method rt has no option 'sw-scale' (its options: windows)"), std::string::npos);
+    EXPECT_NE(message("rt", "sw-scale", 2).find("method rt has no option 'sw-scale' (its options: windows)"),
+              std::string::npos);
     EXPECT_NE(message("sw", "sw-scale", 100).find("sw option sw-scale = 100 is outside"), std::string::npos);
     EXPECT_NE(message("sw", "windows", 0.5).find("windows = 0.5 is neither 0 (off) nor 1 (on)"), std::string::npos);
     EXPECT_EQ(message("sw", "sw-scale", 2), "");

@@ -27,8 +27,7 @@ Image render_rt(const LightField& lf, Basis basis, const Camera& c, int threads,
 }
 
 std::vector<Camera> test_cameras() {
-    return standard_views({67, 45}, {64, 48}, {50, 50}, {40, 40},
-                          {48, 40}); // 67x45 on axis: odd size, SIMD tails
+    return standard_views({67, 45}, {64, 48}, {50, 50}, {40, 40}, {48, 40}); // 67x45 on axis: odd size, SIMD tails
 }
 
 } // namespace
@@ -95,11 +94,9 @@ TEST(RtRenderer, BenchmarkViewCoversEveryPixel) {
     const Camera c = benchmark_camera(64, 64);
     for (int y = 0; y < c.height; ++y)
         for (int x = 0; x < c.width; ++x)
-            ASSERT_TRUE(
-                reconstruct_ray(lf, Basis::bilinear, c.eye, c.ray_direction(x + 0.5, y + 0.5)).has_value());
-    EXPECT_LE(max_channel_difference(render_rt(lf, Basis::bilinear, c, 1),
-                                     reconstruct_reference(lf, Basis::bilinear, c)),
-              1);
+            ASSERT_TRUE(reconstruct_ray(lf, Basis::bilinear, c.eye, c.ray_direction(x + 0.5, y + 0.5)).has_value());
+    EXPECT_LE(
+        max_channel_difference(render_rt(lf, Basis::bilinear, c, 1), reconstruct_reference(lf, Basis::bilinear, c)), 1);
 }
 
 TEST(RtRenderer, WindowedFetchesGiveTheBitsOfGathers) {
@@ -114,22 +111,20 @@ TEST(RtRenderer, WindowedFetchesGiveTheBitsOfGathers) {
         for (const Camera& c : cams) {
             detail::RtFrame f = detail::make_rt_frame(lf, c, b, 0);
             std::vector<std::uint32_t> windowed(std::size_t(c.width) * c.height), gathered(windowed.size());
-            const std::int64_t used =
-                detail::rt_render_block(f, 0, c.width, 0, c.height, windowed.data()).windowed;
+            const std::int64_t used = detail::rt_render_block(f, 0, c.width, 0, c.height, windowed.data()).windowed;
             f.texel_windows = false;
             EXPECT_EQ(detail::rt_render_block(f, 0, c.width, 0, c.height, gathered.data()).windowed, 0);
             int worst = 0;
             for (std::size_t p = 0; p < windowed.size(); ++p)
                 for (int ch = 0; ch < 4; ++ch)
-                    worst = std::max(worst, std::abs(int((windowed[p] >> (8 * ch)) & 0xFF) -
-                                                     int((gathered[p] >> (8 * ch)) & 0xFF)));
+                    worst = std::max(
+                        worst, std::abs(int((windowed[p] >> (8 * ch)) & 0xFF) - int((gathered[p] >> (8 * ch)) & 0xFF)));
             EXPECT_LE(worst, b == Basis::cubic ? 1 : 0) << basis_name(b);
             if (b == Basis::constant || b == Basis::bilinear) {
                 EXPECT_EQ(windowed, gathered) << basis_name(b);
             }
             if (b != Basis::linear && c.height == 80) {
-                EXPECT_GT(used, c.width * c.height / 16 / 2)
-                    << basis_name(b); // most vectors of the benchmark view
+                EXPECT_GT(used, c.width * c.height / 16 / 2) << basis_name(b); // most vectors of the benchmark view
             }
         }
 }

@@ -132,9 +132,7 @@ TEST(Scene, PlaneTextureVariesSmoothlyAndIsViewIndependent) {
     // A 256x256 UV grid over [-1,1]^2 seen from two nodes, as in the benchmark slab.
     constexpr int n = 256;
     const double h = 2.0 / n;
-    const auto sample = [&](const Vec3& eye, double u, double v) {
-        return scene->trace(eye, Vec3{u, v, 0} - eye);
-    };
+    const auto sample = [&](const Vec3& eye, double u, double v) { return scene->trace(eye, Vec3{u, v, 0} - eye); };
     int lo = 255, hi = 0, max_step = 0, max_midpoint_error = 0;
     for (int l = 0; l < n; ++l)
         for (int j = 0; j < n; ++j) {
@@ -148,8 +146,7 @@ TEST(Scene, PlaneTextureVariesSmoothlyAndIsViewIndependent) {
             if (j + 1 < n && l + 1 < n) {
                 // Bilinear reconstruction at the cell centre against the truth there.
                 const Rgba8 c10 = sample({-1, -1, 1}, u + h, v), c01 = sample({-1, -1, 1}, u, v + h),
-                            c11 = sample({-1, -1, 1}, u + h, v + h),
-                            truth = sample({0, 0, 1}, u + h / 2, v + h / 2);
+                            c11 = sample({-1, -1, 1}, u + h, v + h), truth = sample({0, 0, 1}, u + h / 2, v + h / 2);
                 const auto mid = [&](auto get) {
                     return int(std::lround((get(c) + get(c10) + get(c01) + get(c11)) / 4.0));
                 };

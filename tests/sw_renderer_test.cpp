@@ -20,8 +20,8 @@ using namespace lumigraph::test;
 
 namespace {
 
-Image render(const char* method, const LightField& lf, Basis basis, const Camera& c, int threads,
-             double scale = 1.0, bool windows = true, FrameStats* stats = nullptr) {
+Image render(const char* method, const LightField& lf, Basis basis, const Camera& c, int threads, double scale = 1.0,
+             bool windows = true, FrameStats* stats = nullptr) {
     WorkerPool pool(threads);
     RenderOptions o;
     o.basis = basis;
@@ -35,8 +35,7 @@ Image render(const char* method, const LightField& lf, Basis basis, const Camera
 }
 
 std::vector<Camera> test_cameras() {
-    return standard_views({97, 83}, {96, 72}, {80, 80}, {64, 64},
-                          {80, 64}); // on axis: the paper's view, odd size
+    return standard_views({97, 83}, {96, 72}, {80, 80}, {64, 64}, {80, 64}); // on axis: the paper's view, odd size
 }
 
 } // namespace

@@ -12,8 +12,7 @@ TEST(SynthCommand, WritesAContainerAndReportsTheRate) {
     LUMIGRAPH_REQUIRE_CLI();
     const TempFolder f;
     const auto path = f / "synth_command_test.lf";
-    const CliResult r =
-        run_cli("synth --scene fruit --st 4x4 --uv 16x16 --slabs 2 --threads 2 -o " + path.string());
+    const CliResult r = run_cli("synth --scene fruit --st 4x4 --uv 16x16 --slabs 2 --threads 2 -o " + path.string());
     EXPECT_EQ(r.exit_code, 0) << r.output;
     EXPECT_NE(r.output.find("Mrays/s"), std::string::npos) << r.output;
     EXPECT_TRUE(std::filesystem::exists(path));
@@ -36,6 +35,5 @@ TEST(SynthCommand, BadValuesNameTheOptionAndValue) {
         EXPECT_NE(r.output.find(c.expected), std::string::npos) << r.output;
     }
     const CliResult r = run_cli("synth --scene teapot -o /tmp/lumigraph_never_written.lf");
-    for (const char* name : {"fruit", "plane", "depth"})
-        EXPECT_NE(r.output.find(name), std::string::npos) << r.output;
+    for (const char* name : {"fruit", "plane", "depth"}) EXPECT_NE(r.output.find(name), std::string::npos) << r.output;
 }

@@ -73,7 +73,8 @@ TEST(GuidedFor, RunsEveryItemOnceAndCountsThemPerWorker) {
         std::vector<std::atomic<int>> hits(n);
         std::vector<std::size_t> progress;
         const GuidedForResult r = guided_for(
-            pool, n, [&](std::size_t i, int worker) {
+            pool, n,
+            [&](std::size_t i, int worker) {
                 EXPECT_LT(worker, threads);
                 hits[i].fetch_add(1);
             },

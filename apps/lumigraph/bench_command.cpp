@@ -46,10 +46,14 @@ void run_bench(const BenchArgs& a) {
         g.threads = a.threads;
         return run_gl_bench(g);
     }
-    if (a.what == "rt") methods = {"rt"};
-    else if (a.what == "sw") methods = {"sw"};
-    else if (a.what == "table1") methods = {"rt", "sw"};
-    else fail("bench '{}' is not one of: rt, sw, table1, gl", a.what);
+    if (a.what == "rt")
+        methods = {"rt"};
+    else if (a.what == "sw")
+        methods = {"sw"};
+    else if (a.what == "table1")
+        methods = {"rt", "sw"};
+    else
+        fail("bench '{}' is not one of: rt, sw, table1, gl", a.what);
     const Basis basis = basis_option(a.basis);
     if (a.frames < 1 || a.frames > 100000) fail("--frames {} is outside 1..100000", a.frames);
     for (int s : a.sizes)
@@ -92,15 +96,16 @@ void run_bench(const BenchArgs& a) {
     for (const auto& r : results)
         fmt::print("  {} {} {}^2 {} thread{}: median {:.1f} fps (min {:.1f}, max {:.1f}) = {:.1f} Mpixel/s; {:.0f}% of "
                    "SIMD vectors fetched by windows\n",
-                   r.method, basis_name(r.basis), r.width, r.threads, r.threads == 1 ? "" : "s", r.fps_median, r.fps_min,
-                   r.fps_max, r.fps_median * r.width * r.height / 1e6, 100 * r.windowed_fraction);
+                   r.method, basis_name(r.basis), r.width, r.threads, r.threads == 1 ? "" : "s", r.fps_median,
+                   r.fps_min, r.fps_max, r.fps_median * r.width * r.height / 1e6, 100 * r.windowed_fraction);
     // Methods with two phases (sw) say where the frame's time goes.
     for (const auto& r : results)
         if (r.counters.has("intermediate_ms"))
-            fmt::print("  {} {}^2 {} thread{}: scan conversion on the ST plane {:.2f} ms ({:.0f} texels), warp {:.2f} ms, "
-                       "frame {:.2f} ms (medians)\n",
-                       r.method, r.width, r.threads, r.threads == 1 ? "" : "s", r.counters.get("intermediate_ms"),
-                       r.counters.get("intermediate_texels"), r.counters.get("warp_ms"), 1000.0 / r.fps_median);
+            fmt::print(
+                "  {} {}^2 {} thread{}: scan conversion on the ST plane {:.2f} ms ({:.0f} texels), warp {:.2f} ms, "
+                "frame {:.2f} ms (medians)\n",
+                r.method, r.width, r.threads, r.threads == 1 ? "" : "s", r.counters.get("intermediate_ms"),
+                r.counters.get("intermediate_texels"), r.counters.get("warp_ms"), 1000.0 / r.fps_median);
     for (int size : a.sizes)
         for (int t : thread_counts) {
             auto find = [&](const char* m) {
@@ -128,8 +133,10 @@ void add_bench_command(CLI::App& app) {
     cmd->add_option("--sizes", args->sizes, "image sides")->delimiter(',')->capture_default_str();
     cmd->add_option("--threads", args->threads, "the 'all threads' column (0 = all cores)")->capture_default_str();
     args->method_flags.add_to(*cmd);
-    cmd->add_flag("--gathers", args->gathers, "rt, sw: --windows 0 (gathers only, and sw's general warp), to see what windows gain");
-    cmd->add_option("--scale", args->gl.scale, "gl: shrink the data sets' node counts and UV sizes")->capture_default_str();
+    cmd->add_flag("--gathers", args->gathers,
+                  "rt, sw: --windows 0 (gathers only, and sw's general warp), to see what windows gain");
+    cmd->add_option("--scale", args->gl.scale, "gl: shrink the data sets' node counts and UV sizes")
+        ->capture_default_str();
     cmd->add_option("--views", args->gl.views, "gl: cameras of the replayed path")->capture_default_str();
     cmd->add_option("--size", args->gl.size, "gl: window side in pixels")->capture_default_str();
     cmd->add_option("--pipes", args->gl.pipes, "gl: pipe counts (rows)")->delimiter(',')->capture_default_str();

@@ -18,7 +18,8 @@ Vec3 parse_vec3(const std::string& text, const char* option) {
     const char* end = text.data() + text.size();
     for (int i = 0; i < 3; ++i) {
         auto [next, ec] = std::from_chars(p, end, v[i]);
-        if (ec != std::errc() || !std::isfinite(v[i])) fail("{} '{}': expected x,y,z (three finite numbers)", option, text);
+        if (ec != std::errc() || !std::isfinite(v[i]))
+            fail("{} '{}': expected x,y,z (three finite numbers)", option, text);
         p = next;
         if (i < 2) {
             if (p == end || *p != ',') fail("{} '{}': expected x,y,z (three finite numbers)", option, text);
@@ -45,7 +46,8 @@ Camera CameraOptions::resolve() const {
         if (!eye.empty() || !look_at.empty()) fail("give either --camera or --eye/--look-at, not both");
         return read_camera_file(camera_file);
     }
-    if (eye.empty() || look_at.empty() || size.empty()) fail("a camera needs --camera FILE or --eye, --look-at and --size");
+    if (eye.empty() || look_at.empty() || size.empty())
+        fail("a camera needs --camera FILE or --eye, --look-at and --size");
     const auto [w, h] = count_pair_option(size, "--size", 1, max_image_side, "512x512");
     if (!(fov_deg >= min_fov_deg && fov_deg < 180)) fail("--fov {} is outside [{}, 180)", fov_deg, min_fov_deg);
     const Vec3 e = parse_vec3(eye, "--eye"), t = parse_vec3(look_at, "--look-at"), u = parse_vec3(up, "--up");

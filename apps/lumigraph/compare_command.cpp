@@ -12,8 +12,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 
 namespace lumigraph::cli {
@@ -32,21 +32,26 @@ Scores compare_files(const std::string& path_a, const std::string& path_b) {
     const Image a = read_image(path_a);
     const Image b = read_image(path_b);
     if (a.width() != b.width() || a.height() != b.height())
-        fail("{} is {}x{} but {} is {}x{}: compare needs images of the same size", path_a, a.width(), a.height(), path_b,
-             b.width(), b.height());
+        fail("{} is {}x{} but {} is {}x{}: compare needs images of the same size", path_a, a.width(), a.height(),
+             path_b, b.width(), b.height());
     return {psnr(a, b), ssim(a, b)};
 }
 
 // Identical images have infinite PSNR, which JSON cannot hold as a number: it is written as the string "inf".
-nlohmann::json psnr_json(double p) { return std::isinf(p) ? nlohmann::json("inf") : nlohmann::json(p); }
-std::string psnr_text(double p) { return std::isinf(p) ? std::string("inf") : fmt::format("{:.3f}", p); }
+nlohmann::json psnr_json(double p) {
+    return std::isinf(p) ? nlohmann::json("inf") : nlohmann::json(p);
+}
+std::string psnr_text(double p) {
+    return std::isinf(p) ? std::string("inf") : fmt::format("{:.3f}", p);
+}
 
 /// Every *.png of folder a against the file of the same name in folder b.
 void compare_folders(const CompareOptions& opts) {
     namespace fs = std::filesystem;
     std::vector<std::string> names;
     for (const auto& entry : fs::directory_iterator(opts.a))
-        if (entry.is_regular_file() && entry.path().extension() == ".png") names.push_back(entry.path().filename().string());
+        if (entry.is_regular_file() && entry.path().extension() == ".png")
+            names.push_back(entry.path().filename().string());
     std::sort(names.begin(), names.end());
     if (names.empty()) fail("{}: no .png files to compare", opts.a);
     nlohmann::json frames = nlohmann::json::array();

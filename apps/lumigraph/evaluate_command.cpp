@@ -31,7 +31,9 @@ struct EvaluateArgs {
     bool json = false;
 };
 
-nlohmann::json number(double v) { return std::isinf(v) ? nlohmann::json("inf") : nlohmann::json(v); }
+nlohmann::json number(double v) {
+    return std::isinf(v) ? nlohmann::json("inf") : nlohmann::json(v);
+}
 
 void run_evaluate(const EvaluateArgs& a) {
     const Basis basis = basis_option(a.basis);
@@ -98,8 +100,7 @@ void add_evaluate_command(CLI::App& app) {
     auto args = std::make_shared<EvaluateArgs>();
     CLI::App* cmd = app.add_subcommand(
         "evaluate", "reconstruct held-out camera views of a real light field and score them (PSNR, SSIM)");
-    cmd->add_option("source", args->source, "source folder (imported in memory) or light field container")
-        ->required();
+    cmd->add_option("source", args->source, "source folder (imported in memory) or light field container")->required();
     cmd->add_option("--hold-out", args->hold_out, "odd: keep even (row, column), reconstruct the others")
         ->check(CLI::IsMember({"odd"}))
         ->capture_default_str();

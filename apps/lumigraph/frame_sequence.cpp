@@ -23,15 +23,13 @@ CreatedFolders::CreatedFolders(CreatedFolders&& other) noexcept
 CreatedFolders::~CreatedFolders() {
     if (std::uncaught_exceptions() <= m_exceptions) return;
     std::error_code ec;
-    for (auto it = m_made.rbegin(); it != m_made.rend(); ++it)
-        fs::remove(*it, ec); // fails, as it should, if not empty
+    for (auto it = m_made.rbegin(); it != m_made.rend(); ++it) fs::remove(*it, ec); // fails, as it should, if not empty
 }
 
 void CreatedFolders::create(const std::string& path) {
     std::vector<std::string> missing;
     std::error_code ec;
-    for (fs::path p = fs::path(path).lexically_normal(); !p.empty() && !fs::exists(p, ec);
-         p = p.parent_path()) {
+    for (fs::path p = fs::path(path).lexically_normal(); !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
         missing.insert(missing.begin(), p.string());
         if (p == p.parent_path()) break;
     }

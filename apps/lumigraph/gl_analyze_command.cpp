@@ -42,8 +42,8 @@ void run_analyze(const AnalyzeArgs& a) {
     fmt::print("{}: {} slab{}, {} cameras, {} basis, {} tile{} per side, {} pipe{}, {} MiB cache per pipe\n", a.input,
                info.slabs.size(), info.slabs.size() == 1 ? "" : "s", cameras.size(), basis_name(basis), gl.tiles,
                gl.tiles == 1 ? "" : "s", gl.pipes, gl.pipes == 1 ? "" : "s", gl.cache_mb);
-    fmt::print("mean megatexels per frame: used {:.3f}  bound {:.3f}  new {:.3f}  old {:.3f}  uploaded {:.3f}\n", m.used,
-               m.bound, m.added, m.dropped, m.uploaded);
+    fmt::print("mean megatexels per frame: used {:.3f}  bound {:.3f}  new {:.3f}  old {:.3f}  uploaded {:.3f}\n",
+               m.used, m.bound, m.added, m.dropped, m.uploaded);
 }
 
 } // namespace

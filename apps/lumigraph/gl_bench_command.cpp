@@ -17,8 +17,8 @@
 
 #include <fmt/core.h>
 
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <map>
 
@@ -32,25 +32,27 @@ struct DataSet {
     const char* name;
     int slabs, nodes, samples;
     std::vector<int> tiles;
-    int stats_pipes; ///< the pipe count of its texel table
-    std::map<std::pair<int, int>, double> paper_fps; ///< (pipes, tiles) -> fps; absent: left blank in the paper
+    int stats_pipes;                                   ///< the pipe count of its texel table
+    std::map<std::pair<int, int>, double> paper_fps;   ///< (pipes, tiles) -> fps; absent: left blank in the paper
     std::map<int, std::array<double, 4>> paper_texels; ///< tiles -> used, bound, new, old
 };
 
 std::vector<DataSet> paper_data_sets() {
     DataSet small{"512MB: 2 slabs of 32x32x256x256", 2, 32, 256, {1, 2, 4}, 1, {}, {}};
-    const double t2[4][3] = {{0.928, 2.327, 16.024}, {2.727, 16.252, 25.616}, {18.474, 38.164, 35.433},
-                             {47.219, 41.89, 39.228}};
+    const double t2[4][3] = {
+        {0.928, 2.327, 16.024}, {2.727, 16.252, 25.616}, {18.474, 38.164, 35.433}, {47.219, 41.89, 39.228}};
     const int pipes[4] = {1, 2, 4, 8};
     for (int p = 0; p < 4; ++p)
         for (int t = 0; t < 3; ++t) small.paper_fps[{pipes[p], small.tiles[t]}] = t2[p][t];
-    small.paper_texels = {{1, {52.203, 15.747, 0.878, 0.872}}, {2, {23.120, 15.558, 0.697, 0.703}},
-                          {4, {7.452, 7.115, 0.399, 0.402}}};
+    small.paper_texels = {
+        {1, {52.203, 15.747, 0.878, 0.872}}, {2, {23.120, 15.558, 0.697, 0.703}}, {4, {7.452, 7.115, 0.399, 0.402}}};
     DataSet large{"3GB: 3 slabs of 32x32x512x512", 3, 32, 512, {1, 2, 4, 8}, 8, {}, {}};
-    large.paper_fps = {{{1, 8}, 2.006}, {{2, 4}, 0.921}, {{2, 8}, 8.256}, {{4, 2}, 0.823}, {{4, 4}, 4.246},
+    large.paper_fps = {{{1, 8}, 2.006},  {{2, 4}, 0.921}, {{2, 8}, 8.256}, {{4, 2}, 0.823},  {{4, 4}, 4.246},
                        {{4, 8}, 14.019}, {{8, 1}, 0.752}, {{8, 2}, 2.153}, {{8, 4}, 22.559}, {{8, 8}, 18.505}};
-    large.paper_texels = {{1, {385.065, 125.619, 6.637, 6.606}}, {2, {186.012, 119.279, 6.235, 6.254}},
-                          {4, {64.582, 61.274, 4.148, 4.149}}, {8, {21.846, 19.641, 2.477, 2.478}}};
+    large.paper_texels = {{1, {385.065, 125.619, 6.637, 6.606}},
+                          {2, {186.012, 119.279, 6.235, 6.254}},
+                          {4, {64.582, 61.274, 4.148, 4.149}},
+                          {8, {21.846, 19.641, 2.477, 2.478}}};
     return {small, large};
 }
 
@@ -102,8 +104,8 @@ void run_gl_bench([[maybe_unused]] const GlBenchArgs& a) {
         const auto geometries = box_slab_geometries(d.slabs, nodes, nodes, samples, samples);
         const LightField lf = pattern_light_field(geometries);
         const auto path = make_camera_path(PathKind::wobble, geometries[0], a.views, a.size, a.size, 36);
-        fmt::print("\n{} (ours: {} slabs of {}x{}x{}x{}, {:.1f} MiB)\n", d.name, d.slabs, nodes, nodes, samples, samples,
-                   double(lf.sample_bytes()) / (1024.0 * 1024.0));
+        fmt::print("\n{} (ours: {} slabs of {}x{}x{}x{}, {:.1f} MiB)\n", d.name, d.slabs, nodes, nodes, samples,
+                   samples, double(lf.sample_bytes()) / (1024.0 * 1024.0));
         std::map<std::pair<int, int>, Cell> cells;
         for (int pipes : a.pipes)
             for (int tiles : d.tiles) {
@@ -126,13 +128,14 @@ void run_gl_bench([[maybe_unused]] const GlBenchArgs& a) {
             fmt::print("{:>8}", fmt::format("{} pipe", pipes));
             for (int t : d.tiles) {
                 const auto paper = d.paper_fps.find({pipes, t});
-                fmt::print("  {:>20}", fmt::format("{:.3f} ({})", cells[{pipes, t}].fps,
-                                                   paper == d.paper_fps.end() ? "-" : fmt::format("{:.3f}", paper->second)));
+                fmt::print("  {:>20}",
+                           fmt::format("{:.3f} ({})", cells[{pipes, t}].fps,
+                                       paper == d.paper_fps.end() ? "-" : fmt::format("{:.3f}", paper->second)));
             }
             fmt::print("\n");
         }
-        const int sp = std::find(a.pipes.begin(), a.pipes.end(), d.stats_pipes) != a.pipes.end() ? d.stats_pipes
-                                                                                                   : a.pipes.back();
+        const int sp =
+            std::find(a.pipes.begin(), a.pipes.end(), d.stats_pipes) != a.pipes.end() ? d.stats_pipes : a.pipes.back();
         fmt::print("Table {}: average megatexels per frame ({} pipe{}), ours (paper)\n{:>8}", table + 2, sp,
                    sp == 1 ? "" : "s", "");
         for (int t : d.tiles) fmt::print("  {:>20}", fmt::format("{} tile{}", t, t == 1 ? "" : "s"));

@@ -30,8 +30,10 @@ struct ImportArgs {
 
 void run_import(const ImportArgs& a) {
     const StanfordOptions& st = a.options.stanford;
-    if (!(st.fov_deg >= min_fov_deg && st.fov_deg < 180)) fail("--fov {} is outside [{}, 180)", st.fov_deg, min_fov_deg);
-    if (!std::isfinite(st.distance)) fail("--distance {}: expected a finite distance (0 or less = 3x the grid width)", st.distance);
+    if (!(st.fov_deg >= min_fov_deg && st.fov_deg < 180))
+        fail("--fov {} is outside [{}, 180)", st.fov_deg, min_fov_deg);
+    if (!std::isfinite(st.distance))
+        fail("--distance {}: expected a finite distance (0 or less = 3x the grid width)", st.distance);
     check_outputs({a.output}, {a.source}); // before minutes of decoding
     WorkerPool pool(threads_option(a.threads));
     const auto start = std::chrono::steady_clock::now();
@@ -43,10 +45,11 @@ void run_import(const ImportArgs& a) {
     const double decode_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const CameraGrid& grid = imported.grid;
     const SlabGeometry& g = imported.light_field.slab(0).geometry();
-    fmt::print("{} {}: {}x{} cameras of {}x{} pixels decoded in {:.2f} s on {} thread{}\n", grid.format, a.source,
-               g.ns, g.nt, g.nu, g.nv, decode_s, pool.thread_count(), pool.thread_count() == 1 ? "" : "s");
-    fmt::print("ST [{:.6g}, {:.6g}] x [{:.6g}, {:.6g}] at z = {:.6g}; UV [{:.6g}, {:.6g}] x [{:.6g}, {:.6g}] at z = 0\n",
-               g.st.x0, g.st.x1, g.st.y0, g.st.y1, g.st_z, g.uv.x0, g.uv.x1, g.uv.y0, g.uv.y1);
+    fmt::print("{} {}: {}x{} cameras of {}x{} pixels decoded in {:.2f} s on {} thread{}\n", grid.format, a.source, g.ns,
+               g.nt, g.nu, g.nv, decode_s, pool.thread_count(), pool.thread_count() == 1 ? "" : "s");
+    fmt::print(
+        "ST [{:.6g}, {:.6g}] x [{:.6g}, {:.6g}] at z = {:.6g}; UV [{:.6g}, {:.6g}] x [{:.6g}, {:.6g}] at z = 0\n",
+        g.st.x0, g.st.x1, g.st.y0, g.st.y1, g.st_z, g.uv.x0, g.uv.x1, g.uv.y0, g.uv.y1);
     if (grid.max_deviation_s > 0 || grid.max_deviation_t > 0)
         fmt::print("camera positions snapped to a regular grid: largest deviation {:.3f} (s) and {:.3f} (t) grid "
                    "steps, rms {:.3f}\n",

@@ -52,21 +52,19 @@ nlohmann::json info_json(const std::string& file, const ContainerInfo& info) {
 void print_text(const std::string& file, const ContainerInfo& info) {
     fmt::print("{}: lumigraph light field, schema version {}, {} slab{}\n", file, info.schema_version,
                info.slabs.size(), info.slabs.size() == 1 ? "" : "s");
-    fmt::print("  on disk:   {}\n  in memory: {}\n", bytes_text(info.file_bytes),
-               bytes_text(info.sample_bytes));
+    fmt::print("  on disk:   {}\n  in memory: {}\n", bytes_text(info.file_bytes), bytes_text(info.sample_bytes));
     for (std::size_t i = 0; i < info.slabs.size(); ++i) {
         const SlabGeometry& g = info.slabs[i];
         const auto m = g.world_from_slab.to_matrix();
         fmt::print("slab {}:\n", i);
         fmt::print("  resolution      ns x nt x nu x nv = {} x {} x {} x {}\n", g.ns, g.nt, g.nu, g.nv);
-        fmt::print("  ST extent       s [{}, {}] x t [{}, {}] at z = st_z = {}\n", g.st.x0, g.st.x1, g.st.y0,
-                   g.st.y1, g.st_z);
-        fmt::print("  UV extent       u [{}, {}] x v [{}, {}] at z = 0\n", g.uv.x0, g.uv.x1, g.uv.y0,
-                   g.uv.y1);
+        fmt::print("  ST extent       s [{}, {}] x t [{}, {}] at z = st_z = {}\n", g.st.x0, g.st.x1, g.st.y0, g.st.y1,
+                   g.st_z);
+        fmt::print("  UV extent       u [{}, {}] x v [{}, {}] at z = 0\n", g.uv.x0, g.uv.x1, g.uv.y0, g.uv.y1);
         fmt::print("  world_from_slab");
         for (int r = 0; r < 3; ++r)
-            fmt::print("{}[{:>10.6g} {:>10.6g} {:>10.6g} | {:>10.6g}]\n", r == 0 ? " " : "                  ",
-                       m[4 * r], m[4 * r + 1], m[4 * r + 2], m[4 * r + 3]);
+            fmt::print("{}[{:>10.6g} {:>10.6g} {:>10.6g} | {:>10.6g}]\n", r == 0 ? " " : "                  ", m[4 * r],
+                       m[4 * r + 1], m[4 * r + 2], m[4 * r + 3]);
         fmt::print("  samples         {} in memory, {} on disk\n", bytes_text(g.sample_bytes()),
                    bytes_text(info.slab_stored_bytes[i]));
     }

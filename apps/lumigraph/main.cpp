@@ -18,10 +18,8 @@ void refuse_empty_values(CLI::App& app) {
     for (CLI::Option* option : app.get_options())
         if (option->get_type_size_max() > 0)
             option->check(CLI::Validator(
-                [](std::string& value) {
-                    return value.empty() ? std::string("an empty value") : std::string();
-                },
-                "", "not empty"));
+                [](std::string& value) { return value.empty() ? std::string("an empty value") : std::string(); }, "",
+                "not empty"));
     for (CLI::App* sub : app.get_subcommands({})) refuse_empty_values(*sub);
 }
 
@@ -73,8 +71,7 @@ int main(int argc, char** argv) {
         }
         // The README's promise for bad input holds for parser errors too: exit 1, one line naming the option.
         // CLI11 quotes the value it could not take: a long one is cut (messages never echo unbounded input).
-        std::fprintf(stderr, "lumigraph: %s (see --help)\n",
-                     one_line(lumigraph::excerpt(e.what(), 300)).c_str());
+        std::fprintf(stderr, "lumigraph: %s (see --help)\n", one_line(lumigraph::excerpt(e.what(), 300)).c_str());
         return 1;
     } catch (const lumigraph::Interrupted& e) {
         std::fprintf(stderr, "lumigraph: %s\n", one_line(e.what()).c_str());

@@ -23,7 +23,8 @@ CountPair count_pair_option(const std::string& text, const char* option, int lo,
     char x = 0, extra = 0;
     if (std::sscanf(text.c_str(), "%d%c%d%c", &p.a, &x, &p.b, &extra) != 3 || x != 'x')
         fail("{} '{}': expected two numbers AxB, e.g. {}", option, text, example);
-    if (p.a < lo || p.a > hi || p.b < lo || p.b > hi) fail("{} {}: each number must be in {}..{}", option, text, lo, hi);
+    if (p.a < lo || p.a > hi || p.b < lo || p.b > hi)
+        fail("{} {}: each number must be in {}..{}", option, text, lo, hi);
     return p;
 }
 

@@ -53,8 +53,8 @@ void run_render(const RenderArgs& a) {
         std::find(method.layers.begin(), method.layers.end(), "intermediate") != method.layers.end();
     if (!a.dump_intermediate.empty() && !has_intermediate)
         fail("--dump-intermediate needs --method sw (method '{}' has no intermediate image)", a.method);
-    const FrameSequence seq = resolve_frame_sequence(a.camera, a.path_file, a.output,
-                                                     {a.stats_file, a.dump_intermediate}, {a.input});
+    const FrameSequence seq =
+        resolve_frame_sequence(a.camera, a.path_file, a.output, {a.stats_file, a.dump_intermediate}, {a.input});
     const LightField lf = read_light_field(a.input);
     WorkerPool pool(threads_option(a.threads));
     const auto renderer = make_renderer(method.name, lf, options, pool);
@@ -97,7 +97,8 @@ void add_render_command(CLI::App& app) {
     cmd->add_option("--dump-intermediate", args->dump_intermediate,
                     "sw: also write the sheared image on the ST plane (paper figure 7a; the last frame's) to this PNG");
     args->method_flags.add_to(*cmd);
-    cmd->add_option("--stats", args->stats_file, "write per-frame statistics (ms, pixels, covered, the method's counters) to this JSON file");
+    cmd->add_option("--stats", args->stats_file,
+                    "write per-frame statistics (ms, pixels, covered, the method's counters) to this JSON file");
     args->camera.add_to(*cmd);
     cmd->callback([args] { run_render(*args); });
 }

@@ -40,8 +40,7 @@ void run_synth(const SynthOptions& opts) {
     }
     const int threads = threads_option(opts.threads);
     const std::vector<SlabGeometry> geometries = box_slab_geometries(opts.slabs, ns, nt, nu, nv);
-    check_total_sample_memory(geometries,
-                              fmt::format("--st {} --uv {} --slabs {}", opts.st, opts.uv, opts.slabs));
+    check_total_sample_memory(geometries, fmt::format("--st {} --uv {} --slabs {}", opts.st, opts.uv, opts.slabs));
 
     WorkerPool pool(threads);
     const auto start = std::chrono::steady_clock::now();
@@ -55,8 +54,7 @@ void run_synth(const SynthOptions& opts) {
     const double rays = double(light_field.sample_bytes() / sizeof(Rgba8));
     fmt::print("synthesized scene {}: {} slab(s) of {}x{}x{}x{}, {:.0f} rays in {:.2f} s ({:.2f} Mrays/s, {} "
                "threads)\n",
-               opts.scene, opts.slabs, ns, nt, nu, nv, rays, seconds, rays / seconds / 1e6,
-               pool.thread_count());
+               opts.scene, opts.slabs, ns, nt, nu, nv, rays, seconds, rays / seconds / 1e6, pool.thread_count());
     write_light_field(opts.output, light_field);
     fmt::print("wrote {} ({} bytes of samples)\n", opts.output, light_field.sample_bytes());
 }

@@ -38,7 +38,8 @@ void run_truth(const TruthOptions& opts) {
     WorkerPool pool(threads_option(opts.threads));
     const auto start = std::chrono::steady_clock::now();
     for (std::size_t i = 0; i < seq.cameras.size(); ++i) {
-        throw_if_interrupted(fmt::format("stopped before frame {} of {}; the frames before it are written", i, seq.cameras.size()));
+        throw_if_interrupted(
+            fmt::format("stopped before frame {} of {}; the frames before it are written", i, seq.cameras.size()));
         Image frame;
         try {
             frame = render_truth(*scene, seq.cameras[i], pool);
@@ -51,7 +52,8 @@ void run_truth(const TruthOptions& opts) {
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (seq.cameras.size() == 1)
-        fmt::print("wrote {} ({}x{}, traced in {:.3f} s)\n", opts.output, seq.cameras[0].width, seq.cameras[0].height, seconds);
+        fmt::print("wrote {} ({}x{}, traced in {:.3f} s)\n", opts.output, seq.cameras[0].width, seq.cameras[0].height,
+                   seconds);
     else
         fmt::print("wrote {} frames to {} ({}x{}, traced in {:.3f} s)\n", seq.cameras.size(), opts.output,
                    seq.cameras[0].width, seq.cameras[0].height, seconds);

@@ -37,7 +37,7 @@ inline bool cli_built() {
 } // namespace lumigraph::test
 
 /// Every test target depends on the CLI (tests/CMakeLists.txt), so a missing CLI is a failure, not a skip.
-#define LUMIGRAPH_REQUIRE_CLI()                                                                              \
-    do {                                                                                                     \
-        ASSERT_TRUE(::lumigraph::test::cli_built()) << "lumigraph CLI not built at " << LUMIGRAPH_CLI;       \
+#define LUMIGRAPH_REQUIRE_CLI()                                                                                        \
+    do {                                                                                                               \
+        ASSERT_TRUE(::lumigraph::test::cli_built()) << "lumigraph CLI not built at " << LUMIGRAPH_CLI;                 \
     } while (0)

@@ -14,9 +14,9 @@ bool gl_usable(std::string* reason);
 } // namespace lumigraph::test
 
 /// Skips the running test, with the reason, where gl_usable() is false.
-#define LUMIGRAPH_SKIP_WITHOUT_GL()                                                                          \
-    do {                                                                                                     \
-        std::string lumigraph_gl_reason_;                                                                    \
-        if (!::lumigraph::test::gl_usable(&lumigraph_gl_reason_))                                            \
-            GTEST_SKIP() << "no headless EGL/OpenGL here: " << lumigraph_gl_reason_;                         \
+#define LUMIGRAPH_SKIP_WITHOUT_GL()                                                                                    \
+    do {                                                                                                               \
+        std::string lumigraph_gl_reason_;                                                                              \
+        if (!::lumigraph::test::gl_usable(&lumigraph_gl_reason_))                                                      \
+            GTEST_SKIP() << "no headless EGL/OpenGL here: " << lumigraph_gl_reason_;                                   \
     } while (0)

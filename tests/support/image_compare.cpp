@@ -17,8 +17,7 @@ int channel_difference(Rgba8 p, Rgba8 q) {
 int max_channel_difference(const Image& a, const Image& b) {
     int worst = 0;
     for (int y = 0; y < a.height(); ++y)
-        for (int x = 0; x < a.width(); ++x)
-            worst = std::max(worst, channel_difference(a.at(x, y), b.at(x, y)));
+        for (int x = 0; x < a.width(); ++x) worst = std::max(worst, channel_difference(a.at(x, y), b.at(x, y)));
     return worst;
 }
 
@@ -44,8 +43,7 @@ CoveredDifference rgb_difference_where_covered(const Image& image, const Image& 
 std::vector<bool> coverage_mask(const Image& image, Rgba8 background) {
     std::vector<bool> mask(std::size_t(image.width()) * image.height());
     for (int y = 0; y < image.height(); ++y)
-        for (int x = 0; x < image.width(); ++x)
-            mask[std::size_t(y) * image.width() + x] = image.at(x, y) != background;
+        for (int x = 0; x < image.width(); ++x) mask[std::size_t(y) * image.width() + x] = image.at(x, y) != background;
     return mask;
 }
 

@@ -47,8 +47,7 @@ LightField smooth_light_field(const std::vector<SlabGeometry>& geometries) {
                 const Vec3 p = g.sample_position(j, l);
                 const double u = p.x * su, v = p.y * sv, a = n.x * ss, b = n.y * st;
                 auto f = [&](int ch) {
-                    return 127.5 +
-                           70 * std::sin(3.0 * u + 0.5 * a + ch) * std::cos(2.5 * v - 0.4 * b - 0.5 * ch) +
+                    return 127.5 + 70 * std::sin(3.0 * u + 0.5 * a + ch) * std::cos(2.5 * v - 0.4 * b - 0.5 * ch) +
                            40 * std::sin(1.7 * (u + v) + 0.3 * a * b + 2 * ch);
                 };
                 img[std::size_t(l) * g.nu + j] = {to8(f(0)), to8(f(1)), to8(f(2)), 255};
@@ -61,12 +60,10 @@ LightField ramp_noise_light_field(const std::vector<SlabGeometry>& geometries, u
     return fill_nodes(geometries, [&](const SlabGeometry& g, int i, int k, Rgba8* img) {
         for (int l = 0; l < g.nv; ++l)
             for (int j = 0; j < g.nu; ++j) {
-                auto ch = [&](int base) {
-                    return std::uint8_t(std::clamp(base + int(rng() % 64) - 32, 0, 255));
-                };
+                auto ch = [&](int base) { return std::uint8_t(std::clamp(base + int(rng() % 64) - 32, 0, 255)); };
                 // (The braced list fixes the order of the four draws: r, g, b, a.)
-                img[l * g.nu + j] = {ch(j * 255 / g.nu), ch(l * 255 / g.nv),
-                                     ch((i + k) * 255 / (g.ns + g.nt)), ch(128 + (i - k) * 8)};
+                img[l * g.nu + j] = {ch(j * 255 / g.nu), ch(l * 255 / g.nv), ch((i + k) * 255 / (g.ns + g.nt)),
+                                     ch(128 + (i - k) * 8)};
             }
     });
 }
@@ -110,8 +107,7 @@ PlaneError uv_plane_error(const Image& img, const Camera& c) {
             const Vec3 r = c.ray_direction(x + 0.5, y + 0.5);
             const double lambda = -c.eye.z / r.z;
             const double u = c.eye.x + lambda * r.x, v = c.eye.y + lambda * r.y;
-            if (std::abs(u) > 1 - 1.0 / 128 || std::abs(v) > 1 - 1.0 / 128)
-                continue; // clamped edge half-texel
+            if (std::abs(u) > 1 - 1.0 / 128 || std::abs(v) > 1 - 1.0 / 128) continue; // clamped edge half-texel
             ++e.checked;
             e.worst = std::max({e.worst, std::abs(p.r - int(std::lround(uv_plane_texture(u, v, 0)))),
                                 std::abs(p.g - int(std::lround(uv_plane_texture(u, v, 1)))),

@@ -119,7 +119,7 @@ std::string format_table1(const std::vector<FrameBenchResult>& results) {
                 basis = basis_name(it->basis);
                 const double paper = paper_table1(m, size, t);
                 out += fmt::format("  {:>22}", paper > 0 ? fmt::format("{:.1f} ({:.2f})", it->fps_median, paper)
-                                                          : fmt::format("{:.1f} (-)", it->fps_median));
+                                                         : fmt::format("{:.1f} (-)", it->fps_median));
             }
             out += fmt::format("  {:>8.2f}   [{}]\n", paper_table1(m, size, 30), basis);
         }

@@ -27,8 +27,8 @@ Image node_as_image(const Slab& slab, int i, int k) {
 } // namespace
 
 LightField even_node_light_field(const LightField& light_field) {
-    if (light_field.slab_count() != 1) fail("held-out evaluation needs a one-slab light field, got {} slabs",
-                                            light_field.slab_count());
+    if (light_field.slab_count() != 1)
+        fail("held-out evaluation needs a one-slab light field, got {} slabs", light_field.slab_count());
     const Slab& full = light_field.slab(0);
     const SlabGeometry& g = full.geometry();
     if (g.ns < 3 || g.nt < 3) fail("held-out evaluation needs at least 3x3 cameras, got {}x{}", g.ns, g.nt);
@@ -52,8 +52,8 @@ Camera st_plane_camera(const SlabGeometry& g, double s, double t) {
     // Rays fan out from the raised eye and cross ST up to lift * (distance to the far UV corner) away from (s, t):
     // an eye on the grid's border moves inward by twice that (and 1e-4 node steps for float rounding) to stay covered
     constexpr double lift = 1e-6;
-    const double reach = std::max({std::abs(s - g.uv.x0), std::abs(s - g.uv.x1), std::abs(t - g.uv.y0),
-                                   std::abs(t - g.uv.y1)});
+    const double reach =
+        std::max({std::abs(s - g.uv.x0), std::abs(s - g.uv.x1), std::abs(t - g.uv.y0), std::abs(t - g.uv.y1)});
     const double margin_s = 2 * lift * reach + 1e-4 * g.st.width() / (g.ns - 1);
     const double margin_t = 2 * lift * reach + 1e-4 * g.st.height() / (g.nt - 1);
     const double eye_s = std::clamp(s, g.st.x0 + margin_s, g.st.x1 - margin_s);

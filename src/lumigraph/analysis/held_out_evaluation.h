@@ -24,9 +24,9 @@ LightField even_node_light_field(const LightField& light_field);
 Camera st_plane_camera(const SlabGeometry& geometry, double s, double t);
 
 struct HeldOutView {
-    int i = 0, k = 0;                   ///< node of the held-out camera in the full grid
-    int baseline_i = 0, baseline_k = 0; ///< the nearest kept node (ties to the lower index)
-    double psnr = 0, ssim = 0;          ///< reconstruction vs the real image (RGB)
+    int i = 0, k = 0;                            ///< node of the held-out camera in the full grid
+    int baseline_i = 0, baseline_k = 0;          ///< the nearest kept node (ties to the lower index)
+    double psnr = 0, ssim = 0;                   ///< reconstruction vs the real image (RGB)
     double baseline_psnr = 0, baseline_ssim = 0; ///< the nearest kept view, unchanged, vs the real image
 };
 

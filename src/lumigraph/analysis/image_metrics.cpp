@@ -5,8 +5,8 @@
 #include "lumigraph/core/error.h"
 
 #include <array>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -19,7 +19,9 @@ void check_same_size(const Image& a, const Image& b, const char* metric) {
     if (a.empty()) fail("{}: images are empty", metric);
 }
 
-std::uint8_t channel(const Rgba8& p, int c) { return c == 0 ? p.r : c == 1 ? p.g : p.b; }
+std::uint8_t channel(const Rgba8& p, int c) {
+    return c == 0 ? p.r : c == 1 ? p.g : p.b;
+}
 
 constexpr int window_radius = 5; // 11x11 window
 constexpr double window_sigma = 1.5;

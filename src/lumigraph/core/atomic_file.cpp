@@ -109,8 +109,7 @@ void check_output_path(const std::string& path) {
     if (::stat(path.c_str(), &st) == 0) {
         if (S_ISDIR(st.st_mode)) fail("{}: is a folder, expected a file name", path);
         if (!S_ISREG(st.st_mode))
-            fail("{}: exists and is {}, not a regular file: refusing to replace it", path,
-                 special_kind(st.st_mode));
+            fail("{}: exists and is {}, not a regular file: refusing to replace it", path, special_kind(st.st_mode));
     }
     const fs::path parent = parent_of(target);
     if (!fs::is_directory(parent)) fail("{}: folder {} does not exist", path, parent.string());
@@ -127,8 +126,7 @@ void check_outputs(const std::vector<std::string>& outputs, const std::vector<st
             if (!in.empty() && fs::equivalent(in, out, ec))
                 fail("{}: is also an input ({}): refusing to overwrite it", out, in);
         }
-        if (!named.insert(fs::absolute(out).lexically_normal().string()).second)
-            fail("{}: named as two outputs", out);
+        if (!named.insert(fs::absolute(out).lexically_normal().string()).second) fail("{}: named as two outputs", out);
     }
 }
 
@@ -168,8 +166,7 @@ std::string read_file_bytes(const std::string& path, std::size_t max_bytes) {
     const int fd = open_regular_file(path, st);
     if (std::uint64_t(st.st_size) > max_bytes) {
         ::close(fd);
-        fail("{}: is {} bytes, more than the {} MiB an input of this kind may have", path, st.st_size,
-             max_bytes >> 20);
+        fail("{}: is {} bytes, more than the {} MiB an input of this kind may have", path, st.st_size, max_bytes >> 20);
     }
     std::string bytes(std::size_t(st.st_size), '\0');
     std::size_t got = 0;

@@ -16,8 +16,7 @@ namespace lumigraph {
 /// process killed mid-write leaves its `.lumigraph-tmp.<pid>.<random>.<name>`; the next successful write of
 /// `path` removes it (only names of exactly that form whose pid is gone). The temporary name fits in 255
 /// bytes for any `path`.
-void write_file_atomically(const std::string& path,
-                           const std::function<void(const std::string& tmp_path)>& write);
+void write_file_atomically(const std::string& path, const std::function<void(const std::string& tmp_path)>& write);
 
 /// Throws lumigraph::Error unless `path` can be written by write_file_atomically: its folder exists and is
 /// writable, it is not a folder, and it is not an existing device, FIFO or socket (never replaced by a file).

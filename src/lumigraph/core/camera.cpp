@@ -9,8 +9,7 @@
 
 namespace lumigraph {
 
-Camera Camera::look_at(const Vec3& eye, const Vec3& target, const Vec3& up, double fov_deg, int width,
-                       int height) {
+Camera Camera::look_at(const Vec3& eye, const Vec3& target, const Vec3& up, double fov_deg, int width, int height) {
     if (!is_finite(eye) || !is_finite(target) || !is_finite(up)) fail("camera: eye, look_at and up must be finite");
     if (!(fov_deg > 0.0 && fov_deg < 180.0)) fail("camera: fov_deg {} is outside (0, 180)", fov_deg);
     if (width < 1 || height < 1 || width > max_image_side || height > max_image_side)

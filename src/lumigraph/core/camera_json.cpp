@@ -30,7 +30,8 @@ int size_field(const json& j, const char* key, const std::string& source) {
     const json& v = j.at(key);
     if (!v.is_number_integer()) fail("{}: camera field '{}' must be an integer", source, key);
     const auto n = v.get<long long>();
-    if (n < 1 || n > max_image_side) fail("{}: camera field '{}' = {} is outside 1..{}", source, key, n, max_image_side);
+    if (n < 1 || n > max_image_side)
+        fail("{}: camera field '{}' = {} is outside 1..{}", source, key, n, max_image_side);
     return int(n);
 }
 
@@ -66,8 +67,9 @@ Camera camera_from_json(const json& j, const std::string& source) {
 
 json camera_to_json(const Camera& c) {
     auto v = [](const Vec3& p) { return json::array({p.x, p.y, p.z}); };
-    return json{{"eye", v(c.eye)},       {"film_origin", v(c.film_origin)}, {"film_x", v(c.film_x)},
-                {"film_y", v(c.film_y)}, {"width", c.width},                {"height", c.height}};
+    return json{{"eye", v(c.eye)},       {"film_origin", v(c.film_origin)},
+                {"film_x", v(c.film_x)}, {"film_y", v(c.film_y)},
+                {"width", c.width},      {"height", c.height}};
 }
 
 Camera read_camera_file(const std::string& path) {
@@ -80,7 +82,8 @@ std::vector<Camera> read_camera_path_file(const std::string& path) {
     if (j.empty()) fail("{}: the camera path is empty", path);
     std::vector<Camera> cameras;
     cameras.reserve(j.size());
-    for (std::size_t i = 0; i < j.size(); ++i) cameras.push_back(camera_from_json(j[i], fmt::format("{}[{}]", path, i)));
+    for (std::size_t i = 0; i < j.size(); ++i)
+        cameras.push_back(camera_from_json(j[i], fmt::format("{}[{}]", path, i)));
     return cameras;
 }
 

@@ -21,7 +21,8 @@ Image make_contact_sheet(const std::vector<Image>& images, int columns, int gap,
     columns = std::min<int>(columns, int(images.size()));
     const int rows = (int(images.size()) + columns - 1) / columns;
     const long long w = (long long)columns * (cell_w + gap) + gap, h = (long long)rows * (cell_h + gap) + gap;
-    if (w > max_image_side || h > max_image_side) fail("contact sheet: {}x{} exceeds {} pixels a side", w, h, max_image_side);
+    if (w > max_image_side || h > max_image_side)
+        fail("contact sheet: {}x{} exceeds {} pixels a side", w, h, max_image_side);
     Image sheet{int(w), int(h)};
     std::fill(sheet.data(), sheet.data() + std::size_t(w) * h, gap_colour);
     for (std::size_t n = 0; n < images.size(); ++n) {

@@ -32,17 +32,17 @@ namespace detail {
 
 } // namespace lumigraph
 
-#define LUMIGRAPH_CHECK(cond)                                                                                  \
-    do {                                                                                                       \
-        if (!(cond)) ::lumigraph::detail::check_failed(__FILE__, __LINE__, "CHECK(" #cond ")");                \
+#define LUMIGRAPH_CHECK(cond)                                                                                          \
+    do {                                                                                                               \
+        if (!(cond)) ::lumigraph::detail::check_failed(__FILE__, __LINE__, "CHECK(" #cond ")");                        \
     } while (0)
-#define LUMIGRAPH_CHECK_OP(a, op, b)                                                                           \
-    do {                                                                                                       \
-        const auto& lg_a_ = (a);                                                                               \
-        const auto& lg_b_ = (b);                                                                               \
-        if (!(lg_a_ op lg_b_))                                                                                 \
-            ::lumigraph::detail::check_failed(__FILE__, __LINE__,                                              \
-                                              fmt::format("CHECK({} " #op " {}): {} vs {}", #a, #b, lg_a_, lg_b_)); \
+#define LUMIGRAPH_CHECK_OP(a, op, b)                                                                                   \
+    do {                                                                                                               \
+        const auto& lg_a_ = (a);                                                                                       \
+        const auto& lg_b_ = (b);                                                                                       \
+        if (!(lg_a_ op lg_b_))                                                                                         \
+            ::lumigraph::detail::check_failed(__FILE__, __LINE__,                                                      \
+                                              fmt::format("CHECK({} " #op " {}): {} vs {}", #a, #b, lg_a_, lg_b_));    \
     } while (0)
 #define LUMIGRAPH_CHECK_EQ(a, b) LUMIGRAPH_CHECK_OP(a, ==, b)
 #define LUMIGRAPH_CHECK_LE(a, b) LUMIGRAPH_CHECK_OP(a, <=, b)

@@ -17,7 +17,9 @@ struct Rgba8 {
 };
 
 /// `c` as the little-endian word the SIMD kernels store (R in the low byte).
-inline std::uint32_t pack_rgba(Rgba8 c) { return c.r | (c.g << 8) | (c.b << 16) | (std::uint32_t(c.a) << 24); }
+inline std::uint32_t pack_rgba(Rgba8 c) {
+    return c.r | (c.g << 8) | (c.b << 16) | (std::uint32_t(c.a) << 24);
+}
 
 class Image {
   public:

@@ -20,9 +20,15 @@ extern "C" void on_signal(int signal) {
 
 } // namespace
 
-bool interrupt_requested() { return g_interrupted.load(std::memory_order_relaxed); }
-void request_interrupt() { g_interrupted.store(true); }
-void clear_interrupt() { g_interrupted.store(false); }
+bool interrupt_requested() {
+    return g_interrupted.load(std::memory_order_relaxed);
+}
+void request_interrupt() {
+    g_interrupted.store(true);
+}
+void clear_interrupt() {
+    g_interrupted.store(false);
+}
 
 void install_interrupt_handlers() {
     struct sigaction action = {};

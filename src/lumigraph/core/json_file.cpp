@@ -26,8 +26,7 @@ nlohmann::json parse_json_text(std::string_view text, const std::string& source)
             in_string = true;
         } else if (c == '[' || c == '{') {
             if (++depth > max_json_depth)
-                fail("{}: not valid JSON: nested deeper than {} levels (at byte {})", source, max_json_depth,
-                     i);
+                fail("{}: not valid JSON: nested deeper than {} levels (at byte {})", source, max_json_depth, i);
         } else if (c == ']' || c == '}') {
             --depth;
         }

@@ -12,7 +12,9 @@ namespace lumigraph {
 ProgressBar::ProgressBar(std::string label, std::chrono::milliseconds min_interval)
     : m_label(std::move(label)), m_min_interval(min_interval), m_enabled(::isatty(STDERR_FILENO) == 1) {}
 
-ProgressBar::~ProgressBar() { finish(); }
+ProgressBar::~ProgressBar() {
+    finish();
+}
 
 void ProgressBar::update(double fraction) {
     if (!m_enabled) return;

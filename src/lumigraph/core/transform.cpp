@@ -27,8 +27,8 @@ RigidTransform RigidTransform::inverse() const {
 
 std::array<double, 12> RigidTransform::to_matrix() const {
     const auto& r = rotation_rows;
-    return {r[0].x, r[0].y, r[0].z, translation.x, r[1].x, r[1].y, r[1].z, translation.y,
-            r[2].x, r[2].y, r[2].z, translation.z};
+    return {r[0].x, r[0].y,        r[0].z, translation.x, r[1].x, r[1].y,
+            r[1].z, translation.y, r[2].x, r[2].y,        r[2].z, translation.z};
 }
 
 RigidTransform RigidTransform::from_matrix(const std::array<double, 12>& m) {

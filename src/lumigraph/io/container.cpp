@@ -71,8 +71,7 @@ void require_hard_link(const Reader& r, hid_t parent, const char* name, const st
 }
 
 std::string attribute_field(const std::string& object, const char* name) {
-    return object == "/" ? fmt::format("attribute '{}'", name)
-                         : fmt::format("{} attribute '{}'", object, name);
+    return object == "/" ? fmt::format("attribute '{}'", name) : fmt::format("{} attribute '{}'", object, name);
 }
 
 const char* type_class_name(H5T_class_t c) {
@@ -102,8 +101,7 @@ std::vector<hsize_t> extent_of(const Reader& r, hid_t space, const std::string& 
     if (kind == H5S_SCALAR) return {};
     if (kind != H5S_SIMPLE) fail("{}: {}: holds no data (null or unknown dataspace)", r.path, field);
     const int rank = r.checked(H5Sget_simple_extent_ndims(space), field, "read the shape");
-    if (rank > max_rank)
-        fail("{}: {}: rank {} is too high, expected at most {}", r.path, field, rank, max_rank);
+    if (rank > max_rank) fail("{}: {}: rank {} is too high, expected at most {}", r.path, field, rank, max_rank);
     std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
     r.checked(H5Sget_simple_extent_dims(space, dims.data(), nullptr), field, "read the shape");
     return dims;
@@ -119,8 +117,7 @@ struct OpenAttribute {
     std::vector<hsize_t> dims;
 };
 
-OpenAttribute open_attribute(const Reader& r, hid_t object, const std::string& object_path,
-                             const char* name) {
+OpenAttribute open_attribute(const Reader& r, hid_t object, const std::string& object_path, const char* name) {
     const std::string field = attribute_field(object_path, name);
     if (r.checked(H5Aexists(object, name), field, "look up") == 0) fail("{}: {}: missing", r.path, field);
     OpenAttribute a;
@@ -134,8 +131,7 @@ OpenAttribute open_attribute(const Reader& r, hid_t object, const std::string& o
 
 std::size_t element_count(const std::vector<hsize_t>& dims) {
     std::size_t n = 1;
-    for (hsize_t d : dims)
-        n = d > 64 || n * d > 64 ? 65 : n * std::size_t(d); // only small attributes are valid
+    for (hsize_t d : dims) n = d > 64 || n * d > 64 ? 65 : n * std::size_t(d); // only small attributes are valid
     return n;
 }
 
@@ -144,8 +140,7 @@ void expect_one_value(const Reader& r, const OpenAttribute& a, const std::string
         fail("{}: {}: shape {}, expected a single value", r.path, field, shape_text(a.dims));
 }
 
-std::string read_string_attribute(const Reader& r, hid_t object, const std::string& object_path,
-                                  const char* name) {
+std::string read_string_attribute(const Reader& r, hid_t object, const std::string& object_path, const char* name) {
     const std::string field = attribute_field(object_path, name);
     OpenAttribute a = open_attribute(r, object, object_path, name);
     if (a.type_class != H5T_STRING)
@@ -172,8 +167,7 @@ std::string read_string_attribute(const Reader& r, hid_t object, const std::stri
     return value;
 }
 
-std::int64_t read_int_attribute(const Reader& r, hid_t object, const std::string& object_path,
-                                const char* name) {
+std::int64_t read_int_attribute(const Reader& r, hid_t object, const std::string& object_path, const char* name) {
     const std::string field = attribute_field(object_path, name);
     OpenAttribute a = open_attribute(r, object, object_path, name);
     if (a.type_class != H5T_INTEGER)
@@ -200,15 +194,14 @@ std::vector<double> read_float_attribute(const Reader& r, hid_t object, const st
     return values;
 }
 
-Rect read_extent(const Reader& r, hid_t group, const std::string& group_path, const char* name,
-                 const char* axes) {
+Rect read_extent(const Reader& r, hid_t group, const std::string& group_path, const char* name, const char* axes) {
     const std::string field = attribute_field(group_path, name);
     const std::vector<double> e = read_float_attribute(r, group, group_path, name, {4});
     for (double x : e)
         if (!std::isfinite(x)) fail("{}: {}: [{}] is not finite", r.path, field, fmt::join(e, ", "));
     if (!(e[1] > e[0]) || !(e[3] > e[2]))
-        fail("{}: {}: [{}] is empty or reversed, expected {}0 < {}1 and {}0 < {}1", r.path, field,
-             fmt::join(e, ", "), axes[0], axes[0], axes[1], axes[1]);
+        fail("{}: {}: [{}] is empty or reversed, expected {}0 < {}1 and {}0 < {}1", r.path, field, fmt::join(e, ", "),
+             axes[0], axes[0], axes[1], axes[1]);
     return {e[0], e[1], e[2], e[3]};
 }
 
@@ -216,13 +209,11 @@ Rect read_extent(const Reader& r, hid_t group, const std::string& group_path, co
 struct SlabRecord {
     SlabGeometry geometry;
     Hdf5Handle dataset;
-    std::optional<std::uint64_t>
-        file_offset; ///< set where the samples are contiguous, uncompressed and in the file
+    std::optional<std::uint64_t> file_offset; ///< set where the samples are contiguous, uncompressed and in the file
     std::uint64_t stored_bytes = 0;
 };
 
-void check_dataset_storage(const Reader& r, SlabRecord& slab, const std::string& field,
-                           std::uint64_t file_bytes) {
+void check_dataset_storage(const Reader& r, SlabRecord& slab, const std::string& field, std::uint64_t file_bytes) {
     const hid_t ds = slab.dataset.get();
     Hdf5Handle dcpl = r.handle(H5Dget_create_plist(ds), H5Pclose, field, "read the storage properties");
     const H5D_layout_t layout = H5Pget_layout(dcpl.get());
@@ -240,8 +231,7 @@ void check_dataset_storage(const Reader& r, SlabRecord& slab, const std::string&
             H5Pget_filter2(dcpl.get(), unsigned(i), &flags, &n_values, nullptr, sizeof name, name, &config);
         if (id < 0) r.hdf5_failed(field, "read the filters");
         if (H5Zfilter_avail(id) <= 0)
-            fail("{}: {}: compressed with filter {} '{}', which this HDF5 library lacks", r.path, field, id,
-                 name);
+            fail("{}: {}: compressed with filter {} '{}', which this HDF5 library lacks", r.path, field, id, name);
     }
     slab.stored_bytes = H5Dget_storage_size(ds);
     const std::uint64_t bytes = slab.geometry.sample_bytes();
@@ -249,12 +239,11 @@ void check_dataset_storage(const Reader& r, SlabRecord& slab, const std::string&
     const haddr_t offset = H5Dget_offset(ds);
     if (offset == HADDR_UNDEF) return; // never written: reads give the fill value
     if (slab.stored_bytes != bytes)
-        fail("{}: {}: storage holds {} bytes, but shape {}x{}x{}x{}x4 needs {}", r.path, field,
-             slab.stored_bytes, slab.geometry.nt, slab.geometry.ns, slab.geometry.nv, slab.geometry.nu,
-             bytes);
+        fail("{}: {}: storage holds {} bytes, but shape {}x{}x{}x{}x4 needs {}", r.path, field, slab.stored_bytes,
+             slab.geometry.nt, slab.geometry.ns, slab.geometry.nv, slab.geometry.nu, bytes);
     if (offset > file_bytes || bytes > file_bytes - offset)
-        fail("{}: {}: truncated: samples occupy bytes {}..{} but the file has only {} bytes", r.path, field,
-             offset, offset + bytes, file_bytes);
+        fail("{}: {}: truncated: samples occupy bytes {}..{} but the file has only {} bytes", r.path, field, offset,
+             offset + bytes, file_bytes);
     slab.file_offset = offset;
 }
 
@@ -262,8 +251,8 @@ SlabRecord read_slab(const Reader& r, int index, std::uint64_t file_bytes) {
     const std::string group_path = slab_path(index);
     SlabRecord slab;
     SlabGeometry& g = slab.geometry;
-    Hdf5Handle group = r.handle(H5Gopen2(r.file.get(), group_path.c_str(), H5P_DEFAULT), H5Gclose, group_path,
-                                "open as a group");
+    Hdf5Handle group =
+        r.handle(H5Gopen2(r.file.get(), group_path.c_str(), H5P_DEFAULT), H5Gclose, group_path, "open as a group");
     g.st = read_extent(r, group.get(), group_path, "st_extent", "st");
     g.uv = read_extent(r, group.get(), group_path, "uv_extent", "uv");
     g.st_z = read_float_attribute(r, group.get(), group_path, "st_z", {})[0];
@@ -284,8 +273,7 @@ SlabRecord read_slab(const Reader& r, int index, std::uint64_t file_bytes) {
     if (r.checked(H5Lexists(group.get(), samples_name, H5P_DEFAULT), field, "look up") == 0)
         fail("{}: {}: missing", r.path, field);
     require_hard_link(r, group.get(), samples_name, field);
-    slab.dataset =
-        r.handle(H5Dopen2(group.get(), samples_name, H5P_DEFAULT), H5Dclose, field, "open as a dataset");
+    slab.dataset = r.handle(H5Dopen2(group.get(), samples_name, H5P_DEFAULT), H5Dclose, field, "open as a dataset");
     Hdf5Handle type = r.handle(H5Dget_type(slab.dataset.get()), H5Tclose, field, "read the type");
     const H5T_class_t type_class = H5Tget_class(type.get());
     if (type_class != H5T_INTEGER || H5Tget_size(type.get()) != 1 || H5Tget_sign(type.get()) != H5T_SGN_NONE)
@@ -298,8 +286,7 @@ SlabRecord read_slab(const Reader& r, int index, std::uint64_t file_bytes) {
     // Range-check before converting to int: every product below then fits in 64 bits.
     const auto check_count = [&](hsize_t n, hsize_t lo, hsize_t hi, const char* name) {
         if (n < lo || n > hi)
-            fail("{}: {}: shape {}: {} = {} is outside {}..{}", r.path, field, shape_text(dims), name, n, lo,
-                 hi);
+            fail("{}: {}: shape {}: {} = {} is outside {}..{}", r.path, field, shape_text(dims), name, n, lo, hi);
         return int(n);
     };
     g.nt = check_count(dims[0], 2, max_st_nodes_per_axis, "nt");
@@ -371,23 +358,19 @@ void open_container(const std::string& path, OpenedContainer& c) {
         return read_string_attribute(r, file, "/", "format");
     }();
     if (format != format_name)
-        fail("{}: attribute 'format': '{}', expected '{}': not a lumigraph light field", path, format,
-             format_name);
+        fail("{}: attribute 'format': '{}', expected '{}': not a lumigraph light field", path, format, format_name);
     const std::int64_t version = read_int_attribute(r, file, "/", "schema_version");
     if (version != container_schema_version)
-        fail(
-            "{}: attribute 'schema_version': found {}, expected {} (this build reads schema version {} only)",
-            path, version, container_schema_version, container_schema_version);
+        fail("{}: attribute 'schema_version': found {}, expected {} (this build reads schema version {} only)", path,
+             version, container_schema_version, container_schema_version);
     const std::int64_t count = read_int_attribute(r, file, "/", "slab_count");
-    if (count < 1 || count > max_slabs)
-        fail("{}: attribute 'slab_count': {} is outside 1..{}", path, count, max_slabs);
+    if (count < 1 || count > max_slabs) fail("{}: attribute 'slab_count': {} is outside 1..{}", path, count, max_slabs);
 
     const std::string slabs_path = std::string("/") + slabs_group;
     if (r.checked(H5Lexists(file, slabs_group, H5P_DEFAULT), slabs_path, "look up") == 0)
         fail("{}: {}: missing group", path, slabs_path);
     require_hard_link(r, file, slabs_group, slabs_path);
-    Hdf5Handle slabs =
-        r.handle(H5Gopen2(file, slabs_group, H5P_DEFAULT), H5Gclose, slabs_path, "open as a group");
+    Hdf5Handle slabs = r.handle(H5Gopen2(file, slabs_group, H5P_DEFAULT), H5Gclose, slabs_path, "open as a group");
     H5G_info_t info{};
     r.checked(H5Gget_info(slabs.get(), &info), slabs_path, "list");
     if (info.nlinks != hsize_t(count))
@@ -395,8 +378,8 @@ void open_container(const std::string& path, OpenedContainer& c) {
     for (int i = 0; i < int(count); ++i) {
         const std::string name = std::to_string(i);
         if (r.checked(H5Lexists(slabs.get(), name.c_str(), H5P_DEFAULT), slab_path(i), "look up") == 0)
-            fail("{}: {}: missing (slab_count = {} needs /{}/0 .. /{}/{})", path, slab_path(i), count,
-                 slabs_group, slabs_group, count - 1);
+            fail("{}: {}: missing (slab_count = {} needs /{}/0 .. /{}/{})", path, slab_path(i), count, slabs_group,
+                 slabs_group, count - 1);
         require_hard_link(r, slabs.get(), name.c_str(), slab_path(i));
         c.slabs.push_back(read_slab(r, i, c.file_bytes));
     }
@@ -419,13 +402,13 @@ struct Writer {
         if (rc < 0) hdf5_failed(what);
     }
 
-    void attribute(hid_t object, const char* name, hid_t file_type, hid_t memory_type,
-                   const std::vector<hsize_t>& dims, const void* data) const {
-        Hdf5Handle space =
-            dims.empty() ? handle(H5Screate(H5S_SCALAR), H5Sclose, name)
-                         : handle(H5Screate_simple(int(dims.size()), dims.data(), nullptr), H5Sclose, name);
-        Hdf5Handle a = handle(H5Acreate2(object, name, file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT),
-                              H5Aclose, name);
+    void attribute(hid_t object, const char* name, hid_t file_type, hid_t memory_type, const std::vector<hsize_t>& dims,
+                   const void* data) const {
+        Hdf5Handle space = dims.empty()
+                               ? handle(H5Screate(H5S_SCALAR), H5Sclose, name)
+                               : handle(H5Screate_simple(int(dims.size()), dims.data(), nullptr), H5Sclose, name);
+        Hdf5Handle a =
+            handle(H5Acreate2(object, name, file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose, name);
         checked(H5Awrite(a.get(), memory_type, data), name);
     }
     // Fixed length, null-terminated ASCII: a variable-length string would live in the global heap, and
@@ -439,8 +422,7 @@ struct Writer {
     void int_attribute(hid_t object, const char* name, std::int64_t value) const {
         attribute(object, name, H5T_STD_I64LE, H5T_NATIVE_INT64, {}, &value);
     }
-    void float_attribute(hid_t object, const char* name, const std::vector<hsize_t>& dims,
-                         const double* values) const {
+    void float_attribute(hid_t object, const char* name, const std::vector<hsize_t>& dims, const double* values) const {
         attribute(object, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, dims, values);
     }
 };
@@ -450,8 +432,8 @@ void write_slab(const Writer& w, hid_t slabs, int index, const Slab& slab) {
     g.validate(fmt::format("{}: slab {}", w.path, index));
     if (!slab.samples()) fail("{}: slab {}: has no samples", w.path, index);
     const std::string name = std::to_string(index);
-    Hdf5Handle group = w.handle(H5Gcreate2(slabs, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-                                H5Gclose, slab_path(index));
+    Hdf5Handle group =
+        w.handle(H5Gcreate2(slabs, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, slab_path(index));
     const double st[4] = {g.st.x0, g.st.x1, g.st.y0, g.st.y1};
     const double uv[4] = {g.uv.x0, g.uv.x1, g.uv.y0, g.uv.y1};
     const std::array<double, 12> m = g.world_from_slab.to_matrix();
@@ -469,9 +451,9 @@ void write_slab(const Writer& w, hid_t slabs, int index, const Slab& slab) {
     w.checked(H5Pset_alloc_time(dcpl.get(), H5D_ALLOC_TIME_EARLY), what);
     w.checked(H5Pset_fill_time(dcpl.get(), H5D_FILL_TIME_NEVER), what);
     w.checked(H5Pset_obj_track_times(dcpl.get(), false), what); // same light field, same bytes
-    Hdf5Handle ds = w.handle(H5Dcreate2(group.get(), samples_name, H5T_STD_U8LE, space.get(), H5P_DEFAULT,
-                                        dcpl.get(), H5P_DEFAULT),
-                             H5Dclose, what);
+    Hdf5Handle ds =
+        w.handle(H5Dcreate2(group.get(), samples_name, H5T_STD_U8LE, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
+                 H5Dclose, what);
     w.checked(H5Dwrite(ds.get(), H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, slab.samples()), what);
     if (!ds.close()) w.hdf5_failed(what);
 }
@@ -482,15 +464,13 @@ void write_container(const std::string& path, const std::string& tmp, const Ligh
     // truncated file reports which slab lost data.
     Hdf5Handle fapl = w.handle(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "the file");
     w.checked(H5Pset_meta_block_size(fapl.get(), 64 * 1024), "the file");
-    Hdf5Handle file =
-        w.handle(H5Fcreate(tmp.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, fapl.get()), H5Fclose, "the file");
+    Hdf5Handle file = w.handle(H5Fcreate(tmp.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, fapl.get()), H5Fclose, "the file");
     w.string_attribute(file.get(), "format", format_name);
     w.int_attribute(file.get(), "schema_version", container_schema_version);
     w.int_attribute(file.get(), "slab_count", light_field.slab_count());
     {
-        Hdf5Handle slabs =
-            w.handle(H5Gcreate2(file.get(), slabs_group, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
-                     std::string("/") + slabs_group);
+        Hdf5Handle slabs = w.handle(H5Gcreate2(file.get(), slabs_group, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                                    H5Gclose, std::string("/") + slabs_group);
         for (int i = 0; i < light_field.slab_count(); ++i) write_slab(w, slabs.get(), i, light_field.slab(i));
     }
     if (!file.close()) w.hdf5_failed("the file (flush and close)");
@@ -577,8 +557,8 @@ LightField read_light_field_in_process(const std::string& path) {
             const std::uint64_t offset = *record.file_offset;
             // The file may have changed since HDF5 looked at it: check against what is mapped.
             if (offset > mapping->size() || g.sample_bytes() > mapping->size() - offset)
-                fail("{}: {}/{}: truncated: samples end at byte {} but {} bytes are mapped", path,
-                     slab_path(int(i)), samples_name, offset + g.sample_bytes(), mapping->size());
+                fail("{}: {}/{}: truncated: samples end at byte {} but {} bytes are mapped", path, slab_path(int(i)),
+                     samples_name, offset + g.sample_bytes(), mapping->size());
             const auto* samples = reinterpret_cast<const Rgba8*>(mapping->data() + offset);
             slabs.push_back(Slab::view(g, samples, mapping));
         } else {

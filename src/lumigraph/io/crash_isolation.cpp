@@ -201,8 +201,7 @@ IsolatedResult run_isolated(const std::function<void()>& check, const char* libr
     }();
     (void)unwinder_loaded;
     int fds[2];
-    if (::pipe2(fds, O_CLOEXEC) != 0)
-        fail("cannot make a pipe for a child process: {}", std::strerror(errno));
+    if (::pipe2(fds, O_CLOEXEC) != 0) fail("cannot make a pipe for a child process: {}", std::strerror(errno));
     const pid_t pid = ::fork();
     if (pid < 0) {
         const int e = errno;
@@ -237,8 +236,7 @@ IsolatedResult run_isolated(const std::function<void()>& check, const char* libr
     }
     if (wait == Wait::deadline || (waited > 0 && WIFSIGNALED(status) && WTERMSIG(status) == SIGALRM)) {
         r.outcome = IsolatedOutcome::hung;
-        r.message =
-            fmt::format("no result after {:.1f} s", std::chrono::duration<double>(time_limit).count());
+        r.message = fmt::format("no result after {:.1f} s", std::chrono::duration<double>(time_limit).count());
         return r;
     }
     if (waited < 0) {
@@ -252,10 +250,9 @@ IsolatedResult run_isolated(const std::function<void()>& check, const char* libr
         r.message = fmt::format("killed by signal {} ({})", WTERMSIG(status), strsignal(WTERMSIG(status)));
     } else if (WIFEXITED(status)) {
         const int code = WEXITSTATUS(status);
-        r.message = code == exit_other_crash ? std::string("fatal signal outside ") + library
-                    : code == exit_unknown_exception
-                        ? "unexpected exception: " + r.message
-                        : fmt::format("exit status {} (a sanitizer report?)", code);
+        r.message = code == exit_other_crash         ? std::string("fatal signal outside ") + library
+                    : code == exit_unknown_exception ? "unexpected exception: " + r.message
+                                                     : fmt::format("exit status {} (a sanitizer report?)", code);
     }
     return r;
 }

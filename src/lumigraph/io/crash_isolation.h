@@ -14,8 +14,8 @@ enum class IsolatedOutcome {
     passed,          ///< the check returned normally
     failed,          ///< the check threw lumigraph::Error; `message` holds its text
     library_crashed, ///< a fatal signal with the program counter inside the named library
-    crashed, ///< any other abnormal end: a signal elsewhere, a sanitizer report, an unexpected exit status
-    hung,    ///< no result within the time limit; killed with SIGKILL and reaped
+    crashed,         ///< any other abnormal end: a signal elsewhere, a sanitizer report, an unexpected exit status
+    hung,            ///< no result within the time limit; killed with SIGKILL and reaped
 };
 
 struct IsolatedResult {

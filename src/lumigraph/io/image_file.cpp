@@ -17,18 +17,16 @@ namespace lumigraph {
 
 std::uint64_t decode_budget_bytes() {
     const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
-    const std::uint64_t half_memory =
-        pages > 0 && page > 0 ? std::uint64_t(pages) * std::uint64_t(page) / 2 : ~0ull;
+    const std::uint64_t half_memory = pages > 0 && page > 0 ? std::uint64_t(pages) * std::uint64_t(page) / 2 : ~0ull;
     return std::min(max_decoded_image_bytes, half_memory);
 }
 
-void check_decode_budget(const std::string& path, const char* format, std::uint64_t width,
-                         std::uint64_t height) {
+void check_decode_budget(const std::string& path, const char* format, std::uint64_t width, std::uint64_t height) {
     const std::uint64_t budget = decode_budget_bytes();
     const std::uint64_t bytes = width * height * 4; // each side is below 2^32: no overflow
     if (bytes > budget)
-        fail("{}: {} of {}x{} pixels would take {} MiB decoded, more than the {} MiB one image may take",
-             path, format, width, height, bytes >> 20, budget >> 20);
+        fail("{}: {} of {}x{} pixels would take {} MiB decoded, more than the {} MiB one image may take", path, format,
+             width, height, bytes >> 20, budget >> 20);
 }
 
 Image read_image(const std::string& path) {

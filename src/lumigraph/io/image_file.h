@@ -17,8 +17,7 @@ inline constexpr std::uint64_t max_decoded_image_bytes = std::uint64_t(1) << 30;
 std::uint64_t decode_budget_bytes();
 
 /// Throws lumigraph::Error naming the file if a `width` x `height` RGBA8 image exceeds decode_budget_bytes().
-void check_decode_budget(const std::string& path, const char* format, std::uint64_t width,
-                         std::uint64_t height);
+void check_decode_budget(const std::string& path, const char* format, std::uint64_t width, std::uint64_t height);
 
 /// Reads a PNG or JPEG file (detected from its first bytes) as RGBA8 with row 0 the bottom of the picture.
 /// Throws lumigraph::Error naming the file if it is missing, of another format, truncated or corrupt.

@@ -124,13 +124,15 @@ Image read_jpeg(const std::string& path) {
     target.budget_bytes = decode_budget_bytes();
     char message[JMSG_LENGTH_MAX] = {};
     switch (decode(data, bytes.size(), target, message)) {
-    case DecodeStatus::error: fail("{}: truncated or corrupt JPEG: {}", path, message);
+    case DecodeStatus::error:
+        fail("{}: truncated or corrupt JPEG: {}", path, message);
     case DecodeStatus::too_large:
         fail("{}: JPEG size {}x{} is outside 1..{} per side", path, target.width, target.height, max_image_side);
     case DecodeStatus::over_budget:
         check_decode_budget(path, "JPEG", std::uint64_t(target.width), std::uint64_t(target.height));
         fail("{}: JPEG of {}x{} pixels is too large to decode", path, target.width, target.height);
-    case DecodeStatus::ok: break;
+    case DecodeStatus::ok:
+        break;
     }
 
     Image image(target.width, target.height);

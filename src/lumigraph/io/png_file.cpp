@@ -34,7 +34,9 @@ struct PngImage {
 };
 
 // A negative row stride tells libpng that the buffer holds the bottom row first: this is the one place rows flip.
-png_int_32 bottom_up_stride(int width) { return -png_int_32(width) * 4; }
+png_int_32 bottom_up_stride(int width) {
+    return -png_int_32(width) * 4;
+}
 
 } // namespace
 
@@ -70,8 +72,8 @@ Image read_png(const std::string& path) {
     const png_uint_32 w = png.image.width, h = png.image.height;
     if (w < 1 || h < 1 || w > png_uint_32(max_image_side) || h > png_uint_32(max_image_side))
         fail("{}: PNG size {}x{} is outside 1..{} per side", path, w, h, max_image_side);
-    // Deflate expands at most about 1032:1 and a PNG row needs at least 1 bit per pixel plus its filter byte: a file too
-    // small to hold the rows it claims is corrupt. Checked before allocating w*h*4 bytes (a 545-byte file claiming
+    // Deflate expands at most about 1032:1 and a PNG row needs at least 1 bit per pixel plus its filter byte: a file
+    // too small to hold the rows it claims is corrupt. Checked before allocating w*h*4 bytes (a 545-byte file claiming
     // 30000x30000 pixels used to cost 3.5 GB and 20 s; found by fuzz/image_fuzzer).
     struct stat st {};
     if (::fstat(::fileno(file.get()), &st) == 0) { // not fseek: libpng goes on reading from where it is

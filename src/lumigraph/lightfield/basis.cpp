@@ -21,10 +21,14 @@ std::string basis_names() {
 
 const char* basis_name(Basis basis) {
     switch (basis) {
-    case Basis::constant: return "constant";
-    case Basis::linear: return "linear";
-    case Basis::bilinear: return "bilinear";
-    case Basis::cubic: return "cubic";
+    case Basis::constant:
+        return "constant";
+    case Basis::linear:
+        return "linear";
+    case Basis::bilinear:
+        return "bilinear";
+    case Basis::cubic:
+        return "cubic";
     }
     return "?";
 }
@@ -42,8 +46,8 @@ inline void cell_of(float x, int n, int& cell, float& frac) {
 int st_weights(Basis basis, float sigma, float tau, int ns, int nt, NodeWeight* out) {
     switch (basis) {
     case Basis::constant: {
-        out[0] = {std::clamp(int(std::floor(sigma + 0.5f)), 0, ns - 1), std::clamp(int(std::floor(tau + 0.5f)), 0, nt - 1),
-                  1.0f};
+        out[0] = {std::clamp(int(std::floor(sigma + 0.5f)), 0, ns - 1),
+                  std::clamp(int(std::floor(tau + 0.5f)), 0, nt - 1), 1.0f};
         return 1;
     }
     case Basis::linear: {

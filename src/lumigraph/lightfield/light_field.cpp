@@ -36,10 +36,12 @@ std::vector<SlabGeometry> box_slab_geometries(int count, int ns, int nt, int nu,
     // square reaches every ray through the UV square up to 54.8 degrees off its normal (tan = sqrt 2: the cube's
     // diagonal), so six faces together cover every direction.
     const Vec3 centre{0, 0, -0.1};
-    struct Face { Vec3 x, y, z; };
+    struct Face {
+        Vec3 x, y, z;
+    };
     const Face faces[6] = {
-        {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}},  {{-1, 0, 0}, {0, 1, 0}, {0, 0, -1}}, {{0, 1, 0}, {0, 0, 1}, {1, 0, 0}},
-        {{0, -1, 0}, {0, 0, 1}, {-1, 0, 0}}, {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}},  {{0, 0, -1}, {1, 0, 0}, {0, -1, 0}},
+        {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}},   {{-1, 0, 0}, {0, 1, 0}, {0, 0, -1}}, {{0, 1, 0}, {0, 0, 1}, {1, 0, 0}},
+        {{0, -1, 0}, {0, 0, 1}, {-1, 0, 0}}, {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}},   {{0, 0, -1}, {1, 0, 0}, {0, -1, 0}},
     };
     std::vector<SlabGeometry> out;
     for (int i = 0; i < count; ++i) {

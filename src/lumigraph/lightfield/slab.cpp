@@ -32,7 +32,8 @@ std::size_t physical_memory_bytes() {
 void SlabGeometry::validate(const std::string& source) const {
     check_rect(st, source, "ST");
     check_rect(uv, source, "UV");
-    if (!std::isfinite(st_z) || !(st_z > 0)) fail("{}: ST plane distance st_z = {} must be finite and > 0", source, st_z);
+    if (!std::isfinite(st_z) || !(st_z > 0))
+        fail("{}: ST plane distance st_z = {} must be finite and > 0", source, st_z);
     check_count(ns, 2, max_st_nodes_per_axis, source, "ST nodes along s");
     check_count(nt, 2, max_st_nodes_per_axis, source, "ST nodes along t");
     check_count(nu, 1, max_uv_samples_per_axis, source, "UV samples along u");
@@ -43,18 +44,17 @@ void SlabGeometry::validate(const std::string& source) const {
              world_from_slab.rotation_error());
     const std::size_t limit = physical_memory_bytes();
     if (sample_bytes() > limit)
-        fail("{}: {}x{}x{}x{} samples need {} bytes, more than this machine's memory ({} bytes)", source, ns, nt, nu, nv,
-             sample_bytes(), limit);
+        fail("{}: {}x{}x{}x{} samples need {} bytes, more than this machine's memory ({} bytes)", source, ns, nt, nu,
+             nv, sample_bytes(), limit);
 }
 
 void check_total_sample_memory(const std::vector<SlabGeometry>& slabs, const std::string& source) {
     std::size_t total = 0;
-    for (const SlabGeometry& g : slabs)
-        total += g.sample_bytes(); // each is below physical memory: no overflow
+    for (const SlabGeometry& g : slabs) total += g.sample_bytes(); // each is below physical memory: no overflow
     const std::size_t limit = physical_memory_bytes();
     if (total > limit)
-        fail("{}: {} slab(s) of samples need {} bytes in all, more than this machine's memory ({} bytes)",
-             source, slabs.size(), total, limit);
+        fail("{}: {} slab(s) of samples need {} bytes in all, more than this machine's memory ({} bytes)", source,
+             slabs.size(), total, limit);
 }
 
 bool SlabGeometry::operator==(const SlabGeometry& o) const {

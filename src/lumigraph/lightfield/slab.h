@@ -80,7 +80,9 @@ class Slab {
     Rgba8* mutable_node_image(int i, int k);
 
   private:
-    std::size_t node_offset(int i, int k) const { return (std::size_t(k) * m_geometry.ns + i) * m_geometry.node_pixels(); }
+    std::size_t node_offset(int i, int k) const {
+        return (std::size_t(k) * m_geometry.ns + i) * m_geometry.node_pixels();
+    }
 
     SlabGeometry m_geometry;
     std::shared_ptr<const void> m_owner;

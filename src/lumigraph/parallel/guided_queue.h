@@ -12,7 +12,8 @@ namespace lumigraph {
 class GuidedQueue {
   public:
     GuidedQueue(std::size_t count, int workers, std::size_t min_chunk = 1)
-        : m_count(count), m_divisor(std::size_t(2 * (workers > 0 ? workers : 1))), m_min_chunk(min_chunk ? min_chunk : 1) {}
+        : m_count(count), m_divisor(std::size_t(2 * (workers > 0 ? workers : 1))),
+          m_min_chunk(min_chunk ? min_chunk : 1) {}
 
     /// Claims the next chunk [begin, end); false when the queue is empty. Safe to call from any thread.
     bool take(std::size_t& begin, std::size_t& end) {

@@ -33,7 +33,8 @@ inline std::vector<int> hilbert_ranks(int nx, int ny) {
     while (side < std::uint32_t(std::max(nx, ny))) side *= 2;
     std::vector<std::uint64_t> key(std::size_t(nx) * ny);
     for (int y = 0; y < ny; ++y)
-        for (int x = 0; x < nx; ++x) key[std::size_t(y) * nx + x] = hilbert_index(side, std::uint32_t(x), std::uint32_t(y));
+        for (int x = 0; x < nx; ++x)
+            key[std::size_t(y) * nx + x] = hilbert_index(side, std::uint32_t(x), std::uint32_t(y));
     std::vector<int> order(key.size());
     std::iota(order.begin(), order.end(), 0);
     std::sort(order.begin(), order.end(), [&](int a, int b) { return key[a] < key[b]; });

@@ -26,7 +26,8 @@ template <typename T, typename Pred> void spin_then_wait(const std::atomic<T>& a
 
 int WorkerPool::resolve_thread_count(int requested) {
     const int hardware = int(std::max(1u, std::thread::hardware_concurrency()));
-    if (requested < 0 || requested > max_threads) fail("thread count {} is outside 0..{} (0 = all {} hardware threads)", requested, max_threads, hardware);
+    if (requested < 0 || requested > max_threads)
+        fail("thread count {} is outside 0..{} (0 = all {} hardware threads)", requested, max_threads, hardware);
     return requested == 0 ? hardware : requested;
 }
 
@@ -77,7 +78,8 @@ void WorkerPool::run(const std::function<void(int)>& task) {
     } catch (...) {
         if (!m_error_set.test_and_set()) m_error = std::current_exception();
     }
-    for (int left = m_pending.load(std::memory_order_acquire); left != 0; left = m_pending.load(std::memory_order_acquire))
+    for (int left = m_pending.load(std::memory_order_acquire); left != 0;
+         left = m_pending.load(std::memory_order_acquire))
         spin_then_wait(m_pending, left, [&] { return m_pending.load(std::memory_order_acquire) != left; });
     m_task = nullptr;
     if (m_error) std::rethrow_exception(m_error);

@@ -47,7 +47,8 @@ void Renderer::render_sequence(const std::vector<Camera>& cameras, const FrameSi
     std::size_t next = 0;
     for (std::size_t n = 0; n < cameras.size(); ++n) {
         while (next < cameras.size() && in_flight() < max_in_flight()) submit(cameras[next++]);
-        if (!collect(image, stats)) fail("{}: frame {} of {} was submitted but not returned", method(), n, cameras.size());
+        if (!collect(image, stats))
+            fail("{}: frame {} of {} was submitted but not returned", method(), n, cameras.size());
         sink(n, image, stats);
     }
 }

@@ -11,17 +11,17 @@
 namespace lumigraph {
 
 /// One slab's mapping for one frame. The slab-space ray through pixel centre (x, y) is R = r0 + x*dx + y*dy, and with
-/// q = R.x/R.z, p = R.y/R.z the four continuous indices are affine in q and p (paper 4.1: N.E is constant in a frame and
-/// N.R is shared by both planes): sigma = sigma_a + sigma_b q, mu = mu_a + mu_b q, tau and nu likewise in p.
+/// q = R.x/R.z, p = R.y/R.z the four continuous indices are affine in q and p (paper 4.1: N.E is constant in a frame
+/// and N.R is shared by both planes): sigma = sigma_a + sigma_b q, mu = mu_a + mu_b q, tau and nu likewise in p.
 struct SlabRaySetup {
     const std::uint32_t* texels = nullptr; ///< the slab's samples, RGBA8 as little-endian words (CPU methods)
     float r0[3] = {}, dx[3] = {}, dy[3] = {};
     float sigma_a = 0, sigma_b = 0, tau_a = 0, tau_b = 0;
     float mu_a = 0, mu_b = 0, nu_a = 0, nu_b = 0;
-    int ns = 0, nt = 0;             ///< ST node counts
-    int nu = 0, nv = 0;             ///< UV sample counts (not the continuous index nu)
-    std::int32_t node_texels = 0;   ///< texels per node image
-    bool eye_beyond_st = false;     ///< the slab can cover rays from this eye at all (slab_rule.h)
+    int ns = 0, nt = 0;           ///< ST node counts
+    int nu = 0, nv = 0;           ///< UV sample counts (not the continuous index nu)
+    std::int32_t node_texels = 0; ///< texels per node image
+    bool eye_beyond_st = false;   ///< the slab can cover rays from this eye at all (slab_rule.h)
 };
 
 /// The set-up of slab `g` for `world_camera` (texels left null).

@@ -19,7 +19,9 @@ struct SlabHit {
 };
 
 /// Whether slab `g` can cover any ray from `eye` (slab space): the eye lies beyond its ST plane.
-inline bool eye_can_see_slab(const SlabGeometry& g, const Vec3& eye) { return eye.z > g.st_z; }
+inline bool eye_can_see_slab(const SlabGeometry& g, const Vec3& eye) {
+    return eye.z > g.st_z;
+}
 
 /// The intersection of the slab-space ray with slab `g`, or false if `g` does not cover it.
 inline bool intersect_slab(const SlabGeometry& g, const Vec3& eye, const Vec3& ray, SlabHit& hit) {

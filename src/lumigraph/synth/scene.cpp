@@ -19,9 +19,13 @@ double smoothstep(double e0, double e1, double x) {
     return t * t * (3 - 2 * t);
 }
 
-Vec3 mix(const Vec3& a, const Vec3& b, double w) { return a + w * (b - a); }
+Vec3 mix(const Vec3& a, const Vec3& b, double w) {
+    return a + w * (b - a);
+}
 
-std::uint8_t quantise(double c) { return std::uint8_t(std::clamp(c, 0.0, 1.0) * 255.0 + 0.5); }
+std::uint8_t quantise(double c) {
+    return std::uint8_t(std::clamp(c, 0.0, 1.0) * 255.0 + 0.5);
+}
 
 // Smallest root of a t^2 + 2 b t + c = 0 above t_min, if any (unit-sphere style quadratic).
 bool nearest_root(double a, double b, double c, double t_min, double t_max, double& t) {
@@ -81,7 +85,7 @@ std::unique_ptr<Scene> fruit_scene() {
                          waves({0.78, 0.16, 0.12}, {0.15, 0.18, 0.04}, {0.5, 3, 0.7}));
     add_long_ellipsoid(*scene, {0.02, 0.42, -0.15}, {0.28, 0.17, 0.1}, heading(20, 0),
                        waves({0.95, 0.85, 0.25}, {0.04, 0.05, 0.03}, {5, 5, 5}));
-    const Vec3 grape_centres[] = {{-0.5, 0.3, -0.2},   {-0.62, 0.18, -0.21}, {-0.42, 0.16, -0.2},
+    const Vec3 grape_centres[] = {{-0.5, 0.3, -0.2},    {-0.62, 0.18, -0.21}, {-0.42, 0.16, -0.2},
                                   {-0.56, 0.42, -0.21}, {-0.5, 0.26, -0.1},   {-0.4, 0.34, -0.12}};
     for (const Vec3& c : grape_centres)
         scene->add_sphere(c, 0.08, waves({0.42, 0.18, 0.45}, {0.08, 0.04, 0.08}, {3, 3, 3}));
@@ -103,7 +107,8 @@ std::unique_ptr<Scene> depth_scene() {
     auto scene = std::make_unique<Scene>();
     scene->add_rectangle(-1, 1, -1, 1, -1, checker({0.85, 0.85, 0.8}, {0.15, 0.25, 0.45}, {0.2, 0.2, 0}));
     scene->add_sphere({-0.5, -0.5, -0.65}, 0.3, checker({0.9, 0.3, 0.2}, {0.95, 0.9, 0.8}, {0.15, 0.15, 0.15}));
-    scene->add_box({0.2, -0.8, -0.6}, {0.8, -0.2, -0.25}, checker({0.2, 0.7, 0.3}, {0.9, 0.9, 0.4}, {0.12, 0.12, 0.12}));
+    scene->add_box({0.2, -0.8, -0.6}, {0.8, -0.2, -0.25},
+                   checker({0.2, 0.7, 0.3}, {0.9, 0.9, 0.4}, {0.12, 0.12, 0.12}));
     scene->add_sphere({0.45, 0.45, -0.05}, 0.25, checker({0.3, 0.3, 0.9}, {0.9, 0.9, 0.95}, {0.1, 0.1, 0.1}));
     add_long_ellipsoid(*scene, {-0.45, 0.4, 0.3}, {0.32, 0.15, 0.15}, heading(35, 0),
                        checker({0.95, 0.6, 0.1}, {0.3, 0.1, 0.05}, {0.08, 0.08, 0.08}));
@@ -121,9 +126,10 @@ Vec3 Texture::albedo(const Vec3& p) const {
             if (cells[axis] > 0) s *= std::sin(pi * p[axis] / cells[axis]);
         c = mix(colour_a, colour_b, smoothstep(-softness, softness, s));
     } else {
-        const double g = (std::cos(2 * pi * frequency.x * p.x + phase.x) + std::cos(2 * pi * frequency.y * p.y + phase.y) +
-                          std::cos(2 * pi * frequency.z * p.z + phase.z)) /
-                         3;
+        const double g =
+            (std::cos(2 * pi * frequency.x * p.x + phase.x) + std::cos(2 * pi * frequency.y * p.y + phase.y) +
+             std::cos(2 * pi * frequency.z * p.z + phase.z)) /
+            3;
         c = colour_a + g * colour_b;
     }
     return {std::clamp(c.x, 0.0, 1.0), std::clamp(c.y, 0.0, 1.0), std::clamp(c.z, 0.0, 1.0)};
@@ -202,7 +208,8 @@ void Scene::add_sphere(const Vec3& centre, double radius, const Texture& texture
 
 void Scene::add_ellipsoid(const Vec3& centre, const Vec3& radii, const Vec3& x_axis, const Vec3& y_axis,
                           const Texture& texture) {
-    if (std::abs(length(x_axis) - 1) > 1e-9 || std::abs(length(y_axis) - 1) > 1e-9 || std::abs(dot(x_axis, y_axis)) > 1e-9)
+    if (std::abs(length(x_axis) - 1) > 1e-9 || std::abs(length(y_axis) - 1) > 1e-9 ||
+        std::abs(dot(x_axis, y_axis)) > 1e-9)
         fail("ellipsoid axes ({}, {}, {}) and ({}, {}, {}) are not orthonormal", x_axis.x, x_axis.y, x_axis.z, y_axis.x,
              y_axis.y, y_axis.z);
     if (!(radii.x > 0 && radii.y > 0 && radii.z > 0)) fail("ellipsoid radii must be > 0");
@@ -261,7 +268,9 @@ Rgba8 Scene::trace(const Vec3& origin, const Vec3& direction) const {
     return {quantise(c.x), quantise(c.y), quantise(c.z), 255};
 }
 
-std::vector<std::string> scene_names() { return {"fruit", "plane", "depth"}; }
+std::vector<std::string> scene_names() {
+    return {"fruit", "plane", "depth"};
+}
 
 std::unique_ptr<Scene> make_scene(std::string_view name) {
     if (name == "fruit") return fruit_scene();

@@ -55,7 +55,8 @@ LightField synthesize_light_field(const Scene& scene, const std::vector<SlabGeom
         [&](std::size_t finished) {
             if (progress) progress(double(finished) / double(nodes));
         });
-    throw_if_interrupted(fmt::format("synthesis stopped after {} of {} node images; nothing written", run.finished, nodes));
+    throw_if_interrupted(
+        fmt::format("synthesis stopped after {} of {} node images; nothing written", run.finished, nodes));
     if (progress) progress(1.0);
     return LightField(std::move(slabs));
 }

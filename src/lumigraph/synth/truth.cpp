@@ -15,10 +15,12 @@ Image render_truth(const Scene& scene, const Camera& camera, WorkerPool& pool) {
     guided_for(pool, std::size_t(camera.height), [&](std::size_t y, int) {
         if (interrupt_requested()) return false; // stop at the next row
         Rgba8* row = image.row(int(y));
-        for (int x = 0; x < camera.width; ++x) row[x] = scene.trace(camera.eye, camera.ray_direction(x + 0.5, double(y) + 0.5));
+        for (int x = 0; x < camera.width; ++x)
+            row[x] = scene.trace(camera.eye, camera.ray_direction(x + 0.5, double(y) + 0.5));
         return true;
     });
-    throw_if_interrupted(fmt::format("tracing of a {}x{} frame stopped; nothing written for it", camera.width, camera.height));
+    throw_if_interrupted(
+        fmt::format("tracing of a {}x{} frame stopped; nothing written for it", camera.width, camera.height));
     return image;
 }
 

@@ -15,18 +15,18 @@ namespace lumigraph {
 /// coordinates; equal to the node position for rigs on an exact grid).
 struct GridView {
     std::string path;
-    int i = 0, k = 0;                    ///< ST node indices (i along s, k along t; 0 = minimum)
+    int i = 0, k = 0;                      ///< ST node indices (i along s, k along t; 0 = minimum)
     double s_measured = 0, t_measured = 0; ///< measured camera position on the ST plane (slab space)
 };
 
 /// Everything an importer learned from a source before decoding images. Each image must be the view of the UV
 /// rectangle from its camera (a node image, DESIGN.md 1); the UV rectangle may depend on the image size.
 struct CameraGrid {
-    std::string format;          ///< "stanford", "hci" or "grid"
-    std::string source;          ///< the folder, for messages
-    int ns = 0, nt = 0;          ///< nodes along s and t
-    Rect st;                     ///< ST extent (slab space)
-    double st_z = 1;             ///< distance camera plane -> reference plane
+    std::string format;                   ///< "stanford", "hci" or "grid"
+    std::string source;                   ///< the folder, for messages
+    int ns = 0, nt = 0;                   ///< nodes along s and t
+    Rect st;                              ///< ST extent (slab space)
+    double st_z = 1;                      ///< distance camera plane -> reference plane
     int required_nu = 0, required_nv = 0; ///< image size the source declares (0 = take the first image's)
     /// UV extent (slab space) for images of nu x nv pixels.
     std::function<Rect(int nu, int nv)> uv_extent;

@@ -26,8 +26,7 @@ int count(const nlohmann::json& j, const std::string& path, const char* key) {
     if (!j.contains(key)) fail("{}: {}: missing", path, key);
     const auto& v = j.at(key);
     if (!v.is_number_integer() || v.get<long long>() < 2 || v.get<long long>() > max_st_nodes_per_axis)
-        fail("{}: {} = {}: expected a whole number in 2..{}", path, key, json_excerpt(v),
-             max_st_nodes_per_axis);
+        fail("{}: {} = {}: expected a whole number in 2..{}", path, key, json_excerpt(v), max_st_nodes_per_axis);
     return v.get<int>();
 }
 

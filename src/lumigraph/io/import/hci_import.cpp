@@ -33,14 +33,12 @@ Ini parse_ini(const std::string& path) {
         line = trim(line);
         if (line.empty() || line[0] == '#' || line[0] == ';') continue;
         if (line.front() == '[') {
-            if (line.back() != ']')
-                fail("{}: line {}: unterminated section header '{}'", path, number, excerpt(line));
+            if (line.back() != ']') fail("{}: line {}: unterminated section header '{}'", path, number, excerpt(line));
             section = trim(line.substr(1, line.size() - 2));
             continue;
         }
         const auto eq = line.find('=');
-        if (eq == std::string::npos)
-            fail("{}: line {}: expected key = value, got '{}'", path, number, excerpt(line));
+        if (eq == std::string::npos) fail("{}: line {}: expected key = value, got '{}'", path, number, excerpt(line));
         ini[section + "." + trim(line.substr(0, eq))] = trim(line.substr(eq + 1));
     }
     return ini;
@@ -65,8 +63,8 @@ int positive_count(const Ini& ini, const std::string& path, const std::string& k
     const double v = positive_number(ini, path, key);
     const auto dot = key.find('.');
     if (v != std::floor(v) || v > limit)
-        fail("{}: [{}] {} = '{}': expected a whole number in 1..{}", path, key.substr(0, dot),
-             key.substr(dot + 1), excerpt(ini.at(key)), limit);
+        fail("{}: [{}] {} = '{}': expected a whole number in 1..{}", path, key.substr(0, dot), key.substr(dot + 1),
+             excerpt(ini.at(key)), limit);
     return int(v);
 }
 

@@ -14,8 +14,8 @@
 namespace lumigraph {
 
 std::optional<StanfordName> parse_stanford_name(const std::string& name) {
-    static const std::regex pattern(R"(out_(\d{1,4})_(\d{1,4})_(-?\d+(?:\.\d+)?)_(-?\d+(?:\.\d+)?)_?\.(?:png|jpg|jpeg))",
-                                    std::regex::icase);
+    static const std::regex pattern(
+        R"(out_(\d{1,4})_(\d{1,4})_(-?\d+(?:\.\d+)?)_(-?\d+(?:\.\d+)?)_?\.(?:png|jpg|jpeg))", std::regex::icase);
     // File names have at most 255 bytes (NAME_MAX); longer strings would only deepen libstdc++'s recursive matcher.
     if (name.size() > 255) return std::nullopt;
     std::smatch m;

@@ -29,8 +29,8 @@ std::optional<StanfordName> parse_stanford_name(const std::string& name);
 /// Reads the folder's names. ST: s = X and t = -Y in the names' units: the parallax in the images shows that the
 /// names' X grows towards the images' right and Y towards their bottom (docs/importers.md). Nodes follow s and t
 /// (for Lego Knights i = 16 - column, k = row); positions are snapped to the least-squares regular grid, the
-/// deviations reported in the grid. UV: centred on the grid's centre. Throws lumigraph::Error naming the folder or file: empty folder, unparseable image name,
-/// missing or duplicate (row, col).
+/// deviations reported in the grid. UV: centred on the grid's centre. Throws lumigraph::Error naming the folder or
+/// file: empty folder, unparseable image name, missing or duplicate (row, col).
 CameraGrid scan_stanford(const std::string& folder, const StanfordOptions& options = {});
 
 } // namespace lumigraph

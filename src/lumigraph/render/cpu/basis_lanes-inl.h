@@ -79,7 +79,8 @@ template <Basis B, class DF> struct StAxis {
         const hn::RebindToUnsigned<DF> du;
         const auto kv = hn::Set(di, k);
         VU sum = hn::IfThenElseZero(hn::RebindMask(du, hn::Eq(node[0], kv)), w[0]);
-        for (int a = 1; a < taps; ++a) sum = hn::Add(sum, hn::IfThenElseZero(hn::RebindMask(du, hn::Eq(node[a], kv)), w[a]));
+        for (int a = 1; a < taps; ++a)
+            sum = hn::Add(sum, hn::IfThenElseZero(hn::RebindMask(du, hn::Eq(node[a], kv)), w[a]));
         return sum;
     }
     /// Lowest and highest node index (taps are ordered along the axis).

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
-// A vector's reconstruction from one slab, shared by the rt and sw kernels: the weighted sum over the ST nodes its lanes
-// weight, by windows when the lanes' nodes and UV footprint stay close together (separable bases), else by gathers,
-// the same bits either way. Highway per-target header: include it after <hwy/highway.h> in a kernel.
+// A vector's reconstruction from one slab, shared by the rt and sw kernels: the weighted sum over the ST nodes its
+// lanes weight, by windows when the lanes' nodes and UV footprint stay close together (separable bases), else by
+// gathers, the same bits either way. Highway per-target header: include it after <hwy/highway.h> in a kernel.
 
 // Re-included once per target by foreach_target: the guard toggles with HWY_TARGET_TOGGLE.
 #if defined(LUMIGRAPH_RENDER_CPU_NODE_SUMS_INL_H_) == defined(HWY_TARGET_TOGGLE)
@@ -34,7 +34,8 @@ template <Basis B, class DF> struct LaneRows {
     /// Lowest and highest node over the lanes, from the first and last active lane.
     HWY_INLINE LaneRange range(std::size_t first, std::size_t last) const {
         const DI di;
-        return {end_lanes_range(di, along_t.lowest(), first, last).lo, end_lanes_range(di, along_t.highest(), first, last).hi};
+        return {end_lanes_range(di, along_t.lowest(), first, last).lo,
+                end_lanes_range(di, along_t.highest(), first, last).hi};
     }
     /// Whether every active lane's nodes lie in r.
     HWY_INLINE bool within(hn::Mask<DI> active, LaneRange r) const {
@@ -76,8 +77,8 @@ HWY_INLINE bool add_nodes_windowed(DF df, const SlabRaySetup& s, const StAxis<B,
     constexpr int most = StAxis<B, DF>::taps + 2; // up to two cell boundaries inside the vector
     if (cols.hi - cols.lo >= most || rows.hi - rows.lo >= most || cols.lo < 0 || rows.lo < 0) return false;
     const auto act = hn::RebindMask(di, active);
-    if (!monotone &&
-        (!all_within(di, act, sa.lowest(), cols) || !all_within(di, act, sa.highest(), cols) || !rows_t.within(act, rows)))
+    if (!monotone && (!all_within(di, act, sa.lowest(), cols) || !all_within(di, act, sa.highest(), cols) ||
+                      !rows_t.within(act, rows)))
         return false;
     const std::int64_t last_texel = (std::int64_t(rows.hi) * s.ns + cols.hi) * s.node_texels + win.offset + uv.step_v +
                                     2 * std::int64_t(hn::Lanes(df));
@@ -87,8 +88,9 @@ HWY_INLINE bool add_nodes_windowed(DF df, const SlabRaySetup& s, const StAxis<B,
     for (int k = rows.lo; k <= rows.hi; ++k) {
         const auto wt = rows_t.weight(k);
         for (int i = cols.lo; i <= cols.hi; ++i) {
-            const std::uint32_t* row0 = s.texels + (std::size_t(k) * std::size_t(s.ns) + std::size_t(i)) *
-                                                       std::size_t(s.node_texels) + std::size_t(win.offset);
+            const std::uint32_t* row0 =
+                s.texels + (std::size_t(k) * std::size_t(s.ns) + std::size_t(i)) * std::size_t(s.node_texels) +
+                std::size_t(win.offset);
             const auto wn = q15_mul(sa.weight_of(i), wt);
             add_quad_windowed(df, row0, uv.step_v, idx0, idx1, q15_mul(wn, uv.w00), q15_mul(wn, uv.w10),
                               q15_mul(wn, uv.w01), q15_mul(wn, uv.w11), acc);
@@ -114,8 +116,8 @@ HWY_INLINE void add_nodes(DF df, const SlabRaySetup& s, const StAxis<B, DF>& sa,
     for (int b = 0; b < StAxis<B, DF>::taps; ++b) {
         const auto row = hn::Mul(ta.node[b], ns);
         for (int a = 0; a < StAxis<B, DF>::taps; ++a)
-            add_node_gathered(df, s.texels, uv, hn::Mul(hn::Add(row, sa.node[a]), node_texels), q15_mul(sa.w[a], ta.w[b]),
-                              acc);
+            add_node_gathered(df, s.texels, uv, hn::Mul(hn::Add(row, sa.node[a]), node_texels),
+                              q15_mul(sa.w[a], ta.w[b]), acc);
     }
 }
 
@@ -123,7 +125,8 @@ HWY_INLINE void add_nodes(DF df, const SlabRaySetup& s, const StAxis<B, DF>& sa,
 /// basis B, as RGBA8 words. `rows`: the t axis as LaneRows or UniformRows (unused by the linear basis).
 template <Basis B, class DF, class Rows>
 HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> reconstruct_lanes(DF df, const SlabRaySetup& s, const SlabLanes<DF>& l,
-                                                                hn::Mask<DF> active, WindowUse& windows, const Rows& rows) {
+                                                               hn::Mask<DF> active, WindowUse& windows,
+                                                               const Rows& rows) {
     RgbaQ15<DF> acc(df);
     const UvTaps<DF> uv = bilinear_taps(df, l.mu, l.nu, s.nu, s.nv);
     if constexpr (B == Basis::linear) {
@@ -152,7 +155,7 @@ HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> reconstruct_lanes(DF df, const Slab
 /// The same with the t axis from each lane's tau (rt).
 template <Basis B, class DF>
 HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> reconstruct_lanes(DF df, const SlabRaySetup& s, const SlabLanes<DF>& l,
-                                                                hn::Mask<DF> active, WindowUse& windows) {
+                                                               hn::Mask<DF> active, WindowUse& windows) {
     const StAxis<B, DF> along_t(df, l.tau, s.nt);
     return reconstruct_lanes<B>(df, s, l, active, windows, LaneRows<B, DF>{along_t});
 }

@@ -41,8 +41,8 @@ std::optional<Color4> reconstruct_ray(const LightField& lf, Basis basis, const V
     if (best < 0) return std::nullopt;
     const Slab& slab = lf.slab(best);
     NodeWeight w[max_basis_nodes];
-    const int n = st_weights(basis, float(best_hit.sigma), float(best_hit.tau), slab.geometry().ns,
-                             slab.geometry().nt, w);
+    const int n =
+        st_weights(basis, float(best_hit.sigma), float(best_hit.tau), slab.geometry().ns, slab.geometry().nt, w);
     Color4 sum{};
     for (int j = 0; j < n; ++j) {
         const Color4 c = bilinear_uv(slab, w[j].i, w[j].k, best_hit.mu, best_hit.nu);

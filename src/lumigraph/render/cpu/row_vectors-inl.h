@@ -22,7 +22,8 @@ namespace hn = hwy::HWY_NAMESPACE;
 /// Runs body(d, x, dst) over words [x0, x1) of `row`; body computes the Lanes(d) words of positions x, x + 1, ... and
 /// stores them at dst. Full vectors of df store into the row; a tail of 4 or more words is one full vector too, stored
 /// into a buffer and copied, so nothing at or past x1 is written (another thread may own it); a shorter tail goes lane
-/// by lane. Lanes past x1 must be safe to compute (the kernels clamp or pin every index). Returns the vectors of df run.
+/// by lane. Lanes past x1 must be safe to compute (the kernels clamp or pin every index). Returns the vectors of df
+/// run.
 template <class DF, class Body>
 HWY_INLINE std::int64_t for_row_vectors(DF df, int x0, int x1, std::uint32_t* row, Body body) {
     const int n = int(hn::Lanes(df));

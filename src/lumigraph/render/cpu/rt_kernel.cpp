@@ -7,9 +7,9 @@
 
 #include <hwy/highway.h>
 
-#include "lumigraph/render/cpu/rt_frame.h"
 #include "lumigraph/render/cpu/node_sums-inl.h"
 #include "lumigraph/render/cpu/row_vectors-inl.h"
+#include "lumigraph/render/cpu/rt_frame.h"
 #include "lumigraph/render/cpu/slab_lanes-inl.h"
 
 HWY_BEFORE_NAMESPACE();
@@ -30,9 +30,11 @@ HWY_INLINE std::int64_t render_lanes(DF df, const RtFrame& f, int x, int x_end, 
         const SlabRaySetup& s = f.slabs[0];
         std::int64_t covered = 0;
         if (s.eye_beyond_st) {
-            const auto l = intersect(df, s, film_ray(df, s, xf, yf, 0), film_ray(df, s, xf, yf, 1), film_ray(df, s, xf, yf, 2));
+            const auto l =
+                intersect(df, s, film_ray(df, s, xf, yf, 0), film_ray(df, s, xf, yf, 1), film_ray(df, s, xf, yf, 2));
             if (!hn::AllFalse(df, l.covered)) {
-                result = hn::IfThenElse(hn::RebindMask(du, l.covered), reconstruct_lanes<B>(df, s, l, l.covered, windows), result);
+                result = hn::IfThenElse(hn::RebindMask(du, l.covered),
+                                        reconstruct_lanes<B>(df, s, l, l.covered, windows), result);
                 covered = std::int64_t(hn::CountTrue(df, hn::And(l.covered, in_row)));
             }
         }
@@ -42,11 +44,13 @@ HWY_INLINE std::int64_t render_lanes(DF df, const RtFrame& f, int x, int x_end, 
     // Several slabs: the slab rule picks each lane's slab; then each chosen slab shades its own lanes.
     SlabLanes<DF> lanes[max_slabs];
     hn::Mask<DF> chosen[max_slabs];
-    choose_slabs(df, f.slabs, xf, yf, [](std::size_t) { return true; }, lanes, chosen);
+    choose_slabs(
+        df, f.slabs, xf, yf, [](std::size_t) { return true; }, lanes, chosen);
     std::int64_t covered = 0;
     for (std::size_t i = 0; i < f.slabs.size(); ++i) {
         if (hn::AllFalse(df, chosen[i])) continue;
-        result = hn::IfThenElse(hn::RebindMask(du, chosen[i]), reconstruct_lanes<B>(df, f.slabs[i], lanes[i], chosen[i], windows), result);
+        result = hn::IfThenElse(hn::RebindMask(du, chosen[i]),
+                                reconstruct_lanes<B>(df, f.slabs[i], lanes[i], chosen[i], windows), result);
         covered += std::int64_t(hn::CountTrue(df, hn::And(chosen[i], in_row)));
     }
     hn::StoreU(result, du, out);
@@ -57,22 +61,29 @@ template <Basis B> FetchCounts render_block_for(const RtFrame& f, int x0, int x1
     WindowUse windows{f.texel_windows};
     std::int64_t vectors = 0, covered = 0;
     for (int y = y0; y < y1; ++y)
-        vectors += for_row_vectors(hn::ScalableTag<float>(), x0, x1, out + std::size_t(y) * f.width,
-                                   [&](auto d, int x, std::uint32_t* dst) { covered += render_lanes<B>(d, f, x, x1, y, dst, windows); });
+        vectors += for_row_vectors(
+            hn::ScalableTag<float>(), x0, x1, out + std::size_t(y) * f.width,
+            [&](auto d, int x, std::uint32_t* dst) { covered += render_lanes<B>(d, f, x, x1, y, dst, windows); });
     return {vectors, windows.vectors, covered};
 }
 
 FetchCounts RenderBlock(const RtFrame& f, int x0, int x1, int y0, int y1, std::uint32_t* out) {
     switch (f.basis) {
-    case Basis::constant: return render_block_for<Basis::constant>(f, x0, x1, y0, y1, out);
-    case Basis::linear: return render_block_for<Basis::linear>(f, x0, x1, y0, y1, out);
-    case Basis::bilinear: return render_block_for<Basis::bilinear>(f, x0, x1, y0, y1, out);
-    case Basis::cubic: return render_block_for<Basis::cubic>(f, x0, x1, y0, y1, out);
+    case Basis::constant:
+        return render_block_for<Basis::constant>(f, x0, x1, y0, y1, out);
+    case Basis::linear:
+        return render_block_for<Basis::linear>(f, x0, x1, y0, y1, out);
+    case Basis::bilinear:
+        return render_block_for<Basis::bilinear>(f, x0, x1, y0, y1, out);
+    case Basis::cubic:
+        return render_block_for<Basis::cubic>(f, x0, x1, y0, y1, out);
     }
     return {};
 }
 
-const char* TargetName() { return hwy::TargetName(HWY_TARGET); }
+const char* TargetName() {
+    return hwy::TargetName(HWY_TARGET);
+}
 
 } // namespace lumigraph::detail::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
@@ -87,7 +98,9 @@ FetchCounts rt_render_block(const RtFrame& frame, int x0, int x1, int y0, int y1
     return HWY_DYNAMIC_DISPATCH(RenderBlock)(frame, x0, x1, y0, y1, out);
 }
 
-const char* rt_simd_target() { return HWY_DYNAMIC_DISPATCH(TargetName)(); }
+const char* rt_simd_target() {
+    return HWY_DYNAMIC_DISPATCH(TargetName)();
+}
 
 } // namespace lumigraph::detail
 #endif

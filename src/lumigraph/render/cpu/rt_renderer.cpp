@@ -29,25 +29,30 @@ RtRenderer::RtRenderer(const LightField& light_field, const RenderOptions& optio
     m_texel_windows = m_options.method.get_flag("windows");
     for (const Slab& s : light_field.slabs())
         if (s.geometry().sample_count() > std::size_t(std::numeric_limits<std::int32_t>::max()))
-            fail("rt: a slab of {} samples exceeds the 2^31 that 32-bit gather indices reach", s.geometry().sample_count());
+            fail("rt: a slab of {} samples exceeds the 2^31 that 32-bit gather indices reach",
+                 s.geometry().sample_count());
 }
 
 FrameStats RtRenderer::render(const Camera& camera, Image& out) {
     const auto start = std::chrono::steady_clock::now();
     camera.validate("rt camera");
     if (out.width() != camera.width || out.height() != camera.height) out = Image(camera.width, camera.height);
-    detail::RtFrame frame = detail::make_rt_frame(m_light_field, camera, m_options.basis, pack_rgba(m_options.background));
+    detail::RtFrame frame =
+        detail::make_rt_frame(m_light_field, camera, m_options.basis, pack_rgba(m_options.background));
     frame.texel_windows = m_texel_windows;
 
     const int blocks_x = (camera.width + block_width - 1) / block_width;
     const int blocks_y = (camera.height + block_height - 1) / block_height;
     auto* pixels = reinterpret_cast<std::uint32_t*>(out.data());
     std::vector<detail::FetchCounts> fetches(std::size_t(m_pool.thread_count()));
-    const GuidedForResult run = guided_for(m_pool, std::size_t(blocks_x) * std::size_t(blocks_y), [&](std::size_t b, int worker) {
-        const int x0 = int(b % std::size_t(blocks_x)) * block_width, y0 = int(b / std::size_t(blocks_x)) * block_height;
-        fetches[std::size_t(worker)] += detail::rt_render_block(frame, x0, std::min(x0 + block_width, camera.width), y0,
-                                                                std::min(y0 + block_height, camera.height), pixels);
-    });
+    const GuidedForResult run =
+        guided_for(m_pool, std::size_t(blocks_x) * std::size_t(blocks_y), [&](std::size_t b, int worker) {
+            const int x0 = int(b % std::size_t(blocks_x)) * block_width,
+                      y0 = int(b / std::size_t(blocks_x)) * block_height;
+            fetches[std::size_t(worker)] +=
+                detail::rt_render_block(frame, x0, std::min(x0 + block_width, camera.width), y0,
+                                        std::min(y0 + block_height, camera.height), pixels);
+        });
     detail::FetchCounts all;
     for (const detail::FetchCounts& c : fetches) all += c;
     FrameStats stats;

@@ -25,8 +25,7 @@ template <class DF> struct SlabLanes {
 };
 
 /// Component `axis` of the slab-space rays through pixel centres (xf, y): r0 + x dx + y dy.
-template <class DF>
-HWY_INLINE hn::Vec<DF> film_ray(DF df, const SlabRaySetup& s, hn::Vec<DF> xf, float y, int axis) {
+template <class DF> HWY_INLINE hn::Vec<DF> film_ray(DF df, const SlabRaySetup& s, hn::Vec<DF> xf, float y, int axis) {
     return hn::MulAdd(xf, hn::Set(df, s.dx[axis]), hn::Set(df, s.r0[axis] + y * s.dy[axis]));
 }
 
@@ -44,11 +43,13 @@ HWY_INLINE hn::Mask<DF> covers_along_s(DF df, const SlabRaySetup& s, hn::Vec<DF>
 template <class DF>
 HWY_INLINE hn::Mask<DF> covers_along_t(DF df, const SlabRaySetup& s, hn::Vec<DF> rz, hn::Vec<DF> tau, hn::Vec<DF> nu) {
     const auto zero = hn::Zero(df), half = hn::Set(df, 0.5f);
-    return hn::And(hn::Lt(rz, zero), hn::And(hn::And(hn::Ge(tau, zero), hn::Le(tau, hn::Set(df, float(s.nt - 1)))),
-                                             hn::And(hn::Ge(nu, hn::Neg(half)), hn::Le(nu, hn::Set(df, float(s.nv) - 0.5f)))));
+    return hn::And(hn::Lt(rz, zero),
+                   hn::And(hn::And(hn::Ge(tau, zero), hn::Le(tau, hn::Set(df, float(s.nt - 1)))),
+                           hn::And(hn::Ge(nu, hn::Neg(half)), hn::Le(nu, hn::Set(df, float(s.nv) - 0.5f)))));
 }
 
-/// The lanes' indices in slab `s` for rays (rx, ry, rz) and which lanes it covers; uncovered lanes are pinned to index 0.
+/// The lanes' indices in slab `s` for rays (rx, ry, rz) and which lanes it covers; uncovered lanes are pinned to index
+/// 0.
 template <class DF>
 HWY_INLINE SlabLanes<DF> intersect(DF df, const SlabRaySetup& s, hn::Vec<DF> rx, hn::Vec<DF> ry, hn::Vec<DF> rz) {
     SlabLanes<DF> l;

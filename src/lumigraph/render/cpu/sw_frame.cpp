@@ -102,10 +102,10 @@ SwFrame make_sw_frame(const LightField& lf, const Camera& camera, Basis basis, s
         w.footprint = finest_footprint(c, d, w.region);
         const double texel_x = g.uv.width() / g.nu / k, texel_y = g.uv.height() / g.nv / k;
         const double pitch_x = std::max(w.footprint, texel_x) / scale, pitch_y = std::max(w.footprint, texel_y) / scale;
-        const Axis ax = lay_axis(r.x0, r.x1, pitch_x, k, e.x, g.uv.x0, g.nu / g.uv.width(), g.st.x0,
-                                 (g.ns - 1) / g.st.width());
-        const Axis ay = lay_axis(r.y0, r.y1, pitch_y, k, e.y, g.uv.y0, g.nv / g.uv.height(), g.st.y0,
-                                 (g.nt - 1) / g.st.height());
+        const Axis ax =
+            lay_axis(r.x0, r.x1, pitch_x, k, e.x, g.uv.x0, g.nu / g.uv.width(), g.st.x0, (g.ns - 1) / g.st.width());
+        const Axis ay =
+            lay_axis(r.y0, r.y1, pitch_y, k, e.y, g.uv.y0, g.nv / g.uv.height(), g.st.y0, (g.nt - 1) / g.st.height());
         w.width = ax.count;
         w.height = ay.count;
         w.origin_x = ax.origin;

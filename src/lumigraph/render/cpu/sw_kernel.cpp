@@ -7,10 +7,10 @@
 
 #include <hwy/highway.h>
 
-#include "lumigraph/render/cpu/sw_frame.h"
 #include "lumigraph/render/cpu/node_sums-inl.h"
 #include "lumigraph/render/cpu/row_vectors-inl.h"
 #include "lumigraph/render/cpu/slab_lanes-inl.h"
+#include "lumigraph/render/cpu/sw_frame.h"
 #include "lumigraph/render/cpu/sw_separable_warp-inl.h"
 #include "lumigraph/render/cpu/texel_sums-inl.h"
 
@@ -30,8 +30,8 @@ namespace sw {
 /// (the margin lies partly outside it). `rows`: the row's node rows and weights, found once per row.
 template <Basis B, class DF>
 HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> intermediate_lanes(DF df, const SlabRaySetup& s, const SwSlabSetup& w,
-                                                                 const UniformRows<B, DF>& rows, float tau, float nu,
-                                                                 int i, WindowUse& windows) {
+                                                                const UniformRows<B, DF>& rows, float tau, float nu,
+                                                                int i, WindowUse& windows) {
     const auto zero = hn::Zero(df);
     const auto fi = hn::Add(hn::Iota(df, 0.0f), hn::Set(df, float(i)));
     SlabLanes<DF> l;
@@ -57,15 +57,15 @@ template <Basis B> FetchCounts reconstruct_block_for(const SwFrame& f, int slab,
         const UniformRows<B, hn::ScalableTag<float>> rows(df, tau, s.nt);
         const UniformRows<B, hn::CappedTag<float, 1>> rows1(d1, tau, s.nt);
         // Lanes past the row's end compute texels that exist only as clamped indices.
-        vectors += for_row_vectors(df, x0, x1, w.pixels + std::size_t(y) * std::size_t(w.width),
-                                   [&](auto d, int x, std::uint32_t* dst) {
-                                       const hn::RebindToUnsigned<decltype(d)> du;
-                                       if constexpr (hn::MaxLanes(d) == 1) {
-                                           hn::StoreU(intermediate_lanes<B>(d, s, w, rows1, tau, nu, x, windows), du, dst);
-                                       } else {
-                                           hn::StoreU(intermediate_lanes<B>(d, s, w, rows, tau, nu, x, windows), du, dst);
-                                       }
-                                   });
+        vectors += for_row_vectors(
+            df, x0, x1, w.pixels + std::size_t(y) * std::size_t(w.width), [&](auto d, int x, std::uint32_t* dst) {
+                const hn::RebindToUnsigned<decltype(d)> du;
+                if constexpr (hn::MaxLanes(d) == 1) {
+                    hn::StoreU(intermediate_lanes<B>(d, s, w, rows1, tau, nu, x, windows), du, dst);
+                } else {
+                    hn::StoreU(intermediate_lanes<B>(d, s, w, rows, tau, nu, x, windows), du, dst);
+                }
+            });
     }
     return {vectors, windows.vectors};
 }
@@ -74,23 +74,28 @@ template <Basis B> FetchCounts reconstruct_block_for(const SwFrame& f, int slab,
 
 FetchCounts SwReconstructBlock(const SwFrame& f, int slab, int x0, int x1, int y0, int y1) {
     switch (f.rt.basis) {
-    case Basis::constant: return sw::reconstruct_block_for<Basis::constant>(f, slab, x0, x1, y0, y1);
-    case Basis::linear: return sw::reconstruct_block_for<Basis::linear>(f, slab, x0, x1, y0, y1);
-    case Basis::bilinear: return sw::reconstruct_block_for<Basis::bilinear>(f, slab, x0, x1, y0, y1);
-    case Basis::cubic: return sw::reconstruct_block_for<Basis::cubic>(f, slab, x0, x1, y0, y1);
+    case Basis::constant:
+        return sw::reconstruct_block_for<Basis::constant>(f, slab, x0, x1, y0, y1);
+    case Basis::linear:
+        return sw::reconstruct_block_for<Basis::linear>(f, slab, x0, x1, y0, y1);
+    case Basis::bilinear:
+        return sw::reconstruct_block_for<Basis::bilinear>(f, slab, x0, x1, y0, y1);
+    case Basis::cubic:
+        return sw::reconstruct_block_for<Basis::cubic>(f, slab, x0, x1, y0, y1);
     }
     return {};
 }
 
 namespace sw {
 
-// ---- The warp --------------------------------------------------------------------------------------------------------
+// ---- The warp
+// --------------------------------------------------------------------------------------------------------
 
 /// Bilinear sample of slab `w`'s intermediate at the lanes' rays (clamped to its texels), for the active lanes: by one
 /// window per intermediate row where the lanes fit one (an unrotated view always does), else by gathers.
 template <class DF>
 HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> sample(DF df, const SwSlabSetup& w, const SlabLanes<DF>& h,
-                                                     hn::Mask<DF> active, WindowUse& windows) {
+                                                    hn::Mask<DF> active, WindowUse& windows) {
     const hn::RebindToSigned<DF> di;
     // The intermediate as one node image.
     const UvTaps<DF> q = bilinear_taps(df, hn::MulAdd(h.sigma, hn::Set(df, w.gx_b), hn::Set(df, w.gx_a)),
@@ -125,9 +130,11 @@ HWY_INLINE std::int64_t warp_lanes(DF df, const SwFrame& f, int x, int x_end, in
         const SlabRaySetup& s = f.rt.slabs[0];
         std::int64_t covered = 0;
         if (s.eye_beyond_st && f.slabs[0].width > 0) {
-            const auto h = intersect(df, s, film_ray(df, s, xf, yf, 0), film_ray(df, s, xf, yf, 1), film_ray(df, s, xf, yf, 2));
+            const auto h =
+                intersect(df, s, film_ray(df, s, xf, yf, 0), film_ray(df, s, xf, yf, 1), film_ray(df, s, xf, yf, 2));
             if (!hn::AllFalse(df, h.covered)) {
-                result = hn::IfThenElse(hn::RebindMask(du, h.covered), sample(df, f.slabs[0], h, h.covered, windows), result);
+                result = hn::IfThenElse(hn::RebindMask(du, h.covered), sample(df, f.slabs[0], h, h.covered, windows),
+                                        result);
                 covered = std::int64_t(hn::CountTrue(df, hn::And(h.covered, in_row)));
             }
         }
@@ -137,11 +144,13 @@ HWY_INLINE std::int64_t warp_lanes(DF df, const SwFrame& f, int x, int x_end, in
     // Several slabs: the slab rule of rt, the same code (slab_lanes-inl.h).
     SlabLanes<DF> hits[max_slabs];
     hn::Mask<DF> chosen[max_slabs];
-    choose_slabs(df, f.rt.slabs, xf, yf, [&](std::size_t i) { return f.slabs[i].width > 0; }, hits, chosen);
+    choose_slabs(
+        df, f.rt.slabs, xf, yf, [&](std::size_t i) { return f.slabs[i].width > 0; }, hits, chosen);
     std::int64_t covered = 0;
     for (std::size_t i = 0; i < f.rt.slabs.size(); ++i) {
         if (hn::AllFalse(df, chosen[i])) continue;
-        result = hn::IfThenElse(hn::RebindMask(du, chosen[i]), sample(df, f.slabs[i], hits[i], chosen[i], windows), result);
+        result =
+            hn::IfThenElse(hn::RebindMask(du, chosen[i]), sample(df, f.slabs[i], hits[i], chosen[i], windows), result);
         covered += std::int64_t(hn::CountTrue(df, hn::And(chosen[i], in_row)));
     }
     hn::StoreU(result, du, out);
@@ -155,9 +164,9 @@ FetchCounts SwWarpBlock(const SwFrame& f, int x0, int x1, int y0, int y1, std::u
     const hn::ScalableTag<float> df;
     std::int64_t vectors = 0, covered = 0;
     auto general_row = [&](int y) {
-        vectors += for_row_vectors(df, x0, x1, out + std::size_t(y) * std::size_t(f.rt.width), [&](auto d, int x, std::uint32_t* dst) {
-            covered += sw::warp_lanes(d, f, x, x1, y, dst, windows);
-        });
+        vectors += for_row_vectors(
+            df, x0, x1, out + std::size_t(y) * std::size_t(f.rt.width),
+            [&](auto d, int x, std::uint32_t* dst) { covered += sw::warp_lanes(d, f, x, x1, y, dst, windows); });
     };
     // A view square to the slab: the separable warp (texel_windows off: the general one everywhere, for tests).
     if (windows.enabled && sw::separable_warp_applies(f, x0, x1)) {
@@ -168,7 +177,9 @@ FetchCounts SwWarpBlock(const SwFrame& f, int x0, int x1, int y0, int y1, std::u
     return {vectors, windows.vectors, covered};
 }
 
-const char* SwTargetName() { return hwy::TargetName(HWY_TARGET); }
+const char* SwTargetName() {
+    return hwy::TargetName(HWY_TARGET);
+}
 
 } // namespace lumigraph::detail::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
@@ -188,7 +199,9 @@ FetchCounts sw_warp_block(const SwFrame& frame, int x0, int x1, int y0, int y1, 
     return HWY_DYNAMIC_DISPATCH(SwWarpBlock)(frame, x0, x1, y0, y1, out);
 }
 
-const char* sw_simd_target() { return HWY_DYNAMIC_DISPATCH(SwTargetName)(); }
+const char* sw_simd_target() {
+    return HWY_DYNAMIC_DISPATCH(SwTargetName)();
+}
 
 } // namespace lumigraph::detail
 #endif

@@ -36,13 +36,15 @@ MethodSpec sw_method() {
 }
 
 SwRenderer::SwRenderer(const LightField& light_field, const RenderOptions& options, WorkerPool& pool)
-    : m_light_field(light_field), m_options(options), m_pool(pool), m_intermediates(std::size_t(light_field.slab_count())) {
+    : m_light_field(light_field), m_options(options), m_pool(pool),
+      m_intermediates(std::size_t(light_field.slab_count())) {
     m_options.method = resolve_method_options("sw", sw_options(), options.method);
     m_scale = m_options.method.get("sw-scale");
     m_texel_windows = m_options.method.get_flag("windows");
     for (const Slab& s : light_field.slabs())
         if (s.geometry().sample_count() > std::size_t(std::numeric_limits<std::int32_t>::max()))
-            fail("sw: a slab of {} samples exceeds the 2^31 that 32-bit gather indices reach", s.geometry().sample_count());
+            fail("sw: a slab of {} samples exceeds the 2^31 that 32-bit gather indices reach",
+                 s.geometry().sample_count());
 }
 
 const Image* SwRenderer::layer(std::string_view name) const {
@@ -87,19 +89,22 @@ FrameStats SwRenderer::render(const Camera& camera, Image& out) {
         const std::size_t local = b - first_tile[std::size_t(slab)];
         const int x0 = int(local % std::size_t(tiles_x[std::size_t(slab)])) * tile_width;
         const int y0 = int(local / std::size_t(tiles_x[std::size_t(slab)])) * tile_height;
-        fetches[std::size_t(worker)] += detail::sw_reconstruct_block(frame, slab, x0, std::min(x0 + tile_width, w.width),
-                                                                     y0, std::min(y0 + tile_height, w.height));
+        fetches[std::size_t(worker)] += detail::sw_reconstruct_block(
+            frame, slab, x0, std::min(x0 + tile_width, w.width), y0, std::min(y0 + tile_height, w.height));
     });
     const auto middle = clock::now();
 
     const int blocks_x = (camera.width + block_width - 1) / block_width;
     const int blocks_y = (camera.height + block_height - 1) / block_height;
     auto* pixels = reinterpret_cast<std::uint32_t*>(out.data());
-    const GuidedForResult blocks = guided_for(m_pool, std::size_t(blocks_x) * std::size_t(blocks_y), [&](std::size_t b, int worker) {
-        const int x0 = int(b % std::size_t(blocks_x)) * block_width, y0 = int(b / std::size_t(blocks_x)) * block_height;
-        fetches[std::size_t(worker)] += detail::sw_warp_block(frame, x0, std::min(x0 + block_width, camera.width), y0,
-                                                              std::min(y0 + block_height, camera.height), pixels);
-    });
+    const GuidedForResult blocks =
+        guided_for(m_pool, std::size_t(blocks_x) * std::size_t(blocks_y), [&](std::size_t b, int worker) {
+            const int x0 = int(b % std::size_t(blocks_x)) * block_width,
+                      y0 = int(b / std::size_t(blocks_x)) * block_height;
+            fetches[std::size_t(worker)] +=
+                detail::sw_warp_block(frame, x0, std::min(x0 + block_width, camera.width), y0,
+                                      std::min(y0 + block_height, camera.height), pixels);
+        });
     const auto done = clock::now();
     detail::FetchCounts all;
     for (const detail::FetchCounts& c : fetches) all += c;

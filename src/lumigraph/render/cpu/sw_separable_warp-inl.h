@@ -44,7 +44,7 @@ struct SeparableColumns {
     alignas(64) std::int32_t left[separable_table_size];
     alignas(64) std::uint32_t w_left[separable_table_size], w_right[separable_table_size];
     alignas(64) std::uint32_t covered[separable_table_size]; ///< all ones or zero
-    int c_lo = 0, columns = 0;                                 ///< intermediate columns [c_lo, c_lo + columns)
+    int c_lo = 0, columns = 0;                               ///< intermediate columns [c_lo, c_lo + columns)
 };
 
 /// What is constant along one film row.
@@ -52,7 +52,7 @@ struct SeparableRow {
     bool covered = false; ///< the t half of the slab rule (R.z < 0, tau and nu in range)
     float inv_rz = 0;     ///< 1 / R.z
     const std::uint32_t* lower = nullptr;
-    const std::uint32_t* upper = nullptr; ///< the intermediate rows the row's pixels blend
+    const std::uint32_t* upper = nullptr;   ///< the intermediate rows the row's pixels blend
     std::uint32_t w_lower = 0, w_upper = 0; ///< their Q15 weights
 };
 
@@ -129,8 +129,8 @@ HWY_INLINE bool separable_columns(DF df, const SwFrame& f, int x0, int x1, float
 
 /// Film pixels [x0, x1) of a row whose t half of the slab rule holds; returns the vectors of df run.
 template <class DF>
-HWY_INLINE std::int64_t warp_row_separable(DF df, const SwFrame& f, const SeparableRow& row, const SeparableColumns& c, int x0,
-                                   int x1, std::uint32_t* out, WindowUse& windows) {
+HWY_INLINE std::int64_t warp_row_separable(DF df, const SwFrame& f, const SeparableRow& row, const SeparableColumns& c,
+                                           int x0, int x1, std::uint32_t* out, WindowUse& windows) {
     // The two intermediate rows blended, per column: (R, B) and (G, A) sums as RgbaQ15 keeps them.
     constexpr std::size_t pad = 2 * hn::MaxLanes(df);
     alignas(64) std::uint32_t rb[separable_max_columns + pad], ga[separable_max_columns + pad];
@@ -162,7 +162,8 @@ HWY_INLINE std::int64_t warp_row_separable(DF df, const SwFrame& f, const Separa
             hn::StoreU(bg, dun, dst);
             return;
         }
-        const auto i0 = hn::LoadU(din, c.left + k), wl = hn::LoadU(dun, c.w_left + k), wr = hn::LoadU(dun, c.w_right + k);
+        const auto i0 = hn::LoadU(din, c.left + k), wl = hn::LoadU(dun, c.w_left + k),
+                   wr = hn::LoadU(dun, c.w_right + k);
         RgbaQ15<D> acc(d);
         bool windowed = false;
         if constexpr (hn::MaxLanes(d) >= 4) {
@@ -198,8 +199,9 @@ HWY_INLINE std::int64_t warp_row_separable(DF df, const SwFrame& f, const Separa
 /// `general_row(y)` warps a row it cannot take (and counts its covered pixels itself). Returns the vectors of df run
 /// and adds the covered pixels of the rows it warps to `covered`.
 template <class DF, class GeneralRow>
-HWY_INLINE std::int64_t warp_block_separable(DF df, const SwFrame& f, int x0, int x1, int y0, int y1, std::uint32_t* out,
-                                             WindowUse& windows, std::int64_t& covered, GeneralRow general_row) {
+HWY_INLINE std::int64_t warp_block_separable(DF df, const SwFrame& f, int x0, int x1, int y0, int y1,
+                                             std::uint32_t* out, WindowUse& windows, std::int64_t& covered,
+                                             GeneralRow general_row) {
     const SlabRaySetup& s = f.rt.slabs[0];
     // Film parallel to the slab planes: the columns' rays, hence their tables, do not change from row to row.
     const bool parallel = s.dy[0] == 0.0f && s.dy[2] == 0.0f;

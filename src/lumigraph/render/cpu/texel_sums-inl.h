@@ -33,7 +33,9 @@ template <class DF> HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> q15(DF df, hn::
 }
 
 /// One minus Q15 weights (both halves): the two weights of a linear blend then sum to exactly 32767.
-template <class VU> HWY_INLINE VU q15_complement(VU w) { return hn::Sub(hn::Set(hn::DFromV<VU>(), 0x7FFF7FFFu), w); }
+template <class VU> HWY_INLINE VU q15_complement(VU w) {
+    return hn::Sub(hn::Set(hn::DFromV<VU>(), 0x7FFF7FFFu), w);
+}
 
 /// Both 16-bit halves of a times those of b, Q15 with rounding: (a * b + 2^14) >> 15 per half (pmulhrsw). Every
 /// operand here is non-negative and below 2^15.
@@ -84,7 +86,9 @@ template <class DF> struct RgbaQ15 {
         // (v + 64) >> 7 per half is v * 2^8 in Q15 with rounding.
         const hn::Repartition<std::uint16_t, DU> d16;
         const auto scale = hn::Set(du, 0x01000100u);
-        auto to8 = [&](VU v) { return hn::BitCast(du, hn::Min(hn::BitCast(d16, q15_mul(v, scale)), hn::Set(d16, 255))); };
+        auto to8 = [&](VU v) {
+            return hn::BitCast(du, hn::Min(hn::BitCast(d16, q15_mul(v, scale)), hn::Set(d16, 255)));
+        };
 #endif
         return hn::Or(to8(rb), hn::ShiftLeft<8>(to8(ga)));
     }
@@ -94,11 +98,11 @@ template <class DF> struct RgbaQ15 {
 template <class DF> struct UvTaps {
     using VI = hn::Vec<hn::RebindToSigned<DF>>;
     using VU = hn::Vec<hn::RebindToUnsigned<DF>>;
-    VU w00, w10, w01, w11;     ///< Q15 weights of texels (j0, l0), (j0+1, l0), (j0, l0+1), (j0+1, l0+1)
-    VI j0, l0;                 ///< the lower texel column and row
-    VI index;                  ///< l0 * nu + j0
-    std::int32_t step_u = 0;   ///< to texel j0 + 1: 0 where the image has one column
-    std::int32_t step_v = 0;   ///< to texel l0 + 1: 0 where the image has one row, else nu
+    VU w00, w10, w01, w11;   ///< Q15 weights of texels (j0, l0), (j0+1, l0), (j0, l0+1), (j0+1, l0+1)
+    VI j0, l0;               ///< the lower texel column and row
+    VI index;                ///< l0 * nu + j0
+    std::int32_t step_u = 0; ///< to texel j0 + 1: 0 where the image has one column
+    std::int32_t step_v = 0; ///< to texel l0 + 1: 0 where the image has one row, else nu
 };
 
 /// The bilinear footprint at continuous texel coordinates (x, y) of an nx x ny image, clamped to its edge.
@@ -126,8 +130,8 @@ template <class DF> HWY_INLINE UvTaps<DF> bilinear_taps(DF df, hn::Vec<DF> x, hn
 /// Adds the bilinear footprint whose texel (j0, l0) is index i00 (per lane) of `texels`, with Q15 weights w00 .. w11,
 /// by gathers; su and sv step to the next column and row.
 template <class DF>
-HWY_INLINE void add_quad_gathered(DF, const std::uint32_t* texels, hn::Vec<hn::RebindToSigned<DF>> i00,
-                                  std::int32_t su, std::int32_t sv, hn::Vec<hn::RebindToUnsigned<DF>> w00,
+HWY_INLINE void add_quad_gathered(DF, const std::uint32_t* texels, hn::Vec<hn::RebindToSigned<DF>> i00, std::int32_t su,
+                                  std::int32_t sv, hn::Vec<hn::RebindToUnsigned<DF>> w00,
                                   hn::Vec<hn::RebindToUnsigned<DF>> w10, hn::Vec<hn::RebindToUnsigned<DF>> w01,
                                   hn::Vec<hn::RebindToUnsigned<DF>> w11, RgbaQ15<DF>& acc) {
     const hn::RebindToSigned<DF> di;

@@ -7,7 +7,8 @@
 
 namespace lumigraph::detail {
 
-std::int64_t composite_partials(const std::vector<PartialImage>& partials, Rgba8 background, WorkerPool& pool, Image& out) {
+std::int64_t composite_partials(const std::vector<PartialImage>& partials, Rgba8 background, WorkerPool& pool,
+                                Image& out) {
     const int width = partials.at(0).width, height = partials.at(0).height;
     if (out.width() != width || out.height() != height) out = Image(width, height);
     const int workers = pool.thread_count();

@@ -15,6 +15,7 @@ namespace lumigraph::detail {
 /// covered pixels (weight sum above one half; the weights of a covered pixel sum to one) get the sum rounded to
 /// nearest as rt rounds it, the others `background`. The partials hold multiples of 2^-12, so the sum is exact and
 /// independent of the number of pipes. Returns the covered pixels.
-std::int64_t composite_partials(const std::vector<PartialImage>& partials, Rgba8 background, WorkerPool& pool, Image& out);
+std::int64_t composite_partials(const std::vector<PartialImage>& partials, Rgba8 background, WorkerPool& pool,
+                                Image& out);
 
 } // namespace lumigraph::detail

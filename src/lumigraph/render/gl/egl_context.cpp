@@ -78,8 +78,9 @@ EglContext::EglContext() : m_state(std::make_unique<State>()) {
         EGLint n = 0;
         if (!eglChooseConfig(d.display, want, &config, 1, &n) || n < 1) fail("gl: no EGL config with OpenGL");
     }
-    const EGLint attributes[] = {EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 5,
-                                 EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+    const EGLint attributes[] = {
+        EGL_CONTEXT_MAJOR_VERSION,           4,       EGL_CONTEXT_MINOR_VERSION, 5, EGL_CONTEXT_OPENGL_PROFILE_MASK,
+        EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
     m_state->context = eglCreateContext(d.display, config, EGL_NO_CONTEXT, attributes);
     if (m_state->context == EGL_NO_CONTEXT)
         fail("gl: no OpenGL 4.5 core context on {} (EGL error 0x{:x})", d.platform, unsigned(eglGetError()));
@@ -99,9 +100,13 @@ void EglContext::make_current() {
         fail("gl: eglMakeCurrent failed (0x{:x})", unsigned(eglGetError()));
 }
 
-void EglContext::release_current() { eglMakeCurrent(m_state->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT); }
+void EglContext::release_current() {
+    eglMakeCurrent(m_state->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+}
 
-const std::string& EglContext::platform() const { return m_state->platform; }
+const std::string& EglContext::platform() const {
+    return m_state->platform;
+}
 
 GlInfo query_gl_info() {
     EglContext context;

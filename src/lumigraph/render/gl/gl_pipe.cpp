@@ -67,8 +67,8 @@ struct Projection {
 
     explicit Projection(const Camera& c) : eye(c.eye), width(c.width), height(c.height) {
         const Vec3 cols[3] = {c.film_x, c.film_y, c.film_origin - c.eye};
-        const double m[3][3] = {{cols[0].x, cols[1].x, cols[2].x}, {cols[0].y, cols[1].y, cols[2].y},
-                                {cols[0].z, cols[1].z, cols[2].z}};
+        const double m[3][3] = {
+            {cols[0].x, cols[1].x, cols[2].x}, {cols[0].y, cols[1].y, cols[2].y}, {cols[0].z, cols[1].z, cols[2].z}};
         const double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
                            m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
                            m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
@@ -106,7 +106,8 @@ GlPipe::GlPipe(const LightField& light_field, Basis basis, const GlOptions& opti
     glBindVertexArray(m_vao);
     glBindBuffer(GL_ARRAY_BUFFER, m_vbo);
     glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, sizeof(PieceVertex), reinterpret_cast<void*>(offsetof(PieceVertex, clip)));
+    glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, sizeof(PieceVertex),
+                          reinterpret_cast<void*>(offsetof(PieceVertex, clip)));
     glEnableVertexAttribArray(1);
     glVertexAttribIPointer(1, 4, GL_INT, sizeof(PieceVertex), reinterpret_cast<void*>(offsetof(PieceVertex, piece)));
     glEnableVertexAttribArray(2);
@@ -202,7 +203,8 @@ void GlPipe::upload(int slot, const TilePiece& p) {
     glBindTexture(GL_TEXTURE_2D, tex);
     const std::int64_t size = (std::int64_t(p.stored_w) << 32) | p.stored_h;
     if (m_texture_size[std::size_t(slot)] != size) {
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8UI, p.stored_w, p.stored_h, 0, GL_RGBA_INTEGER, GL_UNSIGNED_BYTE, nullptr);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8UI, p.stored_w, p.stored_h, 0, GL_RGBA_INTEGER, GL_UNSIGNED_BYTE,
+                     nullptr);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
@@ -235,9 +237,11 @@ PartialImage GlPipe::render(const Camera& camera, TexelStats& stats) {
         first.push_back(GLint(vertices.size()));
         auto vertex = [&](int n) {
             const double sigma = p.polygon[n][0], tau = p.polygon[n][1];
-            const Vec3 at{g.st.x0 + sigma * g.st.width() / (g.ns - 1), g.st.y0 + tau * g.st.height() / (g.nt - 1), g.st_z};
+            const Vec3 at{g.st.x0 + sigma * g.st.width() / (g.ns - 1), g.st.y0 + tau * g.st.height() / (g.nt - 1),
+                          g.st_z};
             const auto c = projections[p.slab].clip(at);
-            vertices.push_back({{c[0], c[1], c[2], c[3]}, {p.slab, p.i, p.k, 0}, {p.tx, p.ty, p.stored_x0, p.stored_y0}});
+            vertices.push_back(
+                {{c[0], c[1], c[2], c[3]}, {p.slab, p.i, p.k, 0}, {p.tx, p.ty, p.stored_x0, p.stored_y0}});
         };
         for (int n = 1; n + 1 < p.vertex_count; ++n) {
             vertex(0);
@@ -294,7 +298,8 @@ PartialImage GlPipe::render(const Camera& camera, TexelStats& stats) {
     glReadPixels(0, 0, m_width, m_height, GL_RED, GL_FLOAT,
                  reinterpret_cast<void*>(std::size_t(m_width) * m_height * 4 * sizeof(float)));
     const std::size_t bytes = std::size_t(m_width) * m_height * 5 * sizeof(float);
-    const auto* data = static_cast<const float*>(glMapBufferRange(GL_PIXEL_PACK_BUFFER, 0, GLsizeiptr(bytes), GL_MAP_READ_BIT));
+    const auto* data =
+        static_cast<const float*>(glMapBufferRange(GL_PIXEL_PACK_BUFFER, 0, GLsizeiptr(bytes), GL_MAP_READ_BIT));
     if (!data) fail("gl: mapping the read-back buffer failed (GL error 0x{:x})", unsigned(glGetError()));
     m_mapped[b] = true;
     glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);

@@ -137,10 +137,12 @@ struct GlRenderer::Pipes {
 GlRenderer::GlRenderer(const LightField& light_field, const RenderOptions& options, WorkerPool& pool)
     : m_light_field(light_field), m_basis(options.basis), m_background(options.background),
       m_gl(GlOptions::from(options.method)), m_pool(pool), m_layout(geometries_of(light_field), m_gl.tiles),
-      m_assignment(hilbert_node_assignment(geometries_of(light_field), m_gl.pipes)), m_pipes(std::make_unique<Pipes>()) {
+      m_assignment(hilbert_node_assignment(geometries_of(light_field), m_gl.pipes)),
+      m_pipes(std::make_unique<Pipes>()) {
     Pipes& p = *m_pipes;
     p.slots.resize(std::size_t(m_gl.pipes));
-    for (int i = 0; i < m_gl.pipes; ++i) p.slots[std::size_t(i)].thread = std::thread([this, i] { m_pipes->run(*this, i); });
+    for (int i = 0; i < m_gl.pipes; ++i)
+        p.slots[std::size_t(i)].thread = std::thread([this, i] { m_pipes->run(*this, i); });
     std::unique_lock lock(p.mutex);
     p.done.wait(lock, [&] { return p.started == int(p.slots.size()); });
     if (p.start_error) {
@@ -176,7 +178,9 @@ void GlRenderer::composite(Frame& f) {
     f.state = Frame::State::composited;
 }
 
-std::size_t GlRenderer::in_flight() const { return m_frames.size(); }
+std::size_t GlRenderer::in_flight() const {
+    return m_frames.size();
+}
 
 void GlRenderer::submit(const Camera& camera) {
     if (m_frames.size() >= max_in_flight())

@@ -156,10 +156,11 @@ void main() {
 } // namespace
 
 std::string gl_piece_fragment_shader() {
-    return fmt::format("#version 450 core\nconst int MAX_SLABS = {};\nconst int BASIS_CONSTANT = {}, BASIS_LINEAR = {}, "
-                       "BASIS_BILINEAR = {}, BASIS_CUBIC = {};\nconst float QUANTA = {:.1f};\n",
-                       max_slabs, int(Basis::constant), int(Basis::linear), int(Basis::bilinear), int(Basis::cubic),
-                       gl_partial_quanta) +
+    return fmt::format(
+               "#version 450 core\nconst int MAX_SLABS = {};\nconst int BASIS_CONSTANT = {}, BASIS_LINEAR = {}, "
+               "BASIS_BILINEAR = {}, BASIS_CUBIC = {};\nconst float QUANTA = {:.1f};\n",
+               max_slabs, int(Basis::constant), int(Basis::linear), int(Basis::bilinear), int(Basis::cubic),
+               gl_partial_quanta) +
            fragment_body;
 }
 

@@ -7,10 +7,11 @@ namespace lumigraph {
 std::vector<OptionSpec> GlOptions::specs() {
     const GlOptions d;
     using K = OptionSpec::Kind;
-    return {{"pipes", "gl: render contexts, one thread each", K::integer, double(d.pipes), 1, 64},
-            {"tiles", "gl: UV tiles per node image side", K::integer, double(d.tiles), 1, 256},
-            {"cache-mb", "gl: texture cache budget per pipe, MiB", K::real, d.cache_mb, 1, 65536},
-            {"max-textures", "gl: texture objects per pipe, at most", K::integer, double(d.max_texture_objects), 1, 65536}};
+    return {
+        {"pipes", "gl: render contexts, one thread each", K::integer, double(d.pipes), 1, 64},
+        {"tiles", "gl: UV tiles per node image side", K::integer, double(d.tiles), 1, 256},
+        {"cache-mb", "gl: texture cache budget per pipe, MiB", K::real, d.cache_mb, 1, 65536},
+        {"max-textures", "gl: texture objects per pipe, at most", K::integer, double(d.max_texture_objects), 1, 65536}};
 }
 
 GlOptions GlOptions::from(const MethodOptions& values) {

@@ -10,10 +10,10 @@
 namespace lumigraph {
 
 struct GlOptions {
-    int pipes = 1;                   ///< render contexts, one thread each, nodes dealt along a Hilbert curve
-    int tiles = 1;                   ///< every node image split into tiles x tiles UV tiles
-    double cache_mb = 64;            ///< texture cache budget per pipe, MiB (the paper's 64 MB)
-    int max_texture_objects = 4096;  ///< cap on texture objects per pipe (the paper's 4096)
+    int pipes = 1;                  ///< render contexts, one thread each, nodes dealt along a Hilbert curve
+    int tiles = 1;                  ///< every node image split into tiles x tiles UV tiles
+    double cache_mb = 64;           ///< texture cache budget per pipe, MiB (the paper's 64 MB)
+    int max_texture_objects = 4096; ///< cap on texture objects per pipe (the paper's 4096)
 
     /// The declaration: "pipes" 1..64, "tiles" 1..256, "cache-mb" 1..65536, "max-textures" 1..65536.
     static std::vector<OptionSpec> specs();

@@ -11,7 +11,7 @@ namespace lumigraph {
 namespace {
 /// The valid word of a tile never drawn: not the previous frame of any frame.
 constexpr std::int64_t never = -1000;
-}
+} // namespace
 
 TileCache::TileCache(std::size_t tile_count, double budget_bytes, int max_slots, std::size_t largest_tile_bytes)
     : m_valid(tile_count, never), m_tile_slot(tile_count, -1), m_budget_bytes(budget_bytes) {
@@ -30,7 +30,8 @@ std::vector<CacheStep> TileCache::plan_frame(const std::vector<TilePiece>& piece
     std::vector<int> by_recency;
     for (int s = 0; s < slot_count(); ++s)
         if (m_slot_tile[s] >= 0) by_recency.push_back(s);
-    std::stable_sort(by_recency.begin(), by_recency.end(), [&](int a, int b) { return m_slot_used[a] > m_slot_used[b]; });
+    std::stable_sort(by_recency.begin(), by_recency.end(),
+                     [&](int a, int b) { return m_slot_used[a] > m_slot_used[b]; });
     std::vector<char> resident(m_slot_tile.size(), 0);
     double bytes = 0;
     for (int s : by_recency) {
@@ -63,7 +64,8 @@ std::vector<CacheStep> TileCache::plan_frame(const std::vector<TilePiece>& piece
     // Slots for the rest: first those whose tiles are not drawn this frame (free ones, then least recently used),
     // then those already drawn from this frame, then round and round in order.
     std::vector<int> idle, busy;
-    for (int s = 0; s < slot_count(); ++s) (m_slot_tile[s] < 0 || m_valid[m_slot_tile[s]] != f ? idle : busy).push_back(s);
+    for (int s = 0; s < slot_count(); ++s)
+        (m_slot_tile[s] < 0 || m_valid[m_slot_tile[s]] != f ? idle : busy).push_back(s);
     std::stable_sort(idle.begin(), idle.end(), [&](int a, int b) { return m_slot_used[a] < m_slot_used[b]; });
     std::vector<int> order = idle;
     order.insert(order.end(), busy.begin(), busy.end());

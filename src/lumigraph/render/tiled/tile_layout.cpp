@@ -9,7 +9,7 @@ namespace lumigraph {
 TileGrid make_tile_grid(int samples, int tiles) {
     TileGrid g;
     g.samples = samples;
-    if (samples <= 2) return g; // one footprint position (or none): one tile
+    if (samples <= 2) return g;                 // one footprint position (or none): one tile
     g.size = (samples - 1 + tiles - 1) / tiles; // footprints j0 = 0 .. samples-2 split into `tiles` runs
     g.count = (samples - 2) / g.size + 1;
     return g;

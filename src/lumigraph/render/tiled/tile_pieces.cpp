@@ -26,10 +26,12 @@ struct Interval {
 
 /// One axis of a slab as seen from the eye: continuous node index <-> continuous sample index along the ray.
 struct AxisMap {
-    double st0, st_step;  ///< s = st0 + sigma * st_step
-    double uv0, uv_step;  ///< u = uv0 + (mu + 0.5) * uv_step
-    double eye, scale;    ///< u - eye = (s - eye) * scale, scale = E.z / (E.z - d) > 1
-    double mu_of_sigma(double sigma) const { return (eye + (st0 + sigma * st_step - eye) * scale - uv0) / uv_step - 0.5; }
+    double st0, st_step; ///< s = st0 + sigma * st_step
+    double uv0, uv_step; ///< u = uv0 + (mu + 0.5) * uv_step
+    double eye, scale;   ///< u - eye = (s - eye) * scale, scale = E.z / (E.z - d) > 1
+    double mu_of_sigma(double sigma) const {
+        return (eye + (st0 + sigma * st_step - eye) * scale - uv0) / uv_step - 0.5;
+    }
     double sigma_of_mu(double mu) const {
         if (std::isinf(mu)) return mu;
         return (eye + (uv0 + (mu + 0.5) * uv_step - eye) / scale - st0) / st_step;

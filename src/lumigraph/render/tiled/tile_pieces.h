@@ -19,10 +19,10 @@ namespace lumigraph {
 /// indices (sigma, tau) of its slab. Drawing the polygons of all pieces covers every pixel of the frame that has a
 /// non-zero weight (each slightly enlarged; the fragment test then decides exactly).
 struct TilePiece {
-    int slab = 0, i = 0, k = 0;   ///< slab and ST node
-    int tx = 0, ty = 0;           ///< UV tile
-    std::size_t tile = 0;         ///< TileLayout::tile_id
-    std::int64_t own_texels = 0;  ///< texels the tile owns (statistics)
+    int slab = 0, i = 0, k = 0;                                   ///< slab and ST node
+    int tx = 0, ty = 0;                                           ///< UV tile
+    std::size_t tile = 0;                                         ///< TileLayout::tile_id
+    std::int64_t own_texels = 0;                                  ///< texels the tile owns (statistics)
     int stored_x0 = 0, stored_y0 = 0, stored_w = 0, stored_h = 0; ///< stored texel rectangle in the node image
     int vertex_count = 0;
     std::array<std::array<double, 2>, 8> polygon{}; ///< (sigma, tau), counter-clockwise
