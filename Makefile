@@ -3,7 +3,7 @@
 # Each target does its own set-up on a fresh Debian bookworm machine (packages, configure, build).
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps configure build demo test test-quick test-asan test-tsan test-slow bench fuzz fuzz-smoke clean
+.PHONY: all deps configure build demo test test-quick test-asan test-tsan test-slow bench fuzz fuzz-smoke format format-check clean
 
 all: build
 
@@ -19,9 +19,17 @@ build: configure
 demo: build
 	@scripts/demo.sh
 
-# The README's test command: the fast tests, then again under AddressSanitizer + UBSan, then the parallel code under
-# ThreadSanitizer, then a fixed list of inputs for every fuzz target. `make test-quick` runs only the first.
-test: test-quick test-asan test-tsan fuzz-smoke
+# The README's test command: the formatting check, the fast tests, then again under AddressSanitizer + UBSan, then the
+# parallel code under ThreadSanitizer, then a fixed list of inputs for every fuzz target. `make test-quick` runs only
+# the fast tests.
+test: format-check test-quick test-asan test-tsan fuzz-smoke
+
+# Every tracked C++ file as clang-format (.clang-format) writes it; `make format` rewrites them.
+format-check: deps
+	@scripts/format-check.sh
+
+format: deps
+	@scripts/format-check.sh --fix
 
 test-quick: build
 	@ctest --preset fast -j $(JOBS)

@@ -9,7 +9,7 @@ packages=(
   libpng-dev libjpeg62-turbo-dev libhwy-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libepoxy-dev libegl-mesa0 libgl1-mesa-dri
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev clang-format
 )
 
 missing=()
