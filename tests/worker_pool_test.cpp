@@ -84,9 +84,14 @@ TEST(GuidedFor, RunsEveryItemOnceAndCountsThemPerWorker) {
         std::size_t sum = 0;
         for (const std::size_t c : r.items_per_worker) sum += c;
         EXPECT_EQ(sum, n);
-        ASSERT_FALSE(progress.empty());
+        // Progress comes from worker 0's chunks only (the others may take every chunk when worker 0 starts late):
+        // increasing, at most n, and with one worker it reaches n.
         for (std::size_t k = 1; k < progress.size(); ++k) EXPECT_GT(progress[k], progress[k - 1]);
-        EXPECT_LE(progress.back(), n);
+        if (!progress.empty()) EXPECT_LE(progress.back(), n);
+        if (threads == 1) {
+            ASSERT_FALSE(progress.empty());
+            EXPECT_EQ(progress.back(), n);
+        }
     }
 }
 
