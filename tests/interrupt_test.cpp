@@ -37,7 +37,7 @@ struct Outcome {
     std::string output;
 };
 
-/// Runs the CLI with `args`; `when()` returns once the signal is due (false: give up), then `signal` is sent
+/// Runs the CLI with `args`; `when(pid)` returns once the signal is due (false: give up), then `signal` is sent
 /// and `after()` runs. Waits and returns how the process ended and what it printed.
 template <class When, class After>
 Outcome run_and_signal_when(const std::vector<std::string>& args, int signal, When when, After after) {
@@ -55,7 +55,7 @@ Outcome run_and_signal_when(const std::vector<std::string>& args, int signal, Wh
     pid_t pid = 0;
     EXPECT_EQ(posix_spawn(&pid, LUMIGRAPH_CLI, &actions, nullptr, argv.data(), environ), 0);
     posix_spawn_file_actions_destroy(&actions);
-    EXPECT_TRUE(when()) << "the moment to signal never came";
+    EXPECT_TRUE(when(pid)) << "the moment to signal never came";
     ::kill(pid, signal);
     after();
     int status = 0;
@@ -68,13 +68,26 @@ Outcome run_and_signal_when(const std::vector<std::string>& args, int signal, Wh
     return o;
 }
 
-/// The same, `signal` after `delay`.
+/// Whether process `pid` has a handler for SIGINT (its SigCgt mask in /proc): the CLI installs it first thing,
+/// so this says the process is up, however slowly a sanitizer or a loaded machine starts it.
+bool catches_sigint(pid_t pid) {
+    std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+    std::string line;
+    while (std::getline(status, line))
+        if (line.rfind("SigCgt:", 0) == 0) return (std::stoull(line.substr(7), nullptr, 16) >> (SIGINT - 1)) & 1;
+    return false;
+}
+
+/// The same, `signal` `delay` after the process has started (caught SIGINT; up to 60 s).
 Outcome run_and_signal(const std::vector<std::string>& args, int signal, std::chrono::milliseconds delay) {
     return run_and_signal_when(
         args, signal,
-        [&] {
+        [&](pid_t pid) {
+            bool up = false;
+            for (int i = 0; i < 6000 && !(up = catches_sigint(pid)); ++i)
+                std::this_thread::sleep_for(std::chrono::milliseconds(10));
             std::this_thread::sleep_for(delay);
-            return true;
+            return up;
         },
         [] {});
 }
@@ -246,7 +259,7 @@ TEST(Interrupt, CtrlCStopsAnImportCleanlyAndSigkillKeepsTheEarlierFile) {
         Lease lease(held);
         const Outcome o = run_and_signal_when(
             {"import", dir.string(), "-o", out.string(), "--threads", "1"}, signal,
-            [&] { return lease.wait_for_opener(); },
+            [&](pid_t) { return lease.wait_for_opener(); },
             [&] {
                 // Give the signal time to land, then let the blocked open go on.
                 std::this_thread::sleep_for(std::chrono::milliseconds(100));
