@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: MIT
 // Hostile inputs and situations, one test per class (issue #12): parser errors, JSON nested without bound,
-// special files and endless inputs, outputs checked before any write, temporary names, absurd numbers. Every
+// special files and endless inputs, outputs checked before any write, temporary names, absurd numbers, work that
+// is bounded before it starts. Every
 // refusal is exit code 1 and one line on stderr, within seconds (a `timeout` turns a hang into a failure).
 #include "support/cli_run.h"
 
 #include "lumigraph/core/atomic_file.h"
+#include "lumigraph/core/image.h"
+#include "lumigraph/io/png_file.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -14,7 +17,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 using namespace lumigraph;
@@ -285,4 +290,61 @@ TEST(Hostile, AbsurdNumbersNameTheirOption) {
     ASSERT_EQ(run_cli("synth --scene plane --st 2x2 --uv 8x8 -o " + (f / "small.h5")).exit_code, 0);
     expect_refused("evaluate " + (f / "small.h5"), f / "small.h5");
     EXPECT_FALSE(fs::exists(f / "x.h5"));
+}
+
+namespace {
+
+/// The CLI's peak resident memory in bytes (wait4's ru_maxrss) and its exit code, output discarded.
+std::pair<long long, int> peak_memory_of(const std::vector<std::string>& args) {
+    std::vector<std::string> argv_s{LUMIGRAPH_CLI};
+    argv_s.insert(argv_s.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (auto& a : argv_s) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+        std::freopen("/dev/null", "w", stdout);
+        ::execv(LUMIGRAPH_CLI, argv.data());
+        ::_exit(127);
+    }
+    int status = 0;
+    rusage usage{};
+    ::wait4(pid, &status, 0, &usage);
+    return {usage.ru_maxrss * 1024LL, WIFEXITED(status) ? WEXITSTATUS(status) : -1};
+}
+
+} // namespace
+
+// Work whose size a small input sets is bounded before it starts: `compare` holds its two images and O(width) more
+// (two 8192^2 PNGs of 8 KB used to take 3.6 GiB in SSIM's full-size moment planes), and gl refuses, at once, a node
+// grid it would draw one quad per node of (4096x4096 nodes of 1x1 samples took 124 s and 6.1 GiB for a 16x16 frame).
+TEST(Hostile, WorkIsBoundedBeforeItStarts) {
+    LUMIGRAPH_REQUIRE_CLI();
+    Folder f("bounded");
+    Image a(2048, 2048), b(2048, 2048);
+    for (int y = 0; y < 2048; ++y)
+        for (int x = 0; x < 2048; ++x) {
+            a.at(x, y) = {std::uint8_t(x), std::uint8_t(y), std::uint8_t(x ^ y), 255};
+            b.at(x, y) = {std::uint8_t(x + (y & 3)), std::uint8_t(y), std::uint8_t(x ^ y), 255};
+        }
+    write_png(f / "a.png", a);
+    write_png(f / "b.png", b);
+    const auto [peak, code] = peak_memory_of({"compare", f / "a.png", f / "b.png"});
+    EXPECT_EQ(code, 0);
+#if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__) // they add shadow memory and quarantine
+    const long long images = 2LL * 2048 * 2048 * 4;
+    EXPECT_LT(peak, images + (48LL << 20)) << "compare's peak memory against its two images' " << images << " bytes";
+#endif
+
+    // 1025x1025 nodes: just over gl's 2^20 tiles; rt renders the same file.
+    ASSERT_EQ(run_cli("synth --scene plane --st 1025x1025 --uv 1x1 -o " + (f / "nodes.h5")).exit_code, 0);
+    const std::string view = " --eye 0,0,3 --look-at 0,0,0 --fov 40 --size 16x16 -o ";
+    const auto start = std::chrono::steady_clock::now();
+    expect_refused("render " + (f / "nodes.h5") + " --method gl" + view + (f / "gl.png"),
+                   "1050625 tiles, more than the 1048576 one frame can draw");
+    ASSERT_EQ(run_cli("path orbit --frames 2 --size 16x16 -o " + (f / "orbit.json")).exit_code, 0);
+    expect_refused("analyze " + (f / "nodes.h5") + " --path " + (f / "orbit.json"), "--method rt or sw");
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));
+    EXPECT_FALSE(fs::exists(f / "gl.png"));
+    EXPECT_EQ(run_cli("render " + (f / "nodes.h5") + " --method rt" + view + (f / "rt.png")).exit_code, 0);
 }

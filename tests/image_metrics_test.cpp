@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// PSNR and SSIM against hand-computed values: known MSE, constant images, identity, symmetry, noise.
+// PSNR and SSIM against hand-computed values (known MSE, constant images, identity, symmetry, noise) and SSIM against
+// its definition.
 #include "lumigraph/analysis/image_metrics.h"
 #include "lumigraph/core/error.h"
 
@@ -97,4 +98,46 @@ TEST(Ssim, SymmetricAndDecreasesWithNoise) {
     EXPECT_LT(ssim(a, heavy), ssim(a, light));
     EXPECT_GT(ssim(a, heavy), -1.0);
     EXPECT_LT(psnr(a, heavy), psnr(a, light));
+}
+
+namespace {
+
+/// SSIM written straight from its definition: per pixel, the 11x11 Gaussian window (sigma 1.5) cut to the image
+/// and renormalised, over R, G and B; no separable passes, no row ring.
+double ssim_by_definition(const Image& a, const Image& b) {
+    const int w = a.width(), h = a.height();
+    const double c1 = (0.01 * 255) * (0.01 * 255), c2 = (0.03 * 255) * (0.03 * 255);
+    double total = 0;
+    for (int c = 0; c < 3; ++c)
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                double m[5] = {}, weight = 0;
+                for (int dy = -5; dy <= 5; ++dy)
+                    for (int dx = -5; dx <= 5; ++dx) {
+                        if (x + dx < 0 || x + dx >= w || y + dy < 0 || y + dy >= h) continue;
+                        const double k = std::exp(-double(dx * dx + dy * dy) / (2 * 1.5 * 1.5));
+                        const Rgba8 pa = a.at(x + dx, y + dy), pb = b.at(x + dx, y + dy);
+                        const double u = c == 0 ? pa.r : c == 1 ? pa.g : pa.b;
+                        const double v = c == 0 ? pb.r : c == 1 ? pb.g : pb.b;
+                        m[0] += k * u, m[1] += k * v, m[2] += k * u * u, m[3] += k * v * v, m[4] += k * u * v;
+                        weight += k;
+                    }
+                for (double& v : m) v /= weight;
+                const double vx = m[2] - m[0] * m[0], vy = m[3] - m[1] * m[1], cov = m[4] - m[0] * m[1];
+                total +=
+                    ((2 * m[0] * m[1] + c1) * (2 * cov + c2)) / ((m[0] * m[0] + m[1] * m[1] + c1) * (vx + vy + c2));
+            }
+    return total / (3.0 * w * h);
+}
+
+} // namespace
+
+// The row-streaming implementation (memory O(width)) against the definition, on sizes below, at and above the
+// window's 11 rows and columns.
+TEST(Ssim, MatchesItsDefinitionOnEveryShape) {
+    for (const auto& [w, h] : {std::pair{1, 1}, {3, 17}, {11, 11}, {12, 40}, {57, 23}, {64, 5}}) {
+        const Image a = textured_image(w, h), b = with_noise(a, 30, unsigned(w * 100 + h));
+        EXPECT_NEAR(ssim(a, b), ssim_by_definition(a, b), 1e-12) << w << "x" << h;
+        EXPECT_NEAR(ssim(a, a), 1.0, 1e-15) << w << "x" << h;
+    }
 }

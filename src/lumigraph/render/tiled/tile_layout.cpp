@@ -2,6 +2,8 @@
 // UV tiles of node images.
 #include "lumigraph/render/tiled/tile_layout.h"
 
+#include "lumigraph/core/error.h"
+
 #include <algorithm>
 
 namespace lumigraph {
@@ -25,6 +27,13 @@ TileLayout::TileLayout(const std::vector<SlabGeometry>& slabs, int tiles) {
         const std::size_t w = std::size_t(m_u.back().stored_end(0) - m_u.back().begin(0));
         const std::size_t h = std::size_t(m_v.back().stored_end(0) - m_v.back().begin(0));
         m_largest_bytes = std::max(m_largest_bytes, w * h * 4);
+    }
+    if (m_count > max_tiles) {
+        std::size_t nodes = 0;
+        for (const SlabGeometry& g : slabs) nodes += std::size_t(g.ns) * g.nt;
+        fail("gl: {} ST nodes in {} slab(s) cut into {} UV tile(s) per side make {} tiles, more than the {} one frame "
+             "can draw (one textured quad each); render this light field with --method rt or sw, or use fewer --tiles",
+             nodes, slabs.size(), tiles, m_count, max_tiles);
     }
 }
 

@@ -32,6 +32,11 @@ TileGrid make_tile_grid(int samples, int tiles);
 /// Tiles of every node image of every slab, with one global id per (slab, node, tile).
 class TileLayout {
   public:
+    /// The most tiles a layout may hold: gl draws one textured quad per visible tile and keeps per-tile state in
+    /// every pipe's cache, so a 4096x4096-node slab of 1x1 samples cost 124 s and 6.1 GiB for one 16x16 frame.
+    static constexpr std::size_t max_tiles = std::size_t(1) << 20;
+
+    /// Throws lumigraph::Error, naming the counts, if the slabs' nodes times tiles exceed max_tiles.
     TileLayout(const std::vector<SlabGeometry>& slabs, int tiles);
     const TileGrid& u_grid(int slab) const { return m_u[slab]; }
     const TileGrid& v_grid(int slab) const { return m_v[slab]; }
