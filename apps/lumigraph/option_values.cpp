@@ -47,6 +47,9 @@ void MethodFlags::add_to(CLI::App& cmd) {
     for (auto& [name, f] : m_flags) {
         f.value = f.spec.default_value;
         f.option = cmd.add_option("--" + name, f.value, f.spec.help)->capture_default_str();
+        // The value is held as a double; the help names the kind the method declared.
+        using K = OptionSpec::Kind;
+        f.option->type_name(f.spec.kind == K::integer ? "INT" : f.spec.kind == K::flag ? "0|1" : "FLOAT");
     }
 }
 
