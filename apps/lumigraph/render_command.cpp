@@ -10,6 +10,7 @@
 #include "lumigraph/core/interrupt.h"
 #include "lumigraph/io/container.h"
 #include "lumigraph/io/png_file.h"
+#include "lumigraph/io/png_write_queue.h"
 #include "lumigraph/render/renderer_registry.h"
 
 #include <fmt/core.h>
@@ -60,14 +61,19 @@ void run_render(const RenderArgs& a) {
     const auto renderer = make_renderer(method.name, lf, options, pool);
     std::vector<double> ms;
     std::vector<FrameStats> stats;
-    // Frames arrive in order; where the method overlaps frames (gl), the next one renders while this one is written.
+    // Frames arrive in order; where the method overlaps frames (gl), the next one renders while this one is handed
+    // over. A path's frames are encoded (fast) on a writer thread while the next ones render; one frame is written
+    // as small as zlib makes it.
+    const bool sequence = !a.path_file.empty();
+    PngWriteQueue writer(1, 2, sequence ? PngEncoding::fast : PngEncoding::small);
     renderer->render_sequence(seq.cameras, [&](std::size_t i, const Image& frame, const FrameStats& s) {
         ms.push_back(s.milliseconds);
         stats.push_back(s);
         throw_if_interrupted(fmt::format("stopped before writing frame {} of {}; the frames before it are written", i,
                                          seq.cameras.size()));
-        write_png(seq.outputs[i], frame);
+        writer.push(seq.outputs[i], frame);
     });
+    writer.finish();
     if (!a.stats_file.empty()) write_frame_stats_file(a.stats_file, stats);
     if (!a.dump_intermediate.empty()) {
         const Image* sheared = renderer->layer("intermediate");

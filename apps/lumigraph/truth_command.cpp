@@ -7,7 +7,7 @@
 #include "frame_sequence.h"
 #include "lumigraph/core/error.h"
 #include "lumigraph/core/interrupt.h"
-#include "lumigraph/io/png_file.h"
+#include "lumigraph/io/png_write_queue.h"
 #include "lumigraph/synth/truth.h"
 
 #include <fmt/format.h>
@@ -37,6 +37,8 @@ void run_truth(const TruthOptions& opts) {
     const FrameSequence seq = resolve_frame_sequence(opts.camera, opts.path_file, opts.output, {}, {});
     WorkerPool pool(threads_option(opts.threads));
     const auto start = std::chrono::steady_clock::now();
+    // A path's frames are encoded (fast) on a writer thread while the next ones are traced.
+    PngWriteQueue writer(1, 2, seq.cameras.size() > 1 ? PngEncoding::fast : PngEncoding::small);
     for (std::size_t i = 0; i < seq.cameras.size(); ++i) {
         throw_if_interrupted(
             fmt::format("stopped before frame {} of {}; the frames before it are written", i, seq.cameras.size()));
@@ -48,8 +50,9 @@ void run_truth(const TruthOptions& opts) {
             throw Interrupted(fmt::format("interrupted: stopped in frame {} of {}; the frames before it are written", i,
                                           seq.cameras.size()));
         }
-        write_png(seq.outputs[i], frame);
+        writer.push(seq.outputs[i], std::move(frame));
     }
+    writer.finish();
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (seq.cameras.size() == 1)
         fmt::print("wrote {} ({}x{}, traced in {:.3f} s)\n", opts.output, seq.cameras[0].width, seq.cameras[0].height,

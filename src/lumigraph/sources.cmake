@@ -25,6 +25,7 @@ set(LUMIGRAPH_FOUNDATION_SOURCES
   io/jpeg_file.cpp
   io/mapped_file.cpp
   io/png_file.cpp
+  io/png_write_queue.cpp
   lightfield/basis.cpp
   lightfield/camera_paths.cpp
   lightfield/light_field.cpp

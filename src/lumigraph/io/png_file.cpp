@@ -44,13 +44,14 @@ bool has_png_signature(const unsigned char* bytes, std::size_t size) {
     return size >= 8 && png_sig_cmp(bytes, 0, 8) == 0;
 }
 
-void write_png(const std::string& path, const Image& image) {
+void write_png(const std::string& path, const Image& image, PngEncoding encoding) {
     if (image.empty()) fail("{}: cannot write an empty image as PNG", path);
     write_file_atomically(path, [&](const std::string& tmp_path) {
         PngImage png;
         png.image.width = png_uint_32(image.width());
         png.image.height = png_uint_32(image.height());
         png.image.format = PNG_FORMAT_RGBA;
+        if (encoding == PngEncoding::fast) png.image.flags |= PNG_IMAGE_FLAG_FAST;
         if (!png_image_write_to_file(&png.image, tmp_path.c_str(), 0, image.data(), bottom_up_stride(image.width()),
                                      nullptr))
             fail("{}: cannot write PNG: {}", path, png.image.message);

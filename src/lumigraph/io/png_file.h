@@ -9,9 +9,14 @@
 
 namespace lumigraph {
 
+/// How hard the encoder works: `small` is zlib's default level with adaptive filters, `fast` writes without
+/// filtering at zlib's fastest level (libpng's PNG_IMAGE_FLAG_FAST: larger files, several times less CPU), for
+/// sequences whose frames are written while the next ones render.
+enum class PngEncoding { small, fast };
+
 /// Writes `image` to `path` as an 8-bit RGBA PNG, atomically (temporary file, then rename). The file's first row is
 /// the image's top row (y = height-1). Throws lumigraph::Error naming the file on failure or for an empty image.
-void write_png(const std::string& path, const Image& image);
+void write_png(const std::string& path, const Image& image, PngEncoding encoding = PngEncoding::small);
 
 /// Reads a PNG of any colour type and bit depth, converted to RGBA8, with row 0 the bottom of the picture.
 /// Throws lumigraph::Error naming the file if it is missing, not a PNG, truncated or corrupt.
