@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <string>
 
 using namespace lumigraph;
 using namespace lumigraph::test;
@@ -63,7 +64,8 @@ TEST(SwRenderer, WindowsAndTheSeparableWarpAgreeWithGathersAndTheGeneralWarp) {
             EXPECT_LE(max_channel_difference(a, g), 1) << basis_name(b);
             EXPECT_EQ(slow.counters.get("windowed_vectors"), 0);
             EXPECT_EQ(fast.covered, slow.covered);
-            if (c.width == 97 && b != Basis::linear) { // the paper's view
+            // The paper's view fetches by windows, which need 4 lanes or more: none on the one-lane SCALAR target.
+            if (c.width == 97 && b != Basis::linear && std::string(detail::sw_simd_target()) != "SCALAR") {
                 EXPECT_GT(fast.counters.get("windowed_vectors"), fast.counters.get("simd_vectors") * 3 / 4)
                     << basis_name(b);
             }

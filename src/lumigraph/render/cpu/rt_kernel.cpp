@@ -10,6 +10,7 @@
 #include "lumigraph/render/cpu/node_sums-inl.h"
 #include "lumigraph/render/cpu/row_vectors-inl.h"
 #include "lumigraph/render/cpu/rt_frame.h"
+#include "lumigraph/render/cpu/simd_limit.h"
 #include "lumigraph/render/cpu/slab_lanes-inl.h"
 
 HWY_BEFORE_NAMESPACE();
@@ -99,6 +100,7 @@ FetchCounts rt_render_block(const RtFrame& frame, int x0, int x1, int y0, int y1
 }
 
 const char* rt_simd_target() {
+    apply_simd_limit_from_environment();
     return HWY_DYNAMIC_DISPATCH(TargetName)();
 }
 

@@ -6,6 +6,7 @@
 #include "lumigraph/parallel/guided_for.h"
 #include "lumigraph/render/cpu/cpu_options.h"
 #include "lumigraph/render/cpu/rt_frame.h"
+#include "lumigraph/render/cpu/simd_limit.h"
 
 #include <chrono>
 #include <limits>
@@ -25,6 +26,7 @@ MethodSpec rt_method() {
 
 RtRenderer::RtRenderer(const LightField& light_field, const RenderOptions& options, WorkerPool& pool)
     : m_light_field(light_field), m_options(options), m_pool(pool) {
+    apply_simd_limit_from_environment();
     m_options.method = resolve_method_options("rt", {detail::texel_windows_option()}, options.method);
     m_texel_windows = m_options.method.get_flag("windows");
     for (const Slab& s : light_field.slabs())

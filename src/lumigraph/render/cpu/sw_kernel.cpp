@@ -9,6 +9,7 @@
 
 #include "lumigraph/render/cpu/node_sums-inl.h"
 #include "lumigraph/render/cpu/row_vectors-inl.h"
+#include "lumigraph/render/cpu/simd_limit.h"
 #include "lumigraph/render/cpu/slab_lanes-inl.h"
 #include "lumigraph/render/cpu/sw_frame.h"
 #include "lumigraph/render/cpu/sw_separable_warp-inl.h"
@@ -200,6 +201,7 @@ FetchCounts sw_warp_block(const SwFrame& frame, int x0, int x1, int y0, int y1, 
 }
 
 const char* sw_simd_target() {
+    apply_simd_limit_from_environment();
     return HWY_DYNAMIC_DISPATCH(SwTargetName)();
 }
 

@@ -6,6 +6,7 @@
 #include "lumigraph/core/error.h"
 #include "lumigraph/parallel/guided_for.h"
 #include "lumigraph/render/cpu/cpu_options.h"
+#include "lumigraph/render/cpu/simd_limit.h"
 #include "lumigraph/render/cpu/sw_frame.h"
 
 #include <algorithm>
@@ -38,6 +39,7 @@ MethodSpec sw_method() {
 SwRenderer::SwRenderer(const LightField& light_field, const RenderOptions& options, WorkerPool& pool)
     : m_light_field(light_field), m_options(options), m_pool(pool),
       m_intermediates(std::size_t(light_field.slab_count())) {
+    apply_simd_limit_from_environment();
     m_options.method = resolve_method_options("sw", sw_options(), options.method);
     m_scale = m_options.method.get("sw-scale");
     m_texel_windows = m_options.method.get_flag("windows");
