@@ -342,7 +342,14 @@ void open_container(const std::string& path, OpenedContainer& c) {
     c.file_bytes = check_file(path);
     Hdf5Handle fapl = r.handle(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "file", "make access properties");
     H5Pset_file_locking(fapl.get(), false, true); // read-only use; locks fail on some network file systems
-    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.get());
+    hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.get());
+    if (file < 0 && H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_FILE) > 0) {
+        // Another HDF5 user in this process (h5py) may hold the file open with locking on: HDF5 shares one open file
+        // per process and refuses a second open with other locking flags. Open it as that user did.
+        hdf5_error_text(); // clears the stack
+        H5Pset_file_locking(fapl.get(), true, true);
+        file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.get());
+    }
     if (file < 0) {
         const std::string why = hdf5_error_text();
         if (why.find("truncated") != std::string::npos)
