@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libepoxy-dev libegl-mesa0 libgl1-mesa-dri
   clang libclang-rt-14-dev clang-format
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-h5py python3-matplotlib
 )
 
 missing=()

@@ -1,0 +1,62 @@
+# SPDX-License-Identifier: MIT
+# Ctrl-C during a long call without the GIL raises KeyboardInterrupt, and Python's own handler is back afterwards.
+# Each case runs in a child Python so that the signal reaches only it.
+import os
+import subprocess
+import sys
+import textwrap
+
+import pytest
+
+PRELUDE = """
+import os, signal, sys, threading, time
+import numpy as np
+import lumigraph
+
+def interrupt_soon(seconds):
+    def send():
+        time.sleep(seconds)
+        os.kill(os.getpid(), signal.SIGINT)
+    threading.Thread(target=send, daemon=True).start()
+"""
+
+EPILOGUE = """
+# The call is over: Ctrl-C is Python's again.
+assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+try:
+    os.kill(os.getpid(), signal.SIGINT)
+    time.sleep(5)
+    print("no KeyboardInterrupt after the call")
+except KeyboardInterrupt:
+    print("python handler back")
+"""
+
+CASES = {
+    # About a minute of ray tracing on one thread if nothing stopped it.
+    "synth": ("", "lumigraph.synth('fruit', st=(64, 64), uv=(256, 256), threads=1)"),
+    # Seconds of frames on one thread.
+    "render_many": (
+        "nodes = np.random.default_rng(1).integers(0, 256, (16, 16, 256, 256, 4), dtype=np.uint8)\n"
+        "lf = lumigraph.LightField.from_arrays(nodes, lumigraph.SlabGeometry())\n"
+        "cameras = lumigraph.camera_path('orbit', frames=300, width=256, height=256)\n",
+        "lf.render_many(cameras, basis='cubic', threads=1)"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(CASES))
+def test_ctrl_c_raises_keyboard_interrupt(case):
+    setup, call = CASES[case]
+    script = PRELUDE + setup + textwrap.dedent(f"""
+        try:
+            interrupt_soon(0.3)
+            {call}
+            print("finished without interruption")
+        except KeyboardInterrupt as e:
+            print("KeyboardInterrupt:", e)
+        """) + EPILOGUE
+    p = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=120,
+                       env=dict(os.environ))
+    assert p.returncode == 0, p.stderr
+    lines = p.stdout.splitlines()
+    assert lines[0].startswith("KeyboardInterrupt: interrupted: "), p.stdout
+    assert lines[1] == "python handler back", p.stdout

@@ -1,0 +1,94 @@
+# SPDX-License-Identifier: MIT
+# Renders through Python are the CLI's renders, pixel for pixel, from any thread.
+import json
+import threading
+
+import numpy as np
+import pytest
+
+import lumigraph
+from conftest import run_cli
+
+
+@pytest.mark.parametrize("method", ["rt", "sw"])
+@pytest.mark.parametrize("basis", ["constant", "linear", "bilinear", "cubic"])
+def test_render_is_bit_identical_to_the_cli_png(cli, fruit, fruit_path, view, tmp_path, method, basis):
+    camera_file = tmp_path / "camera.json"
+    camera_file.write_text(json.dumps(view.to_json()))
+    png = tmp_path / "view.png"
+    run_cli(cli, "render", fruit_path, "--method", method, "--basis", basis, "--camera", camera_file, "-o", png)
+    image = fruit.render(view, method=method, basis=basis, threads=2)
+    assert image.shape == (80, 96, 4) and image.dtype == np.uint8
+    assert image[..., 3].any(), "the view must cover some of the slab"
+    assert np.array_equal(image, lumigraph.read_image(str(png)))
+
+
+def test_row_zero_is_the_top_of_the_picture():
+    # Every node image is red above v = 0 and blue below (node rows are y up: row 0 at v0, the bottom). Seen from
+    # a camera with up +y, the top of the picture (row 0 of the returned array) is red.
+    nodes = np.zeros((2, 2, 8, 8, 4), dtype=np.uint8)
+    nodes[:, :, 4:] = (255, 0, 0, 255)
+    nodes[:, :, :4] = (0, 0, 255, 255)
+    lf = lumigraph.LightField.from_arrays(nodes, lumigraph.SlabGeometry())
+    image = lf.render(lumigraph.benchmark_camera(16, 16), basis="constant")
+    assert (image[:6] == (255, 0, 0, 255)).all()
+    assert (image[-6:] == (0, 0, 255, 255)).all()
+
+
+def test_render_many_matches_the_cli_path(cli, fruit, fruit_path, tmp_path):
+    cameras = lumigraph.camera_path("orbit", frames=4, width=48, height=40, geometry=fruit.slabs[0].geometry)
+    path_file = tmp_path / "orbit.json"
+    lumigraph.write_camera_path(str(path_file), cameras)
+    run_cli(cli, "render", fruit_path, "--path", path_file, "-o", tmp_path / "frames")
+    frames = fruit.render_many(cameras, threads=2)
+    assert len(frames) == 4
+    for n, frame in enumerate(frames):
+        assert np.array_equal(frame, lumigraph.read_image(str(tmp_path / "frames" / f"frame_{n:04d}.png")))
+        assert np.array_equal(frame, fruit.render(cameras[n]))
+    assert fruit.render_many([]) == []
+
+
+def test_method_options_and_background(fruit, view):
+    plain = fruit.render(view, method="rt", windows=1)
+    gathers = fruit.render(view, method="rt", windows=0)
+    assert np.array_equal(plain, gathers)  # windows are an access pattern, not a different result
+    half = fruit.render(view, method="sw", sw_scale=0.5)  # the CLI's --sw-scale
+    assert half.shape == plain.shape
+    # An opaque light field seen from a wide view: the pixels no slab covers get the background.
+    opaque = lumigraph.LightField.from_arrays(np.full((2, 2, 4, 4, 4), 255, np.uint8), lumigraph.SlabGeometry())
+    wide = lumigraph.Camera.look_at((0, 0, 3), (0, 0, 0), (0, 1, 0), 90, 32, 32)
+    image = opaque.render(wide, background=(10, 20, 30, 40))
+    uncovered = opaque.render(wide)[..., 3] == 0
+    assert uncovered.any() and not uncovered.all()
+    assert (image[uncovered] == (10, 20, 30, 40)).all()
+    assert (image[~uncovered] == 255).all()
+
+
+def test_two_threads_rendering_at_once_give_the_images_of_one(fruit):
+    cameras = lumigraph.camera_path("wobble", frames=6, width=64, height=48, geometry=fruit.slabs[0].geometry)
+    expected = [fruit.render(c, threads=1) for c in cameras]
+    results = {}
+    start = threading.Barrier(3)
+
+    def work(name, method):
+        start.wait()
+        results[name] = [fruit.render(c, method=method, threads=2) for c in cameras for _ in range(3)]
+
+    # Two threads with the same configuration (each gets its own renderer) and one with another method.
+    threads = [threading.Thread(target=work, args=(n, "rt")) for n in ("a", "b")]
+    threads.append(threading.Thread(target=work, args=("sw", "sw")))
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for name in ("a", "b"):
+        assert all(np.array_equal(img, expected[i // 3]) for i, img in enumerate(results[name]))
+    sw_alone = [fruit.render(c, method="sw") for c in cameras]
+    assert all(np.array_equal(img, sw_alone[i // 3]) for i, img in enumerate(results["sw"]))
+
+
+def test_methods_lists_the_options(fruit):
+    methods = lumigraph.methods()
+    assert "rt" in methods and "sw" in methods
+    assert "windows" in methods["rt"]["options"]
+    assert "sw_scale" in methods["sw"]["options"]
