@@ -22,6 +22,7 @@ set_target_properties(lumigraph PROPERTIES POSITION_INDEPENDENT_CODE ON)
 pybind11_add_module(lumigraph_python MODULE NO_EXTRAS
   src/module.cpp
   src/call_guard.cpp
+  src/h5py_lock.cpp
   src/numpy_image.cpp
   src/camera_bindings.cpp
   src/light_field_bindings.cpp

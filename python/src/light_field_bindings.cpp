@@ -3,6 +3,7 @@
 // save).
 #include "bindings.h"
 #include "call_guard.h"
+#include "h5py_lock.h"
 #include "light_field_handle.h"
 #include "py_types.h"
 
@@ -196,6 +197,7 @@ Raises ValueError for a wrong shape or an invalid geometry.)")
         .def(
             "save",
             [](const LightFieldHandle& h, const std::string& path) {
+                const H5pyLock h5py_lock;
                 without_gil(ErrorKind::os, [&] { write_light_field(path, *h.light_field); });
             },
             py::arg("path"),
@@ -221,6 +223,7 @@ Raises ValueError for a wrong shape or an invalid geometry.)")
     m.def(
         "open",
         [](const std::string& path) {
+            const H5pyLock h5py_lock;
             return std::make_shared<LightFieldHandle>(
                 without_gil(ErrorKind::os, [&] { return read_light_field(path); }));
         },

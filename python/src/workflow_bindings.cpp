@@ -2,6 +2,7 @@
 // The CLI's workflows as functions: synth, truth, import_folder, evaluate, compare, and image files.
 #include "bindings.h"
 #include "call_guard.h"
+#include "h5py_lock.h"
 #include "light_field_handle.h"
 #include "numpy_image.h"
 
@@ -152,6 +153,7 @@ path: a Stanford archive, an HCI benchmark scene or a folder with grid.json. for
                 lf = source.cast<const LightFieldHandle&>().light_field;
             } else {
                 name = py::str(source).cast<std::string>();
+                const H5pyLock h5py_lock;
                 lf = without_gil(ErrorKind::os, [&] {
                     if (!std::filesystem::is_directory(name))
                         return std::make_shared<const LightField>(read_light_field(name));
