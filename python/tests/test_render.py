@@ -92,3 +92,18 @@ def test_methods_lists_the_options(fruit):
     assert "rt" in methods and "sw" in methods
     assert "windows" in methods["rt"]["options"]
     assert "sw_scale" in methods["sw"]["options"]
+
+
+def test_gl_render_is_the_cli_gl_render(cli, fruit, fruit_path, view, tmp_path):
+    if "gl" not in lumigraph.methods():
+        pytest.skip("this build has no gl method (LUMIGRAPH_WITH_GL=OFF)")
+    try:
+        image = fruit.render(view, method="gl", pipes=2)
+    except ValueError as e:
+        if "EGL" in str(e):
+            pytest.skip(f"no EGL context: {e}")
+        raise
+    camera_file = tmp_path / "camera.json"
+    camera_file.write_text(json.dumps(view.to_json()))
+    run_cli(cli, "render", fruit_path, "--method", "gl", "--pipes", 2, "--camera", camera_file, "-o", tmp_path / "gl.png")
+    assert np.array_equal(image, lumigraph.read_image(str(tmp_path / "gl.png")))
