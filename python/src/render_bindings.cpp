@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 
 namespace py = pybind11;
 
@@ -69,6 +70,30 @@ py::array_t<std::uint8_t> new_image_array(const Camera& c) {
     return py::array_t<std::uint8_t>({py::ssize_t(c.height), py::ssize_t(c.width), py::ssize_t(4)});
 }
 
+/// `out` if it is a writable C-contiguous (height, width, 4) uint8 array for camera `c`; ValueError otherwise.
+py::array_t<std::uint8_t> output_array(const py::object& out, const Camera& c) {
+    return with_gil(ErrorKind::value, [&] {
+        const bool fits = py::isinstance<py::array_t<std::uint8_t>>(out) && [&] {
+            const auto a = py::reinterpret_borrow<py::array>(out);
+            return a.ndim() == 3 && a.shape(0) == c.height && a.shape(1) == c.width && a.shape(2) == 4 &&
+                   (a.flags() & py::array::c_style) && a.writeable();
+        }();
+        if (!fits)
+            fail("out: expected a writable C-contiguous uint8 array of shape ({}, {}, 4) for a {}x{} camera", c.height,
+                 c.width, c.width, c.height);
+        return py::reinterpret_borrow<py::array_t<std::uint8_t>>(out);
+    });
+}
+
+double wall_seconds() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+double thread_cpu_seconds() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
 constexpr const char* render_doc = R"(Reconstructs the view of camera; returns a numpy array (height, width, 4) of uint8
 RGBA, row 0 at the top (as images are in numpy and PNG files; the same pixels `lumigraph render` writes).
 
@@ -78,6 +103,8 @@ method: the reconstruction method, "rt" (ray tracing), "sw" (shear-warp) or "gl"
 basis: the ST basis, "constant", "linear", "bilinear" or "cubic".
 threads: worker threads, 0 = all cores.
 background: RGBA of pixels that no slab covers.
+out: an array (height, width, 4) of uint8, C-contiguous and writable, to render into and return instead of a new
+    one (saves the allocation when rendering many frames).
 **method_options: the method's own options by name, with '_' for '-' (rt, sw: windows=0|1; sw: sw_scale=S;
     gl: pipes=N, tiles=N, cache_mb=M, max_textures=N), as the CLI's flags.
 
@@ -92,19 +119,19 @@ void bind_render(py::module_& m) {
     cls.def(
         "render",
         [](const LightFieldHandle& h, const Camera& camera, const std::string& method, const std::string& basis,
-           int threads, const std::array<int, 4>& background, const py::kwargs& method_options) {
+           int threads, const std::array<int, 4>& background, const py::object& out, const py::kwargs& method_options) {
             const RenderRequest r = render_request(method, basis, threads, background, method_options);
-            py::array_t<std::uint8_t> out = new_image_array(camera);
-            std::uint8_t* pixels = out.mutable_data();
+            py::array_t<std::uint8_t> image = out.is_none() ? new_image_array(camera) : output_array(out, camera);
+            std::uint8_t* pixels = image.mutable_data();
             with_renderer(h, r, [&](CachedRenderer& c) {
                 c.renderer->render(camera, c.image);
                 throw_if_interrupted("render stopped");
                 copy_image_flipped(c.image, pixels);
             });
-            return out;
+            return image;
         },
         py::arg("camera"), py::arg("method") = "rt", py::arg("basis") = "bilinear", py::arg("threads") = 0,
-        py::arg("background") = std::array<int, 4>{0, 0, 0, 0}, render_doc);
+        py::arg("background") = std::array<int, 4>{0, 0, 0, 0}, py::arg("out") = py::none(), render_doc);
 
     cls.def(
         "render_many",
@@ -139,22 +166,23 @@ copied out. Ctrl-C stops between frames with KeyboardInterrupt.)");
     m.def(
         "_cpp_render_seconds",
         [](const LightFieldHandle& h, const Camera& camera, int frames, const std::string& method,
-           const std::string& basis, int threads) {
+           const std::string& basis, int threads, bool thread_cpu) {
             const RenderRequest r = render_request(method, basis, threads, {0, 0, 0, 0}, py::kwargs());
             std::vector<double> seconds;
             with_renderer(h, r, [&](CachedRenderer& c) {
                 for (int n = 0; n < frames; ++n) {
-                    const auto start = std::chrono::steady_clock::now();
+                    const double start = thread_cpu ? thread_cpu_seconds() : wall_seconds();
                     c.renderer->render(camera, c.image);
-                    seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+                    seconds.push_back((thread_cpu ? thread_cpu_seconds() : wall_seconds()) - start);
                 }
             });
             return seconds;
         },
         py::arg("light_field"), py::arg("camera"), py::arg("frames"), py::arg("method") = "rt",
-        py::arg("basis") = "bilinear", py::arg("threads") = 0,
-        "Wall seconds of each of `frames` renders through the C++ Renderer API alone (no numpy image), on the same "
-        "cached renderer render() uses: the baseline for the binding's overhead.");
+        py::arg("basis") = "bilinear", py::arg("threads") = 0, py::arg("thread_cpu") = false,
+        "Seconds of each of `frames` renders through the C++ Renderer API alone (no numpy image), on the same "
+        "cached renderer render() uses: the baseline for the binding's overhead. Wall time, or with thread_cpu the "
+        "calling thread's CPU time (time.thread_time in Python; all of a frame's work with threads=1).");
 
     m.def(
         "methods",

@@ -107,3 +107,13 @@ def test_gl_render_is_the_cli_gl_render(cli, fruit, fruit_path, view, tmp_path):
     camera_file.write_text(json.dumps(view.to_json()))
     run_cli(cli, "render", fruit_path, "--method", "gl", "--pipes", 2, "--camera", camera_file, "-o", tmp_path / "gl.png")
     assert np.array_equal(image, lumigraph.read_image(str(tmp_path / "gl.png")))
+
+
+def test_render_into_out(fruit, view):
+    out = np.zeros((80, 96, 4), np.uint8)
+    assert fruit.render(view, out=out) is out
+    assert np.array_equal(out, fruit.render(view))
+    for bad in (np.zeros((80, 96, 3), np.uint8), np.zeros((96, 80, 4), np.uint8), np.zeros((80, 96, 4), np.int16),
+                np.zeros((80, 192, 4), np.uint8)[:, ::2]):
+        with pytest.raises(ValueError, match="out: expected a writable C-contiguous uint8 array of shape \\(80, 96, 4\\)"):
+            fruit.render(view, out=bad)
