@@ -1,6 +1,12 @@
 # SPDX-License-Identifier: MIT
 # The Python module `lumigraph` (pybind11): built into ${CMAKE_BINARY_DIR}/python (put that folder on PYTHONPATH),
 # installed by `cmake --install` into LUMIGRAPH_PYTHON_INSTALL_DIR. Skipped with a note where pybind11 is missing.
+if(LUMIGRAPH_SANITIZE)
+  # A sanitized module cannot load into an unsanitized interpreter.
+  message(STATUS "lumigraph: Python module not built in a sanitizer build")
+  return()
+endif()
+
 # The module's packages are Debian's (python3-numpy, python3-pytest): build for Debian's interpreter, not another one
 # first on PATH (pyenv, conda), unless -DPython3_EXECUTABLE names one.
 if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)

@@ -37,7 +37,7 @@ def main():
     threads = args.threads or "all"
     print(f"{args.method} bilinear {args.size}x{args.size}, {threads} thread(s), {args.frames} frames each side:")
     for name, clock, thread_cpu in clocks:
-        python_s, out_s, cpp_s = [], [], []
+        python_s, out_s, cpp_s, cpp_copy_s = [], [], [], []
         out = np.empty((args.size, args.size, 4), np.uint8)
         for _ in range(args.frames):
             start = clock()
@@ -48,12 +48,15 @@ def main():
             out_s.append(clock() - start)
             cpp_s += lumigraph._cpp_render_seconds(lf, camera, 1, method=args.method, threads=args.threads,
                                                    thread_cpu=thread_cpu)
+            cpp_copy_s += lumigraph._cpp_render_seconds(lf, camera, 1, method=args.method, threads=args.threads,
+                                                        thread_cpu=thread_cpu, copy_out=True)
         cpp_ms = 1000 * statistics.median(cpp_s)
         print(f"  {name} time: C++ API (Renderer::render) median {cpp_ms:.3f} ms")
-        for label, times in (("LightField.render", python_s), ("LightField.render(out=)", out_s)):
+        for label, times in (("C++ API, frame copied out flipped", cpp_copy_s), ("Python LightField.render", python_s),
+                             ("Python LightField.render(out=)", out_s)):
             ms = 1000 * statistics.median(times)
             pair_ratio = statistics.median(p / c for p, c in zip(times, cpp_s))
-            print(f"    Python {label}: median {ms:.3f} ms, {ms - cpp_ms:+.3f} ms ({100 * (ms / cpp_ms - 1):+.1f}%); "
+            print(f"    {label}: median {ms:.3f} ms, {ms - cpp_ms:+.3f} ms ({100 * (ms / cpp_ms - 1):+.1f}%); "
                   f"median of the per-frame ratios {pair_ratio:.3f}")
 
 

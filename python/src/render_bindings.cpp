@@ -166,13 +166,15 @@ copied out. Ctrl-C stops between frames with KeyboardInterrupt.)");
     m.def(
         "_cpp_render_seconds",
         [](const LightFieldHandle& h, const Camera& camera, int frames, const std::string& method,
-           const std::string& basis, int threads, bool thread_cpu) {
+           const std::string& basis, int threads, bool thread_cpu, bool copy_out) {
             const RenderRequest r = render_request(method, basis, threads, {0, 0, 0, 0}, py::kwargs());
             std::vector<double> seconds;
+            std::vector<std::uint8_t> copy(copy_out ? std::size_t(camera.width) * camera.height * 4 : 0);
             with_renderer(h, r, [&](CachedRenderer& c) {
                 for (int n = 0; n < frames; ++n) {
                     const double start = thread_cpu ? thread_cpu_seconds() : wall_seconds();
                     c.renderer->render(camera, c.image);
+                    if (copy_out) copy_image_flipped(c.image, copy.data());
                     seconds.push_back((thread_cpu ? thread_cpu_seconds() : wall_seconds()) - start);
                 }
             });
@@ -180,9 +182,11 @@ copied out. Ctrl-C stops between frames with KeyboardInterrupt.)");
         },
         py::arg("light_field"), py::arg("camera"), py::arg("frames"), py::arg("method") = "rt",
         py::arg("basis") = "bilinear", py::arg("threads") = 0, py::arg("thread_cpu") = false,
+        py::arg("copy_out") = false,
         "Seconds of each of `frames` renders through the C++ Renderer API alone (no numpy image), on the same "
         "cached renderer render() uses: the baseline for the binding's overhead. Wall time, or with thread_cpu the "
-        "calling thread's CPU time (time.thread_time in Python; all of a frame's work with threads=1).");
+        "calling thread's CPU time (time.thread_time in Python; all of a frame's work with threads=1). copy_out: also "
+        "copy each frame out flipped, as render() does, into a buffer of its own.");
 
     m.def(
         "methods",
