@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 # Ctrl-C during a long call without the GIL raises KeyboardInterrupt, and Python's own handler is back afterwards.
-# Each case runs in a child Python so that the signal reaches only it.
+# Each case runs in a child Python so that the signal reaches only it. The signal comes from a Python thread that
+# needs the GIL while the call runs: that it arrives at all shows the call released the GIL.
 import os
 import subprocess
 import sys
