@@ -2,6 +2,7 @@
 // The SIGINT hand-over between Python and the library, and the error translation.
 #include "call_guard.h"
 
+#include <atomic>
 #include <csignal>
 #include <mutex>
 
@@ -11,20 +12,30 @@ namespace {
 std::mutex g_scope_mutex;
 int g_scopes = 0;                 ///< InterruptScopes alive, on all threads
 bool g_installed = false;         ///< our handler is in place
-bool g_any_reported = false;      ///< some scope since the first reported the interrupt
+bool g_main_reported = false;     ///< a scope on the main thread reported the interrupt
 struct sigaction g_python_action; ///< what was there before (Python's handler)
 
 extern "C" void on_sigint(int) {
     request_interrupt(); // an atomic store: async-signal-safe
 }
 
+std::atomic<unsigned long> g_main_thread{0}; ///< Python's ident of the main thread, set at import
+
+bool on_main_thread() {
+    return PyThread_get_thread_ident() == g_main_thread.load(std::memory_order_relaxed);
+}
+
 } // namespace
 
-InterruptScope::InterruptScope() {
+void remember_main_thread() {
+    g_main_thread = pybind11::module_::import("threading").attr("main_thread")().attr("ident").cast<unsigned long>();
+}
+
+InterruptScope::InterruptScope() : m_main_thread(on_main_thread()) {
     const std::lock_guard lock(g_scope_mutex);
     if (g_scopes++ > 0) return;
     clear_interrupt();
-    g_any_reported = false;
+    g_main_reported = false;
     struct sigaction current = {};
     sigaction(SIGINT, nullptr, &current);
     // A program that ignores SIGINT keeps ignoring it.
@@ -38,12 +49,12 @@ InterruptScope::InterruptScope() {
 
 InterruptScope::~InterruptScope() {
     const std::lock_guard lock(g_scope_mutex);
-    g_any_reported = g_any_reported || m_reported;
+    g_main_reported = g_main_reported || (m_reported && m_main_thread);
     if (--g_scopes > 0) return;
     if (g_installed) sigaction(SIGINT, &g_python_action, nullptr);
     g_installed = false;
     // A Ctrl-C that arrived after the work's last check: hand it to Python, which raises KeyboardInterrupt.
-    if (interrupt_requested() && !g_any_reported) PyErr_SetInterrupt();
+    if (interrupt_requested() && !g_main_reported) PyErr_SetInterrupt();
     clear_interrupt();
 }
 

@@ -14,12 +14,17 @@
 
 namespace lumigraph::python {
 
+/// Notes which thread is Python's main thread (call once, at import).
+void remember_main_thread();
+
 /// What a lumigraph::Error becomes: ValueError for bad arguments, OSError where a file is read or written.
 enum class ErrorKind { value, os };
 
 /// While alive (on any thread), SIGINT sets the library's interrupt flag instead of Python's, so that work running
 /// without the GIL stops at its next check. Nested and concurrent scopes share one handler; the last to end puts
-/// Python's handler back, and re-raises a Ctrl-C that no call reported with PyErr_SetInterrupt, so it is not lost.
+/// Python's handler back and, unless a call on the main thread reported the Ctrl-C as KeyboardInterrupt, hands it
+/// to Python (PyErr_SetInterrupt): it is not lost, and the main thread sees it as it would without us. Make it with
+/// the GIL held.
 class InterruptScope {
   public:
     InterruptScope();
@@ -31,6 +36,7 @@ class InterruptScope {
 
   private:
     bool m_reported = false;
+    bool m_main_thread = false;
 };
 
 /// Sets the Python error for a failure caught while the GIL was released, and throws error_already_set.

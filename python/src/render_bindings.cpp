@@ -105,7 +105,7 @@ threads: worker threads, 0 = all cores.
 background: RGBA of pixels that no slab covers.
 out: an array (height, width, 4) of uint8, C-contiguous and writable, to render into and return instead of a new
     one (saves the allocation when rendering many frames).
-**method_options: the method's own options by name, with '_' for '-' (rt, sw: windows=0|1; sw: sw_scale=S;
+**kwargs: the method options, the method's own options by name, with '_' for '-' (rt, sw: windows=0|1; sw: sw_scale=S;
     gl: pipes=N, tiles=N, cache_mb=M, max_textures=N), as the CLI's flags.
 
 The GIL is released while rendering: other Python threads may render from the same light field at once. Ctrl-C

@@ -44,6 +44,33 @@ CASES = {
 }
 
 
+def test_ctrl_c_during_a_call_on_another_thread_reaches_the_main_thread():
+    # The worker's call stops with KeyboardInterrupt; the main thread, waiting in join(), gets its own afterwards,
+    # as it would have had no call been running.
+    script = PRELUDE + textwrap.dedent("""
+        def work():
+            try:
+                lumigraph.synth('fruit', st=(64, 64), uv=(256, 256), threads=1)
+                print("worker finished without interruption")
+            except KeyboardInterrupt as e:
+                print("worker KeyboardInterrupt:", e)
+        t = threading.Thread(target=work)
+        try:
+            t.start()
+            interrupt_soon(0.3)
+            t.join()
+            time.sleep(5)
+            print("main: no KeyboardInterrupt")
+        except KeyboardInterrupt:
+            t.join()
+            print("main KeyboardInterrupt")
+        """)
+    p = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0, p.stderr
+    assert p.stdout.splitlines() == [p.stdout.splitlines()[0], "main KeyboardInterrupt"], p.stdout
+    assert p.stdout.startswith("worker KeyboardInterrupt: interrupted: "), p.stdout
+
+
 @pytest.mark.parametrize("case", sorted(CASES))
 def test_ctrl_c_raises_keyboard_interrupt(case):
     setup, call = CASES[case]
