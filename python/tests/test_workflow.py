@@ -85,7 +85,8 @@ def test_evaluate_is_the_cli_evaluate(cli, tmp_path):
 
 def test_help_explains_every_argument():
     doc = lumigraph.LightField.render.__doc__
-    for word in ("camera", "method", "basis", "threads", "background", "method_options", "row 0 at the top",
+    for word in ("camera", "method", "basis", "threads", "background", "out:", "**kwargs: the method options",
+                 "row 0 at the top",
                  "KeyboardInterrupt", "ValueError"):
         assert word in doc, word
     for f in (lumigraph.open, lumigraph.synth, lumigraph.import_folder, lumigraph.evaluate, lumigraph.compare,
