@@ -58,6 +58,11 @@ InterruptScope::~InterruptScope() {
     clear_interrupt();
 }
 
+int interrupt_scopes() {
+    const std::lock_guard lock(g_scope_mutex);
+    return g_scopes;
+}
+
 void raise_python_error(PyObject* type, const std::string& message) {
     PyErr_SetString(type, message.c_str());
     throw pybind11::error_already_set();

@@ -39,6 +39,9 @@ class InterruptScope {
     bool m_main_thread = false;
 };
 
+/// How many InterruptScopes are alive now, on all threads (tests wait for a call to be under way).
+int interrupt_scopes();
+
 /// Sets the Python error for a failure caught while the GIL was released, and throws error_already_set.
 [[noreturn]] void raise_python_error(PyObject* type, const std::string& message);
 

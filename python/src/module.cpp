@@ -15,4 +15,6 @@ PYBIND11_MODULE(lumigraph, m) {
     lumigraph::python::bind_camera(m);
     lumigraph::python::bind_render(m);
     lumigraph::python::bind_workflow(m);
+    m.def("_calls_under_way", &lumigraph::python::interrupt_scopes,
+          "How many calls are running library work without the GIL now (a test hook: Ctrl-C reaches them).");
 }

@@ -15,7 +15,10 @@ import numpy as np
 import lumigraph
 
 def interrupt_soon(seconds):
+    # Once the call is under way (before it, SIGINT would still be Python's), and `seconds` into it.
     def send():
+        while lumigraph._calls_under_way() == 0:
+            time.sleep(0.01)
         time.sleep(seconds)
         os.kill(os.getpid(), signal.SIGINT)
     threading.Thread(target=send, daemon=True).start()
