@@ -36,8 +36,8 @@ except KeyboardInterrupt:
 """
 
 CASES = {
-    # About a minute of ray tracing on one thread if nothing stopped it.
-    "synth": ("", "lumigraph.synth('fruit', st=(64, 64), uv=(256, 256), threads=1)"),
+    # 67 million rays on one thread (tens of seconds) if nothing stopped it; 256 MiB of samples to allocate.
+    "synth": ("", "lumigraph.synth('fruit', st=(32, 32), uv=(256, 256), threads=1)"),
     # Seconds of frames on one thread.
     "render_many": (
         "nodes = np.random.default_rng(1).integers(0, 256, (16, 16, 256, 256, 4), dtype=np.uint8)\n"
@@ -53,7 +53,7 @@ def test_ctrl_c_during_a_call_on_another_thread_reaches_the_main_thread():
     script = PRELUDE + textwrap.dedent("""
         def work():
             try:
-                lumigraph.synth('fruit', st=(64, 64), uv=(256, 256), threads=1)
+                lumigraph.synth('fruit', st=(32, 32), uv=(256, 256), threads=1)
                 print("worker finished without interruption")
             except KeyboardInterrupt as e:
                 print("worker KeyboardInterrupt:", e)
