@@ -21,6 +21,7 @@ namespace hn = hwy::HWY_NAMESPACE;
 /// Lanes' intersection with one slab (continuous indices) and which lanes it covers (slab_rule.h).
 template <class DF> struct SlabLanes {
     hn::Vec<DF> sigma, tau, mu, nu;
+    hn::Vec<DF> q, p; ///< R.x / R.z and R.y / R.z (intersect() only: sw's warp reads them)
     hn::Mask<DF> covered;
 };
 
@@ -66,6 +67,8 @@ HWY_INLINE SlabLanes<DF> intersect(DF df, const SlabRaySetup& s, hn::Vec<DF> rx,
     l.tau = hn::IfThenElseZero(m, l.tau);
     l.mu = hn::IfThenElseZero(m, l.mu);
     l.nu = hn::IfThenElseZero(m, l.nu);
+    l.q = hn::IfThenElseZero(m, q);
+    l.p = hn::IfThenElseZero(m, p);
     return l;
 }
 

@@ -48,7 +48,7 @@ double finest_footprint(const Camera& c, double st_z, const Rect& region) {
 struct Axis {
     int count = 0;
     double origin = 0, pitch = 0;
-    float sigma_a = 0, sigma_b = 0, mu_a = 0, mu_b = 0;
+    double sigma_a = 0, sigma_b = 0, mu_a = 0, mu_b = 0;
 };
 Axis lay_axis(double lo, double hi, double pitch, double k, double e, double uv0, double uv_scale, double st0,
               double st_scale) {
@@ -62,15 +62,49 @@ Axis lay_axis(double lo, double hi, double pitch, double k, double e, double uv0
         a.count = int(std::ceil(std::min(span, double(sw_max_intermediate_side)))) + sw_margin_texels + 1;
         a.origin = st_of(first);
         a.pitch = pitch;
-        a.sigma_a = float((a.origin - st0) * st_scale);
-        a.sigma_b = float(pitch * st_scale);
-        a.mu_a = float(first);
-        a.mu_b = float(step);
+        a.sigma_a = (a.origin - st0) * st_scale;
+        a.sigma_b = pitch * st_scale;
+        a.mu_a = first;
+        a.mu_b = step;
         if (a.count <= sw_max_intermediate_side) break;
         pitch = (hi - lo) / (sw_max_intermediate_side - 4 * sw_margin_texels - 2);
     }
     a.count = std::min(a.count, sw_max_intermediate_side);
     return a;
+}
+
+/// Entries past the end of the pieces' tables: the widest float vector (AVX-512) of the kernels.
+constexpr std::size_t sw_table_padding = 16;
+
+/// The constant basis's pieces along one axis (SwSlabSetup): for every node m whose cell [m - 1/2, m + 1/2) meets the
+/// grid's sigma range, grid columns from the cell's start to its end, widened by sw_piece_margin_texels and cut to the
+/// grid; returns the stored count. `nodes` is ns (or nt).
+int cut_pieces(const Axis& a, int nodes, std::vector<float>& sigma, std::vector<float>& mu,
+               std::vector<std::int32_t>& offset) {
+    const double sa = a.sigma_a, sb = a.sigma_b; // sigma of grid column i: sa + sb i, increasing (sb > 0)
+    auto node_of = [&](double x) { return int(std::min(std::floor(std::clamp(x, 0.0, nodes - 1.0) + 0.5), nodes - 1.0)); };
+    const int m_lo = node_of(sa), m_hi = node_of(sa + sb * (a.count - 1));
+    auto column_of = [&](double x) { return std::clamp((x - sa) / sb, -1.0, double(a.count)); };
+    offset.assign(std::size_t(nodes), 0);
+    sigma.clear();
+    mu.clear();
+    for (int m = m_lo; m <= m_hi; ++m) {
+        const int from = m == m_lo ? 0 : std::max(0, int(std::floor(column_of(m - 0.5))) - sw_piece_margin_texels);
+        const int to = m == m_hi ? a.count - 1
+                                 : std::min(a.count - 1, int(std::ceil(column_of(m + 0.5))) + sw_piece_margin_texels);
+        offset[std::size_t(m)] = std::int32_t(sigma.size()) - from;
+        for (int i = from; i <= to; ++i) {
+            sigma.push_back(float(m));
+            mu.push_back(float(a.mu_a + a.mu_b * i));
+        }
+    }
+    for (int m = 0; m < m_lo; ++m) offset[std::size_t(m)] = offset[std::size_t(m_lo)];
+    for (int m = m_hi + 1; m < nodes; ++m) offset[std::size_t(m)] = offset[std::size_t(m_hi)];
+    const int count = int(sigma.size());
+    // A row's last SIMD vector reads up to a vector's width past the end (row_vectors-inl.h).
+    sigma.resize(sigma.size() + sw_table_padding, sigma.back());
+    mu.resize(mu.size() + sw_table_padding, mu.back());
+    return count;
 }
 
 } // namespace
@@ -112,22 +146,24 @@ SwFrame make_sw_frame(const LightField& lf, const Camera& camera, Basis basis, s
         w.origin_y = ay.origin;
         w.pitch_x = ax.pitch;
         w.pitch_y = ay.pitch;
-        w.sigma_a = ax.sigma_a;
-        w.sigma_b = ax.sigma_b;
-        w.mu_a = ax.mu_a;
-        w.mu_b = ax.mu_b;
-        w.tau_a = ay.sigma_a;
-        w.tau_b = ay.sigma_b;
-        w.nu_a = ay.mu_a;
-        w.nu_b = ay.mu_b;
-        // Inverse of sigma = sigma_a + sigma_b i (in double, then rounded once).
-        const double sb = ax.pitch * (g.ns - 1) / g.st.width(), tb = ay.pitch * (g.nt - 1) / g.st.height();
-        const double sa = (ax.origin - g.st.x0) * (g.ns - 1) / g.st.width();
-        const double ta = (ay.origin - g.st.y0) * (g.nt - 1) / g.st.height();
-        w.gx_b = float(1.0 / sb);
-        w.gx_a = float(-sa / sb);
-        w.gy_b = float(1.0 / tb);
-        w.gy_a = float(-ta / tb);
+        w.sigma_a = float(ax.sigma_a);
+        w.sigma_b = float(ax.sigma_b);
+        w.mu_a = float(ax.mu_a);
+        w.mu_b = float(ax.mu_b);
+        w.tau_a = float(ay.sigma_a);
+        w.tau_b = float(ay.sigma_b);
+        w.nu_a = float(ay.mu_a);
+        w.nu_b = float(ay.mu_b);
+        // The ray's ST point is E + (d - E.z) (q, p): grid column (E.x - origin_x + (d - E.z) q) / pitch_x (in double,
+        // then rounded once; both terms are of the grid's own size).
+        w.gx_a = float((e.x - ax.origin) / ax.pitch);
+        w.gx_b = float((d - e.z) / ax.pitch);
+        w.gy_a = float((e.y - ay.origin) / ay.pitch);
+        w.gy_b = float((d - e.z) / ay.pitch);
+        if (basis == Basis::constant) {
+            w.width = cut_pieces(ax, g.ns, w.column_sigma, w.column_mu, w.column_offset);
+            w.height = cut_pieces(ay, g.nt, w.row_tau, w.row_nu, w.row_offset);
+        }
         f.slabs.push_back(w);
     }
     return f;

@@ -16,6 +16,9 @@ namespace lumigraph::detail {
 /// film pixel at the region's edge finds both of its neighbours (reconstructed with indices clamped to the grid).
 inline constexpr int sw_margin_texels = 2;
 
+/// Grid texels each constant-basis piece reaches beyond its node's cell on either side (SwSlabSetup).
+inline constexpr int sw_piece_margin_texels = 1;
+
 /// Film block size of the warp, in pixels (the unit of its work queue; the separable warp's tables hold one row).
 inline constexpr int sw_film_block_width = 64, sw_film_block_height = 16;
 
@@ -34,8 +37,16 @@ struct SwSlabSetup {
     double footprint = 0;              ///< finest film-pixel footprint on the ST plane (0 if none was measured)
     float sigma_a = 0, sigma_b = 0, tau_a = 0, tau_b = 0;
     float mu_a = 0, mu_b = 0, nu_a = 0, nu_b = 0;
-    /// The warp: intermediate column gx = gx_a + gx_b sigma and row gy = gy_a + gy_b tau of a film pixel's ray.
+    /// The warp: grid column gx = gx_a + gx_b q and row gy = gy_a + gy_b p of a film pixel's ray (q = R.x / R.z,
+    /// p = R.y / R.z, as rt computes them). Taken from q rather than sigma: with the eye near the ST plane sigma's
+    /// float rounding is many texels wide.
     float gx_a = 0, gx_b = 0, gy_a = 0, gy_b = 0;
+    /// Constant basis only: the intermediate is cut into pieces, one per node column (row) whose cell the region
+    /// meets, each reconstructed with its own node alone over the cell plus sw_piece_margin_texels, so that the warp
+    /// never blends across a cell boundary. Stored column c holds grid column c - column_offset[m] of node column
+    /// m's piece, reconstructed at column_sigma[c] (= m) and column_mu[c]; rows likewise. Empty for other bases.
+    std::vector<float> column_sigma, column_mu, row_tau, row_nu;
+    std::vector<std::int32_t> column_offset, row_offset; ///< per node column (ns) and row (nt)
     std::uint32_t* pixels = nullptr; ///< width * height RGBA8 words, row 0 at the lowest t; set by the renderer
 };
 

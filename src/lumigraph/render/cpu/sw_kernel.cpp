@@ -33,11 +33,17 @@ HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> intermediate_lanes(DF df, const Sla
                                                                 const UniformRows<B, DF>& rows, float tau, float nu,
                                                                 int i, WindowUse& windows) {
     const auto zero = hn::Zero(df);
-    const auto fi = hn::Add(hn::Iota(df, 0.0f), hn::Set(df, float(i)));
     SlabLanes<DF> l;
-    l.sigma = hn::Min(hn::Max(hn::MulAdd(fi, hn::Set(df, w.sigma_b), hn::Set(df, w.sigma_a)), zero),
-                      hn::Set(df, float(s.ns - 1)));
-    l.mu = hn::MulAdd(fi, hn::Set(df, w.mu_b), hn::Set(df, w.mu_a));
+    if constexpr (B == Basis::constant) {
+        // The pieces' columns (SwSlabSetup), padded by the renderer for the row's last vector.
+        l.sigma = hn::LoadU(df, w.column_sigma.data() + i);
+        l.mu = hn::LoadU(df, w.column_mu.data() + i);
+    } else {
+        const auto fi = hn::Add(hn::Iota(df, 0.0f), hn::Set(df, float(i)));
+        l.sigma = hn::Min(hn::Max(hn::MulAdd(fi, hn::Set(df, w.sigma_b), hn::Set(df, w.sigma_a)), zero),
+                          hn::Set(df, float(s.ns - 1)));
+        l.mu = hn::MulAdd(fi, hn::Set(df, w.mu_b), hn::Set(df, w.mu_a));
+    }
     l.tau = hn::Set(df, tau);
     l.nu = hn::Set(df, nu);
     l.covered = hn::FirstN(df, hn::Lanes(df));
@@ -45,15 +51,22 @@ HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> intermediate_lanes(DF df, const Sla
 }
 
 template <Basis B> FetchCounts reconstruct_block_for(const SwFrame& f, int slab, int x0, int x1, int y0, int y1) {
-    WindowUse windows{f.rt.texel_windows, true};
+    // The constant basis's pieces restart mu at every cell boundary: not monotonic across lanes.
+    WindowUse windows{f.rt.texel_windows, B != Basis::constant};
     const hn::ScalableTag<float> df;
     const hn::CappedTag<float, 1> d1;
     const SlabRaySetup& s = f.rt.slabs[std::size_t(slab)];
     const SwSlabSetup& w = f.slabs[std::size_t(slab)];
     std::int64_t vectors = 0;
     for (int y = y0; y < y1; ++y) {
-        const float tau = std::min(std::max(w.tau_a + w.tau_b * float(y), 0.0f), float(s.nt - 1));
-        const float nu = w.nu_a + w.nu_b * float(y);
+        float tau = 0, nu = 0;
+        if constexpr (B == Basis::constant) {
+            tau = w.row_tau[std::size_t(y)];
+            nu = w.row_nu[std::size_t(y)];
+        } else {
+            tau = std::min(std::max(w.tau_a + w.tau_b * float(y), 0.0f), float(s.nt - 1));
+            nu = w.nu_a + w.nu_b * float(y);
+        }
         const UniformRows<B, hn::ScalableTag<float>> rows(df, tau, s.nt);
         const UniformRows<B, hn::CappedTag<float, 1>> rows1(d1, tau, s.nt);
         // Lanes past the row's end compute texels that exist only as clamped indices.
@@ -98,8 +111,14 @@ HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> sample(DF df, const SwSlabSetup& w,
                                                     hn::Mask<DF> active, WindowUse& windows) {
     const hn::RebindToSigned<DF> di;
     // The intermediate as one node image.
-    const UvTaps<DF> q = bilinear_taps(df, hn::MulAdd(h.sigma, hn::Set(df, w.gx_b), hn::Set(df, w.gx_a)),
-                                       hn::MulAdd(h.tau, hn::Set(df, w.gy_b), hn::Set(df, w.gy_a)), w.width, w.height);
+    auto gx = hn::MulAdd(h.q, hn::Set(df, w.gx_b), hn::Set(df, w.gx_a));
+    auto gy = hn::MulAdd(h.p, hn::Set(df, w.gy_b), hn::Set(df, w.gy_a));
+    if (!w.column_offset.empty()) {
+        // Constant basis: the piece of the lane's node, chosen as StAxis<constant> chooses it.
+        gx = hn::Add(gx, piece_offset(df, h.sigma, w.column_offset));
+        gy = hn::Add(gy, piece_offset(df, h.tau, w.row_offset));
+    }
+    const UvTaps<DF> q = bilinear_taps(df, gx, gy, w.width, w.height);
     RgbaQ15<DF> acc(df);
     if constexpr (hn::MaxLanes(df) >= 4) {
         UvWindow win;

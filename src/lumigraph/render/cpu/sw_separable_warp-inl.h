@@ -37,6 +37,16 @@ constexpr int separable_max_pixels = sw_film_block_width;
 constexpr int separable_table_size = separable_max_pixels + 16;
 static_assert(hn::MaxLanes(hn::ScalableTag<float>()) <= 16);
 
+/// The stored-column offset (SwSlabSetup::column_offset or row_offset) of the constant basis's node at `x` (sigma or
+/// tau in [0, nodes - 1], as the slab rule leaves covered lanes), as a float.
+template <class DF>
+HWY_INLINE hn::Vec<DF> piece_offset(DF df, hn::Vec<DF> x, const std::vector<std::int32_t>& offsets) {
+    const hn::RebindToSigned<DF> di;
+    const int last = int(offsets.size()) - 1;
+    const auto node = hn::ConvertTo(di, hn::Min(hn::Floor(hn::Add(x, hn::Set(df, 0.5f))), hn::Set(df, float(last))));
+    return hn::ConvertTo(df, hn::GatherIndex(di, offsets.data(), hn::Max(node, hn::Zero(di))));
+}
+
 /// What each film column of a block needs: its left intermediate column (minus `c_lo`), the Q15 weights of that
 /// column and the next, and whether the s half of the slab rule covers it. The same for every row when the film is
 /// parallel to the slab planes (the rays' x and z do not change along a film column either).
@@ -76,8 +86,9 @@ HWY_INLINE SeparableRow separable_row(const SwFrame& f, float y) {
     SeparableRow r;
     r.covered = !hn::AllFalse(d1, covers_along_t(d1, s, rz, tau, nu));
     r.inv_rz = hn::GetLane(inv);
-    const auto gy = hn::Min(hn::Max(hn::MulAdd(tau, hn::Set(d1, w.gy_b), hn::Set(d1, w.gy_a)), hn::Zero(d1)),
-                            hn::Set(d1, float(w.height - 1)));
+    auto gy = hn::MulAdd(p, hn::Set(d1, w.gy_b), hn::Set(d1, w.gy_a)); // as sample() computes the row
+    if (!w.row_offset.empty()) gy = hn::Add(gy, piece_offset(d1, tau, w.row_offset));
+    gy = hn::Min(hn::Max(gy, hn::Zero(d1)), hn::Set(d1, float(w.height - 1)));
     const auto row0 = hn::Min(hn::Floor(gy), hn::Set(d1, float(w.height > 1 ? w.height - 2 : 0)));
     const hn::RebindToUnsigned<decltype(d1)> du1;
     r.w_upper = hn::GetLane(q15(d1, hn::Sub(gy, row0)));
@@ -102,8 +113,9 @@ HWY_INLINE bool separable_columns(DF df, const SwFrame& f, int x0, int x1, float
         const auto sigma = hn::MulAdd(hn::Set(d, s.sigma_b), q, hn::Set(d, s.sigma_a));
         const auto mu = hn::MulAdd(hn::Set(d, s.mu_b), q, hn::Set(d, s.mu_a));
         // As sample() and bilinear_taps() compute the intermediate column.
-        const auto gx = hn::Min(hn::Max(hn::MulAdd(sigma, hn::Set(d, w.gx_b), hn::Set(d, w.gx_a)), hn::Zero(d)),
-                                hn::Set(d, float(w.width - 1)));
+        auto gx = hn::MulAdd(q, hn::Set(d, w.gx_b), hn::Set(d, w.gx_a));
+        if (!w.column_offset.empty()) gx = hn::Add(gx, piece_offset(d, sigma, w.column_offset));
+        gx = hn::Min(hn::Max(gx, hn::Zero(d)), hn::Set(d, float(w.width - 1)));
         const auto left = hn::Min(hn::Floor(gx), hn::Set(d, float(w.width - 2)));
         const auto wr = q15(d, hn::Sub(gx, left));
         const std::size_t i = std::size_t(x - x0);
