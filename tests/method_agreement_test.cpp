@@ -78,12 +78,11 @@ const Rgba8 background{1, 2, 3, 4};
 /// The least PSNR against rt that each method must reach: 3 dB below the worst measured over every basis and
 /// view of the layout (llvmpipe, Mesa 22.3.6, for gl). gl computes what rt computes, in float on the GPU: it
 /// differs from rt by at most one level, in up to 14% of the pixels (60.8 dB worst, on the film-plane
-/// view; 65.8 dB on the box). sw reconstructs a sheared intermediate on the ST plane and warps it, so it
-/// resamples twice: 47.2 dB worst on one slab, 49.4 dB on the box, up to 11 levels apart. Making sw exact is
-/// issue 11's work; this bound should rise with it.
+/// view; 65.8 dB on the box). sw reconstructs a sheared intermediate and warps it, at the resolution its rule picks
+/// (docs/architecture.md, "sw"): within one level of rt here too, 56.1 dB worst on one slab, 56.7 dB on the box.
 double psnr_bound(const std::string& method, Layout l) {
     if (method == "gl") return l == Layout::one_slab ? 57.0 : 62.0;
-    if (method == "sw") return l == Layout::one_slab ? 44.0 : 46.0;
+    if (method == "sw") return l == Layout::one_slab ? 53.0 : 53.5;
     ADD_FAILURE() << "no PSNR bound for method " << method << ": measure it and add one";
     return INFINITY;
 }
@@ -131,9 +130,7 @@ TEST_P(MethodAgreement, CoversWhatRtCoversAndMatchesItsColours) {
                 method.c_str(), basis_name(basis), layout_name(view_case.layout), view_case.view.name.c_str(), p,
                 max_channel_difference(got, want), pixels_off_by_more_than(got, want, 0), c.width * c.height);
     EXPECT_GE(p, psnr_bound(method, view_case.layout));
-    if (method == "gl") {
-        EXPECT_LE(max_channel_difference(got, want), 1);
-    }
+    EXPECT_LE(max_channel_difference(got, want), 1);
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryMethodBasisAndView, MethodAgreement,

@@ -24,12 +24,13 @@ using namespace lumigraph::test;
 
 namespace {
 
-Image render(const char* method, const LightField& lf, Basis basis, const Camera& c) {
+Image render(const char* method, const LightField& lf, Basis basis, const Camera& c, FrameStats* stats = nullptr) {
     WorkerPool pool(2);
     RenderOptions o;
     o.basis = basis;
     Image out;
-    make_renderer(method, lf, o, pool)->render(c, out);
+    const FrameStats st = make_renderer(method, lf, o, pool)->render(c, out);
+    if (stats) *stats = st;
     return out;
 }
 
@@ -40,10 +41,11 @@ const LightField& scene_light_field(const std::string& scene, bool box) {
         if (name == key) return lf;
     WorkerPool pool(2);
     const auto s = make_scene(scene);
-    cache.emplace_back(key, synthesize_light_field(*s,
-                                                   box ? box_slab_geometries(6, 8, 8, 48, 48)
-                                                       : std::vector<SlabGeometry>{benchmark_slab_geometry(8, 8, 64, 64)},
-                                                   pool));
+    cache.emplace_back(key,
+                       synthesize_light_field(*s,
+                                              box ? box_slab_geometries(6, 8, 8, 48, 48)
+                                                  : std::vector<SlabGeometry>{benchmark_slab_geometry(8, 8, 64, 64)},
+                                              pool));
     return cache.back().second;
 }
 
@@ -82,7 +84,9 @@ TEST(SwExactness, AgreesWithRtOnScenesWithEdgesAndParallax) {
     for (const Case& c : cases())
         for (Basis b : all_bases) {
             const LightField& lf = scene_light_field(c.scene, c.box);
-            const Image rt = render("rt", lf, b, c.view.camera), sw = render("sw", lf, b, c.view.camera);
+            FrameStats rt_stats, sw_stats;
+            const Image rt = render("rt", lf, b, c.view.camera, &rt_stats),
+                        sw = render("sw", lf, b, c.view.camera, &sw_stats);
             const double p = psnr(rt, sw);
             const int off = pixels_off_by_more_than(rt, sw, 1), n = rt.width() * rt.height();
             std::printf("[ sw vs rt ] %-6s %-14s %-9s %6.2f dB, max %3d, %5.2f%% of pixels off by more than 1\n",
@@ -90,32 +94,35 @@ TEST(SwExactness, AgreesWithRtOnScenesWithEdgesAndParallax) {
                         100.0 * off / n);
             EXPECT_GE(p, psnr_floor(b)) << c.scene << " " << c.view.name << " " << basis_name(b);
             EXPECT_LE(off, n / 100) << c.scene << " " << c.view.name << " " << basis_name(b);
-            EXPECT_EQ(coverage_mismatches(rt, sw), 0) << c.scene << " " << c.view.name << " " << basis_name(b);
+            EXPECT_EQ(sw_stats.covered, rt_stats.covered) << c.scene << " " << c.view.name << " " << basis_name(b);
         }
 }
 
-TEST(SwExactness, TwoNodeRampIsReconstructedExactly) {
-    // Two nodes along s; node 0 sees red = 255 mu / (nu - 1) across the UV plane, node 1 the mirror ramp. Along the
-    // middle film row of the paper's view, bilinear reconstruction is (1 - sigma) r0 + sigma r1: quadratic in the
-    // column, which one intermediate texel per UV sample cannot follow by a linear warp.
-    SlabGeometry g = benchmark_slab_geometry(2, 2, 8, 1);
+TEST(SwExactness, TwoNodeMirrorRampsFollowRt) {
+    // Two node columns; node column 0 sees red rising across the UV plane, column 1 the mirror ramp. Along a film row
+    // of the paper's view bilinear reconstruction is (1 - sigma) r0(mu) + sigma r1(mu): quadratic in the column, and
+    // the constant basis jumps where sigma = 1/2. One texel per UV sample warped linearly cannot follow either.
+    constexpr int nu = 4;
+    SlabGeometry g = benchmark_slab_geometry(2, 2, nu, 2);
     Slab slab = Slab::allocate(g);
     for (int k = 0; k < 2; ++k)
         for (int i = 0; i < 2; ++i) {
             Rgba8* img = slab.mutable_node_image(i, k);
-            for (int u = 0; u < 8; ++u) {
-                const int r = int(std::lround(255.0 * (i == 0 ? u : 7 - u) / 7));
-                img[u] = {std::uint8_t(r), 0, 0, 255};
-            }
+            for (int v = 0; v < 2; ++v)
+                for (int u = 0; u < nu; ++u) {
+                    const int r = 255 * (i == 0 ? u : nu - 1 - u) / (nu - 1);
+                    img[v * nu + u] = {std::uint8_t(r), std::uint8_t(40 * k), 0, 255};
+                }
         }
     std::vector<Slab> slabs;
     slabs.push_back(std::move(slab));
     const LightField lf(std::move(slabs));
-    for (Basis b : {Basis::linear, Basis::bilinear, Basis::cubic}) {
-        const Camera c = on_axis_view({64, 8});
-        const Image rt = render("rt", lf, b, c), sw = render("sw", lf, b, c);
-        EXPECT_LE(max_channel_difference(rt, sw), 1) << basis_name(b);
-    }
+    for (Basis b : all_bases)
+        for (const Size size : {Size{8, 2}, Size{64, 16}, Size{97, 31}}) {
+            const Camera c = on_axis_view(size);
+            const Image rt = render("rt", lf, b, c), sw = render("sw", lf, b, c);
+            EXPECT_LE(max_channel_difference(rt, sw), 1) << basis_name(b) << " " << size.width;
+        }
 }
 
 TEST(SwExactness, HeldOutLegoKnightsViewMatchesRt) {

@@ -73,6 +73,10 @@ Axis lay_axis(double lo, double hi, double pitch, double k, double e, double uv0
     return a;
 }
 
+/// The largest ST step per intermediate texel times the slab's node contrast (levels) that the resolution rule allows.
+constexpr double sw_blend_budget = 2.0;
+constexpr double sw_max_texels_per_sample = 4;
+
 /// Entries past the end of the pieces' tables: the widest float vector (AVX-512) of the kernels.
 constexpr std::size_t sw_table_padding = 16;
 
@@ -82,7 +86,9 @@ constexpr std::size_t sw_table_padding = 16;
 int cut_pieces(const Axis& a, int nodes, std::vector<float>& sigma, std::vector<float>& mu,
                std::vector<std::int32_t>& offset) {
     const double sa = a.sigma_a, sb = a.sigma_b; // sigma of grid column i: sa + sb i, increasing (sb > 0)
-    auto node_of = [&](double x) { return int(std::min(std::floor(std::clamp(x, 0.0, nodes - 1.0) + 0.5), nodes - 1.0)); };
+    auto node_of = [&](double x) {
+        return int(std::min(std::floor(std::clamp(x, 0.0, nodes - 1.0) + 0.5), nodes - 1.0));
+    };
     const int m_lo = node_of(sa), m_hi = node_of(sa + sb * (a.count - 1));
     auto column_of = [&](double x) { return std::clamp((x - sa) / sb, -1.0, double(a.count)); };
     offset.assign(std::size_t(nodes), 0);
@@ -107,13 +113,44 @@ int cut_pieces(const Axis& a, int nodes, std::vector<float>& sigma, std::vector<
     return count;
 }
 
+/// Texels per UV sample along one axis: enough that the ST step per texel times the slab's node contrast stays within
+/// sw_blend_budget, an integer so that the UV samples stay on texels, at most sw_max_texels_per_sample.
+int texels_per_sample(double st_step_per_sample, double contrast) {
+    return int(std::clamp(std::ceil(st_step_per_sample * contrast / sw_blend_budget), 1.0, sw_max_texels_per_sample));
+}
+
 } // namespace
 
-SwFrame make_sw_frame(const LightField& lf, const Camera& camera, Basis basis, std::uint32_t background, double scale) {
+double node_contrast(const Slab& slab) {
+    const SlabGeometry& g = slab.geometry();
+    const std::size_t pixels = g.node_pixels();
+    const std::size_t pairs = std::size_t(g.ns - 1) * g.nt + std::size_t(g.nt - 1) * g.ns;
+    if (pairs == 0 || pixels == 0) return 0;
+    const std::size_t stride = std::max<std::size_t>(1, pairs * pixels / (1u << 20)) | 1; // odd: no aliasing with rows
+    double sum = 0;
+    std::size_t count = 0;
+    auto add = [&](const Rgba8* a, const Rgba8* b) {
+        for (std::size_t n = 0; n < pixels; n += stride) {
+            const double dr = double(a[n].r) - b[n].r, dg = double(a[n].g) - b[n].g, db = double(a[n].b) - b[n].b;
+            sum += dr * dr + dg * dg + db * db;
+            ++count;
+        }
+    };
+    for (int k = 0; k < g.nt; ++k)
+        for (int i = 0; i < g.ns; ++i) {
+            if (i + 1 < g.ns) add(slab.node_image(i, k), slab.node_image(i + 1, k));
+            if (k + 1 < g.nt) add(slab.node_image(i, k), slab.node_image(i, k + 1));
+        }
+    return count ? std::sqrt(sum / (3.0 * double(count))) : 0.0;
+}
+
+SwFrame make_sw_frame(const LightField& lf, const Camera& camera, Basis basis, std::uint32_t background, double scale,
+                      const std::vector<double>& contrasts) {
     SwFrame f;
     f.rt = make_rt_frame(lf, camera, basis, background);
     for (const Slab& slab : lf.slabs()) {
         const SlabGeometry& g = slab.geometry();
+        const double contrast = f.slabs.size() < contrasts.size() ? contrasts[f.slabs.size()] : 0.0;
         const Camera c = slab_camera(g, camera);
         SwSlabSetup w;
         const Vec3 e = c.eye;
@@ -135,7 +172,12 @@ SwFrame make_sw_frame(const LightField& lf, const Camera& camera, Basis basis, s
         // coarser (minification), divided by --sw-scale. See docs/architecture.md, "sw".
         w.footprint = finest_footprint(c, d, w.region);
         const double texel_x = g.uv.width() / g.nu / k, texel_y = g.uv.height() / g.nv / k;
-        const double pitch_x = std::max(w.footprint, texel_x) / scale, pitch_y = std::max(w.footprint, texel_y) / scale;
+        // The constant basis is cut at its cell boundaries (below): one texel per UV sample is exact.
+        const int per_sample_x =
+            basis == Basis::constant ? 1 : texels_per_sample(texel_x * (g.ns - 1) / g.st.width(), contrast);
+        const int per_sample_y =
+            basis == Basis::constant ? 1 : texels_per_sample(texel_y * (g.nt - 1) / g.st.height(), contrast);
+        const double pitch_x = texel_x / per_sample_x / scale, pitch_y = texel_y / per_sample_y / scale;
         const Axis ax =
             lay_axis(r.x0, r.x1, pitch_x, k, e.x, g.uv.x0, g.nu / g.uv.width(), g.st.x0, (g.ns - 1) / g.st.width());
         const Axis ay =

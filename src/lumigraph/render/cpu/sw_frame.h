@@ -55,9 +55,17 @@ struct SwFrame {
     std::vector<SwSlabSetup> slabs;
 };
 
+/// How much a slab's neighbouring node images differ: the RMS over RGB channels, over pairs of nodes next to each other
+/// along s or t and over their samples (a regular subset of at most about a million pairs), in levels. The ST
+/// reconstruction between two nodes blends them, so the intermediate's error between its texels grows with this
+/// times the ST step per texel (docs/architecture.md, "sw").
+double node_contrast(const Slab& slab);
+
 /// Builds the frame set-up of `camera` (world space) for every slab of `lf`. `scale` multiplies the intermediate
-/// resolution that the rule in docs/architecture.md ("sw") picks.
-SwFrame make_sw_frame(const LightField& lf, const Camera& camera, Basis basis, std::uint32_t background, double scale);
+/// resolution that the rule in docs/architecture.md ("sw") picks; `contrasts` holds node_contrast of each slab (empty:
+/// taken as 0, one texel per UV sample).
+SwFrame make_sw_frame(const LightField& lf, const Camera& camera, Basis basis, std::uint32_t background, double scale,
+                      const std::vector<double>& contrasts = {});
 
 /// Reconstructs intermediate texels [x0, x1) x [y0, y1) of slab `slab` into frame.slabs[slab].pixels.
 FetchCounts sw_reconstruct_block(const SwFrame& frame, int slab, int x0, int x1, int y0, int y1);

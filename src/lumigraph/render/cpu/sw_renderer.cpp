@@ -41,10 +41,12 @@ SwRenderer::SwRenderer(const LightField& light_field, const RenderOptions& optio
     m_options.method = resolve_method_options("sw", sw_options(), options.method);
     m_scale = m_options.method.get("sw-scale");
     m_texel_windows = m_options.method.get_flag("windows");
-    for (const Slab& s : light_field.slabs())
+    for (const Slab& s : light_field.slabs()) {
         if (s.geometry().sample_count() > std::size_t(std::numeric_limits<std::int32_t>::max()))
             fail("sw: a slab of {} samples exceeds the 2^31 that 32-bit gather indices reach",
                  s.geometry().sample_count());
+        m_contrasts.push_back(detail::node_contrast(s));
+    }
 }
 
 const Image* SwRenderer::layer(std::string_view name) const {
@@ -56,8 +58,8 @@ FrameStats SwRenderer::render(const Camera& camera, Image& out) {
     const auto start = clock::now();
     camera.validate("sw camera");
     if (out.width() != camera.width || out.height() != camera.height) out = Image(camera.width, camera.height);
-    detail::SwFrame frame =
-        detail::make_sw_frame(m_light_field, camera, m_options.basis, pack_rgba(m_options.background), m_scale);
+    detail::SwFrame frame = detail::make_sw_frame(m_light_field, camera, m_options.basis,
+                                                  pack_rgba(m_options.background), m_scale, m_contrasts);
     frame.rt.texel_windows = m_texel_windows;
 
     // Intermediate tiles of every slab, numbered slab by slab.

@@ -37,6 +37,7 @@ class SwRenderer final : public Renderer {
     const LightField& m_light_field;
     RenderOptions m_options;
     double m_scale = 1;
+    std::vector<double> m_contrasts; ///< detail::node_contrast of each slab
     bool m_texel_windows = true;
     WorkerPool& m_pool;
     std::vector<Image> m_intermediates; ///< one per slab, reused across frames
