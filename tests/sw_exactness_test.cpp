@@ -133,7 +133,7 @@ TEST(SwExactness, HeldOutLegoKnightsViewMatchesRt) {
     const LightField kept = even_node_light_field(full);
     const SlabGeometry& g = full.slab(0).geometry();
     // Held-out nodes near the grid's middle and far from node 0 (the loss grew with the node index).
-    for (const auto [i, k] : {std::pair{9, 9}, std::pair{15, 13}, std::pair{3, 11}}) {
+    for (const auto& [i, k] : {std::pair{9, 9}, std::pair{15, 13}, std::pair{3, 11}}) {
         const Vec3 p = g.node_position(i, k);
         const Camera c = st_plane_camera(g, p.x, p.y);
         Image truth(g.nu, g.nv);

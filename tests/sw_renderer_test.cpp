@@ -118,36 +118,39 @@ TEST(SwRenderer, SeveralSlabsFollowTheSlabRuleOfRt) {
 }
 
 TEST(SwRenderer, ReconstructsOnlyTheContributingRegionAtTheResolutionRule) {
-    // The paper's view: the frustum and the UV extent project to [-1/k, 1/k]^2 on the ST plane, k = E.z/(E.z
-    // - 1).
+    // The paper's view: the frustum of the pixel centres is the UV extent less half a pixel (the film lies on the UV
+    // plane), and the ST extent seen on the UV plane is wider.
     const SlabGeometry g = benchmark_slab_geometry(32, 32, 256, 256);
     std::vector<Slab> slabs;
     slabs.push_back(Slab::allocate(g));
     const LightField lf(std::move(slabs));
     const Camera c = benchmark_camera(512, 512);
-    const double k = c.eye.z / (c.eye.z - 1);
     const detail::SwFrame f = detail::make_sw_frame(lf, c, Basis::bilinear, 0, 1.0);
     ASSERT_EQ(f.slabs.size(), 1u);
     const detail::SwSlabSetup& w = f.slabs[0];
-    // (The frustum is that of the pixel centres: half a pixel in from the film's edge.)
-    const double edge = (1 - 1.0 / 512) / k;
+    const double edge = 1 - 1.0 / 512;
     EXPECT_NEAR(w.region.x0, -edge, 1e-9);
     EXPECT_NEAR(w.region.x1, edge, 1e-9);
     EXPECT_NEAR(w.region.y0, -edge, 1e-9);
     EXPECT_NEAR(w.region.y1, edge, 1e-9);
-    // Film pixels (2/512 on the UV plane) are finer than the UV samples (2/256): one texel per UV sample.
-    EXPECT_NEAR(w.footprint, 2.0 / 512 / k, 1e-6);
-    EXPECT_NEAR(w.pitch_x, 2.0 / 256 / k, 1e-12);
+    // No node contrast given: one texel per UV sample.
+    EXPECT_NEAR(w.pitch_x, 2.0 / 256, 1e-12);
     EXPECT_NEAR(w.mu_b, 1.0, 1e-6);
     EXPECT_NEAR(w.width, 256 + 2 * detail::sw_margin_texels + 1, 2);
-    // --sw-scale 2 doubles it; a rotated camera's region is the bounding box of its projected frustum.
+    // --sw-scale 2 doubles it; so does a node contrast whose product with the ST step per UV sample (31 / 256 / k
+    // here, k = E.z / (E.z - 1)) exceeds the rule's budget of 2 levels but not 4.
     EXPECT_NEAR(detail::make_sw_frame(lf, c, Basis::bilinear, 0, 2.0).slabs[0].width,
                 512 + 2 * detail::sw_margin_texels, 3);
+    const double st_step = 31.0 / 256 * (c.eye.z - 1) / c.eye.z;
+    EXPECT_NEAR(detail::make_sw_frame(lf, c, Basis::bilinear, 0, 1.0, {3.0 / st_step}).slabs[0].width,
+                512 + 2 * detail::sw_margin_texels, 3);
+    EXPECT_NEAR(detail::make_sw_frame(lf, c, Basis::bilinear, 0, 1.0, {1.9 / st_step}).slabs[0].width,
+                256 + 2 * detail::sw_margin_texels + 1, 2);
     // Rolled by 45 degrees, 20 degree field of view: the corner rays reach +-tan(10 deg) E.z sqrt(2) on the
     // UV plane.
     const Camera rolled = Camera::look_at(c.eye, {0, 0, 0}, {1, 1, 0}, 20, 256, 256);
     const detail::SwFrame fr = detail::make_sw_frame(lf, rolled, Basis::bilinear, 0, 1.0);
-    const double half = std::tan(10 * M_PI / 180) * c.eye.z * std::sqrt(2.0) * (1 - 1.0 / 256) / k;
+    const double half = std::tan(10 * M_PI / 180) * c.eye.z * std::sqrt(2.0) * (1 - 1.0 / 256);
     EXPECT_NEAR(fr.slabs[0].region.x1, half, 1e-6);
     EXPECT_NEAR(fr.slabs[0].region.y0, -half, 1e-6);
 }

@@ -49,17 +49,8 @@ LightField even_node_light_field(const LightField& light_field) {
 
 Camera st_plane_camera(const SlabGeometry& g, double s, double t) {
     const RigidTransform& world_from_slab = g.world_from_slab;
-    // Rays fan out from the raised eye and cross ST up to lift * (distance to the far UV corner) away from (s, t):
-    // an eye on the grid's border moves inward by twice that (and 1e-4 node steps for float rounding) to stay covered
-    constexpr double lift = 1e-6;
-    const double reach =
-        std::max({std::abs(s - g.uv.x0), std::abs(s - g.uv.x1), std::abs(t - g.uv.y0), std::abs(t - g.uv.y1)});
-    const double margin_s = 2 * lift * reach + 1e-4 * g.st.width() / (g.ns - 1);
-    const double margin_t = 2 * lift * reach + 1e-4 * g.st.height() / (g.nt - 1);
-    const double eye_s = std::clamp(s, g.st.x0 + margin_s, g.st.x1 - margin_s);
-    const double eye_t = std::clamp(t, g.st.y0 + margin_t, g.st.y1 - margin_t);
     Camera c;
-    c.eye = world_from_slab.apply_point({eye_s, eye_t, g.st_z * (1 + lift)});
+    c.eye = world_from_slab.apply_point({s, t, g.st_z});
     c.film_origin = world_from_slab.apply_point({g.uv.x0, g.uv.y0, 0});
     c.film_x = world_from_slab.apply_vector({g.uv.width() / g.nu, 0, 0});
     c.film_y = world_from_slab.apply_vector({0, g.uv.height() / g.nv, 0});

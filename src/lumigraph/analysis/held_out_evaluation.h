@@ -17,10 +17,9 @@ namespace lumigraph {
 /// Throws lumigraph::Error if the light field is not one slab of at least 3x3 nodes.
 LightField even_node_light_field(const LightField& light_field);
 
-/// A film-plane camera at slab-space ST position (s, t) that sees the UV rectangle exactly as a node camera does
-/// (film = UV rectangle, nu x nv pixels), mapped to world space. The eye sits 1e-6 st_z beyond the ST plane, where
-/// the slab rule counts it as in front of the slab, and at least 1e-4 node steps inside the grid's border, so that
-/// every ray crosses ST on the grid, within about 1e-4 node steps of (s, t).
+/// A film-plane camera at slab-space ST position (s, t) on the ST plane that sees the UV rectangle exactly as a node
+/// camera does (film = UV rectangle, nu x nv pixels), mapped to world space. Every ray's line crosses the ST plane at
+/// (s, t) itself (slab_rule.h: the eye on the ST plane sees the slab).
 Camera st_plane_camera(const SlabGeometry& geometry, double s, double t);
 
 struct HeldOutView {

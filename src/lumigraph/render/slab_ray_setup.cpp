@@ -31,7 +31,7 @@ SlabRaySetup make_slab_ray_setup(const SlabGeometry& g, const Camera& world_came
     s.nu = g.nu;
     s.nv = g.nv;
     s.node_texels = std::int32_t(g.node_pixels());
-    s.eye_beyond_st = eye_can_see_slab(g, c.eye);
+    s.eye_can_see = eye_can_see_slab(g, c.eye);
     return s;
 }
 

@@ -21,7 +21,7 @@ struct SlabRaySetup {
     int ns = 0, nt = 0;           ///< ST node counts
     int nu = 0, nv = 0;           ///< UV sample counts (not the continuous index nu)
     std::int32_t node_texels = 0; ///< texels per node image
-    bool eye_beyond_st = false;   ///< the slab can cover rays from this eye at all (slab_rule.h)
+    bool eye_can_see = false;     ///< the slab can cover rays from this eye at all (slab_rule.h: eye_can_see_slab)
 };
 
 /// The set-up of slab `g` for `world_camera` (texels left null).

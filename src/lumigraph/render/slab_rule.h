@@ -8,18 +8,24 @@
 
 namespace lumigraph {
 
-/// A slab covers the eye ray E + lambda R (slab space) when the eye lies beyond its ST plane (E.z > st_z), the ray
-/// heads towards the UV plane (R.z < 0), its ST point falls on the node grid (sigma in [0, ns-1], tau in [0, nt-1])
-/// and its UV point inside the UV extent. Among the slabs that cover a ray, the one whose planes face it most
-/// squarely wins: the largest -R.z / |R| (the same |R| in every slab: transforms are rigid); ties go to the lower
-/// slab index. Pixels no slab covers get the background.
+/// A slab covers the eye ray E + lambda R (slab space) when the eye lies on the viewing side of its UV plane (E.z > 0:
+/// beyond the ST plane, on it or between the planes; the object's side is excluded), the ray heads towards the UV
+/// plane (R.z < 0), the ray's line meets the ST plane on the node grid (sigma in [0, ns-1], tau in [0, nt-1]; behind
+/// the eye when the eye is between the planes) and the UV plane inside the UV extent. Among the slabs that cover a ray,
+/// the one whose planes face it most squarely wins: the largest -R.z / |R| (the same |R| in every slab: transforms are
+/// rigid); ties go to the lower slab index. Pixels no slab covers get the background.
 struct SlabHit {
     double sigma, tau; ///< continuous ST node indices
     double mu, nu;     ///< continuous UV sample indices
 };
 
-/// Whether slab `g` can cover any ray from `eye` (slab space): the eye lies beyond its ST plane.
-inline bool eye_can_see_slab(const SlabGeometry& g, const Vec3& eye) {
+/// Whether slab `g` can cover any ray from `eye` (slab space): the eye lies on the viewing side of its UV plane.
+inline bool eye_can_see_slab(const SlabGeometry&, const Vec3& eye) {
+    return eye.z > 0;
+}
+
+/// Whether the eye lies beyond the ST plane of `g` (slab space), where gl can draw that plane in front of it.
+inline bool eye_beyond_st(const SlabGeometry& g, const Vec3& eye) {
     return eye.z > g.st_z;
 }
 

@@ -37,4 +37,39 @@ Rect visible_st_region(const SlabGeometry& g, const Camera& c, double inset) {
     return r;
 }
 
+Rect visible_uv_region(const SlabGeometry& g, const Camera& c, double inset) {
+    const Vec3 e = c.eye;
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    Rect r = g.uv;
+    // A line from E through U on the UV plane meets the ST plane at S = E + (U - E) f, f = (E.z - d) / E.z.
+    const double f = (e.z - g.st_z) / e.z;
+    auto limit = [&](double& lo, double& hi, double st_lo, double st_hi, double eye) {
+        if (f == 0) {
+            if (eye < st_lo || eye > st_hi) lo = inf, hi = -inf;
+            return;
+        }
+        const double a = eye + (st_lo - eye) / f, b = eye + (st_hi - eye) / f;
+        lo = std::max(lo, std::min(a, b));
+        hi = std::min(hi, std::max(a, b));
+    };
+    limit(r.x0, r.x1, g.st.x0, g.st.x1, e.x);
+    limit(r.y0, r.y1, g.st.y0, g.st.y1, e.y);
+    Rect box{inf, -inf, inf, -inf};
+    for (const double py : {inset, c.height - inset})
+        for (const double px : {inset, c.width - inset}) {
+            const Vec3 ray = c.ray_direction(px, py);
+            if (!(ray.z < 0)) return r;
+            const double t = -e.z / ray.z;
+            box.x0 = std::min(box.x0, e.x + t * ray.x);
+            box.x1 = std::max(box.x1, e.x + t * ray.x);
+            box.y0 = std::min(box.y0, e.y + t * ray.y);
+            box.y1 = std::max(box.y1, e.y + t * ray.y);
+        }
+    r.x0 = std::max(r.x0, box.x0);
+    r.x1 = std::min(r.x1, box.x1);
+    r.y0 = std::max(r.y0, box.y0);
+    r.y1 = std::min(r.y1, box.y1);
+    return r;
+}
+
 } // namespace lumigraph

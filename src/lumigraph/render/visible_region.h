@@ -8,10 +8,15 @@
 
 namespace lumigraph {
 
-/// The ST region (slab space) that can contribute to the film of `c` (slab space; eye_can_see_slab must hold): the
+/// The ST region (slab space) that can contribute to the film of `c` (slab space; eye_beyond_st must hold): the
 /// intersection of the ST extent, the UV extent projected onto the ST plane through the eye, and the bounding box of
 /// the rays through the film rectangle shrunk by `inset` pixels on every side (0: the film's edges, 0.5: the corner
 /// pixel centres) where all four corner rays reach the plane. x0 > x1 or y0 > y1 when nothing can contribute.
 Rect visible_st_region(const SlabGeometry& g, const Camera& c, double inset);
+
+/// The same on the UV plane, for any eye that eye_can_see_slab allows: the intersection of the UV extent, the ST
+/// extent seen through the eye on the UV plane (all of it or nothing when the eye lies on the ST plane), and the
+/// bounding box of the rays through the film rectangle shrunk by `inset` pixels where all four corner rays reach it.
+Rect visible_uv_region(const SlabGeometry& g, const Camera& c, double inset);
 
 } // namespace lumigraph

@@ -29,7 +29,7 @@ HWY_INLINE std::int64_t render_lanes(DF df, const RtFrame& f, int x, int x_end, 
     if (f.slabs.size() == 1) {
         const SlabRaySetup& s = f.slabs[0];
         std::int64_t covered = 0;
-        if (s.eye_beyond_st) {
+        if (s.eye_can_see) {
             const auto l =
                 intersect(df, s, film_ray(df, s, xf, yf, 0), film_ray(df, s, xf, yf, 1), film_ray(df, s, xf, yf, 2));
             if (!hn::AllFalse(df, l.covered)) {

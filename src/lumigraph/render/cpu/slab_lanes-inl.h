@@ -74,7 +74,7 @@ HWY_INLINE SlabLanes<DF> intersect(DF df, const SlabRaySetup& s, hn::Vec<DF> rx,
 
 /// The slab rule for several slabs: chosen[i] holds the lanes whose ray slab i covers and faces most squarely
 /// (largest -R.z; rigid transforms keep |R|), ties to the lower index; lanes[i] is slab i's intersection. Slabs for
-/// which usable(i) is false (eye not beyond the ST plane, nothing to sample) choose no lane.
+/// which usable(i) is false (eye on the object's side, nothing to sample) choose no lane.
 template <class DF, class Usable>
 HWY_INLINE void choose_slabs(DF df, const std::vector<SlabRaySetup>& slabs, hn::Vec<DF> xf, float y, Usable usable,
                              SlabLanes<DF>* lanes, hn::Mask<DF>* chosen) {
@@ -83,7 +83,7 @@ HWY_INLINE void choose_slabs(DF df, const std::vector<SlabRaySetup>& slabs, hn::
     for (std::size_t i = 0; i < slabs.size(); ++i) {
         const SlabRaySetup& s = slabs[i];
         chosen[i] = hn::FirstN(df, 0);
-        if (!s.eye_beyond_st || !usable(i)) continue;
+        if (!s.eye_can_see || !usable(i)) continue;
         const auto rz = film_ray(df, s, xf, y, 2);
         lanes[i] = intersect(df, s, film_ray(df, s, xf, y, 0), film_ray(df, s, xf, y, 1), rz);
         const auto score = hn::Neg(rz);

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Per-frame set-up of the shear-warp method: contributing ST region, intermediate resolution and the warp's mapping.
+// Per-frame set-up of the shear-warp method: contributing UV region, intermediate resolution and the warp's mapping.
 #include "lumigraph/render/cpu/sw_frame.h"
 
 #include "lumigraph/render/slab_rule.h"
@@ -12,58 +12,30 @@
 namespace lumigraph::detail {
 namespace {
 
-/// Smallest singular value of the 2x2 matrix with columns (a, c) and (b, d).
-double smallest_singular_value(double a, double b, double c, double d) {
-    const double t = a * a + b * b + c * c + d * d, det = a * d - b * c;
-    return std::sqrt(std::max(0.0, 0.5 * (t - std::sqrt(std::max(0.0, t * t - 4 * det * det)))));
-}
-
-/// The finest footprint (ST distance per film pixel, smallest singular value of d(ST)/d(pixel)) over film positions
-/// on a 17x17 grid whose rays meet the ST plane inside `region`; 0 if none does. (The scale of a projective map varies
-/// smoothly and monotonically across the film: a coarse grid with the film's edges and corners finds its finest.)
-double finest_footprint(const Camera& c, double st_z, const Rect& region) {
-    constexpr int n = 17;
-    double finest = std::numeric_limits<double>::infinity();
-    for (int b = 0; b < n; ++b)
-        for (int a = 0; a < n; ++a) {
-            const double px = 0.5 + (c.width - 1) * double(a) / (n - 1);
-            const double py = 0.5 + (c.height - 1) * double(b) / (n - 1);
-            const Vec3 r = c.ray_direction(px, py);
-            if (!(r.z < 0)) continue;
-            const double t = (st_z - c.eye.z) / r.z;
-            const double sx = c.eye.x + t * r.x, sy = c.eye.y + t * r.y;
-            if (sx < region.x0 || sx > region.x1 || sy < region.y0 || sy > region.y1) continue;
-            // P = E + t R with t = (d - E.z) / R.z: dP/dx = t (X - R X.z / R.z), likewise for y.
-            const Vec3 jx = t * (c.film_x - r * (c.film_x.z / r.z));
-            const Vec3 jy = t * (c.film_y - r * (c.film_y.z / r.z));
-            finest = std::min(finest, smallest_singular_value(jx.x, jy.x, jx.y, jy.y));
-        }
-    return std::isfinite(finest) ? finest : 0.0;
-}
-
-/// Lays one axis of the intermediate grid over [lo, hi] (ST coordinates). `k` maps ST to UV about the eye's coordinate
-/// `e` (U = e + k (S - e)); `uv0`, `uv_scale` give mu = (U - uv0) uv_scale - 0.5; `st0`, `st_scale` give
-/// sigma = (S - st0) st_scale. Texel 0 is placed where mu is an integer, so at one texel per UV sample the intermediate
-/// samples the UV texel centres (where the bilinear UV reconstruction has its knots).
+/// Lays one axis of the intermediate grid over [lo, hi] (UV-plane coordinates) with texels `pitch` apart. The line
+/// from the eye's coordinate `e` through U meets the ST plane at S = e + f (U - e); `uv0`, `uv_scale` give
+/// mu = (U - uv0) uv_scale - 0.5; `st0`, `st_scale` give sigma = (S - st0) st_scale. Texel 0 is placed where mu is an
+/// integer, so at a whole number of texels per UV sample every UV texel centre (a knot of the bilinear UV
+/// reconstruction) is a texel.
 struct Axis {
     int count = 0;
     double origin = 0, pitch = 0;
     double sigma_a = 0, sigma_b = 0, mu_a = 0, mu_b = 0;
 };
-Axis lay_axis(double lo, double hi, double pitch, double k, double e, double uv0, double uv_scale, double st0,
+Axis lay_axis(double lo, double hi, double pitch, double f, double e, double uv0, double uv_scale, double st0,
               double st_scale) {
-    auto mu_of = [&](double s) { return (e + k * (s - e) - uv0) * uv_scale - 0.5; };
-    auto st_of = [&](double mu) { return e + ((mu + 0.5) / uv_scale + uv0 - e) / k; };
+    auto mu_of = [&](double u) { return (u - uv0) * uv_scale - 0.5; };
+    auto u_of = [&](double mu) { return (mu + 0.5) / uv_scale + uv0; };
     Axis a;
     for (int attempt = 0; attempt < 2; ++attempt) {
-        const double step = k * pitch * uv_scale; // mu per texel
+        const double step = pitch * uv_scale; // mu per texel
         const double first = std::floor(mu_of(lo) - sw_margin_texels * step);
         const double span = (mu_of(hi) - first) / step;
         a.count = int(std::ceil(std::min(span, double(sw_max_intermediate_side)))) + sw_margin_texels + 1;
-        a.origin = st_of(first);
+        a.origin = u_of(first);
         a.pitch = pitch;
-        a.sigma_a = (a.origin - st0) * st_scale;
-        a.sigma_b = pitch * st_scale;
+        a.sigma_a = (e + f * (a.origin - e) - st0) * st_scale;
+        a.sigma_b = f * pitch * st_scale;
         a.mu_a = first;
         a.mu_b = step;
         if (a.count <= sw_max_intermediate_side) break;
@@ -85,27 +57,33 @@ constexpr std::size_t sw_table_padding = 16;
 /// grid; returns the stored count. `nodes` is ns (or nt).
 int cut_pieces(const Axis& a, int nodes, std::vector<float>& sigma, std::vector<float>& mu,
                std::vector<std::int32_t>& offset) {
-    const double sa = a.sigma_a, sb = a.sigma_b; // sigma of grid column i: sa + sb i, increasing (sb > 0)
+    const double sa = a.sigma_a, sb = a.sigma_b; // sigma of grid column i: sa + sb i (sb < 0: eye between the planes)
     auto node_of = [&](double x) {
         return int(std::min(std::floor(std::clamp(x, 0.0, nodes - 1.0) + 0.5), nodes - 1.0));
     };
-    const int m_lo = node_of(sa), m_hi = node_of(sa + sb * (a.count - 1));
     auto column_of = [&](double x) { return std::clamp((x - sa) / sb, -1.0, double(a.count)); };
+    const int m_first = node_of(sa), m_last = node_of(sa + sb * (a.count - 1));
+    const int dir = m_last >= m_first ? 1 : -1;
     offset.assign(std::size_t(nodes), 0);
     sigma.clear();
     mu.clear();
-    for (int m = m_lo; m <= m_hi; ++m) {
-        const int from = m == m_lo ? 0 : std::max(0, int(std::floor(column_of(m - 0.5))) - sw_piece_margin_texels);
-        const int to = m == m_hi ? a.count - 1
-                                 : std::min(a.count - 1, int(std::ceil(column_of(m + 0.5))) + sw_piece_margin_texels);
+    for (int m = m_first;; m += dir) {
+        int from = 0, to = a.count - 1;
+        if (sb != 0) {
+            const double c0 = column_of(m - 0.5), c1 = column_of(m + 0.5);
+            if (m != m_first) from = std::max(0, int(std::floor(std::min(c0, c1))) - sw_piece_margin_texels);
+            if (m != m_last) to = std::min(a.count - 1, int(std::ceil(std::max(c0, c1))) + sw_piece_margin_texels);
+        }
         offset[std::size_t(m)] = std::int32_t(sigma.size()) - from;
         for (int i = from; i <= to; ++i) {
             sigma.push_back(float(m));
             mu.push_back(float(a.mu_a + a.mu_b * i));
         }
+        if (m == m_last) break;
     }
-    for (int m = 0; m < m_lo; ++m) offset[std::size_t(m)] = offset[std::size_t(m_lo)];
-    for (int m = m_hi + 1; m < nodes; ++m) offset[std::size_t(m)] = offset[std::size_t(m_hi)];
+    const int lo = std::min(m_first, m_last), hi = std::max(m_first, m_last);
+    for (int m = 0; m < lo; ++m) offset[std::size_t(m)] = offset[std::size_t(lo)];
+    for (int m = hi + 1; m < nodes; ++m) offset[std::size_t(m)] = offset[std::size_t(hi)];
     const int count = int(sigma.size());
     // A row's last SIMD vector reads up to a vector's width past the end (row_vectors-inl.h).
     sigma.resize(sigma.size() + sw_table_padding, sigma.back());
@@ -159,29 +137,33 @@ SwFrame make_sw_frame(const LightField& lf, const Camera& camera, Basis basis, s
             f.slabs.push_back(w);
             continue;
         }
-        // The ST point S of a ray from E meets the UV plane at U = E + k (S - E), k = E.z / (E.z - d) > 1.
-        const double k = e.z / (e.z - d);
-        // The visible ST region; the corner pixel centres bound the frustum (the margin covers the rest).
-        Rect r = visible_st_region(g, c, 0.5);
+        // The line from E through U on the UV plane meets the ST plane at S = E + f (U - E), f = (E.z - d) / E.z:
+        // f in (0, 1) beyond the ST plane, 0 on it (every line crosses it at E), negative between the planes.
+        const double fs = (e.z - d) / e.z;
+        // The visible UV region; the corner pixel centres bound the frustum (the margin covers the rest).
+        Rect r = visible_uv_region(g, c, 0.5);
         w.region = r;
         // An empty region still gets a minimal grid: a ray that float rounding lets in samples a sensible texel.
-        if (r.x0 > r.x1) r.x0 = r.x1 = std::clamp(0.5 * (r.x0 + r.x1), g.st.x0, g.st.x1);
-        if (r.y0 > r.y1) r.y0 = r.y1 = std::clamp(0.5 * (r.y0 + r.y1), g.st.y0, g.st.y1);
+        auto point_if_empty = [](double& lo, double& hi, double min, double max) {
+            if (lo <= hi) return;
+            const double mid = 0.5 * (lo + hi);
+            lo = hi = std::isfinite(mid) ? std::clamp(mid, min, max) : 0.5 * (min + max);
+        };
+        point_if_empty(r.x0, r.x1, g.uv.x0, g.uv.x1);
+        point_if_empty(r.y0, r.y1, g.uv.y0, g.uv.y1);
 
-        // Resolution: the UV sample pitch seen on the ST plane, or the finest film-pixel footprint where that is
-        // coarser (minification), divided by --sw-scale. See docs/architecture.md, "sw".
-        w.footprint = finest_footprint(c, d, w.region);
-        const double texel_x = g.uv.width() / g.nu / k, texel_y = g.uv.height() / g.nv / k;
-        // The constant basis is cut at its cell boundaries (below): one texel per UV sample is exact.
+        // Resolution: a whole number of texels per UV sample, from the ST step per UV sample and the node contrast,
+        // times --sw-scale. See docs/architecture.md, "sw". The constant basis is cut at its cell boundaries
+        // (below): one texel per UV sample is exact.
+        const double texel_x = g.uv.width() / g.nu, texel_y = g.uv.height() / g.nv;
+        const double st_scale_x = (g.ns - 1) / g.st.width(), st_scale_y = (g.nt - 1) / g.st.height();
         const int per_sample_x =
-            basis == Basis::constant ? 1 : texels_per_sample(texel_x * (g.ns - 1) / g.st.width(), contrast);
+            basis == Basis::constant ? 1 : texels_per_sample(std::abs(fs) * texel_x * st_scale_x, contrast);
         const int per_sample_y =
-            basis == Basis::constant ? 1 : texels_per_sample(texel_y * (g.nt - 1) / g.st.height(), contrast);
+            basis == Basis::constant ? 1 : texels_per_sample(std::abs(fs) * texel_y * st_scale_y, contrast);
         const double pitch_x = texel_x / per_sample_x / scale, pitch_y = texel_y / per_sample_y / scale;
-        const Axis ax =
-            lay_axis(r.x0, r.x1, pitch_x, k, e.x, g.uv.x0, g.nu / g.uv.width(), g.st.x0, (g.ns - 1) / g.st.width());
-        const Axis ay =
-            lay_axis(r.y0, r.y1, pitch_y, k, e.y, g.uv.y0, g.nv / g.uv.height(), g.st.y0, (g.nt - 1) / g.st.height());
+        const Axis ax = lay_axis(r.x0, r.x1, pitch_x, fs, e.x, g.uv.x0, g.nu / g.uv.width(), g.st.x0, st_scale_x);
+        const Axis ay = lay_axis(r.y0, r.y1, pitch_y, fs, e.y, g.uv.y0, g.nv / g.uv.height(), g.st.y0, st_scale_y);
         w.width = ax.count;
         w.height = ay.count;
         w.origin_x = ax.origin;
@@ -196,12 +178,12 @@ SwFrame make_sw_frame(const LightField& lf, const Camera& camera, Basis basis, s
         w.tau_b = float(ay.sigma_b);
         w.nu_a = float(ay.mu_a);
         w.nu_b = float(ay.mu_b);
-        // The ray's ST point is E + (d - E.z) (q, p): grid column (E.x - origin_x + (d - E.z) q) / pitch_x (in double,
-        // then rounded once; both terms are of the grid's own size).
+        // The ray's UV point is E - E.z (q, p): grid column (E.x - origin_x - E.z q) / pitch_x (in double, then rounded
+        // once; both terms are of the grid's own size).
         w.gx_a = float((e.x - ax.origin) / ax.pitch);
-        w.gx_b = float((d - e.z) / ax.pitch);
+        w.gx_b = float(-e.z / ax.pitch);
         w.gy_a = float((e.y - ay.origin) / ay.pitch);
-        w.gy_b = float((d - e.z) / ay.pitch);
+        w.gy_b = float(-e.z / ay.pitch);
         if (basis == Basis::constant) {
             w.width = cut_pieces(ax, g.ns, w.column_sigma, w.column_mu, w.column_offset);
             w.height = cut_pieces(ay, g.nt, w.row_tau, w.row_nu, w.row_offset);

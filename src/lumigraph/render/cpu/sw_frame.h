@@ -25,16 +25,16 @@ inline constexpr int sw_film_block_width = 64, sw_film_block_height = 16;
 /// Largest intermediate side; a finer request (huge --sw-scale) widens the pitch to fit.
 inline constexpr int sw_max_intermediate_side = 8192;
 
-/// One slab's intermediate image for one frame. Texel (i, j) sits on the ST plane (slab space) at
-/// (origin_x + i * pitch_x, origin_y + j * pitch_y); the eye ray through it meets the UV plane at a point that is
-/// affine in (i, j) too (a uniform scale about the eye's projection), so all four continuous indices are affine: sigma
-/// = sigma_a + sigma_b i, mu = mu_a + mu_b i, and tau, nu likewise in j. No division, no coverage test.
+/// One slab's intermediate image for one frame, on the slab's UV plane. Texel (i, j) sits at (origin_x + i * pitch_x,
+/// origin_y + j * pitch_y) on the UV plane (slab space); the line from the eye through it meets the ST plane at a point
+/// that is affine in (i, j) too (a uniform scale about the eye's projection, negative with the eye between the planes,
+/// zero with the eye on the ST plane), so all four continuous indices are affine: sigma = sigma_a + sigma_b i,
+/// mu = mu_a + mu_b i, and tau, nu likewise in j. No division, no coverage test.
 struct SwSlabSetup {
-    Rect region;                       ///< ST region that can contribute (slab space, before the margin)
+    Rect region;                       ///< UV region that can contribute (slab space, before the margin)
     int width = 0, height = 0;         ///< intermediate texels; 0 when the slab cannot cover any pixel this frame
-    double origin_x = 0, origin_y = 0; ///< ST position of texel (0, 0)
-    double pitch_x = 0, pitch_y = 0;   ///< ST distance between neighbouring texels
-    double footprint = 0;              ///< finest film-pixel footprint on the ST plane (0 if none was measured)
+    double origin_x = 0, origin_y = 0; ///< UV position of texel (0, 0)
+    double pitch_x = 0, pitch_y = 0;   ///< UV distance between neighbouring texels
     float sigma_a = 0, sigma_b = 0, tau_a = 0, tau_b = 0;
     float mu_a = 0, mu_b = 0, nu_a = 0, nu_b = 0;
     /// The warp: grid column gx = gx_a + gx_b q and row gy = gy_a + gy_b p of a film pixel's ray (q = R.x / R.z,

@@ -148,7 +148,7 @@ HWY_INLINE std::int64_t warp_lanes(DF df, const SwFrame& f, int x, int x_end, in
     if (f.rt.slabs.size() == 1) {
         const SlabRaySetup& s = f.rt.slabs[0];
         std::int64_t covered = 0;
-        if (s.eye_beyond_st && f.slabs[0].width > 0) {
+        if (s.eye_can_see && f.slabs[0].width > 0) {
             const auto h =
                 intersect(df, s, film_ray(df, s, xf, yf, 0), film_ray(df, s, xf, yf, 1), film_ray(df, s, xf, yf, 2));
             if (!hn::AllFalse(df, h.covered)) {

@@ -68,7 +68,7 @@ struct SeparableRow {
 
 /// Whether frame f's warp factors (see the top), for film columns [x0, x1).
 inline bool separable_warp_applies(const SwFrame& f, int x0, int x1) {
-    if (f.rt.slabs.size() != 1 || !f.rt.slabs[0].eye_beyond_st || f.slabs[0].width < 2) return false;
+    if (f.rt.slabs.size() != 1 || !f.rt.slabs[0].eye_can_see || f.slabs[0].width < 2) return false;
     const SlabRaySetup& s = f.rt.slabs[0];
     return s.dx[1] == 0.0f && s.dx[2] == 0.0f && x1 - x0 <= separable_max_pixels;
 }

@@ -5,6 +5,7 @@
 #include "lumigraph/core/error.h"
 #include "lumigraph/render/gl/shaders.h"
 #include "lumigraph/render/slab_ray_setup.h"
+#include "lumigraph/render/slab_rule.h"
 
 #include <epoxy/gl.h>
 
@@ -182,7 +183,8 @@ void GlPipe::set_frame_uniforms(const Camera& camera) {
         grid[s][0] = r.ns, grid[s][1] = r.nt, grid[s][2] = r.nu, grid[s][3] = r.nv;
         const TileGrid &ug = m_layout.u_grid(s), &vg = m_layout.v_grid(s);
         tiles[s][0] = ug.size, tiles[s][1] = vg.size, tiles[s][2] = ug.count, tiles[s][3] = vg.count;
-        beyond[s] = r.eye_beyond_st ? 1 : 0;
+        // gl draws each slab's ST plane in front of the eye: only an eye beyond it (docs/gl.md).
+        beyond[s] = r.eye_can_see && eye_beyond_st(m_geometries[s], slab_camera(m_geometries[s], camera).eye) ? 1 : 0;
     }
     auto loc = [&](const char* name) { return glGetUniformLocation(m_program, name); };
     glUniform1i(loc("u_slab_count"), n);

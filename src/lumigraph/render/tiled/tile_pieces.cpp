@@ -71,7 +71,7 @@ std::vector<TilePiece> visible_tile_pieces(const std::vector<SlabGeometry>& slab
     for (int si = 0; si < int(slabs.size()); ++si) {
         const SlabGeometry& g = slabs[si];
         const Camera c = slab_camera(g, camera);
-        if (!eye_can_see_slab(g, c.eye)) continue;
+        if (!eye_beyond_st(g, c.eye)) continue; // gl draws the ST plane in front of the eye
         const double scale = c.eye.z / (c.eye.z - g.st_z);
         const AxisMap ax{g.st.x0, g.st.width() / (g.ns - 1), g.uv.x0, g.uv.width() / g.nu, c.eye.x, scale};
         const AxisMap ay{g.st.y0, g.st.height() / (g.nt - 1), g.uv.y0, g.uv.height() / g.nv, c.eye.y, scale};
