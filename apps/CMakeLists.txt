@@ -20,3 +20,13 @@ add_executable(lumigraph_cli
 )
 set_target_properties(lumigraph_cli PROPERTIES OUTPUT_NAME lumigraph)
 target_link_libraries(lumigraph_cli PRIVATE lumigraph::lumigraph lumigraph_warnings CLI11::CLI11)
+
+# The commit `bench --json` records, refreshed at every build (the header changes only with the commit).
+set(LUMIGRAPH_COMMIT_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/lumigraph_commit.h)
+add_custom_target(lumigraph_commit_header
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${LUMIGRAPH_COMMIT_HEADER}
+          -P ${PROJECT_SOURCE_DIR}/cmake/write_commit_header.cmake
+  BYPRODUCTS ${LUMIGRAPH_COMMIT_HEADER}
+  COMMENT "commit id for bench")
+add_dependencies(lumigraph_cli lumigraph_commit_header)
+target_include_directories(lumigraph_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -76,14 +76,17 @@ TEST(EyeAnywhere, RtMatchesTheOracleWithTheEyeBetweenOnAndBeyondTheStPlane) {
     const LightField box = noise_light_field(box_slab_geometries(6, 6, 5, 16, 12), 2);
     for (Basis b : all_bases) {
         for (const NamedView& v : one_slab_views()) {
-            const Image fast = render("rt", one, b, v.camera), ref = reconstruct_reference(one, b, v.camera, background);
+            const Image fast = render("rt", one, b, v.camera),
+                        ref = reconstruct_reference(one, b, v.camera, background);
             EXPECT_GT(pixels_unlike(ref, background), v.camera.width * v.camera.height / 5) << v.name;
             EXPECT_LE(pixels_off_by_more_than(fast, ref, 1), v.camera.width * v.camera.height / 500)
                 << v.name << " " << basis_name(b);
-            EXPECT_EQ(coverage_mask(fast, background), coverage_mask(ref, background)) << v.name << " " << basis_name(b);
+            EXPECT_EQ(coverage_mask(fast, background), coverage_mask(ref, background))
+                << v.name << " " << basis_name(b);
         }
         for (const NamedView& v : box_views_inside()) {
-            const Image fast = render("rt", box, b, v.camera), ref = reconstruct_reference(box, b, v.camera, background);
+            const Image fast = render("rt", box, b, v.camera),
+                        ref = reconstruct_reference(box, b, v.camera, background);
             EXPECT_GT(pixels_unlike(ref, background), v.camera.width * v.camera.height / 4) << v.name;
             EXPECT_LE(pixels_off_by_more_than(fast, ref, 1), v.camera.width * v.camera.height / 200)
                 << v.name << " " << basis_name(b);

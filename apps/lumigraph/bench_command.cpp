@@ -4,6 +4,7 @@
 // [--scale S]`: tables 2-5 (docs/gl.md).
 #include "commands.h"
 #include "gl_bench_command.h"
+#include "lumigraph_commit.h"
 #include "option_values.h"
 
 #include "lumigraph/analysis/frame_benchmark.h"
@@ -21,6 +22,7 @@
 #include <algorithm>
 #include <memory>
 #include <set>
+#include <thread>
 
 namespace lumigraph::cli {
 namespace {
@@ -84,7 +86,16 @@ void run_bench(const BenchArgs& a) {
                 results.push_back(benchmark_frames(*renderer, benchmark_camera(size, size), basis, t, a.frames));
             }
     if (a.json) {
-        fmt::print("{}\n", to_json(results).dump(1));
+        // What the figures were measured on: the commit, the CPU, the SIMD target the method dispatched to (threads
+        // are each object's own).
+        nlohmann::json j = to_json(results);
+        for (auto& r : j) {
+            r["commit"] = LUMIGRAPH_COMMIT;
+            r["machine"] = cpu_model();
+            r["hardware_threads"] = std::thread::hardware_concurrency();
+            r["simd_target"] = r["method"] == "rt" ? detail::rt_simd_target() : detail::sw_simd_target();
+        }
+        fmt::print("{}\n", j.dump(1));
         return;
     }
     fmt::print("machine: {}; SIMD target: {} (rt), {} (sw)\n", machine_description(), detail::rt_simd_target(),

@@ -127,15 +127,17 @@ std::string format_table1(const std::vector<FrameBenchResult>& results) {
     return out;
 }
 
-std::string machine_description() {
+std::string cpu_model() {
     std::ifstream in("/proc/cpuinfo");
-    std::string line, model = "unknown CPU";
+    std::string line;
     while (std::getline(in, line))
-        if (line.rfind("model name", 0) == 0) {
-            model = line.substr(line.find(':') + 2);
-            break;
-        }
-    return fmt::format("{}, {} hardware threads", model, std::thread::hardware_concurrency());
+        if (line.rfind("model name", 0) == 0 && line.find(':') != std::string::npos)
+            return line.substr(std::min(line.size(), line.find(':') + 2));
+    return "unknown CPU";
+}
+
+std::string machine_description() {
+    return fmt::format("{}, {} hardware threads", cpu_model(), std::thread::hardware_concurrency());
 }
 
 } // namespace lumigraph

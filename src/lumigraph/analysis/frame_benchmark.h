@@ -34,6 +34,9 @@ nlohmann::json to_json(const std::vector<FrameBenchResult>& results);
 /// beside the paper's SGI Origin 2000 figures for the same CPU counts.
 std::string format_table1(const std::vector<FrameBenchResult>& results);
 
+/// The CPU model as /proc/cpuinfo names it ("unknown CPU" where it does not).
+std::string cpu_model();
+
 /// One line on the machine: CPU model, hardware threads.
 std::string machine_description();
 

@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: MIT
+// `lumigraph bench --json`: every measurement names the commit, the machine, the SIMD target and its threads.
+#include "support/cli_run.h"
+#include "support/temp_folder.h"
+
+#include "lumigraph/render/cpu/rt_frame.h"
+#include "lumigraph/render/cpu/sw_frame.h"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+using namespace lumigraph;
+using namespace lumigraph::test;
+
+TEST(BenchCommand, JsonRecordsCommitMachineSimdTargetAndThreads) {
+    LUMIGRAPH_REQUIRE_CLI();
+    TempFolder folder;
+    const std::string lf = (folder.path() / "plane.h5").string();
+    CliResult r = run_cli("synth --scene plane --st 4x4 --uv 16x16 -o " + lf);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    r = run_cli("bench table1 --json --frames 1 --sizes 32 --threads 2 --light-field " + lf, "", " 2>/dev/null");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const nlohmann::json j = nlohmann::json::parse(r.output);
+    ASSERT_EQ(j.size(), 4u); // rt and sw, 1 and 2 threads
+    for (const auto& m : j) {
+        EXPECT_FALSE(m.at("commit").get<std::string>().empty());
+        EXPECT_FALSE(m.at("machine").get<std::string>().empty());
+        EXPECT_GE(m.at("hardware_threads").get<int>(), 1);
+        const std::string method = m.at("method");
+        EXPECT_EQ(m.at("simd_target").get<std::string>(),
+                  method == "rt" ? detail::rt_simd_target() : detail::sw_simd_target());
+        EXPECT_TRUE(m.at("threads") == 1 || m.at("threads") == 2);
+    }
+}
