@@ -1,11 +1,37 @@
 // SPDX-License-Identifier: MIT
-// The part of a slab's ST plane a frame can see.
+// The part of a slab's ST and UV planes a frame can see.
 #include "lumigraph/render/visible_region.h"
 
 #include <algorithm>
 #include <limits>
 
 namespace lumigraph {
+namespace {
+
+/// `r` cut to the bounding box of the rays through the film rectangle of `c` shrunk by `inset` pixels, on the plane
+/// z = `z` (slab space); `r` unchanged where a corner ray does not reach the plane (the footprint is unbounded).
+Rect clip_to_frustum(Rect r, const Camera& c, double z, double inset) {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    const Vec3 e = c.eye;
+    Rect box{inf, -inf, inf, -inf};
+    for (const double py : {inset, c.height - inset})
+        for (const double px : {inset, c.width - inset}) {
+            const Vec3 ray = c.ray_direction(px, py);
+            if (!(ray.z < 0)) return r;
+            const double t = (z - e.z) / ray.z;
+            box.x0 = std::min(box.x0, e.x + t * ray.x);
+            box.x1 = std::max(box.x1, e.x + t * ray.x);
+            box.y0 = std::min(box.y0, e.y + t * ray.y);
+            box.y1 = std::max(box.y1, e.y + t * ray.y);
+        }
+    r.x0 = std::max(r.x0, box.x0);
+    r.x1 = std::min(r.x1, box.x1);
+    r.y0 = std::max(r.y0, box.y0);
+    r.y1 = std::min(r.y1, box.y1);
+    return r;
+}
+
+} // namespace
 
 Rect visible_st_region(const SlabGeometry& g, const Camera& c, double inset) {
     const Vec3 e = c.eye;
@@ -17,24 +43,7 @@ Rect visible_st_region(const SlabGeometry& g, const Camera& c, double inset) {
     r.x1 = std::min(r.x1, e.x + (g.uv.x1 - e.x) / k);
     r.y0 = std::max(r.y0, e.y + (g.uv.y0 - e.y) / k);
     r.y1 = std::min(r.y1, e.y + (g.uv.y1 - e.y) / k);
-    constexpr double inf = std::numeric_limits<double>::infinity();
-    Rect box{inf, -inf, inf, -inf};
-    for (const double py : {inset, c.height - inset})
-        for (const double px : {inset, c.width - inset}) {
-            const Vec3 ray = c.ray_direction(px, py);
-            // A corner ray that never reaches the plane leaves the frustum's footprint unbounded.
-            if (!(ray.z < 0)) return r;
-            const double t = (d - e.z) / ray.z;
-            box.x0 = std::min(box.x0, e.x + t * ray.x);
-            box.x1 = std::max(box.x1, e.x + t * ray.x);
-            box.y0 = std::min(box.y0, e.y + t * ray.y);
-            box.y1 = std::max(box.y1, e.y + t * ray.y);
-        }
-    r.x0 = std::max(r.x0, box.x0);
-    r.x1 = std::min(r.x1, box.x1);
-    r.y0 = std::max(r.y0, box.y0);
-    r.y1 = std::min(r.y1, box.y1);
-    return r;
+    return clip_to_frustum(r, c, d, inset);
 }
 
 Rect visible_uv_region(const SlabGeometry& g, const Camera& c, double inset) {
@@ -54,22 +63,7 @@ Rect visible_uv_region(const SlabGeometry& g, const Camera& c, double inset) {
     };
     limit(r.x0, r.x1, g.st.x0, g.st.x1, e.x);
     limit(r.y0, r.y1, g.st.y0, g.st.y1, e.y);
-    Rect box{inf, -inf, inf, -inf};
-    for (const double py : {inset, c.height - inset})
-        for (const double px : {inset, c.width - inset}) {
-            const Vec3 ray = c.ray_direction(px, py);
-            if (!(ray.z < 0)) return r;
-            const double t = -e.z / ray.z;
-            box.x0 = std::min(box.x0, e.x + t * ray.x);
-            box.x1 = std::max(box.x1, e.x + t * ray.x);
-            box.y0 = std::min(box.y0, e.y + t * ray.y);
-            box.y1 = std::max(box.y1, e.y + t * ray.y);
-        }
-    r.x0 = std::max(r.x0, box.x0);
-    r.x1 = std::min(r.x1, box.x1);
-    r.y0 = std::max(r.y0, box.y0);
-    r.y1 = std::min(r.y1, box.y1);
-    return r;
+    return clip_to_frustum(r, c, 0.0, inset);
 }
 
 } // namespace lumigraph
