@@ -16,26 +16,37 @@ namespace lumigraph::detail {
 /// film pixel at the region's edge finds both of its neighbours (reconstructed with indices clamped to the grid).
 inline constexpr int sw_margin_texels = 2;
 
+/// Grid texels each constant-basis piece reaches beyond its node's cell on either side (SwSlabSetup).
+inline constexpr int sw_piece_margin_texels = 1;
+
 /// Film block size of the warp, in pixels (the unit of its work queue; the separable warp's tables hold one row).
 inline constexpr int sw_film_block_width = 64, sw_film_block_height = 16;
 
 /// Largest intermediate side; a finer request (huge --sw-scale) widens the pitch to fit.
 inline constexpr int sw_max_intermediate_side = 8192;
 
-/// One slab's intermediate image for one frame. Texel (i, j) sits on the ST plane (slab space) at
-/// (origin_x + i * pitch_x, origin_y + j * pitch_y); the eye ray through it meets the UV plane at a point that is
-/// affine in (i, j) too (a uniform scale about the eye's projection), so all four continuous indices are affine: sigma
-/// = sigma_a + sigma_b i, mu = mu_a + mu_b i, and tau, nu likewise in j. No division, no coverage test.
+/// One slab's intermediate image for one frame, on the slab's UV plane. Texel (i, j) sits at (origin_x + i * pitch_x,
+/// origin_y + j * pitch_y) on the UV plane (slab space); the line from the eye through it meets the ST plane at a point
+/// that is affine in (i, j) too (a uniform scale about the eye's projection, negative with the eye between the planes,
+/// zero with the eye on the ST plane), so all four continuous indices are affine: sigma = sigma_a + sigma_b i,
+/// mu = mu_a + mu_b i, and tau, nu likewise in j. No division, no coverage test.
 struct SwSlabSetup {
-    Rect region;                       ///< ST region that can contribute (slab space, before the margin)
+    Rect region;                       ///< UV region that can contribute (slab space, before the margin)
     int width = 0, height = 0;         ///< intermediate texels; 0 when the slab cannot cover any pixel this frame
-    double origin_x = 0, origin_y = 0; ///< ST position of texel (0, 0)
-    double pitch_x = 0, pitch_y = 0;   ///< ST distance between neighbouring texels
-    double footprint = 0;              ///< finest film-pixel footprint on the ST plane (0 if none was measured)
+    double origin_x = 0, origin_y = 0; ///< UV position of texel (0, 0)
+    double pitch_x = 0, pitch_y = 0;   ///< UV distance between neighbouring texels
     float sigma_a = 0, sigma_b = 0, tau_a = 0, tau_b = 0;
     float mu_a = 0, mu_b = 0, nu_a = 0, nu_b = 0;
-    /// The warp: intermediate column gx = gx_a + gx_b sigma and row gy = gy_a + gy_b tau of a film pixel's ray.
+    /// The warp: grid column gx = gx_a + gx_b q and row gy = gy_a + gy_b p of a film pixel's ray (q = R.x / R.z,
+    /// p = R.y / R.z, as rt computes them). Taken from q rather than sigma: with the eye near the ST plane sigma's
+    /// float rounding is many texels wide.
     float gx_a = 0, gx_b = 0, gy_a = 0, gy_b = 0;
+    /// Constant basis only: the intermediate is cut into pieces, one per node column (row) whose cell the region
+    /// meets, each reconstructed with its own node alone over the cell plus sw_piece_margin_texels, so that the warp
+    /// never blends across a cell boundary. Stored column c holds grid column c - column_offset[m] of node column
+    /// m's piece, reconstructed at column_sigma[c] (= m) and column_mu[c]; rows likewise. Empty for other bases.
+    std::vector<float> column_sigma, column_mu, row_tau, row_nu;
+    std::vector<std::int32_t> column_offset, row_offset; ///< per node column (ns) and row (nt)
     std::uint32_t* pixels = nullptr; ///< width * height RGBA8 words, row 0 at the lowest t; set by the renderer
 };
 
@@ -44,9 +55,17 @@ struct SwFrame {
     std::vector<SwSlabSetup> slabs;
 };
 
+/// How much a slab's neighbouring node images differ: the RMS over RGB channels, over pairs of nodes next to each other
+/// along s or t and over their samples (a regular subset of at most about a million pairs), in levels. The ST
+/// reconstruction between two nodes blends them, so the intermediate's error between its texels grows with this
+/// times the ST step per texel (docs/architecture.md, "sw").
+double node_contrast(const Slab& slab);
+
 /// Builds the frame set-up of `camera` (world space) for every slab of `lf`. `scale` multiplies the intermediate
-/// resolution that the rule in docs/architecture.md ("sw") picks.
-SwFrame make_sw_frame(const LightField& lf, const Camera& camera, Basis basis, std::uint32_t background, double scale);
+/// resolution that the rule in docs/architecture.md ("sw") picks; `contrasts` holds node_contrast of each slab (empty:
+/// taken as 0, one texel per UV sample).
+SwFrame make_sw_frame(const LightField& lf, const Camera& camera, Basis basis, std::uint32_t background, double scale,
+                      const std::vector<double>& contrasts = {});
 
 /// Reconstructs intermediate texels [x0, x1) x [y0, y1) of slab `slab` into frame.slabs[slab].pixels.
 FetchCounts sw_reconstruct_block(const SwFrame& frame, int slab, int x0, int x1, int y0, int y1);
