@@ -37,8 +37,15 @@ find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(hwy REQUIRED)
+find_package(PkgConfig REQUIRED)
+# Debian's libsquish.pc names an include folder of "/include" (empty prefix): find the library directly.
+find_path(SQUISH_INCLUDE_DIR squish.h REQUIRED)
+find_library(SQUISH_LIBRARY squish REQUIRED)
+add_library(squish::squish UNKNOWN IMPORTED)
+set_target_properties(squish::squish PROPERTIES IMPORTED_LOCATION ${SQUISH_LIBRARY}
+                      INTERFACE_INCLUDE_DIRECTORIES ${SQUISH_INCLUDE_DIR})
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 if(LUMIGRAPH_WITH_GL)
-  find_package(PkgConfig REQUIRED)
   pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 endif()
 

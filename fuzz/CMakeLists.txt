@@ -22,6 +22,14 @@ find_package(nlohmann_json REQUIRED)
 find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(PkgConfig REQUIRED)
+# Debian's libsquish.pc names an include folder of "/include" (empty prefix): find the library directly.
+find_path(SQUISH_INCLUDE_DIR squish.h REQUIRED)
+find_library(SQUISH_LIBRARY squish REQUIRED)
+add_library(squish::squish UNKNOWN IMPORTED)
+set_target_properties(squish::squish PROPERTIES IMPORTED_LOCATION ${SQUISH_LIBRARY}
+                      INTERFACE_INCLUDE_DIRECTORIES ${SQUISH_INCLUDE_DIR})
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 
 set(sanitizers -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
 set(lumigraph_src ${CMAKE_CURRENT_SOURCE_DIR}/../src)
@@ -37,7 +45,8 @@ add_library(lumigraph_io STATIC ${LUMIGRAPH_FOUNDATION_SOURCES})
 target_include_directories(lumigraph_io PUBLIC ${lumigraph_src})
 target_compile_options(lumigraph_io PRIVATE -fsanitize=fuzzer-no-link ${sanitizers})
 target_link_libraries(lumigraph_io
-  PUBLIC fmt::fmt nlohmann_json::nlohmann_json Threads::Threads PNG::PNG JPEG::JPEG hdf5::hdf5 ${CMAKE_DL_LIBS}
+  PUBLIC fmt::fmt nlohmann_json::nlohmann_json Threads::Threads PNG::PNG JPEG::JPEG hdf5::hdf5 squish::squish PkgConfig::ZSTD
+         ${CMAKE_DL_LIBS}
   PRIVATE lumigraph_fuzz_warnings)
 
 # lumigraph_fuzzer(NAME): fuzz/NAME.cpp linked with libFuzzer's main.

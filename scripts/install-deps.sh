@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config git
   libhdf5-dev libcli11-dev nlohmann-json3-dev libfmt-dev
-  libpng-dev libjpeg62-turbo-dev libhwy-dev
+  libpng-dev libjpeg62-turbo-dev libhwy-dev libsquish-dev libzstd-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libepoxy-dev libegl-mesa0 libgl1-mesa-dri
   clang libclang-rt-14-dev clang-format

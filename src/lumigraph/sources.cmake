@@ -3,6 +3,10 @@
 # for the fuzz build (fuzz/CMakeLists.txt), which compiles the foundation layers with libFuzzer's instrumentation.
 # Foundation: core, lightfield, parallel, io (no SIMD kernels, no GL).
 set(LUMIGRAPH_FOUNDATION_SOURCES
+  compress/bc1_codec.cpp
+  compress/compressed_slab.cpp
+  compress/vq_codec.cpp
+  compress/zstd_index_coding.cpp
   core/atomic_file.cpp
   core/camera.cpp
   core/camera_json.cpp

@@ -2,13 +2,18 @@
 // The HDF5 light field container: writing, validation, memory-mapped loading (schema: docs/container.md).
 #include "lumigraph/io/container.h"
 
+#include "lumigraph/compress/bc1_codec.h"
+#include "lumigraph/compress/vq_codec.h"
+#include "lumigraph/compress/zstd_index_coding.h"
 #include "lumigraph/core/atomic_file.h"
 #include "lumigraph/core/error.h"
 #include "lumigraph/io/container_isolation.h"
 #include "lumigraph/io/hdf5_handle.h"
 #include "lumigraph/io/mapped_file.h"
+#include "lumigraph/parallel/worker_pool.h"
 
 #include <fmt/ranges.h>
+#include <zstd.h>
 
 #include <array>
 #include <cerrno>
@@ -29,6 +34,11 @@ using detail::Hdf5Handle;
 constexpr const char* format_name = "lumigraph";
 constexpr const char* slabs_group = "slabs";
 constexpr const char* samples_name = "samples";
+// The compressed form of a slab's samples (schema version 2; docs/container.md).
+constexpr const char* bc1_blocks_name = "bc1_blocks";
+constexpr const char* vq_codebook_name = "vq_codebook";
+constexpr const char* vq_indices_name = "vq_indices";
+constexpr const char* vq_indices_zstd_name = "vq_indices_zstd";
 constexpr std::array<unsigned char, 8> hdf5_signature{0x89, 'H', 'D', 'F', '\r', '\n', 0x1a, '\n'};
 // Longest fixed-length string attribute we read; ours are a few bytes.
 constexpr std::size_t max_string_bytes = 4096;
@@ -44,6 +54,7 @@ std::string slab_path(int i) {
 struct Reader {
     std::string path;
     Hdf5Handle file;
+    std::int64_t schema_version = 0;
 
     [[noreturn]] void hdf5_failed(const std::string& field, const char* what) const {
         fail("{}: {}: cannot {}: {}", path, field, what, hdf5_error_text());
@@ -211,7 +222,182 @@ struct SlabRecord {
     Hdf5Handle dataset;
     std::optional<std::uint64_t> file_offset; ///< set where the samples are contiguous, uncompressed and in the file
     std::uint64_t stored_bytes = 0;
+    // The compressed form (codec set): bc1 blocks in payload[0]; vq codebook in payload[0], indices in payload[1].
+    std::optional<Codec> codec;
+    Hdf5Handle payload[2];
+    VqBlockShape vq_block;
+    int codebook_size = 0;
+    bool zstd_indices = false;
+    std::uint64_t zstd_bytes = 0;
 };
+
+/// Reads an integer array attribute of exactly `n` values.
+std::vector<std::int64_t> read_int_array_attribute(const Reader& r, hid_t object, const std::string& object_path,
+                                                   const char* name, std::size_t n) {
+    const std::string field = attribute_field(object_path, name);
+    OpenAttribute a = open_attribute(r, object, object_path, name);
+    if (a.type_class != H5T_INTEGER)
+        fail("{}: {}: {} values, expected integers", r.path, field, type_class_name(a.type_class));
+    if (a.dims.size() != 1 || a.dims[0] != n)
+        fail("{}: {}: shape {}, expected [{}]", r.path, field, shape_text(a.dims), n);
+    std::vector<std::int64_t> values(n);
+    r.checked(H5Aread(a.attribute.get(), H5T_NATIVE_INT64, values.data()), field, "read");
+    return values;
+}
+
+/// Opens one dataset of the compressed form: a hard link to an unsigned integer dataset of `element_bytes` and at
+/// most rank 8; returns its shape.
+std::vector<hsize_t> open_payload(const Reader& r, hid_t group, const std::string& field, const char* name,
+                                  std::size_t element_bytes, Hdf5Handle& dataset) {
+    if (r.checked(H5Lexists(group, name, H5P_DEFAULT), field, "look up") == 0) fail("{}: {}: missing", r.path, field);
+    require_hard_link(r, group, name, field);
+    dataset = r.handle(H5Dopen2(group, name, H5P_DEFAULT), H5Dclose, field, "open as a dataset");
+    Hdf5Handle type = r.handle(H5Dget_type(dataset.get()), H5Tclose, field, "read the type");
+    const H5T_class_t type_class = H5Tget_class(type.get());
+    if (type_class != H5T_INTEGER || H5Tget_size(type.get()) != element_bytes ||
+        H5Tget_sign(type.get()) != H5T_SGN_NONE)
+        fail("{}: {}: {} values of {} bytes, expected uint{}", r.path, field, type_class_name(type_class),
+             H5Tget_size(type.get()), 8 * element_bytes);
+    Hdf5Handle space = r.handle(H5Dget_space(dataset.get()), H5Sclose, field, "read the shape");
+    return extent_of(r, space.get(), field, 8);
+}
+
+/// Storage checks of a compressed-form dataset that must hold `bytes`: inside this file, not virtual, filters
+/// available, and where contiguous written and within the file. Returns the bytes it occupies on disk.
+std::uint64_t check_payload_storage(const Reader& r, hid_t dataset, const std::string& field, std::uint64_t bytes,
+                                    std::uint64_t file_bytes) {
+    Hdf5Handle dcpl = r.handle(H5Dget_create_plist(dataset), H5Pclose, field, "read the storage properties");
+    const H5D_layout_t layout = H5Pget_layout(dcpl.get());
+    if (layout != H5D_CONTIGUOUS && layout != H5D_CHUNKED && layout != H5D_COMPACT)
+        fail("{}: {}: unsupported storage layout (virtual or unknown), expected contiguous", r.path, field);
+    if (r.checked(H5Pget_external_count(dcpl.get()), field, "read the storage properties") > 0)
+        fail("{}: {}: stored in external files, expected it inside this file", r.path, field);
+    const int filters = r.checked(H5Pget_nfilters(dcpl.get()), field, "read the filters");
+    for (int i = 0; i < filters; ++i) {
+        unsigned flags = 0;
+        std::size_t n_values = 0;
+        char name[64] = {};
+        unsigned config = 0;
+        const H5Z_filter_t id =
+            H5Pget_filter2(dcpl.get(), unsigned(i), &flags, &n_values, nullptr, sizeof name, name, &config);
+        if (id < 0) r.hdf5_failed(field, "read the filters");
+        if (H5Zfilter_avail(id) <= 0)
+            fail("{}: {}: compressed with filter {} '{}', which this HDF5 library lacks", r.path, field, id, name);
+    }
+    const std::uint64_t stored = H5Dget_storage_size(dataset);
+    if (layout != H5D_CONTIGUOUS) return stored;
+    const haddr_t offset = H5Dget_offset(dataset);
+    if (offset == HADDR_UNDEF) fail("{}: {}: never written (no storage allocated)", r.path, field);
+    if (stored != bytes) fail("{}: {}: storage holds {} bytes, but its shape needs {}", r.path, field, stored, bytes);
+    if (offset > file_bytes || bytes > file_bytes - offset)
+        fail("{}: {}: truncated: data occupies bytes {}..{} but the file has only {} bytes", r.path, field, offset,
+             offset + bytes, file_bytes);
+    return stored;
+}
+
+/// The slab's counts from a shape [nt, ns, nv, nu, 4], range-checked before any product is formed.
+void set_counts(const Reader& r, const std::string& field, const std::vector<hsize_t>& dims, SlabGeometry& g) {
+    if (dims.size() != 5 || dims[4] != 4)
+        fail("{}: {}: shape {}, expected [nt, ns, nv, nu, 4]", r.path, field, shape_text(dims));
+    const auto check_count = [&](hsize_t n, hsize_t lo, hsize_t hi, const char* name) {
+        if (n < lo || n > hi)
+            fail("{}: {}: shape {}: {} = {} is outside {}..{}", r.path, field, shape_text(dims), name, n, lo, hi);
+        return int(n);
+    };
+    g.nt = check_count(dims[0], 2, max_st_nodes_per_axis, "nt");
+    g.ns = check_count(dims[1], 2, max_st_nodes_per_axis, "ns");
+    g.nv = check_count(dims[2], 1, max_uv_samples_per_axis, "nv");
+    g.nu = check_count(dims[3], 1, max_uv_samples_per_axis, "nu");
+}
+
+/// The compressed form of a slab (attribute `codec` present): every attribute and dataset checked against the
+/// geometry, nothing read.
+void read_compressed_record(const Reader& r, hid_t group, const std::string& group_path, SlabRecord& slab,
+                            std::uint64_t file_bytes) {
+    SlabGeometry& g = slab.geometry;
+    const std::string codec_field = attribute_field(group_path, "codec");
+    if (r.schema_version < 2)
+        fail("{}: {}: a compressed slab needs schema version 2, but the file says {}", r.path, codec_field,
+             r.schema_version);
+    const std::string codec = read_string_attribute(r, group, group_path, "codec");
+    if (codec == "bc1")
+        slab.codec = Codec::bc1;
+    else if (codec == "vq")
+        slab.codec = Codec::vq;
+    else
+        fail("{}: {}: '{}', expected 'bc1' or 'vq'", r.path, codec_field, excerpt(codec));
+    if (r.checked(H5Lexists(group, samples_name, H5P_DEFAULT), group_path, "look up") > 0)
+        fail("{}: {}/{}: present beside codec '{}', expected either raw samples or their compressed form", r.path,
+             group_path, samples_name, codec);
+    const std::string shape_field = attribute_field(group_path, "samples_shape");
+    const std::vector<std::int64_t> shape = read_int_array_attribute(r, group, group_path, "samples_shape", 5);
+    std::vector<hsize_t> dims;
+    for (std::int64_t n : shape) {
+        if (n < 0) fail("{}: {}: [{}] has a negative count", r.path, shape_field, fmt::join(shape, ", "));
+        dims.push_back(hsize_t(n));
+    }
+    set_counts(r, shape_field, dims, g);
+    g.validate(fmt::format("{}: {}", r.path, group_path));
+
+    if (*slab.codec == Codec::bc1) {
+        const std::string field = group_path + "/" + bc1_blocks_name;
+        const std::vector<hsize_t> got = open_payload(r, group, field, bc1_blocks_name, 1, slab.payload[0]);
+        const std::vector<hsize_t> want{hsize_t(g.nt), hsize_t(g.ns), hsize_t(bc1_blocks_along(g.nv)),
+                                        hsize_t(bc1_blocks_along(g.nu)), bc1_block_bytes};
+        if (got != want)
+            fail("{}: {}: shape {}, expected {} (samples_shape {}x{}x{}x{}x4 in 4x4 blocks of 8 bytes)", r.path, field,
+                 shape_text(got), shape_text(want), g.nt, g.ns, g.nv, g.nu);
+        slab.stored_bytes = check_payload_storage(r, slab.payload[0].get(), field, bc1_slab_bytes(g), file_bytes);
+        return;
+    }
+    const std::string block_field = attribute_field(group_path, "vq_block");
+    const std::vector<std::int64_t> block = read_int_array_attribute(r, group, group_path, "vq_block", 4);
+    for (std::int64_t side : block)
+        if (side < 1 || side > max_vq_block_side)
+            fail("{}: {}: [{}]: each side must be 1..{}", r.path, block_field, fmt::join(block, ", "),
+                 max_vq_block_side);
+    slab.vq_block = {int(block[0]), int(block[1]), int(block[2]), int(block[3])};
+    const VqBlockShape& b = slab.vq_block;
+
+    const std::string codebook_field = group_path + "/" + vq_codebook_name;
+    const std::vector<hsize_t> cb = open_payload(r, group, codebook_field, vq_codebook_name, 1, slab.payload[0]);
+    if (cb.size() != 6 || cb[1] != hsize_t(b.bt) || cb[2] != hsize_t(b.bs) || cb[3] != hsize_t(b.bv) ||
+        cb[4] != hsize_t(b.bu) || cb[5] != 4)
+        fail("{}: {}: shape {}, expected [K, {}, {}, {}, {}, 4] (vq_block)", r.path, codebook_field, shape_text(cb), b.bt,
+             b.bs, b.bv, b.bu);
+    if (cb[0] < 1 || cb[0] > hsize_t(max_vq_codebook_size))
+        fail("{}: {}: {} codewords, expected 1..{}", r.path, codebook_field, cb[0], max_vq_codebook_size);
+    slab.codebook_size = int(cb[0]);
+    slab.stored_bytes = check_payload_storage(r, slab.payload[0].get(), codebook_field,
+                                              std::uint64_t(slab.codebook_size) * b.samples() * 4, file_bytes);
+
+    const std::size_t count = vq_index_count(g, b);
+    const bool plain = r.checked(H5Lexists(group, vq_indices_name, H5P_DEFAULT), group_path, "look up") > 0;
+    const bool coded = r.checked(H5Lexists(group, vq_indices_zstd_name, H5P_DEFAULT), group_path, "look up") > 0;
+    if (plain == coded)
+        fail("{}: {}: holds {} of {} and {}, expected exactly one", r.path, group_path, plain ? "both" : "neither",
+             vq_indices_name, vq_indices_zstd_name);
+    if (plain) {
+        const std::string field = group_path + "/" + vq_indices_name;
+        const std::vector<hsize_t> got = open_payload(r, group, field, vq_indices_name, 2, slab.payload[1]);
+        const std::vector<hsize_t> want{hsize_t(vq_blocks_along(g.nt, b.bt)), hsize_t(vq_blocks_along(g.ns, b.bs)),
+                                        hsize_t(vq_blocks_along(g.nv, b.bv)), hsize_t(vq_blocks_along(g.nu, b.bu))};
+        if (got != want)
+            fail("{}: {}: shape {}, expected {} (samples_shape in vq_block blocks)", r.path, field, shape_text(got),
+                 shape_text(want));
+        slab.stored_bytes += check_payload_storage(r, slab.payload[1].get(), field, 2 * count, file_bytes);
+        return;
+    }
+    const std::string field = group_path + "/" + vq_indices_zstd_name;
+    const std::vector<hsize_t> got = open_payload(r, group, field, vq_indices_zstd_name, 1, slab.payload[1]);
+    const std::uint64_t bound = ZSTD_compressBound(2 * count);
+    if (got.size() != 1 || got[0] < 1 || got[0] > bound)
+        fail("{}: {}: shape {}, expected [n] with n in 1..{} (one zstd frame of {} indices)", r.path, field,
+             shape_text(got), bound, count);
+    slab.zstd_indices = true;
+    slab.zstd_bytes = got[0];
+    slab.stored_bytes += check_payload_storage(r, slab.payload[1].get(), field, slab.zstd_bytes, file_bytes);
+}
 
 void check_dataset_storage(const Reader& r, SlabRecord& slab, const std::string& field, std::uint64_t file_bytes) {
     const hid_t ds = slab.dataset.get();
@@ -268,6 +454,11 @@ SlabRecord read_slab(const Reader& r, int index, std::uint64_t file_bytes) {
     }
     g.world_from_slab = RigidTransform::from_matrix(matrix);
 
+    if (r.checked(H5Aexists(group.get(), "codec"), attribute_field(group_path, "codec"), "look up") > 0) {
+        read_compressed_record(r, group.get(), group_path, slab, file_bytes);
+        return slab;
+    }
+
     // The samples: uint8 [nt, ns, nv, nu, 4].
     const std::string field = group_path + "/" + samples_name;
     if (r.checked(H5Lexists(group.get(), samples_name, H5P_DEFAULT), field, "look up") == 0)
@@ -280,19 +471,8 @@ SlabRecord read_slab(const Reader& r, int index, std::uint64_t file_bytes) {
         fail("{}: {}: {} values of {} bytes, expected uint8", r.path, field, type_class_name(type_class),
              H5Tget_size(type.get()));
     Hdf5Handle space = r.handle(H5Dget_space(slab.dataset.get()), H5Sclose, field, "read the shape");
-    const std::vector<hsize_t> dims = extent_of(r, space.get(), field, 32);
-    if (dims.size() != 5 || dims[4] != 4)
-        fail("{}: {}: shape {}, expected [nt, ns, nv, nu, 4]", r.path, field, shape_text(dims));
-    // Range-check before converting to int: every product below then fits in 64 bits.
-    const auto check_count = [&](hsize_t n, hsize_t lo, hsize_t hi, const char* name) {
-        if (n < lo || n > hi)
-            fail("{}: {}: shape {}: {} = {} is outside {}..{}", r.path, field, shape_text(dims), name, n, lo, hi);
-        return int(n);
-    };
-    g.nt = check_count(dims[0], 2, max_st_nodes_per_axis, "nt");
-    g.ns = check_count(dims[1], 2, max_st_nodes_per_axis, "ns");
-    g.nv = check_count(dims[2], 1, max_uv_samples_per_axis, "nv");
-    g.nu = check_count(dims[3], 1, max_uv_samples_per_axis, "nu");
+    // Range-checked before converting to int: every product below then fits in 64 bits.
+    set_counts(r, field, extent_of(r, space.get(), field, 32), g);
     g.validate(fmt::format("{}: {}", r.path, group_path));
     check_dataset_storage(r, slab, field, file_bytes);
     return slab;
@@ -360,9 +540,12 @@ void open_container(const std::string& path, OpenedContainer& c) {
     if (format != format_name)
         fail("{}: attribute 'format': '{}', expected '{}': not a lumigraph light field", path, format, format_name);
     const std::int64_t version = read_int_attribute(r, file, "/", "schema_version");
-    if (version != container_schema_version)
-        fail("{}: attribute 'schema_version': found {}, expected {} (this build reads schema version {} only)", path,
-             version, container_schema_version, container_schema_version);
+    if (version != container_schema_version && version != container_compressed_schema_version)
+        fail("{}: attribute 'schema_version': found {}, expected {} or {} (this build reads schema versions {} (raw) "
+             "and {} (compressed slabs))",
+             path, version, container_schema_version, container_compressed_schema_version, container_schema_version,
+             container_compressed_schema_version);
+    r.schema_version = version;
     const std::int64_t count = read_int_attribute(r, file, "/", "slab_count");
     if (count < 1 || count > max_slabs) fail("{}: attribute 'slab_count': {} is outside 1..{}", path, count, max_slabs);
 
@@ -427,10 +610,9 @@ struct Writer {
     }
 };
 
-void write_slab(const Writer& w, hid_t slabs, int index, const Slab& slab) {
-    const SlabGeometry& g = slab.geometry();
+/// The slab's group with its geometry attributes.
+Hdf5Handle write_slab_group(const Writer& w, hid_t slabs, int index, const SlabGeometry& g) {
     g.validate(fmt::format("{}: slab {}", w.path, index));
-    if (!slab.samples()) fail("{}: slab {}: has no samples", w.path, index);
     const std::string name = std::to_string(index);
     Hdf5Handle group =
         w.handle(H5Gcreate2(slabs, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, slab_path(index));
@@ -441,6 +623,65 @@ void write_slab(const Writer& w, hid_t slabs, int index, const Slab& slab) {
     w.float_attribute(group.get(), "uv_extent", {4}, uv);
     w.float_attribute(group.get(), "st_z", {}, &g.st_z);
     w.float_attribute(group.get(), "world_from_slab", {3, 4}, m.data());
+    return group;
+}
+
+/// One contiguous dataset of `dims` written whole from `data` (unsigned integers of `file_type`).
+void write_dataset(const Writer& w, hid_t group, const std::string& group_path, const char* name, hid_t file_type,
+                   hid_t memory_type, const std::vector<hsize_t>& dims, const void* data) {
+    const std::string what = group_path + "/" + name;
+    Hdf5Handle space = w.handle(H5Screate_simple(int(dims.size()), dims.data(), nullptr), H5Sclose, what);
+    Hdf5Handle dcpl = w.handle(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, what);
+    w.checked(H5Pset_layout(dcpl.get(), H5D_CONTIGUOUS), what);
+    w.checked(H5Pset_alloc_time(dcpl.get(), H5D_ALLOC_TIME_EARLY), what);
+    w.checked(H5Pset_fill_time(dcpl.get(), H5D_FILL_TIME_NEVER), what);
+    w.checked(H5Pset_obj_track_times(dcpl.get(), false), what);
+    Hdf5Handle ds =
+        w.handle(H5Dcreate2(group, name, file_type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT), H5Dclose, what);
+    w.checked(H5Dwrite(ds.get(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), what);
+    if (!ds.close()) w.hdf5_failed(what);
+}
+
+void write_compressed_slab(const Writer& w, hid_t slabs, int index, const CompressedSlab& slab) {
+    const SlabGeometry& g = slab.geometry;
+    Hdf5Handle group = write_slab_group(w, slabs, index, g);
+    const std::string group_path = slab_path(index);
+    w.string_attribute(group.get(), "codec", codec_name(slab.codec));
+    const std::int64_t shape[5] = {g.nt, g.ns, g.nv, g.nu, 4};
+    w.attribute(group.get(), "samples_shape", H5T_STD_I64LE, H5T_NATIVE_INT64, {5}, shape);
+    if (slab.codec == Codec::bc1) {
+        if (slab.bc1_blocks.size() != bc1_slab_bytes(g)) fail("{}: slab {}: bc1 blocks do not match", w.path, index);
+        write_dataset(w, group.get(), group_path, bc1_blocks_name, H5T_STD_U8LE, H5T_NATIVE_UINT8,
+                      {hsize_t(g.nt), hsize_t(g.ns), hsize_t(bc1_blocks_along(g.nv)), hsize_t(bc1_blocks_along(g.nu)),
+                       bc1_block_bytes},
+                      slab.bc1_blocks.data());
+        return;
+    }
+    const VqBlockShape& b = slab.block;
+    const std::int64_t block[4] = {b.bt, b.bs, b.bv, b.bu};
+    w.attribute(group.get(), "vq_block", H5T_STD_I64LE, H5T_NATIVE_INT64, {4}, block);
+    if (slab.codebook.size() != std::size_t(slab.codebook_size) * b.samples() * 4 ||
+        slab.indices.size() != vq_index_count(g, b))
+        fail("{}: slab {}: vq codebook or indices do not match", w.path, index);
+    write_dataset(w, group.get(), group_path, vq_codebook_name, H5T_STD_U8LE, H5T_NATIVE_UINT8,
+                  {hsize_t(slab.codebook_size), hsize_t(b.bt), hsize_t(b.bs), hsize_t(b.bv), hsize_t(b.bu), 4},
+                  slab.codebook.data());
+    if (slab.zstd_indices) {
+        const std::vector<std::uint8_t> coded = zstd_code_indices(slab.indices, 19);
+        write_dataset(w, group.get(), group_path, vq_indices_zstd_name, H5T_STD_U8LE, H5T_NATIVE_UINT8,
+                      {hsize_t(coded.size())}, coded.data());
+    } else {
+        write_dataset(w, group.get(), group_path, vq_indices_name, H5T_STD_U16LE, H5T_NATIVE_UINT16,
+                      {hsize_t(vq_blocks_along(g.nt, b.bt)), hsize_t(vq_blocks_along(g.ns, b.bs)),
+                       hsize_t(vq_blocks_along(g.nv, b.bv)), hsize_t(vq_blocks_along(g.nu, b.bu))},
+                      slab.indices.data());
+    }
+}
+
+void write_slab(const Writer& w, hid_t slabs, int index, const Slab& slab) {
+    const SlabGeometry& g = slab.geometry();
+    if (!slab.samples()) fail("{}: slab {}: has no samples", w.path, index);
+    Hdf5Handle group = write_slab_group(w, slabs, index, g);
 
     // Contiguous, allocated at creation, no fill: the samples are one plain byte range that readers can map.
     const std::string what = slab_path(index) + "/" + samples_name;
@@ -458,20 +699,28 @@ void write_slab(const Writer& w, hid_t slabs, int index, const Slab& slab) {
     if (!ds.close()) w.hdf5_failed(what);
 }
 
-void write_container(const std::string& path, const std::string& tmp, const LightField& light_field) {
+/// Writes either `light_field` (raw samples, schema version 1) or `compressed` (schema version 2).
+void write_container(const std::string& path, const std::string& tmp, const LightField* light_field,
+                     const std::vector<CompressedSlab>* compressed) {
     const Writer w{path};
+    const int slab_count = light_field ? light_field->slab_count() : int(compressed->size());
     // One 64 KiB metadata block ahead of the samples: the geometry survives a cut in the samples, so a
     // truncated file reports which slab lost data.
     Hdf5Handle fapl = w.handle(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "the file");
     w.checked(H5Pset_meta_block_size(fapl.get(), 64 * 1024), "the file");
     Hdf5Handle file = w.handle(H5Fcreate(tmp.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, fapl.get()), H5Fclose, "the file");
     w.string_attribute(file.get(), "format", format_name);
-    w.int_attribute(file.get(), "schema_version", container_schema_version);
-    w.int_attribute(file.get(), "slab_count", light_field.slab_count());
+    w.int_attribute(file.get(), "schema_version",
+                    light_field ? container_schema_version : container_compressed_schema_version);
+    w.int_attribute(file.get(), "slab_count", slab_count);
     {
         Hdf5Handle slabs = w.handle(H5Gcreate2(file.get(), slabs_group, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                                     H5Gclose, std::string("/") + slabs_group);
-        for (int i = 0; i < light_field.slab_count(); ++i) write_slab(w, slabs.get(), i, light_field.slab(i));
+        for (int i = 0; i < slab_count; ++i)
+            if (light_field)
+                write_slab(w, slabs.get(), i, light_field->slab(i));
+            else
+                write_compressed_slab(w, slabs.get(), i, (*compressed)[std::size_t(i)]);
     }
     if (!file.close()) w.hdf5_failed("the file (flush and close)");
 }
@@ -482,7 +731,14 @@ void write_light_field(const std::string& path, const LightField& light_field) {
     if (light_field.slab_count() < 1 || light_field.slab_count() > max_slabs)
         fail("{}: light field has {} slabs, expected 1..{}", path, light_field.slab_count(), max_slabs);
     const detail::Hdf5Lock lock;
-    write_file_atomically(path, [&](const std::string& tmp) { write_container(path, tmp, light_field); });
+    write_file_atomically(path, [&](const std::string& tmp) { write_container(path, tmp, &light_field, nullptr); });
+}
+
+void write_compressed_light_field(const std::string& path, const std::vector<CompressedSlab>& slabs) {
+    if (slabs.size() < 1 || slabs.size() > std::size_t(max_slabs))
+        fail("{}: light field has {} slabs, expected 1..{}", path, slabs.size(), max_slabs);
+    const detail::Hdf5Lock lock;
+    write_file_atomically(path, [&](const std::string& tmp) { write_container(path, tmp, nullptr, &slabs); });
 }
 
 namespace {
@@ -511,10 +767,14 @@ void check_in_child_or_throw(const std::string& path) {
 
 } // namespace
 
-LightField read_light_field(const std::string& path) {
-    const detail::Hdf5Lock lock;
-    check_in_child_or_throw(path);
-    return detail::read_light_field_in_process(path);
+LightField read_light_field(const std::string& path, int threads) {
+    detail::ContainerSlabs parts;
+    {
+        const detail::Hdf5Lock lock;
+        check_in_child_or_throw(path);
+        parts = detail::read_container_slabs_in_process(path);
+    }
+    return detail::decode_container_slabs(std::move(parts), path, threads);
 }
 
 ContainerInfo read_container_info(const std::string& path) {
@@ -543,16 +803,80 @@ IsolatedResult check_container_in_child(const std::string& path, std::chrono::mi
         "libhdf5", time_limit);
 }
 
+namespace {
+
+/// Reads the compressed form of `record` (already validated) into memory; the zstd indices are decoded here.
+CompressedSlab read_compressed_payload(const Reader& r, const SlabRecord& record, int index) {
+    CompressedSlab c;
+    c.geometry = record.geometry;
+    c.codec = *record.codec;
+    const std::string group_path = slab_path(index);
+    if (c.codec == Codec::bc1) {
+        c.bc1_blocks.resize(bc1_slab_bytes(c.geometry));
+        r.checked(H5Dread(record.payload[0].get(), H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT,
+                          c.bc1_blocks.data()),
+                  group_path + "/" + bc1_blocks_name, "read");
+        return c;
+    }
+    c.block = record.vq_block;
+    c.codebook_size = record.codebook_size;
+    c.codebook.resize(std::size_t(c.codebook_size) * c.block.samples() * 4);
+    r.checked(
+        H5Dread(record.payload[0].get(), H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, c.codebook.data()),
+        group_path + "/" + vq_codebook_name, "read");
+    const std::size_t count = vq_index_count(c.geometry, c.block);
+    if (record.zstd_indices) {
+        const std::string field = group_path + "/" + vq_indices_zstd_name;
+        std::vector<std::uint8_t> coded(record.zstd_bytes);
+        r.checked(H5Dread(record.payload[1].get(), H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, coded.data()),
+                  field, "read");
+        c.zstd_indices = true;
+        c.indices = zstd_decode_indices(coded.data(), coded.size(), count, r.path + ": " + field);
+    } else {
+        c.indices.resize(count);
+        r.checked(
+            H5Dread(record.payload[1].get(), H5T_NATIVE_UINT16, H5S_ALL, H5S_ALL, H5P_DEFAULT, c.indices.data()),
+            group_path + "/" + vq_indices_name, "read");
+    }
+    return c;
+}
+
+} // namespace
+
+LightField decode_container_slabs(ContainerSlabs parts, const std::string& path, int threads) {
+    std::unique_ptr<WorkerPool> pool;
+    std::vector<Slab> slabs;
+    for (std::size_t i = 0; i < parts.raw.size(); ++i) {
+        if (!parts.compressed[i]) {
+            slabs.push_back(std::move(parts.raw[i]));
+            continue;
+        }
+        if (!pool) pool = std::make_unique<WorkerPool>(WorkerPool::resolve_thread_count(threads));
+        slabs.push_back(decode_compressed_slab(*parts.compressed[i], *pool, path + ": " + slab_path(int(i))));
+        parts.compressed[i].reset();
+    }
+    return LightField(std::move(slabs));
+}
+
 LightField read_light_field_in_process(const std::string& path) {
+    return decode_container_slabs(read_container_slabs_in_process(path), path, 0);
+}
+
+ContainerSlabs read_container_slabs_in_process(const std::string& path) {
     const detail::Hdf5Lock lock;
     OpenedContainer c;
     open_container(path, c);
     std::shared_ptr<const detail::MappedFile> mapping;
-    std::vector<Slab> slabs;
+    ContainerSlabs parts;
+    std::vector<Slab>& slabs = parts.raw;
+    parts.compressed.resize(c.slabs.size());
     for (std::size_t i = 0; i < c.slabs.size(); ++i) {
         SlabRecord& record = c.slabs[i];
         const SlabGeometry& g = record.geometry;
-        if (record.file_offset) {
+        if (record.codec) {
+            parts.compressed[i] = read_compressed_payload(c.reader, record, int(i));
+            slabs.emplace_back();
+        } else if (record.file_offset) {
             if (!mapping) mapping = detail::MappedFile::open(path);
             const std::uint64_t offset = *record.file_offset;
             // The file may have changed since HDF5 looked at it: check against what is mapped.
@@ -571,7 +895,7 @@ LightField read_light_field_in_process(const std::string& path) {
             slabs.push_back(std::move(slab));
         }
     }
-    return LightField(std::move(slabs));
+    return parts;
 }
 
 ContainerInfo read_container_info_in_process(const std::string& path) {
@@ -579,11 +903,12 @@ ContainerInfo read_container_info_in_process(const std::string& path) {
     OpenedContainer c;
     open_container(path, c);
     ContainerInfo info;
-    info.schema_version = container_schema_version;
+    info.schema_version = int(c.reader.schema_version);
     info.file_bytes = c.file_bytes;
     for (const SlabRecord& s : c.slabs) {
         info.slabs.push_back(s.geometry);
         info.slab_stored_bytes.push_back(s.stored_bytes);
+        info.slab_codecs.push_back(!s.codec ? "raw" : s.zstd_indices ? "vq+zstd" : codec_name(*s.codec));
         info.sample_bytes += s.geometry.sample_bytes();
     }
     return info;

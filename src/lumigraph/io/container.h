@@ -2,6 +2,7 @@
 // The light field container: one HDF5 file holding every slab's geometry and RGBA8 samples (schema: docs/container.md).
 #pragma once
 
+#include "lumigraph/compress/compressed_slab.h"
 #include "lumigraph/lightfield/light_field.h"
 
 #include <cstdint>
@@ -10,14 +11,19 @@
 
 namespace lumigraph {
 
+/// Raw samples only; a file with any compressed slab says 2 (older readers then refuse it by its version).
 inline constexpr int container_schema_version = 1;
+inline constexpr int container_compressed_schema_version = 2;
 
 /// Writes `light_field` to `path` atomically (temporary file in the same folder, then rename).
 void write_light_field(const std::string& path, const LightField& light_field);
+/// Writes compressed slabs (schema version 2) to `path` atomically.
+void write_compressed_light_field(const std::string& path, const std::vector<CompressedSlab>& slabs);
 
 /// Opens a container: memory-maps each slab's contiguous samples (or reads them in one bulk read where they cannot be
 /// mapped). Validates everything first; throws lumigraph::Error naming the file and the field on any problem.
-LightField read_light_field(const std::string& path);
+/// Compressed slabs are decoded into raw samples in memory on `threads` workers (0: every hardware thread).
+LightField read_light_field(const std::string& path, int threads = 0);
 
 /// What `lumigraph info` reports, read without touching the samples.
 struct ContainerInfo {
@@ -25,6 +31,8 @@ struct ContainerInfo {
     std::vector<SlabGeometry> slabs;
     /// Bytes each slab's samples occupy in the file (less than in memory where compressed).
     std::vector<std::uint64_t> slab_stored_bytes;
+    /// "raw", "bc1", "vq" or "vq+zstd" per slab.
+    std::vector<std::string> slab_codecs;
     std::uint64_t file_bytes = 0;   ///< size of the file
     std::uint64_t sample_bytes = 0; ///< all slabs' samples in memory (RGBA8)
 };

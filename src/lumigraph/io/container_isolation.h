@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 namespace lumigraph::detail {
@@ -32,6 +33,15 @@ IsolatedResult check_container_in_child(const std::string& path, std::chrono::mi
 /// read_light_field and read_container_info without the child: HDF5 runs in this process only. For the fuzzer
 /// and for callers that have checked the file already; a corrupt file may crash HDF5 (docs/container.md).
 LightField read_light_field_in_process(const std::string& path);
+
+/// What read_light_field reads under the HDF5 lock: raw slabs (mapped or read), and for a compressed slab an empty
+/// Slab in `raw` with its payload in `compressed`, decoded afterwards, outside the lock.
+struct ContainerSlabs {
+    std::vector<Slab> raw;
+    std::vector<std::optional<CompressedSlab>> compressed;
+};
+ContainerSlabs read_container_slabs_in_process(const std::string& path);
+LightField decode_container_slabs(ContainerSlabs parts, const std::string& path, int threads);
 ContainerInfo read_container_info_in_process(const std::string& path);
 
 } // namespace lumigraph::detail

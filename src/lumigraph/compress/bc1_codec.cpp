@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: MIT
+#include "lumigraph/compress/bc1_codec.h"
+
+#include "lumigraph/core/error.h"
+#include "lumigraph/parallel/guided_for.h"
+
+#include <squish.h>
+
+#include <algorithm>
+#include <array>
+
+namespace lumigraph {
+namespace {
+
+int squish_flags(Bc1Quality quality) {
+    switch (quality) {
+    case Bc1Quality::range:
+        return squish::kDxt1 | squish::kColourRangeFit;
+    case Bc1Quality::iterative:
+        return squish::kDxt1 | squish::kColourIterativeClusterFit;
+    case Bc1Quality::cluster:
+        break;
+    }
+    return squish::kDxt1 | squish::kColourClusterFit;
+}
+
+} // namespace
+
+std::size_t bc1_slab_bytes(const SlabGeometry& g) {
+    return std::size_t(g.nt) * g.ns * bc1_blocks_along(g.nv) * bc1_blocks_along(g.nu) * bc1_block_bytes;
+}
+
+CompressedSlab encode_bc1(const Slab& slab, const Bc1Options& options, WorkerPool& pool) {
+    const SlabGeometry& g = slab.geometry();
+    CompressedSlab out;
+    out.geometry = g;
+    out.codec = Codec::bc1;
+    out.bc1_blocks.resize(bc1_slab_bytes(g));
+    const int bu = bc1_blocks_along(g.nu), bv = bc1_blocks_along(g.nv);
+    const std::size_t node_bytes = std::size_t(bu) * bv * bc1_block_bytes;
+    const int flags = squish_flags(options.quality);
+    guided_for(pool, std::size_t(g.ns) * g.nt, [&](std::size_t node, int) {
+        const int i = int(node % g.ns), k = int(node / g.ns);
+        const Rgba8* image = slab.node_image(i, k);
+        std::uint8_t* blocks = out.bc1_blocks.data() + node * node_bytes;
+        std::array<Rgba8, 16> texels;
+        for (int by = 0; by < bv; ++by)
+            for (int bx = 0; bx < bu; ++bx) {
+                for (int y = 0; y < 4; ++y)
+                    for (int x = 0; x < 4; ++x) {
+                        const int l = std::min(by * 4 + y, g.nv - 1), j = std::min(bx * 4 + x, g.nu - 1);
+                        texels[std::size_t(y * 4 + x)] = image[std::size_t(l) * g.nu + j];
+                    }
+                squish::Compress(reinterpret_cast<const squish::u8*>(texels.data()),
+                                 blocks + (std::size_t(by) * bu + bx) * bc1_block_bytes, flags);
+            }
+    });
+    return out;
+}
+
+void decode_bc1(const CompressedSlab& slab, Slab& out, WorkerPool& pool, const std::string& source) {
+    const SlabGeometry& g = slab.geometry;
+    if (slab.bc1_blocks.size() != bc1_slab_bytes(g))
+        fail("{}: bc1 blocks: {} bytes, but {}x{} nodes of {}x{} samples need {}", source, slab.bc1_blocks.size(),
+             g.ns, g.nt, g.nu, g.nv, bc1_slab_bytes(g));
+    const int bu = bc1_blocks_along(g.nu), bv = bc1_blocks_along(g.nv);
+    const std::size_t node_bytes = std::size_t(bu) * bv * bc1_block_bytes;
+    guided_for(pool, std::size_t(g.ns) * g.nt, [&](std::size_t node, int) {
+        const int i = int(node % g.ns), k = int(node / g.ns);
+        Rgba8* image = out.mutable_node_image(i, k);
+        const std::uint8_t* blocks = slab.bc1_blocks.data() + node * node_bytes;
+        std::array<Rgba8, 16> texels;
+        for (int by = 0; by < bv; ++by)
+            for (int bx = 0; bx < bu; ++bx) {
+                squish::Decompress(reinterpret_cast<squish::u8*>(texels.data()),
+                                   blocks + (std::size_t(by) * bu + bx) * bc1_block_bytes, squish::kDxt1);
+                const int h = std::min(4, g.nv - by * 4), w = std::min(4, g.nu - bx * 4);
+                for (int y = 0; y < h; ++y)
+                    std::copy_n(texels.data() + y * 4, w, image + std::size_t(by * 4 + y) * g.nu + bx * 4);
+            }
+    });
+}
+
+} // namespace lumigraph

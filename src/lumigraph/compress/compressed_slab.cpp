@@ -1,0 +1,26 @@
+// SPDX-License-Identifier: MIT
+#include "lumigraph/compress/compressed_slab.h"
+
+#include "lumigraph/compress/bc1_codec.h"
+#include "lumigraph/compress/vq_codec.h"
+
+namespace lumigraph {
+
+const char* codec_name(Codec codec) {
+    return codec == Codec::bc1 ? "bc1" : "vq";
+}
+
+std::uint64_t CompressedSlab::payload_bytes() const {
+    return bc1_blocks.size() + codebook.size() + indices.size() * sizeof(std::uint16_t);
+}
+
+Slab decode_compressed_slab(const CompressedSlab& slab, WorkerPool& pool, const std::string& source) {
+    Slab out = Slab::allocate(slab.geometry);
+    if (slab.codec == Codec::bc1)
+        decode_bc1(slab, out, pool, source);
+    else
+        decode_vq(slab, out, pool, source);
+    return out;
+}
+
+} // namespace lumigraph
