@@ -9,6 +9,7 @@ add_executable(lumigraph_cli
   lumigraph/render_command.cpp
   lumigraph/camera_options.cpp
   lumigraph/compare_command.cpp
+  lumigraph/compress_command.cpp
   lumigraph/synth_command.cpp
   lumigraph/truth_command.cpp
   lumigraph/info_command.cpp

@@ -290,8 +290,8 @@ TEST_F(ContainerTest, FormatOfWrongType) {
 
 TEST_F(ContainerTest, WrongSchemaVersion) {
     const std::string p = good_file();
-    H5File(p).set_int("/", "schema_version", 2);
-    expect_error([&] { read_light_field(p); }, {p, "'schema_version'", "found 2, expected 1"});
+    H5File(p).set_int("/", "schema_version", 3);
+    expect_error([&] { read_light_field(p); }, {p, "'schema_version'", "found 3, expected 1 or 2"});
 }
 
 TEST_F(ContainerTest, WrongSlabCount) {

@@ -19,6 +19,10 @@ void add_truth_command(CLI::App& app);
 void add_compare_command(CLI::App& app);
 /// `lumigraph info FILE [--json]`: a container's schema version, slab geometry and sizes.
 void add_info_command(CLI::App& app);
+/// `compress IN -o OUT --codec vq|bc1 [codec options]`: the samples in a compressed form (docs/container.md).
+void add_compress_command(CLI::App& app);
+/// `decompress IN -o OUT`: a compressed container's decoded samples as a raw one.
+void add_decompress_command(CLI::App& app);
 /// `import SRC -o FILE [--format auto|stanford|hci|grid]`: a folder of rectified camera-grid views -> container.
 void add_import_command(CLI::App& app);
 /// `evaluate SRC --hold-out odd [--method M] [--basis B] [--json]`: held-out view quality on real data.

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -31,21 +32,25 @@ nlohmann::json info_json(const std::string& file, const ContainerInfo& info) {
         const auto m = g.world_from_slab.to_matrix();
         nlohmann::json rows = nlohmann::json::array();
         for (int r = 0; r < 3; ++r) rows.push_back({m[4 * r], m[4 * r + 1], m[4 * r + 2], m[4 * r + 3]});
-        slabs.push_back({{"ns", g.ns},
-                         {"nt", g.nt},
-                         {"nu", g.nu},
-                         {"nv", g.nv},
-                         {"st_extent", {g.st.x0, g.st.x1, g.st.y0, g.st.y1}},
-                         {"uv_extent", {g.uv.x0, g.uv.x1, g.uv.y0, g.uv.y1}},
-                         {"st_z", g.st_z},
-                         {"world_from_slab", rows},
-                         {"sample_bytes", g.sample_bytes()},
-                         {"stored_bytes", info.slab_stored_bytes[i]}});
+        slabs.push_back(
+            {{"ns", g.ns},
+             {"nt", g.nt},
+             {"nu", g.nu},
+             {"nv", g.nv},
+             {"st_extent", {g.st.x0, g.st.x1, g.st.y0, g.st.y1}},
+             {"uv_extent", {g.uv.x0, g.uv.x1, g.uv.y0, g.uv.y1}},
+             {"st_z", g.st_z},
+             {"world_from_slab", rows},
+             {"sample_bytes", g.sample_bytes()},
+             {"codec", info.slab_codecs[i]},
+             {"ratio", double(g.sample_bytes()) / double(std::max<std::uint64_t>(1, info.slab_stored_bytes[i]))},
+             {"stored_bytes", info.slab_stored_bytes[i]}});
     }
     return {{"file", utf8_or_escaped(file)},
             {"schema_version", info.schema_version},
             {"file_bytes", info.file_bytes},
             {"sample_bytes", info.sample_bytes},
+            {"ratio", double(info.sample_bytes) / double(std::max<std::uint64_t>(1, info.file_bytes))},
             {"slabs", slabs}};
 }
 
@@ -53,6 +58,8 @@ void print_text(const std::string& file, const ContainerInfo& info) {
     fmt::print("{}: lumigraph light field, schema version {}, {} slab{}\n", file, info.schema_version,
                info.slabs.size(), info.slabs.size() == 1 ? "" : "s");
     fmt::print("  on disk:   {}\n  in memory: {}\n", bytes_text(info.file_bytes), bytes_text(info.sample_bytes));
+    fmt::print("  ratio:     {:.2f}:1 (samples in memory to file size)\n",
+               double(info.sample_bytes) / double(std::max<std::uint64_t>(1, info.file_bytes)));
     for (std::size_t i = 0; i < info.slabs.size(); ++i) {
         const SlabGeometry& g = info.slabs[i];
         const auto m = g.world_from_slab.to_matrix();
@@ -67,6 +74,8 @@ void print_text(const std::string& file, const ContainerInfo& info) {
                        m[4 * r + 1], m[4 * r + 2], m[4 * r + 3]);
         fmt::print("  samples         {} in memory, {} on disk\n", bytes_text(g.sample_bytes()),
                    bytes_text(info.slab_stored_bytes[i]));
+        fmt::print("  codec           {} ({:.2f}:1 on disk)\n", info.slab_codecs[i],
+                   double(g.sample_bytes()) / double(std::max<std::uint64_t>(1, info.slab_stored_bytes[i])));
     }
 }
 

@@ -60,6 +60,8 @@ int main(int argc, char** argv) {
     lumigraph::cli::add_analyze_command(app);
     lumigraph::cli::add_import_command(app);
     lumigraph::cli::add_evaluate_command(app);
+    lumigraph::cli::add_compress_command(app);
+    lumigraph::cli::add_decompress_command(app);
     refuse_empty_values(app);
     try {
         app.parse(argc, argv);

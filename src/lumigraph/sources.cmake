@@ -5,6 +5,7 @@
 set(LUMIGRAPH_FOUNDATION_SOURCES
   compress/bc1_codec.cpp
   compress/compressed_slab.cpp
+  compress/sample_error.cpp
   compress/vq_codec.cpp
   compress/zstd_index_coding.cpp
   core/atomic_file.cpp

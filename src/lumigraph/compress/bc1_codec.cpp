@@ -61,8 +61,8 @@ CompressedSlab encode_bc1(const Slab& slab, const Bc1Options& options, WorkerPoo
 void decode_bc1(const CompressedSlab& slab, Slab& out, WorkerPool& pool, const std::string& source) {
     const SlabGeometry& g = slab.geometry;
     if (slab.bc1_blocks.size() != bc1_slab_bytes(g))
-        fail("{}: bc1 blocks: {} bytes, but {}x{} nodes of {}x{} samples need {}", source, slab.bc1_blocks.size(),
-             g.ns, g.nt, g.nu, g.nv, bc1_slab_bytes(g));
+        fail("{}: bc1 blocks: {} bytes, but {}x{} nodes of {}x{} samples need {}", source, slab.bc1_blocks.size(), g.ns,
+             g.nt, g.nu, g.nv, bc1_slab_bytes(g));
     const int bu = bc1_blocks_along(g.nu), bv = bc1_blocks_along(g.nv);
     const std::size_t node_bytes = std::size_t(bu) * bv * bc1_block_bytes;
     guided_for(pool, std::size_t(g.ns) * g.nt, [&](std::size_t node, int) {

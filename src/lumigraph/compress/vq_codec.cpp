@@ -39,8 +39,7 @@ void gather_block(const Slab& slab, const VqBlockShape& b, const BlockGrid& grid
             const Rgba8* image = slab.node_image(std::min(is * b.bs + c, g.ns - 1), k);
             for (int e = 0; e < b.bv; ++e) {
                 const Rgba8* row = image + std::size_t(std::min(lv * b.bv + e, g.nv - 1)) * g.nu;
-                for (int f = 0; f < b.bu; ++f, dst += 4)
-                    std::memcpy(dst, row + std::min(ju * b.bu + f, g.nu - 1), 4);
+                for (int f = 0; f < b.bu; ++f, dst += 4) std::memcpy(dst, row + std::min(ju * b.bu + f, g.nu - 1), 4);
             }
         }
     }
@@ -157,8 +156,7 @@ void split_node(CodeTree& tree, const std::vector<std::uint8_t>& train, std::vec
     for (int s = 0; s < 2; ++s)
         for (std::size_t i = begin; i < end; ++i)
             if (side[i - begin] == s) partitioned.push_back(order[i]);
-    const std::size_t middle =
-        begin + std::size_t(std::count(side.begin(), side.end(), std::uint8_t(0)));
+    const std::size_t middle = begin + std::size_t(std::count(side.begin(), side.end(), std::uint8_t(0)));
     std::copy(partitioned.begin(), partitioned.end(), order.begin() + std::ptrdiff_t(begin));
     ranges[std::size_t(c0)] = {begin, middle};
     ranges[std::size_t(c1)] = {middle, end};
@@ -171,7 +169,8 @@ void validate_vq_options(const VqOptions& o, const std::string& source) {
         if (side < 1 || side > max_vq_block_side)
             fail("{}: VQ block {}x{}x{}x{}: each side must be 1..{}", source, o.block.bt, o.block.bs, o.block.bv,
                  o.block.bu, max_vq_block_side);
-    if (o.codebook_size < 2 || o.codebook_size > max_vq_codebook_size || !std::has_single_bit(unsigned(o.codebook_size)))
+    if (o.codebook_size < 2 || o.codebook_size > max_vq_codebook_size ||
+        !std::has_single_bit(unsigned(o.codebook_size)))
         fail("{}: codebook size {}: expected a power of two in 2..{}", source, o.codebook_size, max_vq_codebook_size);
     if (o.train_blocks < 1 || o.train_blocks > (std::size_t(1) << 24))
         fail("{}: training blocks {}: expected 1..{}", source, o.train_blocks, 1 << 24);
@@ -242,7 +241,8 @@ CompressedSlab encode_vq(const Slab& slab, const VqOptions& options, WorkerPool&
             if (node < std::size_t(tree.first_leaf()))
                 for (const std::size_t child : {2 * node + 1, 2 * node + 2}) {
                     counts[node] += counts[child];
-                    for (int d = 0; d < dims; ++d) sums[node * dims + std::size_t(d)] += sums[child * dims + std::size_t(d)];
+                    for (int d = 0; d < dims; ++d)
+                        sums[node * dims + std::size_t(d)] += sums[child * dims + std::size_t(d)];
                 }
             if (counts[node] > 0) store_mean(sums.data() + node * dims, counts[node], dims, tree.at(int(node)));
         }

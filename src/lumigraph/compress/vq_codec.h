@@ -10,14 +10,14 @@
 namespace lumigraph {
 
 struct VqOptions {
-    VqBlockShape block;                  ///< samples per codeword along t, s, v, u
-    int codebook_size = 16384;           ///< a power of two, 2..65536 (the tree's leaves)
-    std::size_t train_blocks = 1 << 17;  ///< blocks sampled for training (all where fewer)
-    int split_iterations = 6;            ///< 2-means iterations per tree node
-    int refine_iterations = 2;           ///< Lloyd steps on the leaves after the tree is built
-    int beam = 4;                        ///< tree nodes kept per level when searching
-    std::uint64_t seed = 1;              ///< which blocks are sampled
-    bool zstd_indices = false;           ///< store the indices zstd-coded
+    VqBlockShape block;                 ///< samples per codeword along t, s, v, u
+    int codebook_size = 16384;          ///< a power of two, 2..65536 (the tree's leaves)
+    std::size_t train_blocks = 1 << 17; ///< blocks sampled for training (all where fewer)
+    int split_iterations = 6;           ///< 2-means iterations per tree node
+    int refine_iterations = 2;          ///< Lloyd steps on the leaves after the tree is built
+    int beam = 4;                       ///< tree nodes kept per level when searching
+    std::uint64_t seed = 1;             ///< which blocks are sampled
+    bool zstd_indices = false;          ///< store the indices zstd-coded
 };
 
 /// Throws lumigraph::Error naming `source` and the option if `options` are out of range.

@@ -363,8 +363,8 @@ void read_compressed_record(const Reader& r, hid_t group, const std::string& gro
     const std::vector<hsize_t> cb = open_payload(r, group, codebook_field, vq_codebook_name, 1, slab.payload[0]);
     if (cb.size() != 6 || cb[1] != hsize_t(b.bt) || cb[2] != hsize_t(b.bs) || cb[3] != hsize_t(b.bv) ||
         cb[4] != hsize_t(b.bu) || cb[5] != 4)
-        fail("{}: {}: shape {}, expected [K, {}, {}, {}, {}, 4] (vq_block)", r.path, codebook_field, shape_text(cb), b.bt,
-             b.bs, b.bv, b.bu);
+        fail("{}: {}: shape {}, expected [K, {}, {}, {}, {}, 4] (vq_block)", r.path, codebook_field, shape_text(cb),
+             b.bt, b.bs, b.bv, b.bu);
     if (cb[0] < 1 || cb[0] > hsize_t(max_vq_codebook_size))
         fail("{}: {}: {} codewords, expected 1..{}", r.path, codebook_field, cb[0], max_vq_codebook_size);
     slab.codebook_size = int(cb[0]);
@@ -680,6 +680,7 @@ void write_compressed_slab(const Writer& w, hid_t slabs, int index, const Compre
 
 void write_slab(const Writer& w, hid_t slabs, int index, const Slab& slab) {
     const SlabGeometry& g = slab.geometry();
+    g.validate(fmt::format("{}: slab {}", w.path, index));
     if (!slab.samples()) fail("{}: slab {}: has no samples", w.path, index);
     Hdf5Handle group = write_slab_group(w, slabs, index, g);
 
@@ -813,17 +814,16 @@ CompressedSlab read_compressed_payload(const Reader& r, const SlabRecord& record
     const std::string group_path = slab_path(index);
     if (c.codec == Codec::bc1) {
         c.bc1_blocks.resize(bc1_slab_bytes(c.geometry));
-        r.checked(H5Dread(record.payload[0].get(), H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT,
-                          c.bc1_blocks.data()),
-                  group_path + "/" + bc1_blocks_name, "read");
+        r.checked(
+            H5Dread(record.payload[0].get(), H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, c.bc1_blocks.data()),
+            group_path + "/" + bc1_blocks_name, "read");
         return c;
     }
     c.block = record.vq_block;
     c.codebook_size = record.codebook_size;
     c.codebook.resize(std::size_t(c.codebook_size) * c.block.samples() * 4);
-    r.checked(
-        H5Dread(record.payload[0].get(), H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, c.codebook.data()),
-        group_path + "/" + vq_codebook_name, "read");
+    r.checked(H5Dread(record.payload[0].get(), H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, c.codebook.data()),
+              group_path + "/" + vq_codebook_name, "read");
     const std::size_t count = vq_index_count(c.geometry, c.block);
     if (record.zstd_indices) {
         const std::string field = group_path + "/" + vq_indices_zstd_name;
@@ -834,9 +834,8 @@ CompressedSlab read_compressed_payload(const Reader& r, const SlabRecord& record
         c.indices = zstd_decode_indices(coded.data(), coded.size(), count, r.path + ": " + field);
     } else {
         c.indices.resize(count);
-        r.checked(
-            H5Dread(record.payload[1].get(), H5T_NATIVE_UINT16, H5S_ALL, H5S_ALL, H5P_DEFAULT, c.indices.data()),
-            group_path + "/" + vq_indices_name, "read");
+        r.checked(H5Dread(record.payload[1].get(), H5T_NATIVE_UINT16, H5S_ALL, H5S_ALL, H5P_DEFAULT, c.indices.data()),
+                  group_path + "/" + vq_indices_name, "read");
     }
     return c;
 }
