@@ -2,11 +2,11 @@
 // Compressed light fields (BC1, VQ): exact where the codec represents the field exactly, within a stated bound on
 // synthetic data, the same bytes for any thread count, stored and decoded by the container, rendered like raw
 // data, and damaged compressed datasets refused with one clear error.
+#include "lumigraph/analysis/image_metrics.h"
 #include "lumigraph/compress/bc1_codec.h"
 #include "lumigraph/compress/sample_error.h"
 #include "lumigraph/compress/vq_codec.h"
 #include "lumigraph/compress/zstd_index_coding.h"
-#include "lumigraph/analysis/image_metrics.h"
 #include "lumigraph/core/error.h"
 #include "lumigraph/io/container.h"
 #include "lumigraph/parallel/worker_pool.h"
@@ -53,8 +53,12 @@ bool same_payload(const CompressedSlab& a, const CompressedSlab& b) {
 }
 
 /// The 5-6-5 colours BC1 stores exactly, expanded to 8 bits as decoders do.
-std::uint8_t expand5(int v) { return std::uint8_t((v << 3) | (v >> 2)); }
-std::uint8_t expand6(int v) { return std::uint8_t((v << 2) | (v >> 4)); }
+std::uint8_t expand5(int v) {
+    return std::uint8_t((v << 3) | (v >> 2));
+}
+std::uint8_t expand6(int v) {
+    return std::uint8_t((v << 2) | (v >> 4));
+}
 
 TEST(Bc1Codec, ExactOnConstantBlocksOfStorableColoursWithPaddedSides) {
     // Node images 10x6: neither side a multiple of 4, so the last blocks are padded.

@@ -82,8 +82,7 @@ void run_compress(const CompressOptions& o) {
     // What the renderers will see: decode again and compare with the input's samples.
     const auto decode_start = std::chrono::steady_clock::now();
     std::vector<Slab> decoded;
-    for (std::size_t i = 0; i < slabs.size(); ++i)
-        decoded.push_back(decode_compressed_slab(slabs[i], pool, o.output));
+    for (std::size_t i = 0; i < slabs.size(); ++i) decoded.push_back(decode_compressed_slab(slabs[i], pool, o.output));
     const double decode_s = seconds_since(decode_start);
     const ContainerInfo info = read_container_info(o.output);
     std::uint64_t stored = 0;

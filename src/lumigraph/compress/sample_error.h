@@ -7,8 +7,8 @@
 namespace lumigraph {
 
 struct SampleError {
-    int max_difference = 0;  ///< largest |a - b| over every channel (alpha included)
-    double rgb_mse = 0;      ///< mean squared R, G, B difference
+    int max_difference = 0;     ///< largest |a - b| over every channel (alpha included)
+    double rgb_mse = 0;         ///< mean squared R, G, B difference
     double rgb_psnr_db() const; ///< 10 log10(255^2 / mse); infinite where equal
 };
 
