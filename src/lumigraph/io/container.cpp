@@ -262,16 +262,16 @@ std::vector<hsize_t> open_payload(const Reader& r, hid_t group, const std::strin
     return extent_of(r, space.get(), field, 8);
 }
 
-/// Storage checks of a compressed-form dataset that must hold `bytes`: inside this file, not virtual, filters
-/// available, and where contiguous written and within the file. Returns the bytes it occupies on disk.
-std::uint64_t check_payload_storage(const Reader& r, hid_t dataset, const std::string& field, std::uint64_t bytes,
-                                    std::uint64_t file_bytes) {
+/// A dataset's storage is one our reader handles: contiguous, chunked or compact (not virtual), inside this file
+/// (else `external_message`), every filter available. Returns the layout.
+H5D_layout_t check_storage_kind(const Reader& r, hid_t dataset, const std::string& field,
+                                const char* external_message) {
     Hdf5Handle dcpl = r.handle(H5Dget_create_plist(dataset), H5Pclose, field, "read the storage properties");
     const H5D_layout_t layout = H5Pget_layout(dcpl.get());
     if (layout != H5D_CONTIGUOUS && layout != H5D_CHUNKED && layout != H5D_COMPACT)
         fail("{}: {}: unsupported storage layout (virtual or unknown), expected contiguous", r.path, field);
     if (r.checked(H5Pget_external_count(dcpl.get()), field, "read the storage properties") > 0)
-        fail("{}: {}: stored in external files, expected it inside this file", r.path, field);
+        fail("{}: {}: {}", r.path, field, external_message);
     const int filters = r.checked(H5Pget_nfilters(dcpl.get()), field, "read the filters");
     for (int i = 0; i < filters; ++i) {
         unsigned flags = 0;
@@ -284,6 +284,15 @@ std::uint64_t check_payload_storage(const Reader& r, hid_t dataset, const std::s
         if (H5Zfilter_avail(id) <= 0)
             fail("{}: {}: compressed with filter {} '{}', which this HDF5 library lacks", r.path, field, id, name);
     }
+    return layout;
+}
+
+/// Storage checks of a compressed-form dataset that must hold `bytes`: inside this file, not virtual, filters
+/// available, and where contiguous written and within the file. Returns the bytes it occupies on disk.
+std::uint64_t check_payload_storage(const Reader& r, hid_t dataset, const std::string& field, std::uint64_t bytes,
+                                    std::uint64_t file_bytes) {
+    const H5D_layout_t layout =
+        check_storage_kind(r, dataset, field, "stored in external files, expected it inside this file");
     const std::uint64_t stored = H5Dget_storage_size(dataset);
     if (layout != H5D_CONTIGUOUS) return stored;
     const haddr_t offset = H5Dget_offset(dataset);
@@ -401,24 +410,8 @@ void read_compressed_record(const Reader& r, hid_t group, const std::string& gro
 
 void check_dataset_storage(const Reader& r, SlabRecord& slab, const std::string& field, std::uint64_t file_bytes) {
     const hid_t ds = slab.dataset.get();
-    Hdf5Handle dcpl = r.handle(H5Dget_create_plist(ds), H5Pclose, field, "read the storage properties");
-    const H5D_layout_t layout = H5Pget_layout(dcpl.get());
-    if (layout != H5D_CONTIGUOUS && layout != H5D_CHUNKED && layout != H5D_COMPACT)
-        fail("{}: {}: unsupported storage layout (virtual or unknown), expected contiguous", r.path, field);
-    if (r.checked(H5Pget_external_count(dcpl.get()), field, "read the storage properties") > 0)
-        fail("{}: {}: samples stored in external files, expected them inside this file", r.path, field);
-    const int filters = r.checked(H5Pget_nfilters(dcpl.get()), field, "read the filters");
-    for (int i = 0; i < filters; ++i) {
-        unsigned flags = 0;
-        std::size_t n_values = 0;
-        char name[64] = {};
-        unsigned config = 0;
-        const H5Z_filter_t id =
-            H5Pget_filter2(dcpl.get(), unsigned(i), &flags, &n_values, nullptr, sizeof name, name, &config);
-        if (id < 0) r.hdf5_failed(field, "read the filters");
-        if (H5Zfilter_avail(id) <= 0)
-            fail("{}: {}: compressed with filter {} '{}', which this HDF5 library lacks", r.path, field, id, name);
-    }
+    const H5D_layout_t layout =
+        check_storage_kind(r, ds, field, "samples stored in external files, expected them inside this file");
     slab.stored_bytes = H5Dget_storage_size(ds);
     const std::uint64_t bytes = slab.geometry.sample_bytes();
     if (layout != H5D_CONTIGUOUS) return;
