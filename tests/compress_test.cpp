@@ -207,16 +207,24 @@ class CompressedContainer : public testing::Test {
         write_compressed_light_field(p, {slab});
         return p;
     }
-    CompressedSlab vq(bool zstd) const {
+    // Encoded once for every test of the suite (the encodes dominate its time under ASan).
+    static const CompressedSlab& vq(bool zstd) {
+        static const CompressedSlab plain = encode_fruit_vq(false), coded = encode_fruit_vq(true);
+        return zstd ? coded : plain;
+    }
+    static const CompressedSlab& bc1() {
+        static const CompressedSlab slab = [] {
+            WorkerPool pool(2);
+            return encode_bc1(fruit().slab(0), {}, pool);
+        }();
+        return slab;
+    }
+    static CompressedSlab encode_fruit_vq(bool zstd) {
         VqOptions o;
         o.codebook_size = 256;
         o.zstd_indices = zstd;
         WorkerPool pool(2);
         return encode_vq(fruit().slab(0), o, pool);
-    }
-    CompressedSlab bc1() const {
-        WorkerPool pool(2);
-        return encode_bc1(fruit().slab(0), {}, pool);
     }
     /// The one-line error read_light_field gives for `p` (empty if none).
     static std::string error_of(const std::string& p) {
@@ -233,7 +241,8 @@ class CompressedContainer : public testing::Test {
 
 TEST_F(CompressedContainer, RoundTripDecodesWhatTheCodecDecodes) {
     WorkerPool pool(2);
-    for (const CompressedSlab& c : {bc1(), vq(false), vq(true)}) {
+    for (const CompressedSlab* slab : {&bc1(), &vq(false), &vq(true)}) {
+        const CompressedSlab& c = *slab;
         const std::string p = write("c.h5", c);
         const LightField lf = read_light_field(p, 2);
         ASSERT_EQ(lf.slab_count(), 1);
