@@ -20,3 +20,37 @@ add_executable(lumigraph_cli
 )
 set_target_properties(lumigraph_cli PROPERTIES OUTPUT_NAME lumigraph)
 target_link_libraries(lumigraph_cli PRIVATE lumigraph::lumigraph lumigraph_warnings CLI11::CLI11)
+
+# `lumigraph view`: built only where GLFW, Dear ImGui (Debian's libimgui-dev with its GLFW and OpenGL 3 back-ends)
+# and libepoxy are found, with the gl method built. The library never depends on GLFW or ImGui.
+find_package(PkgConfig)
+if(PkgConfig_FOUND)
+  pkg_check_modules(VIEWER_GLFW IMPORTED_TARGET glfw3)
+  pkg_check_modules(VIEWER_IMGUI IMPORTED_TARGET imgui)
+  pkg_check_modules(VIEWER_EPOXY IMPORTED_TARGET epoxy)
+endif()
+if(LUMIGRAPH_WITH_GL AND VIEWER_GLFW_FOUND AND VIEWER_IMGUI_FOUND AND VIEWER_EPOXY_FOUND)
+  set(LUMIGRAPH_HAVE_VIEWER ON CACHE INTERNAL "lumigraph view is built")
+  add_library(lumigraph_viewer STATIC
+    lumigraph/viewer/frame_display.cpp
+    lumigraph/viewer/frame_history.cpp
+    lumigraph/viewer/frame_worker.cpp
+    lumigraph/viewer/motion_resolution.cpp
+    lumigraph/viewer/panel.cpp
+    lumigraph/viewer/panel_readout.cpp
+    lumigraph/viewer/path_recorder.cpp
+    lumigraph/viewer/slab_overlay.cpp
+    lumigraph/viewer/timestamped_name.cpp
+    lumigraph/viewer/view_camera.cpp
+    lumigraph/viewer/viewer.cpp
+    lumigraph/viewer/window.cpp)
+  target_include_directories(lumigraph_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lumigraph)
+  target_link_libraries(lumigraph_viewer PUBLIC lumigraph::lumigraph PRIVATE lumigraph_warnings PkgConfig::VIEWER_GLFW
+                        PkgConfig::VIEWER_IMGUI PkgConfig::VIEWER_EPOXY ${CMAKE_DL_LIBS})
+  target_sources(lumigraph_cli PRIVATE lumigraph/view_command.cpp)
+  target_compile_definitions(lumigraph_cli PRIVATE LUMIGRAPH_HAVE_VIEWER)
+  target_link_libraries(lumigraph_cli PRIVATE lumigraph_viewer)
+else()
+  set(LUMIGRAPH_HAVE_VIEWER OFF CACHE INTERNAL "lumigraph view is built")
+  message(STATUS "lumigraph view is not built: it needs LUMIGRAPH_WITH_GL and glfw3, imgui and epoxy (pkg-config)")
+endif()

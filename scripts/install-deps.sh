@@ -9,6 +9,7 @@ packages=(
   libpng-dev libjpeg62-turbo-dev libhwy-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libepoxy-dev libegl-mesa0 libgl1-mesa-dri
+  libglfw3-dev libimgui-dev libgl1 libglx-mesa0 xvfb xauth xdotool
   clang libclang-rt-14-dev clang-format
 )
 

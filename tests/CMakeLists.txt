@@ -63,3 +63,17 @@ lumigraph_test(fuzz_regression_test fast)
 target_compile_definitions(fuzz_regression_test PRIVATE LUMIGRAPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(fuzz_regression_test PRIVATE hdf5::hdf5)
 lumigraph_test(hostile_input_test fast)
+
+# The viewer (built where GLFW and Dear ImGui are found): its camera and rules alone, and the window under Xvfb.
+if(LUMIGRAPH_HAVE_VIEWER)
+  lumigraph_test(viewer_rules_test fast)
+  target_link_libraries(viewer_rules_test PRIVATE lumigraph_viewer)
+  # One CTest test, all cases in one Xvfb server on a free display number (CI is headless).
+  add_executable(viewer_test viewer_test.cpp)
+  target_link_libraries(viewer_test PRIVATE lumigraph::lumigraph lumigraph_test_support lumigraph_warnings
+                        GTest::gtest_main)
+  add_dependencies(viewer_test lumigraph_cli)
+  target_compile_definitions(viewer_test PRIVATE LUMIGRAPH_CLI="$<TARGET_FILE:lumigraph_cli>")
+  add_test(NAME viewer_test COMMAND ${PROJECT_SOURCE_DIR}/scripts/with-xvfb.sh $<TARGET_FILE:viewer_test>)
+  set_tests_properties(viewer_test PROPERTIES LABELS fast TIMEOUT 180)
+endif()

@@ -29,4 +29,9 @@ void add_gl_info_command(CLI::App& app);
 /// `analyze FILE --path P.json [--tiles T] [--pipes P] ...`: the gl method's tile statistics without GL.
 void add_analyze_command(CLI::App& app);
 
+#ifdef LUMIGRAPH_HAVE_VIEWER
+/// `view FILE [--method M] [--basis B] [--size WxH] ... [--replay P.json --screenshot-dir DIR]`: the viewer window.
+void add_view_command(CLI::App& app);
+#endif
+
 } // namespace lumigraph::cli

@@ -60,6 +60,9 @@ int main(int argc, char** argv) {
     lumigraph::cli::add_analyze_command(app);
     lumigraph::cli::add_import_command(app);
     lumigraph::cli::add_evaluate_command(app);
+#ifdef LUMIGRAPH_HAVE_VIEWER
+    lumigraph::cli::add_view_command(app);
+#endif
     refuse_empty_values(app);
     try {
         app.parse(argc, argv);

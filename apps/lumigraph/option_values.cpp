@@ -4,6 +4,7 @@
 
 #include "lumigraph/core/error.h"
 #include "lumigraph/parallel/worker_pool.h"
+#include "lumigraph/render/renderer_registry.h"
 
 #include <fmt/ranges.h>
 
@@ -11,6 +12,12 @@
 #include <cstdio>
 
 namespace lumigraph::cli {
+
+const MethodSpec& method_option(const std::string& name) {
+    for (const MethodSpec& m : renderer_methods())
+        if (m.name == name) return m;
+    fail("--method '{}' is not one of: {}", name, renderer_method_names());
+}
 
 Basis basis_option(const std::string& text, const char* option) {
     const auto basis = parse_basis(text);

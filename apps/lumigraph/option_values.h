@@ -16,6 +16,9 @@ namespace lumigraph::cli {
 /// The basis `text` names; throws lumigraph::Error naming `option` and listing the bases otherwise.
 Basis basis_option(const std::string& text, const char* option = "--basis");
 
+/// The method `name` (--method); throws lumigraph::Error naming --method and listing the methods otherwise.
+const MethodSpec& method_option(const std::string& name);
+
 /// "AxB" (a size WxH, node counts NSxNT) with both numbers in lo..hi; throws lumigraph::Error naming `option`.
 struct CountPair {
     int a = 0, b = 0;

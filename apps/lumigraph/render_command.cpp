@@ -38,12 +38,6 @@ double median(std::vector<double> v) {
     return v.empty() ? 0 : v[v.size() / 2];
 }
 
-const MethodSpec& method_option(const std::string& name) {
-    for (const MethodSpec& m : renderer_methods())
-        if (m.name == name) return m;
-    fail("--method '{}' is not one of: {}", name, renderer_method_names());
-}
-
 void run_render(const RenderArgs& a) {
     RenderOptions options;
     options.basis = basis_option(a.basis);

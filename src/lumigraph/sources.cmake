@@ -64,6 +64,7 @@ set(LUMIGRAPH_GL_SOURCES
   render/gl/compositor.cpp
   render/gl/egl_context.cpp
   render/gl/gl_pipe.cpp
+  render/gl/gl_program.cpp
   render/gl/gl_renderer.cpp
   render/gl/shaders.cpp
 )

@@ -3,6 +3,7 @@
 #include "lumigraph/render/gl/gl_pipe.h"
 
 #include "lumigraph/core/error.h"
+#include "lumigraph/render/gl/gl_program.h"
 #include "lumigraph/render/gl/shaders.h"
 #include "lumigraph/render/slab_ray_setup.h"
 
@@ -15,40 +16,6 @@
 namespace lumigraph::detail {
 
 namespace {
-
-GLuint compile(GLenum type, const char* source) {
-    const GLuint s = glCreateShader(type);
-    glShaderSource(s, 1, &source, nullptr);
-    glCompileShader(s);
-    GLint ok = 0;
-    glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-        char log[4096];
-        glGetShaderInfoLog(s, sizeof log, nullptr, log);
-        fail("gl: shader does not compile: {}", log);
-    }
-    return s;
-}
-
-GLuint link_program() {
-    const GLuint vs = compile(GL_VERTEX_SHADER, gl_piece_vertex_shader);
-    const std::string fragment = gl_piece_fragment_shader();
-    const GLuint fs = compile(GL_FRAGMENT_SHADER, fragment.c_str());
-    const GLuint p = glCreateProgram();
-    glAttachShader(p, vs);
-    glAttachShader(p, fs);
-    glLinkProgram(p);
-    glDeleteShader(vs);
-    glDeleteShader(fs);
-    GLint ok = 0;
-    glGetProgramiv(p, GL_LINK_STATUS, &ok);
-    if (!ok) {
-        char log[4096];
-        glGetProgramInfoLog(p, sizeof log, nullptr, log);
-        fail("gl: program does not link: {}", log);
-    }
-    return p;
-}
 
 /// One vertex of a piece: clip-space position and the piece's flat integers.
 struct PieceVertex {
@@ -96,7 +63,7 @@ GlPipe::GlPipe(const LightField& light_field, Basis basis, const GlOptions& opti
               layout.largest_tile_bytes()) {
     for (const Slab& s : light_field.slabs()) m_geometries.push_back(s.geometry());
     m_context.make_current();
-    m_program = link_program();
+    m_program = link_gl_program(gl_piece_vertex_shader, gl_piece_fragment_shader().c_str(), "gl");
     m_textures.assign(std::size_t(m_cache.slot_count()), 0);
     m_texture_size.assign(m_textures.size(), 0);
     glGenTextures(GLsizei(m_textures.size()), m_textures.data());

@@ -1,0 +1,104 @@
+// SPDX-License-Identifier: MIT
+// `lumigraph view FILE [--method M] [--basis B] [--size WxH] [--threads N] [method flags]`: the interactive viewer;
+// `--replay PATH.json --screenshot-dir DIR` shows a camera path in the window and writes each displayed frame.
+#include "commands.h"
+#include "frame_sequence.h"
+#include "option_values.h"
+
+#include "lumigraph/core/atomic_file.h"
+#include "lumigraph/core/error.h"
+#include "lumigraph/io/container.h"
+#include "lumigraph/render/renderer_registry.h"
+#include "viewer/viewer.h"
+#include "viewer/window.h"
+
+#include <filesystem>
+#include <memory>
+
+namespace lumigraph::cli {
+namespace {
+
+struct ViewArgs {
+    std::string input;
+    std::string method = "rt";
+    std::string basis = "bilinear";
+    std::string size = "512x512";
+    int threads = 0;
+    double fov_deg = 36;
+    std::string replay;
+    std::string screenshot_dir;
+    std::string output_folder = ".";
+    std::string stats_file;
+    bool no_panel = false;
+    MethodFlags method_flags{renderer_methods()};
+};
+
+void run_view(const ViewArgs& a) {
+    viewer::ViewerSettings s;
+    s.method = method_option(a.method).name;
+    s.basis = basis_option(a.basis);
+    const CountPair size = count_pair_option(a.size, "--size", 16, max_image_side, "512x512");
+    s.width = size.a;
+    s.height = size.b;
+    s.threads = threads_option(a.threads);
+    if (!(a.fov_deg >= 1 && a.fov_deg <= 170)) fail("--fov {} is outside [1, 170] degrees", a.fov_deg);
+    s.fov_deg = a.fov_deg;
+    // M cycles through every method, so each gets the flags that are its own; a flag no method takes is refused.
+    for (const MethodSpec& m : renderer_methods()) {
+        s.methods.push_back(m.name);
+        s.options_by_method[m.name] = a.method_flags.values_for(m, /*skip_foreign=*/true);
+    }
+    (void)a.method_flags.values_for(method_option(a.method), /*skip_foreign=*/false);
+    if (a.replay.empty() != a.screenshot_dir.empty()) fail("--replay and --screenshot-dir go together");
+    if (!std::filesystem::is_directory(a.output_folder)) fail("--output-folder '{}' is not a folder", a.output_folder);
+    s.output_folder = a.output_folder;
+    s.stats_file = a.stats_file;
+    s.panel = !a.no_panel;
+
+    if (const std::string problem = viewer::display_problem(); !problem.empty())
+        fail("view needs a display: {}; `lumigraph render` works without one", problem);
+
+    std::optional<FrameSequence> seq;
+    if (!a.replay.empty()) {
+        seq.emplace(resolve_frame_sequence(CameraOptions{}, a.replay, a.screenshot_dir, {a.stats_file}, {a.input}));
+        s.replay = seq->cameras;
+        s.replay_outputs = seq->outputs;
+        s.width = s.replay.front().width;
+        s.height = s.replay.front().height;
+    } else if (!a.stats_file.empty()) {
+        check_outputs({a.stats_file}, {a.input});
+    }
+    const LightField lf = read_light_field(a.input);
+    viewer::run_viewer(lf, s);
+}
+
+} // namespace
+
+void add_view_command(CLI::App& app) {
+    auto args = std::make_shared<ViewArgs>();
+    CLI::App* cmd = app.add_subcommand(
+        "view", "interactive viewer (a window on an X display): drag to orbit, right-drag to pan, scroll to dolly, "
+                "WASD/QE to fly, 1-4 basis, M method, R reset, Shift+S screenshot, P record path, O slab overlay, "
+                "H panel, Esc quit");
+    cmd->add_option("file", args->input, "light field container (.h5)")->required();
+    cmd->add_option("--method", args->method, "first method (M cycles): " + renderer_method_names())
+        ->capture_default_str();
+    cmd->add_option("--basis", args->basis, "first ST basis (1-4 choose): " + basis_names())->capture_default_str();
+    cmd->add_option("--size", args->size, "window and full-size frame WxH (the frame follows the window)")
+        ->capture_default_str();
+    cmd->add_option("--threads", args->threads, "worker threads (0 = all cores)")->capture_default_str();
+    cmd->add_option("--fov", args->fov_deg, "vertical field of view in degrees")->capture_default_str();
+    cmd->add_option("--replay", args->replay,
+                    "camera path JSON: show each camera in the window, write each displayed frame, then exit");
+    cmd->add_option("--screenshot-dir", args->screenshot_dir, "with --replay: the folder for frame_NNNN.png");
+    cmd->add_option("--output-folder", args->output_folder, "where Shift+S screenshots and P paths go")
+        ->capture_default_str();
+    cmd->add_option("--stats", args->stats_file,
+                    "at exit, write the frames shown (as `render --stats`), each one's camera and input-to-photon "
+                    "time, and the panel's last readout to this JSON file");
+    cmd->add_flag("--no-panel", args->no_panel, "start with the panel hidden (H shows it)");
+    args->method_flags.add_to(*cmd);
+    cmd->callback([args] { run_view(*args); });
+}
+
+} // namespace lumigraph::cli
