@@ -32,6 +32,7 @@ endif()
 if(LUMIGRAPH_WITH_GL AND VIEWER_GLFW_FOUND AND VIEWER_IMGUI_FOUND AND VIEWER_EPOXY_FOUND)
   set(LUMIGRAPH_HAVE_VIEWER ON CACHE INTERNAL "lumigraph view is built")
   add_library(lumigraph_viewer STATIC
+    lumigraph/viewer/background_writer.cpp
     lumigraph/viewer/frame_display.cpp
     lumigraph/viewer/frame_history.cpp
     lumigraph/viewer/frame_worker.cpp
@@ -43,7 +44,8 @@ if(LUMIGRAPH_WITH_GL AND VIEWER_GLFW_FOUND AND VIEWER_IMGUI_FOUND AND VIEWER_EPO
     lumigraph/viewer/timestamped_name.cpp
     lumigraph/viewer/view_camera.cpp
     lumigraph/viewer/viewer.cpp
-    lumigraph/viewer/window.cpp)
+    lumigraph/viewer/window.cpp
+    lumigraph/viewer/window_capture.cpp)
   target_include_directories(lumigraph_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lumigraph)
   target_link_libraries(lumigraph_viewer PUBLIC lumigraph::lumigraph PRIVATE lumigraph_warnings PkgConfig::VIEWER_GLFW
                         PkgConfig::VIEWER_IMGUI PkgConfig::VIEWER_EPOXY ${CMAKE_DL_LIBS})

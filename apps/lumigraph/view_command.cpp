@@ -6,6 +6,7 @@
 #include "option_values.h"
 
 #include "lumigraph/core/atomic_file.h"
+#include "lumigraph/core/camera_json.h"
 #include "lumigraph/core/error.h"
 #include "lumigraph/io/container.h"
 #include "lumigraph/render/renderer_registry.h"
@@ -29,7 +30,10 @@ struct ViewArgs {
     std::string screenshot_dir;
     std::string output_folder = ".";
     std::string stats_file;
+    std::string window_shot;
     bool no_panel = false;
+    bool overlay = false;
+    bool full_while_moving = false;
     MethodFlags method_flags{renderer_methods()};
 };
 
@@ -49,20 +53,30 @@ void run_view(const ViewArgs& a) {
         s.options_by_method[m.name] = a.method_flags.values_for(m, /*skip_foreign=*/true);
     }
     (void)a.method_flags.values_for(method_option(a.method), /*skip_foreign=*/false);
-    if (a.replay.empty() != a.screenshot_dir.empty()) fail("--replay and --screenshot-dir go together");
+    if (!a.screenshot_dir.empty() && a.replay.empty()) fail("--screenshot-dir goes with --replay");
     if (!std::filesystem::is_directory(a.output_folder)) fail("--output-folder '{}' is not a folder", a.output_folder);
     s.output_folder = a.output_folder;
     s.stats_file = a.stats_file;
     s.panel = !a.no_panel;
+    s.overlay = a.overlay;
+    s.reduce_while_moving = !a.full_while_moving;
+    s.window_shot = a.window_shot;
+    if (!a.window_shot.empty() && a.replay.empty()) fail("--window-shot goes with --replay (Ctrl+S in the window)");
 
     if (const std::string problem = viewer::display_problem(); !problem.empty())
         fail("view needs a display: {}; `lumigraph render` works without one", problem);
 
     std::optional<FrameSequence> seq;
     if (!a.replay.empty()) {
-        seq.emplace(resolve_frame_sequence(CameraOptions{}, a.replay, a.screenshot_dir, {a.stats_file}, {a.input}));
-        s.replay = seq->cameras;
-        s.replay_outputs = seq->outputs;
+        if (a.screenshot_dir.empty()) {
+            check_outputs({a.stats_file, a.window_shot}, {a.input, a.replay});
+            s.replay = read_camera_path_file(a.replay);
+        } else {
+            seq.emplace(resolve_frame_sequence(CameraOptions{}, a.replay, a.screenshot_dir,
+                                               {a.stats_file, a.window_shot}, {a.input}));
+            s.replay = seq->cameras;
+            s.replay_outputs = seq->outputs;
+        }
         s.width = s.replay.front().width;
         s.height = s.replay.front().height;
     } else if (!a.stats_file.empty()) {
@@ -78,8 +92,8 @@ void add_view_command(CLI::App& app) {
     auto args = std::make_shared<ViewArgs>();
     CLI::App* cmd = app.add_subcommand(
         "view", "interactive viewer (a window on an X display): drag to orbit, right-drag to pan, scroll to dolly, "
-                "WASD/QE to fly, 1-4 basis, M method, R reset, Shift+S screenshot, P record path, O slab overlay, "
-                "H panel, Esc quit");
+                "WASD/QE to fly, 1-4 basis, M method, R reset, Shift+S screenshot (Ctrl+S: the window), P record "
+                "path, O slab overlay, H panel, Esc quit");
     cmd->add_option("file", args->input, "light field container (.h5)")->required();
     cmd->add_option("--method", args->method, "first method (M cycles): " + renderer_method_names())
         ->capture_default_str();
@@ -96,6 +110,11 @@ void add_view_command(CLI::App& app) {
     cmd->add_option("--stats", args->stats_file,
                     "at exit, write the frames shown (as `render --stats`), each one's camera and input-to-photon "
                     "time, and the panel's last readout to this JSON file");
+    cmd->add_option("--window-shot", args->window_shot,
+                    "with --replay: also write the window as drawn at the last frame (panel included) to this PNG");
+    cmd->add_flag("--overlay", args->overlay, "start with the slab overlay on (O toggles it)");
+    cmd->add_flag("--full-while-moving", args->full_while_moving,
+                  "render every frame at full size, also while the view moves (for measurements)");
     cmd->add_flag("--no-panel", args->no_panel, "start with the panel hidden (H shows it)");
     args->method_flags.add_to(*cmd);
     cmd->callback([args] { run_view(*args); });

@@ -130,7 +130,7 @@ PanelChoices Panel::draw(const PanelReadout& r, bool visible, const std::vector<
         if (r.recording) ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "recording path (P stops)");
         if (!r.message.empty()) ImGui::TextWrapped("%s", r.message.c_str());
         ImGui::TextDisabled("drag: orbit / pan (right)  scroll: dolly  WASD QE: fly  1-4 basis  M method");
-        ImGui::TextDisabled("R reset  S screenshot  P record path  H panel  Esc quit");
+        ImGui::TextDisabled("R reset  Shift+S frame PNG  Ctrl+S window PNG  P record path  O overlay  H panel  Esc");
         ImGui::TextDisabled("%s", r.gl_version.c_str());
         ImGui::End();
     }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "viewer/viewer.h"
 
+#include "viewer/background_writer.h"
 #include "viewer/frame_display.h"
 #include "viewer/frame_history.h"
 #include "viewer/frame_worker.h"
@@ -10,6 +11,7 @@
 #include "viewer/timestamped_name.h"
 #include "viewer/view_camera.h"
 #include "viewer/window.h"
+#include "viewer/window_capture.h"
 
 #include "lumigraph/analysis/frame_stats_json.h"
 #include "lumigraph/core/atomic_file.h"
@@ -42,7 +44,7 @@ class Viewer final : public InputHandler {
   public:
     Viewer(const LightField& light_field, const ViewerSettings& s)
         : m_light_field(light_field), m_settings(s), m_home(ViewCamera::default_for(light_field, s.fov_deg)),
-          m_view(m_home), m_method(s.method), m_basis(s.basis), m_panel_visible(s.panel),
+          m_view(m_home), m_method(s.method), m_basis(s.basis), m_panel_visible(s.panel), m_overlay(s.overlay),
           m_window(s.width, s.height, "lumigraph view", *this), m_panel(m_window.handle()),
           m_worker(light_field, s.threads, s.options_by_method, [] { Window::wake(); }), m_recorder(s.output_folder) {
         m_readout.gl_version = m_window.gl_version();
@@ -87,12 +89,16 @@ class Viewer final : public InputHandler {
     Basis m_basis;
     bool m_panel_visible;
     bool m_overlay = false;
+    bool m_capture_window = false;
+    const Clock::time_point m_started = Clock::now();
+    std::uint64_t m_redraws = 0;
 
     Window m_window;
     Panel m_panel;
     FrameDisplay m_display;
     FrameWorker m_worker;
     PathRecorder m_recorder;
+    BackgroundWriter m_writer;
     MotionResolution m_motion;
     FrameHistory m_history;
     PanelReadout m_readout;
@@ -137,8 +143,9 @@ void Viewer::key_pressed(int key, int mods) {
         return moved();
     }
     case GLFW_KEY_S:
-        // Plain S flies backwards (WASD); Shift+S writes the screenshot.
+        // Plain S flies backwards (WASD); Shift+S writes the frame, Ctrl+S the window as drawn (the panel too).
         if (mods & GLFW_MOD_SHIFT) screenshot();
+        if (mods & GLFW_MOD_CONTROL) m_capture_window = true;
         return;
     case GLFW_KEY_P:
         if (m_recorder.recording()) {
@@ -190,7 +197,8 @@ void Viewer::fly(double seconds) {
     const auto axis = [&](int plus, int minus) {
         return (m_window.key_down(plus) ? 1.0 : 0.0) - (m_window.key_down(minus) ? 1.0 : 0.0);
     };
-    const bool shift = m_window.key_down(GLFW_KEY_LEFT_SHIFT) || m_window.key_down(GLFW_KEY_RIGHT_SHIFT);
+    const bool shift = m_window.key_down(GLFW_KEY_LEFT_SHIFT) || m_window.key_down(GLFW_KEY_RIGHT_SHIFT) ||
+                       m_window.key_down(GLFW_KEY_LEFT_CONTROL) || m_window.key_down(GLFW_KEY_RIGHT_CONTROL);
     const double forward = axis(GLFW_KEY_W, shift ? GLFW_KEY_UNKNOWN : GLFW_KEY_S),
                  right = axis(GLFW_KEY_D, GLFW_KEY_A), up = axis(GLFW_KEY_E, GLFW_KEY_Q);
     if (forward == 0 && right == 0 && up == 0) return;
@@ -201,7 +209,7 @@ void Viewer::fly(double seconds) {
 void Viewer::request_if_changed(Clock::time_point now) {
     int w, h;
     full_size(w, h);
-    const int d = m_motion.divisor(key_of(m_method, m_basis), moving(now));
+    const int d = m_settings.reduce_while_moving ? m_motion.divisor(key_of(m_method, m_basis), moving(now)) : 1;
     FrameRequest r;
     r.camera = m_view.camera(std::max(1, w / d), std::max(1, h / d));
     r.method = m_method;
@@ -282,11 +290,22 @@ void Viewer::redraw() {
         moved();
     }
     if (choices.overlay_toggled) m_overlay = !m_overlay;
+    if (m_capture_window) {
+        m_capture_window = false;
+        try {
+            const std::string name = timestamped_name(m_settings.output_folder, "lumigraph-window", "png");
+            write_png(name, read_back_buffer(fw, fh));
+            message("window " + name);
+        } catch (const Error& e) {
+            message(e.what());
+        }
+    }
 }
 
 void Viewer::after_swap(bool new_frame) {
     const Clock::time_point now = Clock::now();
     m_history.redrawn(now);
+    ++m_redraws;
     if (!new_frame) return;
     m_history.shown(now);
     const FinishedFrame& f = *m_shown;
@@ -295,6 +314,7 @@ void Viewer::after_swap(bool new_frame) {
                             {"width", f.request.camera.width},
                             {"height", f.request.camera.height},
                             {"divisor", f.request.divisor},
+                            {"shown_at_s", std::chrono::duration<double>(now - m_started).count()},
                             {"eye", {f.request.camera.eye.x, f.request.camera.eye.y, f.request.camera.eye.z}}};
     if (f.request.input_at) {
         // Input to photon: from the first view change this frame answers to its swap.
@@ -359,14 +379,25 @@ void Viewer::run_replay() {
             redraw();
             m_window.swap();
             after_swap(new_frame);
-            if (new_frame && m_shown->request.id == id) break;
+            if (new_frame && m_shown->request.id == id) {
+                if (i + 1 == cameras.size() && !m_settings.window_shot.empty()) {
+                    // The last frame again, with the panel, read before its swap.
+                    redraw();
+                    int fw, fh;
+                    m_window.framebuffer_size(fw, fh);
+                    write_png(m_settings.window_shot, read_back_buffer(fw, fh));
+                    m_window.swap();
+                }
+                break;
+            }
             const double left = 1.0 / redraw_hz - std::chrono::duration<double>(Clock::now() - started).count();
             m_window.wait(std::max(left, 0.0));
             if (m_window.should_close()) return;
         }
         // The frame on screen now is the one written.
-        write_png(m_settings.replay_outputs[i], m_shown->image);
+        if (!m_settings.replay_outputs.empty()) m_writer.write(m_settings.replay_outputs[i], m_shown->image);
     }
+    m_writer.finish();
 }
 
 void Viewer::write_stats() const {
@@ -374,6 +405,11 @@ void Viewer::write_stats() const {
     nlohmann::json j = frame_stats_json(m_shown_stats);
     j["shown"] = m_shown_log;
     j["readout"] = readout_json(m_readout);
+    j["session"] = {{"seconds", std::chrono::duration<double>(Clock::now() - m_started).count()},
+                    {"redraws", m_redraws},
+                    {"shown", m_shown_stats.size()},
+                    {"rendered", m_worker.rendered()},
+                    {"dropped", m_worker.dropped()}};
     const auto vec = [](const Vec3& v) { return nlohmann::json{v.x, v.y, v.z}; };
     j["view"] = {{"method", m_method},     {"basis", basis_name(m_basis)},
                  {"eye", vec(m_view.eye)}, {"look_at", vec(m_view.look_at)},

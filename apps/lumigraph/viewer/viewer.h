@@ -23,11 +23,15 @@ struct ViewerSettings {
     std::map<std::string, MethodOptions> options_by_method; ///< every method's own options
     std::vector<std::string> methods;                       ///< what M cycles through, in order
     std::string output_folder = ".";                        ///< where S and P write
-    /// Replay: show these cameras in order, one finished frame each, write each to `replay_outputs` and quit.
+    /// Replay: show these cameras in order, one finished frame each, write each to `replay_outputs` (if given) and
+    /// quit.
     std::vector<Camera> replay;
     std::vector<std::string> replay_outputs;
-    std::string stats_file; ///< written at exit: the frames shown, as `render --stats`, plus the panel readout
+    std::string stats_file;  ///< written at exit: the frames shown, as `render --stats`, plus the panel readout
+    std::string window_shot; ///< replay: the window as drawn at the last frame (panel included) to this PNG
     bool panel = true;
+    bool overlay = false;
+    bool reduce_while_moving = true; ///< MotionResolution's rule; off: every frame full size
 };
 
 /// Opens the window and runs until Esc (or the window closes, or the replay ends). Throws lumigraph::Error.
