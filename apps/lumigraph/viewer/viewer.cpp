@@ -232,8 +232,8 @@ void Viewer::request_if_changed(Clock::time_point now) {
 bool Viewer::take_frame() {
     if (auto error = m_worker.take_error()) {
         message(*error);
-        // The worker kept the renderer it had: the view follows it.
-        if (!m_last_method_ok.empty()) m_method = m_last_method_ok;
+        // The worker kept the renderer it had: the view follows it (the first method if it had none yet).
+        m_method = m_last_method_ok.empty() ? m_settings.methods.front() : m_last_method_ok;
         m_requested = false;
     }
     std::optional<FinishedFrame> f = m_worker.take_newest();

@@ -40,16 +40,17 @@ void on_scroll(GLFWwindow* w, double dx, double dy) {
     handler_of(w).scrolled(dy);
 }
 
-/// glfwInit once per process; the no-display message names the reason GLFW gave.
+bool g_glfw_ready = false;
+
+/// glfwInit until glfwTerminate; the no-display message names the reason GLFW gave.
 void init_glfw() {
-    static bool done = false;
-    if (done) return;
+    if (g_glfw_ready) return;
     glfwSetErrorCallback(remember_glfw_error);
 #if GLFW_VERSION_MAJOR > 3 || (GLFW_VERSION_MAJOR == 3 && GLFW_VERSION_MINOR >= 4)
     glfwInitHint(GLFW_PLATFORM, GLFW_PLATFORM_X11);
 #endif
     if (!glfwInit()) fail("{}", g_glfw_error);
-    done = true;
+    g_glfw_ready = true;
 }
 
 } // namespace
