@@ -153,10 +153,11 @@ TEST(Viewer, SyntheticInputMovesTheCameraAndSwitchesTheBasis) {
     // The viewer in the background; xdotool waits for its window, then drags, presses 1 (constant) and Esc.
     const std::string script =
         "( timeout 60 '" + std::string(LUMIGRAPH_CLI) + "' view " + f.lf +
-        " --size 160x120 --threads 1 --no-panel --stats " + stats + " & viewer=$!; " +
-        "w=$(timeout 30 xdotool search --sync --name 'lumigraph view' | head -n 1); " +
-        "xdotool mousemove --window $w 80 60 sleep 0.2 mousedown 1 mousemove --window $w 100 70 "
-        "mousemove --window $w 120 80 mouseup 1 sleep 0.2 key 1 sleep 0.2 key Escape; wait $viewer )";
+        " --size 160x120 --threads 1 --no-panel --output-folder " + f.folder.string() + " --stats " + stats +
+        " & viewer=$!; " + "w=$(timeout 30 xdotool search --sync --name 'lumigraph view' | head -n 1); " +
+        "xdotool mousemove --window $w 80 60 sleep 0.2 key p mousedown 1 mousemove --window $w 100 70 "
+        "mousemove --window $w 120 80 mouseup 1 sleep 0.2 key p key 1 sleep 0.3 key shift+s sleep 0.2 key Escape; "
+        "wait $viewer )";
     ASSERT_EQ(std::system(script.c_str()), 0) << script;
     const nlohmann::json s = read_json(stats);
     const nlohmann::json& view = s["view"];
@@ -168,4 +169,24 @@ TEST(Viewer, SyntheticInputMovesTheCameraAndSwitchesTheBasis) {
     const Vec3 at{view["look_at"][0], view["look_at"][1], view["look_at"][2]};
     EXPECT_GT(length(eye1 - eye0), 1e-3) << view.dump();
     EXPECT_NEAR(length(eye1 - at), length(eye0 - at), 1e-9 * length(eye0 - at));
+
+    // P ... P wrote the path of the drag, which `render --path` replays; Shift+S wrote the frame shown.
+    std::vector<fs::path> paths, shots;
+    for (const auto& entry : fs::directory_iterator(f.folder.path())) {
+        const std::string name = entry.path().filename().string();
+        if (name.starts_with("path-")) paths.push_back(entry.path());
+        if (name.starts_with("lumigraph-")) shots.push_back(entry.path());
+    }
+    ASSERT_EQ(paths.size(), 1u);
+    const std::vector<Camera> recorded = read_camera_path_file(paths[0].string());
+    ASSERT_GE(recorded.size(), 1u);
+    EXPECT_EQ(recorded.back().eye, eye1);
+    EXPECT_EQ(recorded.back().width, 160);
+    const CliResult r = run_cli("render " + f.lf + " --path " + paths[0].string() + " -o " + f.folder.file("rec"));
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    ASSERT_EQ(shots.size(), 1u);
+    // The frame shown then: full size, or reduced (1/2, 1/4, ...) if the refinement was not yet on screen.
+    const Image shot = read_png(shots[0].string());
+    EXPECT_EQ(160 % shot.width(), 0) << shot.width();
+    EXPECT_EQ(shot.width() * 120, shot.height() * 160);
 }

@@ -149,6 +149,9 @@ void Viewer::key_pressed(int key, int mods) {
         return;
     case GLFW_KEY_P:
         if (m_recorder.recording()) {
+            int w, h;
+            full_size(w, h);
+            m_recorder.add(m_view.camera(w, h)); // the view as it is now, even if no frame was asked for it yet
             message(m_recorder.stop());
         } else {
             m_recorder.start();
