@@ -53,10 +53,16 @@ echo "input to photon, rt 512x512, basis keys: median $(median <"$tmp/latency") 
 
 for method in rt sw gl; do
   : >"$tmp/fps_$method"
+  : >"$tmp/render_$method"
   for ((r = 0; r < runs; r++)); do
     "$lg" view "$lf" --method "$method" --threads "$threads" --replay "$tmp/small.json" --stats "$tmp/s.json" >/dev/null
     json "$tmp/s.json" "'%.2f' % ((len(d['shown']) - 1) / (d['shown'][-1]['shown_at_s'] - d['shown'][0]['shown_at_s']))" \
       >>"$tmp/fps_$method"
+    # Side by side: the same orbit through `render --path` (no window), its median frame as frames/s.
+    rm -rf "$tmp/r"
+    "$lg" render "$lf" --method "$method" --threads "$threads" --path "$tmp/small.json" -o "$tmp/r" |
+      sed -n 's/.*(\([0-9.]*\) frames\/s).*/\1/p' >>"$tmp/render_$method"
   done
-  echo "$method 512x512 in the window: $(median <"$tmp/fps_$method") frames/s shown (median of $runs runs)"
+  echo "$method 512x512 in the window: $(median <"$tmp/fps_$method") frames/s shown;" \
+    "render --path beside it: $(median <"$tmp/render_$method") frames/s (medians of $runs runs)"
 done

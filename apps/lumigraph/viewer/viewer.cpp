@@ -369,36 +369,38 @@ void Viewer::run_interactive() {
 
 void Viewer::run_replay() {
     const auto& cameras = m_settings.replay;
-    for (std::size_t i = 0; i < cameras.size() && !m_window.should_close(); ++i) {
+    const auto request = [&](std::size_t i) {
         FrameRequest r;
         r.camera = cameras[i];
         r.method = m_method;
         r.basis = m_basis;
-        const std::uint64_t id = m_worker.request(std::move(r));
-        for (;;) {
-            const Clock::time_point started = Clock::now();
-            if (auto error = m_worker.take_error()) fail("view --replay: frame {}: {}", i, *error);
-            const bool new_frame = take_frame();
-            redraw();
-            m_window.swap();
-            after_swap(new_frame);
-            if (new_frame && m_shown->request.id == id) {
-                if (i + 1 == cameras.size() && !m_settings.window_shot.empty()) {
-                    // The last frame again, with the panel, read before its swap.
-                    redraw();
-                    int fw, fh;
-                    m_window.framebuffer_size(fw, fh);
-                    write_png(m_settings.window_shot, read_back_buffer(fw, fh));
-                    m_window.swap();
-                }
-                break;
-            }
-            const double left = 1.0 / redraw_hz - std::chrono::duration<double>(Clock::now() - started).count();
-            m_window.wait(std::max(left, 0.0));
-            if (m_window.should_close()) return;
+        r.requested_at = Clock::now();
+        return m_worker.request(std::move(r));
+    };
+    std::uint64_t id = request(0);
+    for (std::size_t i = 0; i < cameras.size() && !m_window.should_close();) {
+        const Clock::time_point started = Clock::now();
+        if (auto error = m_worker.take_error()) fail("view --replay: frame {}: {}", i, *error);
+        const bool new_frame = take_frame();
+        const bool wanted = new_frame && m_shown->request.id == id;
+        // The next camera renders while this frame is drawn and written.
+        if (wanted && i + 1 < cameras.size()) id = request(i + 1);
+        redraw();
+        if (wanted && i + 1 == cameras.size() && !m_settings.window_shot.empty()) {
+            int fw, fh;
+            m_window.framebuffer_size(fw, fh);
+            write_png(m_settings.window_shot, read_back_buffer(fw, fh));
         }
-        // The frame on screen now is the one written.
-        if (!m_settings.replay_outputs.empty()) m_writer.write(m_settings.replay_outputs[i], m_shown->image);
+        m_window.swap();
+        after_swap(new_frame);
+        if (wanted) {
+            // The frame on screen now is the one written.
+            if (!m_settings.replay_outputs.empty()) m_writer.write(m_settings.replay_outputs[i], m_shown->image);
+            ++i;
+            continue;
+        }
+        const double left = 1.0 / redraw_hz - std::chrono::duration<double>(Clock::now() - started).count();
+        m_window.wait(std::max(left, 0.0));
     }
     m_writer.finish();
 }
