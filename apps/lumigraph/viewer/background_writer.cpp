@@ -34,6 +34,7 @@ void BackgroundWriter::finish() {
 void BackgroundWriter::run() {
     for (;;) {
         std::pair<std::string, Image> job;
+        bool failed_before = false; // after a failure the rest are dropped: finish() reports the first
         {
             std::unique_lock lock(m_mutex);
             m_changed.wait(lock, [&] { return m_stop || !m_queue.empty(); });
@@ -41,10 +42,11 @@ void BackgroundWriter::run() {
             job = std::move(m_queue.front());
             m_queue.pop_front();
             m_writing = true;
+            failed_before = m_error != nullptr;
         }
         std::exception_ptr error;
         try {
-            if (!m_error) write_png(job.first, job.second);
+            if (!failed_before) write_png(job.first, job.second);
         } catch (...) {
             error = std::current_exception();
         }

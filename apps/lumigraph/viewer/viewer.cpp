@@ -16,6 +16,7 @@
 #include "lumigraph/analysis/frame_stats_json.h"
 #include "lumigraph/core/atomic_file.h"
 #include "lumigraph/core/error.h"
+#include "lumigraph/core/interrupt.h"
 #include "lumigraph/io/png_file.h"
 
 #include <epoxy/gl.h>
@@ -344,7 +345,7 @@ void Viewer::screenshot() {
 
 void Viewer::run_interactive() {
     Clock::time_point last = Clock::now();
-    while (!m_window.should_close()) {
+    while (!m_window.should_close() && !interrupt_requested()) {
         const Clock::time_point now = Clock::now();
         fly(std::chrono::duration<double>(now - last).count());
         last = now;
@@ -378,7 +379,7 @@ void Viewer::run_replay() {
         return m_worker.request(std::move(r));
     };
     std::uint64_t id = request(0);
-    for (std::size_t i = 0; i < cameras.size() && !m_window.should_close();) {
+    for (std::size_t i = 0; i < cameras.size() && !m_window.should_close() && !interrupt_requested();) {
         const Clock::time_point started = Clock::now();
         if (auto error = m_worker.take_error()) fail("view --replay: frame {}: {}", i, *error);
         const bool new_frame = take_frame();
@@ -431,6 +432,8 @@ void run_viewer(const LightField& light_field, const ViewerSettings& settings) {
     else
         viewer.run_replay();
     viewer.write_stats();
+    // Ctrl-C in the terminal closes the window like Esc, and exits 130 as every command does.
+    throw_if_interrupted("the viewer closed");
 }
 
 } // namespace lumigraph::viewer
