@@ -190,3 +190,25 @@ TEST(Viewer, SyntheticInputMovesTheCameraAndSwitchesTheBasis) {
     EXPECT_EQ(160 % shot.width(), 0) << shot.width();
     EXPECT_EQ(shot.width() * 120, shot.height() * 160);
 }
+
+TEST(Viewer, BadOptionsGetOneLineNamingTheOption) {
+    LUMIGRAPH_REQUIRE_CLI();
+    Fixture f;
+    const std::pair<std::string, std::string> cases[] = {
+        {"--method nope", "--method"},
+        {"--size 0x0", "--size"},
+        {"--screenshot-dir " + f.folder.file("shots"), "--screenshot-dir"},
+        {"--window-shot " + f.folder.file("w.png"), "--window-shot"},
+        {"--pipes 0 --method gl", "--pipes"},
+    };
+    for (const auto& [args, named] : cases) {
+        const CliResult r = run_cli("view " + f.lf + " " + args);
+        EXPECT_EQ(r.exit_code, 1) << args << ": " << r.output;
+        EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << args << ": " << r.output;
+        EXPECT_NE(r.output.find(named), std::string::npos) << args << ": " << r.output;
+    }
+    if (!have_display()) return;
+    const CliResult missing = run_cli("view " + f.lf + " --replay " + f.folder.file("none.json"), "timeout 60 ");
+    EXPECT_EQ(missing.exit_code, 1) << missing.output;
+    EXPECT_NE(missing.output.find("none.json"), std::string::npos) << missing.output;
+}
