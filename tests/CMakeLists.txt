@@ -68,12 +68,13 @@ lumigraph_test(hostile_input_test fast)
 if(LUMIGRAPH_HAVE_VIEWER)
   lumigraph_test(viewer_rules_test fast)
   target_link_libraries(viewer_rules_test PRIVATE lumigraph_viewer)
-  # One CTest test, all cases in one Xvfb server on a free display number (CI is headless).
+  # One CTest test, all cases in one Xvfb server on a free display number (CI is headless). Label `window`: the
+  # ASan pass leaves it out (it runs once, in the release pass; Mesa's llvmpipe and X11 under ASan are slow).
   add_executable(viewer_test viewer_test.cpp)
   target_link_libraries(viewer_test PRIVATE lumigraph::lumigraph lumigraph_test_support lumigraph_warnings
                         GTest::gtest_main)
   add_dependencies(viewer_test lumigraph_cli)
   target_compile_definitions(viewer_test PRIVATE LUMIGRAPH_CLI="$<TARGET_FILE:lumigraph_cli>")
   add_test(NAME viewer_test COMMAND ${PROJECT_SOURCE_DIR}/scripts/with-xvfb.sh $<TARGET_FILE:viewer_test>)
-  set_tests_properties(viewer_test PROPERTIES LABELS fast TIMEOUT 180)
+  set_tests_properties(viewer_test PROPERTIES LABELS "fast;window" TIMEOUT 180)
 endif()
