@@ -2,6 +2,7 @@
 #include "viewer/path_recorder.h"
 
 #include "viewer/timestamped_name.h"
+#include "viewer/view_camera.h"
 
 #include "lumigraph/core/camera_json.h"
 #include "lumigraph/core/error.h"
@@ -17,13 +18,7 @@ void PathRecorder::start() {
 
 void PathRecorder::add(const Camera& c) {
     if (!m_recording) return;
-    if (!m_cameras.empty()) {
-        const Camera& l = m_cameras.back();
-        if (l.eye == c.eye && l.film_origin == c.film_origin && l.film_x == c.film_x && l.film_y == c.film_y &&
-            l.width == c.width && l.height == c.height)
-            return;
-    }
-    m_cameras.push_back(c);
+    if (m_cameras.empty() || !same_camera(m_cameras.back(), c)) m_cameras.push_back(c);
 }
 
 std::string PathRecorder::stop() {

@@ -78,4 +78,9 @@ void ViewCamera::fly(double forward, double right, double upward, double seconds
     look_at += shift;
 }
 
+bool same_camera(const Camera& a, const Camera& b) {
+    return a.eye == b.eye && a.film_origin == b.film_origin && a.film_x == b.film_x && a.film_y == b.film_y &&
+           a.width == b.width && a.height == b.height;
+}
+
 } // namespace lumigraph::viewer

@@ -38,4 +38,7 @@ struct ViewCamera {
     bool operator==(const ViewCamera&) const = default;
 };
 
+/// True if `a` and `b` are the same camera, field for field (the same rays, the same size).
+bool same_camera(const Camera& a, const Camera& b);
+
 } // namespace lumigraph::viewer

@@ -91,6 +91,7 @@ class Viewer final : public InputHandler {
     bool m_panel_visible;
     bool m_overlay = false;
     bool m_capture_window = false;
+    bool m_s_flies = true; ///< the last press of S had no Shift or Ctrl
     const Clock::time_point m_started = Clock::now();
     std::uint64_t m_redraws = 0;
 
@@ -145,6 +146,7 @@ void Viewer::key_pressed(int key, int mods) {
     }
     case GLFW_KEY_S:
         // Plain S flies backwards (WASD); Shift+S writes the frame, Ctrl+S the window as drawn (the panel too).
+        m_s_flies = !(mods & (GLFW_MOD_SHIFT | GLFW_MOD_CONTROL));
         if (mods & GLFW_MOD_SHIFT) screenshot();
         if (mods & GLFW_MOD_CONTROL) m_capture_window = true;
         return;
@@ -201,9 +203,8 @@ void Viewer::fly(double seconds) {
     const auto axis = [&](int plus, int minus) {
         return (m_window.key_down(plus) ? 1.0 : 0.0) - (m_window.key_down(minus) ? 1.0 : 0.0);
     };
-    const bool shift = m_window.key_down(GLFW_KEY_LEFT_SHIFT) || m_window.key_down(GLFW_KEY_RIGHT_SHIFT) ||
-                       m_window.key_down(GLFW_KEY_LEFT_CONTROL) || m_window.key_down(GLFW_KEY_RIGHT_CONTROL);
-    const double forward = axis(GLFW_KEY_W, shift ? GLFW_KEY_UNKNOWN : GLFW_KEY_S),
+    // S flies back only if it went down without Shift or Ctrl (with them it is a screenshot key).
+    const double forward = axis(GLFW_KEY_W, m_s_flies ? GLFW_KEY_S : GLFW_KEY_UNKNOWN),
                  right = axis(GLFW_KEY_D, GLFW_KEY_A), up = axis(GLFW_KEY_E, GLFW_KEY_Q);
     if (forward == 0 && right == 0 && up == 0) return;
     m_view.fly(forward, right, up, std::min(seconds, 0.1));
@@ -219,10 +220,7 @@ void Viewer::request_if_changed(Clock::time_point now) {
     r.method = m_method;
     r.basis = m_basis;
     r.divisor = d;
-    if (m_requested && r.camera.eye == m_last_request.camera.eye &&
-        r.camera.film_origin == m_last_request.camera.film_origin && r.camera.film_x == m_last_request.camera.film_x &&
-        r.camera.film_y == m_last_request.camera.film_y && r.camera.width == m_last_request.camera.width &&
-        r.camera.height == m_last_request.camera.height && r.method == m_last_request.method &&
+    if (m_requested && same_camera(r.camera, m_last_request.camera) && r.method == m_last_request.method &&
         r.basis == m_last_request.basis)
         return;
     if (!m_inputs.empty()) r.input_at = m_inputs.front();
