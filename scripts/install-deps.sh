@@ -9,6 +9,7 @@ packages=(
   libpng-dev libjpeg62-turbo-dev libhwy-dev libsquish-dev libzstd-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libepoxy-dev libegl-mesa0 libgl1-mesa-dri
+  libglfw3-dev libimgui-dev libgl1 libglx-mesa0 xvfb xauth xdotool
   clang libclang-rt-14-dev clang-format
   python3-dev pybind11-dev python3-numpy python3-pytest python3-h5py python3-matplotlib
 )

@@ -62,6 +62,9 @@ int main(int argc, char** argv) {
     lumigraph::cli::add_evaluate_command(app);
     lumigraph::cli::add_compress_command(app);
     lumigraph::cli::add_decompress_command(app);
+#ifdef LUMIGRAPH_HAVE_VIEWER
+    lumigraph::cli::add_view_command(app);
+#endif
     refuse_empty_values(app);
     try {
         app.parse(argc, argv);
