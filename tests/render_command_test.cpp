@@ -59,7 +59,8 @@ TEST(RenderCommand, SequenceEqualsSingleRendersAndTheLibrary) {
         ASSERT_EQ(r.exit_code, 0) << r.output;
         char name[32];
         std::snprintf(name, sizeof name, "frame_%04zu.png", i);
-        EXPECT_EQ(read_bytes(single), read_bytes(f.dir / "seq" / name)) << name;
+        // The same pixels (a path's frames are encoded with the fast PNG setting, so the bytes differ).
+        EXPECT_EQ(read_png(single.string()), read_png((f.dir / "seq" / name).string())) << name;
         Image expected;
         renderer.render(cameras[i], expected);
         EXPECT_EQ(read_png(single.string()), expected);
