@@ -42,7 +42,6 @@ endif()
 if(LUMIGRAPH_WITH_GL AND VIEWER_GLFW_FOUND AND VIEWER_IMGUI_FOUND AND VIEWER_EPOXY_FOUND)
   set(LUMIGRAPH_HAVE_VIEWER ON CACHE INTERNAL "lumigraph view is built")
   add_library(lumigraph_viewer STATIC
-    lumigraph/viewer/background_writer.cpp
     lumigraph/viewer/frame_display.cpp
     lumigraph/viewer/frame_history.cpp
     lumigraph/viewer/frame_worker.cpp

@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "viewer/viewer.h"
 
-#include "viewer/background_writer.h"
 #include "viewer/frame_display.h"
 #include "viewer/frame_history.h"
 #include "viewer/frame_worker.h"
@@ -18,6 +17,7 @@
 #include "lumigraph/core/error.h"
 #include "lumigraph/core/interrupt.h"
 #include "lumigraph/io/png_file.h"
+#include "lumigraph/io/png_write_queue.h"
 
 #include <epoxy/gl.h>
 #define GLFW_INCLUDE_NONE
@@ -100,7 +100,8 @@ class Viewer final : public InputHandler {
     FrameDisplay m_display;
     FrameWorker m_worker;
     PathRecorder m_recorder;
-    BackgroundWriter m_writer;
+    PngWriteQueue m_writer{
+        1, 4, PngEncoding::fast}; ///< replayed frames, encoded off the window thread, as render --path does
     MotionResolution m_motion;
     FrameHistory m_history;
     PanelReadout m_readout;
@@ -394,7 +395,7 @@ void Viewer::run_replay() {
         after_swap(new_frame);
         if (wanted) {
             // The frame on screen now is the one written.
-            if (!m_settings.replay_outputs.empty()) m_writer.write(m_settings.replay_outputs[i], m_shown->image);
+            if (!m_settings.replay_outputs.empty()) m_writer.push(m_settings.replay_outputs[i], m_shown->image);
             ++i;
             continue;
         }
