@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
-// `lumigraph bench --json`: every measurement names the commit, the machine, the SIMD target and its threads.
+// `lumigraph bench --json`: every measurement names the commit, the machine, the SIMD target and its threads;
+// `bench gl --light-field`: one row per pipes x tiles on a real container, camera or path.
 #include "support/cli_run.h"
+#include "support/gl.h"
 #include "support/temp_folder.h"
 
 #include "lumigraph/render/cpu/rt_frame.h"
@@ -32,4 +34,25 @@ TEST(BenchCommand, JsonRecordsCommitMachineSimdTargetAndThreads) {
                   method == "rt" ? detail::rt_simd_target() : detail::sw_simd_target());
         EXPECT_TRUE(m.at("threads") == 1 || m.at("threads") == 2);
     }
+}
+
+TEST(BenchCommand, GlOnALightFieldPrintsOneRowPerPipesAndTiles) {
+    LUMIGRAPH_REQUIRE_CLI();
+    LUMIGRAPH_SKIP_WITHOUT_GL();
+    TempFolder folder;
+    const std::string lf = (folder.path() / "plane.h5").string();
+    const std::string path = (folder.path() / "wobble.json").string();
+    CliResult r = run_cli("synth --scene plane --st 4x4 --uv 16x16 -o " + lf);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    r = run_cli("path wobble --frames 3 --size 24x24 --light-field " + lf + " -o " + path);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    r = run_cli("bench gl --light-field " + lf + " --path " + path + " --pipes 1,2 --tiles 1,2 --threads 1");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    for (const char* row : {"\n     1      1 ", "\n     1      2 ", "\n     2      1 ", "\n     2      2 "})
+        EXPECT_NE(r.output.find(row), std::string::npos) << row << " in " << r.output;
+    EXPECT_NE(r.output.find("frames are not encoded"), std::string::npos) << r.output;
+    // A camera and a path together, or neither, is refused with one line.
+    r = run_cli("bench gl --light-field " + lf + " --pipes 1");
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("needs --path FILE or --camera FILE"), std::string::npos) << r.output;
 }

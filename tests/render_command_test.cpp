@@ -67,6 +67,38 @@ TEST(RenderCommand, SequenceEqualsSingleRendersAndTheLibrary) {
     }
 }
 
+// With --stats and no -o, a path's frames are rendered and timed but never encoded: no file besides the statistics,
+// whose per-frame figures are those of the rendered path.
+TEST(RenderCommand, StatsAloneTimesFramesWithoutWritingThem) {
+    LUMIGRAPH_REQUIRE_CLI();
+    Fixture f;
+    const fs::path path = f.dir / "wobble.json";
+    CliResult r =
+        run_cli("path wobble --frames 3 --size 40x32 --light-field " + f.lf.string() + " -o " + path.string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto files_before = std::distance(fs::directory_iterator(f.dir), fs::directory_iterator());
+    const fs::path stats = f.dir / "stats.json";
+    r = run_cli("render " + f.lf.string() + " --path " + path.string() + " --stats " + stats.string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(std::distance(fs::directory_iterator(f.dir), fs::directory_iterator()), files_before + 1);
+    const nlohmann::json j = nlohmann::json::parse(read_bytes(stats));
+    const std::vector<Camera> cameras = read_camera_path_file(path.string());
+    ASSERT_EQ(j.at("frames").size(), cameras.size()) << j.dump();
+    const LightField lf = read_light_field(f.lf.string());
+    WorkerPool pool(1);
+    RtRenderer renderer(lf, {Basis::bilinear, {}}, pool);
+    for (std::size_t i = 0; i < cameras.size(); ++i) {
+        Image image;
+        const FrameStats expected = renderer.render(cameras[i], image);
+        EXPECT_EQ(j["frames"][i].at("covered").get<std::int64_t>(), expected.covered) << i;
+        EXPECT_EQ(j["frames"][i].at("pixels").get<std::int64_t>(), expected.pixels) << i;
+    }
+    // Neither an output nor statistics: nothing would come of the render.
+    r = run_cli("render " + f.lf.string() + " --path " + path.string());
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("needs -o"), std::string::npos) << r.output;
+}
+
 TEST(RenderCommand, BadInputGetsOneLineAndLeavesTheOutputAlone) {
     LUMIGRAPH_REQUIRE_CLI();
     Fixture f;

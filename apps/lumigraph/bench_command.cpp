@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // `lumigraph bench rt|sw|table1 [--json]`: the paper's Table 1 set-up (benchmark view and slab, 512^2 and 1024^2,
 // 1 thread and all threads, median over 50 frames) with the paper's figures beside ours; `lumigraph bench gl
-// [--scale S]`: tables 2-5 (docs/gl.md).
+// [--scale S]`: tables 2-5 (docs/gl.md), or with --light-field FILE --path P.json|<camera>, render-only frames of real
+// data.
 #include "commands.h"
 #include "gl_bench_command.h"
 #include "lumigraph_commit.h"
@@ -46,8 +47,12 @@ void run_bench(const BenchArgs& a) {
         GlBenchArgs g = a.gl;
         g.basis = a.basis;
         g.threads = a.threads;
+        g.light_field = a.light_field;
+        g.frames = a.frames;
         return run_gl_bench(g);
     }
+    if (!a.gl.path_file.empty() || !a.gl.camera_file.empty())
+        fail("bench {}: --path and --camera are for bench gl --light-field (rt and sw use the paper's view)", a.what);
     if (a.what == "rt")
         methods = {"rt"};
     else if (a.what == "sw")
@@ -152,6 +157,10 @@ void add_bench_command(CLI::App& app) {
     cmd->add_option("--size", args->gl.size, "gl: window side in pixels")->capture_default_str();
     cmd->add_option("--pipes", args->gl.pipes, "gl: pipe counts (rows)")->delimiter(',')->capture_default_str();
     cmd->add_option("--cache-mb", args->gl.cache_mb, "gl: texture cache per pipe, MiB")->capture_default_str();
+    cmd->add_option("--tiles", args->gl.tiles, "gl --light-field: tile counts")->delimiter(',')->capture_default_str();
+    cmd->add_option("--path", args->gl.path_file, "gl --light-field: camera path JSON to replay");
+    cmd->add_option("--camera", args->gl.camera_file, "gl --light-field: camera JSON, rendered --frames times")
+        ->check(CLI::ExistingFile);
     cmd->callback([args] { run_bench(*args); });
 }
 

@@ -57,6 +57,10 @@ FrameSequence resolve_frame_sequence(const CameraOptions& camera, const std::str
     if (camera.given()) fail("give either --path or a camera, not both");
     check_outputs(other_outputs, inputs);
     seq.cameras = read_camera_path_file(path_file);
+    if (output.empty()) { // frames not written
+        seq.outputs.assign(seq.cameras.size(), std::string());
+        return seq;
+    }
     seq.folders.create(output);
     for (std::size_t i = 0; i < seq.cameras.size(); ++i)
         seq.outputs.push_back((fs::path(output) / fmt::format("frame_{:04}.png", i)).string());

@@ -31,13 +31,14 @@ class CreatedFolders {
 
 struct FrameSequence {
     std::vector<Camera> cameras;
-    std::vector<std::string> outputs; ///< one PNG path per camera
+    std::vector<std::string> outputs; ///< one PNG path per camera; empty paths where frames are not written
     CreatedFolders folders;
 };
 
 /// The cameras of `--path` (outputs DIR/frame_NNNN.png, DIR created) or of the camera options (output as
-/// given). Checks every output (the frames and `other_outputs`) against check_outputs before it returns: the
-/// camera files and `inputs` are never overwritten, and nothing is written by a command refused here.
+/// given); an empty `output` gives empty paths (frames that are not written). Checks every output (the frames and
+/// `other_outputs`) against check_outputs before it returns: the camera files and `inputs` are never overwritten, and
+/// nothing is written by a command refused here.
 FrameSequence resolve_frame_sequence(const CameraOptions& camera, const std::string& path_file,
                                      const std::string& output, const std::vector<std::string>& other_outputs,
                                      std::vector<std::string> inputs);

@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: MIT
 // `lumigraph bench gl`: the paper's tables 2-5 (fps by pipes x tiles, megatexels by tiles) on its two data sets,
-// synthesized, replaying a deterministic interactive-like camera path.
+// synthesized, replaying a deterministic interactive-like camera path; with --light-field, the same measurements on
+// a real light field from a given camera or path, frames never encoded.
 #include "gl_bench_command.h"
 #include "option_values.h"
 
 #include "lumigraph/analysis/frame_benchmark.h"
 #include "lumigraph/analysis/tile_access.h"
+#include "lumigraph/core/camera_json.h"
 #include "lumigraph/core/error.h"
+#include "lumigraph/io/container.h"
 #include "lumigraph/lightfield/camera_paths.h"
 #include "lumigraph/lightfield/light_field.h"
 #include "lumigraph/render/renderer_registry.h"
@@ -79,6 +82,51 @@ struct Cell {
     TexelStats texels;
 };
 
+/// The light field's frames rendered and dropped (no encoding): per pipes x tiles, the delivered frame rate and the
+/// medians of the frame's time from submission to its composited image, of the slowest pipe's drawing and read-back
+/// (render only), and of compositing, over every frame but the first (which uploads the tiles).
+void run_light_field_bench(const GlBenchArgs& a, const Basis basis, WorkerPool& pool) {
+    if (!a.path_file.empty() && !a.camera_file.empty()) fail("bench gl: give either --path or --camera, not both");
+    if (a.frames < 2 || a.frames > 100000) fail("--frames {} is outside 2..100000", a.frames);
+    for (int t : a.tiles)
+        if (t < 1 || t > 4096) fail("--tiles {} is outside 1..4096", t);
+    std::vector<Camera> cameras;
+    if (!a.path_file.empty()) {
+        cameras = read_camera_path_file(a.path_file);
+        if (cameras.size() < 2) fail("{}: bench gl needs a path of at least 2 cameras", a.path_file);
+    } else {
+        if (a.camera_file.empty()) fail("bench gl --light-field needs --path FILE or --camera FILE");
+        cameras.assign(std::size_t(a.frames), read_camera_file(a.camera_file));
+    }
+    const LightField lf = read_light_field(a.light_field);
+    fmt::print("{}: {} slab{}, {:.1f} MiB; {} frame{} of {}x{} from {}; frames are not encoded\n", a.light_field,
+               lf.slab_count(), lf.slab_count() == 1 ? "" : "s", double(lf.sample_bytes()) / (1024.0 * 1024.0),
+               cameras.size(), cameras.size() == 1 ? "" : "s", cameras[0].width, cameras[0].height,
+               a.path_file.empty() ? "one camera" : a.path_file);
+    fmt::print("{:>6} {:>6} {:>10} {:>10} {:>10} {:>12} {:>10} {:>10}\n", "pipes", "tiles", "frames/s", "frame ms",
+               "pipe ms", "composite ms", "used Mtx", "upl. Mtx");
+    for (int pipes : a.pipes)
+        for (int tiles : a.tiles) {
+            const RenderOptions o{basis, {}, GlOptions{pipes, tiles, a.cache_mb, 4096}.values()};
+            const auto gl = make_renderer("gl", lf, o, pool);
+            std::vector<double> frame_ms, pipe_ms, composite_ms;
+            std::vector<TexelStats> texels;
+            std::chrono::steady_clock::time_point first, last;
+            gl->render_sequence(cameras, [&](std::size_t n, const Image&, const FrameStats& s) {
+                (n == 0 ? first : last) = std::chrono::steady_clock::now();
+                if (n == 0) return;
+                frame_ms.push_back(s.milliseconds);
+                pipe_ms.push_back(s.counters.get("pipe_ms"));
+                composite_ms.push_back(s.counters.get("composite_ms"));
+                texels.push_back(TexelStats::from(s.counters));
+            });
+            const TexelStats t = mean_texel_stats(texels);
+            const double fps = double(cameras.size() - 1) / std::chrono::duration<double>(last - first).count();
+            fmt::print("{:>6} {:>6} {:>10.2f} {:>10.2f} {:>10.2f} {:>12.2f} {:>10.3f} {:>10.3f}\n", pipes, tiles, fps,
+                       median(frame_ms), median(pipe_ms), median(composite_ms), t.used, t.uploaded);
+        }
+}
+
 } // namespace
 #endif
 
@@ -94,6 +142,11 @@ void run_gl_bench([[maybe_unused]] const GlBenchArgs& a) {
     const GlInfo info = query_gl_info();
     WorkerPool pool(threads_option(a.threads));
     fmt::print("machine: {}\nGL: {} | {} ({})\n", machine_description(), info.renderer, info.version, info.platform);
+    if (!a.light_field.empty()) {
+        fmt::print("{} basis, {} MiB cache per pipe, {} compositing threads\n", basis_name(basis), a.cache_mb,
+                   pool.thread_count());
+        return run_light_field_bench(a, basis, pool);
+    }
     fmt::print("{} basis, {}x{} window, {} views of a wobble path (averages over the last {}), scale {}, {} MiB "
                "cache per pipe, {} compositing threads\n",
                basis_name(basis), a.size, a.size, a.views, a.views - 1, a.scale, a.cache_mb, pool.thread_count());

@@ -15,6 +15,12 @@ struct GlBenchArgs {
     std::vector<int> pipes{1, 2, 4, 8};
     double cache_mb = 64; ///< per pipe, MiB
     int threads = 0;      ///< compositing threads (0 = all cores)
+    // On a real light field instead of the paper's synthesized data sets:
+    std::string light_field;   ///< container; empty: the paper's tables
+    std::string path_file;     ///< camera path JSON, or
+    std::string camera_file;   ///< one camera (JSON), rendered `frames` times
+    int frames = 50;           ///< frames of the one camera
+    std::vector<int> tiles{1}; ///< tile counts (columns)
 };
 
 void run_gl_bench(const GlBenchArgs& args);

@@ -5,6 +5,7 @@
 #include "frame_sequence.h"
 #include "option_values.h"
 
+#include "lumigraph/analysis/frame_benchmark.h"
 #include "lumigraph/analysis/frame_stats_json.h"
 #include "lumigraph/core/error.h"
 #include "lumigraph/core/interrupt.h"
@@ -34,11 +35,6 @@ struct RenderArgs {
     std::string stats_file;
 };
 
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    return v.empty() ? 0 : v[v.size() / 2];
-}
-
 void run_render(const RenderArgs& a) {
     RenderOptions options;
     options.basis = basis_option(a.basis);
@@ -46,6 +42,8 @@ void run_render(const RenderArgs& a) {
     options.method = a.method_flags.values_for(method);
     const bool has_intermediate =
         std::find(method.layers.begin(), method.layers.end(), "intermediate") != method.layers.end();
+    if (a.output.empty() && a.stats_file.empty())
+        fail("render needs -o (an output PNG, or a folder with --path), or --stats alone to time frames unwritten");
     if (!a.dump_intermediate.empty() && !has_intermediate)
         fail("--dump-intermediate needs --method sw (method '{}' has no intermediate image)", a.method);
     const FrameSequence seq =
@@ -57,7 +55,7 @@ void run_render(const RenderArgs& a) {
     std::vector<FrameStats> stats;
     // Frames arrive in order; where the method overlaps frames (gl), the next one renders while this one is handed
     // over. A path's frames are encoded (fast) on a writer thread while the next ones render; one frame is written
-    // as small as zlib makes it.
+    // as small as zlib makes it. With --stats and no -o, frames are timed and dropped, never encoded.
     const bool sequence = !a.path_file.empty();
     PngWriteQueue writer(1, 2, sequence ? PngEncoding::fast : PngEncoding::small);
     renderer->render_sequence(seq.cameras, [&](std::size_t i, const Image& frame, const FrameStats& s) {
@@ -65,7 +63,7 @@ void run_render(const RenderArgs& a) {
         stats.push_back(s);
         throw_if_interrupted(fmt::format("stopped before writing frame {} of {}; the frames before it are written", i,
                                          seq.cameras.size()));
-        writer.push(seq.outputs[i], frame);
+        if (!seq.outputs[i].empty()) writer.push(seq.outputs[i], frame);
     });
     writer.finish();
     if (!a.stats_file.empty()) write_frame_stats_file(a.stats_file, stats);
@@ -93,7 +91,8 @@ void add_render_command(CLI::App& app) {
     cmd->add_option("--basis", args->basis, "ST basis: " + basis_names())->capture_default_str();
     cmd->add_option("--threads", args->threads, "worker threads (0 = all cores)")->capture_default_str();
     cmd->add_option("--path", args->path_file, "camera path JSON: renders every camera into the -o folder");
-    cmd->add_option("-o,--output", args->output, "output PNG (or folder with --path)")->required();
+    cmd->add_option("-o,--output", args->output,
+                    "output PNG (or folder with --path); may be left out with --stats, which then times frames only");
     cmd->add_option("--dump-intermediate", args->dump_intermediate,
                     "sw: also write the sheared image on the ST plane (paper figure 7a; the last frame's) to this PNG");
     args->method_flags.add_to(*cmd);

@@ -13,6 +13,13 @@
 
 namespace lumigraph {
 
+double median(std::vector<double> values) {
+    if (values.empty()) return 0;
+    const auto middle = values.begin() + std::ptrdiff_t(values.size() / 2);
+    std::nth_element(values.begin(), middle, values.end());
+    return *middle;
+}
+
 FrameBenchResult benchmark_frames(Renderer& renderer, const Camera& camera, Basis basis, int threads, int frames,
                                   int warmup) {
     Image image;
@@ -31,11 +38,7 @@ FrameBenchResult benchmark_frames(Renderer& renderer, const Camera& camera, Basi
     }
     std::sort(fps.begin(), fps.end());
     FrameBenchResult r;
-    for (const std::string& name : order) {
-        std::vector<double>& v = counters[name];
-        std::sort(v.begin(), v.end());
-        r.counters.add(name, v[v.size() / 2]);
-    }
+    for (const std::string& name : order) r.counters.add(name, median(std::move(counters[name])));
     const double vectors = last.counters.get("simd_vectors");
     if (vectors > 0) r.windowed_fraction = last.counters.get("windowed_vectors") / vectors;
     r.method = renderer.method();

@@ -22,6 +22,9 @@ struct FrameBenchResult {
     FrameCounters counters;       ///< the median of each of the method's counters over the measured frames
 };
 
+/// The middle of `values` once sorted (the upper of the two middle ones for an even count); 0 for none.
+double median(std::vector<double> values);
+
 /// Renders `camera` `warmup` times unmeasured, then `frames` times; frames/s from each frame's own time.
 FrameBenchResult benchmark_frames(Renderer& renderer, const Camera& camera, Basis basis, int threads, int frames,
                                   int warmup = 3);

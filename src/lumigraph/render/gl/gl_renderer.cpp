@@ -8,6 +8,7 @@
 #include "lumigraph/render/gl/gl_pipe.h"
 #include "lumigraph/render/tiled/texel_stats.h"
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <exception>
@@ -43,6 +44,7 @@ struct GlRenderer::Frame {
     State state = State::posted;
     std::vector<detail::PartialImage> partials;
     TexelStats texels;
+    double pipe_ms = 0; ///< the slowest pipe's rendering of this frame, read-back included
     FrameStats stats;
     Image image;
 };
@@ -53,6 +55,7 @@ struct GlRenderer::Pipes {
         std::thread thread;
         detail::PartialImage partial;
         TexelStats stats;
+        double ms = 0; ///< the pipe's last frame: planning, drawing and the read-back it waits for
         std::exception_ptr error;
     };
     std::vector<Slot> slots;
@@ -90,12 +93,14 @@ struct GlRenderer::Pipes {
             }
             Slot& s = slots[std::size_t(pipe)];
             s.stats = {};
+            const auto start = std::chrono::steady_clock::now();
             try {
                 if (!gl) fail("gl: pipe {} has no context", pipe);
                 s.partial = gl->render(c, s.stats);
             } catch (...) {
                 s.error = std::current_exception();
             }
+            s.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
             {
                 std::lock_guard lock(mutex);
                 ++finished;
@@ -161,17 +166,24 @@ void GlRenderer::wait_for_pipes(Frame& f) {
     Pipes& p = *m_pipes;
     p.wait();
     f.partials.resize(p.slots.size());
+    f.pipe_ms = 0;
     for (std::size_t i = 0; i < p.slots.size(); ++i) {
         f.partials[i] = p.slots[i].partial;
         f.texels += p.slots[i].stats;
+        f.pipe_ms = std::max(f.pipe_ms, p.slots[i].ms);
     }
     f.state = Frame::State::read_back;
 }
 
 void GlRenderer::composite(Frame& f) {
+    const auto start = std::chrono::steady_clock::now();
     f.stats.covered = detail::composite_partials(f.partials, m_background, m_pool, f.image);
     f.stats.pixels = std::int64_t(f.camera.width) * f.camera.height;
     f.texels.add_to(f.stats.counters);
+    // Render-only time (what a viewer waits for) apart from compositing, which overlaps the next frame's drawing.
+    f.stats.counters.add("pipe_ms", f.pipe_ms);
+    f.stats.counters.add("composite_ms",
+                         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     f.stats.milliseconds =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - f.start).count();
     f.partials.clear();
