@@ -35,6 +35,7 @@ struct BenchArgs {
     std::string basis = "bilinear";
     std::string light_field;
     std::vector<int> sizes{512, 1024};
+    std::vector<std::string> views{"benchmark", "rolled", "off-axis"};
     int threads = 0;
     MethodFlags method_flags{{renderer_method("rt"), renderer_method("sw")}};
     bool gathers = false;
@@ -66,6 +67,10 @@ void run_bench(const BenchArgs& a) {
     for (int s : a.sizes)
         if (s < 1 || s > max_image_side) fail("--sizes {} is outside 1..{}", s, max_image_side);
     const int all = threads_option(a.threads);
+    const std::vector<BenchmarkView> known = benchmark_views(1, 1);
+    for (const std::string& v : a.views)
+        if (std::none_of(known.begin(), known.end(), [&](const BenchmarkView& k) { return k.name == v; }))
+            fail("--benchmark-views '{}' is not one of: benchmark, rolled, off-axis", v);
 
     // Reconstruction cost does not depend on the samples' values, so by default the quick-to-make `plane` scene
     // stands in for the paper's fruit at the paper's size, 32x32x256x256.
@@ -78,7 +83,8 @@ void run_bench(const BenchArgs& a) {
     }
     std::set<int> thread_counts{1, all};
     std::vector<FrameBenchResult> results;
-    // Sizes outermost and the methods side by side, so each rt/sw pair is measured close together in time.
+    // Sizes outermost and the methods and views side by side, so each rt/sw pair and each view's share of the
+    // benchmark view's rate are measured close together in time.
     for (int size : a.sizes)
         for (int t : thread_counts)
             for (const std::string& method : methods) {
@@ -88,35 +94,47 @@ void run_bench(const BenchArgs& a) {
                 if (a.gathers) options.method.set("windows", 0);
                 WorkerPool pool(t);
                 const auto renderer = make_renderer(method, lf, options, pool);
-                results.push_back(benchmark_frames(*renderer, benchmark_camera(size, size), basis, t, a.frames));
+                for (const BenchmarkView& view : benchmark_views(size, size)) {
+                    if (std::find(a.views.begin(), a.views.end(), view.name) == a.views.end()) continue;
+                    results.push_back(benchmark_frames(*renderer, view.camera, basis, t, a.frames));
+                    results.back().view = view.name;
+                }
             }
     if (a.json) {
         // What the figures were measured on: the commit, the CPU, the SIMD target the method dispatched to (threads
         // are each object's own).
         nlohmann::json j = to_json(results);
+        const std::vector<int> cpus = allowed_cpus();
         for (auto& r : j) {
             r["commit"] = LUMIGRAPH_COMMIT;
             r["machine"] = cpu_model();
             r["hardware_threads"] = std::thread::hardware_concurrency();
             r["simd_target"] = r["method"] == "rt" ? detail::rt_simd_target() : detail::sw_simd_target();
+            // Thread placement: the pool's threads are not pinned; the scheduler places them on these CPUs.
+            r["cpus_allowed"] = cpus;
+            r["threads_pinned"] = false;
         }
         fmt::print("{}\n", j.dump(1));
         return;
     }
     fmt::print("machine: {}; SIMD target: {} (rt), {} (sw)\n", machine_description(), detail::rt_simd_target(),
                detail::sw_simd_target());
-    fmt::print("light field: {} ({} slab{}), view: paper's benchmark (every pixel covered)\n",
+    fmt::print("light field: {} ({} slab{}); views: the paper's benchmark, then rolled and off-axis ones (every pixel "
+               "covered in each)\n",
                a.light_field.empty() ? "synthesized plane 32x32x256x256" : a.light_field, lf.slab_count(),
                lf.slab_count() == 1 ? "" : "s");
     fmt::print("{}", format_table1(results));
     for (const auto& r : results)
-        fmt::print("  {} {} {}^2 {} thread{}: median {:.1f} fps (min {:.1f}, max {:.1f}) = {:.1f} Mpixel/s; {:.0f}% of "
-                   "SIMD vectors fetched by windows\n",
-                   r.method, basis_name(r.basis), r.width, r.threads, r.threads == 1 ? "" : "s", r.fps_median,
-                   r.fps_min, r.fps_max, r.fps_median * r.width * r.height / 1e6, 100 * r.windowed_fraction);
+        if (r.view == "benchmark")
+            fmt::print(
+                "  {} {} {}^2 {} thread{}: median {:.1f} fps (min {:.1f}, max {:.1f}) = {:.1f} Mpixel/s; {:.0f}% of "
+                "SIMD vectors fetched by windows\n",
+                r.method, basis_name(r.basis), r.width, r.threads, r.threads == 1 ? "" : "s", r.fps_median, r.fps_min,
+                r.fps_max, r.fps_median * r.width * r.height / 1e6, 100 * r.windowed_fraction);
+    fmt::print("{}", format_view_rates(results));
     // Methods with two phases (sw) say where the frame's time goes.
     for (const auto& r : results)
-        if (r.counters.has("intermediate_ms"))
+        if (r.view == "benchmark" && r.counters.has("intermediate_ms"))
             fmt::print(
                 "  {} {}^2 {} thread{}: scan conversion on the ST plane {:.2f} ms ({:.0f} texels), warp {:.2f} ms, "
                 "frame {:.2f} ms (medians)\n",
@@ -126,7 +144,7 @@ void run_bench(const BenchArgs& a) {
         for (int t : thread_counts) {
             auto find = [&](const char* m) {
                 return std::find_if(results.begin(), results.end(), [&](const FrameBenchResult& r) {
-                    return r.method == m && r.width == size && r.threads == t;
+                    return r.view == "benchmark" && r.method == m && r.width == size && r.threads == t;
                 });
             };
             const auto rt = find("rt"), sw = find("sw");
@@ -147,6 +165,9 @@ void add_bench_command(CLI::App& app) {
     cmd->add_option("--basis", args->basis, "ST basis")->capture_default_str();
     cmd->add_option("--light-field", args->light_field, "container to use instead of the synthesized default");
     cmd->add_option("--sizes", args->sizes, "image sides")->delimiter(',')->capture_default_str();
+    cmd->add_option("--benchmark-views", args->views, "rt, sw: views to measure (benchmark, rolled, off-axis)")
+        ->delimiter(',')
+        ->capture_default_str();
     cmd->add_option("--threads", args->threads, "the 'all threads' column (0 = all cores)")->capture_default_str();
     args->method_flags.add_to(*cmd);
     cmd->add_flag("--gathers", args->gathers,

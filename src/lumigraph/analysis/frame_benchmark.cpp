@@ -6,12 +6,28 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <map>
+#include <numbers>
+#include <sched.h>
 #include <set>
 #include <thread>
 
 namespace lumigraph {
+
+std::vector<BenchmarkView> benchmark_views(int width, int height) {
+    const Camera paper = benchmark_camera(width, height);
+    // Rolled by 30 degrees, the film's square must shrink by cos 30 + sin 30 to stay inside the UV square.
+    const double roll = 30.0 * std::numbers::pi / 180.0;
+    const double half = std::atan(std::tan(18.0 * std::numbers::pi / 180.0) / (std::cos(roll) + std::sin(roll)));
+    const Camera rolled = Camera::look_at(paper.eye, {0, 0, 0}, {-std::sin(roll), std::cos(roll), 0},
+                                          2 * half * 180.0 / std::numbers::pi, width, height);
+    // Off the axis by 0.4 and 0.25 in x and y, looking at (0.1, -0.05, 0): a 24 degree frustum stays inside the UV
+    // square and the ST node grid.
+    const Camera off_axis = Camera::look_at({0.4, 0.25, paper.eye.z}, {0.1, -0.05, 0}, {0, 1, 0}, 24, width, height);
+    return {{"benchmark", paper}, {"rolled", rolled}, {"off-axis", off_axis}};
+}
 
 double median(std::vector<double> values) {
     if (values.empty()) return 0;
@@ -65,6 +81,7 @@ nlohmann::json to_json(const std::vector<FrameBenchResult>& results) {
     nlohmann::json j = nlohmann::json::array();
     for (const auto& r : results)
         j.push_back({{"method", r.method},
+                     {"view", r.view},
                      {"basis", basis_name(r.basis)},
                      {"width", r.width},
                      {"height", r.height},
@@ -104,6 +121,7 @@ std::string format_table1(const std::vector<FrameBenchResult>& results) {
         if (std::find(methods.begin(), methods.end(), r.method) == methods.end()) methods.push_back(r.method);
     }
     std::string out = "Table 1: frames per second, median of each cell's frames: ours (paper's SGI Origin 2000)\n";
+    const auto paper_view = [](const FrameBenchResult& r) { return r.view == "benchmark"; };
     for (int size : sizes) {
         out += fmt::format("{:>7}", fmt::format("{}^2", size));
         for (int t : threads) out += fmt::format("  {:>22}", fmt::format("{} thread{}", t, t == 1 ? "" : "s"));
@@ -113,7 +131,7 @@ std::string format_table1(const std::vector<FrameBenchResult>& results) {
             out += fmt::format("{:>7}", m == "rt" ? "RT" : m == "sw" ? "SW" : m);
             for (int t : threads) {
                 const auto it = std::find_if(results.begin(), results.end(), [&](const FrameBenchResult& r) {
-                    return r.method == m && r.width == size && r.threads == t;
+                    return paper_view(r) && r.method == m && r.width == size && r.threads == t;
                 });
                 if (it == results.end()) {
                     out += fmt::format("  {:>22}", "-");
@@ -128,6 +146,32 @@ std::string format_table1(const std::vector<FrameBenchResult>& results) {
         }
     }
     return out;
+}
+
+std::string format_view_rates(const std::vector<FrameBenchResult>& results) {
+    std::string out;
+    for (const FrameBenchResult& r : results) {
+        if (r.view == "benchmark") continue;
+        const auto base = std::find_if(results.begin(), results.end(), [&](const FrameBenchResult& b) {
+            return b.view == "benchmark" && b.method == r.method && b.width == r.width && b.threads == r.threads;
+        });
+        out += fmt::format("  {} {} view {}^2 {} thread{}: median {:.1f} fps", r.method, r.view, r.width, r.threads,
+                           r.threads == 1 ? "" : "s", r.fps_median);
+        if (base != results.end() && base->fps_median > 0)
+            out += fmt::format(" = {:.0f}% of the benchmark view's", 100 * r.fps_median / base->fps_median);
+        out += fmt::format("; {:.0f}% of SIMD vectors fetched by windows\n", 100 * r.windowed_fraction);
+    }
+    return out;
+}
+
+std::vector<int> allowed_cpus() {
+    std::vector<int> cpus;
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    if (sched_getaffinity(0, sizeof set, &set) != 0) return cpus;
+    for (int c = 0; c < CPU_SETSIZE; ++c)
+        if (CPU_ISSET(c, &set)) cpus.push_back(c);
+    return cpus;
 }
 
 std::string cpu_model() {

@@ -15,12 +15,24 @@ namespace lumigraph {
 
 struct FrameBenchResult {
     std::string method;
+    std::string view = "benchmark"; ///< which of benchmark_views()
     Basis basis = Basis::bilinear;
     int width = 0, height = 0, threads = 0, frames = 0;
     double fps_median = 0, fps_min = 0, fps_max = 0;
     double windowed_fraction = 0; ///< share of SIMD vectors that fetched by windows (counters of rt, sw), else 0
     FrameCounters counters;       ///< the median of each of the method's counters over the measured frames
 };
+
+/// A named view of the paper's benchmark slab.
+struct BenchmarkView {
+    std::string name;
+    Camera camera;
+};
+
+/// The views `bench` measures, every pixel covered by the benchmark slab: "benchmark" (the paper's Table 1 view),
+/// "rolled" (the same eye rolled 30 degrees about its axis, narrowed to stay inside the UV square) and "off-axis"
+/// (the eye moved off the axis, looking at a point off the centre).
+std::vector<BenchmarkView> benchmark_views(int width, int height);
 
 /// The middle of `values` once sorted (the upper of the two middle ones for an even count); 0 for none.
 double median(std::vector<double> values);
@@ -34,8 +46,15 @@ FrameBenchResult benchmark_frames(Renderer& renderer, const Camera& camera, Basi
 nlohmann::json to_json(const std::vector<FrameBenchResult>& results);
 
 /// The paper's Table 1 layout (rows per method, columns per thread count, 512^2 and 1024^2 blocks) with our medians
-/// beside the paper's SGI Origin 2000 figures for the same CPU counts.
+/// beside the paper's SGI Origin 2000 figures for the same CPU counts; results of the benchmark view only.
 std::string format_table1(const std::vector<FrameBenchResult>& results);
+
+/// One line per result of another view than the benchmark one: its rate and its share of the benchmark view's rate
+/// for the same method, size and threads.
+std::string format_view_rates(const std::vector<FrameBenchResult>& results);
+
+/// The CPUs this process may run on (its affinity mask), ascending.
+std::vector<int> allowed_cpus();
 
 /// The CPU model as /proc/cpuinfo names it ("unknown CPU" where it does not).
 std::string cpu_model();
