@@ -4,11 +4,14 @@
 
 #include "lumigraph/core/error.h"
 #include "lumigraph/parallel/worker_pool.h"
+#include "lumigraph/render/decoded/decoded_tile_cache.h"
 #include "lumigraph/render/renderer_registry.h"
 
+#include <fmt/core.h>
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace lumigraph::cli {
@@ -33,6 +36,23 @@ CountPair count_pair_option(const std::string& text, const char* option, int lo,
     if (p.a < lo || p.a > hi || p.b < lo || p.b > hi)
         fail("{} {}: each number must be in {}..{}", option, text, lo, hi);
     return p;
+}
+
+void DecodeFlags::add_to(CLI::App& cmd) {
+    cmd.add_option("--decode", mode,
+                   "compressed containers, rt and sw: 'tiles' decodes only the row bands each frame reads (a cache "
+                   "under --decode-budget), 'whole' decodes every slab at load")
+        ->capture_default_str();
+    cmd.add_option("--decode-budget", budget_mib,
+                   fmt::format("MiB of decoded bands the tile cache keeps between frames (default {:g})",
+                               default_decode_budget_mib));
+}
+
+std::size_t DecodeFlags::budget_bytes() const {
+    const double mib = budget_mib == 0 ? default_decode_budget_mib : budget_mib;
+    if (!(mib > 0) || !std::isfinite(mib) || mib > 1 << 30)
+        fail("--decode-budget {} is not a positive number of MiB", budget_mib);
+    return std::size_t(mib * (1 << 20));
 }
 
 int threads_option(int requested) {

@@ -28,6 +28,16 @@ CountPair count_pair_option(const std::string& text, const char* option, int lo,
 /// The pool size for --threads `requested` (0 = all hardware threads); the error names --threads.
 int threads_option(int requested);
 
+/// --decode whole|tiles and --decode-budget MiB: how a compressed container's samples reach rt and sw
+/// (render/decoded/renderable_light_field.h).
+struct DecodeFlags {
+    std::string mode = "tiles";
+    double budget_mib = 0; ///< 0: default_decode_budget_mib
+    void add_to(CLI::App& cmd);
+    /// The budget in bytes; throws lumigraph::Error naming --decode-budget if it is not positive and finite.
+    std::size_t budget_bytes() const;
+};
+
 /// The methods' own options as command-line flags: each option once (--pipes, --sw-scale, ...), whichever methods
 /// declare it, so a method added to the registry brings its flags with it.
 class MethodFlags {

@@ -11,6 +11,7 @@
 #include "lumigraph/io/container.h"
 #include "lumigraph/io/png_file.h"
 #include "lumigraph/io/png_write_queue.h"
+#include "lumigraph/render/decoded/renderable_light_field.h"
 #include "lumigraph/render/renderer_registry.h"
 
 #include <fmt/core.h>
@@ -32,6 +33,7 @@ struct RenderArgs {
     CameraOptions camera;
     MethodFlags method_flags{renderer_methods()};
     std::string stats_file;
+    DecodeFlags decode;
 };
 
 double median(std::vector<double> v) {
@@ -50,9 +52,10 @@ void run_render(const RenderArgs& a) {
         fail("--dump-intermediate needs --method sw (method '{}' has no intermediate image)", a.method);
     const FrameSequence seq =
         resolve_frame_sequence(a.camera, a.path_file, a.output, {a.stats_file, a.dump_intermediate}, {a.input});
-    const LightField lf = read_light_field(a.input);
     WorkerPool pool(threads_option(a.threads));
-    const auto renderer = make_renderer(method.name, lf, options, pool);
+    const DecodeMode decode = decode_mode_of(a.decode.mode);
+    const RenderableLightField lf(a.input, method.name, decode, a.decode.budget_bytes(), pool.thread_count());
+    const auto renderer = lf.make_renderer(method.name, options, pool);
     std::vector<double> ms;
     std::vector<FrameStats> stats;
     // Frames arrive in order; where the method overlaps frames (gl), the next one renders while this one is handed
@@ -80,6 +83,19 @@ void run_render(const RenderArgs& a) {
                basis_name(options.basis), cameras[0].width, cameras[0].height, cameras.size(),
                cameras.size() == 1 ? "" : "s", pool.thread_count(), pool.thread_count() == 1 ? "" : "s", med,
                med > 0 ? 1000.0 / med : 0.0);
+    if (const DecodedTileCache* cache = lf.cache()) {
+        double decoded = 0, peak_mib = 0;
+        std::vector<double> decode_ms;
+        for (const FrameStats& s : stats) {
+            decoded += s.counters.get("decoded_tiles");
+            decode_ms.push_back(s.counters.get("decode_ms"));
+            peak_mib = std::max(peak_mib, s.counters.get("resident_mib"));
+        }
+        fmt::print("decoded on demand: {:.0f} bands ({} of {} rows each) in all, median {:.3f} ms of decoding per "
+                   "frame, at most {:.1f} MiB resident (budget {:.0f} MiB)\n",
+                   decoded, cache->layout().v_grid(0).size, cache->light_field().slab(0).geometry().nv,
+                   median(decode_ms), peak_mib, double(cache->budget_bytes()) / (1 << 20));
+    }
 }
 
 } // namespace
@@ -100,6 +116,7 @@ void add_render_command(CLI::App& app) {
     cmd->add_option("--stats", args->stats_file,
                     "write per-frame statistics (ms, pixels, covered, the method's counters) to this JSON file");
     args->camera.add_to(*cmd);
+    args->decode.add_to(*cmd);
     cmd->callback([args] { run_render(*args); });
 }
 

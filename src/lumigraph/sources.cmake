@@ -4,6 +4,7 @@
 # Foundation: core, lightfield, parallel, io (no SIMD kernels, no GL).
 set(LUMIGRAPH_FOUNDATION_SOURCES
   compress/bc1_codec.cpp
+  compress/compressed_rows.cpp
   compress/compressed_slab.cpp
   compress/sample_error.cpp
   compress/vq_codec.cpp
@@ -53,6 +54,10 @@ set(LUMIGRAPH_RENDER_SOURCES
   render/cpu/sw_frame.cpp
   render/cpu/sw_kernel.cpp
   render/cpu/sw_renderer.cpp
+  render/decoded/decoded_tile_cache.cpp
+  render/decoded/frame_bands.cpp
+  render/decoded/renderable_light_field.cpp
+  render/decoded/tile_decoding_renderer.cpp
   render/method_options.cpp
   render/renderer.cpp
   render/renderer_registry.cpp

@@ -768,14 +768,20 @@ void check_in_child_or_throw(const std::string& path) {
 
 } // namespace
 
+bool StoredLightField::any_compressed() const {
+    for (const auto& c : compressed)
+        if (c) return true;
+    return false;
+}
+
+StoredLightField read_stored_light_field(const std::string& path) {
+    const detail::Hdf5Lock lock;
+    check_in_child_or_throw(path);
+    return detail::read_container_slabs_in_process(path);
+}
+
 LightField read_light_field(const std::string& path, int threads) {
-    detail::ContainerSlabs parts;
-    {
-        const detail::Hdf5Lock lock;
-        check_in_child_or_throw(path);
-        parts = detail::read_container_slabs_in_process(path);
-    }
-    return detail::decode_container_slabs(std::move(parts), path, threads);
+    return decode_stored_light_field(read_stored_light_field(path), path, threads);
 }
 
 ContainerInfo read_container_info(const std::string& path) {
@@ -842,7 +848,9 @@ CompressedSlab read_compressed_payload(const Reader& r, const SlabRecord& record
 
 } // namespace
 
-LightField decode_container_slabs(ContainerSlabs parts, const std::string& path, int threads) {
+} // namespace detail
+
+LightField decode_stored_light_field(StoredLightField parts, const std::string& path, int threads) {
     std::unique_ptr<WorkerPool> pool;
     std::vector<Slab> slabs;
     for (std::size_t i = 0; i < parts.raw.size(); ++i) {
@@ -857,16 +865,18 @@ LightField decode_container_slabs(ContainerSlabs parts, const std::string& path,
     return LightField(std::move(slabs));
 }
 
+namespace detail {
+
 LightField read_light_field_in_process(const std::string& path) {
-    return decode_container_slabs(read_container_slabs_in_process(path), path, 0);
+    return decode_stored_light_field(read_container_slabs_in_process(path), path, 0);
 }
 
-ContainerSlabs read_container_slabs_in_process(const std::string& path) {
+StoredLightField read_container_slabs_in_process(const std::string& path) {
     const detail::Hdf5Lock lock;
     OpenedContainer c;
     open_container(path, c);
     std::shared_ptr<const detail::MappedFile> mapping;
-    ContainerSlabs parts;
+    StoredLightField parts;
     std::vector<Slab>& slabs = parts.raw;
     parts.compressed.resize(c.slabs.size());
     for (std::size_t i = 0; i < c.slabs.size(); ++i) {

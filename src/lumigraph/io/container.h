@@ -6,6 +6,7 @@
 #include "lumigraph/lightfield/light_field.h"
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,20 @@ void write_compressed_light_field(const std::string& path, const std::vector<Com
 /// mapped). Validates everything first; throws lumigraph::Error naming the file and the field on any problem.
 /// Compressed slabs are decoded into raw samples in memory on `threads` workers (0: every hardware thread).
 LightField read_light_field(const std::string& path, int threads = 0);
+
+/// A container as stored: raw slabs (mapped or read) and, for each compressed slab, an empty Slab in `raw` and its
+/// payload in `compressed` (zstd indices already decoded), not decoded: for a renderer that decodes tiles on demand
+/// (render/decoded/decoded_tile_cache.h).
+struct StoredLightField {
+    std::vector<Slab> raw;
+    std::vector<std::optional<CompressedSlab>> compressed;
+    bool any_compressed() const;
+};
+/// Opens a container as read_light_field does (every check first) without decoding its compressed slabs.
+StoredLightField read_stored_light_field(const std::string& path);
+/// Decodes the compressed slabs of `stored` whole, in parallel on `threads` workers (0: every hardware thread);
+/// `path` names the file in errors.
+LightField decode_stored_light_field(StoredLightField stored, const std::string& path, int threads = 0);
 
 /// What `lumigraph info` reports, read without touching the samples.
 struct ContainerInfo {

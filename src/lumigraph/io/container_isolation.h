@@ -34,14 +34,8 @@ IsolatedResult check_container_in_child(const std::string& path, std::chrono::mi
 /// and for callers that have checked the file already; a corrupt file may crash HDF5 (docs/container.md).
 LightField read_light_field_in_process(const std::string& path);
 
-/// What read_light_field reads under the HDF5 lock: raw slabs (mapped or read), and for a compressed slab an empty
-/// Slab in `raw` with its payload in `compressed`, decoded afterwards, outside the lock.
-struct ContainerSlabs {
-    std::vector<Slab> raw;
-    std::vector<std::optional<CompressedSlab>> compressed;
-};
-ContainerSlabs read_container_slabs_in_process(const std::string& path);
-LightField decode_container_slabs(ContainerSlabs parts, const std::string& path, int threads);
+/// What read_light_field reads under the HDF5 lock; compressed slabs are decoded afterwards, outside the lock.
+StoredLightField read_container_slabs_in_process(const std::string& path);
 ContainerInfo read_container_info_in_process(const std::string& path);
 
 } // namespace lumigraph::detail

@@ -100,26 +100,7 @@ int texels_per_sample(double st_step_per_sample, double contrast) {
 } // namespace
 
 double node_contrast(const Slab& slab) {
-    const SlabGeometry& g = slab.geometry();
-    const std::size_t pixels = g.node_pixels();
-    const std::size_t pairs = std::size_t(g.ns - 1) * g.nt + std::size_t(g.nt - 1) * g.ns;
-    if (pairs == 0 || pixels == 0) return 0;
-    const std::size_t stride = std::max<std::size_t>(1, pairs * pixels / (1u << 20)) | 1; // odd: no aliasing with rows
-    double sum = 0;
-    std::size_t count = 0;
-    auto add = [&](const Rgba8* a, const Rgba8* b) {
-        for (std::size_t n = 0; n < pixels; n += stride) {
-            const double dr = double(a[n].r) - b[n].r, dg = double(a[n].g) - b[n].g, db = double(a[n].b) - b[n].b;
-            sum += dr * dr + dg * dg + db * db;
-            ++count;
-        }
-    };
-    for (int k = 0; k < g.nt; ++k)
-        for (int i = 0; i < g.ns; ++i) {
-            if (i + 1 < g.ns) add(slab.node_image(i, k), slab.node_image(i + 1, k));
-            if (k + 1 < g.nt) add(slab.node_image(i, k), slab.node_image(i, k + 1));
-        }
-    return count ? std::sqrt(sum / (3.0 * double(count))) : 0.0;
+    return node_contrast_of(slab.geometry(), [&](int i, int k, std::size_t n) { return slab.node_image(i, k)[n]; });
 }
 
 SwFrame make_sw_frame(const LightField& lf, const Camera& camera, Basis basis, std::uint32_t background, double scale,

@@ -7,6 +7,9 @@
 #include "lumigraph/lightfield/light_field.h"
 #include "lumigraph/render/cpu/rt_frame.h"
 
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -60,6 +63,30 @@ struct SwFrame {
 /// reconstruction between two nodes blends them, so the intermediate's error between its texels grows with this
 /// times the ST step per texel (docs/architecture.md, "sw").
 double node_contrast(const Slab& slab);
+/// The same with sample n of node (i, k) given by `sample_at(i, k, n)` (a compressed slab's samples decoded one by
+/// one): the same sums in the same order, so the same value as node_contrast of the decoded slab.
+template <class SampleAt> double node_contrast_of(const SlabGeometry& g, SampleAt&& sample_at) {
+    const std::size_t pixels = g.node_pixels();
+    const std::size_t pairs = std::size_t(g.ns - 1) * g.nt + std::size_t(g.nt - 1) * g.ns;
+    if (pairs == 0 || pixels == 0) return 0;
+    const std::size_t stride = std::max<std::size_t>(1, pairs * pixels / (1u << 20)) | 1; // odd: no aliasing with rows
+    double sum = 0;
+    std::size_t count = 0;
+    auto add = [&](int i0, int k0, int i1, int k1) {
+        for (std::size_t n = 0; n < pixels; n += stride) {
+            const Rgba8 a = sample_at(i0, k0, n), b = sample_at(i1, k1, n);
+            const double dr = double(a.r) - b.r, dg = double(a.g) - b.g, db = double(a.b) - b.b;
+            sum += dr * dr + dg * dg + db * db;
+            ++count;
+        }
+    };
+    for (int k = 0; k < g.nt; ++k)
+        for (int i = 0; i < g.ns; ++i) {
+            if (i + 1 < g.ns) add(i, k, i + 1, k);
+            if (k + 1 < g.nt) add(i, k, i, k + 1);
+        }
+    return count ? std::sqrt(sum / (3.0 * double(count))) : 0.0;
+}
 
 /// Builds the frame set-up of `camera` (world space) for every slab of `lf`. `scale` multiplies the intermediate
 /// resolution that the rule in docs/architecture.md ("sw") picks; `contrasts` holds node_contrast of each slab (empty:

@@ -37,8 +37,13 @@ MethodSpec sw_method() {
 }
 
 SwRenderer::SwRenderer(const LightField& light_field, const RenderOptions& options, WorkerPool& pool)
-    : m_light_field(light_field), m_options(options), m_pool(pool),
+    : SwRenderer(light_field, options, pool, {}) {}
+
+SwRenderer::SwRenderer(const LightField& light_field, const RenderOptions& options, WorkerPool& pool,
+                       std::vector<double> node_contrasts)
+    : m_light_field(light_field), m_options(options), m_contrasts(std::move(node_contrasts)), m_pool(pool),
       m_intermediates(std::size_t(light_field.slab_count())) {
+    const bool measure = m_contrasts.empty();
     apply_simd_limit_from_environment();
     m_options.method = resolve_method_options("sw", sw_options(), options.method);
     m_scale = m_options.method.get("sw-scale");
@@ -47,7 +52,7 @@ SwRenderer::SwRenderer(const LightField& light_field, const RenderOptions& optio
         if (s.geometry().sample_count() > std::size_t(std::numeric_limits<std::int32_t>::max()))
             fail("sw: a slab of {} samples exceeds the 2^31 that 32-bit gather indices reach",
                  s.geometry().sample_count());
-        m_contrasts.push_back(detail::node_contrast(s));
+        if (measure) m_contrasts.push_back(detail::node_contrast(s));
     }
 }
 

@@ -27,6 +27,10 @@ class SwRenderer final : public Renderer {
     /// `light_field` and `pool` must outlive the renderer. Throws lumigraph::Error on a bad option ("sw-scale" outside
     /// [1/16, 16]) or a slab too large for 32-bit gather indices.
     SwRenderer(const LightField& light_field, const RenderOptions& options, WorkerPool& pool);
+    /// The same with each slab's detail::node_contrast given (a light field whose samples are decoded on demand,
+    /// render/decoded/: not all of them are there to measure).
+    SwRenderer(const LightField& light_field, const RenderOptions& options, WorkerPool& pool,
+               std::vector<double> node_contrasts);
 
     const char* method() const override { return "sw"; }
     FrameStats render(const Camera& camera, Image& out) override;

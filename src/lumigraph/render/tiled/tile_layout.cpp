@@ -17,17 +17,34 @@ TileGrid make_tile_grid(int samples, int tiles) {
     return g;
 }
 
-TileLayout::TileLayout(const std::vector<SlabGeometry>& slabs, int tiles) {
-    for (const SlabGeometry& g : slabs) {
-        m_u.push_back(make_tile_grid(g.nu, tiles));
-        m_v.push_back(make_tile_grid(g.nv, tiles));
-        m_ns.push_back(g.ns);
-        m_offset.push_back(m_count);
-        m_count += std::size_t(g.ns) * g.nt * m_u.back().count * m_v.back().count;
-        const std::size_t w = std::size_t(m_u.back().stored_end(0) - m_u.back().begin(0));
-        const std::size_t h = std::size_t(m_v.back().stored_end(0) - m_v.back().begin(0));
-        m_largest_bytes = std::max(m_largest_bytes, w * h * 4);
+void TileLayout::add_slab(const SlabGeometry& g, const TileGrid& u, const TileGrid& v) {
+    m_u.push_back(u);
+    m_v.push_back(v);
+    m_ns.push_back(g.ns);
+    m_offset.push_back(m_count);
+    m_count += std::size_t(g.ns) * g.nt * u.count * v.count;
+    const std::size_t w = std::size_t(u.stored_end(0) - u.begin(0));
+    const std::size_t h = std::size_t(v.stored_end(0) - v.begin(0));
+    m_largest_bytes = std::max(m_largest_bytes, w * h * 4);
+}
+
+TileLayout TileLayout::row_bands(const std::vector<SlabGeometry>& slabs, const std::vector<int>& rows_per_band) {
+    TileLayout layout;
+    for (std::size_t n = 0; n < slabs.size(); ++n) {
+        const SlabGeometry& g = slabs[n];
+        TileGrid v;
+        v.samples = g.nv;
+        if (g.nv > 2) {
+            v.size = std::max(1, rows_per_band[n]);
+            v.count = (g.nv - 2) / v.size + 1;
+        }
+        layout.add_slab(g, make_tile_grid(g.nu, 1), v);
     }
+    return layout;
+}
+
+TileLayout::TileLayout(const std::vector<SlabGeometry>& slabs, int tiles) {
+    for (const SlabGeometry& g : slabs) add_slab(g, make_tile_grid(g.nu, tiles), make_tile_grid(g.nv, tiles));
     if (m_count > max_tiles) {
         std::size_t nodes = 0;
         for (const SlabGeometry& g : slabs) nodes += std::size_t(g.ns) * g.nt;

@@ -38,6 +38,9 @@ class TileLayout {
 
     /// Throws lumigraph::Error, naming the counts, if the slabs' nodes times tiles exceed max_tiles.
     TileLayout(const std::vector<SlabGeometry>& slabs, int tiles);
+    /// Each node image of slab n cut into bands of whole rows, rows_per_band[n] footprints each (one tile along u):
+    /// the units of the CPU methods' decoded-tile cache, contiguous in memory. Not bound by max_tiles (no quads).
+    static TileLayout row_bands(const std::vector<SlabGeometry>& slabs, const std::vector<int>& rows_per_band);
     const TileGrid& u_grid(int slab) const { return m_u[slab]; }
     const TileGrid& v_grid(int slab) const { return m_v[slab]; }
     std::size_t tile_count() const { return m_count; }
@@ -46,6 +49,9 @@ class TileLayout {
     std::size_t largest_tile_bytes() const { return m_largest_bytes; }
 
   private:
+    TileLayout() = default;
+    void add_slab(const SlabGeometry& g, const TileGrid& u, const TileGrid& v);
+
     std::vector<TileGrid> m_u, m_v;
     std::vector<int> m_ns;
     std::vector<std::size_t> m_offset;

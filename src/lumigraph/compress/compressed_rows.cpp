@@ -1,0 +1,110 @@
+// SPDX-License-Identifier: MIT
+#include "lumigraph/compress/compressed_rows.h"
+
+#include "lumigraph/compress/bc1_codec.h"
+#include "lumigraph/compress/vq_codec.h"
+#include "lumigraph/core/error.h"
+
+#include <squish.h>
+
+#include <algorithm>
+#include <array>
+#include <cstring>
+
+namespace lumigraph {
+namespace {
+
+/// VQ blocks along each axis.
+struct VqGrid {
+    int bt, bs, bv, bu;
+    explicit VqGrid(const CompressedSlab& s)
+        : bt(vq_blocks_along(s.geometry.nt, s.block.bt)), bs(vq_blocks_along(s.geometry.ns, s.block.bs)),
+          bv(vq_blocks_along(s.geometry.nv, s.block.bv)), bu(vq_blocks_along(s.geometry.nu, s.block.bu)) {}
+};
+
+/// The codeword row of node (i, k), UV row l, starting at UV block ju: bu samples.
+const std::uint8_t* vq_row(const CompressedSlab& s, const VqGrid& grid, int i, int k, int l, int ju) {
+    const VqBlockShape& b = s.block;
+    const std::size_t n = ((std::size_t(k / b.bt) * grid.bs + i / b.bs) * grid.bv + l / b.bv) * grid.bu + ju;
+    const std::size_t dims = std::size_t(b.samples()) * 4;
+    return s.codebook.data() + s.indices[n] * dims +
+           ((std::size_t(k % b.bt) * b.bs + i % b.bs) * b.bv + l % b.bv) * b.bu * 4;
+}
+
+const std::uint8_t* bc1_node_blocks(const CompressedSlab& s, int i, int k) {
+    const SlabGeometry& g = s.geometry;
+    const std::size_t node_bytes = std::size_t(bc1_blocks_along(g.nu)) * bc1_blocks_along(g.nv) * bc1_block_bytes;
+    return s.bc1_blocks.data() + (std::size_t(k) * g.ns + i) * node_bytes;
+}
+
+} // namespace
+
+void validate_compressed_payload(const CompressedSlab& slab, const std::string& source) {
+    const SlabGeometry& g = slab.geometry;
+    if (slab.codec == Codec::bc1) {
+        if (slab.bc1_blocks.size() != bc1_slab_bytes(g))
+            fail("{}: bc1 blocks: {} bytes, but {}x{} nodes of {}x{} samples need {}", source, slab.bc1_blocks.size(),
+                 g.ns, g.nt, g.nu, g.nv, bc1_slab_bytes(g));
+        return;
+    }
+    const std::size_t dims = std::size_t(slab.block.samples()) * 4;
+    if (slab.codebook_size < 1 || slab.codebook.size() != std::size_t(slab.codebook_size) * dims)
+        fail("{}: vq codebook: {} bytes, expected {} codewords of {} bytes", source, slab.codebook.size(),
+             slab.codebook_size, dims);
+    const std::size_t count = vq_index_count(g, slab.block);
+    if (slab.indices.size() != count)
+        fail("{}: vq indices: {} values, expected {}", source, slab.indices.size(), count);
+    const auto worst = std::max_element(slab.indices.begin(), slab.indices.end());
+    if (worst != slab.indices.end() && *worst >= slab.codebook_size)
+        fail("{}: vq indices: value {} at block {} is past the codebook ({} codewords)", source, *worst,
+             worst - slab.indices.begin(), slab.codebook_size);
+}
+
+int compressed_row_alignment(const CompressedSlab& slab) {
+    return slab.codec == Codec::bc1 ? bc1_block_side : 1;
+}
+
+void decode_node_rows(const CompressedSlab& slab, int i, int k, int v0, int v1, Rgba8* node_image) {
+    const SlabGeometry& g = slab.geometry;
+    if (slab.codec == Codec::bc1) {
+        const int bu = bc1_blocks_along(g.nu);
+        const std::uint8_t* blocks = bc1_node_blocks(slab, i, k);
+        std::array<Rgba8, 16> texels;
+        for (int by = v0 / 4; by * 4 < v1; ++by)
+            for (int bx = 0; bx < bu; ++bx) {
+                squish::Decompress(reinterpret_cast<squish::u8*>(texels.data()),
+                                   blocks + (std::size_t(by) * bu + bx) * bc1_block_bytes, squish::kDxt1);
+                const int h = std::min(4, v1 - by * 4), w = std::min(4, g.nu - bx * 4);
+                for (int y = 0; y < h; ++y)
+                    std::copy_n(texels.data() + y * 4, w, node_image + std::size_t(by * 4 + y) * g.nu + bx * 4);
+            }
+        return;
+    }
+    const VqGrid grid(slab);
+    const int bu = slab.block.bu;
+    for (int l = v0; l < v1; ++l)
+        for (int ju = 0; ju < grid.bu; ++ju) {
+            const int w = std::min(bu, g.nu - ju * bu);
+            std::memcpy(node_image + std::size_t(l) * g.nu + std::size_t(ju) * bu, vq_row(slab, grid, i, k, l, ju),
+                        std::size_t(w) * 4);
+        }
+}
+
+Rgba8 decode_sample(const CompressedSlab& slab, int i, int k, std::size_t n) {
+    const SlabGeometry& g = slab.geometry;
+    const int u = int(n % std::size_t(g.nu)), v = int(n / std::size_t(g.nu));
+    Rgba8 out;
+    if (slab.codec == Codec::bc1) {
+        std::array<Rgba8, 16> texels;
+        squish::Decompress(reinterpret_cast<squish::u8*>(texels.data()),
+                           bc1_node_blocks(slab, i, k) +
+                               (std::size_t(v / 4) * bc1_blocks_along(g.nu) + u / 4) * bc1_block_bytes,
+                           squish::kDxt1);
+        return texels[std::size_t(v % 4 * 4 + u % 4)];
+    }
+    const int bu = slab.block.bu;
+    std::memcpy(&out, vq_row(slab, VqGrid(slab), i, k, v, u / bu) + std::size_t(u % bu) * 4, 4);
+    return out;
+}
+
+} // namespace lumigraph

@@ -1,0 +1,188 @@
+// SPDX-License-Identifier: MIT
+#include "lumigraph/render/decoded/decoded_tile_cache.h"
+
+#include "lumigraph/compress/compressed_rows.h"
+#include "lumigraph/core/error.h"
+#include "lumigraph/parallel/guided_for.h"
+#include "lumigraph/render/cpu/sw_frame.h"
+
+#include <sys/mman.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+
+namespace lumigraph {
+
+/// An address range of a slab's raw size: anonymous, not backed until written (untouched pages read as zeros).
+struct DecodedTileCache::Reservation {
+    void* base = nullptr;
+    std::size_t bytes = 0;
+    Reservation(std::size_t n, const std::string& source) : bytes(std::max<std::size_t>(n, 1)) {
+        base = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+        if (base == MAP_FAILED)
+            fail("{}: cannot reserve {} MiB of address space for decoded samples: {}", source, bytes >> 20,
+                 std::strerror(errno));
+        // A 4 KiB band must not commit a 2 MiB huge page.
+        madvise(base, bytes, MADV_NOHUGEPAGE);
+    }
+    ~Reservation() { munmap(base, bytes); }
+    /// Gives back the pages that lie wholly inside [p, p + n): their contents were one band's alone.
+    void release(const void* p, std::size_t n) const {
+        const std::uintptr_t page = std::uintptr_t(sysconf(_SC_PAGESIZE));
+        const std::uintptr_t lo = (std::uintptr_t(p) + page - 1) / page * page;
+        const std::uintptr_t hi = (std::uintptr_t(p) + n) / page * page;
+        if (hi > lo) madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_DONTNEED);
+    }
+};
+
+namespace {
+
+/// Band height: a multiple of 4 rows (BC1 blocks) of about 16 KiB, or the whole image.
+int default_rows_per_band(const SlabGeometry& g) {
+    const std::size_t row_bytes = std::size_t(g.nu) * sizeof(Rgba8);
+    int rows = 4;
+    while (std::size_t(rows) * row_bytes < 16 * 1024 && rows < g.nv) rows *= 2;
+    return rows;
+}
+
+} // namespace
+
+DecodedTileCache::DecodedTileCache(StoredLightField stored, std::size_t budget_bytes, const std::string& source,
+                                   int rows_per_band)
+    : m_stored(std::move(stored)), m_layout(TileLayout::row_bands({}, {})), m_budget_bytes(budget_bytes) {
+    std::vector<Slab> slabs;
+    std::vector<SlabGeometry> geometries;
+    std::vector<int> rows;
+    for (std::size_t n = 0; n < m_stored.raw.size(); ++n) {
+        const auto& c = m_stored.compressed[n];
+        if (!c) {
+            slabs.push_back(m_stored.raw[n]);
+            m_reservations.push_back(nullptr);
+            geometries.push_back(slabs.back().geometry());
+            rows.push_back(geometries.back().nv);
+            continue;
+        }
+        const std::string slab_source = fmt::format("{}: slab {}", source, n);
+        validate_compressed_payload(*c, slab_source);
+        auto r = std::make_shared<Reservation>(c->geometry.sample_bytes(), slab_source);
+        slabs.push_back(Slab::view(c->geometry, static_cast<const Rgba8*>(r->base), r));
+        m_reservations.push_back(std::move(r));
+        geometries.push_back(c->geometry);
+        int band = rows_per_band > 0 ? rows_per_band : default_rows_per_band(c->geometry);
+        const int align = compressed_row_alignment(*c);
+        band = (band + align - 1) / align * align;
+        rows.push_back(band);
+    }
+    m_light_field = LightField(std::move(slabs));
+    m_layout = TileLayout::row_bands(geometries, rows);
+    for (std::size_t n = 0; n < geometries.size(); ++n)
+        m_slab_first.push_back(m_layout.tile_id(int(n), 0, 0, 0, 0));
+    m_last_needed.assign(m_layout.tile_count(), -1);
+    m_mark.assign(m_layout.tile_count(), 0);
+}
+
+DecodedTileCache::~DecodedTileCache() = default;
+
+void DecodedTileCache::locate(std::size_t band, int& slab, int& i, int& k, int& ty) const {
+    slab = int(std::upper_bound(m_slab_first.begin(), m_slab_first.end(), band) - m_slab_first.begin()) - 1;
+    const SlabGeometry& g = m_light_field.slab(slab).geometry();
+    const std::size_t local = band - m_slab_first[std::size_t(slab)];
+    const int bands = m_layout.v_grid(slab).count;
+    ty = int(local % std::size_t(bands));
+    const std::size_t node = local / std::size_t(bands);
+    i = int(node % std::size_t(g.ns));
+    k = int(node / std::size_t(g.ns));
+}
+
+std::size_t DecodedTileCache::band_bytes(std::size_t band) const {
+    int slab, i, k, ty;
+    locate(band, slab, i, k, ty);
+    const TileGrid& v = m_layout.v_grid(slab);
+    return std::size_t(v.own_end(ty) - v.begin(ty)) * std::size_t(m_light_field.slab(slab).geometry().nu) *
+           sizeof(Rgba8);
+}
+
+void DecodedTileCache::evict(std::size_t band) {
+    int slab, i, k, ty;
+    locate(band, slab, i, k, ty);
+    const SlabGeometry& g = m_light_field.slab(slab).geometry();
+    const Rgba8* first = m_light_field.slab(slab).node_image(i, k) + std::size_t(m_layout.v_grid(slab).begin(ty)) * g.nu;
+    const std::size_t bytes = band_bytes(band);
+    m_reservations[std::size_t(slab)]->release(first, bytes);
+    m_last_needed[band] = -1;
+    m_resident_bytes -= bytes;
+}
+
+FrameDecode DecodedTileCache::make_resident(const std::vector<std::size_t>& bands, WorkerPool& pool) {
+    const auto start = std::chrono::steady_clock::now();
+    FrameDecode d;
+    ++m_frame;
+    // The frame's bands of compressed slabs, once each; the missing ones to decode.
+    std::vector<std::size_t> missing;
+    std::size_t needed_bytes = 0;
+    for (const std::size_t b : bands) {
+        if (b >= m_mark.size() || m_mark[b]) continue;
+        int slab, i, k, ty;
+        locate(b, slab, i, k, ty);
+        if (!m_reservations[std::size_t(slab)]) continue;
+        m_mark[b] = 1;
+        ++d.needed;
+        needed_bytes += band_bytes(b);
+        if (m_last_needed[b] < 0) missing.push_back(b);
+        m_last_needed[b] = m_frame;
+    }
+    // Evict first (least recently needed, not needed now), so the frame's peak stays within the budget where it can.
+    std::size_t after = m_resident_bytes;
+    for (const std::size_t b : missing) after += band_bytes(b);
+    if (after > m_budget_bytes) {
+        std::vector<std::size_t> candidates;
+        for (const std::size_t b : m_resident)
+            if (!m_mark[b]) candidates.push_back(b);
+        std::sort(candidates.begin(), candidates.end(), [&](std::size_t a, std::size_t b) {
+            return m_last_needed[a] != m_last_needed[b] ? m_last_needed[a] < m_last_needed[b] : a < b;
+        });
+        for (std::size_t n = 0; n < candidates.size() && after > m_budget_bytes; ++n) {
+            const std::size_t bytes = band_bytes(candidates[n]);
+            evict(candidates[n]);
+            after -= bytes;
+            ++d.evicted;
+        }
+        if (d.evicted)
+            m_resident.erase(std::remove_if(m_resident.begin(), m_resident.end(),
+                                            [&](std::size_t b) { return m_last_needed[b] < 0; }),
+                             m_resident.end());
+    }
+    // Decode the missing bands in parallel: each writes its own rows only.
+    guided_for(pool, missing.size(), [&](std::size_t n, int) {
+        int slab, i, k, ty;
+        locate(missing[n], slab, i, k, ty);
+        const TileGrid& v = m_layout.v_grid(slab);
+        const SlabGeometry& g = m_light_field.slab(slab).geometry();
+        Rgba8* image = static_cast<Rgba8*>(m_reservations[std::size_t(slab)]->base) +
+                       (std::size_t(k) * g.ns + i) * g.node_pixels();
+        decode_node_rows(*m_stored.compressed[std::size_t(slab)], i, k, v.begin(ty), v.own_end(ty), image);
+    });
+    for (const std::size_t b : missing) {
+        m_resident.push_back(b);
+        m_resident_bytes += band_bytes(b);
+    }
+    for (const std::size_t b : bands)
+        if (b < m_mark.size()) m_mark[b] = 0;
+    d.decoded = std::int64_t(missing.size());
+    d.over_budget = needed_bytes > m_budget_bytes;
+    d.resident_bytes = m_resident_bytes;
+    d.decode_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return d;
+}
+
+double DecodedTileCache::node_contrast(int slab) const {
+    const auto& c = m_stored.compressed[std::size_t(slab)];
+    if (!c) return detail::node_contrast(m_light_field.slab(slab));
+    return detail::node_contrast_of(c->geometry,
+                                    [&](int i, int k, std::size_t n) { return decode_sample(*c, i, k, n); });
+}
+
+} // namespace lumigraph
