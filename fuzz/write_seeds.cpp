@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: MIT
 // Writes the generated part of the seed corpora (tiny containers, images, cameras) into fuzz/corpus/.
+#include "lumigraph/compress/bc1_codec.h"
+#include "lumigraph/compress/vq_codec.h"
 #include "lumigraph/core/camera_json.h"
 #include "lumigraph/core/error.h"
 #include "lumigraph/io/container.h"
 #include "lumigraph/io/png_file.h"
+#include "lumigraph/parallel/worker_pool.h"
 
 #include <nlohmann/json.hpp>
 
@@ -153,6 +156,26 @@ int main(int argc, char** argv) {
         write_small_container((root / "container_fuzzer/small_fixed_compact.h5").string(), false, Samples::compact);
         for (const char* name : {"small_fixed_contiguous.h5", "small_vlen_deflate.h5", "small_fixed_compact.h5"})
             read_light_field((root / "container_fuzzer" / name).string()); // each one a valid light field
+        // Compressed containers (schema version 2): 3x2 nodes of 6x5 samples (sides padded to the blocks) in bc1, bc3,
+        // vq (2x2x2x2, 4 words) and vq with zstd-coded indices.
+        {
+            WorkerPool pool(1);
+            const LightField small = tiny_light_field({benchmark_slab_geometry(3, 2, 6, 5)});
+            VqOptions vq;
+            vq.codebook_size = 4;
+            write_compressed_light_field((root / "container_fuzzer/compressed_bc1.h5").string(),
+                                         {encode_bc1(small.slab(0), {}, pool)});
+            write_compressed_light_field((root / "container_fuzzer/compressed_bc3.h5").string(),
+                                         {encode_bc3(small.slab(0), {}, pool)});
+            write_compressed_light_field((root / "container_fuzzer/compressed_vq.h5").string(),
+                                         {encode_vq(small.slab(0), vq, pool)});
+            vq.zstd_indices = true;
+            write_compressed_light_field((root / "container_fuzzer/compressed_vq_zstd.h5").string(),
+                                         {encode_vq(small.slab(0), vq, pool)});
+            for (const char* name :
+                 {"compressed_bc1.h5", "compressed_bc3.h5", "compressed_vq.h5", "compressed_vq_zstd.h5"})
+                read_light_field((root / "container_fuzzer" / name).string());
+        }
         // Images: PNG and JPEG (baseline, progressive, grey).
         write_png((root / "image_fuzzer/rgba_3x2.png").string(), gradient(3, 2));
         write_jpeg((root / "image_fuzzer/rgb_8x8.jpg").string(), 8, 8, false, false);

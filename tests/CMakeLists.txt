@@ -72,6 +72,7 @@ target_link_libraries(fuzz_regression_test PRIVATE hdf5::hdf5)
 lumigraph_test(hostile_input_test fast)
 lumigraph_test(compress_test fast)
 lumigraph_test(decoded_tile_cache_test fast)
+lumigraph_test(decode_rate_test fast)
 target_link_libraries(compress_test PRIVATE hdf5::hdf5)
 
 # The viewer (built where GLFW and Dear ImGui are found): its camera and rules alone, and the window under Xvfb.

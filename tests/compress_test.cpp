@@ -48,7 +48,7 @@ bool same_samples(const Slab& a, const Slab& b) {
 }
 
 bool same_payload(const CompressedSlab& a, const CompressedSlab& b) {
-    return a.bc1_blocks == b.bc1_blocks && a.codebook == b.codebook && a.indices == b.indices &&
+    return a.s3tc_blocks == b.s3tc_blocks && a.codebook == b.codebook && a.indices == b.indices &&
            a.codebook_size == b.codebook_size;
 }
 
@@ -77,7 +77,7 @@ TEST(Bc1Codec, ExactOnConstantBlocksOfStorableColoursWithPaddedSides) {
         }
     WorkerPool pool(2);
     const CompressedSlab c = encode_bc1(slab, {}, pool);
-    EXPECT_EQ(c.bc1_blocks.size(), std::size_t(3 * 2 * 2 * 3 * 8));
+    EXPECT_EQ(c.s3tc_blocks.size(), std::size_t(3 * 2 * 2 * 3 * 8));
     EXPECT_TRUE(same_samples(decode_compressed_slab(c, pool, "test"), slab));
 }
 
@@ -90,6 +90,51 @@ TEST(Bc1Codec, FruitWithinBoundAndEightToOne) {
     // Measured 27.0 dB on this field (cluster fit): 48x48 node images of the whole bowl are mostly edges, where
     // BC1's four colours per block lose most (34 dB at 128x128).
     EXPECT_GT(e.rgb_psnr_db(), 25.5);
+}
+
+TEST(Bc3Codec, ExactOnConstantBlocksOfStorableColoursAndAnyAlphaWithPaddedSides) {
+    // As BC1's case, with a different alpha in every block: BC3 keeps it (two alpha endpoints per block).
+    const SlabGeometry g = geometry(3, 2, 10, 6);
+    Slab slab = Slab::allocate(g);
+    std::mt19937 rng(11);
+    for (int k = 0; k < g.nt; ++k)
+        for (int i = 0; i < g.ns; ++i) {
+            Rgba8* image = slab.mutable_node_image(i, k);
+            for (int by = 0; by < 2; ++by)
+                for (int bx = 0; bx < 3; ++bx) {
+                    const Rgba8 c{expand5(int(rng() % 32)), expand6(int(rng() % 64)), expand5(int(rng() % 32)),
+                                  std::uint8_t(rng())};
+                    for (int l = by * 4; l < std::min(g.nv, by * 4 + 4); ++l)
+                        for (int j = bx * 4; j < std::min(g.nu, bx * 4 + 4); ++j) image[l * g.nu + j] = c;
+                }
+        }
+    WorkerPool pool(2);
+    const CompressedSlab c = encode_bc3(slab, {}, pool);
+    EXPECT_EQ(c.codec, Codec::bc3);
+    EXPECT_EQ(c.s3tc_blocks.size(), std::size_t(3 * 2 * 2 * 3 * 16));
+    EXPECT_TRUE(same_samples(decode_compressed_slab(c, pool, "test"), slab));
+    // BC1 drops that alpha.
+    EXPECT_FALSE(same_samples(decode_compressed_slab(encode_bc1(slab, {}, pool), pool, "test"), slab));
+}
+
+TEST(Bc3Codec, FruitWithinBoundFourToOneAndAlphaKept) {
+    WorkerPool pool(2);
+    const Slab& raw = fruit().slab(0);
+    const CompressedSlab c = encode_bc3(raw, {}, pool);
+    EXPECT_EQ(raw.geometry().sample_bytes(), 4 * c.payload_bytes());
+    const Slab decoded = decode_compressed_slab(c, pool, "test");
+    // The colour half of a BC3 block is a BC1 block: the same colour bound as BC1's.
+    EXPECT_GT(sample_error(raw, decoded).rgb_psnr_db(), 25.5);
+    // Fruit's background is transparent: alpha within a few levels everywhere (BC1 would make it 255 or 0).
+    int worst = 0;
+    for (std::size_t n = 0; n < raw.geometry().sample_count(); ++n)
+        worst = std::max(worst, std::abs(int(raw.samples()[n].a) - int(decoded.samples()[n].a)));
+    EXPECT_LE(worst, 8);
+}
+
+TEST(Bc3Codec, SameOutputForAnyThreadCount) {
+    WorkerPool one(1), three(3);
+    EXPECT_TRUE(same_payload(encode_bc3(fruit().slab(0), {}, one), encode_bc3(fruit().slab(0), {}, three)));
 }
 
 /// A field tiled with `words` distinct 2x2x2x2 blocks, each block one of them: VQ with enough codewords is exact.
@@ -219,6 +264,13 @@ class CompressedContainer : public testing::Test {
         }();
         return slab;
     }
+    static const CompressedSlab& bc3() {
+        static const CompressedSlab slab = [] {
+            WorkerPool pool(2);
+            return encode_bc3(fruit().slab(0), {}, pool);
+        }();
+        return slab;
+    }
     static CompressedSlab encode_fruit_vq(bool zstd) {
         VqOptions o;
         o.codebook_size = 256;
@@ -241,7 +293,7 @@ class CompressedContainer : public testing::Test {
 
 TEST_F(CompressedContainer, RoundTripDecodesWhatTheCodecDecodes) {
     WorkerPool pool(2);
-    for (const CompressedSlab* slab : {&bc1(), &vq(false), &vq(true)}) {
+    for (const CompressedSlab* slab : {&bc1(), &bc3(), &vq(false), &vq(true)}) {
         const CompressedSlab& c = *slab;
         const std::string p = write("c.h5", c);
         const LightField lf = read_light_field(p, 2);
@@ -249,12 +301,12 @@ TEST_F(CompressedContainer, RoundTripDecodesWhatTheCodecDecodes) {
         EXPECT_TRUE(same_samples(lf.slab(0), decode_compressed_slab(c, pool, "test"))) << codec_name(c.codec);
         const ContainerInfo info = read_container_info(p);
         EXPECT_EQ(info.schema_version, 2);
-        EXPECT_EQ(info.slab_codecs[0], c.codec == Codec::bc1 ? "bc1" : c.zstd_indices ? "vq+zstd" : "vq");
+        EXPECT_EQ(info.slab_codecs[0], c.codec != Codec::vq ? codec_name(c.codec) : c.zstd_indices ? "vq+zstd" : "vq");
         EXPECT_EQ(info.sample_bytes, fruit().sample_bytes());
         if (!c.zstd_indices) {
             EXPECT_EQ(info.slab_stored_bytes[0], c.payload_bytes());
         }
-        EXPECT_LT(info.slab_stored_bytes[0], info.sample_bytes / 7);
+        EXPECT_LT(info.slab_stored_bytes[0], info.sample_bytes / (c.codec == Codec::bc3 ? 3 : 7));
     }
     // A raw file stays schema version 1, byte for byte what it was.
     const std::string raw = path("raw.h5");
@@ -425,7 +477,23 @@ TEST_F(CompressedContainer, DamagedCompressedFormsAreRefusedWithOneClearError) {
              set_string_attribute(p, "/slabs/0", "codec", "bc7");
              return p;
          },
-         {"'codec'", "'bc7', expected 'bc1' or 'vq'"}},
+         {"'codec'", "'bc7', expected 'bc1', 'bc3' or 'vq'"}},
+        {"bc3 blocks of bc1's size",
+         [&] {
+             const std::string p = write("bc3.h5", bc3());
+             std::vector<std::uint8_t> blocks(8 * 8 * 12 * 12 * 8, 0);
+             rewrite_dataset(p, "bc3_blocks", H5T_NATIVE_UINT8, {8, 8, 12, 12, 8}, blocks.data());
+             return p;
+         },
+         {"/slabs/0/bc3_blocks", "expected [8, 8, 12, 12, 16]", "blocks of 16 bytes"}},
+        {"codebook cut to fewer words than the indices use",
+         [&] {
+             const std::string p = write("short_codebook.h5", vq(false));
+             std::vector<std::uint8_t> words(16 * 16 * 4, 0);
+             rewrite_dataset(p, "vq_codebook", H5T_NATIVE_UINT8, {16, 2, 2, 2, 2, 4}, words.data());
+             return p;
+         },
+         {"vq indices", "past the codebook (16 codewords)"}},
         {"bc1 blocks of the wrong shape",
          [&] {
              const std::string p = write("bc1.h5", bc1());

@@ -48,6 +48,7 @@ const std::vector<Encoded>& encodings() {
         VqOptions odd = vq;
         odd.block = {1, 2, 3, 4};
         return std::vector<Encoded>{{"bc1", encode_bc1(fruit_slab(), {}, pool)},
+                                    {"bc3", encode_bc3(fruit_slab(), {}, pool)},
                                     {"vq", encode_vq(fruit_slab(), vq, pool)},
                                     {"vq_1x2x3x4", encode_vq(fruit_slab(), odd, pool)}};
     }();
@@ -115,7 +116,8 @@ TEST(DecodedTileCache, RtAndSwGiveTheBitsOfTheWholeDecodedSlab) {
                     Image a, b;
                     reference->render(views[n], a);
                     const FrameStats s = cached.render(views[n], b);
-                    EXPECT_TRUE(same_image(a, b)) << e.name << " " << method << " " << basis_name(basis) << " view " << n;
+                    EXPECT_TRUE(same_image(a, b))
+                        << e.name << " " << method << " " << basis_name(basis) << " view " << n;
                     decoded += std::int64_t(s.counters.get("decoded_tiles"));
                     evicted += std::int64_t(s.counters.get("evicted_tiles"));
                     EXPECT_TRUE(s.counters.has("decode_ms"));
@@ -131,7 +133,7 @@ TEST(DecodedTileCache, RtAndSwGiveTheBitsOfTheWholeDecodedSlab) {
 
 TEST(DecodedTileCache, AViewOfFewNodesDecodesPartOfTheSlabAndAReplayDecodesNothing) {
     WorkerPool pool(2);
-    const CompressedSlab& c = encodings()[0].slab;
+    const CompressedSlab& c = encodings()[1].slab;
     const std::size_t all = c.geometry.sample_bytes();
     for (const char* method : {"rt", "sw"}) {
         DecodedTileCache cache(stored(c), all, "test", 4); // room for everything
@@ -157,18 +159,21 @@ TEST(DecodedTileCache, SwNodeContrastEqualsTheWholeDecodedOne) {
 }
 
 TEST(DecodedTileCache, InconsistentPayloadsAreRefusedWithOneLine) {
-    CompressedSlab past = encodings()[1].slab;
+    CompressedSlab past = encodings()[2].slab;
     past.indices[5] = std::uint16_t(past.codebook_size);
-    CompressedSlab short_codebook = encodings()[1].slab;
+    CompressedSlab short_codebook = encodings()[2].slab;
     short_codebook.codebook.resize(short_codebook.codebook.size() - 1);
-    CompressedSlab few_indices = encodings()[1].slab;
+    CompressedSlab few_indices = encodings()[2].slab;
     few_indices.indices.pop_back();
     CompressedSlab few_blocks = encodings()[0].slab;
-    few_blocks.bc1_blocks.resize(few_blocks.bc1_blocks.size() - 8);
+    few_blocks.s3tc_blocks.resize(few_blocks.s3tc_blocks.size() - 8);
+    CompressedSlab bc3_as_bc1 = encodings()[1].slab;
+    bc3_as_bc1.codec = Codec::bc1;
     const std::pair<const CompressedSlab*, const char*> cases[] = {{&past, "past the codebook"},
                                                                    {&short_codebook, "vq codebook"},
                                                                    {&few_indices, "vq indices"},
-                                                                   {&few_blocks, "bc1 blocks"}};
+                                                                   {&few_blocks, "bc1 blocks"},
+                                                                   {&bc3_as_bc1, "bc1 blocks"}};
     for (const auto& [slab, expected] : cases) {
         try {
             DecodedTileCache cache(stored(*slab), 1 << 20, "f.h5");

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// `lumigraph compress IN -o OUT --codec vq|bc1 [codec options]` and `lumigraph decompress IN -o OUT`.
+// `lumigraph compress IN -o OUT --codec vq|bc1|bc3 [codec options]` and `lumigraph decompress IN -o OUT`.
 #include "commands.h"
 #include "option_values.h"
 
@@ -52,7 +52,7 @@ VqBlockShape vq_block_option(const std::string& text) {
 
 void run_compress(const CompressOptions& o) {
     const bool vq = o.codec == "vq";
-    if (!vq && o.codec != "bc1") fail("--codec '{}': expected vq or bc1", excerpt(o.codec));
+    if (!vq && o.codec != "bc1" && o.codec != "bc3") fail("--codec '{}': expected vq, bc1 or bc3", excerpt(o.codec));
     Bc1Options bc1;
     VqOptions vq_options;
     if (vq) {
@@ -75,7 +75,9 @@ void run_compress(const CompressOptions& o) {
     std::vector<CompressedSlab> slabs;
     const auto encode_start = std::chrono::steady_clock::now();
     for (const Slab& slab : raw.slabs())
-        slabs.push_back(vq ? encode_vq(slab, vq_options, pool) : encode_bc1(slab, bc1, pool));
+        slabs.push_back(vq                 ? encode_vq(slab, vq_options, pool)
+                        : o.codec == "bc3" ? encode_bc3(slab, bc1, pool)
+                                           : encode_bc1(slab, bc1, pool));
     const double encode_s = seconds_since(encode_start);
     write_compressed_light_field(o.output, slabs);
 
@@ -115,8 +117,10 @@ void add_compress_command(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand("compress", "compress a light field's samples (BC1 or vector quantisation)");
     cmd->add_option("input", o->input, "light field container (.h5)")->required();
     cmd->add_option("-o,--output", o->output, "compressed container to write")->required();
-    cmd->add_option("--codec", o->codec, "bc1 (S3TC DXT1, 8:1) or vq (4D blocks, a trained codebook)")->required();
-    cmd->add_option("--bc1-quality", o->bc1_quality, "bc1: libsquish colour fit: range, cluster or iterative")
+    cmd->add_option("--codec", o->codec,
+                    "bc1 (S3TC DXT1, 8:1), bc3 (S3TC DXT5, 4:1, alpha kept) or vq (4D blocks, a trained codebook)")
+        ->required();
+    cmd->add_option("--bc1-quality", o->bc1_quality, "bc1, bc3: libsquish colour fit: range, cluster or iterative")
         ->capture_default_str();
     cmd->add_option("--vq-block", o->vq_block, "vq: block BTxBSxBVxBU (ST nodes along t, s; UV samples along v, u)")
         ->capture_default_str();

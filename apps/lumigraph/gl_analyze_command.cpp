@@ -4,15 +4,18 @@
 #include "commands.h"
 #include "option_values.h"
 
+#include "lumigraph/analysis/decode_rate.h"
 #include "lumigraph/analysis/frame_stats_json.h"
 #include "lumigraph/analysis/tile_access.h"
 #include "lumigraph/core/atomic_file.h"
 #include "lumigraph/core/camera_json.h"
 #include "lumigraph/core/error.h"
 #include "lumigraph/io/container.h"
+#include "lumigraph/parallel/worker_pool.h"
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <memory>
 
 namespace lumigraph::cli {
@@ -21,12 +24,16 @@ namespace {
 struct AnalyzeArgs {
     std::string input, path_file, stats_file;
     std::string basis = "bilinear";
+    double fps = 30;
+    int threads = 0;
+    bool no_decode_rates = false;
     MethodSpec gl{"gl", "", GlOptions::specs(), {}, {}};
     MethodFlags gl_flags{{gl}};
 };
 
 void run_analyze(const AnalyzeArgs& a) {
     const Basis basis = basis_option(a.basis);
+    if (!(a.fps > 0) || a.fps > 1e6) fail("--fps {} is outside (0, 1e6]", a.fps);
     const GlOptions gl = GlOptions::from(a.gl_flags.values_for(a.gl));
     check_outputs({a.stats_file}, {a.input, a.path_file});
     const std::vector<Camera> cameras = read_camera_path_file(a.path_file);
@@ -44,6 +51,31 @@ void run_analyze(const AnalyzeArgs& a) {
                gl.tiles == 1 ? "" : "s", gl.pipes, gl.pipes == 1 ? "" : "s", gl.cache_mb);
     fmt::print("mean megatexels per frame: used {:.3f}  bound {:.3f}  new {:.3f}  old {:.3f}  uploaded {:.3f}\n",
                m.used, m.bound, m.added, m.dropped, m.uploaded);
+
+    // The paper's question: the decode rate a codec must sustain for --fps, next to what it sustains here.
+    const std::vector<double> bands = rt_new_band_megatexels(info.slabs, cameras, basis);
+    double peak_new = 0, peak_uploaded = 0, band_mean = 0, band_peak = 0;
+    for (const TexelStats& t : texels) {
+        peak_new = std::max(peak_new, t.added);
+        peak_uploaded = std::max(peak_uploaded, t.uploaded);
+    }
+    for (std::size_t n = 0; n < bands.size(); ++n) {
+        band_mean += bands[n] / double(bands.size());
+        if (n > 0) band_peak = std::max(band_peak, bands[n]); // the first frame fills the cache
+    }
+    fmt::print("decode demand at {:g} frames/s (Mtexel/s, mean / peak frame): gl new tiles {:.1f} / {:.1f}, gl uploads "
+               "{:.1f} / {:.1f}, rt bands never read before {:.1f} / {:.1f} (after the first frame)\n",
+               a.fps, m.added * a.fps, peak_new * a.fps, m.uploaded * a.fps, peak_uploaded * a.fps, band_mean * a.fps,
+               band_peak * a.fps);
+    if (a.no_decode_rates) return;
+    WorkerPool pool(threads_option(a.threads));
+    for (const CodecDecodeRate& r : measure_decode_rates(pool))
+        fmt::print("  {:4} decodes {:.1f} Mtexel/s here ({} thread{}): {:.1f}x the mean gl upload demand, {:.1f}x the "
+                   "peak; {:.1f}x rt's peak new bands\n",
+                   r.codec, r.mtexels_per_s, pool.thread_count(), pool.thread_count() == 1 ? "" : "s",
+                   m.uploaded > 0 ? r.mtexels_per_s / (m.uploaded * a.fps) : 0.0,
+                   peak_uploaded > 0 ? r.mtexels_per_s / (peak_uploaded * a.fps) : 0.0,
+                   band_peak > 0 ? r.mtexels_per_s / (band_peak * a.fps) : 0.0);
 }
 
 } // namespace
@@ -56,6 +88,10 @@ void add_analyze_command(CLI::App& app) {
     cmd->add_option("--basis", args->basis, "ST basis")->capture_default_str();
     args->gl_flags.add_to(*cmd);
     cmd->add_option("--stats", args->stats_file, "write per-frame statistics to this JSON file");
+    cmd->add_option("--fps", args->fps, "target frame rate for the decode demand")->capture_default_str();
+    cmd->add_option("--threads", args->threads, "threads measuring each codec's decode rate (0 = all cores)")
+        ->capture_default_str();
+    cmd->add_flag("--no-decode-rates", args->no_decode_rates, "skip measuring the codecs' decode rates (a second)");
     cmd->callback([args] { run_analyze(*args); });
 }
 

@@ -12,37 +12,32 @@
 namespace lumigraph {
 namespace {
 
-int squish_flags(Bc1Quality quality) {
+int squish_fit_flags(Bc1Quality quality) {
     switch (quality) {
     case Bc1Quality::range:
-        return squish::kDxt1 | squish::kColourRangeFit;
+        return squish::kColourRangeFit;
     case Bc1Quality::iterative:
-        return squish::kDxt1 | squish::kColourIterativeClusterFit;
+        return squish::kColourIterativeClusterFit;
     case Bc1Quality::cluster:
         break;
     }
-    return squish::kDxt1 | squish::kColourClusterFit;
+    return squish::kColourClusterFit;
 }
 
-} // namespace
-
-std::size_t bc1_slab_bytes(const SlabGeometry& g) {
-    return std::size_t(g.nt) * g.ns * bc1_blocks_along(g.nv) * bc1_blocks_along(g.nu) * bc1_block_bytes;
-}
-
-CompressedSlab encode_bc1(const Slab& slab, const Bc1Options& options, WorkerPool& pool) {
+CompressedSlab encode_s3tc(const Slab& slab, Codec codec, const Bc1Options& options, WorkerPool& pool) {
     const SlabGeometry& g = slab.geometry();
     CompressedSlab out;
     out.geometry = g;
-    out.codec = Codec::bc1;
-    out.bc1_blocks.resize(bc1_slab_bytes(g));
+    out.codec = codec;
+    out.s3tc_blocks.resize(s3tc_slab_bytes(g, codec));
     const int bu = bc1_blocks_along(g.nu), bv = bc1_blocks_along(g.nv);
-    const std::size_t node_bytes = std::size_t(bu) * bv * bc1_block_bytes;
-    const int flags = squish_flags(options.quality);
+    const std::size_t block_bytes = s3tc_block_bytes(codec);
+    const std::size_t node_bytes = std::size_t(bu) * bv * block_bytes;
+    const int flags = squish_codec_flags(codec) | squish_fit_flags(options.quality);
     guided_for(pool, std::size_t(g.ns) * g.nt, [&](std::size_t node, int) {
         const int i = int(node % g.ns), k = int(node / g.ns);
         const Rgba8* image = slab.node_image(i, k);
-        std::uint8_t* blocks = out.bc1_blocks.data() + node * node_bytes;
+        std::uint8_t* blocks = out.s3tc_blocks.data() + node * node_bytes;
         std::array<Rgba8, 16> texels;
         for (int by = 0; by < bv; ++by)
             for (int bx = 0; bx < bu; ++bx) {
@@ -52,28 +47,53 @@ CompressedSlab encode_bc1(const Slab& slab, const Bc1Options& options, WorkerPoo
                         texels[std::size_t(y * 4 + x)] = image[std::size_t(l) * g.nu + j];
                     }
                 squish::Compress(reinterpret_cast<const squish::u8*>(texels.data()),
-                                 blocks + (std::size_t(by) * bu + bx) * bc1_block_bytes, flags);
+                                 blocks + (std::size_t(by) * bu + bx) * block_bytes, flags);
             }
     });
     return out;
 }
 
-void decode_bc1(const CompressedSlab& slab, Slab& out, WorkerPool& pool, const std::string& source) {
+} // namespace
+
+std::size_t bc1_slab_bytes(const SlabGeometry& g) {
+    return s3tc_slab_bytes(g, Codec::bc1);
+}
+
+std::size_t s3tc_slab_bytes(const SlabGeometry& g, Codec codec) {
+    return std::size_t(g.nt) * g.ns * bc1_blocks_along(g.nv) * bc1_blocks_along(g.nu) * s3tc_block_bytes(codec);
+}
+
+int squish_codec_flags(Codec codec) {
+    return codec == Codec::bc3 ? squish::kDxt5 : squish::kDxt1;
+}
+
+CompressedSlab encode_bc1(const Slab& slab, const Bc1Options& options, WorkerPool& pool) {
+    return encode_s3tc(slab, Codec::bc1, options, pool);
+}
+
+CompressedSlab encode_bc3(const Slab& slab, const Bc1Options& options, WorkerPool& pool) {
+    return encode_s3tc(slab, Codec::bc3, options, pool);
+}
+
+void decode_s3tc(const CompressedSlab& slab, Slab& out, WorkerPool& pool, const std::string& source) {
     const SlabGeometry& g = slab.geometry;
-    if (slab.bc1_blocks.size() != bc1_slab_bytes(g))
-        fail("{}: bc1 blocks: {} bytes, but {}x{} nodes of {}x{} samples need {}", source, slab.bc1_blocks.size(), g.ns,
-             g.nt, g.nu, g.nv, bc1_slab_bytes(g));
+    const std::size_t want = s3tc_slab_bytes(g, slab.codec);
+    if (slab.s3tc_blocks.size() != want)
+        fail("{}: {} blocks: {} bytes, but {}x{} nodes of {}x{} samples need {}", source, codec_name(slab.codec),
+             slab.s3tc_blocks.size(), g.ns, g.nt, g.nu, g.nv, want);
     const int bu = bc1_blocks_along(g.nu), bv = bc1_blocks_along(g.nv);
-    const std::size_t node_bytes = std::size_t(bu) * bv * bc1_block_bytes;
+    const std::size_t block_bytes = s3tc_block_bytes(slab.codec);
+    const std::size_t node_bytes = std::size_t(bu) * bv * block_bytes;
+    const int flags = squish_codec_flags(slab.codec);
     guided_for(pool, std::size_t(g.ns) * g.nt, [&](std::size_t node, int) {
         const int i = int(node % g.ns), k = int(node / g.ns);
         Rgba8* image = out.mutable_node_image(i, k);
-        const std::uint8_t* blocks = slab.bc1_blocks.data() + node * node_bytes;
+        const std::uint8_t* blocks = slab.s3tc_blocks.data() + node * node_bytes;
         std::array<Rgba8, 16> texels;
         for (int by = 0; by < bv; ++by)
             for (int bx = 0; bx < bu; ++bx) {
                 squish::Decompress(reinterpret_cast<squish::u8*>(texels.data()),
-                                   blocks + (std::size_t(by) * bu + bx) * bc1_block_bytes, squish::kDxt1);
+                                   blocks + (std::size_t(by) * bu + bx) * block_bytes, flags);
                 const int h = std::min(4, g.nv - by * 4), w = std::min(4, g.nu - bx * 4);
                 for (int y = 0; y < h; ++y)
                     std::copy_n(texels.data() + y * 4, w, image + std::size_t(by * 4 + y) * g.nu + bx * 4);

@@ -31,20 +31,22 @@ const std::uint8_t* vq_row(const CompressedSlab& s, const VqGrid& grid, int i, i
            ((std::size_t(k % b.bt) * b.bs + i % b.bs) * b.bv + l % b.bv) * b.bu * 4;
 }
 
-const std::uint8_t* bc1_node_blocks(const CompressedSlab& s, int i, int k) {
+const std::uint8_t* s3tc_node_blocks(const CompressedSlab& s, int i, int k) {
     const SlabGeometry& g = s.geometry;
-    const std::size_t node_bytes = std::size_t(bc1_blocks_along(g.nu)) * bc1_blocks_along(g.nv) * bc1_block_bytes;
-    return s.bc1_blocks.data() + (std::size_t(k) * g.ns + i) * node_bytes;
+    const std::size_t node_bytes =
+        std::size_t(bc1_blocks_along(g.nu)) * bc1_blocks_along(g.nv) * s3tc_block_bytes(s.codec);
+    return s.s3tc_blocks.data() + (std::size_t(k) * g.ns + i) * node_bytes;
 }
 
 } // namespace
 
 void validate_compressed_payload(const CompressedSlab& slab, const std::string& source) {
     const SlabGeometry& g = slab.geometry;
-    if (slab.codec == Codec::bc1) {
-        if (slab.bc1_blocks.size() != bc1_slab_bytes(g))
-            fail("{}: bc1 blocks: {} bytes, but {}x{} nodes of {}x{} samples need {}", source, slab.bc1_blocks.size(),
-                 g.ns, g.nt, g.nu, g.nv, bc1_slab_bytes(g));
+    if (slab.codec != Codec::vq) {
+        const std::size_t want = s3tc_slab_bytes(g, slab.codec);
+        if (slab.s3tc_blocks.size() != want)
+            fail("{}: {} blocks: {} bytes, but {}x{} nodes of {}x{} samples need {}", source, codec_name(slab.codec),
+                 slab.s3tc_blocks.size(), g.ns, g.nt, g.nu, g.nv, want);
         return;
     }
     const std::size_t dims = std::size_t(slab.block.samples()) * 4;
@@ -61,19 +63,21 @@ void validate_compressed_payload(const CompressedSlab& slab, const std::string& 
 }
 
 int compressed_row_alignment(const CompressedSlab& slab) {
-    return slab.codec == Codec::bc1 ? bc1_block_side : 1;
+    return slab.codec == Codec::vq ? 1 : bc1_block_side;
 }
 
 void decode_node_rows(const CompressedSlab& slab, int i, int k, int v0, int v1, Rgba8* node_image) {
     const SlabGeometry& g = slab.geometry;
-    if (slab.codec == Codec::bc1) {
+    if (slab.codec != Codec::vq) {
         const int bu = bc1_blocks_along(g.nu);
-        const std::uint8_t* blocks = bc1_node_blocks(slab, i, k);
+        const std::uint8_t* blocks = s3tc_node_blocks(slab, i, k);
+        const std::size_t block_bytes = s3tc_block_bytes(slab.codec);
+        const int flags = squish_codec_flags(slab.codec);
         std::array<Rgba8, 16> texels;
         for (int by = v0 / 4; by * 4 < v1; ++by)
             for (int bx = 0; bx < bu; ++bx) {
                 squish::Decompress(reinterpret_cast<squish::u8*>(texels.data()),
-                                   blocks + (std::size_t(by) * bu + bx) * bc1_block_bytes, squish::kDxt1);
+                                   blocks + (std::size_t(by) * bu + bx) * block_bytes, flags);
                 const int h = std::min(4, v1 - by * 4), w = std::min(4, g.nu - bx * 4);
                 for (int y = 0; y < h; ++y)
                     std::copy_n(texels.data() + y * 4, w, node_image + std::size_t(by * 4 + y) * g.nu + bx * 4);
@@ -94,12 +98,12 @@ Rgba8 decode_sample(const CompressedSlab& slab, int i, int k, std::size_t n) {
     const SlabGeometry& g = slab.geometry;
     const int u = int(n % std::size_t(g.nu)), v = int(n / std::size_t(g.nu));
     Rgba8 out;
-    if (slab.codec == Codec::bc1) {
+    if (slab.codec != Codec::vq) {
         std::array<Rgba8, 16> texels;
         squish::Decompress(reinterpret_cast<squish::u8*>(texels.data()),
-                           bc1_node_blocks(slab, i, k) +
-                               (std::size_t(v / 4) * bc1_blocks_along(g.nu) + u / 4) * bc1_block_bytes,
-                           squish::kDxt1);
+                           s3tc_node_blocks(slab, i, k) +
+                               (std::size_t(v / 4) * bc1_blocks_along(g.nu) + u / 4) * s3tc_block_bytes(slab.codec),
+                           squish_codec_flags(slab.codec));
         return texels[std::size_t(v % 4 * 4 + u % 4)];
     }
     const int bu = slab.block.bu;

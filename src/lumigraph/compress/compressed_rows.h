@@ -15,7 +15,7 @@ namespace lumigraph {
 /// fail.
 void validate_compressed_payload(const CompressedSlab& slab, const std::string& source);
 
-/// Rows a decode of node rows must start at (and, except at the image's end, stop at) a multiple of: 4 for BC1.
+/// Rows a decode of node rows must start at (and, except at the image's end, stop at) a multiple of: 4 for BC1 and BC3.
 int compressed_row_alignment(const CompressedSlab& slab);
 
 /// Decodes rows [v0, v1) of node image (i, k) into `node_image` (nu samples per row, row 0 at v0 of the image: the

@@ -7,17 +7,17 @@
 namespace lumigraph {
 
 const char* codec_name(Codec codec) {
-    return codec == Codec::bc1 ? "bc1" : "vq";
+    return codec == Codec::bc1 ? "bc1" : codec == Codec::bc3 ? "bc3" : "vq";
 }
 
 std::uint64_t CompressedSlab::payload_bytes() const {
-    return bc1_blocks.size() + codebook.size() + indices.size() * sizeof(std::uint16_t);
+    return s3tc_blocks.size() + codebook.size() + indices.size() * sizeof(std::uint16_t);
 }
 
 Slab decode_compressed_slab(const CompressedSlab& slab, WorkerPool& pool, const std::string& source) {
     Slab out = Slab::allocate(slab.geometry);
-    if (slab.codec == Codec::bc1)
-        decode_bc1(slab, out, pool, source);
+    if (slab.codec != Codec::vq)
+        decode_s3tc(slab, out, pool, source);
     else
         decode_vq(slab, out, pool, source);
     return out;

@@ -12,9 +12,9 @@ namespace lumigraph {
 
 class WorkerPool;
 
-enum class Codec { bc1, vq };
+enum class Codec { bc1, vq, bc3 };
 
-/// "bc1" or "vq": the container's `codec` attribute and the CLI's --codec value.
+/// "bc1", "vq" or "bc3": the container's `codec` attribute and the CLI's --codec value.
 const char* codec_name(Codec codec);
 
 /// The 4D block a VQ codeword covers: bt x bs ST nodes by bv x bu UV samples.
@@ -31,8 +31,8 @@ inline constexpr int max_vq_codebook_size = 65536;
 struct CompressedSlab {
     SlabGeometry geometry;
     Codec codec = Codec::bc1;
-    /// bc1: 8-byte BC1 (DXT1) blocks, [nt][ns][ceil(nv/4)][ceil(nu/4)] (bc1_codec.h).
-    std::vector<std::uint8_t> bc1_blocks;
+    /// bc1: 8-byte BC1 (DXT1) blocks, bc3: 16-byte BC3 (DXT5) blocks, [nt][ns][ceil(nv/4)][ceil(nu/4)] (bc1_codec.h).
+    std::vector<std::uint8_t> s3tc_blocks;
     /// vq: codebook_size codewords of block.samples() RGBA8 samples ordered [bt][bs][bv][bu][4].
     VqBlockShape block;
     int codebook_size = 0;

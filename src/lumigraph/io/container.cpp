@@ -36,6 +36,11 @@ constexpr const char* slabs_group = "slabs";
 constexpr const char* samples_name = "samples";
 // The compressed form of a slab's samples (schema version 2; docs/container.md).
 constexpr const char* bc1_blocks_name = "bc1_blocks";
+constexpr const char* bc3_blocks_name = "bc3_blocks";
+/// The dataset holding a BC1 or BC3 slab's blocks.
+const char* s3tc_blocks_name(Codec codec) {
+    return codec == Codec::bc3 ? bc3_blocks_name : bc1_blocks_name;
+}
 constexpr const char* vq_codebook_name = "vq_codebook";
 constexpr const char* vq_indices_name = "vq_indices";
 constexpr const char* vq_indices_zstd_name = "vq_indices_zstd";
@@ -331,10 +336,12 @@ void read_compressed_record(const Reader& r, hid_t group, const std::string& gro
     const std::string codec = read_string_attribute(r, group, group_path, "codec");
     if (codec == "bc1")
         slab.codec = Codec::bc1;
+    else if (codec == "bc3")
+        slab.codec = Codec::bc3;
     else if (codec == "vq")
         slab.codec = Codec::vq;
     else
-        fail("{}: {}: '{}', expected 'bc1' or 'vq'", r.path, codec_field, excerpt(codec));
+        fail("{}: {}: '{}', expected 'bc1', 'bc3' or 'vq'", r.path, codec_field, excerpt(codec));
     if (r.checked(H5Lexists(group, samples_name, H5P_DEFAULT), group_path, "look up") > 0)
         fail("{}: {}/{}: present beside codec '{}', expected either raw samples or their compressed form", r.path,
              group_path, samples_name, codec);
@@ -348,15 +355,18 @@ void read_compressed_record(const Reader& r, hid_t group, const std::string& gro
     set_counts(r, shape_field, dims, g);
     g.validate(fmt::format("{}: {}", r.path, group_path));
 
-    if (*slab.codec == Codec::bc1) {
-        const std::string field = group_path + "/" + bc1_blocks_name;
-        const std::vector<hsize_t> got = open_payload(r, group, field, bc1_blocks_name, 1, slab.payload[0]);
+    if (*slab.codec != Codec::vq) {
+        const char* name = s3tc_blocks_name(*slab.codec);
+        const std::string field = group_path + "/" + name;
+        const std::vector<hsize_t> got = open_payload(r, group, field, name, 1, slab.payload[0]);
+        const std::size_t block_bytes = s3tc_block_bytes(*slab.codec);
         const std::vector<hsize_t> want{hsize_t(g.nt), hsize_t(g.ns), hsize_t(bc1_blocks_along(g.nv)),
-                                        hsize_t(bc1_blocks_along(g.nu)), bc1_block_bytes};
+                                        hsize_t(bc1_blocks_along(g.nu)), block_bytes};
         if (got != want)
-            fail("{}: {}: shape {}, expected {} (samples_shape {}x{}x{}x{}x4 in 4x4 blocks of 8 bytes)", r.path, field,
-                 shape_text(got), shape_text(want), g.nt, g.ns, g.nv, g.nu);
-        slab.stored_bytes = check_payload_storage(r, slab.payload[0].get(), field, bc1_slab_bytes(g), file_bytes);
+            fail("{}: {}: shape {}, expected {} (samples_shape {}x{}x{}x{}x4 in 4x4 blocks of {} bytes)", r.path, field,
+                 shape_text(got), shape_text(want), g.nt, g.ns, g.nv, g.nu, block_bytes);
+        slab.stored_bytes =
+            check_payload_storage(r, slab.payload[0].get(), field, s3tc_slab_bytes(g, *slab.codec), file_bytes);
         return;
     }
     const std::string block_field = attribute_field(group_path, "vq_block");
@@ -649,12 +659,13 @@ void write_compressed_slab(const Writer& w, hid_t slabs, int index, const Compre
     w.string_attribute(group.get(), "codec", codec_name(slab.codec));
     const std::int64_t shape[5] = {g.nt, g.ns, g.nv, g.nu, 4};
     w.attribute(group.get(), "samples_shape", H5T_STD_I64LE, H5T_NATIVE_INT64, {5}, shape);
-    if (slab.codec == Codec::bc1) {
-        if (slab.bc1_blocks.size() != bc1_slab_bytes(g)) fail("{}: slab {}: bc1 blocks do not match", w.path, index);
-        write_dataset(w, group.get(), group_path, bc1_blocks_name, H5T_STD_U8LE, H5T_NATIVE_UINT8,
+    if (slab.codec != Codec::vq) {
+        if (slab.s3tc_blocks.size() != s3tc_slab_bytes(g, slab.codec))
+            fail("{}: slab {}: {} blocks do not match", w.path, index, codec_name(slab.codec));
+        write_dataset(w, group.get(), group_path, s3tc_blocks_name(slab.codec), H5T_STD_U8LE, H5T_NATIVE_UINT8,
                       {hsize_t(g.nt), hsize_t(g.ns), hsize_t(bc1_blocks_along(g.nv)), hsize_t(bc1_blocks_along(g.nu)),
-                       bc1_block_bytes},
-                      slab.bc1_blocks.data());
+                       s3tc_block_bytes(slab.codec)},
+                      slab.s3tc_blocks.data());
         return;
     }
     const VqBlockShape& b = slab.block;
@@ -818,11 +829,11 @@ CompressedSlab read_compressed_payload(const Reader& r, const SlabRecord& record
     c.geometry = record.geometry;
     c.codec = *record.codec;
     const std::string group_path = slab_path(index);
-    if (c.codec == Codec::bc1) {
-        c.bc1_blocks.resize(bc1_slab_bytes(c.geometry));
+    if (c.codec != Codec::vq) {
+        c.s3tc_blocks.resize(s3tc_slab_bytes(c.geometry, c.codec));
         r.checked(
-            H5Dread(record.payload[0].get(), H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, c.bc1_blocks.data()),
-            group_path + "/" + bc1_blocks_name, "read");
+            H5Dread(record.payload[0].get(), H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, c.s3tc_blocks.data()),
+            group_path + "/" + s3tc_blocks_name(c.codec), "read");
         return c;
     }
     c.block = record.vq_block;

@@ -78,8 +78,7 @@ DecodedTileCache::DecodedTileCache(StoredLightField stored, std::size_t budget_b
     }
     m_light_field = LightField(std::move(slabs));
     m_layout = TileLayout::row_bands(geometries, rows);
-    for (std::size_t n = 0; n < geometries.size(); ++n)
-        m_slab_first.push_back(m_layout.tile_id(int(n), 0, 0, 0, 0));
+    for (std::size_t n = 0; n < geometries.size(); ++n) m_slab_first.push_back(m_layout.tile_id(int(n), 0, 0, 0, 0));
     m_last_needed.assign(m_layout.tile_count(), -1);
     m_mark.assign(m_layout.tile_count(), 0);
 }
@@ -109,7 +108,8 @@ void DecodedTileCache::evict(std::size_t band) {
     int slab, i, k, ty;
     locate(band, slab, i, k, ty);
     const SlabGeometry& g = m_light_field.slab(slab).geometry();
-    const Rgba8* first = m_light_field.slab(slab).node_image(i, k) + std::size_t(m_layout.v_grid(slab).begin(ty)) * g.nu;
+    const Rgba8* first =
+        m_light_field.slab(slab).node_image(i, k) + std::size_t(m_layout.v_grid(slab).begin(ty)) * g.nu;
     const std::size_t bytes = band_bytes(band);
     m_reservations[std::size_t(slab)]->release(first, bytes);
     m_last_needed[band] = -1;

@@ -22,12 +22,12 @@ inline constexpr double default_decode_budget_mib = 256;
 
 /// What make_resident did for one frame.
 struct FrameDecode {
-    std::int64_t needed = 0;         ///< bands of compressed slabs the frame reads
-    std::int64_t decoded = 0;        ///< of those, decoded now (not resident before)
-    std::int64_t evicted = 0;        ///< bands dropped to stay within the budget
-    double decode_ms = 0;            ///< wall time of decoding (and evicting)
-    std::size_t resident_bytes = 0;  ///< decoded bytes resident after the frame
-    bool over_budget = false;        ///< the frame alone needs more than the budget (all its bands kept anyway)
+    std::int64_t needed = 0;        ///< bands of compressed slabs the frame reads
+    std::int64_t decoded = 0;       ///< of those, decoded now (not resident before)
+    std::int64_t evicted = 0;       ///< bands dropped to stay within the budget
+    double decode_ms = 0;           ///< wall time of decoding (and evicting)
+    std::size_t resident_bytes = 0; ///< decoded bytes resident after the frame
+    bool over_budget = false;       ///< the frame alone needs more than the budget (all its bands kept anyway)
 };
 
 /// Each compressed slab's samples live in an address range of their raw size, reserved but not committed: a band's
@@ -75,8 +75,8 @@ class DecodedTileCache {
     std::vector<std::size_t> m_slab_first; ///< first band id of each slab
     std::size_t m_budget_bytes = 0, m_resident_bytes = 0;
     std::vector<std::int64_t> m_last_needed; ///< per band: frame that last needed it; -1: not resident
-    std::vector<std::size_t> m_resident;    ///< resident band ids (unordered)
-    std::vector<std::uint8_t> m_mark;       ///< per band: needed this frame (scratch)
+    std::vector<std::size_t> m_resident;     ///< resident band ids (unordered)
+    std::vector<std::uint8_t> m_mark;        ///< per band: needed this frame (scratch)
     std::int64_t m_frame = 0;
 };
 

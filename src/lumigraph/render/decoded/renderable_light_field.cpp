@@ -26,7 +26,8 @@ std::unique_ptr<Renderer> RenderableLightField::make_renderer(std::string_view m
                                                               WorkerPool& pool) const {
     if (m_cache && method_decodes_tiles(method))
         return std::make_unique<TileDecodingRenderer>(method, *m_cache, options, pool);
-    if (m_cache) fail("method '{}' cannot render from a decoded-tile cache (rt and sw can); use --decode whole", method);
+    if (m_cache)
+        fail("method '{}' cannot render from a decoded-tile cache (rt and sw can); use --decode whole", method);
     return lumigraph::make_renderer(method, m_whole, options, pool);
 }
 

@@ -36,9 +36,9 @@ FrameStats TileDecodingRenderer::render(const Camera& camera, Image& out) {
     const auto start = std::chrono::steady_clock::now();
     camera.validate(m_sw ? "sw camera" : "rt camera");
     const std::vector<std::size_t> bands =
-        m_sw ? sw_frame_bands(detail::make_sw_frame(m_cache.light_field(), camera, m_options.basis, 0, m_sw_scale,
-                                                    m_contrasts),
-                              m_geometries, m_cache.layout(), m_options.basis)
+        m_sw ? sw_frame_bands(
+                   detail::make_sw_frame(m_cache.light_field(), camera, m_options.basis, 0, m_sw_scale, m_contrasts),
+                   m_geometries, m_cache.layout(), m_options.basis)
              : rt_frame_bands(m_geometries, m_cache.layout(), camera, m_options.basis);
     const FrameDecode d = m_cache.make_resident(bands, m_pool);
     FrameStats stats = m_inner->render(camera, out);
