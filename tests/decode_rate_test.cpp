@@ -16,12 +16,13 @@ TEST(DecodeRate, ANewViewDecodesBandsAndTheSameViewAgainNone) {
     const Camera paper = benchmark_camera(64, 64);
     const std::vector<double> mt = rt_new_band_megatexels(slabs, {paper, paper}, Basis::bilinear);
     ASSERT_EQ(mt.size(), 2u);
-    // The paper's view sees the middle of the ST plane: the nodes whose supports meet it, all of their rows (the film
-    // is the UV plane), are new in the first frame; none in the second.
+    // The paper's view sees the middle of the ST plane: bands of the nodes whose supports meet it are new in the first
+    // frame (whole bands of 16 rows of 64), none in the second.
     const double node_mt = double(slabs[0].node_pixels()) / 1e6;
     EXPECT_GT(mt[0], 0.0);
     EXPECT_LT(mt[0], 64 * node_mt);
-    EXPECT_DOUBLE_EQ(mt[0] / node_mt, std::round(mt[0] / node_mt)) << "whole node images";
+    const double band_mt = 16 * 64 / 1e6;
+    EXPECT_NEAR(mt[0] / band_mt, std::round(mt[0] / band_mt), 1e-9) << "whole bands";
     EXPECT_EQ(mt[1], 0.0);
 }
 

@@ -54,26 +54,26 @@ void run_analyze(const AnalyzeArgs& a) {
 
     // The paper's question: the decode rate a codec must sustain for --fps, next to what it sustains here.
     const std::vector<double> bands = rt_new_band_megatexels(info.slabs, cameras, basis);
+    // After the first frame, which fills every cache.
+    const TexelStats later = mean_texel_stats(texels, texels.size() > 1 ? 1 : 0);
     double peak_new = 0, peak_uploaded = 0, band_mean = 0, band_peak = 0;
-    for (const TexelStats& t : texels) {
-        peak_new = std::max(peak_new, t.added);
-        peak_uploaded = std::max(peak_uploaded, t.uploaded);
+    for (std::size_t n = texels.size() > 1 ? 1 : 0; n < texels.size(); ++n) {
+        peak_new = std::max(peak_new, texels[n].added);
+        peak_uploaded = std::max(peak_uploaded, texels[n].uploaded);
+        band_peak = std::max(band_peak, bands[n]);
+        band_mean += bands[n] / double(texels.size() > 1 ? texels.size() - 1 : 1);
     }
-    for (std::size_t n = 0; n < bands.size(); ++n) {
-        band_mean += bands[n] / double(bands.size());
-        if (n > 0) band_peak = std::max(band_peak, bands[n]); // the first frame fills the cache
-    }
-    fmt::print("decode demand at {:g} frames/s (Mtexel/s, mean / peak frame): gl new tiles {:.1f} / {:.1f}, gl uploads "
-               "{:.1f} / {:.1f}, rt bands never read before {:.1f} / {:.1f} (after the first frame)\n",
-               a.fps, m.added * a.fps, peak_new * a.fps, m.uploaded * a.fps, peak_uploaded * a.fps, band_mean * a.fps,
-               band_peak * a.fps);
+    fmt::print("decode demand at {:g} frames/s after the first frame (Mtexel/s, mean / peak frame): gl new tiles "
+               "{:.1f} / {:.1f}, gl uploads {:.1f} / {:.1f}, rt bands never read before {:.1f} / {:.1f}\n",
+               a.fps, later.added * a.fps, peak_new * a.fps, later.uploaded * a.fps, peak_uploaded * a.fps,
+               band_mean * a.fps, band_peak * a.fps);
     if (a.no_decode_rates) return;
     WorkerPool pool(threads_option(a.threads));
     for (const CodecDecodeRate& r : measure_decode_rates(pool))
         fmt::print("  {:4} decodes {:.1f} Mtexel/s here ({} thread{}): {:.1f}x the mean gl upload demand, {:.1f}x the "
                    "peak; {:.1f}x rt's peak new bands\n",
                    r.codec, r.mtexels_per_s, pool.thread_count(), pool.thread_count() == 1 ? "" : "s",
-                   m.uploaded > 0 ? r.mtexels_per_s / (m.uploaded * a.fps) : 0.0,
+                   later.uploaded > 0 ? r.mtexels_per_s / (later.uploaded * a.fps) : 0.0,
                    peak_uploaded > 0 ? r.mtexels_per_s / (peak_uploaded * a.fps) : 0.0,
                    band_peak > 0 ? r.mtexels_per_s / (band_peak * a.fps) : 0.0);
 }

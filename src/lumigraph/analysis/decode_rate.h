@@ -14,8 +14,8 @@
 namespace lumigraph {
 
 struct CodecDecodeRate {
-    std::string codec;         ///< "bc1", "bc3", "vq"
-    double mtexels_per_s = 0;  ///< median over the repeats
+    std::string codec;        ///< "bc1", "bc3", "vq"
+    double mtexels_per_s = 0; ///< median over the repeats
 };
 
 /// Decode throughput of bc1, bc3 and vq (2x2x2x2, 1024 words) on `pool`: a synthesized 16x16x128x128 slab encoded
