@@ -16,6 +16,14 @@
 
 namespace lumigraph {
 
+namespace {
+#ifdef MADV_POPULATE_WRITE
+constexpr int populate_write = MADV_POPULATE_WRITE;
+#else
+constexpr int populate_write = 23; // Linux's value; older headers lack it
+#endif
+} // namespace
+
 /// An address range of a slab's raw size: anonymous, not backed until written (untouched pages read as zeros).
 struct DecodedTileCache::Reservation {
     void* base = nullptr;
@@ -29,6 +37,15 @@ struct DecodedTileCache::Reservation {
         madvise(base, bytes, MADV_NOHUGEPAGE);
     }
     ~Reservation() { munmap(base, bytes); }
+    /// Commits the pages of [p, p + n) in one call: on this project's VMs a page fault costs about 100 us, a page
+    /// committed by MADV_POPULATE_WRITE in a long run about 2.4 us (docs/compression.md). Where the kernel lacks it
+    /// (before 5.14), the decode's own writes fault the pages in.
+    void commit(const void* p, std::size_t n) const {
+        const std::uintptr_t page = std::uintptr_t(sysconf(_SC_PAGESIZE));
+        const std::uintptr_t lo = std::uintptr_t(p) / page * page;
+        const std::uintptr_t hi = (std::uintptr_t(p) + n + page - 1) / page * page;
+        madvise(reinterpret_cast<void*>(lo), hi - lo, populate_write);
+    }
     /// Gives back the pages that lie wholly inside [p, p + n): their contents were one band's alone.
     void release(const void* p, std::size_t n) const {
         const std::uintptr_t page = std::uintptr_t(sysconf(_SC_PAGESIZE));
@@ -154,6 +171,21 @@ FrameDecode DecodedTileCache::make_resident(const std::vector<std::size_t>& band
             m_resident.erase(std::remove_if(m_resident.begin(), m_resident.end(),
                                             [&](std::size_t b) { return m_last_needed[b] < 0; }),
                              m_resident.end());
+    }
+    // Commit the missing bands' pages, runs of consecutive bands (consecutive in memory) in one call each.
+    std::sort(missing.begin(), missing.end());
+    for (std::size_t a = 0; a < missing.size();) {
+        int slab, i, k, ty;
+        locate(missing[a], slab, i, k, ty);
+        std::size_t b = a + 1, bytes = band_bytes(missing[a]);
+        while (b < missing.size() && missing[b] == missing[b - 1] + 1 &&
+               missing[b] < (std::size_t(slab) + 1 < m_slab_first.size() ? m_slab_first[std::size_t(slab) + 1]
+                                                                         : m_layout.tile_count()))
+            bytes += band_bytes(missing[b++]);
+        const SlabGeometry& g = m_light_field.slab(slab).geometry();
+        m_reservations[std::size_t(slab)]->commit(
+            m_light_field.slab(slab).node_image(i, k) + std::size_t(m_layout.v_grid(slab).begin(ty)) * g.nu, bytes);
+        a = b;
     }
     // Decode the missing bands in parallel: each writes its own rows only.
     guided_for(pool, missing.size(), [&](std::size_t n, int) {
