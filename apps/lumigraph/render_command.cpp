@@ -93,8 +93,9 @@ void run_render(const RenderArgs& a) {
         }
         fmt::print("decoded on demand: {:.0f} bands ({} of {} rows each) in all, median {:.3f} ms of decoding per "
                    "frame, at most {:.1f} MiB resident (budget {:.0f} MiB)\n",
-                   decoded, cache->layout().v_grid(0).size, cache->light_field().slab(0).geometry().nv,
-                   median(decode_ms), peak_mib, double(cache->budget_bytes()) / (1 << 20));
+                   decoded, std::min(cache->layout().v_grid(0).size, cache->light_field().slab(0).geometry().nv),
+                   cache->light_field().slab(0).geometry().nv, median(decode_ms), peak_mib,
+                   double(cache->budget_bytes()) / (1 << 20));
     }
 }
 
