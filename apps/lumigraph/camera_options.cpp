@@ -6,6 +6,8 @@
 #include "lumigraph/core/camera_json.h"
 #include "lumigraph/core/error.h"
 
+#include <fmt/format.h>
+
 #include <charconv>
 #include <cmath>
 
@@ -59,6 +61,29 @@ Camera CameraOptions::resolve() const {
         fail("--eye {} --look-at {} --up {} --fov {}: {}", eye, look_at, up, fov_deg, err.what());
     }
     return c;
+}
+
+void LensOptions::add_to(CLI::App& cmd) {
+    focal_plane_option =
+        cmd.add_option("--focal-plane", focal_plane_z,
+                       "focal plane z in slab space: each node looks up the UV plane through the ray's "
+                       "point on it (0 = the UV plane, as without it)");
+    aperture_option = cmd.add_option("--aperture", aperture,
+                                     fmt::format("widen the ST basis by this many node spacings, still a partition of "
+                                                 "unity (0 = the basis as it is, else 1..{})",
+                                                 max_aperture));
+}
+
+void LensOptions::apply(std::vector<Camera>& cameras) const {
+    const bool focal = focal_plane_option && focal_plane_option->count() > 0;
+    const bool widen = aperture_option && aperture_option->count() > 0;
+    if (focal && !std::isfinite(focal_plane_z)) fail("--focal-plane {}: must be a finite number", focal_plane_z);
+    if (widen && !(aperture == 0 || (aperture >= 1 && aperture <= max_aperture)))
+        fail("--aperture {}: must be 0 (the basis as it is) or in [1, {}] ST node spacings", aperture, max_aperture);
+    for (Camera& c : cameras) {
+        if (focal) c.focal_plane_z = focal_plane_z;
+        if (widen) c.aperture = aperture;
+    }
 }
 
 } // namespace lumigraph::cli

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include <string>
+#include <vector>
 
 namespace lumigraph::cli {
 
@@ -22,6 +23,18 @@ struct CameraOptions {
     bool given() const { return !camera_file.empty() || !eye.empty(); }
     /// The camera the options describe; throws lumigraph::Error naming the bad option.
     Camera resolve() const;
+};
+
+/// The lens (camera.h): --focal-plane Z (slab space) and --aperture A (ST node spacings). Where given they replace what
+/// a camera file or path says; where not, the cameras keep theirs (0 for --eye/--look-at cameras).
+struct LensOptions {
+    double focal_plane_z = 0, aperture = 0;
+    CLI::Option* focal_plane_option = nullptr;
+    CLI::Option* aperture_option = nullptr;
+
+    void add_to(CLI::App& cmd);
+    /// Sets the given options on every camera; throws lumigraph::Error naming the option if a value is out of range.
+    void apply(std::vector<Camera>& cameras) const;
 };
 
 } // namespace lumigraph::cli

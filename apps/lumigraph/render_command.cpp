@@ -30,6 +30,7 @@ struct RenderArgs {
     std::string output;
     std::string dump_intermediate;
     CameraOptions camera;
+    LensOptions lens;
     MethodFlags method_flags{renderer_methods()};
     std::string stats_file;
 };
@@ -48,8 +49,9 @@ void run_render(const RenderArgs& a) {
         std::find(method.layers.begin(), method.layers.end(), "intermediate") != method.layers.end();
     if (!a.dump_intermediate.empty() && !has_intermediate)
         fail("--dump-intermediate needs --method sw (method '{}' has no intermediate image)", a.method);
-    const FrameSequence seq =
+    FrameSequence seq =
         resolve_frame_sequence(a.camera, a.path_file, a.output, {a.stats_file, a.dump_intermediate}, {a.input});
+    a.lens.apply(seq.cameras);
     const LightField lf = read_light_field(a.input);
     WorkerPool pool(threads_option(a.threads));
     const auto renderer = make_renderer(method.name, lf, options, pool);
@@ -100,6 +102,7 @@ void add_render_command(CLI::App& app) {
     cmd->add_option("--stats", args->stats_file,
                     "write per-frame statistics (ms, pixels, covered, the method's counters) to this JSON file");
     args->camera.add_to(*cmd);
+    args->lens.add_to(*cmd);
     cmd->callback([args] { run_render(*args); });
 }
 

@@ -31,6 +31,7 @@ set(LUMIGRAPH_FOUNDATION_SOURCES
   io/mapped_file.cpp
   io/png_file.cpp
   io/png_write_queue.cpp
+  lightfield/aperture_kernel.cpp
   lightfield/basis.cpp
   lightfield/camera_paths.cpp
   lightfield/light_field.cpp

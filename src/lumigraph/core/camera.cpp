@@ -53,6 +53,10 @@ void Camera::validate(const char* source) const {
         fail("{}: camera film_x and film_y must be non-zero and not parallel", source);
     if (std::abs(dot(normal, film_origin - eye)) <= 1e-12 * length(normal) * length(film_origin - eye))
         fail("{}: camera eye lies on its film plane", source);
+    if (!std::isfinite(focal_plane_z)) fail("{}: camera focal_plane_z must be finite", source);
+    if (!(aperture == 0 || (aperture >= 1 && aperture <= max_aperture)))
+        fail("{}: camera aperture = {} must be 0 (the basis as it is) or in [1, {}] ST node spacings", source, aperture,
+             max_aperture);
 }
 
 Camera benchmark_camera(int width, int height) {

@@ -16,6 +16,12 @@ struct Camera {
     Vec3 film_y;      ///< Y: one pixel's step along the film's y axis (up)
     int width = 0;
     int height = 0;
+    /// The synthetic lens (Isaksen et al. 2000): each slab's nodes look up the UV plane through the point where the
+    /// ray meets the plane z = focal_plane_z of that slab's space (0: the UV plane, the plain two-plane lookup), and
+    /// the ST basis is widened `aperture` times (in ST node spacings; 0: the basis as it is, else 1..max_aperture).
+    /// Both are slab-space and travel unchanged through transformed(). render/focal_surface.h has the formula.
+    double focal_plane_z = 0;
+    double aperture = 0;
 
     /// A look-at camera; vertical field of view in degrees. The film plane is placed at the look-at distance, so the
     /// paper's benchmark view has its film plane on the UV plane.
@@ -28,6 +34,9 @@ struct Camera {
     /// Throws lumigraph::Error naming `source` if the camera is degenerate (sizes, non-finite, parallel axes).
     void validate(const char* source) const;
 };
+
+/// Widest aperture a camera may have (ST node spacings).
+inline constexpr double max_aperture = 16;
 
 /// Largest image side any camera may have.
 inline constexpr int max_image_side = 32768;

@@ -35,10 +35,34 @@ int size_field(const json& j, const char* key, const std::string& source) {
     return int(n);
 }
 
+double number_field(const json& j, const char* key, double absent, const std::string& source) {
+    if (!j.contains(key)) return absent;
+    if (!j.at(key).is_number()) fail("{}: camera field '{}' must be a number", source, key);
+    const double v = j.at(key).get<double>();
+    if (!std::isfinite(v)) fail("{}: camera field '{}' is not finite", source, key);
+    return v;
+}
+
+/// The lens fields (camera.h), both optional; checked by Camera::validate.
+Camera with_lens(Camera c, const json& j, const std::string& source) {
+    c.focal_plane_z = number_field(j, "focal_plane_z", 0.0, source);
+    c.aperture = number_field(j, "aperture", 0.0, source);
+    c.validate(source.c_str());
+    return c;
+}
+
+Camera pinhole_from_json(const json& j, const std::string& source);
+
 } // namespace
 
 Camera camera_from_json(const json& j, const std::string& source) {
     if (!j.is_object()) fail("{}: a camera must be a JSON object", source);
+    return with_lens(pinhole_from_json(j, source), j, source);
+}
+
+namespace {
+
+Camera pinhole_from_json(const json& j, const std::string& source) {
     const int width = size_field(j, "width", source);
     const int height = size_field(j, "height", source);
     if (j.contains("film_origin")) {
@@ -65,11 +89,17 @@ Camera camera_from_json(const json& j, const std::string& source) {
     }
 }
 
+} // namespace
+
 json camera_to_json(const Camera& c) {
     auto v = [](const Vec3& p) { return json::array({p.x, p.y, p.z}); };
-    return json{{"eye", v(c.eye)},       {"film_origin", v(c.film_origin)},
-                {"film_x", v(c.film_x)}, {"film_y", v(c.film_y)},
-                {"width", c.width},      {"height", c.height}};
+    json j{{"eye", v(c.eye)},       {"film_origin", v(c.film_origin)},
+           {"film_x", v(c.film_x)}, {"film_y", v(c.film_y)},
+           {"width", c.width},      {"height", c.height}};
+    // The lens only where it is not the plain two-plane lookup, so paths without one read as before.
+    if (c.focal_plane_z != 0) j["focal_plane_z"] = c.focal_plane_z;
+    if (c.aperture != 0) j["aperture"] = c.aperture;
+    return j;
 }
 
 Camera read_camera_file(const std::string& path) {

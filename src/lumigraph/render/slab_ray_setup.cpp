@@ -2,6 +2,9 @@
 // The per-frame ray set-up of one slab.
 #include "lumigraph/render/slab_ray_setup.h"
 
+#include "lumigraph/core/error.h"
+#include "lumigraph/lightfield/aperture_kernel.h"
+#include "lumigraph/render/focal_surface.h"
 #include "lumigraph/render/slab_rule.h"
 
 namespace lumigraph {
@@ -32,6 +35,27 @@ SlabRaySetup make_slab_ray_setup(const SlabGeometry& g, const Camera& world_came
     s.nv = g.nv;
     s.node_texels = std::int32_t(g.node_pixels());
     s.eye_can_see = eye_can_see_slab(g, c.eye);
+    if (c.focal_plane_z != 0 || c.aperture != 0) {
+        if (!focal_plane_usable(g, c.focal_plane_z))
+            fail(
+                "camera focal_plane_z = {} lies on a slab's ST plane (z = {}): the nodes' lines through it never reach "
+                "the UV plane",
+                c.focal_plane_z, g.st_z);
+        s.lens = true;
+        s.aperture_scale = float(aperture_scale(c.aperture));
+        if (c.eye.z != 0) {
+            // mu = mu_a + mu_b q, so q = (mu - mu_a) / mu_b (mu_b = -E.z * mu_scale is not 0 where the slab can see).
+            const FocalPlaneIndices f = focal_plane_indices(g, c.eye, c.focal_plane_z);
+            const double mu_a = (c.eye.x - g.uv.x0) * mu_scale - 0.5, mu_b = -c.eye.z * mu_scale;
+            const double nu_a = (c.eye.y - g.uv.y0) * nu_scale - 0.5, nu_b = -c.eye.z * nu_scale;
+            s.lens_mu_b = float(f.mu_b / mu_b);
+            s.lens_mu_a = float(f.mu_a - f.mu_b / mu_b * mu_a);
+            s.lens_mu_node = float(f.mu_node);
+            s.lens_nu_b = float(f.nu_b / nu_b);
+            s.lens_nu_a = float(f.nu_a - f.nu_b / nu_b * nu_a);
+            s.lens_nu_node = float(f.nu_node);
+        }
+    }
     return s;
 }
 

@@ -22,9 +22,19 @@ struct SlabRaySetup {
     int nu = 0, nv = 0;           ///< UV sample counts (not the continuous index nu)
     std::int32_t node_texels = 0; ///< texels per node image
     bool eye_can_see = false;     ///< the slab can cover rays from this eye at all (slab_rule.h: eye_can_see_slab)
+
+    /// The camera's lens (camera.h), set when its focal plane or aperture is not 0; the kernels then take the per-node
+    /// path (lens_sums-inl.h): the weights of aperture_kernel.h with widening `aperture_scale`, and node (i, k) reads
+    /// its image at mu_i = lens_mu_a + lens_mu_b mu + lens_mu_node i, nu_k likewise, mu and nu the ray's own UV indices
+    /// above: focal_plane_indices (focal_surface.h) with q and p written through mu and nu. gl's shader reads the same.
+    bool lens = false;
+    float aperture_scale = 1;
+    float lens_mu_a = 0, lens_mu_b = 1, lens_mu_node = 0;
+    float lens_nu_a = 0, lens_nu_b = 1, lens_nu_node = 0;
 };
 
-/// The set-up of slab `g` for `world_camera` (texels left null).
+/// The set-up of slab `g` for `world_camera` and its lens (texels left null). Throws lumigraph::Error if the camera's
+/// focal plane lies on the slab's ST plane (focal_surface.h: focal_plane_usable).
 SlabRaySetup make_slab_ray_setup(const SlabGeometry& g, const Camera& world_camera);
 
 } // namespace lumigraph

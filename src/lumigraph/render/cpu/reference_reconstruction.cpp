@@ -2,10 +2,13 @@
 // Naive per-ray reconstruction (the test oracle): no incremental set-up, no SIMD, no threads.
 #include "lumigraph/render/cpu/reference_reconstruction.h"
 
+#include "lumigraph/lightfield/aperture_kernel.h"
+#include "lumigraph/render/focal_surface.h"
 #include "lumigraph/render/slab_rule.h"
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace lumigraph {
 namespace {
@@ -35,11 +38,27 @@ Color4 bilinear_uv(const Slab& slab, int i, int k, double mu, double nu) {
 
 } // namespace
 
-std::optional<Color4> reconstruct_ray(const LightField& lf, Basis basis, const Vec3& eye, const Vec3& ray) {
+std::optional<Color4> reconstruct_ray(const LightField& lf, Basis basis, const Vec3& eye, const Vec3& ray,
+                                      double focal_plane_z, double aperture) {
     SlabHit best_hit{};
     const int best = choose_slab(lf, eye, ray, best_hit);
     if (best < 0) return std::nullopt;
     const Slab& slab = lf.slab(best);
+    if (focal_plane_z != 0 || aperture != 0) {
+        const SlabGeometry& g = slab.geometry();
+        const RigidTransform slab_from_world = g.world_from_slab.inverse();
+        const Vec3 focal_point =
+            ray_point_at_z(slab_from_world.apply_point(eye), slab_from_world.apply_vector(ray), focal_plane_z);
+        std::vector<NodeWeight> w;
+        aperture_st_weights(basis, aperture_scale(aperture), best_hit.sigma, best_hit.tau, g.ns, g.nt, w);
+        Color4 sum{};
+        for (const NodeWeight& n : w) {
+            const UvPoint uv = uv_for_node(g.node_position(n.i, n.k), focal_point);
+            const Color4 c = bilinear_uv(slab, n.i, n.k, g.mu_of(uv.x), g.nu_of(uv.y));
+            for (int ch = 0; ch < 4; ++ch) sum[ch] += double(n.weight) * c[ch];
+        }
+        return sum;
+    }
     NodeWeight w[max_basis_nodes];
     const int n =
         st_weights(basis, float(best_hit.sigma), float(best_hit.tau), slab.geometry().ns, slab.geometry().nt, w);
@@ -56,7 +75,8 @@ Image reconstruct_reference(const LightField& lf, Basis basis, const Camera& cam
     auto to8 = [](double v) { return std::uint8_t(std::clamp(std::floor(v + 0.5), 0.0, 255.0)); };
     for (int y = 0; y < camera.height; ++y)
         for (int x = 0; x < camera.width; ++x) {
-            const auto c = reconstruct_ray(lf, basis, camera.eye, camera.ray_direction(x + 0.5, y + 0.5));
+            const auto c = reconstruct_ray(lf, basis, camera.eye, camera.ray_direction(x + 0.5, y + 0.5),
+                                           camera.focal_plane_z, camera.aperture);
             out.at(x, y) = c ? Rgba8{to8((*c)[0]), to8((*c)[1]), to8((*c)[2]), to8((*c)[3])} : background;
         }
     return out;

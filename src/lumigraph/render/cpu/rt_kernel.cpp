@@ -7,6 +7,7 @@
 
 #include <hwy/highway.h>
 
+#include "lumigraph/render/cpu/lens_sums-inl.h"
 #include "lumigraph/render/cpu/node_sums-inl.h"
 #include "lumigraph/render/cpu/row_vectors-inl.h"
 #include "lumigraph/render/cpu/rt_frame.h"
@@ -16,6 +17,14 @@
 HWY_BEFORE_NAMESPACE();
 namespace lumigraph::detail::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
+
+/// The lanes `active` of slab `s`: through the camera's lens where it has one, else the plain basis.
+template <Basis B, class DF>
+HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> shade_lanes(DF df, const SlabRaySetup& s, const SlabLanes<DF>& l,
+                                                         hn::Mask<DF> active, WindowUse& windows) {
+    if (s.lens) return reconstruct_lens_lanes<B>(df, s, l.sigma, l.tau, l.mu, l.nu, active);
+    return reconstruct_lanes<B>(df, s, l, active, windows);
+}
 
 /// Pixels x .. x + Lanes(df) - 1 of row y; returns how many of those before x_end some slab covers.
 template <Basis B, class DF>
@@ -34,8 +43,8 @@ HWY_INLINE std::int64_t render_lanes(DF df, const RtFrame& f, int x, int x_end, 
             const auto l =
                 intersect(df, s, film_ray(df, s, xf, yf, 0), film_ray(df, s, xf, yf, 1), film_ray(df, s, xf, yf, 2));
             if (!hn::AllFalse(df, l.covered)) {
-                result = hn::IfThenElse(hn::RebindMask(du, l.covered),
-                                        reconstruct_lanes<B>(df, s, l, l.covered, windows), result);
+                result =
+                    hn::IfThenElse(hn::RebindMask(du, l.covered), shade_lanes<B>(df, s, l, l.covered, windows), result);
                 covered = std::int64_t(hn::CountTrue(df, hn::And(l.covered, in_row)));
             }
         }
@@ -51,7 +60,7 @@ HWY_INLINE std::int64_t render_lanes(DF df, const RtFrame& f, int x, int x_end, 
     for (std::size_t i = 0; i < f.slabs.size(); ++i) {
         if (hn::AllFalse(df, chosen[i])) continue;
         result = hn::IfThenElse(hn::RebindMask(du, chosen[i]),
-                                reconstruct_lanes<B>(df, f.slabs[i], lanes[i], chosen[i], windows), result);
+                                shade_lanes<B>(df, f.slabs[i], lanes[i], chosen[i], windows), result);
         covered += std::int64_t(hn::CountTrue(df, hn::And(chosen[i], in_row)));
     }
     hn::StoreU(result, du, out);

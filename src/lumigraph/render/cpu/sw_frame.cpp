@@ -157,10 +157,17 @@ SwFrame make_sw_frame(const LightField& lf, const Camera& camera, Basis basis, s
         // (below): one texel per UV sample is exact.
         const double texel_x = g.uv.width() / g.nu, texel_y = g.uv.height() / g.nv;
         const double st_scale_x = (g.ns - 1) / g.st.width(), st_scale_y = (g.nt - 1) / g.st.height();
-        const int per_sample_x =
-            basis == Basis::constant ? 1 : texels_per_sample(std::abs(fs) * texel_x * st_scale_x, contrast);
-        const int per_sample_y =
-            basis == Basis::constant ? 1 : texels_per_sample(std::abs(fs) * texel_y * st_scale_y, contrast);
+        // Through a lens (camera.h) the constant basis is not cut (its widened box jumps at every node's edge), and a
+        // node image stretched across the grid (|lens_mu_b| > 1 of its samples per grid sample) gets that many texels.
+        const SlabRaySetup& rs = f.rt.slabs[f.slabs.size()];
+        const bool pieced = basis == Basis::constant && !rs.lens;
+        int per_sample_x = pieced ? 1 : texels_per_sample(std::abs(fs) * texel_x * st_scale_x, contrast);
+        int per_sample_y = pieced ? 1 : texels_per_sample(std::abs(fs) * texel_y * st_scale_y, contrast);
+        if (rs.lens) {
+            const auto stretch = [](float b) { return int(std::clamp(std::ceil(std::abs(double(b))), 1.0, 4.0)); };
+            per_sample_x = std::max(per_sample_x, stretch(rs.lens_mu_b));
+            per_sample_y = std::max(per_sample_y, stretch(rs.lens_nu_b));
+        }
         const double pitch_x = texel_x / per_sample_x / scale, pitch_y = texel_y / per_sample_y / scale;
         const Axis ax = lay_axis(r.x0, r.x1, pitch_x, fs, e.x, g.uv.x0, g.nu / g.uv.width(), g.st.x0, st_scale_x);
         const Axis ay = lay_axis(r.y0, r.y1, pitch_y, fs, e.y, g.uv.y0, g.nv / g.uv.height(), g.st.y0, st_scale_y);
@@ -184,7 +191,7 @@ SwFrame make_sw_frame(const LightField& lf, const Camera& camera, Basis basis, s
         w.gx_b = float(-e.z / ax.pitch);
         w.gy_a = float((e.y - ay.origin) / ay.pitch);
         w.gy_b = float(-e.z / ay.pitch);
-        if (basis == Basis::constant) {
+        if (pieced) {
             w.width = cut_pieces(ax, g.ns, w.column_sigma, w.column_mu, w.column_offset);
             w.height = cut_pieces(ay, g.nt, w.row_tau, w.row_nu, w.row_offset);
         }

@@ -7,6 +7,7 @@
 
 #include <hwy/highway.h>
 
+#include "lumigraph/render/cpu/lens_sums-inl.h"
 #include "lumigraph/render/cpu/node_sums-inl.h"
 #include "lumigraph/render/cpu/row_vectors-inl.h"
 #include "lumigraph/render/cpu/simd_limit.h"
@@ -35,6 +36,15 @@ HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> intermediate_lanes(DF df, const Sla
                                                                 int i, WindowUse& windows) {
     const auto zero = hn::Zero(df);
     SlabLanes<DF> l;
+    if (s.lens) {
+        // Through the camera's lens: every index affine in the column (no pieces), the per-node path of rt.
+        const auto fi = hn::Add(hn::Iota(df, 0.0f), hn::Set(df, float(i)));
+        const auto sigma = hn::Min(hn::Max(hn::MulAdd(fi, hn::Set(df, w.sigma_b), hn::Set(df, w.sigma_a)), zero),
+                                   hn::Set(df, float(s.ns - 1)));
+        const auto mu = hn::MulAdd(fi, hn::Set(df, w.mu_b), hn::Set(df, w.mu_a));
+        return reconstruct_lens_lanes<B>(df, s, sigma, hn::Set(df, tau), mu, hn::Set(df, nu),
+                                         hn::FirstN(df, hn::Lanes(df)));
+    }
     if constexpr (B == Basis::constant) {
         // The pieces' columns (SwSlabSetup), padded by the renderer for the row's last vector.
         l.sigma = hn::LoadU(df, w.column_sigma.data() + i);
@@ -61,7 +71,7 @@ template <Basis B> FetchCounts reconstruct_block_for(const SwFrame& f, int slab,
     std::int64_t vectors = 0;
     for (int y = y0; y < y1; ++y) {
         float tau = 0, nu = 0;
-        if constexpr (B == Basis::constant) {
+        if (B == Basis::constant && !s.lens) {
             tau = w.row_tau[std::size_t(y)];
             nu = w.row_nu[std::size_t(y)];
         } else {

@@ -136,6 +136,9 @@ void GlPipe::set_frame_uniforms(const Camera& camera) {
     float r0[max_slabs][3] = {}, dx[max_slabs][3] = {}, dy[max_slabs][3] = {};
     float st[max_slabs][4] = {}, uv[max_slabs][4] = {};
     GLint grid[max_slabs][4] = {}, tiles[max_slabs][4] = {}, beyond[max_slabs] = {};
+    float lens_uv[max_slabs][4] = {}, lens_node[max_slabs][2] = {};
+    GLint lens = 0;
+    float aperture_scale = 1;
     for (int s = 0; s < n; ++s) {
         // rt's set-up, so both methods see the same float ray per pixel.
         const SlabRaySetup r = make_slab_ray_setup(m_geometries[s], camera);
@@ -148,6 +151,12 @@ void GlPipe::set_frame_uniforms(const Camera& camera) {
         std::copy(st_map, st_map + 4, st[s]);
         std::copy(uv_map, uv_map + 4, uv[s]);
         grid[s][0] = r.ns, grid[s][1] = r.nt, grid[s][2] = r.nu, grid[s][3] = r.nv;
+        // The lens: the same per-node UV coefficients rt's kernel reads (focal_surface.h via slab_ray_setup.h).
+        lens = r.lens ? 1 : 0;
+        aperture_scale = r.aperture_scale;
+        const float lens_map[4] = {r.lens_mu_a, r.lens_mu_b, r.lens_nu_a, r.lens_nu_b};
+        std::copy(lens_map, lens_map + 4, lens_uv[s]);
+        lens_node[s][0] = r.lens_mu_node, lens_node[s][1] = r.lens_nu_node;
         const TileGrid &ug = m_layout.u_grid(s), &vg = m_layout.v_grid(s);
         tiles[s][0] = ug.size, tiles[s][1] = vg.size, tiles[s][2] = ug.count, tiles[s][3] = vg.count;
         // gl draws each slab's ST plane in front of the eye: only an eye beyond it (docs/gl.md).
@@ -165,6 +174,10 @@ void GlPipe::set_frame_uniforms(const Camera& camera) {
     glUniform4iv(loc("u_tiles"), n, &tiles[0][0]);
     glUniform1iv(loc("u_eye_beyond"), n, beyond);
     glUniform1i(loc("u_texels"), 0);
+    glUniform1i(loc("u_lens"), lens);
+    glUniform1f(loc("u_aperture_scale"), aperture_scale);
+    glUniform4fv(loc("u_lens_uv"), n, &lens_uv[0][0]);
+    glUniform2fv(loc("u_lens_node"), n, &lens_node[0][0]);
 }
 
 void GlPipe::upload(int slot, const TilePiece& p) {

@@ -35,6 +35,11 @@ uniform ivec4 u_grid[MAX_SLABS];  // ns, nt, nu, nv
 uniform ivec4 u_tiles[MAX_SLABS]; // tile size along u and v, tile count along u and v
 uniform int u_eye_beyond[MAX_SLABS];
 uniform usampler2D u_texels;
+// The camera's lens (slab_ray_setup.h): node (i, k) reads mu = x + y mu_ray + u_lens_node.x i, nu likewise.
+uniform int u_lens;
+uniform float u_aperture_scale;   // A of aperture_kernel.h
+uniform vec4 u_lens_uv[MAX_SLABS];
+uniform vec2 u_lens_node[MAX_SLABS];
 
 flat in ivec4 v_piece;
 flat in ivec4 v_tile;
@@ -111,6 +116,50 @@ float node_weight(float sigma, float tau, int ns, int nt, int i, int k) {
     return w;
 }
 
+// aperture_kernel.h: basis_profile_1d and the linear basis's hat.
+float profile_1d(float x) {
+    float a = abs(x);
+    if (u_basis == BASIS_CONSTANT) return x >= -0.5 && x < 0.5 ? 1.0 : 0.0;
+    if (u_basis == BASIS_CUBIC) {
+        if (a < 1.0) return (3.0 * a * a * a - 6.0 * a * a + 4.0) / 6.0;
+        float g = max(2.0 - a, 0.0);
+        return g * g * g / 6.0;
+    }
+    return max(1.0 - a, 0.0);
+}
+
+// The aperture's weight of node (i, k) (aperture_kernel.h): the widened profile over every lattice node, those outside
+// the grid folded onto their clamped edge node, over its total. Separable bases one axis at a time.
+float folded_1d(float x, int n, int node, float scale, float reach, out float total) {
+    total = 0.0;
+    float mine = 0.0;
+    for (int j = int(floor(x - reach)); j <= int(ceil(x + reach)); ++j) {
+        float p = profile_1d((x - float(j)) / scale);
+        total += p;
+        if (clamp(j, 0, n - 1) == node) mine += p;
+    }
+    return mine;
+}
+
+float lens_node_weight(float sigma, float tau, int ns, int nt, int i, int k) {
+    float scale = u_aperture_scale;
+    float reach = (u_basis == BASIS_CONSTANT ? 0.5 : u_basis == BASIS_CUBIC ? 2.0 : 1.0) * scale;
+    if (u_basis != BASIS_LINEAR) {
+        float ts, tt;
+        float ws = folded_1d(sigma, ns, i, scale, reach, ts), wt = folded_1d(tau, nt, k, scale, reach, tt);
+        return ts > 0.0 && tt > 0.0 ? (ws / ts) * (wt / tt) : 0.0;
+    }
+    float total = 0.0, mine = 0.0;
+    for (int b = int(floor(tau - reach)); b <= int(ceil(tau + reach)); ++b)
+        for (int a = int(floor(sigma - reach)); a <= int(ceil(sigma + reach)); ++a) {
+            float x = (sigma - float(a)) / scale, y = (tau - float(b)) / scale;
+            float p = max(x * y >= 0.0 ? 1.0 - max(abs(x), abs(y)) : 1.0 - abs(x) - abs(y), 0.0);
+            total += p;
+            if (clamp(a, 0, ns - 1) == i && clamp(b, 0, nt - 1) == k) mine += p;
+        }
+    return total > 0.0 ? mine / total : 0.0;
+}
+
 void main() {
     vec2 pixel = gl_FragCoord.xy - vec2(0.5); // integer pixel coordinates, as rt's x and y
     int slab = v_piece.x;
@@ -131,7 +180,18 @@ void main() {
     if (best != slab) discard;
 
     ivec4 g = u_grid[slab];
-    float w = node_weight(idx.x, idx.y, g.x, g.y, v_piece.y, v_piece.z);
+    float w;
+    if (u_lens != 0) {
+        w = lens_node_weight(idx.x, idx.y, g.x, g.y, v_piece.y, v_piece.z);
+        // This node's own UV lookup, with rt's operations (lens_sums-inl.h).
+        vec4 lm = u_lens_uv[slab];
+        precise float mu_node = fma(lm.y, idx.z, lm.x) + u_lens_node[slab].x * float(v_piece.y);
+        precise float nu_node = fma(lm.w, idx.w, lm.z) + u_lens_node[slab].y * float(v_piece.z);
+        idx.z = mu_node;
+        idx.w = nu_node;
+    } else {
+        w = node_weight(idx.x, idx.y, g.x, g.y, v_piece.y, v_piece.z);
+    }
     if (!(w > 0.0)) discard;
 
     // UV: bilinear, clamped to the edge, exactly as rt; the tile owning the footprint's lower-left texel draws it.

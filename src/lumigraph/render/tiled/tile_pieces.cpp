@@ -2,6 +2,8 @@
 // The tile pieces a frame draws, computed without GL.
 #include "lumigraph/render/tiled/tile_pieces.h"
 
+#include "lumigraph/lightfield/aperture_kernel.h"
+#include "lumigraph/render/slab_ray_setup.h"
 #include "lumigraph/render/slab_rule.h"
 #include "lumigraph/render/visible_region.h"
 
@@ -38,6 +40,23 @@ struct AxisMap {
     }
 };
 
+/// One node's UV lookup through the camera's lens (slab_ray_setup.h): mu_node = a + b * mu of the ray's own mu.
+struct LensMap {
+    double a = 0, b = 1;
+    double of(double mu) const { return a + b * mu; }
+    /// The ray's mu whose node lookup is mu_node; +-infinity where b = 0 (every ray reads the same texel).
+    double inverse(double mu_node) const {
+        if (std::isinf(mu_node)) return b < 0 ? -mu_node : mu_node;
+        if (b == 0) return mu_node > a ? inf : -inf;
+        return (mu_node - a) / b;
+    }
+};
+
+/// An interval from two ends in either order.
+Interval ordered(double x, double y) {
+    return {std::min(x, y), std::max(x, y)};
+}
+
 /// Lower sample index of the bilinear footprint at mu, clamped as rt clamps it.
 int footprint_of(double mu, int n) {
     const double m = std::clamp(mu, 0.0, double(n - 1));
@@ -67,11 +86,13 @@ std::vector<TilePiece> visible_tile_pieces(const std::vector<SlabGeometry>& slab
                                            const Camera& camera, Basis basis,
                                            const std::vector<std::vector<int>>& assignment, int pipe) {
     std::vector<TilePiece> pieces;
-    const double radius = basis == Basis::constant ? 0.5 : basis == Basis::cubic ? 2.0 : 1.0;
     for (int si = 0; si < int(slabs.size()); ++si) {
         const SlabGeometry& g = slabs[si];
         const Camera c = slab_camera(g, camera);
         if (!eye_beyond_st(g, c.eye)) continue; // gl draws the ST plane in front of the eye
+        // The support widened by the aperture; through a lens each node reads its own UV point (slab_ray_setup.h).
+        const SlabRaySetup lens = make_slab_ray_setup(g, camera);
+        const double radius = basis_radius(basis) * lens.aperture_scale;
         const double scale = c.eye.z / (c.eye.z - g.st_z);
         const AxisMap ax{g.st.x0, g.st.width() / (g.ns - 1), g.uv.x0, g.uv.width() / g.nu, c.eye.x, scale};
         const AxisMap ay{g.st.y0, g.st.height() / (g.nt - 1), g.uv.y0, g.uv.height() / g.nv, c.eye.y, scale};
@@ -90,21 +111,29 @@ std::vector<TilePiece> visible_tile_pieces(const std::vector<SlabGeometry>& slab
                 const Interval rs = Interval{i - radius - pad, i + radius + pad} & vs;
                 const Interval rt = Interval{k - radius - pad, k + radius + pad} & vt;
                 if (rs.empty() || rt.empty()) continue;
-                const int tx0 = ug.tile_of(footprint_of(ax.mu_of_sigma(rs.lo), g.nu));
-                const int tx1 = ug.tile_of(footprint_of(ax.mu_of_sigma(rs.hi), g.nu));
-                const int ty0 = vg.tile_of(footprint_of(ay.mu_of_sigma(rt.lo), g.nv));
-                const int ty1 = vg.tile_of(footprint_of(ay.mu_of_sigma(rt.hi), g.nv));
+                const LensMap lu{lens.lens ? lens.lens_mu_a + double(lens.lens_mu_node) * i : 0.0,
+                                 lens.lens ? double(lens.lens_mu_b) : 1.0};
+                const LensMap lv{lens.lens ? lens.lens_nu_a + double(lens.lens_nu_node) * k : 0.0,
+                                 lens.lens ? double(lens.lens_nu_b) : 1.0};
+                const int ua = ug.tile_of(footprint_of(lu.of(ax.mu_of_sigma(rs.lo)), g.nu));
+                const int ub = ug.tile_of(footprint_of(lu.of(ax.mu_of_sigma(rs.hi)), g.nu));
+                const int va = vg.tile_of(footprint_of(lv.of(ay.mu_of_sigma(rt.lo)), g.nv));
+                const int vb = vg.tile_of(footprint_of(lv.of(ay.mu_of_sigma(rt.hi)), g.nv));
+                const int tx0 = std::min(ua, ub), tx1 = std::max(ua, ub), ty0 = std::min(va, vb),
+                          ty1 = std::max(va, vb);
                 for (int ty = ty0; ty <= ty1; ++ty)
                     for (int tx = tx0; tx <= tx1; ++tx) {
                         // The node indices whose footprints this tile owns.
-                        const Interval ts{ax.sigma_of_mu(tx == 0 ? -inf : ug.begin(tx)),
-                                          ax.sigma_of_mu(tx == ug.count - 1 ? inf : ug.begin(tx + 1))};
-                        const Interval tt{ay.sigma_of_mu(ty == 0 ? -inf : vg.begin(ty)),
-                                          ay.sigma_of_mu(ty == vg.count - 1 ? inf : vg.begin(ty + 1))};
+                        const Interval ts =
+                            ordered(ax.sigma_of_mu(lu.inverse(tx == 0 ? -inf : ug.begin(tx))),
+                                    ax.sigma_of_mu(lu.inverse(tx == ug.count - 1 ? inf : ug.begin(tx + 1))));
+                        const Interval tt =
+                            ordered(ay.sigma_of_mu(lv.inverse(ty == 0 ? -inf : vg.begin(ty))),
+                                    ay.sigma_of_mu(lv.inverse(ty == vg.count - 1 ? inf : vg.begin(ty + 1))));
                         const Interval ps = rs & ts.padded(), pt = rt & tt.padded();
                         if (ps.empty() || pt.empty()) continue;
                         Polygon poly{{ps.lo, pt.lo}, {ps.hi, pt.lo}, {ps.hi, pt.hi}, {ps.lo, pt.hi}};
-                        if (basis == Basis::linear) {
+                        if (basis == Basis::linear && !lens.lens) {
                             // The hexagon of the six triangles around the node: |(sigma - i) - (tau - k)| <= 1.
                             poly = clip(poly, 1, -1, i - k + 1 + pad);
                             poly = clip(poly, -1, 1, k - i + 1 + pad);
