@@ -18,7 +18,8 @@ namespace lumigraph {
 /// Bilinear: a tent of radius A; cubic: the B-spline of radius 2A; constant: a box A wide (A nodes for whole A);
 /// linear: the Courant hat of the diagonal split, A times larger.
 
-/// P at node offset (x, y) = (sigma - i, tau - k) of the unwidened basis; separable ones are products of basis_profile_1d.
+/// P at node offset (x, y) = (sigma - i, tau - k) of the unwidened basis; separable ones are products of
+/// basis_profile_1d.
 inline double basis_profile_1d(Basis basis, double x) {
     const double a = std::abs(x);
     switch (basis) {

@@ -34,9 +34,9 @@ template <Basis B, class DF> HWY_INLINE hn::Vec<DF> profile_lanes(DF df, hn::Vec
         const auto a = hn::Abs(x), two = hn::Set(df, 2.0f), sixth = hn::Set(df, 1.0f / 6.0f);
         const auto a2 = hn::Mul(a, a);
         // (4 - 6a^2 + 3a^3) / 6 inside, (2 - a)^3 / 6 on [1, 2)
-        const auto inner = hn::Mul(hn::MulAdd(hn::Mul(hn::Set(df, 3.0f), a2), a, hn::MulAdd(hn::Set(df, -6.0f), a2,
-                                                                                           hn::Set(df, 4.0f))),
-                                   sixth);
+        const auto inner = hn::Mul(
+            hn::MulAdd(hn::Mul(hn::Set(df, 3.0f), a2), a, hn::MulAdd(hn::Set(df, -6.0f), a2, hn::Set(df, 4.0f))),
+            sixth);
         const auto g = hn::Max(hn::Sub(two, a), zero);
         const auto outer = hn::Mul(hn::Mul(hn::Mul(g, g), g), sixth);
         return hn::IfThenElse(hn::Lt(a, one), inner, outer);
@@ -87,7 +87,8 @@ HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> reconstruct_lens_lanes(DF df, const
     const auto nu0 = hn::MulAdd(hn::Set(df, s.lens_nu_b), nu, hn::Set(df, s.lens_nu_a));
     const auto zero = hn::Zero(df), invv = hn::Set(df, inv);
     const auto mu_max = hn::Set(df, float(s.nu - 1)), nu_max = hn::Set(df, float(s.nv - 1));
-    const auto mu_cell = hn::Set(df, float(s.nu > 1 ? s.nu - 2 : 0)), nu_cell = hn::Set(df, float(s.nv > 1 ? s.nv - 2 : 0));
+    const auto mu_cell = hn::Set(df, float(s.nu > 1 ? s.nu - 2 : 0)),
+               nu_cell = hn::Set(df, float(s.nv > 1 ? s.nv - 2 : 0));
     const std::int32_t step_u = s.nu > 1 ? 1 : 0, step_v = s.nv > 1 ? s.nu : 0;
     auto r = zero, g = zero, b = zero, a = zero, total = zero;
     for (int k = k0; k <= k1; ++k) {
@@ -143,7 +144,8 @@ HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> reconstruct_lens_lanes(DF df, const
         const auto v = hn::Min(hn::Max(hn::Floor(hn::MulAdd(c, norm, hn::Set(df, 0.5f))), zero), hn::Set(df, 255.0f));
         return hn::BitCast(du, hn::ConvertTo(di, v));
     };
-    return hn::Or(hn::Or(to8(r), hn::ShiftLeft<8>(to8(g))), hn::Or(hn::ShiftLeft<16>(to8(b)), hn::ShiftLeft<24>(to8(a))));
+    return hn::Or(hn::Or(to8(r), hn::ShiftLeft<8>(to8(g))),
+                  hn::Or(hn::ShiftLeft<16>(to8(b)), hn::ShiftLeft<24>(to8(a))));
 }
 
 } // namespace lumigraph::detail::HWY_NAMESPACE
