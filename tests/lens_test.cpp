@@ -141,7 +141,8 @@ TEST(Lens, ConstantLightFieldRendersConstantForEveryAperture) {
     Slab slab = Slab::allocate(g);
     const Rgba8 colour{37, 140, 201, 255};
     for (int k = 0; k < g.nt; ++k)
-        for (int i = 0; i < g.ns; ++i) std::fill(slab.mutable_node_image(i, k), slab.mutable_node_image(i, k) + g.node_pixels(), colour);
+        for (int i = 0; i < g.ns; ++i)
+            std::fill(slab.mutable_node_image(i, k), slab.mutable_node_image(i, k) + g.node_pixels(), colour);
     std::vector<Slab> slabs;
     slabs.push_back(std::move(slab));
     const LightField lf(std::move(slabs));
@@ -164,7 +165,8 @@ TEST(Lens, ConstantLightFieldRendersConstantForEveryAperture) {
                                 ++covered;
                                 ASSERT_TRUE(p.r == colour.r && p.g == colour.g && p.b == colour.b && p.a == colour.a)
                                     << m << " " << basis_name(b) << " focal " << focal << " aperture " << aperture
-                                    << " at " << x << "," << y << ": " << int(p.r) << " " << int(p.g) << " " << int(p.b);
+                                    << " at " << x << "," << y << ": " << int(p.r) << " " << int(p.g) << " "
+                                    << int(p.b);
                             }
                         EXPECT_GT(covered, 0) << m;
                     }
@@ -212,7 +214,8 @@ TEST(Lens, TexturedPlaneOffTheUvPlaneIsSharpWithTheFocalPlaneOnIt) {
         for (const Camera& view : views) {
             const Image truth = render_truth(scene, view, pool);
             for (Basis b : {Basis::bilinear, Basis::cubic, Basis::linear}) {
-                const CoveredDifference in_focus = rgb_difference_where_covered(render(lf, "rt", b, with_lens(view, z0, 0)), truth);
+                const CoveredDifference in_focus =
+                    rgb_difference_where_covered(render(lf, "rt", b, with_lens(view, z0, 0)), truth);
                 const CoveredDifference plain = rgb_difference_where_covered(render(lf, "rt", b, view), truth);
                 std::printf("[ PLANE ] z0 %5.2f %-8s: with --focal-plane z0 worst %d levels over %lld pixels, "
                             "without %d\n",
@@ -231,7 +234,8 @@ TEST(Lens, MethodsAgreeThroughTheLens) {
     std::string gl_reason;
     const bool gl = gl_usable(&gl_reason);
     for (const Camera& view : {off_axis_view({48, 40}), rolled_view({48, 40})})
-        for (const auto& [focal, aperture] : std::vector<std::pair<double, double>>{{-0.3, 0}, {0.4, 0}, {0, 2}, {-0.3, 2.5}})
+        for (const auto& [focal, aperture] :
+             std::vector<std::pair<double, double>>{{-0.3, 0}, {0.4, 0}, {0, 2}, {-0.3, 2.5}})
             for (Basis b : all_bases) {
                 const Camera c = with_lens(view, focal, aperture);
                 const Image rt = render(lf, "rt", b, c);

@@ -89,6 +89,31 @@ TEST(ViewCamera, DollyAndFly) {
     expect_near(v.eye, start.eye + 0.25 * start.distance() * Vec3{1, -1, 0}, 1e-12);
 }
 
+TEST(ViewCamera, LensStepsAndTheSlider) {
+    EXPECT_DOUBLE_EQ(lens_focal_step(0, 2, -1), -0.1);
+    EXPECT_EQ(lens_focal_step(lens_focal_step(0, 2, -1), 2, 1), 0.0); // back on the UV plane exactly
+    EXPECT_DOUBLE_EQ(lens_focal_step(1.79, 2, 1), 1.8);               // stops short of the ST plane
+    EXPECT_DOUBLE_EQ(lens_focal_step(-4, 2, -1), -4);
+    EXPECT_EQ(lens_aperture_step(0, 1), 1.0);
+    EXPECT_EQ(lens_aperture_step(1, 1), 1.5);
+    EXPECT_EQ(lens_aperture_step(8, 1), 8.0);
+    EXPECT_EQ(lens_aperture_step(1, -1), 0.0);
+    EXPECT_EQ(lens_aperture_step(2, -1), 1.5);
+    EXPECT_EQ(lens_aperture_of_slider(0.3), 0.0);
+    EXPECT_EQ(lens_aperture_of_slider(0.7), 1.0);
+    EXPECT_EQ(lens_aperture_of_slider(2.25), 2.25);
+    ViewCamera v;
+    v.eye = {0, 0, 3};
+    v.focal_plane_z = -0.2;
+    v.aperture = 2;
+    const Camera c = v.camera(8, 8);
+    EXPECT_EQ(c.focal_plane_z, -0.2);
+    EXPECT_EQ(c.aperture, 2.0);
+    Camera d = c;
+    d.aperture = 0;
+    EXPECT_FALSE(same_camera(c, d));
+}
+
 TEST(MotionResolution, SmallestDivisorWithinTheBudgetWhileMovingFullSizeWhenStill) {
     MotionResolution m;
     EXPECT_EQ(m.divisor("rt/bilinear", true), 2); // nothing measured yet

@@ -156,12 +156,16 @@ TEST(Viewer, SyntheticInputMovesTheCameraAndSwitchesTheBasis) {
         " --size 160x120 --threads 1 --no-panel --output-folder " + f.folder.string() + " --stats " + stats +
         " & viewer=$!; " + "w=$(timeout 30 xdotool search --sync --name 'lumigraph view' | head -n 1); " +
         "xdotool mousemove --window $w 80 60 sleep 0.2 key p mousedown 1 mousemove --window $w 100 70 "
-        "mousemove --window $w 120 80 mouseup 1 sleep 0.2 key p key 1 sleep 0.3 key shift+s sleep 0.2 key Escape; "
+        "mousemove --window $w 120 80 mouseup 1 sleep 0.2 key p key 1 sleep 0.3 key shift+s sleep 0.2 "
+        "key bracketleft key bracketleft key period key period key period sleep 0.2 key Escape; "
         "wait $viewer )";
     ASSERT_EQ(std::system(script.c_str()), 0) << script;
     const nlohmann::json s = read_json(stats);
     const nlohmann::json& view = s["view"];
     EXPECT_EQ(view["basis"], "constant") << view.dump();
+    // [ [ moved the focal plane two steps of st_z / 20 towards -z; . . . widened the aperture 0 -> 1 -> 1.5 -> 2.
+    EXPECT_DOUBLE_EQ(view["focal_plane_z"].get<double>(), -0.1) << view.dump(); // the benchmark slab: st_z = 1
+    EXPECT_EQ(view["aperture"], 2.0) << view.dump();
     EXPECT_EQ(s["shown"].front()["basis"], "bilinear");
     // The drag orbited the eye around the look-at point: the eye moved, its distance to the look-at point did not.
     const Vec3 eye0{view["home_eye"][0], view["home_eye"][1], view["home_eye"][2]};

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `lumigraph view FILE [--method M] [--basis B] [--size WxH] [--threads N] [method flags]`: the interactive viewer;
 // `--replay PATH.json --screenshot-dir DIR` shows a camera path in the window and writes each displayed frame.
+#include "camera_options.h"
 #include "commands.h"
 #include "frame_sequence.h"
 #include "option_values.h"
@@ -26,6 +27,7 @@ struct ViewArgs {
     std::string size = "512x512";
     int threads = 0;
     double fov_deg = 36;
+    LensOptions lens;
     std::string replay;
     std::string screenshot_dir;
     std::string output_folder = ".";
@@ -47,6 +49,10 @@ void run_view(const ViewArgs& a) {
     s.threads = threads_option(a.threads);
     if (!(a.fov_deg >= 1 && a.fov_deg <= 170)) fail("--fov {} is outside [1, 170] degrees", a.fov_deg);
     s.fov_deg = a.fov_deg;
+    std::vector<Camera> lens_holder(1);
+    a.lens.apply(lens_holder);
+    s.focal_plane_z = lens_holder[0].focal_plane_z;
+    s.aperture = lens_holder[0].aperture;
     // M cycles through every method, so each gets the flags that are its own; a flag no method takes is refused.
     for (const MethodSpec& m : renderer_methods()) {
         s.methods.push_back(m.name);
@@ -77,6 +83,7 @@ void run_view(const ViewArgs& a) {
             s.replay = seq->cameras;
             s.replay_outputs = seq->outputs;
         }
+        a.lens.apply(s.replay); // as render --path applies them
         s.width = s.replay.front().width;
         s.height = s.replay.front().height;
     } else if (!a.stats_file.empty()) {
@@ -102,6 +109,7 @@ void add_view_command(CLI::App& app) {
         ->capture_default_str();
     cmd->add_option("--threads", args->threads, "worker threads (0 = all cores)")->capture_default_str();
     cmd->add_option("--fov", args->fov_deg, "vertical field of view in degrees")->capture_default_str();
+    args->lens.add_to(*cmd);
     cmd->add_option("--replay", args->replay,
                     "camera path JSON: show each camera in the window, write each displayed frame, then exit");
     cmd->add_option("--screenshot-dir", args->screenshot_dir, "with --replay: the folder for frame_NNNN.png");

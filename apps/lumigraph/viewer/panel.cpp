@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "viewer/panel.h"
+#include "viewer/view_camera.h"
 
 #include "lumigraph/lightfield/basis.h"
 
@@ -125,11 +126,19 @@ PanelChoices Panel::draw(const PanelReadout& r, bool visible, const std::vector<
             if (ImGui::RadioButton(methods[i].c_str(), r.method == methods[i]) && r.method != methods[i])
                 choices.method = int(i);
         }
+        // The lens: the focal plane from the UV plane's far side to just short of the ST plane (slab space).
+        float focal = float(r.focal_plane_z);
+        if (ImGui::SliderFloat("focal plane z", &focal, float(-2 * r.st_z), float(0.9 * r.st_z), "%.4f"))
+            choices.focal_plane_z = double(focal);
+        float aperture = float(r.aperture);
+        if (ImGui::SliderFloat("aperture (nodes)", &aperture, 0.0f, 8.0f, "%.2f"))
+            choices.aperture = lens_aperture_of_slider(double(aperture));
         bool overlay = r.overlay;
         if (ImGui::Checkbox("slab overlay (ST, UV, nodes)", &overlay)) choices.overlay_toggled = true;
         if (r.recording) ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "recording path (P stops)");
         if (!r.message.empty()) ImGui::TextWrapped("%s", r.message.c_str());
-        ImGui::TextDisabled("drag: orbit / pan (right)  scroll: dolly  WASD QE: fly  1-4 basis  M method");
+        ImGui::TextDisabled(
+            "drag: orbit / pan (right)  scroll: dolly  WASD QE: fly  1-4 basis  M method  [ ] focus  , . aperture");
         ImGui::TextDisabled("R reset  Shift+S frame PNG  Ctrl+S window PNG  P record path  O overlay  H panel  Esc");
         ImGui::TextDisabled("%s", r.gl_version.c_str());
         ImGui::End();

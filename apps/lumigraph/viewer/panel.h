@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,7 @@ struct PanelChoices {
     int basis = -1;  ///< index into all_bases
     int method = -1; ///< index into the method list
     bool overlay_toggled = false;
+    std::optional<double> focal_plane_z, aperture; ///< the lens sliders, where moved
 };
 
 class Panel {

@@ -23,6 +23,8 @@ nlohmann::json readout_json(const PanelReadout& r) {
             {"eye", {r.eye.x, r.eye.y, r.eye.z}},
             {"look_at", {r.look_at.x, r.look_at.y, r.look_at.z}},
             {"overlay", r.overlay},
+            {"focal_plane_z", r.focal_plane_z},
+            {"aperture", r.aperture},
             {"input_to_photon_ms", r.last_input_to_photon_ms},
             {"gl", r.gl_version}};
 }

@@ -33,7 +33,10 @@ ViewCamera ViewCamera::default_for(const LightField& light_field, double fov_deg
 }
 
 Camera ViewCamera::camera(int width, int height) const {
-    return Camera::look_at(eye, look_at, up, fov_deg, width, height);
+    Camera c = Camera::look_at(eye, look_at, up, fov_deg, width, height);
+    c.focal_plane_z = focal_plane_z;
+    c.aperture = aperture;
+    return c;
 }
 
 void ViewCamera::orbit(double dx, double dy, int height) {
@@ -78,9 +81,23 @@ void ViewCamera::fly(double forward, double right, double upward, double seconds
     look_at += shift;
 }
 
+double lens_focal_step(double focal_plane_z, double st_z, int direction) {
+    const double z = std::clamp(focal_plane_z + direction * st_z / 20, -2 * st_z, 0.9 * st_z);
+    return std::abs(z) < st_z * 1e-6 ? 0.0 : z;
+}
+
+double lens_aperture_step(double aperture, int direction) {
+    if (direction > 0) return aperture < 1 ? 1.0 : std::min(aperture + 0.5, 8.0);
+    return aperture - 0.5 < 1 ? 0.0 : aperture - 0.5;
+}
+
+double lens_aperture_of_slider(double value) {
+    return value >= 1 ? value : value < 0.5 ? 0.0 : 1.0;
+}
+
 bool same_camera(const Camera& a, const Camera& b) {
     return a.eye == b.eye && a.film_origin == b.film_origin && a.film_x == b.film_x && a.film_y == b.film_y &&
-           a.width == b.width && a.height == b.height;
+           a.width == b.width && a.height == b.height && a.focal_plane_z == b.focal_plane_z && a.aperture == b.aperture;
 }
 
 } // namespace lumigraph::viewer

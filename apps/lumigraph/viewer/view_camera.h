@@ -14,13 +14,15 @@ struct ViewCamera {
     Vec3 look_at;
     Vec3 up{0, 1, 0};
     double fov_deg = 36;
+    double focal_plane_z = 0; ///< the lens (camera.h): slab space
+    double aperture = 0;      ///< ST node spacings, 0 or 1..max_aperture
 
     /// The light field's default view: on slab 0's axis (through the ST centre) at the distance that frames its UV
     /// square in `fov_deg`, looking at the UV centre, slab 0's +y up (the first camera of `lumigraph path orbit`
     /// without the orbit's offset).
     static ViewCamera default_for(const LightField& light_field, double fov_deg);
 
-    /// The camera at `width` x `height` pixels (Camera::look_at).
+    /// The camera at `width` x `height` pixels (Camera::look_at) with the view's lens.
     Camera camera(int width, int height) const;
 
     /// Left-drag: turns the eye around the look-at point, `dx` pixels about `up`, `dy` about the view's right axis,
@@ -38,7 +40,15 @@ struct ViewCamera {
     bool operator==(const ViewCamera&) const = default;
 };
 
-/// True if `a` and `b` are the same camera, field for field (the same rays, the same size).
+/// [ and ]: the focal plane z moved by `direction` (+1 or -1) times st_z / 20, kept in [-2 st_z, 0.9 st_z]; a step
+/// that lands within st_z / 1e6 of the UV plane lands on it exactly (the plain lookup, today's bits).
+double lens_focal_step(double focal_plane_z, double st_z, int direction);
+/// , and .: the aperture one step down or up: 0 -> 1 -> 1.5 -> ... -> 8 and back (below 1: 0, the basis itself).
+double lens_aperture_step(double aperture, int direction);
+/// The aperture slider's value as an aperture: below 1 snaps to 0 or 1, whichever is nearer.
+double lens_aperture_of_slider(double value);
+
+/// True if `a` and `b` are the same camera, field for field (the same rays, the same size, the same lens).
 bool same_camera(const Camera& a, const Camera& b);
 
 } // namespace lumigraph::viewer

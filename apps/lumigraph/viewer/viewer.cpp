@@ -41,11 +41,19 @@ double ms_between(Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration<double, std::milli>(b - a).count();
 }
 
+/// The default view with the settings' lens.
+ViewCamera home_view(const LightField& light_field, const ViewerSettings& s) {
+    ViewCamera v = ViewCamera::default_for(light_field, s.fov_deg);
+    v.focal_plane_z = s.focal_plane_z;
+    v.aperture = s.aperture;
+    return v;
+}
+
 class Viewer final : public InputHandler {
   public:
     Viewer(const LightField& light_field, const ViewerSettings& s)
-        : m_light_field(light_field), m_settings(s), m_home(ViewCamera::default_for(light_field, s.fov_deg)),
-          m_view(m_home), m_method(s.method), m_basis(s.basis), m_panel_visible(s.panel), m_overlay(s.overlay),
+        : m_light_field(light_field), m_settings(s), m_home(home_view(light_field, s)), m_view(m_home),
+          m_method(s.method), m_basis(s.basis), m_panel_visible(s.panel), m_overlay(s.overlay),
           m_window(s.width, s.height, "lumigraph view", *this), m_panel(m_window.handle()),
           m_worker(light_field, s.threads, s.options_by_method, [] { Window::wake(); }), m_recorder(s.output_folder) {
         m_readout.gl_version = m_window.gl_version();
@@ -162,6 +170,16 @@ void Viewer::key_pressed(int key, int mods) {
             message("recording the camera path (P again stops and writes it)");
         }
         return;
+    case GLFW_KEY_LEFT_BRACKET:
+    case GLFW_KEY_RIGHT_BRACKET:
+        // The focal plane moves by 1/20 of slab 0's depth per press.
+        m_view.focal_plane_z = lens_focal_step(m_view.focal_plane_z, m_light_field.slab(0).geometry().st_z,
+                                               key == GLFW_KEY_RIGHT_BRACKET ? 1 : -1);
+        return moved();
+    case GLFW_KEY_COMMA:
+    case GLFW_KEY_PERIOD:
+        m_view.aperture = lens_aperture_step(m_view.aperture, key == GLFW_KEY_PERIOD ? 1 : -1);
+        return moved();
     case GLFW_KEY_H:
         m_panel_visible = !m_panel_visible;
         return;
@@ -281,6 +299,9 @@ void Viewer::redraw() {
         m_readout.look_at = m_view.look_at;
     }
     m_readout.overlay = m_overlay;
+    m_readout.focal_plane_z = m_view.focal_plane_z;
+    m_readout.aperture = m_view.aperture;
+    m_readout.st_z = m_light_field.slab(0).geometry().st_z;
     m_readout.recording = m_recorder.recording();
     const PanelChoices choices =
         m_panel.draw(m_readout, m_panel_visible, m_settings.methods, segments, film_w, film_h, rect, fh);
@@ -293,6 +314,14 @@ void Viewer::redraw() {
         moved();
     }
     if (choices.overlay_toggled) m_overlay = !m_overlay;
+    if (choices.focal_plane_z) {
+        m_view.focal_plane_z = *choices.focal_plane_z;
+        moved();
+    }
+    if (choices.aperture) {
+        m_view.aperture = *choices.aperture;
+        moved();
+    }
     if (m_capture_window) {
         m_capture_window = false;
         try {
@@ -317,6 +346,8 @@ void Viewer::after_swap(bool new_frame) {
                             {"width", f.request.camera.width},
                             {"height", f.request.camera.height},
                             {"divisor", f.request.divisor},
+                            {"focal_plane_z", f.request.camera.focal_plane_z},
+                            {"aperture", f.request.camera.aperture},
                             {"shown_at_s", std::chrono::duration<double>(now - m_started).count()},
                             {"eye", {f.request.camera.eye.x, f.request.camera.eye.y, f.request.camera.eye.z}}};
     if (f.request.input_at) {
@@ -416,9 +447,14 @@ void Viewer::write_stats() const {
                     {"rendered", m_worker.rendered()},
                     {"dropped", m_worker.dropped()}};
     const auto vec = [](const Vec3& v) { return nlohmann::json{v.x, v.y, v.z}; };
-    j["view"] = {{"method", m_method},     {"basis", basis_name(m_basis)},
-                 {"eye", vec(m_view.eye)}, {"look_at", vec(m_view.look_at)},
-                 {"up", vec(m_view.up)},   {"home_eye", vec(m_home.eye)}};
+    j["view"] = {{"method", m_method},
+                 {"basis", basis_name(m_basis)},
+                 {"eye", vec(m_view.eye)},
+                 {"look_at", vec(m_view.look_at)},
+                 {"up", vec(m_view.up)},
+                 {"home_eye", vec(m_home.eye)},
+                 {"focal_plane_z", m_view.focal_plane_z},
+                 {"aperture", m_view.aperture}};
     write_text_atomically(m_settings.stats_file, j.dump(1) + "\n");
 }
 

@@ -20,6 +20,7 @@ struct ViewerSettings {
     int threads = 1;
     int width = 512, height = 512; ///< the window's initial size, and the full-size frame's until it is resized
     double fov_deg = 36;
+    double focal_plane_z = 0, aperture = 0;                 ///< the initial lens (camera.h); R resets to it
     std::map<std::string, MethodOptions> options_by_method; ///< every method's own options
     std::vector<std::string> methods;                       ///< what M cycles through, in order
     std::string output_folder = ".";                        ///< where S and P write
