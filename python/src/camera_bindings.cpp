@@ -60,19 +60,24 @@ along the film's x and y (up) axes. width, height: image size in pixels (1..3276
 Raises ValueError if the camera is degenerate.)")
         .def_static(
             "look_at",
-            [](Vec3In eye, Vec3In look_at, Vec3In up, double fov_deg, int width, int height) {
+            [](Vec3In eye, Vec3In look_at, Vec3In up, double fov_deg, int width, int height, double focal_plane_z,
+               double aperture) {
                 return with_gil(ErrorKind::value, [&] {
                     if (!(fov_deg >= min_fov_deg && fov_deg < 180))
                         fail("fov_deg {} is outside [{}, 180)", fov_deg, min_fov_deg);
-                    return checked(Camera::look_at(vec3(eye), vec3(look_at), vec3(up), fov_deg, width, height));
+                    Camera c = Camera::look_at(vec3(eye), vec3(look_at), vec3(up), fov_deg, width, height);
+                    c.focal_plane_z = focal_plane_z;
+                    c.aperture = aperture;
+                    return checked(c);
                 });
             },
             py::arg("eye"), py::arg("look_at"), py::arg("up") = Vec3In{0, 1, 0}, py::arg("fov_deg") = 36.0,
-            py::arg("width") = 512, py::arg("height") = 512,
+            py::arg("width") = 512, py::arg("height") = 512, py::arg("focal_plane_z") = 0.0, py::arg("aperture") = 0.0,
             R"(A camera at eye looking at look_at (world space), as the CLI's --eye/--look-at/--up/--fov/--size.
 
 up: the up vector (default (0, 1, 0)). fov_deg: vertical field of view in degrees, [0.001, 180). The film plane
-lies at the look-at distance. Raises ValueError if the camera is degenerate.)")
+lies at the look-at distance. focal_plane_z, aperture: the lens (see with_lens). Raises ValueError if the camera is
+degenerate.)")
         .def_static(
             "from_json",
             [](const py::object& value) {
@@ -93,6 +98,22 @@ form {"eye","film_origin","film_x","film_y","width","height"} (the CLI's --camer
         .def_property_readonly("film_origin", [](const Camera& c) { return vec3_out(c.film_origin); })
         .def_property_readonly("film_x", [](const Camera& c) { return vec3_out(c.film_x); })
         .def_property_readonly("film_y", [](const Camera& c) { return vec3_out(c.film_y); })
+        .def(
+            "with_lens",
+            [](const Camera& c, double focal_plane_z, double aperture) {
+                Camera l = c;
+                l.focal_plane_z = focal_plane_z;
+                l.aperture = aperture;
+                return checked(l);
+            },
+            py::arg("focal_plane_z") = 0.0, py::arg("aperture") = 0.0,
+            R"(This camera with a lens (the CLI's --focal-plane and --aperture; JSON keys focal_plane_z, aperture).
+
+focal_plane_z: each slab's nodes look up the UV plane through the ray's point on the plane z = focal_plane_z of that
+slab's space (0: the UV plane, the plain lookup). aperture: the ST basis widened this many node spacings, still a
+partition of unity (0: the basis as it is; else 1..16). Every method renders it. Raises ValueError out of range.)")
+        .def_readonly("focal_plane_z", &Camera::focal_plane_z)
+        .def_readonly("aperture", &Camera::aperture)
         .def_readonly("width", &Camera::width)
         .def_readonly("height", &Camera::height)
         .def("__eq__", [](const Camera& a, const Camera& b) { return camera_to_json(a) == camera_to_json(b); })

@@ -23,6 +23,23 @@ def test_render_is_bit_identical_to_the_cli_png(cli, fruit, fruit_path, view, tm
     assert np.array_equal(image, lumigraph.read_image(str(png)))
 
 
+@pytest.mark.parametrize("method", ["rt", "sw"])
+def test_lens_renders_as_the_cli_flags(cli, fruit, fruit_path, view, tmp_path, method):
+    camera_file = tmp_path / "camera.json"
+    camera_file.write_text(json.dumps(view.to_json()))
+    png = tmp_path / "view.png"
+    run_cli(cli, "render", fruit_path, "--method", method, "--camera", camera_file, "--focal-plane", "-0.2",
+            "--aperture", "2", "-o", png)
+    lens = view.with_lens(focal_plane_z=-0.2, aperture=2)
+    assert (lens.focal_plane_z, lens.aperture) == (-0.2, 2.0)
+    assert lumigraph.Camera.from_json(lens.to_json()) == lens
+    image = fruit.render(lens, method=method)
+    assert np.array_equal(image, lumigraph.read_image(str(png)))
+    assert not np.array_equal(image, fruit.render(view, method=method))
+    with pytest.raises(ValueError, match="aperture"):
+        view.with_lens(aperture=0.5)
+
+
 def test_row_zero_is_the_top_of_the_picture():
     # Every node image is red above v = 0 and blue below (node rows are y up: row 0 at v0, the bottom). Seen from
     # a camera with up +y, the top of the picture (row 0 of the returned array) is red.
