@@ -2,6 +2,7 @@
 // `lumigraph bench rt|sw|table1 [--json]`: the paper's Table 1 set-up (benchmark view and slab, 512^2 and 1024^2,
 // 1 thread and all threads, median over 50 frames) with the paper's figures beside ours; `lumigraph bench gl
 // [--scale S]`: tables 2-5 (docs/gl.md).
+#include "camera_options.h"
 #include "commands.h"
 #include "gl_bench_command.h"
 #include "lumigraph_commit.h"
@@ -37,6 +38,7 @@ struct BenchArgs {
     int threads = 0;
     MethodFlags method_flags{{renderer_method("rt"), renderer_method("sw")}};
     bool gathers = false;
+    LensOptions lens; ///< rt, sw, table1: the benchmark view through this lens
     GlBenchArgs gl;
 };
 
@@ -71,6 +73,12 @@ void run_bench(const BenchArgs& a) {
     } else {
         lf = read_light_field(a.light_field);
     }
+    auto lensed = [&](const Camera& c) {
+        std::vector<Camera> one{c};
+        a.lens.apply(one);
+        return one[0];
+    };
+    const Camera lens = lensed(benchmark_camera(1, 1));
     std::set<int> thread_counts{1, all};
     std::vector<FrameBenchResult> results;
     // Sizes outermost and the methods side by side, so each rt/sw pair is measured close together in time.
@@ -83,7 +91,8 @@ void run_bench(const BenchArgs& a) {
                 if (a.gathers) options.method.set("windows", 0);
                 WorkerPool pool(t);
                 const auto renderer = make_renderer(method, lf, options, pool);
-                results.push_back(benchmark_frames(*renderer, benchmark_camera(size, size), basis, t, a.frames));
+                results.push_back(
+                    benchmark_frames(*renderer, lensed(benchmark_camera(size, size)), basis, t, a.frames));
             }
     if (a.json) {
         // What the figures were measured on: the commit, the CPU, the SIMD target the method dispatched to (threads
@@ -94,6 +103,8 @@ void run_bench(const BenchArgs& a) {
             r["machine"] = cpu_model();
             r["hardware_threads"] = std::thread::hardware_concurrency();
             r["simd_target"] = r["method"] == "rt" ? detail::rt_simd_target() : detail::sw_simd_target();
+            r["focal_plane_z"] = lens.focal_plane_z;
+            r["aperture"] = lens.aperture;
         }
         fmt::print("{}\n", j.dump(1));
         return;
@@ -103,6 +114,9 @@ void run_bench(const BenchArgs& a) {
     fmt::print("light field: {} ({} slab{}), view: paper's benchmark (every pixel covered)\n",
                a.light_field.empty() ? "synthesized plane 32x32x256x256" : a.light_field, lf.slab_count(),
                lf.slab_count() == 1 ? "" : "s");
+    if (lens.focal_plane_z != 0 || lens.aperture != 0)
+        fmt::print("lens: focal plane z = {}, aperture {} (the per-node path of rt and sw)\n", lens.focal_plane_z,
+                   lens.aperture);
     fmt::print("{}", format_table1(results));
     for (const auto& r : results)
         fmt::print("  {} {} {}^2 {} thread{}: median {:.1f} fps (min {:.1f}, max {:.1f}) = {:.1f} Mpixel/s; {:.0f}% of "
@@ -143,6 +157,7 @@ void add_bench_command(CLI::App& app) {
     cmd->add_option("--light-field", args->light_field, "container to use instead of the synthesized default");
     cmd->add_option("--sizes", args->sizes, "image sides")->delimiter(',')->capture_default_str();
     cmd->add_option("--threads", args->threads, "the 'all threads' column (0 = all cores)")->capture_default_str();
+    args->lens.add_to(*cmd);
     args->method_flags.add_to(*cmd);
     cmd->add_flag("--gathers", args->gathers,
                   "rt, sw: --windows 0 (gathers only, and sw's general warp), to see what windows gain");
