@@ -3,6 +3,7 @@
 // 1 thread and all threads, median over 50 frames) with the paper's figures beside ours; `lumigraph bench gl
 // [--scale S]`: tables 2-5 (docs/gl.md), or with --light-field FILE --path P.json|<camera>, render-only frames of real
 // data.
+#include "camera_options.h"
 #include "commands.h"
 #include "gl_bench_command.h"
 #include "lumigraph_commit.h"
@@ -39,6 +40,7 @@ struct BenchArgs {
     int threads = 0;
     MethodFlags method_flags{{renderer_method("rt"), renderer_method("sw")}};
     bool gathers = false;
+    LensOptions lens; ///< rt, sw, table1: the benchmark view through this lens
     GlBenchArgs gl;
 };
 
@@ -81,6 +83,12 @@ void run_bench(const BenchArgs& a) {
     } else {
         lf = read_light_field(a.light_field);
     }
+    auto lensed = [&](const Camera& c) {
+        std::vector<Camera> one{c};
+        a.lens.apply(one);
+        return one[0];
+    };
+    const Camera lens = lensed(benchmark_camera(1, 1));
     std::set<int> thread_counts{1, all};
     std::vector<FrameBenchResult> results;
     // Sizes outermost and the methods and views side by side, so each rt/sw pair and each view's share of the
@@ -96,7 +104,7 @@ void run_bench(const BenchArgs& a) {
                 const auto renderer = make_renderer(method, lf, options, pool);
                 for (const BenchmarkView& view : benchmark_views(size, size)) {
                     if (std::find(a.views.begin(), a.views.end(), view.name) == a.views.end()) continue;
-                    results.push_back(benchmark_frames(*renderer, view.camera, basis, t, a.frames));
+                    results.push_back(benchmark_frames(*renderer, lensed(view.camera), basis, t, a.frames));
                     results.back().view = view.name;
                 }
             }
@@ -113,6 +121,8 @@ void run_bench(const BenchArgs& a) {
             // Thread placement: the pool's threads are not pinned; the scheduler places them on these CPUs.
             r["cpus_allowed"] = cpus;
             r["threads_pinned"] = false;
+            r["focal_plane_z"] = lens.focal_plane_z;
+            r["aperture"] = lens.aperture;
         }
         fmt::print("{}\n", j.dump(1));
         return;
@@ -123,6 +133,9 @@ void run_bench(const BenchArgs& a) {
                "covered in each)\n",
                a.light_field.empty() ? "synthesized plane 32x32x256x256" : a.light_field, lf.slab_count(),
                lf.slab_count() == 1 ? "" : "s");
+    if (lens.focal_plane_z != 0 || lens.aperture != 0)
+        fmt::print("lens: focal plane z = {}, aperture {} (the per-node path of rt and sw)\n", lens.focal_plane_z,
+                   lens.aperture);
     fmt::print("{}", format_table1(results));
     for (const auto& r : results)
         if (r.view == "benchmark")
@@ -169,6 +182,7 @@ void add_bench_command(CLI::App& app) {
         ->delimiter(',')
         ->capture_default_str();
     cmd->add_option("--threads", args->threads, "the 'all threads' column (0 = all cores)")->capture_default_str();
+    args->lens.add_to(*cmd);
     args->method_flags.add_to(*cmd);
     cmd->add_flag("--gathers", args->gathers,
                   "rt, sw: --windows 0 (gathers only, and sw's general warp), to see what windows gain");

@@ -32,6 +32,7 @@ struct RenderArgs {
     std::string output;
     std::string dump_intermediate;
     CameraOptions camera;
+    LensOptions lens;
     MethodFlags method_flags{renderer_methods()};
     std::string stats_file;
     DecodeFlags decode;
@@ -48,8 +49,9 @@ void run_render(const RenderArgs& a) {
         fail("render needs -o (an output PNG, or a folder with --path), or --stats alone to time frames unwritten");
     if (!a.dump_intermediate.empty() && !has_intermediate)
         fail("--dump-intermediate needs --method sw (method '{}' has no intermediate image)", a.method);
-    const FrameSequence seq =
+    FrameSequence seq =
         resolve_frame_sequence(a.camera, a.path_file, a.output, {a.stats_file, a.dump_intermediate}, {a.input});
+    a.lens.apply(seq.cameras);
     WorkerPool pool(threads_option(a.threads));
     const DecodeMode decode = decode_mode_of(a.decode.mode);
     const RenderableLightField lf(a.input, method.name, decode, a.decode.budget_bytes(), pool.thread_count());
@@ -117,6 +119,7 @@ void add_render_command(CLI::App& app) {
                     "write per-frame statistics (ms, pixels, covered, the method's counters) to this JSON file");
     args->camera.add_to(*cmd);
     args->decode.add_to(*cmd);
+    args->lens.add_to(*cmd);
     cmd->callback([args] { run_render(*args); });
 }
 
