@@ -11,6 +11,7 @@ add_executable(lumigraph_cli
   lumigraph/compare_command.cpp
   lumigraph/compress_command.cpp
   lumigraph/synth_command.cpp
+  lumigraph/depth_command.cpp
   lumigraph/truth_command.cpp
   lumigraph/info_command.cpp
   lumigraph/gl_analyze_command.cpp

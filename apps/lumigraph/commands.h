@@ -13,6 +13,8 @@ void add_render_command(CLI::App& app);
 
 /// `synth --scene NAME --st NSxNT --uv NUxNV [--slabs K] [--threads N] -o FILE`: ray-trace a light field.
 void add_synth_command(CLI::App& app);
+/// `depth`: per-node depth maps estimated from the light field (plane sweep).
+void add_depth_command(CLI::App& app);
 /// `truth --scene NAME <camera options> [--threads N] -o OUT.png`: ray-trace the ground-truth view.
 void add_truth_command(CLI::App& app);
 /// `compare A B [--json]`: PSNR and SSIM between two images.

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace lumigraph::cli {
@@ -29,6 +30,9 @@ struct EvaluateArgs {
     ImportOptions options;
     int threads = 0;
     bool json = false;
+    std::string depth = "none";
+    std::string baseline = "nearest";
+    PlaneSweepOptions sweep;
 };
 
 nlohmann::json number(double v) {
@@ -37,6 +41,10 @@ nlohmann::json number(double v) {
 
 void run_evaluate(const EvaluateArgs& a) {
     const Basis basis = basis_option(a.basis);
+    if (a.depth != "none" && a.depth != "estimate") fail("--depth '{}' is not one of: none, estimate", a.depth);
+    if (a.baseline != "nearest") fail("--baseline '{}' is not one of: nearest", a.baseline);
+    std::optional<PlaneSweepOptions> estimate;
+    if (a.depth == "estimate") estimate = a.sweep;
     WorkerPool pool(threads_option(a.threads));
     // A folder is imported in memory; a file is read as a container
     LightField lf;
@@ -50,7 +58,8 @@ void run_evaluate(const EvaluateArgs& a) {
     {
         ProgressBar bar("evaluate");
         try {
-            r = evaluate_held_out(lf, a.method, basis, pool, [&](double f) { bar.update(f); });
+            r = evaluate_held_out(
+                lf, a.method, basis, pool, [&](double f) { bar.update(f); }, estimate);
         } catch (const Interrupted&) {
             throw;
         } catch (const Error& e) { // the library's message names no file
@@ -77,6 +86,8 @@ void run_evaluate(const EvaluateArgs& a) {
                                {"baseline_mean_psnr", number(r.baseline_mean_psnr)},
                                {"baseline_worst_psnr", number(r.baseline_worst_psnr)},
                                {"baseline_mean_ssim", r.baseline_mean_ssim},
+                               {"depth", a.depth},
+                               {"depth_seconds", r.depth_seconds},
                                {"seconds", r.seconds},
                                {"views", views}};
         fmt::print("{}\n", j.dump());
@@ -88,6 +99,10 @@ void run_evaluate(const EvaluateArgs& a) {
                    v.i, v.k, v.psnr, v.ssim, v.baseline_i, v.baseline_k, v.baseline_psnr, v.baseline_ssim);
     fmt::print("{} {}: {} held-out views from a {}x{} kept grid in {:.2f} s\n", r.method, basis_name(r.basis),
                r.views.size(), r.kept_ns, r.kept_nt, r.seconds);
+    if (r.estimated_depth)
+        fmt::print("depth:             estimated from the kept views by plane sweep in {:.2f} s (disparity {} .. {} "
+                   "step {}, window {})\n",
+                   r.depth_seconds, a.sweep.min_disparity, a.sweep.max_disparity, a.sweep.step, a.sweep.window);
     fmt::print("reconstruction:    mean PSNR {:.2f} dB (worst {:.2f}), mean SSIM {:.4f}\n", r.mean_psnr, r.worst_psnr,
                r.mean_ssim);
     fmt::print("nearest kept view: mean PSNR {:.2f} dB (worst {:.2f}), mean SSIM {:.4f}\n", r.baseline_mean_psnr,
@@ -110,6 +125,19 @@ void add_evaluate_command(CLI::App& app) {
         ->check(CLI::IsMember({"auto", "stanford", "hci", "grid"}))
         ->capture_default_str();
     cmd->add_option("--threads", args->threads, "worker threads (0 = all cores)")->capture_default_str();
+    cmd->add_option("--depth", args->depth,
+                    "none, or estimate: depth maps estimated from the kept views only, rendered with --depth stored")
+        ->capture_default_str();
+    cmd->add_option("--min-disparity", args->sweep.min_disparity,
+                    "--depth estimate: sweep start, UV samples of shift between neighbouring kept nodes")
+        ->capture_default_str();
+    cmd->add_option("--max-disparity", args->sweep.max_disparity, "--depth estimate: sweep end")->capture_default_str();
+    cmd->add_option("--depth-step", args->sweep.step, "--depth estimate: disparity step")->capture_default_str();
+    cmd->add_option("--depth-window", args->sweep.window, "--depth estimate: matching window side (odd)")
+        ->capture_default_str();
+    cmd->add_option("--baseline", args->baseline,
+                    "nearest: also score the kept view nearest each held-out one by ST position, unchanged")
+        ->capture_default_str();
     cmd->add_flag("--json", args->json,
                   "print one JSON object: mean_psnr, worst_psnr, mean_ssim, baseline_mean_psnr, views, ...");
     cmd->callback([args] { run_evaluate(*args); });

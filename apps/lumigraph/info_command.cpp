@@ -44,7 +44,8 @@ nlohmann::json info_json(const std::string& file, const ContainerInfo& info) {
              {"sample_bytes", g.sample_bytes()},
              {"codec", info.slab_codecs[i]},
              {"ratio", double(g.sample_bytes()) / double(std::max<std::uint64_t>(1, info.slab_stored_bytes[i]))},
-             {"stored_bytes", info.slab_stored_bytes[i]}});
+             {"stored_bytes", info.slab_stored_bytes[i]},
+             {"depth", bool(info.slab_has_depth[i])}});
     }
     return {{"file", utf8_or_escaped(file)},
             {"schema_version", info.schema_version},
@@ -76,6 +77,10 @@ void print_text(const std::string& file, const ContainerInfo& info) {
                    bytes_text(info.slab_stored_bytes[i]));
         fmt::print("  codec           {} ({:.2f}:1 on disk)\n", info.slab_codecs[i],
                    double(g.sample_bytes()) / double(std::max<std::uint64_t>(1, info.slab_stored_bytes[i])));
+        fmt::print("  depth           {}\n",
+                   info.slab_has_depth[i]
+                       ? fmt::format("float32 [{}, {}, {}, {}] (slab-space z per sample)", g.nt, g.ns, g.nv, g.nu)
+                       : std::string("none"));
     }
 }
 

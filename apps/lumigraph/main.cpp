@@ -52,6 +52,7 @@ int main(int argc, char** argv) {
     lumigraph::cli::add_bench_command(app);
     lumigraph::cli::add_montage_command(app);
     lumigraph::cli::add_synth_command(app);
+    lumigraph::cli::add_depth_command(app);
     lumigraph::cli::add_truth_command(app);
     lumigraph::cli::add_compare_command(app);
     lumigraph::cli::add_info_command(app);

@@ -19,6 +19,14 @@ const MethodSpec& method_option(const std::string& name) {
     fail("--method '{}' is not one of: {}", name, renderer_method_names());
 }
 
+DepthSource depth_source_option(const std::string& text, const LightField& light_field, const std::string& file) {
+    if (text == "plane") return DepthSource::plane;
+    if (text != "stored") fail("--depth '{}' is not one of: plane, stored", text);
+    for (const Slab& s : light_field.slabs())
+        if (s.has_depth()) return DepthSource::stored;
+    fail("--depth stored: {} has no depth maps (make them with `synth --depth` or `lumigraph depth`)", file);
+}
+
 Basis basis_option(const std::string& text, const char* option) {
     const auto basis = parse_basis(text);
     if (!basis) fail("{} '{}' is not one of: {}", option, text, basis_names());

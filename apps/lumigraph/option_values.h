@@ -3,7 +3,9 @@
 #pragma once
 
 #include "lumigraph/lightfield/basis.h"
+#include "lumigraph/lightfield/light_field.h"
 #include "lumigraph/render/method_spec.h"
+#include "lumigraph/render/renderer.h"
 
 #include <CLI/CLI.hpp>
 
@@ -15,6 +17,8 @@ namespace lumigraph::cli {
 
 /// The basis `text` names; throws lumigraph::Error naming `option` and listing the bases otherwise.
 Basis basis_option(const std::string& text, const char* option = "--basis");
+/// `--depth plane|stored`; with `stored`, `light_field` (read from `file`) must hold depth maps.
+DepthSource depth_source_option(const std::string& text, const LightField& light_field, const std::string& file);
 
 /// The method `name` (--method); throws lumigraph::Error naming --method and listing the methods otherwise.
 const MethodSpec& method_option(const std::string& name);

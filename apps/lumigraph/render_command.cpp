@@ -25,6 +25,7 @@ struct RenderArgs {
     std::string input;
     std::string method = "rt";
     std::string basis = "bilinear";
+    std::string depth = "plane";
     int threads = 0;
     std::string path_file;
     std::string output;
@@ -51,6 +52,7 @@ void run_render(const RenderArgs& a) {
     const FrameSequence seq =
         resolve_frame_sequence(a.camera, a.path_file, a.output, {a.stats_file, a.dump_intermediate}, {a.input});
     const LightField lf = read_light_field(a.input);
+    options.depth = depth_source_option(a.depth, lf, a.input);
     WorkerPool pool(threads_option(a.threads));
     const auto renderer = make_renderer(method.name, lf, options, pool);
     std::vector<double> ms;
@@ -91,6 +93,9 @@ void add_render_command(CLI::App& app) {
     cmd->add_option("--method", args->method, "reconstruction method: " + renderer_method_names())
         ->capture_default_str();
     cmd->add_option("--basis", args->basis, "ST basis: " + basis_names())->capture_default_str();
+    cmd->add_option("--depth", args->depth,
+                    "focus of each node's UV lookup: plane (the UV plane) or stored (the file's depth maps; rt)")
+        ->capture_default_str();
     cmd->add_option("--threads", args->threads, "worker threads (0 = all cores)")->capture_default_str();
     cmd->add_option("--path", args->path_file, "camera path JSON: renders every camera into the -o folder");
     cmd->add_option("-o,--output", args->output, "output PNG (or folder with --path)")->required();

@@ -25,6 +25,7 @@ struct SynthOptions {
     std::string uv = "256x256";
     int slabs = 1;
     int threads = 0;
+    bool depth = false;
     std::string output;
 };
 
@@ -48,7 +49,8 @@ void run_synth(const SynthOptions& opts) {
     {
         check_outputs({opts.output}, {}); // before a minute of work, not after
         ProgressBar bar("synth " + opts.scene);
-        light_field = synthesize_light_field(*scene, geometries, pool, [&](double f) { bar.update(f); });
+        light_field = synthesize_light_field(
+            *scene, geometries, pool, [&](double f) { bar.update(f); }, opts.depth);
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double rays = double(light_field.sample_bytes() / sizeof(Rgba8));
@@ -56,7 +58,8 @@ void run_synth(const SynthOptions& opts) {
                "threads)\n",
                opts.scene, opts.slabs, ns, nt, nu, nv, rays, seconds, rays / seconds / 1e6, pool.thread_count());
     write_light_field(opts.output, light_field);
-    fmt::print("wrote {} ({} bytes of samples)\n", opts.output, light_field.sample_bytes());
+    fmt::print("wrote {} ({} bytes of samples{})\n", opts.output, light_field.sample_bytes(),
+               opts.depth ? " and their depth maps" : "");
 }
 
 } // namespace
@@ -70,6 +73,8 @@ void add_synth_command(CLI::App& app) {
     cmd->add_option("--slabs", opts->slabs, "slabs around the object, 1..6 (1 = the paper's benchmark slab)")
         ->capture_default_str();
     cmd->add_option("--threads", opts->threads, "worker threads (0 = all hardware threads)")->capture_default_str();
+    cmd->add_flag("--depth", opts->depth,
+                  "also store each sample's ray-traced depth (slab-space z; the container's depth dataset)");
     cmd->add_option("-o,--output", opts->output, "output container file")->required();
     cmd->callback([opts] { run_synth(*opts); });
 }

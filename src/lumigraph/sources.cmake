@@ -46,6 +46,8 @@ set(LUMIGRAPH_RENDER_SOURCES
   analysis/image_metrics.cpp
   analysis/tile_access.cpp
   render/cpu/reference_reconstruction.cpp
+  render/cpu/depth_corrected_reconstruction.cpp
+  depth/plane_sweep_depth.cpp
   render/cpu/rt_frame.cpp
   render/cpu/rt_kernel.cpp
   render/cpu/rt_renderer.cpp

@@ -60,19 +60,29 @@ Camera st_plane_camera(const SlabGeometry& g, double s, double t) {
 }
 
 HeldOutReport evaluate_held_out(const LightField& light_field, const std::string& method, Basis basis, WorkerPool& pool,
-                                const std::function<void(double)>& progress) {
+                                const std::function<void(double)>& progress,
+                                const std::optional<PlaneSweepOptions>& estimate_depth) {
     const auto start = std::chrono::steady_clock::now();
-    const LightField kept = even_node_light_field(light_field);
+    LightField kept = even_node_light_field(light_field);
+    double depth_seconds = 0;
+    RenderOptions options{basis, {}};
+    if (estimate_depth) {
+        kept = with_estimated_depth(kept, *estimate_depth, pool);
+        depth_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        options.depth = DepthSource::stored;
+    }
     const Slab& full = light_field.slab(0);
     const SlabGeometry& g = full.geometry();
     const SlabGeometry& kg = kept.slab(0).geometry();
-    const auto renderer = make_renderer(method, kept, RenderOptions{basis, {}}, pool);
+    const auto renderer = make_renderer(method, kept, options, pool);
 
     HeldOutReport r;
     r.method = renderer->method();
     r.basis = basis;
     r.kept_ns = kg.ns;
     r.kept_nt = kg.nt;
+    r.depth_seconds = depth_seconds;
+    r.estimated_depth = estimate_depth.has_value();
     std::vector<std::pair<int, int>> held_out;
     for (int k = 0; k <= 2 * (kg.nt - 1); ++k)
         for (int i = 0; i <= 2 * (kg.ns - 1); ++i)

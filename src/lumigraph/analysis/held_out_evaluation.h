@@ -3,11 +3,13 @@
 #pragma once
 
 #include "lumigraph/core/camera.h"
+#include "lumigraph/depth/plane_sweep_depth.h"
 #include "lumigraph/lightfield/light_field.h"
 #include "lumigraph/parallel/worker_pool.h"
 #include "lumigraph/render/renderer.h"
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,7 +38,9 @@ struct HeldOutReport {
     std::vector<HeldOutView> views;
     double mean_psnr = 0, worst_psnr = 0, mean_ssim = 0;
     double baseline_mean_psnr = 0, baseline_worst_psnr = 0, baseline_mean_ssim = 0;
-    double seconds = 0; ///< wall time of the renders and metrics
+    double seconds = 0;       ///< wall time of the renders and metrics
+    double depth_seconds = 0; ///< of that, the depth estimation (0 without)
+    bool estimated_depth = false;
 };
 
 /// Holds out every node with odd i or odd k (inside the kept grid's extent), reconstructs its view with `method`
@@ -44,7 +48,10 @@ struct HeldOutReport {
 /// scores it against the held-out node image. Views are rendered one after another, each in parallel on `pool`;
 /// the metrics then run in parallel across views.
 /// `progress(fraction)` is called from the calling thread.
+/// With `estimate_depth`, the kept light field's depth maps are first estimated from the kept views alone
+/// (estimate_depth_plane_sweep; the held-out views are never seen) and every view is rendered with DepthSource::stored.
 HeldOutReport evaluate_held_out(const LightField& light_field, const std::string& method, Basis basis, WorkerPool& pool,
-                                const std::function<void(double fraction)>& progress = {});
+                                const std::function<void(double fraction)>& progress = {},
+                                const std::optional<PlaneSweepOptions>& estimate_depth = std::nullopt);
 
 } // namespace lumigraph

@@ -34,6 +34,7 @@ CompressedSlab encode_bc1(const Slab& slab, const Bc1Options& options, WorkerPoo
     const SlabGeometry& g = slab.geometry();
     CompressedSlab out;
     out.geometry = g;
+    out.depth = slab.shared_depth();
     out.codec = Codec::bc1;
     out.bc1_blocks.resize(bc1_slab_bytes(g));
     const int bu = bc1_blocks_along(g.nu), bv = bc1_blocks_along(g.nv);

@@ -20,6 +20,7 @@ Slab decode_compressed_slab(const CompressedSlab& slab, WorkerPool& pool, const 
         decode_bc1(slab, out, pool, source);
     else
         decode_vq(slab, out, pool, source);
+    out.set_depth(slab.depth, source);
     return out;
 }
 

@@ -5,6 +5,7 @@
 #include "lumigraph/lightfield/slab.h"
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,8 @@ struct CompressedSlab {
     /// vq: whether the container stores the indices zstd-coded (vq_codec.h: zstd_index_bytes).
     bool zstd_indices = false;
 
+    /// The slab's depth map, kept uncompressed (Slab::depth; nullptr: none).
+    std::shared_ptr<const std::vector<float>> depth;
     /// Bytes of the compressed payload as held here (before zstd).
     std::uint64_t payload_bytes() const;
 };

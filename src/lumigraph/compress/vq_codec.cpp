@@ -250,6 +250,7 @@ CompressedSlab encode_vq(const Slab& slab, const VqOptions& options, WorkerPool&
 
     CompressedSlab out;
     out.geometry = g;
+    out.depth = slab.shared_depth();
     out.codec = Codec::vq;
     out.block = b;
     out.codebook_size = tree.leaves();

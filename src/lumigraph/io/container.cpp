@@ -34,6 +34,8 @@ using detail::Hdf5Handle;
 constexpr const char* format_name = "lumigraph";
 constexpr const char* slabs_group = "slabs";
 constexpr const char* samples_name = "samples";
+// Optional per slab, raw or compressed (schema version 2): float32 [nt, ns, nv, nu], the z each sample sees.
+constexpr const char* depth_name = "depth";
 // The compressed form of a slab's samples (schema version 2; docs/container.md).
 constexpr const char* bc1_blocks_name = "bc1_blocks";
 constexpr const char* vq_codebook_name = "vq_codebook";
@@ -229,6 +231,7 @@ struct SlabRecord {
     int codebook_size = 0;
     bool zstd_indices = false;
     std::uint64_t zstd_bytes = 0;
+    Hdf5Handle depth; ///< the optional depth dataset, validated but unread
 };
 
 /// Reads an integer array attribute of exactly `n` values.
@@ -408,6 +411,41 @@ void read_compressed_record(const Reader& r, hid_t group, const std::string& gro
     slab.stored_bytes += check_payload_storage(r, slab.payload[1].get(), field, slab.zstd_bytes, file_bytes);
 }
 
+/// The optional depth dataset of a slab whose geometry is known: a hard link to a float dataset of shape
+/// [nt, ns, nv, nu] stored in this file, in a version-2 file. Its values are checked when read.
+void read_depth_record(const Reader& r, hid_t group, const std::string& group_path, SlabRecord& slab) {
+    const std::string field = group_path + "/" + depth_name;
+    if (r.checked(H5Lexists(group, depth_name, H5P_DEFAULT), field, "look up") == 0) return;
+    if (r.schema_version < 2)
+        fail("{}: {}: a depth map needs schema version 2, but the file says {}", r.path, field, r.schema_version);
+    require_hard_link(r, group, depth_name, field);
+    slab.depth = r.handle(H5Dopen2(group, depth_name, H5P_DEFAULT), H5Dclose, field, "open as a dataset");
+    Hdf5Handle type = r.handle(H5Dget_type(slab.depth.get()), H5Tclose, field, "read the type");
+    const H5T_class_t type_class = H5Tget_class(type.get());
+    if (type_class != H5T_FLOAT)
+        fail("{}: {}: {} values, expected float32 (slab-space z per sample)", r.path, field,
+             type_class_name(type_class));
+    Hdf5Handle space = r.handle(H5Dget_space(slab.depth.get()), H5Sclose, field, "read the shape");
+    const std::vector<hsize_t> got = extent_of(r, space.get(), field, 8);
+    const SlabGeometry& g = slab.geometry;
+    const std::vector<hsize_t> want{hsize_t(g.nt), hsize_t(g.ns), hsize_t(g.nv), hsize_t(g.nu)};
+    if (got != want)
+        fail("{}: {}: shape {}, expected {} (nt, ns, nv, nu of the samples)", r.path, field, shape_text(got),
+             shape_text(want));
+    check_storage_kind(r, slab.depth.get(), field, "stored in external files, expected it inside this file");
+}
+
+/// Reads and checks the depth map of `record`, if it has one.
+std::shared_ptr<const std::vector<float>> read_depth_values(const Reader& r, const SlabRecord& record, int index) {
+    if (!record.depth.valid()) return nullptr;
+    const std::string field = slab_path(index) + "/" + depth_name;
+    auto depth = std::make_shared<std::vector<float>>(record.geometry.sample_count());
+    r.checked(H5Dread(record.depth.get(), H5T_NATIVE_FLOAT, H5S_ALL, H5S_ALL, H5P_DEFAULT, depth->data()), field,
+              "read");
+    validate_depth_values(record.geometry, depth->data(), depth->size(), r.path + ": " + field);
+    return depth;
+}
+
 void check_dataset_storage(const Reader& r, SlabRecord& slab, const std::string& field, std::uint64_t file_bytes) {
     const hid_t ds = slab.dataset.get();
     const H5D_layout_t layout =
@@ -449,6 +487,7 @@ SlabRecord read_slab(const Reader& r, int index, std::uint64_t file_bytes) {
 
     if (r.checked(H5Aexists(group.get(), "codec"), attribute_field(group_path, "codec"), "look up") > 0) {
         read_compressed_record(r, group.get(), group_path, slab, file_bytes);
+        read_depth_record(r, group.get(), group_path, slab);
         return slab;
     }
 
@@ -468,6 +507,7 @@ SlabRecord read_slab(const Reader& r, int index, std::uint64_t file_bytes) {
     set_counts(r, field, extent_of(r, space.get(), field, 32), g);
     g.validate(fmt::format("{}: {}", r.path, group_path));
     check_dataset_storage(r, slab, field, file_bytes);
+    read_depth_record(r, group.get(), group_path, slab);
     return slab;
 }
 
@@ -642,6 +682,14 @@ void write_dataset(const Writer& w, hid_t group, const std::string& group_path, 
     if (!ds.close()) w.hdf5_failed(what);
 }
 
+void write_depth(const Writer& w, hid_t group, const std::string& group_path, const SlabGeometry& g,
+                 const std::vector<float>* depth) {
+    if (!depth) return;
+    if (depth->size() != g.sample_count()) fail("{}: {}: depth map does not match the samples", w.path, group_path);
+    write_dataset(w, group, group_path, depth_name, H5T_IEEE_F32LE, H5T_NATIVE_FLOAT,
+                  {hsize_t(g.nt), hsize_t(g.ns), hsize_t(g.nv), hsize_t(g.nu)}, depth->data());
+}
+
 void write_compressed_slab(const Writer& w, hid_t slabs, int index, const CompressedSlab& slab) {
     const SlabGeometry& g = slab.geometry;
     Hdf5Handle group = write_slab_group(w, slabs, index, g);
@@ -655,6 +703,7 @@ void write_compressed_slab(const Writer& w, hid_t slabs, int index, const Compre
                       {hsize_t(g.nt), hsize_t(g.ns), hsize_t(bc1_blocks_along(g.nv)), hsize_t(bc1_blocks_along(g.nu)),
                        bc1_block_bytes},
                       slab.bc1_blocks.data());
+        write_depth(w, group.get(), group_path, g, slab.depth.get());
         return;
     }
     const VqBlockShape& b = slab.block;
@@ -676,6 +725,7 @@ void write_compressed_slab(const Writer& w, hid_t slabs, int index, const Compre
                        hsize_t(vq_blocks_along(g.nv, b.bv)), hsize_t(vq_blocks_along(g.nu, b.bu))},
                       slab.indices.data());
     }
+    write_depth(w, group.get(), group_path, g, slab.depth.get());
 }
 
 void write_slab(const Writer& w, hid_t slabs, int index, const Slab& slab) {
@@ -698,6 +748,7 @@ void write_slab(const Writer& w, hid_t slabs, int index, const Slab& slab) {
                  H5Dclose, what);
     w.checked(H5Dwrite(ds.get(), H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, slab.samples()), what);
     if (!ds.close()) w.hdf5_failed(what);
+    if (slab.has_depth()) write_depth(w, group.get(), slab_path(index), g, slab.shared_depth().get());
 }
 
 /// Writes either `light_field` (raw samples, schema version 1) or `compressed` (schema version 2).
@@ -705,6 +756,9 @@ void write_container(const std::string& path, const std::string& tmp, const Ligh
                      const std::vector<CompressedSlab>* compressed) {
     const Writer w{path};
     const int slab_count = light_field ? light_field->slab_count() : int(compressed->size());
+    bool any_depth = false;
+    for (int i = 0; i < slab_count; ++i)
+        any_depth = any_depth || (light_field ? light_field->slab(i).has_depth() : bool((*compressed)[i].depth));
     // One 64 KiB metadata block ahead of the samples: the geometry survives a cut in the samples, so a
     // truncated file reports which slab lost data.
     Hdf5Handle fapl = w.handle(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "the file");
@@ -712,7 +766,7 @@ void write_container(const std::string& path, const std::string& tmp, const Ligh
     Hdf5Handle file = w.handle(H5Fcreate(tmp.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, fapl.get()), H5Fclose, "the file");
     w.string_attribute(file.get(), "format", format_name);
     w.int_attribute(file.get(), "schema_version",
-                    light_field ? container_schema_version : container_compressed_schema_version);
+                    light_field && !any_depth ? container_schema_version : container_compressed_schema_version);
     w.int_attribute(file.get(), "slab_count", slab_count);
     {
         Hdf5Handle slabs = w.handle(H5Gcreate2(file.get(), slabs_group, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
@@ -872,9 +926,12 @@ ContainerSlabs read_container_slabs_in_process(const std::string& path) {
     for (std::size_t i = 0; i < c.slabs.size(); ++i) {
         SlabRecord& record = c.slabs[i];
         const SlabGeometry& g = record.geometry;
+        std::shared_ptr<const std::vector<float>> depth = read_depth_values(c.reader, record, int(i));
         if (record.codec) {
             parts.compressed[i] = read_compressed_payload(c.reader, record, int(i));
+            parts.compressed[i]->depth = std::move(depth);
             slabs.emplace_back();
+            continue;
         } else if (record.file_offset) {
             if (!mapping) mapping = detail::MappedFile::open(path);
             const std::uint64_t offset = *record.file_offset;
@@ -893,6 +950,7 @@ ContainerSlabs read_container_slabs_in_process(const std::string& path) {
                              field, "read the samples");
             slabs.push_back(std::move(slab));
         }
+        slabs.back().set_depth(std::move(depth), path + ": " + slab_path(int(i)) + "/" + depth_name);
     }
     return parts;
 }
@@ -908,6 +966,7 @@ ContainerInfo read_container_info_in_process(const std::string& path) {
         info.slabs.push_back(s.geometry);
         info.slab_stored_bytes.push_back(s.stored_bytes);
         info.slab_codecs.push_back(!s.codec ? "raw" : s.zstd_indices ? "vq+zstd" : codec_name(*s.codec));
+        info.slab_has_depth.push_back(s.depth.valid());
         info.sample_bytes += s.geometry.sample_bytes();
     }
     return info;

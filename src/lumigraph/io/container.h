@@ -11,7 +11,8 @@
 
 namespace lumigraph {
 
-/// Raw samples only; a file with any compressed slab says 2 (older readers then refuse it by its version).
+/// Raw samples only; a file with any compressed slab or any depth map says 2 (older readers then refuse it by its
+/// version).
 inline constexpr int container_schema_version = 1;
 inline constexpr int container_compressed_schema_version = 2;
 
@@ -33,6 +34,8 @@ struct ContainerInfo {
     std::vector<std::uint64_t> slab_stored_bytes;
     /// "raw", "bc1", "vq" or "vq+zstd" per slab.
     std::vector<std::string> slab_codecs;
+    /// Whether each slab stores a depth map (Slab::depth).
+    std::vector<bool> slab_has_depth;
     std::uint64_t file_bytes = 0;   ///< size of the file
     std::uint64_t sample_bytes = 0; ///< all slabs' samples in memory (RGBA8)
 };

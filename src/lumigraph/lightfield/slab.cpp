@@ -90,4 +90,29 @@ Camera slab_camera(const SlabGeometry& g, const Camera& world_camera) {
     return world_camera.transformed(g.world_from_slab.inverse());
 }
 
+void Slab::set_depth(std::shared_ptr<const std::vector<float>> depth, const std::string& source) {
+    if (depth) {
+        if (depth->size() != m_geometry.sample_count())
+            fail("{}: depth map holds {} values, expected {} (one per sample)", source, depth->size(),
+                 m_geometry.sample_count());
+        validate_depth_values(m_geometry, depth->data(), depth->size(), source);
+    }
+    m_depth = std::move(depth);
+}
+
+void validate_depth_values(const SlabGeometry& g, const float* depth, std::size_t count, const std::string& source) {
+    const double lo = -max_depth_behind_uv * g.st_z;
+    for (std::size_t n = 0; n < count; ++n) {
+        const float z = depth[n];
+        if (std::isnan(z)) continue;
+        if (!std::isfinite(z) || !(z >= lo) || !(z < g.st_z)) {
+            const std::size_t pixel = n % g.node_pixels(), node = n / g.node_pixels();
+            fail("{}: depth of node (s {}, t {}) sample (u {}, v {}) is {}, expected NaN (unknown) or a finite z in "
+                 "[{}, {}) (slab space, ST plane at z = {})",
+                 source, node % std::size_t(g.ns), node / std::size_t(g.ns), pixel % std::size_t(g.nu),
+                 pixel / std::size_t(g.nu), z, lo, g.st_z, g.st_z);
+        }
+    }
+}
+
 } // namespace lumigraph

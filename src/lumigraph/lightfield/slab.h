@@ -79,6 +79,16 @@ class Slab {
     /// Writable node image; only for slabs made by allocate().
     Rgba8* mutable_node_image(int i, int k);
 
+    /// Optional depth map per node, laid out like the samples ([t][s][v][u], one float each): the slab-space z of the
+    /// surface sample (j, l) of node (i, k) sees (UV plane z = 0, ST plane z = st_z), NaN where unknown. Copies of a
+    /// slab share it.
+    bool has_depth() const { return m_depth != nullptr; }
+    const float* depth() const { return m_depth ? m_depth->data() : nullptr; }
+    const float* node_depth(int i, int k) const { return depth() + node_offset(i, k); }
+    const std::shared_ptr<const std::vector<float>>& shared_depth() const { return m_depth; }
+    /// Attaches `depth` (sample_count() values, checked by validate_depth_values); nullptr removes it.
+    void set_depth(std::shared_ptr<const std::vector<float>> depth, const std::string& source);
+
   private:
     std::size_t node_offset(int i, int k) const {
         return (std::size_t(k) * m_geometry.ns + i) * m_geometry.node_pixels();
@@ -88,6 +98,13 @@ class Slab {
     std::shared_ptr<const void> m_owner;
     const Rgba8* m_samples = nullptr;
     Rgba8* m_mutable = nullptr;
+    std::shared_ptr<const std::vector<float>> m_depth;
 };
+
+/// Depth values a slab may hold: NaN (unknown) or finite with -max_depth_behind_uv * st_z <= z < st_z (a surface at
+/// or beyond the ST plane cannot be seen from a node). Throws lumigraph::Error naming `source`, the sample and value.
+inline constexpr double max_depth_behind_uv = 1e6;
+void validate_depth_values(const SlabGeometry& geometry, const float* depth, std::size_t count,
+                           const std::string& source);
 
 } // namespace lumigraph

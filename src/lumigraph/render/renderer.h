@@ -18,11 +18,17 @@
 
 namespace lumigraph {
 
+/// Where a ray's UV lookups focus: on the UV plane for every node (`plane`, the classic two-plane reconstruction) or
+/// at the depth the slab's stored depth maps give the ray (`stored`: depth-corrected, rt only;
+/// render/cpu/depth_corrected_reconstruction.h).
+enum class DepthSource { plane, stored };
+
 /// What every method takes, plus the values of the method's own options (validated by make_renderer).
 struct RenderOptions {
     Basis basis = Basis::bilinear;
     Rgba8 background{0, 0, 0, 0}; ///< colour of pixels no slab covers
     MethodOptions method{};       ///< the method's own options by name (renderer_registry.h lists them)
+    DepthSource depth = DepthSource::plane;
 };
 
 /// A method's own per-frame figures by name, in the order it first set them (printed by --stats and bench --json).

@@ -253,7 +253,13 @@ Vec3 Scene::shade(std::size_t index, const Vec3& p, const Vec3& n) const {
 }
 
 Rgba8 Scene::trace(const Vec3& origin, const Vec3& direction) const {
+    double hit_t = 0;
+    return trace(origin, direction, hit_t);
+}
+
+Rgba8 Scene::trace(const Vec3& origin, const Vec3& direction, double& hit_t) const {
     double t_max = std::numeric_limits<double>::infinity();
+    hit_t = t_max;
     std::size_t nearest = m_primitives.size();
     Hit hit, best;
     for (std::size_t i = 0; i < m_primitives.size(); ++i)
@@ -263,6 +269,7 @@ Rgba8 Scene::trace(const Vec3& origin, const Vec3& direction) const {
             nearest = i;
         }
     if (nearest == m_primitives.size()) return {0, 0, 0, 0};
+    hit_t = best.t;
     const Vec3 n = dot(best.normal, direction) > 0 ? -best.normal : best.normal;
     const Vec3 c = shade(nearest, origin + best.t * direction, n);
     return {quantise(c.x), quantise(c.y), quantise(c.z), 255};

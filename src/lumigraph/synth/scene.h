@@ -74,6 +74,8 @@ class Scene {
     /// Colour seen along the ray origin + t direction, t > 0 (world space, direction need not be unit): the shaded
     /// first hit with alpha 255, or (0, 0, 0, 0) if the ray misses everything.
     Rgba8 trace(const Vec3& origin, const Vec3& direction) const;
+    /// As trace, and the hit's parameter t along `direction` in `hit_t` (infinity where the ray misses).
+    Rgba8 trace(const Vec3& origin, const Vec3& direction, double& hit_t) const;
     /// Shaded linear colour (unclamped, unquantised) for a hit of primitive `index` at point p with normal n (unit,
     /// facing the viewer).
     Vec3 shade(std::size_t index, const Vec3& p, const Vec3& n) const;

@@ -6,6 +6,9 @@
 #include "lumigraph/core/interrupt.h"
 #include "lumigraph/parallel/guided_for.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace lumigraph {
 
 Camera node_camera(const SlabGeometry& geometry, int i, int k) {
@@ -20,21 +23,33 @@ Camera node_camera(const SlabGeometry& geometry, int i, int k) {
     return c;
 }
 
-void synthesize_node_image(const Scene& scene, const SlabGeometry& geometry, int i, int k, Rgba8* samples) {
+void synthesize_node_image(const Scene& scene, const SlabGeometry& geometry, int i, int k, Rgba8* samples,
+                           float* depth) {
     const Camera camera = node_camera(geometry, i, k);
+    const RigidTransform slab_from_world = geometry.world_from_slab.inverse();
+    const double below_st = geometry.st_z * (1 - 1e-6); // a grazing hit may round onto the ST plane
     for (int l = 0; l < geometry.nv; ++l)
-        for (int j = 0; j < geometry.nu; ++j)
-            samples[std::size_t(l) * geometry.nu + j] = scene.trace(camera.eye, camera.ray_direction(j + 0.5, l + 0.5));
+        for (int j = 0; j < geometry.nu; ++j) {
+            const Vec3 ray = camera.ray_direction(j + 0.5, l + 0.5);
+            double t = 0;
+            const std::size_t at = std::size_t(l) * geometry.nu + j;
+            samples[at] = scene.trace(camera.eye, ray, t);
+            if (!depth) continue;
+            depth[at] =
+                std::isfinite(t) ? float(std::min(slab_from_world.apply_point(camera.eye + t * ray).z, below_st)) : NAN;
+        }
 }
 
 LightField synthesize_light_field(const Scene& scene, const std::vector<SlabGeometry>& geometries, WorkerPool& pool,
-                                  const std::function<void(double fraction)>& progress) {
+                                  const std::function<void(double fraction)>& progress, bool with_depth) {
     if (geometries.empty() || int(geometries.size()) > max_slabs)
         fail("synthesize: {} slab geometries, expected 1..{}", geometries.size(), max_slabs);
     std::vector<Slab> slabs;
+    std::vector<std::vector<float>> depths(geometries.size());
     std::vector<std::size_t> first_node; // global index of each slab's node (0, 0)
     std::size_t nodes = 0;
     for (const SlabGeometry& g : geometries) {
+        if (with_depth) depths[slabs.size()].resize(g.sample_count());
         slabs.push_back(Slab::allocate(g));
         first_node.push_back(nodes);
         nodes += std::size_t(g.ns) * g.nt;
@@ -49,7 +64,8 @@ LightField synthesize_light_field(const Scene& scene, const std::vector<SlabGeom
             const SlabGeometry& g = slabs[s].geometry();
             const std::size_t local = node - first_node[s];
             const int i = int(local % std::size_t(g.ns)), k = int(local / std::size_t(g.ns));
-            synthesize_node_image(scene, g, i, k, slabs[s].mutable_node_image(i, k));
+            float* depth = with_depth ? depths[s].data() + (std::size_t(k) * g.ns + i) * g.node_pixels() : nullptr;
+            synthesize_node_image(scene, g, i, k, slabs[s].mutable_node_image(i, k), depth);
             return true;
         },
         [&](std::size_t finished) {
@@ -58,6 +74,9 @@ LightField synthesize_light_field(const Scene& scene, const std::vector<SlabGeom
     throw_if_interrupted(
         fmt::format("synthesis stopped after {} of {} node images; nothing written", run.finished, nodes));
     if (progress) progress(1.0);
+    if (with_depth)
+        for (std::size_t s = 0; s < slabs.size(); ++s)
+            slabs[s].set_depth(std::make_shared<const std::vector<float>>(std::move(depths[s])), "synthesize");
     return LightField(std::move(slabs));
 }
 

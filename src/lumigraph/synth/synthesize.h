@@ -22,10 +22,14 @@ Camera node_camera(const SlabGeometry& geometry, int i, int k);
 /// position (up to rounding), one ray per sample. Parallel over nodes on `pool` with a guided queue; the result does
 /// not depend on the thread count. `progress(fraction)` is called from the calling thread only. Throws
 /// lumigraph::Error if a geometry is invalid or there are not 1..6 slabs.
+/// With `with_depth`, every slab also gets its depth map (Slab::depth): the slab-space z of each sample's first hit,
+/// NaN where the ray misses.
 LightField synthesize_light_field(const Scene& scene, const std::vector<SlabGeometry>& geometries, WorkerPool& pool,
-                                  const std::function<void(double fraction)>& progress = {});
+                                  const std::function<void(double fraction)>& progress = {}, bool with_depth = false);
 
-/// Fills one node image (nv rows of nu samples, row 0 at v0) as synthesize_light_field does.
-void synthesize_node_image(const Scene& scene, const SlabGeometry& geometry, int i, int k, Rgba8* samples);
+/// Fills one node image (nv rows of nu samples, row 0 at v0) as synthesize_light_field does, and where `depth` is
+/// not null its depth map (nv rows of nu floats).
+void synthesize_node_image(const Scene& scene, const SlabGeometry& geometry, int i, int k, Rgba8* samples,
+                           float* depth = nullptr);
 
 } // namespace lumigraph

@@ -8,7 +8,6 @@
 #include <cmath>
 
 namespace lumigraph {
-namespace {
 
 Color4 bilinear_uv(const Slab& slab, int i, int k, double mu, double nu) {
     const SlabGeometry& g = slab.geometry();
@@ -32,8 +31,6 @@ Color4 bilinear_uv(const Slab& slab, int i, int k, double mu, double nu) {
     add(j1, l1, fu * fv);
     return c;
 }
-
-} // namespace
 
 std::optional<Color4> reconstruct_ray(const LightField& lf, Basis basis, const Vec3& eye, const Vec3& ray) {
     SlabHit best_hit{};

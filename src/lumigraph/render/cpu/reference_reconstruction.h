@@ -15,6 +15,9 @@ namespace lumigraph {
 /// RGBA in 0..255 (not rounded).
 using Color4 = std::array<double, 4>;
 
+/// Node image (i, k) of `slab` bilinearly at continuous sample indices (mu, nu), clamped to the image.
+Color4 bilinear_uv(const Slab& slab, int i, int k, double mu, double nu);
+
 /// Sum over ST nodes of B(sigma - i, tau - k) * bilinear_UV(node image, mu, nu), by the slab rule of slab_rule.h.
 /// `eye` and `ray` in world space; nullopt where no slab covers the ray.
 std::optional<Color4> reconstruct_ray(const LightField& lf, Basis basis, const Vec3& eye, const Vec3& ray);

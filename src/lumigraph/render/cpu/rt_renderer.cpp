@@ -5,6 +5,7 @@
 #include "lumigraph/core/error.h"
 #include "lumigraph/parallel/guided_for.h"
 #include "lumigraph/render/cpu/cpu_options.h"
+#include "lumigraph/render/cpu/depth_corrected_reconstruction.h"
 #include "lumigraph/render/cpu/rt_frame.h"
 #include "lumigraph/render/cpu/simd_limit.h"
 
@@ -43,6 +44,7 @@ FrameStats RtRenderer::render(const Camera& camera, Image& out) {
         detail::make_rt_frame(m_light_field, camera, m_options.basis, pack_rgba(m_options.background));
     frame.texel_windows = m_texel_windows;
 
+    if (m_options.depth == DepthSource::stored) return render_with_depth(camera, out, start);
     const int blocks_x = (camera.width + block_width - 1) / block_width;
     const int blocks_y = (camera.height + block_height - 1) / block_height;
     auto* pixels = reinterpret_cast<std::uint32_t*>(out.data());
@@ -63,6 +65,29 @@ FrameStats RtRenderer::render(const Camera& camera, Image& out) {
     stats.counters.add("blocks", double(run.finished));
     stats.counters.add("simd_vectors", double(all.vectors));
     stats.counters.add("windowed_vectors", double(all.windowed));
+    stats.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return stats;
+}
+
+FrameStats RtRenderer::render_with_depth(const Camera& camera, Image& out,
+                                         std::chrono::steady_clock::time_point start) {
+    const int blocks_x = (camera.width + block_width - 1) / block_width;
+    const int blocks_y = (camera.height + block_height - 1) / block_height;
+    auto* pixels = reinterpret_cast<std::uint32_t*>(out.data());
+    const std::uint32_t background = pack_rgba(m_options.background);
+    std::vector<std::int64_t> covered(std::size_t(m_pool.thread_count()));
+    const GuidedForResult run =
+        guided_for(m_pool, std::size_t(blocks_x) * std::size_t(blocks_y), [&](std::size_t b, int worker) {
+            const int x0 = int(b % std::size_t(blocks_x)) * block_width,
+                      y0 = int(b / std::size_t(blocks_x)) * block_height;
+            covered[std::size_t(worker)] += reconstruct_block_with_depth(
+                m_light_field, m_options.basis, camera, background, x0, std::min(x0 + block_width, camera.width), y0,
+                std::min(y0 + block_height, camera.height), pixels);
+        });
+    FrameStats stats;
+    stats.pixels = std::int64_t(camera.width) * camera.height;
+    for (std::int64_t c : covered) stats.covered += c;
+    stats.counters.add("blocks", double(run.finished));
     stats.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return stats;
 }

@@ -7,6 +7,8 @@
 #include "lumigraph/render/method_spec.h"
 #include "lumigraph/render/renderer.h"
 
+#include <chrono>
+
 namespace lumigraph {
 
 /// rt's description, options ("windows") and factory.
@@ -27,6 +29,9 @@ class RtRenderer final : public Renderer {
     FrameStats render(const Camera& camera, Image& out) override;
 
   private:
+    /// --depth stored: reconstruct_block_with_depth per film block, blocks from the same guided queue.
+    FrameStats render_with_depth(const Camera& camera, Image& out, std::chrono::steady_clock::time_point start);
+
     const LightField& m_light_field;
     RenderOptions m_options;
     bool m_texel_windows = true;

@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: MIT
+// Depth maps estimated from a light field itself: a plane sweep over photo-consistency between each ST node and its
+// neighbours on the grid.
+#pragma once
+
+#include "lumigraph/lightfield/light_field.h"
+#include "lumigraph/parallel/worker_pool.h"
+
+#include <functional>
+
+namespace lumigraph {
+
+struct PlaneSweepOptions {
+    /// Disparity range swept, in UV samples between neighbouring nodes along s (positive: nearer the nodes than
+    /// the UV plane), and its step.
+    double min_disparity = -4, max_disparity = 4, step = 0.25;
+    int window = 7; ///< side of the square window the matching cost is summed over (odd, 1..31)
+};
+
+/// Why a plane sweep: a light field's nodes are a regular grid of rectified views, so each candidate depth moves a
+/// neighbour's whole node image by one constant sub-sample shift (the line from node N through the point at depth z of
+/// N's ray through UV point p meets the UV plane at p + z/(st_z - z) (N - M) as seen from node M). One bilinear shift
+/// per node pair and plane, then windowed costs and a winner-take-all, parallel over nodes. Against occlusion each
+/// node keeps the better two of its four neighbours' costs per sample (a neighbour that sees the point occluded
+/// disagrees, the other side does not). The chosen disparity is refined by a parabola through its neighbours' costs.
+///
+/// Returns the depth map of every slab of `light_field` (slab-space z per sample, Slab::depth's layout), computed on
+/// `pool` node by node; `progress(fraction)` is called from the calling thread. Stops early (returning what it has,
+/// with `stopped` set) when interrupt_requested(). Throws lumigraph::Error on options out of range.
+std::vector<std::vector<float>> estimate_depth_plane_sweep(const LightField& light_field,
+                                                           const PlaneSweepOptions& options, WorkerPool& pool,
+                                                           const std::function<void(double fraction)>& progress = {},
+                                                           bool* stopped = nullptr);
+
+/// `light_field` with the estimated depth attached to each slab (samples shared, not copied).
+LightField with_estimated_depth(const LightField& light_field, const PlaneSweepOptions& options, WorkerPool& pool,
+                                const std::function<void(double fraction)>& progress = {});
+
+} // namespace lumigraph

@@ -1,0 +1,227 @@
+// SPDX-License-Identifier: MIT
+// Depth maps: the container's optional depth dataset (round trip, hostile datasets), synth's ray-traced depth, and
+// rt's depth-corrected reconstruction against ray-traced truth.
+#include "lumigraph/compress/bc1_codec.h"
+#include "lumigraph/depth/plane_sweep_depth.h"
+#include "lumigraph/io/container.h"
+#include "lumigraph/render/cpu/depth_corrected_reconstruction.h"
+#include "lumigraph/render/renderer_registry.h"
+#include "lumigraph/synth/synthesize.h"
+#include "lumigraph/synth/truth.h"
+#include "support/cli_run.h"
+#include "support/errors.h"
+#include "support/image_compare.h"
+#include "support/temp_folder.h"
+
+#include <gtest/gtest.h>
+#include <hdf5.h>
+
+#include <cmath>
+#include <cstring>
+
+namespace lumigraph {
+namespace {
+
+constexpr double plane_z = -0.4;
+
+/// One smoothly textured plane at z = plane_z (slab space of the benchmark slab), far wider than the slab sees.
+Scene plane_scene_at(double z) {
+    Scene scene;
+    Texture t;
+    t.kind = Texture::Kind::waves;
+    t.colour_a = {0.5, 0.45, 0.5};
+    t.colour_b = {0.3, -0.25, 0.2};
+    t.frequency = {2.0, 3.0, 0};
+    scene.add_rectangle(-4, 4, -4, 4, z, t);
+    return scene;
+}
+
+LightField plane_light_field(int ns, int nu, bool with_depth) {
+    WorkerPool pool(2);
+    return synthesize_light_field(plane_scene_at(plane_z), {benchmark_slab_geometry(ns, ns, nu, nu)}, pool, {},
+                                  with_depth);
+}
+
+bool same_depth(const Slab& a, const Slab& b) {
+    if (a.has_depth() != b.has_depth()) return false;
+    if (!a.has_depth()) return true;
+    return std::memcmp(a.depth(), b.depth(), a.geometry().sample_count() * sizeof(float)) == 0;
+}
+
+TEST(DepthMap, SynthStoresTheRayTracedDepthOfEverySample) {
+    const LightField lf = plane_light_field(4, 16, true);
+    ASSERT_TRUE(lf.slab(0).has_depth());
+    for (std::size_t n = 0; n < lf.slab(0).geometry().sample_count(); ++n)
+        ASSERT_NEAR(lf.slab(0).depth()[n], plane_z, 1e-5) << n;
+    // A miss is unknown depth: a plane too small to fill the views.
+    Scene small;
+    small.add_rectangle(-0.2, 0.2, -0.2, 0.2, -0.3, Texture{});
+    WorkerPool pool(1);
+    const LightField part = synthesize_light_field(small, {benchmark_slab_geometry(2, 2, 8, 8)}, pool, {}, true);
+    int unknown = 0;
+    for (std::size_t n = 0; n < part.slab(0).geometry().sample_count(); ++n) unknown += std::isnan(part.slab(0).depth()[n]);
+    EXPECT_GT(unknown, 0);
+    EXPECT_LT(unknown, int(part.slab(0).geometry().sample_count()));
+}
+
+TEST(DepthMap, RoundTripsThroughTheContainerRawAndCompressed) {
+    test::TempFolder dir;
+    const LightField lf = plane_light_field(3, 8, true);
+    write_light_field(dir.file("d.h5"), lf);
+    const ContainerInfo info = read_container_info(dir.file("d.h5"));
+    EXPECT_EQ(info.schema_version, 2);
+    ASSERT_EQ(info.slab_has_depth.size(), 1u);
+    EXPECT_TRUE(info.slab_has_depth[0]);
+    const LightField back = read_light_field(dir.file("d.h5"));
+    EXPECT_TRUE(same_depth(lf.slab(0), back.slab(0)));
+
+    WorkerPool pool(1);
+    write_compressed_light_field(dir.file("c.h5"), {encode_bc1(lf.slab(0), Bc1Options{}, pool)});
+    EXPECT_TRUE(read_container_info(dir.file("c.h5")).slab_has_depth[0]);
+    EXPECT_TRUE(same_depth(lf.slab(0), read_light_field(dir.file("c.h5")).slab(0)));
+
+    // Without depth the file stays what it was: version 1, no depth.
+    write_light_field(dir.file("n.h5"), plane_light_field(3, 8, false));
+    const ContainerInfo plain = read_container_info(dir.file("n.h5"));
+    EXPECT_EQ(plain.schema_version, 1);
+    EXPECT_FALSE(plain.slab_has_depth[0]);
+    EXPECT_FALSE(read_light_field(dir.file("n.h5")).slab(0).has_depth());
+
+    const test::CliResult r = test::run_cli("info '" + dir.file("d.h5") + "'");
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("depth           float32 [3, 3, 8, 8]"), std::string::npos) << r.output;
+}
+
+/// Replaces /slabs/0/depth of `path` by a float32 dataset of `dims` filled with `value`.
+void replace_depth(const std::string& path, std::vector<hsize_t> dims, float value, hid_t type = H5T_NATIVE_FLOAT) {
+    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(file, 0);
+    const hid_t group = H5Gopen2(file, "/slabs/0", H5P_DEFAULT);
+    if (H5Lexists(group, "depth", H5P_DEFAULT) > 0) H5Ldelete(group, "depth", H5P_DEFAULT);
+    const hid_t space = H5Screate_simple(int(dims.size()), dims.data(), nullptr);
+    const hid_t ds = H5Dcreate2(group, "depth", type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    std::size_t n = 1;
+    for (hsize_t d : dims) n *= d;
+    std::vector<float> values(n, 0.0f);
+    if (n > 5) values[5] = value;
+    H5Dwrite(ds, H5T_NATIVE_FLOAT, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data());
+    H5Dclose(ds);
+    H5Sclose(space);
+    H5Gclose(group);
+    H5Fclose(file);
+}
+
+void expect_refused(const std::string& path, const std::string& what) {
+    try {
+        read_light_field(path);
+        ADD_FAILURE() << "no error for " << what;
+    } catch (const Error& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find(path), std::string::npos) << m;
+        EXPECT_NE(m.find("/slabs/0/depth"), std::string::npos) << m;
+        EXPECT_NE(m.find(what), std::string::npos) << m;
+    }
+}
+
+TEST(DepthMap, HostileDepthDatasetsAreRefusedNamingTheFile) {
+    test::TempFolder dir;
+    const std::string path = dir.file("h.h5");
+    const LightField lf = plane_light_field(3, 8, true);
+    const auto fresh = [&] { write_light_field(path, lf); };
+    fresh();
+    replace_depth(path, {3, 3, 8, 7}, 0);
+    expect_refused(path, "shape [3, 3, 8, 7], expected [3, 3, 8, 8]");
+    fresh();
+    replace_depth(path, {3, 3, 8, 8, 1}, 0);
+    expect_refused(path, "shape [3, 3, 8, 8, 1]");
+    fresh();
+    replace_depth(path, {3, 3, 8, 8}, INFINITY);
+    expect_refused(path, "is inf");
+    fresh();
+    replace_depth(path, {3, 3, 8, 8}, 1.0f); // on the ST plane: no node sees it
+    expect_refused(path, "is 1, expected NaN (unknown) or a finite z");
+    fresh();
+    replace_depth(path, {3, 3, 8, 8}, -1e30f);
+    expect_refused(path, "expected NaN (unknown) or a finite z");
+    fresh();
+    replace_depth(path, {3, 3, 8, 8}, 0, H5T_NATIVE_INT);
+    expect_refused(path, "integer values, expected float32");
+    // NaN is unknown depth, not an error.
+    fresh();
+    replace_depth(path, {3, 3, 8, 8}, NAN);
+    EXPECT_TRUE(std::isnan(read_light_field(path).slab(0).depth()[5]));
+    // A depth map in a version-1 file is refused by version (its writer did not know the dataset).
+    write_light_field(path, plane_light_field(3, 8, false));
+    replace_depth(path, {3, 3, 8, 8}, 0);
+    expect_refused(path, "needs schema version 2");
+}
+
+Image render_rt(const LightField& lf, const Camera& camera, DepthSource depth, int threads = 2) {
+    RenderOptions options;
+    options.depth = depth;
+    WorkerPool pool(threads);
+    Image out;
+    make_renderer("rt", lf, options, pool)->render(camera, out);
+    return out;
+}
+
+Camera off_axis_view() {
+    return Camera::look_at({0.35, -0.25, 2.4}, {0.05, 0.02, 0}, {0, 1, 0}, 20, 96, 96);
+}
+
+TEST(DepthMap, PlaneDepthIsTodaysRtBitForBit) {
+    const LightField with = plane_light_field(5, 32, true), without = plane_light_field(5, 32, false);
+    const Camera view = off_axis_view();
+    const Image a = render_rt(with, view, DepthSource::plane), b = render_rt(without, view, DepthSource::plane);
+    EXPECT_EQ(test::max_channel_difference(a, b), 0);
+    EXPECT_EQ(a.width(), 96);
+    EXPECT_THROW(render_rt(without, view, DepthSource::stored), Error);
+}
+
+TEST(DepthMap, StoredDepthReconstructsAPlaneOffTheUvPlaneExactly) {
+    const LightField lf = plane_light_field(8, 128, true);
+    const Camera view = off_axis_view();
+    WorkerPool pool(2);
+    const Image truth = render_truth(plane_scene_at(plane_z), view, pool);
+    const Image corrected = render_rt(lf, view, DepthSource::stored);
+    const Image plain = render_rt(lf, view, DepthSource::plane);
+    ASSERT_EQ(test::pixels_unlike(corrected, Rgba8{}), std::int64_t(view.width) * view.height);
+    EXPECT_LE(test::max_channel_difference(corrected, truth), 2);
+    EXPECT_GT(test::max_channel_difference(plain, truth), 6); // the oracle can fail: the plane alone is far off
+    // rt's depth path is the oracle's per-ray reconstruction (its slab cameras mapped once per block: rounding).
+    EXPECT_LE(test::max_channel_difference(corrected, reconstruct_reference_with_depth(lf, Basis::bilinear, view)), 1);
+    EXPECT_EQ(test::max_channel_difference(corrected, render_rt(lf, view, DepthSource::stored, 1)), 0);
+}
+
+TEST(DepthMap, PlaneSweepRecoversAKnownPlanesDepth) {
+    Scene scene;
+    Texture t;
+    t.kind = Texture::Kind::waves;
+    t.colour_a = {0.5, 0.5, 0.5};
+    t.colour_b = {0.25, -0.2, 0.15};
+    t.frequency = {1.1, 1.7, 0}; // periods of 15-30 samples: no second match within the sweep
+    scene.add_rectangle(-4, 4, -4, 4, plane_z, t);
+    WorkerPool pool(2);
+    const LightField lf = synthesize_light_field(scene, {benchmark_slab_geometry(6, 6, 64, 64)}, pool);
+    const std::vector<std::vector<float>> depth = estimate_depth_plane_sweep(lf, PlaneSweepOptions{}, pool);
+    ASSERT_EQ(depth.size(), 1u);
+    const SlabGeometry& g = lf.slab(0).geometry();
+    int off = 0, count = 0;
+    for (std::size_t n = 0; n < depth[0].size(); ++n) {
+        const std::size_t pixel = n % g.node_pixels();
+        const int j = int(pixel % std::size_t(g.nu)), l = int(pixel / std::size_t(g.nu));
+        if (j < 6 || l < 6 || j >= g.nu - 6 || l >= g.nv - 6) continue; // shifted neighbours clamp at the edges
+        ++count;
+        off += std::fabs(depth[0][n] - plane_z) > 0.02;
+    }
+    EXPECT_LT(off, count / 100) << off << " of " << count << " samples more than 0.02 off z = " << plane_z;
+    // The estimated maps render the plane as the ray-traced ones do.
+    const LightField estimated = with_estimated_depth(lf, PlaneSweepOptions{}, pool);
+    const Camera view = off_axis_view();
+    EXPECT_LE(test::pixels_off_by_more_than(render_rt(estimated, view, DepthSource::stored),
+                                            render_truth(scene, view, pool), 6),
+              view.width * view.height / 100);
+}
+
+} // namespace
+} // namespace lumigraph
