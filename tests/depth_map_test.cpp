@@ -59,7 +59,8 @@ TEST(DepthMap, SynthStoresTheRayTracedDepthOfEverySample) {
     WorkerPool pool(1);
     const LightField part = synthesize_light_field(small, {benchmark_slab_geometry(2, 2, 8, 8)}, pool, {}, true);
     int unknown = 0;
-    for (std::size_t n = 0; n < part.slab(0).geometry().sample_count(); ++n) unknown += std::isnan(part.slab(0).depth()[n]);
+    for (std::size_t n = 0; n < part.slab(0).geometry().sample_count(); ++n)
+        unknown += std::isnan(part.slab(0).depth()[n]);
     EXPECT_GT(unknown, 0);
     EXPECT_LT(unknown, int(part.slab(0).geometry().sample_count()));
 }

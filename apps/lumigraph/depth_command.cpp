@@ -68,8 +68,7 @@ void add_depth_command(CLI::App& app) {
     cmd->add_option("--max-disparity", o->sweep.max_disparity, "other end of the sweep (positive: towards the nodes)")
         ->capture_default_str();
     cmd->add_option("--step", o->sweep.step, "disparity step between swept planes")->capture_default_str();
-    cmd->add_option("--window", o->sweep.window, "side of the matching window in samples (odd)")
-        ->capture_default_str();
+    cmd->add_option("--window", o->sweep.window, "side of the matching window in samples (odd)")->capture_default_str();
     cmd->add_option("--threads", o->threads, "worker threads (0 = all hardware threads)")->capture_default_str();
     cmd->callback([o] { run_depth(*o); });
 }

@@ -175,8 +175,8 @@ void check_options(const LightField& lf, const PlaneSweepOptions& o) {
     if (!std::isfinite(o.min_disparity) || !std::isfinite(o.max_disparity) || !(o.min_disparity < o.max_disparity))
         fail("depth: disparity range [{}, {}] is empty or not finite", o.min_disparity, o.max_disparity);
     if (!(o.step > 0) || (o.max_disparity - o.min_disparity) / o.step > 1024)
-        fail("depth: disparity step {} must be > 0 and give at most 1025 planes over [{}, {}]", o.step,
-             o.min_disparity, o.max_disparity);
+        fail("depth: disparity step {} must be > 0 and give at most 1025 planes over [{}, {}]", o.step, o.min_disparity,
+             o.max_disparity);
     if (o.window < 1 || o.window > 31 || o.window % 2 == 0) fail("depth: window {} must be odd, 1..31", o.window);
     for (const Slab& s : lf.slabs()) {
         const SlabGeometry& g = s.geometry();

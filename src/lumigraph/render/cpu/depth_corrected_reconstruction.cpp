@@ -60,22 +60,43 @@ void node_lookup(const SlabGeometry& g, const RayInSlab& r, int i, int k, double
     nu = g.nu_of(p.y);
 }
 
-double depth_proxy(const Slab& slab, const SlabHit& hit, const RayInSlab& r) {
-    if (!slab.has_depth()) return 0;
+/// Node (i, k)'s fixed point along the ray: a depth z at which the node's own map, looked up where the line from it
+/// through the ray's point at z meets the UV plane, gives z back (to `edge`). NaN where it has none after three steps.
+double node_fixed_point(const Slab& slab, const SlabHit& hit, const RayInSlab& r, int i, int k, double edge) {
     const SlabGeometry& g = slab.geometry();
-    const int i = std::clamp(int(std::lround(hit.sigma)), 0, g.ns - 1);
-    const int k = std::clamp(int(std::lround(hit.tau)), 0, g.nt - 1);
-    const double edge = same_surface * g.st_z;
     double z = node_depth_at(slab, i, k, hit.mu, hit.nu, edge);
-    if (std::isnan(z)) return 0;
-    for (int iteration = 0; iteration < 3; ++iteration) {
+    for (int iteration = 0; iteration < 3 && !std::isnan(z); ++iteration) {
         double mu = 0, nu = 0;
         node_lookup(g, r, i, k, z, mu, nu);
         const double next = node_depth_at(slab, i, k, mu, nu, edge);
-        if (std::isnan(next)) break;
+        if (std::abs(next - z) <= 1e-4 * g.st_z) return next;
         z = next;
     }
-    return z;
+    if (std::isnan(z)) return NAN;
+    double mu = 0, nu = 0;
+    node_lookup(g, r, i, k, z, mu, nu);
+    return std::abs(node_depth_at(slab, i, k, mu, nu, edge) - z) <= edge ? z : NAN;
+}
+
+double depth_proxy(const Slab& slab, const SlabHit& hit, const RayInSlab& r) {
+    if (!slab.has_depth()) return 0;
+    const SlabGeometry& g = slab.geometry();
+    const double edge = same_surface * g.st_z;
+    // The four nodes around the ray's ST point each find the surface they see on the ray; the ray meets the one
+    // nearest the eye first (the largest z): a node that sees past a foreground edge must not hide it.
+    const int i0 = std::clamp(int(std::floor(hit.sigma)), 0, g.ns - 2),
+              k0 = std::clamp(int(std::floor(hit.tau)), 0, g.nt - 2);
+    double best = NAN;
+    for (int dk = 0; dk < 2; ++dk)
+        for (int di = 0; di < 2; ++di) {
+            const double z = node_fixed_point(slab, hit, r, i0 + di, k0 + dk, edge);
+            if (!std::isnan(z) && (std::isnan(best) || z > best)) best = z;
+        }
+    if (!std::isnan(best)) return best;
+    const int i = std::clamp(int(std::lround(hit.sigma)), 0, g.ns - 1);
+    const int k = std::clamp(int(std::lround(hit.tau)), 0, g.nt - 1);
+    const double z = node_depth_at(slab, i, k, hit.mu, hit.nu, edge);
+    return std::isnan(z) ? 0 : z;
 }
 
 } // namespace
