@@ -18,6 +18,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 
 namespace lumigraph {
 namespace {
@@ -222,6 +223,29 @@ TEST(DepthMap, PlaneSweepRecoversAKnownPlanesDepth) {
     EXPECT_LE(test::pixels_off_by_more_than(render_rt(estimated, view, DepthSource::stored),
                                             render_truth(scene, view, pool), 6),
               view.width * view.height / 100);
+}
+
+TEST(DepthMap, CommandsEstimateRenderAndRefuseWithOneLine) {
+    LUMIGRAPH_REQUIRE_CLI();
+    test::TempFolder dir;
+    const std::string in = dir.file("p.h5"), out = dir.file("e.h5");
+    write_light_field(in, plane_light_field(4, 32, false));
+    const std::string view = " --eye 0.3,-0.2,2.4 --look-at 0,0,0 --fov 20 --size 32x32 ";
+    test::CliResult r = test::run_cli("render '" + in + "' --depth stored" + view + "-o '" + dir.file("x.png") + "'");
+    EXPECT_NE(r.exit_code, 0);
+    EXPECT_NE(r.output.find(in + " has no depth maps"), std::string::npos) << r.output;
+    r = test::run_cli("depth '" + in + "' --window 4 -o '" + out + "'");
+    EXPECT_NE(r.exit_code, 0);
+    EXPECT_NE(r.output.find("window 4 must be odd"), std::string::npos) << r.output;
+    EXPECT_FALSE(std::filesystem::exists(out));
+    r = test::run_cli("depth '" + in + "' -o '" + out + "' --threads 2");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_TRUE(read_light_field(out).slab(0).has_depth());
+    r = test::run_cli("render '" + out + "' --depth stored" + view + "-o '" + dir.file("x.png") + "'");
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    r = test::run_cli("render '" + out + "' --depth stored --method sw" + view + "-o '" + dir.file("y.png") + "'");
+    EXPECT_NE(r.exit_code, 0);
+    EXPECT_NE(r.output.find("use rt"), std::string::npos) << r.output;
 }
 
 } // namespace
