@@ -15,16 +15,10 @@ namespace {
 /// it, or the nearest known one where they straddle an edge in depth (more than `edge` apart), so an interpolated
 /// depth never floats between a foreground and a background. NaN where none is known.
 double node_depth_at(const Slab& slab, int i, int k, double mu, double nu, double edge) {
-    const SlabGeometry& g = slab.geometry();
     const float* d = slab.node_depth(i, k);
-    mu = std::clamp(mu, 0.0, double(g.nu - 1));
-    nu = std::clamp(nu, 0.0, double(g.nv - 1));
-    const int j0 = int(std::floor(mu)), l0 = int(std::floor(nu));
-    const int j1 = std::min(j0 + 1, g.nu - 1), l1 = std::min(l0 + 1, g.nv - 1);
-    const double fu = mu - j0, fv = nu - l0;
-    const float z[4] = {d[std::size_t(l0) * g.nu + j0], d[std::size_t(l0) * g.nu + j1], d[std::size_t(l1) * g.nu + j0],
-                        d[std::size_t(l1) * g.nu + j1]};
-    const double w[4] = {(1 - fu) * (1 - fv), fu * (1 - fv), (1 - fu) * fv, fu * fv};
+    const BilinearTaps taps = bilinear_taps(slab.geometry(), mu, nu);
+    const float z[4] = {d[taps.at[0]], d[taps.at[1]], d[taps.at[2]], d[taps.at[3]]};
+    const double* w = taps.weight;
     double sum = 0, weight = 0, lo = std::numeric_limits<double>::infinity(), hi = -lo, best_w = -1, nearest = NAN;
     for (int n = 0; n < 4; ++n) {
         if (std::isnan(z[n])) continue;

@@ -15,6 +15,14 @@ namespace lumigraph {
 /// RGBA in 0..255 (not rounded).
 using Color4 = std::array<double, 4>;
 
+/// The four samples around continuous sample indices (mu, nu) of a node image of `g` (clamped to the image) as
+/// offsets into it, and their bilinear weights, in the order (j0, l0), (j1, l0), (j0, l1), (j1, l1).
+struct BilinearTaps {
+    std::size_t at[4];
+    double weight[4];
+};
+BilinearTaps bilinear_taps(const SlabGeometry& g, double mu, double nu);
+
 /// Node image (i, k) of `slab` bilinearly at continuous sample indices (mu, nu), clamped to the image.
 Color4 bilinear_uv(const Slab& slab, int i, int k, double mu, double nu);
 
