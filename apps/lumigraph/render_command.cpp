@@ -27,6 +27,7 @@ struct RenderArgs {
     std::string input;
     std::string method = "rt";
     std::string basis = "bilinear";
+    std::string depth = "plane";
     int threads = 0;
     std::string path_file;
     std::string output;
@@ -55,6 +56,7 @@ void run_render(const RenderArgs& a) {
     WorkerPool pool(threads_option(a.threads));
     const DecodeMode decode = decode_mode_of(a.decode.mode);
     const RenderableLightField lf(a.input, method.name, decode, a.decode.budget_bytes(), pool.thread_count());
+    options.depth = depth_source_option(a.depth, lf.light_field(), a.input);
     const auto renderer = lf.make_renderer(method.name, options, pool);
     std::vector<double> ms;
     std::vector<FrameStats> stats;
@@ -108,6 +110,9 @@ void add_render_command(CLI::App& app) {
     cmd->add_option("--method", args->method, "reconstruction method: " + renderer_method_names())
         ->capture_default_str();
     cmd->add_option("--basis", args->basis, "ST basis: " + basis_names())->capture_default_str();
+    cmd->add_option("--depth", args->depth,
+                    "focus of each node's UV lookup: plane (the UV plane) or stored (the file's depth maps; rt)")
+        ->capture_default_str();
     cmd->add_option("--threads", args->threads, "worker threads (0 = all cores)")->capture_default_str();
     cmd->add_option("--path", args->path_file, "camera path JSON: renders every camera into the -o folder");
     cmd->add_option("-o,--output", args->output,

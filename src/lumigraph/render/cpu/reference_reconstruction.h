@@ -15,6 +15,17 @@ namespace lumigraph {
 /// RGBA in 0..255 (not rounded).
 using Color4 = std::array<double, 4>;
 
+/// The four samples around continuous sample indices (mu, nu) of a node image of `g` (clamped to the image) as
+/// offsets into it, and their bilinear weights, in the order (j0, l0), (j1, l0), (j0, l1), (j1, l1).
+struct BilinearTaps {
+    std::size_t at[4];
+    double weight[4];
+};
+BilinearTaps bilinear_taps(const SlabGeometry& g, double mu, double nu);
+
+/// Node image (i, k) of `slab` bilinearly at continuous sample indices (mu, nu), clamped to the image.
+Color4 bilinear_uv(const Slab& slab, int i, int k, double mu, double nu);
+
 /// Sum over ST nodes of B(sigma - i, tau - k) * bilinear_UV(node image, mu, nu), by the slab rule of slab_rule.h.
 /// `eye` and `ray` in world space; nullopt where no slab covers the ray. With a lens (camera.h: focal_plane_z,
 /// aperture not both 0) the weights are aperture_kernel.h's and node (i, k) reads its image at uv_for_node
