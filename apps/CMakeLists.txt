@@ -21,6 +21,9 @@ add_executable(lumigraph_cli
 )
 set_target_properties(lumigraph_cli PROPERTIES OUTPUT_NAME lumigraph)
 target_link_libraries(lumigraph_cli PRIVATE lumigraph::lumigraph lumigraph_warnings CLI11::CLI11)
+if(LUMIGRAPH_WITH_MPI)
+  target_sources(lumigraph_cli PRIVATE lumigraph/mpi_job.cpp lumigraph/mpi_bench_command.cpp)
+endif()
 
 # The commit `bench --json` records, refreshed at every build (the header changes only with the commit).
 set(LUMIGRAPH_COMMIT_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/lumigraph_commit.h)

@@ -12,6 +12,7 @@ packages=(
   libglfw3-dev libimgui-dev libgl1 libglx-mesa0 xvfb xauth xdotool
   clang libclang-rt-14-dev clang-format
   python3-dev pybind11-dev python3-numpy python3-pytest python3-h5py python3-matplotlib
+  libopenmpi-dev openmpi-bin
 )
 
 missing=()

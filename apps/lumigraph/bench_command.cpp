@@ -5,6 +5,9 @@
 #include "commands.h"
 #include "gl_bench_command.h"
 #include "lumigraph_commit.h"
+#ifdef LUMIGRAPH_WITH_MPI
+#include "mpi_bench_command.h"
+#endif
 #include "option_values.h"
 
 #include "lumigraph/analysis/frame_benchmark.h"
@@ -38,6 +41,7 @@ struct BenchArgs {
     MethodFlags method_flags{{renderer_method("rt"), renderer_method("sw")}};
     bool gathers = false;
     GlBenchArgs gl;
+    std::string method = "rt";
 };
 
 void run_bench(const BenchArgs& a) {
@@ -48,6 +52,21 @@ void run_bench(const BenchArgs& a) {
         g.threads = a.threads;
         return run_gl_bench(g);
     }
+    if (a.what == "mpi") {
+#ifdef LUMIGRAPH_WITH_MPI
+        MpiBenchArgs m;
+        m.light_field = a.light_field;
+        m.method = a.method;
+        m.basis = a.basis;
+        m.frames = a.frames;
+        m.size = a.gl.size;
+        m.threads = a.threads == 0 ? 1 : a.threads;
+        m.json = a.json;
+        return run_mpi_bench(m);
+#else
+        fail("bench mpi: this build has no MPI (LUMIGRAPH_WITH_MPI off or no MPI found)");
+#endif
+    }
     if (a.what == "rt")
         methods = {"rt"};
     else if (a.what == "sw")
@@ -55,7 +74,7 @@ void run_bench(const BenchArgs& a) {
     else if (a.what == "table1")
         methods = {"rt", "sw"};
     else
-        fail("bench '{}' is not one of: rt, sw, table1, gl", a.what);
+        fail("bench '{}' is not one of: rt, sw, table1, gl, mpi", a.what);
     const Basis basis = basis_option(a.basis);
     if (a.frames < 1 || a.frames > 100000) fail("--frames {} is outside 1..100000", a.frames);
     for (int s : a.sizes)
@@ -136,7 +155,10 @@ void run_bench(const BenchArgs& a) {
 void add_bench_command(CLI::App& app) {
     auto args = std::make_shared<BenchArgs>();
     CLI::App* cmd = app.add_subcommand("bench", "benchmark a method in the paper's Table 1 set-up");
-    cmd->add_option("what", args->what, "rt, sw, table1 (both: the paper's Table 1) or gl (tables 2-5)")->required();
+    cmd->add_option("what", args->what,
+                    "rt, sw, table1 (both: the paper's Table 1), gl (tables 2-5) or mpi (under mpirun; "
+                    "docs/distributed.md)")
+        ->required();
     cmd->add_flag("--json", args->json, "print one JSON object per measurement");
     cmd->add_option("--frames", args->frames, "measured frames per cell")->capture_default_str();
     cmd->add_option("--basis", args->basis, "ST basis")->capture_default_str();
@@ -149,9 +171,10 @@ void add_bench_command(CLI::App& app) {
     cmd->add_option("--scale", args->gl.scale, "gl: shrink the data sets' node counts and UV sizes")
         ->capture_default_str();
     cmd->add_option("--views", args->gl.views, "gl: cameras of the replayed path")->capture_default_str();
-    cmd->add_option("--size", args->gl.size, "gl: window side in pixels")->capture_default_str();
+    cmd->add_option("--size", args->gl.size, "gl, mpi: window (image) side in pixels")->capture_default_str();
     cmd->add_option("--pipes", args->gl.pipes, "gl: pipe counts (rows)")->delimiter(',')->capture_default_str();
     cmd->add_option("--cache-mb", args->gl.cache_mb, "gl: texture cache per pipe, MiB")->capture_default_str();
+    cmd->add_option("--method", args->method, "mpi: the method each rank runs (rt, sw, gl)")->capture_default_str();
     cmd->callback([args] { run_bench(*args); });
 }
 

@@ -6,17 +6,25 @@
 #include "option_values.h"
 
 #include "lumigraph/analysis/frame_stats_json.h"
+#include "lumigraph/core/camera_json.h"
 #include "lumigraph/core/error.h"
 #include "lumigraph/core/interrupt.h"
 #include "lumigraph/io/container.h"
 #include "lumigraph/io/png_file.h"
 #include "lumigraph/io/png_write_queue.h"
 #include "lumigraph/render/renderer_registry.h"
+#ifdef LUMIGRAPH_WITH_MPI
+#include "lumigraph/distributed/distributed_renderer.h"
+#include "mpi_job.h"
+#endif
 
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <memory>
+#include <optional>
 
 namespace lumigraph::cli {
 namespace {
@@ -32,6 +40,7 @@ struct RenderArgs {
     CameraOptions camera;
     MethodFlags method_flags{renderer_methods()};
     std::string stats_file;
+    bool distributed = false;
 };
 
 double median(std::vector<double> v) {
@@ -82,6 +91,64 @@ void run_render(const RenderArgs& a) {
                med > 0 ? 1000.0 / med : 0.0);
 }
 
+#ifdef LUMIGRAPH_WITH_MPI
+/// The body of a distributed render on every rank (rank 0 writes every output); failures agreed in DistributedRenderer.
+void render_distributed_on(const MpiWorld& world, const RenderArgs& a) {
+    RenderOptions options;
+    const MethodSpec* method = nullptr;
+    std::optional<FrameSequence> seq;
+    std::vector<Camera> cameras;
+    world.agree_on([&] {
+        options.basis = basis_option(a.basis);
+        method = &method_option(a.method);
+        options.method = a.method_flags.values_for(*method);
+        const bool has_intermediate =
+            std::find(method->layers.begin(), method->layers.end(), "intermediate") != method->layers.end();
+        if (!a.dump_intermediate.empty() && !has_intermediate)
+            fail("--dump-intermediate needs --method sw (method '{}' has no intermediate image)", a.method);
+        // Rank 0 checks (and makes) the outputs; the others only need the cameras.
+        if (world.rank() == 0) {
+            seq.emplace(resolve_frame_sequence(a.camera, a.path_file, a.output, {a.stats_file, a.dump_intermediate},
+                                               {a.input}));
+            cameras = seq->cameras;
+        } else {
+            cameras =
+                a.path_file.empty() ? std::vector<Camera>{a.camera.resolve()} : read_camera_path_file(a.path_file);
+        }
+    });
+    WorkerPool pool(threads_option(a.threads));
+    DistributedRenderer renderer(world, a.input, method->name, options, pool);
+    const bool root = world.rank() == 0;
+    const bool sequence = !a.path_file.empty();
+    std::optional<PngWriteQueue> writer;
+    if (root) writer.emplace(1, 2, sequence ? PngEncoding::fast : PngEncoding::small);
+    std::vector<double> ms;
+    std::vector<FrameStats> stats;
+    Image frame;
+    for (std::size_t i = 0; i < cameras.size(); ++i) {
+        const DistributedFrame f = renderer.render(cameras[i], frame);
+        if (!root) continue;
+        ms.push_back(f.stats.milliseconds);
+        stats.push_back(f.stats);
+        writer->push(seq->outputs[i], frame);
+    }
+    if (!root) return;
+    writer->finish();
+    if (!a.stats_file.empty()) write_frame_stats_file(a.stats_file, stats);
+    if (!a.dump_intermediate.empty()) {
+        const Image* sheared = renderer.renderer().layer("intermediate");
+        if (!sheared) fail("--dump-intermediate: no slab could contribute to the view, so there is no sheared image");
+        write_png(a.dump_intermediate, *sheared);
+    }
+    const double med = median(ms);
+    fmt::print("{} {} {}x{} on {} ranks: {} frame{} on {} thread{} each, median {:.3f} ms ({:.1f} frames/s)\n",
+               method->name, basis_name(options.basis), cameras[0].width, cameras[0].height, world.size(),
+               cameras.size(), cameras.size() == 1 ? "" : "s", pool.thread_count(), pool.thread_count() == 1 ? "" : "s",
+               med, med > 0 ? 1000.0 / med : 0.0);
+}
+
+#endif
+
 } // namespace
 
 void add_render_command(CLI::App& app) {
@@ -100,7 +167,17 @@ void add_render_command(CLI::App& app) {
     cmd->add_option("--stats", args->stats_file,
                     "write per-frame statistics (ms, pixels, covered, the method's counters) to this JSON file");
     args->camera.add_to(*cmd);
-    cmd->callback([args] { run_render(*args); });
+#ifdef LUMIGRAPH_WITH_MPI
+    cmd->add_flag("--distributed", args->distributed,
+                  "render across the ranks of an MPI job (mpirun -np N lumigraph render ... --distributed): each rank "
+                  "holds a share of the ST nodes, rank 0 writes the outputs (docs/distributed.md)");
+#endif
+    cmd->callback([args] {
+#ifdef LUMIGRAPH_WITH_MPI
+        if (args->distributed) return run_mpi_job([&](const MpiWorld& world) { render_distributed_on(world, *args); });
+#endif
+        run_render(*args);
+    });
 }
 
 } // namespace lumigraph::cli

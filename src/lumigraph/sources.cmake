@@ -56,6 +56,7 @@ set(LUMIGRAPH_RENDER_SOURCES
   render/method_options.cpp
   render/renderer.cpp
   render/renderer_registry.cpp
+  render/sum_image.cpp
   render/slab_ray_setup.cpp
   render/tiled/gl_options.cpp
   render/tiled/tile_cache.cpp
@@ -74,4 +75,10 @@ set(LUMIGRAPH_GL_SOURCES
   render/gl/gl_program.cpp
   render/gl/gl_renderer.cpp
   render/gl/shaders.cpp
+)
+# Distributed rendering over MPI (LUMIGRAPH_WITH_MPI).
+set(LUMIGRAPH_MPI_SOURCES
+  distributed/distributed_renderer.cpp
+  distributed/mpi_world.cpp
+  distributed/sum_compositor.cpp
 )

@@ -778,6 +778,65 @@ LightField read_light_field(const std::string& path, int threads) {
     return detail::decode_container_slabs(std::move(parts), path, threads);
 }
 
+LightField read_light_field_share(const std::string& path, const std::vector<std::vector<std::uint8_t>>& owned,
+                                  int threads) {
+    struct RawSlab {
+        SlabGeometry geometry;
+        std::optional<std::uint64_t> file_offset;
+    };
+    std::vector<RawSlab> raw;
+    std::optional<LightField> whole; // where some slab is not contiguous raw samples
+    {
+        const detail::Hdf5Lock lock;
+        check_in_child_or_throw(path);
+        OpenedContainer c;
+        open_container(path, c);
+        for (const SlabRecord& r : c.slabs) raw.push_back({r.geometry, r.codec ? std::nullopt : r.file_offset});
+    }
+    if (owned.size() != raw.size())
+        fail("{}: a node share for {} slabs, the file has {}", path, owned.size(), raw.size());
+    for (const RawSlab& r : raw)
+        if (!r.file_offset && !whole) whole = read_light_field(path, threads);
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) fail("{}: cannot open: {}", path, std::strerror(errno));
+    std::vector<Slab> slabs;
+    try {
+        for (std::size_t si = 0; si < raw.size(); ++si) {
+            const SlabGeometry& g = raw[si].geometry;
+            if (owned[si].size() != std::size_t(g.ns) * std::size_t(g.nt))
+                fail("{}: slab {}: a node share of {} nodes, the slab has {}", path, si, owned[si].size(),
+                     std::size_t(g.ns) * g.nt);
+            Slab slab = Slab::sparse(g);
+            const std::size_t node_bytes = g.node_pixels() * sizeof(Rgba8);
+            for (int k = 0; k < g.nt; ++k)
+                for (int i = 0; i < g.ns; ++i) {
+                    const std::size_t n = std::size_t(k) * g.ns + std::size_t(i);
+                    if (!owned[si][n]) continue;
+                    auto* dst = reinterpret_cast<char*>(slab.mutable_node_image(i, k));
+                    if (!raw[si].file_offset) {
+                        std::memcpy(dst, whole->slab(int(si)).node_image(i, k), node_bytes);
+                        continue;
+                    }
+                    const std::uint64_t at = *raw[si].file_offset + n * node_bytes;
+                    for (std::size_t done = 0; done < node_bytes;) {
+                        const ssize_t got = ::pread(fd, dst + done, node_bytes - done, off_t(at + done));
+                        if (got < 0 && errno == EINTR) continue;
+                        if (got <= 0)
+                            fail("{}: {}/{}: cannot read node ({}, {}) at byte {}: {}", path, slab_path(int(si)),
+                                 samples_name, i, k, at + done, got < 0 ? std::strerror(errno) : "truncated");
+                        done += std::size_t(got);
+                    }
+                }
+            slabs.push_back(std::move(slab));
+        }
+    } catch (...) {
+        ::close(fd);
+        throw;
+    }
+    ::close(fd);
+    return LightField(std::move(slabs));
+}
+
 ContainerInfo read_container_info(const std::string& path) {
     const detail::Hdf5Lock lock;
     check_in_child_or_throw(path);

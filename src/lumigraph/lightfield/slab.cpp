@@ -4,7 +4,11 @@
 
 #include "lumigraph/core/error.h"
 
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <sys/mman.h>
 #include <unistd.h>
 
 namespace lumigraph {
@@ -70,6 +74,21 @@ Slab Slab::allocate(const SlabGeometry& geometry) {
     s.m_mutable = storage.get();
     s.m_samples = storage.get();
     s.m_owner = std::shared_ptr<const void>(storage, storage.get());
+    return s;
+}
+
+Slab Slab::sparse(const SlabGeometry& geometry) {
+    geometry.validate("slab");
+    const std::size_t bytes = std::max<std::size_t>(geometry.sample_bytes(), 1);
+    void* p = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+    if (p == MAP_FAILED) fail("slab: cannot map {} bytes of sparse sample storage: {}", bytes, std::strerror(errno));
+    (void)madvise(p, bytes, MADV_NOHUGEPAGE); // a written node must not bring its neighbours' pages in
+    auto* samples = static_cast<Rgba8*>(p);
+    Slab s;
+    s.m_geometry = geometry;
+    s.m_mutable = samples;
+    s.m_samples = samples;
+    s.m_owner = std::shared_ptr<const void>(p, [bytes](const void* q) { munmap(const_cast<void*>(q), bytes); });
     return s;
 }
 

@@ -70,6 +70,9 @@ class Slab {
   public:
     /// A slab owning zeroed storage for its samples.
     static Slab allocate(const SlabGeometry& geometry);
+    /// A slab owning zero-filled storage that takes memory only where written (an anonymous mapping without huge
+    /// pages): a rank of a distributed render writes its own node images and reads zeros at the others.
+    static Slab sparse(const SlabGeometry& geometry);
     /// A slab viewing samples owned elsewhere (e.g. a memory-mapped file kept alive by `owner`).
     static Slab view(const SlabGeometry& geometry, const Rgba8* samples, std::shared_ptr<const void> owner);
 

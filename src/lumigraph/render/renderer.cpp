@@ -53,4 +53,18 @@ void Renderer::render_sequence(const std::vector<Camera>& cameras, const FrameSi
     }
 }
 
+std::vector<SumImage> Renderer::render_sums(const Camera& camera, FrameStats& stats) {
+    (void)camera;
+    (void)stats;
+    fail("{}: this method cannot render a share of the nodes (distributed rendering)", method());
+}
+
+std::int64_t Renderer::finish_sums(const Camera& camera, std::vector<Image>& resolved, std::int64_t resolved_covered,
+                                   Image& out) {
+    (void)camera;
+    if (resolved.size() != 1) fail("{}: finish_sums takes one resolved image, got {}", method(), resolved.size());
+    out = std::move(resolved[0]);
+    return resolved_covered;
+}
+
 } // namespace lumigraph

@@ -7,10 +7,12 @@
 #include "lumigraph/core/image.h"
 #include "lumigraph/lightfield/basis.h"
 #include "lumigraph/render/method_options.h"
+#include "lumigraph/render/sum_image.h"
 
 #include <cstdint>
 #include <deque>
 #include <functional>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -18,11 +20,22 @@
 
 namespace lumigraph {
 
+/// What a renderer of a share of a light field's ST nodes must know of the whole (distributed rendering).
+struct NodeShare {
+    /// [slab][k * ns + i]: 1 where the node is this renderer's; its light field holds zeros at the others.
+    std::vector<std::vector<std::uint8_t>> owned;
+    /// sw: node_contrast of each whole slab (its rule for the intermediate resolution reads every node).
+    std::vector<double> node_contrasts;
+
+    bool owns(std::size_t slab, std::size_t node) const { return owned[slab][node] != 0; }
+};
+
 /// What every method takes, plus the values of the method's own options (validated by make_renderer).
 struct RenderOptions {
     Basis basis = Basis::bilinear;
-    Rgba8 background{0, 0, 0, 0}; ///< colour of pixels no slab covers
-    MethodOptions method{};       ///< the method's own options by name (renderer_registry.h lists them)
+    Rgba8 background{0, 0, 0, 0};             ///< colour of pixels no slab covers
+    MethodOptions method{};                   ///< the method's own options by name (renderer_registry.h lists them)
+    std::shared_ptr<const NodeShare> share{}; ///< null: every node is this renderer's
 };
 
 /// A method's own per-frame figures by name, in the order it first set them (printed by --stats and bench --json).
@@ -70,6 +83,16 @@ class Renderer {
 
     /// Renders `cameras` in order into `sink`, through submit/collect (so overlapped where the method overlaps).
     void render_sequence(const std::vector<Camera>& cameras, const FrameSink& sink);
+
+    /// Distributed rendering: the frame as images of fixed-point sums over this renderer's nodes (sum_image.h), which
+    /// add exactly across renderers of disjoint shares (RenderOptions::share). rt and gl: one image, the film; sw: one
+    /// per slab, its intermediate (0 x 0 where the slab cannot contribute). Throws lumigraph::Error where the method
+    /// has no such form. Fills stats' milliseconds and counters.
+    virtual std::vector<SumImage> render_sums(const Camera& camera, FrameStats& stats);
+    /// The frame from the totals of every share's render_sums, each resolved (resolve_sums; their covered pixels in
+    /// `resolved_covered`): rt and gl move the film into `out`, sw warps the intermediates. Returns the covered pixels.
+    virtual std::int64_t finish_sums(const Camera& camera, std::vector<Image>& resolved, std::int64_t resolved_covered,
+                                     Image& out);
 
     /// An image the last frame made besides the frame itself, by name (sw: "intermediate", the sheared image on the
     /// ST plane, paper figure 7a), or nullptr if this method has no such layer or the frame made none.

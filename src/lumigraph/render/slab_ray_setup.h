@@ -15,6 +15,9 @@ namespace lumigraph {
 /// and N.R is shared by both planes): sigma = sigma_a + sigma_b q, mu = mu_a + mu_b q, tau and nu likewise in p.
 struct SlabRaySetup {
     const std::uint32_t* texels = nullptr; ///< the slab's samples, RGBA8 as little-endian words (CPU methods)
+    /// [k * ns + i]: 0 where node (i, k) is not this renderer's (its texels are zero; NodeShare), or null for all
+    /// nodes. Only lets the kernels skip work: a skipped node would have added zero.
+    const std::uint8_t* owned = nullptr;
     float r0[3] = {}, dx[3] = {}, dy[3] = {};
     float sigma_a = 0, sigma_b = 0, tau_a = 0, tau_b = 0;
     float mu_a = 0, mu_b = 0, nu_a = 0, nu_b = 0;

@@ -88,6 +88,7 @@ HWY_INLINE bool add_nodes_windowed(DF df, const SlabRaySetup& s, const StAxis<B,
     for (int k = rows.lo; k <= rows.hi; ++k) {
         const auto wt = rows_t.weight(k);
         for (int i = cols.lo; i <= cols.hi; ++i) {
+            if (s.owned && !s.owned[std::size_t(k) * std::size_t(s.ns) + std::size_t(i)]) continue;
             const std::uint32_t* row0 =
                 s.texels + (std::size_t(k) * std::size_t(s.ns) + std::size_t(i)) * std::size_t(s.node_texels) +
                 std::size_t(win.offset);
@@ -122,11 +123,11 @@ HWY_INLINE void add_nodes(DF df, const SlabRaySetup& s, const StAxis<B, DF>& sa,
 }
 
 /// Reconstruction of the lanes that slab `s` covers (`active`, with their indices in l; other lanes: unspecified) with
-/// basis B, as RGBA8 words. `rows`: the t axis as LaneRows or UniformRows (unused by the linear basis).
+/// basis B, as fixed-point sums (texel_sums-inl.h): those of disjoint node sets add exactly (distributed rendering).
+/// `rows`: the t axis as LaneRows or UniformRows (unused by the linear basis).
 template <Basis B, class DF, class Rows>
-HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> reconstruct_lanes(DF df, const SlabRaySetup& s, const SlabLanes<DF>& l,
-                                                               hn::Mask<DF> active, WindowUse& windows,
-                                                               const Rows& rows) {
+HWY_INLINE RgbaQ15<DF> reconstruct_sums(DF df, const SlabRaySetup& s, const SlabLanes<DF>& l, hn::Mask<DF> active,
+                                        WindowUse& windows, const Rows& rows) {
     RgbaQ15<DF> acc(df);
     const UvTaps<DF> uv = bilinear_taps(df, l.mu, l.nu, s.nu, s.nv);
     if constexpr (B == Basis::linear) {
@@ -149,15 +150,23 @@ HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> reconstruct_lanes(DF df, const Slab
     } else {
         add_nodes(df, s, StAxis<B, DF>(df, l.sigma, s.ns), rows, uv, active, windows, acc);
     }
-    return acc.pack();
+    return acc;
 }
 
-/// The same with the t axis from each lane's tau (rt).
-template <Basis B, class DF>
+/// The same as RGBA8 words.
+template <Basis B, class DF, class Rows>
 HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> reconstruct_lanes(DF df, const SlabRaySetup& s, const SlabLanes<DF>& l,
-                                                               hn::Mask<DF> active, WindowUse& windows) {
+                                                               hn::Mask<DF> active, WindowUse& windows,
+                                                               const Rows& rows) {
+    return reconstruct_sums<B>(df, s, l, active, windows, rows).pack();
+}
+
+/// The sums with the t axis from each lane's tau (rt).
+template <Basis B, class DF>
+HWY_INLINE RgbaQ15<DF> reconstruct_sums(DF df, const SlabRaySetup& s, const SlabLanes<DF>& l, hn::Mask<DF> active,
+                                        WindowUse& windows) {
     const StAxis<B, DF> along_t(df, l.tau, s.nt);
-    return reconstruct_lanes<B>(df, s, l, active, windows, LaneRows<B, DF>{along_t});
+    return reconstruct_sums<B>(df, s, l, active, windows, LaneRows<B, DF>{along_t});
 }
 
 } // namespace lumigraph::detail::HWY_NAMESPACE

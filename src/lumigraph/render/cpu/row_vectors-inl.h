@@ -13,31 +13,47 @@
 #include <hwy/highway.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 
 HWY_BEFORE_NAMESPACE();
 namespace lumigraph::detail::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-/// Runs body(d, x, dst) over words [x0, x1) of `row`; body computes the Lanes(d) words of positions x, x + 1, ... and
-/// stores them at dst. Full vectors of df store into the row; a tail of 4 or more words is one full vector too, stored
-/// into a buffer and copied, so nothing at or past x1 is written (another thread may own it); a shorter tail goes lane
-/// by lane. Lanes past x1 must be safe to compute (the kernels clamp or pin every index). Returns the vectors of df
-/// run.
-template <class DF, class Body>
-HWY_INLINE std::int64_t for_row_vectors(DF df, int x0, int x1, std::uint32_t* row, Body body) {
+/// Runs body(d, x, dst) over words [x0, x1) of each of the `Planes` rows in `rows`; body computes the Lanes(d) words
+/// of positions x, x + 1, ... of every plane and stores those of plane p at dst[p]. Full vectors of df store into the
+/// rows; a tail of 4 or more words is one full vector too, stored into buffers and copied, so nothing at or past x1 is
+/// written (another thread may own it); a shorter tail goes lane by lane. Lanes past x1 must be safe to compute (the
+/// kernels clamp or pin every index). Returns the vectors of df run.
+template <std::size_t Planes, class DF, class Body>
+HWY_INLINE std::int64_t for_row_vectors_planes(DF df, int x0, int x1, const std::array<std::uint32_t*, Planes>& rows,
+                                               Body body) {
     const int n = int(hn::Lanes(df));
     std::int64_t vectors = 0;
     int x = x0;
-    for (; x + n <= x1; x += n, ++vectors) body(df, x, row + x);
+    auto at = [&](int i) {
+        std::array<std::uint32_t*, Planes> dst;
+        for (std::size_t p = 0; p < Planes; ++p) dst[p] = rows[p] + i;
+        return dst;
+    };
+    for (; x + n <= x1; x += n, ++vectors) body(df, x, at(x));
     if (x1 - x >= 4) {
-        HWY_ALIGN std::uint32_t tail[hn::MaxLanes(df)];
-        body(df, x, tail);
-        std::copy(tail, tail + (x1 - x), row + x);
+        HWY_ALIGN std::uint32_t tail[Planes][hn::MaxLanes(df)];
+        std::array<std::uint32_t*, Planes> dst;
+        for (std::size_t p = 0; p < Planes; ++p) dst[p] = tail[p];
+        body(df, x, dst);
+        for (std::size_t p = 0; p < Planes; ++p) std::copy(tail[p], tail[p] + (x1 - x), rows[p] + x);
         return vectors + 1;
     }
-    for (; x < x1; ++x) body(hn::CappedTag<float, 1>(), x, row + x);
+    for (; x < x1; ++x) body(hn::CappedTag<float, 1>(), x, at(x));
     return vectors;
+}
+
+/// The same for one row: body(d, x, dst) stores the Lanes(d) words of positions x, x + 1, ... at dst.
+template <class DF, class Body>
+HWY_INLINE std::int64_t for_row_vectors(DF df, int x0, int x1, std::uint32_t* row, Body body) {
+    return for_row_vectors_planes<1>(
+        df, x0, x1, {row}, [&](auto d, int x, const std::array<std::uint32_t*, 1>& dst) { body(d, x, dst[0]); });
 }
 
 } // namespace lumigraph::detail::HWY_NAMESPACE

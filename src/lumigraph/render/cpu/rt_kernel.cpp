@@ -17,45 +17,53 @@ HWY_BEFORE_NAMESPACE();
 namespace lumigraph::detail::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-/// Pixels x .. x + Lanes(df) - 1 of row y; returns how many of those before x_end some slab covers.
+/// Fixed-point sums of a vector of pixels and which lanes some slab covers.
+template <class DF> struct LaneSums {
+    RgbaQ15<DF> sums;
+    hn::Mask<DF> covered;
+};
+
+/// Pixels x .. x + Lanes(df) - 1 of row y as sums over the nodes of every slab (zero where no slab covers a lane).
+template <Basis B, class DF>
+HWY_INLINE LaneSums<DF> sum_lanes(DF df, const RtFrame& f, int x, int y, WindowUse& windows) {
+    const auto xf = hn::Add(hn::Iota(df, 0.0f), hn::Set(df, float(x)));
+    const float yf = float(y);
+    LaneSums<DF> out{RgbaQ15<DF>(df), hn::FirstN(df, 0)};
+    if (f.slabs.size() == 1) {
+        const SlabRaySetup& s = f.slabs[0];
+        if (s.eye_can_see) {
+            const auto l =
+                intersect(df, s, film_ray(df, s, xf, yf, 0), film_ray(df, s, xf, yf, 1), film_ray(df, s, xf, yf, 2));
+            if (!hn::AllFalse(df, l.covered)) out = {reconstruct_sums<B>(df, s, l, l.covered, windows), l.covered};
+        }
+        return out;
+    }
+    // Several slabs: the slab rule picks each lane's slab; then each chosen slab shades its own lanes.
+    using DU = hn::RebindToUnsigned<DF>;
+    SlabLanes<DF> lanes[max_slabs];
+    hn::Mask<DF> chosen[max_slabs];
+    choose_slabs(
+        df, f.slabs, xf, yf, [](std::size_t) { return true; }, lanes, chosen);
+    for (std::size_t i = 0; i < f.slabs.size(); ++i) {
+        if (hn::AllFalse(df, chosen[i])) continue;
+        const RgbaQ15<DF> acc = reconstruct_sums<B>(df, f.slabs[i], lanes[i], chosen[i], windows);
+        const auto m = hn::RebindMask(DU(), chosen[i]);
+        out.sums.rb = hn::IfThenElse(m, acc.rb, out.sums.rb);
+        out.sums.ga = hn::IfThenElse(m, acc.ga, out.sums.ga);
+        out.covered = hn::Or(out.covered, chosen[i]);
+    }
+    return out;
+}
+
+/// Pixels x .. x + Lanes(df) - 1 of row y as RGBA8 words; returns how many of those before x_end some slab covers.
 template <Basis B, class DF>
 HWY_INLINE std::int64_t render_lanes(DF df, const RtFrame& f, int x, int x_end, int y, std::uint32_t* out,
                                      WindowUse& windows) {
     using DU = hn::RebindToUnsigned<DF>;
     const DU du;
-    const auto xf = hn::Add(hn::Iota(df, 0.0f), hn::Set(df, float(x)));
-    const float yf = float(y);
-    auto result = hn::Set(du, f.background);
-    const auto in_row = hn::FirstN(df, std::size_t(x_end - x));
-    if (f.slabs.size() == 1) {
-        const SlabRaySetup& s = f.slabs[0];
-        std::int64_t covered = 0;
-        if (s.eye_can_see) {
-            const auto l =
-                intersect(df, s, film_ray(df, s, xf, yf, 0), film_ray(df, s, xf, yf, 1), film_ray(df, s, xf, yf, 2));
-            if (!hn::AllFalse(df, l.covered)) {
-                result = hn::IfThenElse(hn::RebindMask(du, l.covered),
-                                        reconstruct_lanes<B>(df, s, l, l.covered, windows), result);
-                covered = std::int64_t(hn::CountTrue(df, hn::And(l.covered, in_row)));
-            }
-        }
-        hn::StoreU(result, du, out);
-        return covered;
-    }
-    // Several slabs: the slab rule picks each lane's slab; then each chosen slab shades its own lanes.
-    SlabLanes<DF> lanes[max_slabs];
-    hn::Mask<DF> chosen[max_slabs];
-    choose_slabs(
-        df, f.slabs, xf, yf, [](std::size_t) { return true; }, lanes, chosen);
-    std::int64_t covered = 0;
-    for (std::size_t i = 0; i < f.slabs.size(); ++i) {
-        if (hn::AllFalse(df, chosen[i])) continue;
-        result = hn::IfThenElse(hn::RebindMask(du, chosen[i]),
-                                reconstruct_lanes<B>(df, f.slabs[i], lanes[i], chosen[i], windows), result);
-        covered += std::int64_t(hn::CountTrue(df, hn::And(chosen[i], in_row)));
-    }
-    hn::StoreU(result, du, out);
-    return covered;
+    const LaneSums<DF> l = sum_lanes<B>(df, f, x, y, windows);
+    hn::StoreU(hn::IfThenElse(hn::RebindMask(du, l.covered), l.sums.pack(), hn::Set(du, f.background)), du, out);
+    return std::int64_t(hn::CountTrue(df, hn::And(l.covered, hn::FirstN(df, std::size_t(x_end - x)))));
 }
 
 template <Basis B> FetchCounts render_block_for(const RtFrame& f, int x0, int x1, int y0, int y1, std::uint32_t* out) {
@@ -65,6 +73,28 @@ template <Basis B> FetchCounts render_block_for(const RtFrame& f, int x0, int x1
         vectors += for_row_vectors(
             hn::ScalableTag<float>(), x0, x1, out + std::size_t(y) * f.width,
             [&](auto d, int x, std::uint32_t* dst) { covered += render_lanes<B>(d, f, x, x1, y, dst, windows); });
+    return {vectors, windows.vectors, covered};
+}
+
+/// The sums form of render_block_for: rows of `sums` hold planes R|B, G|A and coverage (1 or 0), f.width words each.
+template <Basis B> FetchCounts sum_block_for(const RtFrame& f, int x0, int x1, int y0, int y1, std::uint32_t* sums) {
+    WindowUse windows{f.texel_windows};
+    std::int64_t vectors = 0, covered = 0;
+    const std::size_t w = std::size_t(f.width);
+    for (int y = y0; y < y1; ++y) {
+        std::uint32_t* row = sums + std::size_t(y) * 3 * w;
+        vectors += for_row_vectors_planes<3>(
+            hn::ScalableTag<float>(), x0, x1, {row, row + w, row + 2 * w},
+            [&](auto d, int x, const std::array<std::uint32_t*, 3>& dst) {
+                const hn::RebindToUnsigned<decltype(d)> du;
+                const LaneSums<decltype(d)> l = sum_lanes<B>(d, f, x, y, windows);
+                const auto m = hn::RebindMask(du, l.covered);
+                hn::StoreU(hn::IfThenElseZero(m, l.sums.rb), du, dst[0]);
+                hn::StoreU(hn::IfThenElseZero(m, l.sums.ga), du, dst[1]);
+                hn::StoreU(hn::IfThenElseZero(m, hn::Set(du, 1u)), du, dst[2]);
+                covered += std::int64_t(hn::CountTrue(d, hn::And(l.covered, hn::FirstN(d, std::size_t(x1 - x)))));
+            });
+    }
     return {vectors, windows.vectors, covered};
 }
 
@@ -82,6 +112,28 @@ FetchCounts RenderBlock(const RtFrame& f, int x0, int x1, int y0, int y1, std::u
     return {};
 }
 
+FetchCounts SumBlock(const RtFrame& f, int x0, int x1, int y0, int y1, std::uint32_t* sums) {
+    switch (f.basis) {
+    case Basis::constant:
+        return sum_block_for<Basis::constant>(f, x0, x1, y0, y1, sums);
+    case Basis::linear:
+        return sum_block_for<Basis::linear>(f, x0, x1, y0, y1, sums);
+    case Basis::bilinear:
+        return sum_block_for<Basis::bilinear>(f, x0, x1, y0, y1, sums);
+    case Basis::cubic:
+        return sum_block_for<Basis::cubic>(f, x0, x1, y0, y1, sums);
+    }
+    return {};
+}
+
+void PackQ15Sums(const std::uint32_t* rb, const std::uint32_t* ga, int count, std::uint32_t* out) {
+    for_row_vectors(hn::ScalableTag<float>(), 0, count, out, [&](auto d, int x, std::uint32_t* dst) {
+        const hn::RebindToUnsigned<decltype(d)> du;
+        const RgbaQ15<decltype(d)> acc(hn::LoadU(du, rb + x), hn::LoadU(du, ga + x));
+        hn::StoreU(acc.pack(), du, dst);
+    });
+}
+
 const char* TargetName() {
     return hwy::TargetName(HWY_TARGET);
 }
@@ -93,7 +145,17 @@ HWY_AFTER_NAMESPACE();
 namespace lumigraph::detail {
 
 HWY_EXPORT(RenderBlock);
+HWY_EXPORT(SumBlock);
+HWY_EXPORT(PackQ15Sums);
 HWY_EXPORT(TargetName);
+
+FetchCounts rt_sum_block(const RtFrame& frame, int x0, int x1, int y0, int y1, std::uint32_t* sums) {
+    return HWY_DYNAMIC_DISPATCH(SumBlock)(frame, x0, x1, y0, y1, sums);
+}
+
+void pack_q15_sums(const std::uint32_t* rb, const std::uint32_t* ga, int count, std::uint32_t* out) {
+    HWY_DYNAMIC_DISPATCH(PackQ15Sums)(rb, ga, count, out);
+}
 
 FetchCounts rt_render_block(const RtFrame& frame, int x0, int x1, int y0, int y1, std::uint32_t* out) {
     return HWY_DYNAMIC_DISPATCH(RenderBlock)(frame, x0, x1, y0, y1, out);

@@ -67,4 +67,37 @@ FrameStats RtRenderer::render(const Camera& camera, Image& out) {
     return stats;
 }
 
+std::vector<SumImage> RtRenderer::render_sums(const Camera& camera, FrameStats& stats) {
+    const auto start = std::chrono::steady_clock::now();
+    camera.validate("rt camera");
+    detail::RtFrame frame =
+        detail::make_rt_frame(m_light_field, camera, m_options.basis, pack_rgba(m_options.background));
+    frame.texel_windows = m_texel_windows;
+    if (m_options.share)
+        for (std::size_t n = 0; n < frame.slabs.size(); ++n) frame.slabs[n].owned = m_options.share->owned[n].data();
+    std::vector<SumImage> sums;
+    sums.push_back(SumImage::zeros(SumForm::q15, 3, camera.width, camera.height, m_options.background));
+    std::uint32_t* words = sums[0].words.data();
+    const int blocks_x = (camera.width + block_width - 1) / block_width;
+    const int blocks_y = (camera.height + block_height - 1) / block_height;
+    std::vector<detail::FetchCounts> fetches(std::size_t(m_pool.thread_count()));
+    const GuidedForResult run =
+        guided_for(m_pool, std::size_t(blocks_x) * std::size_t(blocks_y), [&](std::size_t b, int worker) {
+            const int x0 = int(b % std::size_t(blocks_x)) * block_width,
+                      y0 = int(b / std::size_t(blocks_x)) * block_height;
+            fetches[std::size_t(worker)] += detail::rt_sum_block(frame, x0, std::min(x0 + block_width, camera.width),
+                                                                 y0, std::min(y0 + block_height, camera.height), words);
+        });
+    detail::FetchCounts all;
+    for (const detail::FetchCounts& c : fetches) all += c;
+    stats = {};
+    stats.pixels = std::int64_t(camera.width) * camera.height;
+    stats.covered = all.covered;
+    stats.counters.add("blocks", double(run.finished));
+    stats.counters.add("simd_vectors", double(all.vectors));
+    stats.counters.add("windowed_vectors", double(all.windowed));
+    stats.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return sums;
+}
+
 } // namespace lumigraph

@@ -25,6 +25,7 @@ class RtRenderer final : public Renderer {
 
     const char* method() const override { return "rt"; }
     FrameStats render(const Camera& camera, Image& out) override;
+    std::vector<SumImage> render_sums(const Camera& camera, FrameStats& stats) override;
 
   private:
     const LightField& m_light_field;

@@ -99,27 +99,52 @@ int texels_per_sample(double st_step_per_sample, double contrast) {
 
 } // namespace
 
-double node_contrast(const Slab& slab) {
+namespace {
+std::size_t contrast_stride(const SlabGeometry& g) {
+    const std::size_t pairs = std::size_t(g.ns - 1) * g.nt + std::size_t(g.nt - 1) * g.ns;
+    return std::max<std::size_t>(1, pairs * g.node_pixels() / (1u << 20)) | 1; // odd: no aliasing with rows
+}
+} // namespace
+
+std::vector<Rgba8> node_contrast_samples(const Slab& slab) {
     const SlabGeometry& g = slab.geometry();
+    const std::size_t pixels = g.node_pixels(), stride = contrast_stride(g);
+    const std::size_t per_node = (pixels + stride - 1) / stride;
+    std::vector<Rgba8> out(per_node * std::size_t(g.ns) * std::size_t(g.nt));
+    for (int k = 0; k < g.nt; ++k)
+        for (int i = 0; i < g.ns; ++i) {
+            const Rgba8* image = slab.node_image(i, k);
+            Rgba8* dst = out.data() + (std::size_t(k) * g.ns + std::size_t(i)) * per_node;
+            for (std::size_t n = 0, m = 0; n < pixels; n += stride, ++m) dst[m] = image[n];
+        }
+    return out;
+}
+
+double node_contrast_of_samples(const SlabGeometry& g, const std::vector<Rgba8>& samples) {
     const std::size_t pixels = g.node_pixels();
     const std::size_t pairs = std::size_t(g.ns - 1) * g.nt + std::size_t(g.nt - 1) * g.ns;
     if (pairs == 0 || pixels == 0) return 0;
-    const std::size_t stride = std::max<std::size_t>(1, pairs * pixels / (1u << 20)) | 1; // odd: no aliasing with rows
+    const std::size_t stride = contrast_stride(g), per_node = (pixels + stride - 1) / stride;
+    auto node = [&](int i, int k) { return samples.data() + (std::size_t(k) * g.ns + std::size_t(i)) * per_node; };
     double sum = 0;
     std::size_t count = 0;
     auto add = [&](const Rgba8* a, const Rgba8* b) {
-        for (std::size_t n = 0; n < pixels; n += stride) {
-            const double dr = double(a[n].r) - b[n].r, dg = double(a[n].g) - b[n].g, db = double(a[n].b) - b[n].b;
+        for (std::size_t m = 0; m < per_node; ++m) {
+            const double dr = double(a[m].r) - b[m].r, dg = double(a[m].g) - b[m].g, db = double(a[m].b) - b[m].b;
             sum += dr * dr + dg * dg + db * db;
             ++count;
         }
     };
     for (int k = 0; k < g.nt; ++k)
         for (int i = 0; i < g.ns; ++i) {
-            if (i + 1 < g.ns) add(slab.node_image(i, k), slab.node_image(i + 1, k));
-            if (k + 1 < g.nt) add(slab.node_image(i, k), slab.node_image(i, k + 1));
+            if (i + 1 < g.ns) add(node(i, k), node(i + 1, k));
+            if (k + 1 < g.nt) add(node(i, k), node(i, k + 1));
         }
     return count ? std::sqrt(sum / (3.0 * double(count))) : 0.0;
+}
+
+double node_contrast(const Slab& slab) {
+    return node_contrast_of_samples(slab.geometry(), node_contrast_samples(slab));
 }
 
 SwFrame make_sw_frame(const LightField& lf, const Camera& camera, Basis basis, std::uint32_t background, double scale,

@@ -48,6 +48,9 @@ struct SwSlabSetup {
     std::vector<float> column_sigma, column_mu, row_tau, row_nu;
     std::vector<std::int32_t> column_offset, row_offset; ///< per node column (ns) and row (nt)
     std::uint32_t* pixels = nullptr; ///< width * height RGBA8 words, row 0 at the lowest t; set by the renderer
+    /// Where set, the reconstruction writes fixed-point sums here instead of pixels (distributed rendering): row j
+    /// holds the planes R|B and G|A (rt_sum_block's form), width words each. The warp always reads pixels.
+    std::uint32_t* sums = nullptr;
 };
 
 struct SwFrame {
@@ -61,13 +64,19 @@ struct SwFrame {
 /// times the ST step per texel (docs/architecture.md, "sw").
 double node_contrast(const Slab& slab);
 
+/// The samples node_contrast reads: the same regular subset of every node image, node after node ([k][i][m]). Where a
+/// slab holds only some nodes (zeros at the others), the subsets of disjoint shares combine by bitwise or.
+std::vector<Rgba8> node_contrast_samples(const Slab& slab);
+/// node_contrast from the subsets of node_contrast_samples: the same value, bit for bit.
+double node_contrast_of_samples(const SlabGeometry& g, const std::vector<Rgba8>& samples);
+
 /// Builds the frame set-up of `camera` (world space) for every slab of `lf`. `scale` multiplies the intermediate
 /// resolution that the rule in docs/architecture.md ("sw") picks; `contrasts` holds node_contrast of each slab (empty:
 /// taken as 0, one texel per UV sample).
 SwFrame make_sw_frame(const LightField& lf, const Camera& camera, Basis basis, std::uint32_t background, double scale,
                       const std::vector<double>& contrasts = {});
 
-/// Reconstructs intermediate texels [x0, x1) x [y0, y1) of slab `slab` into frame.slabs[slab].pixels.
+/// Reconstructs intermediate texels [x0, x1) x [y0, y1) of slab `slab` into frame.slabs[slab].pixels (or .sums).
 FetchCounts sw_reconstruct_block(const SwFrame& frame, int slab, int x0, int x1, int y0, int y1);
 
 /// Warps the intermediates onto film pixels [x0, x1) x [y0, y1) of `out` (frame.rt.width words per row).

@@ -30,9 +30,9 @@ namespace sw {
 /// constant along the row, and every lane is reconstructed with rt's code (node_sums-inl.h). Indices clamp to the grid
 /// (the margin lies partly outside it). `rows`: the row's node rows and weights, found once per row.
 template <Basis B, class DF>
-HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> intermediate_lanes(DF df, const SlabRaySetup& s, const SwSlabSetup& w,
-                                                                const UniformRows<B, DF>& rows, float tau, float nu,
-                                                                int i, WindowUse& windows) {
+HWY_INLINE RgbaQ15<DF> intermediate_lanes(DF df, const SlabRaySetup& s, const SwSlabSetup& w,
+                                          const UniformRows<B, DF>& rows, float tau, float nu, int i,
+                                          WindowUse& windows) {
     const auto zero = hn::Zero(df);
     SlabLanes<DF> l;
     if constexpr (B == Basis::constant) {
@@ -48,7 +48,7 @@ HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> intermediate_lanes(DF df, const Sla
     l.tau = hn::Set(df, tau);
     l.nu = hn::Set(df, nu);
     l.covered = hn::FirstN(df, hn::Lanes(df));
-    return reconstruct_lanes<B>(df, s, l, l.covered, windows, rows);
+    return reconstruct_sums<B>(df, s, l, l.covered, windows, rows);
 }
 
 template <Basis B> FetchCounts reconstruct_block_for(const SwFrame& f, int slab, int x0, int x1, int y0, int y1) {
@@ -70,16 +70,30 @@ template <Basis B> FetchCounts reconstruct_block_for(const SwFrame& f, int slab,
         }
         const UniformRows<B, hn::ScalableTag<float>> rows(df, tau, s.nt);
         const UniformRows<B, hn::CappedTag<float, 1>> rows1(d1, tau, s.nt);
+        auto lanes = [&](auto d, int x) {
+            if constexpr (hn::MaxLanes(d) == 1) {
+                return intermediate_lanes<B>(d, s, w, rows1, tau, nu, x, windows);
+            } else {
+                return intermediate_lanes<B>(d, s, w, rows, tau, nu, x, windows);
+            }
+        };
         // Lanes past the row's end compute texels that exist only as clamped indices.
-        vectors += for_row_vectors(
-            df, x0, x1, w.pixels + std::size_t(y) * std::size_t(w.width), [&](auto d, int x, std::uint32_t* dst) {
-                const hn::RebindToUnsigned<decltype(d)> du;
-                if constexpr (hn::MaxLanes(d) == 1) {
-                    hn::StoreU(intermediate_lanes<B>(d, s, w, rows1, tau, nu, x, windows), du, dst);
-                } else {
-                    hn::StoreU(intermediate_lanes<B>(d, s, w, rows, tau, nu, x, windows), du, dst);
-                }
-            });
+        if (w.sums) {
+            std::uint32_t* row = w.sums + std::size_t(y) * 2 * std::size_t(w.width);
+            vectors += for_row_vectors_planes<2>(df, x0, x1, {row, row + w.width},
+                                                 [&](auto d, int x, const std::array<std::uint32_t*, 2>& dst) {
+                                                     const hn::RebindToUnsigned<decltype(d)> du;
+                                                     const auto acc = lanes(d, x);
+                                                     hn::StoreU(acc.rb, du, dst[0]);
+                                                     hn::StoreU(acc.ga, du, dst[1]);
+                                                 });
+            continue;
+        }
+        vectors += for_row_vectors(df, x0, x1, w.pixels + std::size_t(y) * std::size_t(w.width),
+                                   [&](auto d, int x, std::uint32_t* dst) {
+                                       const hn::RebindToUnsigned<decltype(d)> du;
+                                       hn::StoreU(lanes(d, x).pack(), du, dst);
+                                   });
     }
     return {vectors, windows.vectors};
 }

@@ -30,10 +30,20 @@ class SwRenderer final : public Renderer {
 
     const char* method() const override { return "sw"; }
     FrameStats render(const Camera& camera, Image& out) override;
+    std::vector<SumImage> render_sums(const Camera& camera, FrameStats& stats) override;
+    std::int64_t finish_sums(const Camera& camera, std::vector<Image>& resolved, std::int64_t resolved_covered,
+                             Image& out) override;
     /// "intermediate": the last frame's sheared image on the ST plane of the first slab that had one (paper 7a).
     const Image* layer(std::string_view name) const override;
 
   private:
+    struct Phases;
+    /// The frame set-up and the reconstruction of every intermediate, into m_intermediates or, given `sums`, into
+    /// fixed-point sums there.
+    Phases reconstruct(const Camera& camera, std::vector<SumImage>* sums);
+    /// The warp of p's intermediates onto `out`, and the frame's statistics.
+    FrameStats warp(const Camera& camera, Phases& p, Image& out);
+
     const LightField& m_light_field;
     RenderOptions m_options;
     double m_scale = 1;

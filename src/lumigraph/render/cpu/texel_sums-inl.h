@@ -60,6 +60,7 @@ template <class DF> struct RgbaQ15 {
     VU rb, ga; ///< R and B, G and A: one 16-bit sum per half
 
     explicit RgbaQ15(DF) : rb(hn::Zero(DU())), ga(hn::Zero(DU())) {}
+    RgbaQ15(VU rb_sums, VU ga_sums) : rb(rb_sums), ga(ga_sums) {}
 
     /// R and B of RGBA8 words, each times 2^7 in its own 16-bit half (bits 7..14).
     static HWY_INLINE VU rb_of(VU t) { return hn::And(hn::ShiftLeft<7>(t), hn::Set(DU(), 0x7F807F80u)); }

@@ -2,6 +2,8 @@
 // Software compositing of the pipes' partial images.
 #include "lumigraph/render/gl/compositor.h"
 
+#include "lumigraph/render/sum_image.h"
+
 #include <algorithm>
 #include <cstdint>
 
@@ -25,11 +27,10 @@ std::int64_t composite_partials(const std::vector<PartialImage>& partials, Rgba8
                 for (int x = 0; x < width; ++x) sum[std::size_t(width) * 4 + x] += weight[x];
             }
             Rgba8* row = out.row(y);
-            auto to8 = [](float v) { return std::uint8_t(int(std::min(v + 0.5f, 255.0f))); };
             for (int x = 0; x < width; ++x) {
-                const float* c = &sum[std::size_t(x) * 4];
-                const bool is_covered = sum[std::size_t(width) * 4 + x] > 0.5f;
-                row[x] = is_covered ? Rgba8{to8(c[0]), to8(c[1]), to8(c[2]), to8(c[3])} : background;
+                bool is_covered = false;
+                row[x] =
+                    resolve_gl_pixel(&sum[std::size_t(x) * 4], sum[std::size_t(width) * 4 + x], background, is_covered);
                 covered[std::size_t(worker)] += is_covered;
             }
         }

@@ -12,9 +12,8 @@
 namespace lumigraph::detail {
 
 /// Sums `partials` (same size) pixel by pixel, each worker of `pool` its own strip of rows, and writes `out` (resized):
-/// covered pixels (weight sum above one half; the weights of a covered pixel sum to one) get the sum rounded to
-/// nearest as rt rounds it, the others `background`. The partials hold multiples of 2^-12, so the sum is exact and
-/// independent of the number of pipes. Returns the covered pixels.
+/// each pixel resolved by resolve_gl_pixel (sum_image.h). The partials hold multiples of 2^-12 (SumForm::q12), so the
+/// sum is exact and independent of the number of pipes. Returns the covered pixels.
 std::int64_t composite_partials(const std::vector<PartialImage>& partials, Rgba8 background, WorkerPool& pool,
                                 Image& out);
 

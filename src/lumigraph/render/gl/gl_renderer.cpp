@@ -3,6 +3,7 @@
 #include "lumigraph/render/gl/gl_renderer.h"
 
 #include "lumigraph/core/error.h"
+#include "lumigraph/parallel/hilbert.h"
 #include "lumigraph/parallel/node_assignment.h"
 #include "lumigraph/render/gl/compositor.h"
 #include "lumigraph/render/gl/gl_pipe.h"
@@ -22,6 +23,25 @@ std::vector<SlabGeometry> geometries_of(const LightField& lf) {
     std::vector<SlabGeometry> g;
     for (const Slab& s : lf.slabs()) g.push_back(s.geometry());
     return g;
+}
+
+/// The pipes' nodes: every node dealt along the Hilbert curve, or with a share only the share's nodes, dealt along
+/// the curve among themselves (so every pipe gets its part of them); -1 where no pipe draws the node.
+std::vector<std::vector<int>> pipe_assignment(const LightField& lf, const NodeShare* share, int pipes) {
+    if (!share) return hilbert_node_assignment(geometries_of(lf), pipes);
+    std::vector<std::vector<int>> out;
+    for (std::size_t si = 0; si < lf.slabs().size(); ++si) {
+        const SlabGeometry& g = lf.slabs()[si].geometry();
+        const std::vector<int> rank = hilbert_ranks(g.ns, g.nt);
+        std::vector<int> order(rank.size());
+        for (std::size_t n = 0; n < rank.size(); ++n) order[std::size_t(rank[n])] = int(n);
+        std::vector<int> pipe(rank.size(), -1);
+        int dealt = 0;
+        for (const int n : order)
+            if (share->owns(si, std::size_t(n))) pipe[std::size_t(n)] = dealt++ % pipes;
+        out.push_back(std::move(pipe));
+    }
+    return out;
 }
 } // namespace
 
@@ -137,8 +157,7 @@ struct GlRenderer::Pipes {
 GlRenderer::GlRenderer(const LightField& light_field, const RenderOptions& options, WorkerPool& pool)
     : m_light_field(light_field), m_basis(options.basis), m_background(options.background),
       m_gl(GlOptions::from(options.method)), m_pool(pool), m_layout(geometries_of(light_field), m_gl.tiles),
-      m_assignment(hilbert_node_assignment(geometries_of(light_field), m_gl.pipes)),
-      m_pipes(std::make_unique<Pipes>()) {
+      m_assignment(pipe_assignment(light_field, options.share.get(), m_gl.pipes)), m_pipes(std::make_unique<Pipes>()) {
     Pipes& p = *m_pipes;
     p.slots.resize(std::size_t(m_gl.pipes));
     for (int i = 0; i < m_gl.pipes; ++i)
@@ -220,6 +239,41 @@ FrameStats GlRenderer::render(const Camera& camera, Image& out) {
     while (collect(out, stats)) {
     }
     return stats;
+}
+
+std::vector<SumImage> GlRenderer::render_sums(const Camera& camera, FrameStats& stats) {
+    if (!m_frames.empty()) fail("gl: render_sums with {} frames in flight", m_frames.size());
+    submit(camera);
+    Frame& f = m_frames.back();
+    wait_for_pipes(f);
+    const int width = camera.width, height = camera.height;
+    std::vector<SumImage> sums;
+    sums.push_back(SumImage::zeros(SumForm::q12, 5, width, height, m_background));
+    SumImage& s = sums[0];
+    const int workers = m_pool.thread_count();
+    m_pool.run([&](int worker) {
+        const int y0 = height * worker / workers, y1 = height * (worker + 1) / workers;
+        for (int y = y0; y < y1; ++y) {
+            std::uint32_t* row = s.row(y);
+            const std::size_t w = std::size_t(width);
+            for (const detail::PartialImage& p : f.partials) {
+                // Multiples of 2^-12: exact in the integer form.
+                const float* color = p.color + std::size_t(y) * w * 4;
+                const float* weight = p.weight + std::size_t(y) * w;
+                for (std::size_t x = 0; x < w; ++x) {
+                    for (std::size_t k = 0; k < 4; ++k)
+                        row[k * w + x] += std::uint32_t(std::int32_t(color[x * 4 + k] * gl_fixed_point_scale));
+                    row[4 * w + x] += std::uint32_t(std::int32_t(weight[x] * gl_fixed_point_scale));
+                }
+            }
+        }
+    });
+    stats = {};
+    stats.pixels = std::int64_t(width) * height;
+    f.texels.add_to(stats.counters);
+    stats.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - f.start).count();
+    m_frames.clear();
+    return sums;
 }
 
 } // namespace lumigraph

@@ -35,6 +35,8 @@ class GlRenderer final : public Renderer {
     bool collect(Image& out, FrameStats& stats) override;
     std::size_t in_flight() const override;
     std::size_t max_in_flight() const override { return 2; }
+    /// The q12 sums of the pipes' partial images (SumForm::q12), only the share's nodes drawn. No frame in flight.
+    std::vector<SumImage> render_sums(const Camera& camera, FrameStats& stats) override;
 
   private:
     struct Pipes;

@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: MIT
+// MPI initialisation and the agreement step.
+#include "lumigraph/distributed/mpi_world.h"
+
+#include <mpi.h>
+
+#include <cstdlib>
+#include <vector>
+
+namespace lumigraph {
+
+MpiWorld::MpiWorld() {
+    int initialized = 0;
+    MPI_Initialized(&initialized);
+    if (initialized) fail("MPI is already initialised in this process");
+    // Only the thread that made the world calls MPI.
+    int provided = 0;
+    if (MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided) != MPI_SUCCESS)
+        fail("--distributed: MPI_Init failed (run under mpirun)");
+    // Errors in collectives return codes instead of aborting; agree() and abort() decide what happens.
+    MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN);
+    MPI_Comm_rank(MPI_COMM_WORLD, &m_rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &m_size);
+}
+
+MpiWorld::~MpiWorld() {
+    MPI_Finalize();
+}
+
+void MpiWorld::agree(const std::optional<std::string>& error) const {
+    const int mine = error ? m_rank : m_size;
+    int failing = m_size;
+    if (MPI_Allreduce(&mine, &failing, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD) != MPI_SUCCESS) abort(1);
+    if (failing == m_size) return;
+    int length = m_rank == failing ? int(error->size()) : 0;
+    if (MPI_Bcast(&length, 1, MPI_INT, failing, MPI_COMM_WORLD) != MPI_SUCCESS) abort(1);
+    std::vector<char> text = std::vector<char>(std::size_t(length) + 1, '\0');
+    if (m_rank == failing) error->copy(text.data(), error->size());
+    if (MPI_Bcast(text.data(), length, MPI_CHAR, failing, MPI_COMM_WORLD) != MPI_SUCCESS) abort(1);
+    throw AgreedError(fmt::format("rank {}: {}", failing, text.data()));
+}
+
+void MpiWorld::broadcast(std::string& text, int root) const {
+    int length = m_rank == root ? int(text.size()) : 0;
+    if (MPI_Bcast(&length, 1, MPI_INT, root, MPI_COMM_WORLD) != MPI_SUCCESS) abort(1);
+    text.resize(std::size_t(length));
+    if (MPI_Bcast(text.data(), length, MPI_CHAR, root, MPI_COMM_WORLD) != MPI_SUCCESS) abort(1);
+}
+
+double MpiWorld::max_on_root(double value) const {
+    double most = value;
+    if (MPI_Reduce(&value, &most, 1, MPI_DOUBLE, MPI_MAX, 0, MPI_COMM_WORLD) != MPI_SUCCESS) abort(1);
+    return m_rank == 0 ? most : value;
+}
+
+void MpiWorld::barrier() const {
+    if (MPI_Barrier(MPI_COMM_WORLD) != MPI_SUCCESS) abort(1);
+}
+
+void MpiWorld::abort(int code) const {
+    MPI_Abort(MPI_COMM_WORLD, code);
+    std::_Exit(code); // MPI_Abort does not return; this keeps the compiler's promise if it did
+}
+
+} // namespace lumigraph

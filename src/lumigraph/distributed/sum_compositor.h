@@ -1,0 +1,30 @@
+// SPDX-License-Identifier: MIT
+// Sort-last compositing of fixed-point sum images across MPI ranks: a reduce-scatter of row bands, each rank resolving
+// its band, and a gather of the resolved bands to rank 0.
+#pragma once
+
+#include "lumigraph/core/image.h"
+#include "lumigraph/render/sum_image.h"
+
+#include <cstdint>
+
+namespace lumigraph {
+
+class MpiWorld;
+
+/// What one compositing cost on this rank.
+struct CompositeTimes {
+    double reduce_ms = 0;       ///< reduce-scatter of the row bands (the sums' bytes, about (N-1)/N of them moved)
+    double resolve_ms = 0;      ///< resolving this rank's band to RGBA8
+    double gather_ms = 0;       ///< gathering the resolved bands to rank 0
+    std::int64_t covered = 0;   ///< rank 0: covered pixels of the whole image; others: of their band
+    std::uint64_t bytes_sent = 0; ///< this rank's payload (reduce-scatter and gather)
+};
+
+/// Collective over `world`: sums every rank's `sums` (the same form, planes and size on every rank), rank r getting
+/// rows [h r / N, h (r + 1) / N) of the total, resolves each band (resolve_sum_rows) and gathers the bands into `out`
+/// on rank 0 (resized there; untouched elsewhere). Bit-identical to resolve_sums of the single-process total.
+/// Throws lumigraph::Error if MPI reports a failure.
+CompositeTimes composite_sums(const MpiWorld& world, const SumImage& sums, Image& out);
+
+} // namespace lumigraph

@@ -1,0 +1,177 @@
+// SPDX-License-Identifier: MIT
+// Rendering by node shares without MPI: the fixed-point sums of disjoint shares of the ST nodes (read from the
+// container share by share) add up to exactly the single-process image, for rt, sw and gl, every basis, one and
+// several slabs; the sample-balanced deal gives every part its share of every slab.
+#include "support/gl.h"
+#include "support/light_fields.h"
+#include "support/temp_folder.h"
+#include "support/views.h"
+
+#include "lumigraph/io/container.h"
+#include "lumigraph/parallel/node_assignment.h"
+#include "lumigraph/render/cpu/sw_frame.h"
+#include "lumigraph/render/renderer_registry.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <memory>
+
+using namespace lumigraph;
+using namespace lumigraph::test;
+
+namespace {
+
+struct Shares {
+    std::vector<LightField> light_fields;
+    std::vector<std::shared_ptr<NodeShare>> shares;
+};
+
+/// The container at `path` cut into `parts` shares as a distributed render cuts it, each read on its own.
+Shares read_shares(const std::string& path, int parts) {
+    const ContainerInfo info = read_container_info(path);
+    const auto owner = sample_balanced_node_assignment(info.slabs, parts);
+    Shares s;
+    for (int p = 0; p < parts; ++p) {
+        auto share = std::make_shared<NodeShare>();
+        for (const auto& slab : owner) {
+            std::vector<std::uint8_t> mine(slab.size());
+            for (std::size_t n = 0; n < slab.size(); ++n) mine[n] = slab[n] == p;
+            share->owned.push_back(std::move(mine));
+        }
+        s.light_fields.push_back(read_light_field_share(path, share->owned));
+        s.shares.push_back(share);
+    }
+    // sw's contrasts: the shares' subsets or-ed together, as the ranks do.
+    for (std::size_t si = 0; si < info.slabs.size(); ++si) {
+        std::vector<Rgba8> all;
+        for (const LightField& lf : s.light_fields) {
+            const std::vector<Rgba8> part = detail::node_contrast_samples(lf.slab(int(si)));
+            if (all.empty()) all.assign(part.size(), Rgba8{0, 0, 0, 0});
+            for (std::size_t n = 0; n < part.size(); ++n)
+                all[n] = Rgba8{std::uint8_t(all[n].r | part[n].r), std::uint8_t(all[n].g | part[n].g),
+                               std::uint8_t(all[n].b | part[n].b), std::uint8_t(all[n].a | part[n].a)};
+        }
+        const double c = detail::node_contrast_of_samples(info.slabs[si], all);
+        for (auto& share : s.shares) share->node_contrasts.push_back(c);
+    }
+    return s;
+}
+
+/// The frame of `camera` from every share's sums, added in share order.
+Image render_by_shares(const Shares& s, const std::string& method, RenderOptions options, WorkerPool& pool,
+                       const Camera& camera, std::int64_t& covered) {
+    std::vector<SumImage> total;
+    std::unique_ptr<Renderer> last;
+    for (std::size_t p = 0; p < s.shares.size(); ++p) {
+        options.share = s.shares[p];
+        auto r = make_renderer(method, s.light_fields[p], options, pool);
+        FrameStats stats;
+        std::vector<SumImage> sums = r->render_sums(camera, stats);
+        if (total.empty()) {
+            total = std::move(sums);
+        } else {
+            for (std::size_t n = 0; n < sums.size(); ++n)
+                add_sum_words(sums[n].words.data(), total[n].words.data(), sums[n].words.size());
+        }
+        last = std::move(r);
+    }
+    std::vector<Image> resolved(total.size());
+    std::int64_t resolved_covered = 0;
+    for (std::size_t n = 0; n < total.size(); ++n) resolved_covered += resolve_sums(total[n], resolved[n]);
+    Image out;
+    covered = last->finish_sums(camera, resolved, resolved_covered, out);
+    return out;
+}
+
+void expect_shares_match(const std::string& method, int slabs) {
+    TempFolder folder;
+    const std::string path = (folder.path() / "lf.h5").string();
+    const std::vector<SlabGeometry> geometries =
+        slabs == 1 ? std::vector<SlabGeometry>{benchmark_slab_geometry(7, 5, 24, 20)}
+                   : box_slab_geometries(slabs, 5, 5, 16, 16);
+    write_light_field(path, ramp_noise_light_field(geometries, 7));
+    const LightField whole = read_light_field(path);
+    WorkerPool pool(2);
+    const std::vector<Camera> views =
+        slabs == 1 ? std::vector<Camera>{off_axis_view({40, 32}), oblique_view({37, 29})} : box_views({40, 32});
+    for (const Basis basis : {Basis::constant, Basis::linear, Basis::bilinear, Basis::cubic}) {
+        RenderOptions options;
+        options.basis = basis;
+        options.background = Rgba8{10, 20, 30, 40};
+        auto single = make_renderer(method, whole, options, pool);
+        for (const int parts : {1, 2, 3, 4}) {
+            const Shares s = read_shares(path, parts);
+            for (std::size_t v = 0; v < views.size(); ++v) {
+                Image expected;
+                const FrameStats stats = single->render(views[v], expected);
+                std::int64_t covered = 0;
+                const Image got = render_by_shares(s, method, options, pool, views[v], covered);
+                ASSERT_EQ(got.width(), expected.width());
+                ASSERT_EQ(got.height(), expected.height());
+                EXPECT_TRUE(std::equal(got.data(), got.data() + std::size_t(got.width()) * got.height(),
+                                       expected.data(),
+                                       [](Rgba8 a, Rgba8 b) { return pack_rgba(a) == pack_rgba(b); }))
+                    << method << " " << basis_name(basis) << " " << parts << " shares, view " << v;
+                EXPECT_EQ(covered, stats.covered) << method << " " << basis_name(basis) << " " << parts;
+            }
+        }
+    }
+}
+
+} // namespace
+
+TEST(NodeShare, BalancedDealSpreadsEverySlab) {
+    const std::vector<SlabGeometry> slabs = box_slab_geometries(3, 5, 7, 8, 8);
+    for (const int parts : {1, 2, 3, 4, 6}) {
+        const auto owner = sample_balanced_node_assignment(slabs, parts);
+        std::vector<std::size_t> load(std::size_t(parts), 0);
+        for (std::size_t s = 0; s < slabs.size(); ++s) {
+            std::vector<int> per_part(std::size_t(parts), 0);
+            for (const int p : owner[s]) {
+                ASSERT_GE(p, 0);
+                ASSERT_LT(p, parts);
+                ++per_part[std::size_t(p)];
+                load[std::size_t(p)] += slabs[s].node_pixels();
+            }
+            const auto [lo, hi] = std::minmax_element(per_part.begin(), per_part.end());
+            EXPECT_LE(*hi - *lo, 1) << "slab " << s << ", " << parts << " parts";
+        }
+        const auto [lo, hi] = std::minmax_element(load.begin(), load.end());
+        EXPECT_LE(*hi - *lo, slabs[0].node_pixels()) << parts << " parts"; // the remainders rotate
+    }
+}
+
+TEST(NodeShare, ShareHoldsOnlyItsNodes) {
+    TempFolder folder;
+    const std::string path = (folder.path() / "lf.h5").string();
+    const SlabGeometry g = benchmark_slab_geometry(4, 4, 8, 8);
+    write_light_field(path, noise_light_field({g}, 3));
+    const LightField whole = read_light_field(path);
+    std::vector<std::vector<std::uint8_t>> owned{std::vector<std::uint8_t>(16, 0)};
+    owned[0][5] = owned[0][10] = 1;
+    const LightField share = read_light_field_share(path, owned);
+    for (int k = 0; k < 4; ++k)
+        for (int i = 0; i < 4; ++i) {
+            const Rgba8* a = share.slab(0).node_image(i, k);
+            const Rgba8* b = whole.slab(0).node_image(i, k);
+            const bool mine = owned[0][std::size_t(k * 4 + i)] != 0;
+            for (std::size_t n = 0; n < g.node_pixels(); ++n)
+                ASSERT_EQ(pack_rgba(a[n]), mine ? pack_rgba(b[n]) : 0u) << i << "," << k;
+        }
+}
+
+TEST(NodeShare, RtSharesAddUpToTheSingleRender) {
+    expect_shares_match("rt", 1);
+    expect_shares_match("rt", 3);
+}
+
+TEST(NodeShare, SwSharesAddUpToTheSingleRender) {
+    expect_shares_match("sw", 1);
+    expect_shares_match("sw", 3);
+}
+
+TEST(NodeShare, GlSharesAddUpToTheSingleRender) {
+    LUMIGRAPH_SKIP_WITHOUT_GL();
+    expect_shares_match("gl", 1);
+}
