@@ -41,9 +41,8 @@ std::string mpi_missing() {
 
 /// mpirun for `ranks` local ranks; as root (CI) OpenMPI needs to be told it may, and shared memory is all it needs.
 std::string mpirun(int ranks) {
-    return std::string("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,vader '") +
-           LUMIGRAPH_MPIEXEC + "' --oversubscribe --bind-to none -np " +
-           std::to_string(ranks) + " ";
+    return std::string("env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,vader '") +
+           LUMIGRAPH_MPIEXEC + "' --oversubscribe --bind-to none -np " + std::to_string(ranks) + " ";
 }
 
 struct Fixture {
@@ -74,8 +73,8 @@ void expect_bit_identical(const Fixture& f, const fs::path& file, const std::str
                           const std::vector<int>& rank_counts) {
     const fs::path single = f.dir / "single";
     fs::remove_all(single);
-    CliResult r = run_cli("render " + file.string() + " " + args + " --threads 1 --path " + f.path.string() +
-                          " -o " + single.string());
+    CliResult r = run_cli("render " + file.string() + " " + args + " --threads 1 --path " + f.path.string() + " -o " +
+                          single.string());
     ASSERT_EQ(r.exit_code, 0) << r.output;
     for (const int ranks : rank_counts) {
         const fs::path out = f.dir / ("ranks" + std::to_string(ranks));

@@ -87,21 +87,23 @@ Image render_by_shares(const Shares& s, const std::string& method, RenderOptions
 void expect_shares_match(const std::string& method, int slabs) {
     TempFolder folder;
     const std::string path = (folder.path() / "lf.h5").string();
-    const std::vector<SlabGeometry> geometries =
-        slabs == 1 ? std::vector<SlabGeometry>{benchmark_slab_geometry(7, 5, 24, 20)}
-                   : box_slab_geometries(slabs, 5, 5, 16, 16);
+    const std::vector<SlabGeometry> geometries = slabs == 1
+                                                     ? std::vector<SlabGeometry>{benchmark_slab_geometry(7, 5, 24, 20)}
+                                                     : box_slab_geometries(slabs, 5, 5, 16, 16);
     write_light_field(path, ramp_noise_light_field(geometries, 7));
     const LightField whole = read_light_field(path);
     WorkerPool pool(2);
     const std::vector<Camera> views =
         slabs == 1 ? std::vector<Camera>{off_axis_view({40, 32}), oblique_view({37, 29})} : box_views({40, 32});
+    std::vector<Shares> by_parts;
+    for (const int parts : {1, 2, 3, 4}) by_parts.push_back(read_shares(path, parts));
     for (const Basis basis : {Basis::constant, Basis::linear, Basis::bilinear, Basis::cubic}) {
         RenderOptions options;
         options.basis = basis;
         options.background = Rgba8{10, 20, 30, 40};
         auto single = make_renderer(method, whole, options, pool);
-        for (const int parts : {1, 2, 3, 4}) {
-            const Shares s = read_shares(path, parts);
+        for (const Shares& s : by_parts) {
+            const int parts = int(s.shares.size());
             for (std::size_t v = 0; v < views.size(); ++v) {
                 Image expected;
                 const FrameStats stats = single->render(views[v], expected);
@@ -110,8 +112,7 @@ void expect_shares_match(const std::string& method, int slabs) {
                 ASSERT_EQ(got.width(), expected.width());
                 ASSERT_EQ(got.height(), expected.height());
                 EXPECT_TRUE(std::equal(got.data(), got.data() + std::size_t(got.width()) * got.height(),
-                                       expected.data(),
-                                       [](Rgba8 a, Rgba8 b) { return pack_rgba(a) == pack_rgba(b); }))
+                                       expected.data(), [](Rgba8 a, Rgba8 b) { return pack_rgba(a) == pack_rgba(b); }))
                     << method << " " << basis_name(basis) << " " << parts << " shares, view " << v;
                 EXPECT_EQ(covered, stats.covered) << method << " " << basis_name(basis) << " " << parts;
             }
@@ -151,6 +152,8 @@ TEST(NodeShare, ShareHoldsOnlyItsNodes) {
     std::vector<std::vector<std::uint8_t>> owned{std::vector<std::uint8_t>(16, 0)};
     owned[0][5] = owned[0][10] = 1;
     const LightField share = read_light_field_share(path, owned);
+    // Two node images and the zero image that stands for the rest (and a little padding), not the slab.
+    EXPECT_EQ(share.slab(0).stored_texels(), 3 * g.node_pixels() + std::size_t(g.nu) + Slab::share_padding_texels);
     for (int k = 0; k < 4; ++k)
         for (int i = 0; i < 4; ++i) {
             const Rgba8* a = share.slab(0).node_image(i, k);

@@ -91,7 +91,8 @@ void run_mpi_bench(const MpiBenchArgs& a) {
 
             // Compositing alone: a 1024^2 frame of rt's sums (3 words a pixel).
             SumImage sums = SumImage::zeros(SumForm::q15, 3, 1024, 1024, Rgba8{0, 0, 0, 0});
-            for (std::size_t n = 0; n < sums.words.size(); ++n) sums.words[n] = std::uint32_t(n * 2654435761u) & 0x00FF00FFu;
+            for (std::size_t n = 0; n < sums.words.size(); ++n)
+                sums.words[n] = std::uint32_t(n * 2654435761u) & 0x00FF00FFu;
             std::vector<double> alone;
             Image composited;
             for (int i = 0; i < 21; ++i) {
@@ -132,7 +133,8 @@ void run_mpi_bench(const MpiBenchArgs& a) {
                        pool.thread_count() == 1 ? "" : "s", fps, median(frame_ms));
             fmt::print("  per frame (medians): render {:.2f} ms (slowest rank), composite {:.2f} ms, gather {:.2f} ms, "
                        "finish {:.2f} ms; rank 0 sent {:.2f} MB\n",
-                       median(render_ms), median(composite_ms), median(gather_ms), median(finish_ms), double(bytes) / 1e6);
+                       median(render_ms), median(composite_ms), median(gather_ms), median(finish_ms),
+                       double(bytes) / 1e6);
             fmt::print("  rank 0 holds {:.1f}% of the samples; largest resident set of any rank {:.1f} MiB\n",
                        total ? 100.0 * double(share) / double(total) : 0.0, rss_max);
             fmt::print("  compositing alone, 1024^2 rt sums (12 MB) across {} ranks: median {:.2f} ms (slowest rank)\n",

@@ -10,24 +10,26 @@
 namespace lumigraph::cli {
 
 void run_mpi_job(const std::function<void(const MpiWorld&)>& body) {
-    std::optional<std::string> agreed;
-    int rank = 0;
+    bool failed = false;
     {
         MpiWorld world;
-        rank = world.rank();
         try {
             body(world);
         } catch (const AgreedError& e) {
-            agreed = e.what();
+            // Rank 0 prints the line before any rank exits (mpirun ends the job at the first non-zero exit).
+            if (world.rank() == 0) {
+                std::fprintf(stderr, "lumigraph: %s\n", e.what());
+                std::fflush(stderr);
+            }
+            failed = true;
+            world.barrier();
         } catch (const std::exception& e) {
             std::fprintf(stderr, "lumigraph: rank %d: %s\n", world.rank(), e.what());
             std::fflush(stderr);
             world.abort(1);
         }
     } // MPI_Finalize on every rank
-    if (!agreed) return;
-    if (rank == 0) throw Error(*agreed);
-    std::exit(1);
+    if (failed) std::exit(1);
 }
 
 } // namespace lumigraph::cli

@@ -8,8 +8,8 @@
 
 namespace lumigraph::cli {
 
-/// Initialises MPI and runs `body` on this rank. A failure every rank agreed on (AgreedError) is reported once: rank 0
-/// throws it as lumigraph::Error (main prints the line), the others exit 1 quietly. Any other failure ends the whole
+/// Initialises MPI and runs `body` on this rank. A failure every rank agreed on (AgreedError) is reported once, by
+/// rank 0, and every rank exits 1. Any other failure ends the whole
 /// job at once, printing one line naming this rank (the other ranks may be waiting for it in a collective).
 void run_mpi_job(const std::function<void(const MpiWorld&)>& body);
 

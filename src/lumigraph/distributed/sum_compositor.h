@@ -14,10 +14,10 @@ class MpiWorld;
 
 /// What one compositing cost on this rank.
 struct CompositeTimes {
-    double reduce_ms = 0;       ///< reduce-scatter of the row bands (the sums' bytes, about (N-1)/N of them moved)
-    double resolve_ms = 0;      ///< resolving this rank's band to RGBA8
-    double gather_ms = 0;       ///< gathering the resolved bands to rank 0
-    std::int64_t covered = 0;   ///< rank 0: covered pixels of the whole image; others: of their band
+    double reduce_ms = 0;         ///< reduce-scatter of the row bands (the sums' bytes, about (N-1)/N of them moved)
+    double resolve_ms = 0;        ///< resolving this rank's band to RGBA8
+    double gather_ms = 0;         ///< gathering the resolved bands to rank 0
+    std::int64_t covered = 0;     ///< rank 0: covered pixels of the whole image; others: of their band
     std::uint64_t bytes_sent = 0; ///< this rank's payload (reduce-scatter and gather)
 };
 

@@ -806,7 +806,7 @@ LightField read_light_field_share(const std::string& path, const std::vector<std
             if (owned[si].size() != std::size_t(g.ns) * std::size_t(g.nt))
                 fail("{}: slab {}: a node share of {} nodes, the slab has {}", path, si, owned[si].size(),
                      std::size_t(g.ns) * g.nt);
-            Slab slab = Slab::sparse(g);
+            Slab slab = Slab::share(g, owned[si]);
             const std::size_t node_bytes = g.node_pixels() * sizeof(Rgba8);
             for (int k = 0; k < g.nt; ++k)
                 for (int i = 0; i < g.ns; ++i) {

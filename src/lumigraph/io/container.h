@@ -26,9 +26,9 @@ void write_compressed_light_field(const std::string& path, const std::vector<Com
 LightField read_light_field(const std::string& path, int threads = 0);
 
 /// Opens a container as read_light_field does, but holds only the ST nodes where owned[slab][k * ns + i] is non-zero
-/// (distributed rendering): every slab is a sparse slab (Slab::sparse), zero at the other nodes, and raw samples are
-/// read node by node from the file, so the memory taken is about the owned nodes' alone. Compressed and chunked slabs
-/// are decoded whole first, then cut (their peak memory is the whole slab's).
+/// (distributed rendering): every slab is a share slab (Slab::share), one zero image standing for the other nodes, and
+/// raw samples are read node by node from the file, so the memory taken is about the owned nodes' alone. Compressed and
+/// chunked slabs are decoded whole first, then cut (their peak memory is the whole slab's).
 LightField read_light_field_share(const std::string& path, const std::vector<std::vector<std::uint8_t>>& owned,
                                   int threads = 0);
 

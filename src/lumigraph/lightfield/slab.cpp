@@ -8,7 +8,6 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
-#include <sys/mman.h>
 #include <unistd.h>
 
 namespace lumigraph {
@@ -74,21 +73,27 @@ Slab Slab::allocate(const SlabGeometry& geometry) {
     s.m_mutable = storage.get();
     s.m_samples = storage.get();
     s.m_owner = std::shared_ptr<const void>(storage, storage.get());
+    s.m_stored_texels = geometry.sample_count();
     return s;
 }
 
-Slab Slab::sparse(const SlabGeometry& geometry) {
+Slab Slab::share(const SlabGeometry& geometry, const std::vector<std::uint8_t>& owned) {
     geometry.validate("slab");
-    const std::size_t bytes = std::max<std::size_t>(geometry.sample_bytes(), 1);
-    void* p = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
-    if (p == MAP_FAILED) fail("slab: cannot map {} bytes of sparse sample storage: {}", bytes, std::strerror(errno));
-    (void)madvise(p, bytes, MADV_NOHUGEPAGE); // a written node must not bring its neighbours' pages in
-    auto* samples = static_cast<Rgba8*>(p);
+    const std::size_t nodes = std::size_t(geometry.ns) * std::size_t(geometry.nt), pixels = geometry.node_pixels();
+    if (owned.size() != nodes) fail("slab: a node share of {} nodes for a slab of {}", owned.size(), nodes);
     Slab s;
     s.m_geometry = geometry;
-    s.m_mutable = samples;
-    s.m_samples = samples;
-    s.m_owner = std::shared_ptr<const void>(p, [bytes](const void* q) { munmap(const_cast<void*>(q), bytes); });
+    s.m_node_offsets.resize(nodes);
+    std::size_t held = 0;
+    for (std::size_t n = 0; n < nodes; ++n)
+        if (owned[n]) s.m_node_offsets[n] = std::int64_t(held++ * pixels);
+    for (std::size_t n = 0; n < nodes; ++n)
+        if (!owned[n]) s.m_node_offsets[n] = std::int64_t(held * pixels); // the zero image
+    s.m_stored_texels = (held + 1) * pixels + std::size_t(geometry.nu) + share_padding_texels;
+    auto storage = std::shared_ptr<Rgba8[]>(new Rgba8[s.m_stored_texels]());
+    s.m_mutable = storage.get();
+    s.m_samples = storage.get();
+    s.m_owner = std::shared_ptr<const void>(storage, storage.get());
     return s;
 }
 
@@ -97,6 +102,7 @@ Slab Slab::view(const SlabGeometry& geometry, const Rgba8* samples, std::shared_
     s.m_geometry = geometry;
     s.m_samples = samples;
     s.m_owner = std::move(owner);
+    s.m_stored_texels = geometry.sample_count();
     return s;
 }
 

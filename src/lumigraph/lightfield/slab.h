@@ -7,6 +7,7 @@
 #include "lumigraph/core/transform.h"
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -70,26 +71,36 @@ class Slab {
   public:
     /// A slab owning zeroed storage for its samples.
     static Slab allocate(const SlabGeometry& geometry);
-    /// A slab owning zero-filled storage that takes memory only where written (an anonymous mapping without huge
-    /// pages): a rank of a distributed render writes its own node images and reads zeros at the others.
-    static Slab sparse(const SlabGeometry& geometry);
+    /// A slab holding only the node images where owned[k * ns + i] is non-zero (distributed rendering), zeroed for
+    /// the caller to fill: the others all read one shared zero image. Storage: the owned images in node order, the
+    /// zero image, then one UV row and share_padding_texels, so that a kernel's window past any image stays inside.
+    static Slab share(const SlabGeometry& geometry, const std::vector<std::uint8_t>& owned);
+    static constexpr std::size_t share_padding_texels = 64;
     /// A slab viewing samples owned elsewhere (e.g. a memory-mapped file kept alive by `owner`).
     static Slab view(const SlabGeometry& geometry, const Rgba8* samples, std::shared_ptr<const void> owner);
 
     const SlabGeometry& geometry() const { return m_geometry; }
+    /// The dense samples L[t][s][v][u], or for a share slab its storage (index it through node_texel_offsets).
     const Rgba8* samples() const { return m_samples; }
+    /// Share slabs: the texel offset of node image (i, k) in samples() at [k * ns + i]; null for dense slabs.
+    const std::int64_t* node_texel_offsets() const { return m_node_offsets.empty() ? nullptr : m_node_offsets.data(); }
+    /// Texels samples() holds (with a share slab's padding).
+    std::size_t stored_texels() const { return m_stored_texels; }
     const Rgba8* node_image(int i, int k) const { return m_samples + node_offset(i, k); }
     /// Writable node image; only for slabs made by allocate().
     Rgba8* mutable_node_image(int i, int k);
 
   private:
     std::size_t node_offset(int i, int k) const {
-        return (std::size_t(k) * m_geometry.ns + i) * m_geometry.node_pixels();
+        const std::size_t n = std::size_t(k) * m_geometry.ns + i;
+        return m_node_offsets.empty() ? n * m_geometry.node_pixels() : std::size_t(m_node_offsets[n]);
     }
 
     SlabGeometry m_geometry;
     std::shared_ptr<const void> m_owner;
     const Rgba8* m_samples = nullptr;
+    std::vector<std::int64_t> m_node_offsets; ///< share slabs only
+    std::size_t m_stored_texels = 0;
     Rgba8* m_mutable = nullptr;
 };
 

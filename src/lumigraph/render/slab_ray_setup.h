@@ -18,6 +18,9 @@ struct SlabRaySetup {
     /// [k * ns + i]: 0 where node (i, k) is not this renderer's (its texels are zero; NodeShare), or null for all
     /// nodes. Only lets the kernels skip work: a skipped node would have added zero.
     const std::uint8_t* owned = nullptr;
+    /// Share slabs (Slab::share): texel offset of node image (i, k) at [k * ns + i], below 2^31; null: dense, node n
+    /// at n * node_texels.
+    const std::int32_t* node_base = nullptr;
     float r0[3] = {}, dx[3] = {}, dy[3] = {};
     float sigma_a = 0, sigma_b = 0, tau_a = 0, tau_b = 0;
     float mu_a = 0, mu_b = 0, nu_a = 0, nu_b = 0;

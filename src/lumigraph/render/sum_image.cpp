@@ -46,8 +46,8 @@ std::int64_t resolve_sum_rows(const SumImage& layout, const std::uint32_t* sums,
                 float c[4];
                 for (std::size_t k = 0; k < 4; ++k) c[k] = float(row[k * w + x]) / gl_fixed_point_scale;
                 bool is_covered = false;
-                dst[x] = resolve_gl_pixel(c, float(row[4 * w + x]) / gl_fixed_point_scale, layout.background,
-                                          is_covered);
+                dst[x] =
+                    resolve_gl_pixel(c, float(row[4 * w + x]) / gl_fixed_point_scale, layout.background, is_covered);
                 covered += is_covered;
             }
         }

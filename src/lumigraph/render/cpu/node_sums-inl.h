@@ -62,6 +62,23 @@ template <Basis B, class DF> struct UniformRows {
     HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> weight(int k) const { return weights[k - nodes.lo]; }
 };
 
+/// Texel offsets of the node images with indices `node` (k * ns + i) per lane: dense slabs n * node_texels, share
+/// slabs (Slab::share) from their table, the index clamped to the grid (a lane the kernels pinned elsewhere stays
+/// inside the table).
+template <class DI> HWY_INLINE hn::Vec<DI> node_texel_offsets(DI di, const SlabRaySetup& s, hn::Vec<DI> node) {
+    if (s.node_base)
+        return hn::GatherIndex(di, s.node_base,
+                               hn::Min(hn::Max(node, hn::Zero(di)), hn::Set(di, std::int32_t(s.ns * s.nt - 1))));
+    return hn::Mul(node, hn::Set(di, s.node_texels));
+}
+
+/// The same for one node.
+HWY_INLINE std::size_t node_texel_offset(const SlabRaySetup& s, int i, int k) {
+    const std::size_t n = std::size_t(k) * std::size_t(s.ns) + std::size_t(i);
+    return s.node_base ? std::size_t(s.node_base[std::min(n, std::size_t(s.ns) * std::size_t(s.nt) - 1)])
+                       : n * std::size_t(s.node_texels);
+}
+
 /// The window path for a separable basis: every node that any active lane weights, each read from one window per UV
 /// row. False (nothing added) when the lanes' nodes or UV footprint spread too far for it to pay. `rows` is LaneRows
 /// or UniformRows.
@@ -82,6 +99,7 @@ HWY_INLINE bool add_nodes_windowed(DF df, const SlabRaySetup& s, const StAxis<B,
         return false;
     const std::int64_t last_texel = (std::int64_t(rows.hi) * s.ns + cols.hi) * s.node_texels + win.offset + uv.step_v +
                                     2 * std::int64_t(hn::Lanes(df));
+    // (Share slabs take the same decision as the dense layout, so that both choose the same path.)
     if (last_texel > std::int64_t(s.ns) * s.nt * s.node_texels) return false;
 
     const auto idx0 = hn::Sub(uv.j0, hn::Set(di, win.j_lo)), idx1 = hn::Add(idx0, hn::Set(di, uv.step_u));
@@ -89,9 +107,7 @@ HWY_INLINE bool add_nodes_windowed(DF df, const SlabRaySetup& s, const StAxis<B,
         const auto wt = rows_t.weight(k);
         for (int i = cols.lo; i <= cols.hi; ++i) {
             if (s.owned && !s.owned[std::size_t(k) * std::size_t(s.ns) + std::size_t(i)]) continue;
-            const std::uint32_t* row0 =
-                s.texels + (std::size_t(k) * std::size_t(s.ns) + std::size_t(i)) * std::size_t(s.node_texels) +
-                std::size_t(win.offset);
+            const std::uint32_t* row0 = s.texels + node_texel_offset(s, i, k) + std::size_t(win.offset);
             const auto wn = q15_mul(sa.weight_of(i), wt);
             add_quad_windowed(df, row0, uv.step_v, idx0, idx1, q15_mul(wn, uv.w00), q15_mul(wn, uv.w10),
                               q15_mul(wn, uv.w01), q15_mul(wn, uv.w11), acc);
@@ -113,11 +129,11 @@ HWY_INLINE void add_nodes(DF df, const SlabRaySetup& s, const StAxis<B, DF>& sa,
     }
     const StAxis<B, DF>& ta = rows.axis();
     const hn::RebindToSigned<DF> di;
-    const auto node_texels = hn::Set(di, s.node_texels), ns = hn::Set(di, s.ns);
+    const auto ns = hn::Set(di, s.ns);
     for (int b = 0; b < StAxis<B, DF>::taps; ++b) {
         const auto row = hn::Mul(ta.node[b], ns);
         for (int a = 0; a < StAxis<B, DF>::taps; ++a)
-            add_node_gathered(df, s.texels, uv, hn::Mul(hn::Add(row, sa.node[a]), node_texels),
+            add_node_gathered(df, s.texels, uv, node_texel_offsets(di, s, hn::Add(row, sa.node[a])),
                               q15_mul(sa.w[a], ta.w[b]), acc);
     }
 }
@@ -134,8 +150,8 @@ HWY_INLINE RgbaQ15<DF> reconstruct_sums(DF df, const SlabRaySetup& s, const Slab
         // Each cell split along its diagonal from (i, k) to (i+1, k+1); barycentric weights. Not separable: gathers.
         using DI = hn::RebindToSigned<DF>;
         const DI di;
-        const auto node_texels = hn::Set(di, s.node_texels), ns = hn::Set(di, s.ns);
-        auto node = [&](hn::Vec<DI> i, hn::Vec<DI> k) { return hn::Mul(hn::Add(hn::Mul(k, ns), i), node_texels); };
+        const auto ns = hn::Set(di, s.ns);
+        auto node = [&](hn::Vec<DI> i, hn::Vec<DI> k) { return node_texel_offsets(di, s, hn::Add(hn::Mul(k, ns), i)); };
         const auto one = hn::Set(df, 1.0f);
         hn::Vec<DF> ic, kc, fs, ft;
         cell_of(df, l.sigma, s.ns, ic, fs);

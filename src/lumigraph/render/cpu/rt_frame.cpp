@@ -13,6 +13,11 @@ RtFrame make_rt_frame(const LightField& lf, const Camera& camera, Basis basis, s
     for (const Slab& slab : lf.slabs()) {
         SlabRaySetup s = make_slab_ray_setup(slab.geometry(), camera);
         s.texels = reinterpret_cast<const std::uint32_t*>(slab.samples());
+        if (const std::int64_t* offsets = slab.node_texel_offsets()) {
+            const std::size_t nodes = std::size_t(slab.geometry().ns) * std::size_t(slab.geometry().nt);
+            f.node_bases.emplace_back(offsets, offsets + nodes); // below 2^31: the renderers check stored_texels
+            s.node_base = f.node_bases.back().data();
+        }
         f.slabs.push_back(s);
     }
     return f;

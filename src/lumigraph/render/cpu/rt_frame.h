@@ -30,6 +30,7 @@ struct RtFrame {
     std::uint32_t background = 0;
     int width = 0, height = 0;
     bool texel_windows = true; ///< fetch by windows where a vector fits one (node_sums-inl.h); false: always gather
+    std::vector<std::vector<std::int32_t>> node_bases; ///< share slabs' node offsets (slabs[n].node_base points here)
 };
 
 /// Builds the frame set-up of `camera` (world space) for every slab of `lf`.

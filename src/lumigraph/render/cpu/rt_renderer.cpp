@@ -8,6 +8,7 @@
 #include "lumigraph/render/cpu/rt_frame.h"
 #include "lumigraph/render/cpu/simd_limit.h"
 
+#include <algorithm>
 #include <chrono>
 #include <limits>
 
@@ -30,7 +31,8 @@ RtRenderer::RtRenderer(const LightField& light_field, const RenderOptions& optio
     m_options.method = resolve_method_options("rt", {detail::texel_windows_option()}, options.method);
     m_texel_windows = m_options.method.get_flag("windows");
     for (const Slab& s : light_field.slabs())
-        if (s.geometry().sample_count() > std::size_t(std::numeric_limits<std::int32_t>::max()))
+        if (std::max(s.geometry().sample_count(), s.stored_texels()) >
+            std::size_t(std::numeric_limits<std::int32_t>::max()))
             fail("rt: a slab of {} samples exceeds the 2^31 that 32-bit gather indices reach",
                  s.geometry().sample_count());
 }

@@ -44,7 +44,8 @@ SwRenderer::SwRenderer(const LightField& light_field, const RenderOptions& optio
     m_scale = m_options.method.get("sw-scale");
     m_texel_windows = m_options.method.get_flag("windows");
     for (const Slab& s : light_field.slabs()) {
-        if (s.geometry().sample_count() > std::size_t(std::numeric_limits<std::int32_t>::max()))
+        if (std::max(s.geometry().sample_count(), s.stored_texels()) >
+            std::size_t(std::numeric_limits<std::int32_t>::max()))
             fail("sw: a slab of {} samples exceeds the 2^31 that 32-bit gather indices reach",
                  s.geometry().sample_count());
         if (!options.share) m_contrasts.push_back(detail::node_contrast(s));
