@@ -18,6 +18,7 @@
 #include "lumigraph/render/cpu/slab_lanes-inl.h"
 #include "lumigraph/render/cpu/texel_sums-inl.h"
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 
