@@ -63,7 +63,7 @@ const Image* SwRenderer::layer(std::string_view name) const {
 }
 
 struct SwRenderer::Phases {
-    std::chrono::steady_clock::time_point start;
+    std::chrono::steady_clock::time_point start, middle; ///< the frame's start, the reconstruction's end
     detail::SwFrame frame;
     std::vector<detail::FetchCounts> fetches; ///< per worker: no sharing
     std::size_t tiles = 0, blocks = 0;
@@ -122,13 +122,14 @@ SwRenderer::Phases SwRenderer::reconstruct(const Camera& camera, std::vector<Sum
             frame, slab, x0, std::min(x0 + tile_width, w.width), y0, std::min(y0 + tile_height, w.height));
     });
     p.tiles = tiles.finished;
-    p.intermediate_ms = std::chrono::duration<double, std::milli>(clock::now() - p.start).count();
+    p.middle = clock::now();
+    p.intermediate_ms = std::chrono::duration<double, std::milli>(p.middle - p.start).count();
     return p;
 }
 
 FrameStats SwRenderer::warp(const Camera& camera, Phases& p, Image& out) {
     using clock = std::chrono::steady_clock;
-    const auto middle = clock::now();
+    const auto middle = p.middle;
     if (out.width() != camera.width || out.height() != camera.height) out = Image(camera.width, camera.height);
     const int blocks_x = (camera.width + block_width - 1) / block_width;
     const int blocks_y = (camera.height + block_height - 1) / block_height;
@@ -187,6 +188,7 @@ std::int64_t SwRenderer::finish_sums(const Camera& camera, std::vector<Image>& r
                                     m_contrasts);
     p.frame.rt.texel_windows = m_texel_windows;
     p.fetches.resize(std::size_t(m_pool.thread_count()));
+    p.middle = p.start;
     if (resolved.size() != p.frame.slabs.size())
         fail("sw: finish_sums takes {} intermediates, got {}", p.frame.slabs.size(), resolved.size());
     m_shown = -1;
