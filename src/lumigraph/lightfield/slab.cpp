@@ -4,7 +4,10 @@
 
 #include "lumigraph/core/error.h"
 
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <unistd.h>
 
 namespace lumigraph {
@@ -70,6 +73,27 @@ Slab Slab::allocate(const SlabGeometry& geometry) {
     s.m_mutable = storage.get();
     s.m_samples = storage.get();
     s.m_owner = std::shared_ptr<const void>(storage, storage.get());
+    s.m_stored_texels = geometry.sample_count();
+    return s;
+}
+
+Slab Slab::share(const SlabGeometry& geometry, const std::vector<std::uint8_t>& owned) {
+    geometry.validate("slab");
+    const std::size_t nodes = std::size_t(geometry.ns) * std::size_t(geometry.nt), pixels = geometry.node_pixels();
+    if (owned.size() != nodes) fail("slab: a node share of {} nodes for a slab of {}", owned.size(), nodes);
+    Slab s;
+    s.m_geometry = geometry;
+    s.m_node_offsets.resize(nodes);
+    std::size_t held = 0;
+    for (std::size_t n = 0; n < nodes; ++n)
+        if (owned[n]) s.m_node_offsets[n] = std::int64_t(held++ * pixels);
+    for (std::size_t n = 0; n < nodes; ++n)
+        if (!owned[n]) s.m_node_offsets[n] = std::int64_t(held * pixels); // the zero image
+    s.m_stored_texels = (held + 1) * pixels + std::size_t(geometry.nu) + share_padding_texels;
+    auto storage = std::shared_ptr<Rgba8[]>(new Rgba8[s.m_stored_texels]());
+    s.m_mutable = storage.get();
+    s.m_samples = storage.get();
+    s.m_owner = std::shared_ptr<const void>(storage, storage.get());
     return s;
 }
 
@@ -78,6 +102,7 @@ Slab Slab::view(const SlabGeometry& geometry, const Rgba8* samples, std::shared_
     s.m_geometry = geometry;
     s.m_samples = samples;
     s.m_owner = std::move(owner);
+    s.m_stored_texels = geometry.sample_count();
     return s;
 }
 

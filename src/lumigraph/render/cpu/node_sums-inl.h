@@ -18,6 +18,7 @@
 #include "lumigraph/render/cpu/slab_lanes-inl.h"
 #include "lumigraph/render/cpu/texel_sums-inl.h"
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 
@@ -62,6 +63,23 @@ template <Basis B, class DF> struct UniformRows {
     HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> weight(int k) const { return weights[k - nodes.lo]; }
 };
 
+/// Texel offsets of the node images with indices `node` (k * ns + i) per lane: dense slabs n * node_texels, share
+/// slabs (Slab::share) from their table, the index clamped to the grid (a lane the kernels pinned elsewhere stays
+/// inside the table).
+template <class DI> HWY_INLINE hn::Vec<DI> node_texel_offsets(DI di, const SlabRaySetup& s, hn::Vec<DI> node) {
+    if (s.node_base)
+        return hn::GatherIndex(di, s.node_base,
+                               hn::Min(hn::Max(node, hn::Zero(di)), hn::Set(di, std::int32_t(s.ns * s.nt - 1))));
+    return hn::Mul(node, hn::Set(di, s.node_texels));
+}
+
+/// The same for one node.
+HWY_INLINE std::size_t node_texel_offset(const SlabRaySetup& s, int i, int k) {
+    const std::size_t n = std::size_t(k) * std::size_t(s.ns) + std::size_t(i);
+    return s.node_base ? std::size_t(s.node_base[std::min(n, std::size_t(s.ns) * std::size_t(s.nt) - 1)])
+                       : n * std::size_t(s.node_texels);
+}
+
 /// The window path for a separable basis: every node that any active lane weights, each read from one window per UV
 /// row. False (nothing added) when the lanes' nodes or UV footprint spread too far for it to pay. `rows` is LaneRows
 /// or UniformRows.
@@ -82,15 +100,15 @@ HWY_INLINE bool add_nodes_windowed(DF df, const SlabRaySetup& s, const StAxis<B,
         return false;
     const std::int64_t last_texel = (std::int64_t(rows.hi) * s.ns + cols.hi) * s.node_texels + win.offset + uv.step_v +
                                     2 * std::int64_t(hn::Lanes(df));
+    // (Share slabs take the same decision as the dense layout, so that both choose the same path.)
     if (last_texel > std::int64_t(s.ns) * s.nt * s.node_texels) return false;
 
     const auto idx0 = hn::Sub(uv.j0, hn::Set(di, win.j_lo)), idx1 = hn::Add(idx0, hn::Set(di, uv.step_u));
     for (int k = rows.lo; k <= rows.hi; ++k) {
         const auto wt = rows_t.weight(k);
         for (int i = cols.lo; i <= cols.hi; ++i) {
-            const std::uint32_t* row0 =
-                s.texels + (std::size_t(k) * std::size_t(s.ns) + std::size_t(i)) * std::size_t(s.node_texels) +
-                std::size_t(win.offset);
+            if (s.owned && !s.owned[std::size_t(k) * std::size_t(s.ns) + std::size_t(i)]) continue;
+            const std::uint32_t* row0 = s.texels + node_texel_offset(s, i, k) + std::size_t(win.offset);
             const auto wn = q15_mul(sa.weight_of(i), wt);
             add_quad_windowed(df, row0, uv.step_v, idx0, idx1, q15_mul(wn, uv.w00), q15_mul(wn, uv.w10),
                               q15_mul(wn, uv.w01), q15_mul(wn, uv.w11), acc);
@@ -112,29 +130,29 @@ HWY_INLINE void add_nodes(DF df, const SlabRaySetup& s, const StAxis<B, DF>& sa,
     }
     const StAxis<B, DF>& ta = rows.axis();
     const hn::RebindToSigned<DF> di;
-    const auto node_texels = hn::Set(di, s.node_texels), ns = hn::Set(di, s.ns);
+    const auto ns = hn::Set(di, s.ns);
     for (int b = 0; b < StAxis<B, DF>::taps; ++b) {
         const auto row = hn::Mul(ta.node[b], ns);
         for (int a = 0; a < StAxis<B, DF>::taps; ++a)
-            add_node_gathered(df, s.texels, uv, hn::Mul(hn::Add(row, sa.node[a]), node_texels),
+            add_node_gathered(df, s.texels, uv, node_texel_offsets(di, s, hn::Add(row, sa.node[a])),
                               q15_mul(sa.w[a], ta.w[b]), acc);
     }
 }
 
 /// Reconstruction of the lanes that slab `s` covers (`active`, with their indices in l; other lanes: unspecified) with
-/// basis B, as RGBA8 words. `rows`: the t axis as LaneRows or UniformRows (unused by the linear basis).
+/// basis B, as fixed-point sums (texel_sums-inl.h): those of disjoint node sets add exactly (distributed rendering).
+/// `rows`: the t axis as LaneRows or UniformRows (unused by the linear basis).
 template <Basis B, class DF, class Rows>
-HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> reconstruct_lanes(DF df, const SlabRaySetup& s, const SlabLanes<DF>& l,
-                                                               hn::Mask<DF> active, WindowUse& windows,
-                                                               const Rows& rows) {
+HWY_INLINE RgbaQ15<DF> reconstruct_sums(DF df, const SlabRaySetup& s, const SlabLanes<DF>& l, hn::Mask<DF> active,
+                                        WindowUse& windows, const Rows& rows) {
     RgbaQ15<DF> acc(df);
     const UvTaps<DF> uv = bilinear_taps(df, l.mu, l.nu, s.nu, s.nv);
     if constexpr (B == Basis::linear) {
         // Each cell split along its diagonal from (i, k) to (i+1, k+1); barycentric weights. Not separable: gathers.
         using DI = hn::RebindToSigned<DF>;
         const DI di;
-        const auto node_texels = hn::Set(di, s.node_texels), ns = hn::Set(di, s.ns);
-        auto node = [&](hn::Vec<DI> i, hn::Vec<DI> k) { return hn::Mul(hn::Add(hn::Mul(k, ns), i), node_texels); };
+        const auto ns = hn::Set(di, s.ns);
+        auto node = [&](hn::Vec<DI> i, hn::Vec<DI> k) { return node_texel_offsets(di, s, hn::Add(hn::Mul(k, ns), i)); };
         const auto one = hn::Set(df, 1.0f);
         hn::Vec<DF> ic, kc, fs, ft;
         cell_of(df, l.sigma, s.ns, ic, fs);
@@ -149,15 +167,23 @@ HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> reconstruct_lanes(DF df, const Slab
     } else {
         add_nodes(df, s, StAxis<B, DF>(df, l.sigma, s.ns), rows, uv, active, windows, acc);
     }
-    return acc.pack();
+    return acc;
 }
 
-/// The same with the t axis from each lane's tau (rt).
-template <Basis B, class DF>
+/// The same as RGBA8 words.
+template <Basis B, class DF, class Rows>
 HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> reconstruct_lanes(DF df, const SlabRaySetup& s, const SlabLanes<DF>& l,
-                                                               hn::Mask<DF> active, WindowUse& windows) {
+                                                               hn::Mask<DF> active, WindowUse& windows,
+                                                               const Rows& rows) {
+    return reconstruct_sums<B>(df, s, l, active, windows, rows).pack();
+}
+
+/// The sums with the t axis from each lane's tau (rt).
+template <Basis B, class DF>
+HWY_INLINE RgbaQ15<DF> reconstruct_sums(DF df, const SlabRaySetup& s, const SlabLanes<DF>& l, hn::Mask<DF> active,
+                                        WindowUse& windows) {
     const StAxis<B, DF> along_t(df, l.tau, s.nt);
-    return reconstruct_lanes<B>(df, s, l, active, windows, LaneRows<B, DF>{along_t});
+    return reconstruct_sums<B>(df, s, l, active, windows, LaneRows<B, DF>{along_t});
 }
 
 } // namespace lumigraph::detail::HWY_NAMESPACE

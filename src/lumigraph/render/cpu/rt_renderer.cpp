@@ -9,6 +9,7 @@
 #include "lumigraph/render/cpu/rt_frame.h"
 #include "lumigraph/render/cpu/simd_limit.h"
 
+#include <algorithm>
 #include <chrono>
 #include <limits>
 
@@ -31,7 +32,8 @@ RtRenderer::RtRenderer(const LightField& light_field, const RenderOptions& optio
     m_options.method = resolve_method_options("rt", {detail::texel_windows_option()}, options.method);
     m_texel_windows = m_options.method.get_flag("windows");
     for (const Slab& s : light_field.slabs())
-        if (s.geometry().sample_count() > std::size_t(std::numeric_limits<std::int32_t>::max()))
+        if (std::max(s.geometry().sample_count(), s.stored_texels()) >
+            std::size_t(std::numeric_limits<std::int32_t>::max()))
             fail("rt: a slab of {} samples exceeds the 2^31 that 32-bit gather indices reach",
                  s.geometry().sample_count());
 }
@@ -90,6 +92,41 @@ FrameStats RtRenderer::render_with_depth(const Camera& camera, Image& out,
     stats.counters.add("blocks", double(run.finished));
     stats.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return stats;
+}
+
+std::vector<SumImage> RtRenderer::render_sums(const Camera& camera, FrameStats& stats) {
+    const auto start = std::chrono::steady_clock::now();
+    camera.validate("rt camera");
+    if (m_options.depth == DepthSource::stored || camera.focal_plane_z != 0 || camera.aperture != 0)
+        fail("rt: partial sums (distributed rendering) have no lens or depth correction yet: render in one process");
+    detail::RtFrame frame =
+        detail::make_rt_frame(m_light_field, camera, m_options.basis, pack_rgba(m_options.background));
+    frame.texel_windows = m_texel_windows;
+    if (m_options.share)
+        for (std::size_t n = 0; n < frame.slabs.size(); ++n) frame.slabs[n].owned = m_options.share->owned[n].data();
+    std::vector<SumImage> sums;
+    sums.push_back(SumImage::zeros(SumForm::q15, 3, camera.width, camera.height, m_options.background));
+    std::uint32_t* words = sums[0].words.data();
+    const int blocks_x = (camera.width + block_width - 1) / block_width;
+    const int blocks_y = (camera.height + block_height - 1) / block_height;
+    std::vector<detail::FetchCounts> fetches(std::size_t(m_pool.thread_count()));
+    const GuidedForResult run =
+        guided_for(m_pool, std::size_t(blocks_x) * std::size_t(blocks_y), [&](std::size_t b, int worker) {
+            const int x0 = int(b % std::size_t(blocks_x)) * block_width,
+                      y0 = int(b / std::size_t(blocks_x)) * block_height;
+            fetches[std::size_t(worker)] += detail::rt_sum_block(frame, x0, std::min(x0 + block_width, camera.width),
+                                                                 y0, std::min(y0 + block_height, camera.height), words);
+        });
+    detail::FetchCounts all;
+    for (const detail::FetchCounts& c : fetches) all += c;
+    stats = {};
+    stats.pixels = std::int64_t(camera.width) * camera.height;
+    stats.covered = all.covered;
+    stats.counters.add("blocks", double(run.finished));
+    stats.counters.add("simd_vectors", double(all.vectors));
+    stats.counters.add("windowed_vectors", double(all.windowed));
+    stats.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return sums;
 }
 
 } // namespace lumigraph

@@ -27,6 +27,7 @@ class RtRenderer final : public Renderer {
 
     const char* method() const override { return "rt"; }
     FrameStats render(const Camera& camera, Image& out) override;
+    std::vector<SumImage> render_sums(const Camera& camera, FrameStats& stats) override;
 
   private:
     /// --depth stored: reconstruct_block_with_depth per film block, blocks from the same guided queue.
