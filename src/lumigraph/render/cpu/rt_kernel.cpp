@@ -23,7 +23,7 @@ template <Basis B, class DF>
 HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> shade_lanes(DF df, const SlabRaySetup& s, const SlabLanes<DF>& l,
                                                          hn::Mask<DF> active, WindowUse& windows) {
     if (s.lens) return reconstruct_lens_lanes<B>(df, s, l.sigma, l.tau, l.mu, l.nu, active);
-    return reconstruct_lanes<B>(df, s, l, active, windows);
+    return reconstruct_sums<B>(df, s, l, active, windows).pack();
 }
 
 /// Fixed-point sums of a vector of pixels and which lanes some slab covers.

@@ -36,15 +36,6 @@ HWY_INLINE RgbaQ15<DF> intermediate_lanes(DF df, const SlabRaySetup& s, const Sw
                                           WindowUse& windows) {
     const auto zero = hn::Zero(df);
     SlabLanes<DF> l;
-    if (s.lens) {
-        // Through the camera's lens: every index affine in the column (no pieces), the per-node path of rt.
-        const auto fi = hn::Add(hn::Iota(df, 0.0f), hn::Set(df, float(i)));
-        const auto sigma = hn::Min(hn::Max(hn::MulAdd(fi, hn::Set(df, w.sigma_b), hn::Set(df, w.sigma_a)), zero),
-                                   hn::Set(df, float(s.ns - 1)));
-        const auto mu = hn::MulAdd(fi, hn::Set(df, w.mu_b), hn::Set(df, w.mu_a));
-        return reconstruct_lens_lanes<B>(df, s, sigma, hn::Set(df, tau), mu, hn::Set(df, nu),
-                                         hn::FirstN(df, hn::Lanes(df)));
-    }
     if constexpr (B == Basis::constant) {
         // The pieces' columns (SwSlabSetup), padded by the renderer for the row's last vector.
         l.sigma = hn::LoadU(df, w.column_sigma.data() + i);
@@ -59,6 +50,19 @@ HWY_INLINE RgbaQ15<DF> intermediate_lanes(DF df, const SlabRaySetup& s, const Sw
     l.nu = hn::Set(df, nu);
     l.covered = hn::FirstN(df, hn::Lanes(df));
     return reconstruct_sums<B>(df, s, l, l.covered, windows, rows);
+}
+
+/// The same through the camera's lens, as RGBA8 words: every index affine in the column (no pieces), the per-node
+/// path of rt (lens_sums-inl.h).
+template <Basis B, class DF>
+HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> intermediate_lens_lanes(DF df, const SlabRaySetup& s, const SwSlabSetup& w,
+                                                                     float tau, float nu, int i) {
+    const auto fi = hn::Add(hn::Iota(df, 0.0f), hn::Set(df, float(i)));
+    const auto sigma = hn::Min(hn::Max(hn::MulAdd(fi, hn::Set(df, w.sigma_b), hn::Set(df, w.sigma_a)), hn::Zero(df)),
+                               hn::Set(df, float(s.ns - 1)));
+    const auto mu = hn::MulAdd(fi, hn::Set(df, w.mu_b), hn::Set(df, w.mu_a));
+    return reconstruct_lens_lanes<B>(df, s, sigma, hn::Set(df, tau), mu, hn::Set(df, nu),
+                                     hn::FirstN(df, hn::Lanes(df)));
 }
 
 template <Basis B> FetchCounts reconstruct_block_for(const SwFrame& f, int slab, int x0, int x1, int y0, int y1) {
@@ -88,6 +92,14 @@ template <Basis B> FetchCounts reconstruct_block_for(const SwFrame& f, int slab,
             }
         };
         // Lanes past the row's end compute texels that exist only as clamped indices.
+        if (s.lens) { // partial sums have no lens (SwRenderer::render_sums refuses one)
+            vectors += for_row_vectors(df, x0, x1, w.pixels + std::size_t(y) * std::size_t(w.width),
+                                       [&](auto d, int x, std::uint32_t* dst) {
+                                           const hn::RebindToUnsigned<decltype(d)> du;
+                                           hn::StoreU(intermediate_lens_lanes<B>(d, s, w, tau, nu, x), du, dst);
+                                       });
+            continue;
+        }
         if (w.sums) {
             std::uint32_t* row = w.sums + std::size_t(y) * 2 * std::size_t(w.width);
             vectors += for_row_vectors_planes<2>(df, x0, x1, {row, row + w.width},
