@@ -7,6 +7,8 @@
 
 #include <hwy/highway.h>
 
+#include <algorithm>
+
 #include "lumigraph/render/cpu/lens_sums-inl.h"
 #include "lumigraph/render/cpu/node_sums-inl.h"
 #include "lumigraph/render/cpu/row_vectors-inl.h"
@@ -169,7 +171,14 @@ FetchCounts SumBlock(const RtFrame& f, int x0, int x1, int y0, int y1, std::uint
 void PackQ15Sums(const std::uint32_t* rb, const std::uint32_t* ga, int count, std::uint32_t* out) {
     for_row_vectors(hn::ScalableTag<float>(), 0, count, out, [&](auto d, int x, std::uint32_t* dst) {
         const hn::RebindToUnsigned<decltype(d)> du;
-        const RgbaQ15<decltype(d)> acc(hn::LoadU(du, rb + x), hn::LoadU(du, ga + x));
+        // A row's tail vector reaches past `count` (row_vectors-inl.h): read it through a zero-padded copy.
+        const auto load = [&](const std::uint32_t* p) {
+            if (x + int(hn::Lanes(du)) <= count) return hn::LoadU(du, p + x);
+            HWY_ALIGN std::uint32_t padded[hn::MaxLanes(du)] = {};
+            std::copy(p + x, p + count, padded);
+            return hn::Load(du, padded);
+        };
+        const RgbaQ15<decltype(d)> acc(load(rb), load(ga));
         hn::StoreU(acc.pack(), du, dst);
     });
 }
