@@ -71,6 +71,12 @@ std::vector<Camera> moving_views() {
     v.push_back(Camera::look_at({0.1, 0.2, 0.6}, {0.1, 0.1, 0}, {0, 1, 0}, 50, 32, 32));
     v.push_back(Camera::look_at({0.0, 0.0, 1.0}, {0.05, 0, 0}, {0, 1, 0}, 60, 32, 32));
     v.push_back(benchmark_camera(40, 40)); // back where it started: bands come back
+    // Through a lens (every node reads its own UV rows, the kernel widened).
+    Camera lens = Camera::look_at({0.3, -0.2, 1.6}, {0.4, -0.3, 0}, {0, 1, 0}, 20, 40, 40);
+    lens.focal_plane_z = -0.3;
+    v.push_back(lens);
+    lens.aperture = 2;
+    v.push_back(lens);
     return v;
 }
 

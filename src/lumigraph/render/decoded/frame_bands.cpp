@@ -57,8 +57,13 @@ std::vector<std::size_t> sw_frame_bands(const detail::SwFrame& frame, const std:
         const detail::SwSlabSetup& w = frame.slabs[std::size_t(s)];
         if (w.width <= 0 || w.height <= 0) continue;
         const SlabGeometry& g = slabs[std::size_t(s)];
+        if (frame.rt.slabs[std::size_t(s)].lens) {
+            // Through a lens every node reads its own UV rows over a widened kernel: take the whole slab.
+            add_all_bands(g, layout, s, out);
+            continue;
+        }
         const TileGrid& vg = layout.v_grid(s);
-        const bool pieces = basis == Basis::constant;
+        const bool pieces = basis == Basis::constant; // make_sw_frame cuts pieces for the constant basis, lens-free
         // Node columns: every stored texel column's sigma (the UV columns are whole rows of a band).
         std::vector<std::uint8_t> columns(std::size_t(g.ns), 0);
         for (int c = 0; c < w.width; ++c)
