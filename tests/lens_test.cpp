@@ -174,7 +174,9 @@ TEST(Lens, ConstantLightFieldRendersConstantForEveryAperture) {
                     for (int y = 0; y < ref.height(); ++y)
                         for (int x = 0; x < ref.width(); ++x)
                             if (ref.at(x, y).a) {
-                                ASSERT_EQ(ref.at(x, y).g, colour.g) << "reference " << basis_name(b);
+                                const Rgba8 p = ref.at(x, y);
+                                ASSERT_TRUE(p.r == colour.r && p.g == colour.g && p.b == colour.b && p.a == colour.a)
+                                    << "reference " << basis_name(b) << " at " << x << "," << y;
                             }
                 }
             }

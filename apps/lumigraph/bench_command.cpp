@@ -152,7 +152,7 @@ void run_bench(const BenchArgs& a) {
                "covered in each)\n",
                a.light_field.empty() ? "synthesized plane 32x32x256x256" : a.light_field, lf.slab_count(),
                lf.slab_count() == 1 ? "" : "s");
-    if (lens.focal_plane_z != 0 || lens.aperture != 0)
+    if (lens.has_lens())
         fmt::print("lens: focal plane z = {}, aperture {} (the per-node path of rt and sw)\n", lens.focal_plane_z,
                    lens.aperture);
     fmt::print("{}", format_table1(results));

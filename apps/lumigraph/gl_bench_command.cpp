@@ -88,8 +88,6 @@ struct Cell {
 void run_light_field_bench(const GlBenchArgs& a, const Basis basis, WorkerPool& pool) {
     if (!a.path_file.empty() && !a.camera_file.empty()) fail("bench gl: give either --path or --camera, not both");
     if (a.frames < 2 || a.frames > 100000) fail("--frames {} is outside 2..100000", a.frames);
-    for (int t : a.tiles)
-        if (t < 1 || t > 4096) fail("--tiles {} is outside 1..4096", t);
     std::vector<Camera> cameras;
     if (!a.path_file.empty()) {
         cameras = read_camera_path_file(a.path_file);

@@ -27,11 +27,6 @@
 namespace lumigraph::cli {
 namespace {
 
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    return v.empty() ? 0 : v[v.size() / 2];
-}
-
 /// Largest resident set of this process so far, MiB.
 double max_rss_mib() {
     rusage u{};

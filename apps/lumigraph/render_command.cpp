@@ -136,7 +136,7 @@ void render_distributed_on(const MpiWorld& world, const RenderArgs& a) {
         }
         a.lens.apply(cameras);
         for (const Camera& c : cameras)
-            if (c.focal_plane_z != 0 || c.aperture != 0)
+            if (c.has_lens())
                 fail("--distributed: the ranks' partial sums have no lens yet (focal plane {}, aperture {}): render "
                      "in one process",
                      c.focal_plane_z, c.aperture);

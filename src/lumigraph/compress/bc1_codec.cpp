@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "lumigraph/compress/bc1_codec.h"
 
+#include "lumigraph/compress/compressed_rows.h"
+
 #include "lumigraph/core/error.h"
 #include "lumigraph/parallel/guided_for.h"
 
@@ -56,10 +58,6 @@ CompressedSlab encode_s3tc(const Slab& slab, Codec codec, const Bc1Options& opti
 
 } // namespace
 
-std::size_t bc1_slab_bytes(const SlabGeometry& g) {
-    return s3tc_slab_bytes(g, Codec::bc1);
-}
-
 std::size_t s3tc_slab_bytes(const SlabGeometry& g, Codec codec) {
     return std::size_t(g.nt) * g.ns * bc1_blocks_along(g.nv) * bc1_blocks_along(g.nu) * s3tc_block_bytes(codec);
 }
@@ -82,23 +80,9 @@ void decode_s3tc(const CompressedSlab& slab, Slab& out, WorkerPool& pool, const 
     if (slab.s3tc_blocks.size() != want)
         fail("{}: {} blocks: {} bytes, but {}x{} nodes of {}x{} samples need {}", source, codec_name(slab.codec),
              slab.s3tc_blocks.size(), g.ns, g.nt, g.nu, g.nv, want);
-    const int bu = bc1_blocks_along(g.nu), bv = bc1_blocks_along(g.nv);
-    const std::size_t block_bytes = s3tc_block_bytes(slab.codec);
-    const std::size_t node_bytes = std::size_t(bu) * bv * block_bytes;
-    const int flags = squish_codec_flags(slab.codec);
     guided_for(pool, std::size_t(g.ns) * g.nt, [&](std::size_t node, int) {
         const int i = int(node % g.ns), k = int(node / g.ns);
-        Rgba8* image = out.mutable_node_image(i, k);
-        const std::uint8_t* blocks = slab.s3tc_blocks.data() + node * node_bytes;
-        std::array<Rgba8, 16> texels;
-        for (int by = 0; by < bv; ++by)
-            for (int bx = 0; bx < bu; ++bx) {
-                squish::Decompress(reinterpret_cast<squish::u8*>(texels.data()),
-                                   blocks + (std::size_t(by) * bu + bx) * block_bytes, flags);
-                const int h = std::min(4, g.nv - by * 4), w = std::min(4, g.nu - bx * 4);
-                for (int y = 0; y < h; ++y)
-                    std::copy_n(texels.data() + y * 4, w, image + std::size_t(by * 4 + y) * g.nu + bx * 4);
-            }
+        decode_node_rows(slab, i, k, 0, g.nv, out.mutable_node_image(i, k));
     });
 }
 

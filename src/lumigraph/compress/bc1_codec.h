@@ -28,9 +28,7 @@ inline std::size_t s3tc_block_bytes(Codec codec) {
 inline int bc1_blocks_along(int samples) {
     return (samples + bc1_block_side - 1) / bc1_block_side;
 }
-/// Bytes of a slab's BC1 blocks: nt * ns * ceil(nv/4) * ceil(nu/4) * 8.
-std::size_t bc1_slab_bytes(const SlabGeometry& g);
-/// The same for `codec` (bc1 or bc3).
+/// Bytes of a slab's blocks of `codec` (bc1 or bc3): nt * ns * ceil(nv/4) * ceil(nu/4) * (8 or 16).
 std::size_t s3tc_slab_bytes(const SlabGeometry& g, Codec codec);
 /// libsquish's flags for `codec` (bc1 or bc3) with no fit chosen (decoding).
 int squish_codec_flags(Codec codec);

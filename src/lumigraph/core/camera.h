@@ -29,6 +29,8 @@ struct Camera {
 
     /// Direction (unnormalised) of the ray through film position (px, py) in pixels; pixel centres are at +0.5.
     Vec3 ray_direction(double px, double py) const { return film_origin + px * film_x + py * film_y - eye; }
+    /// Whether the lens changes anything: a focal plane off the UV plane or an aperture.
+    bool has_lens() const { return focal_plane_z != 0 || aperture != 0; }
     /// The same camera expressed in another space.
     Camera transformed(const RigidTransform& b_from_a) const;
     /// Throws lumigraph::Error naming `source` if the camera is degenerate (sizes, non-finite, parallel axes).

@@ -191,8 +191,7 @@ void check_options(const LightField& lf, const PlaneSweepOptions& o) {
 
 std::vector<std::vector<float>> estimate_depth_plane_sweep(const LightField& lf, const PlaneSweepOptions& options,
                                                            WorkerPool& pool,
-                                                           const std::function<void(double fraction)>& progress,
-                                                           bool* stopped) {
+                                                           const std::function<void(double fraction)>& progress) {
     check_options(lf, options);
     std::vector<std::vector<float>> depth;
     std::vector<std::size_t> first_node;
@@ -219,15 +218,13 @@ std::vector<std::vector<float>> estimate_depth_plane_sweep(const LightField& lf,
         [&](std::size_t finished) {
             if (progress) progress(double(finished) / double(nodes));
         });
-    if (stopped) *stopped = run.finished < nodes;
     if (progress && run.finished == nodes) progress(1.0);
     return depth;
 }
 
 LightField with_estimated_depth(const LightField& light_field, const PlaneSweepOptions& options, WorkerPool& pool,
                                 const std::function<void(double fraction)>& progress) {
-    bool stopped = false;
-    std::vector<std::vector<float>> depth = estimate_depth_plane_sweep(light_field, options, pool, progress, &stopped);
+    std::vector<std::vector<float>> depth = estimate_depth_plane_sweep(light_field, options, pool, progress);
     throw_if_interrupted("depth estimation stopped; nothing written");
     std::vector<Slab> slabs = light_field.slabs();
     for (std::size_t s = 0; s < slabs.size(); ++s)

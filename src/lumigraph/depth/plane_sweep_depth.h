@@ -25,12 +25,11 @@ struct PlaneSweepOptions {
 /// disagrees, the other side does not). The chosen disparity is refined by a parabola through its neighbours' costs.
 ///
 /// Returns the depth map of every slab of `light_field` (slab-space z per sample, Slab::depth's layout), computed on
-/// `pool` node by node; `progress(fraction)` is called from the calling thread. Stops early (returning what it has,
-/// with `stopped` set) when interrupt_requested(). Throws lumigraph::Error on options out of range.
+/// `pool` node by node; `progress(fraction)` is called from the calling thread. Stops early (returning what it has)
+/// when interrupt_requested(), which the caller then still sees. Throws lumigraph::Error on options out of range.
 std::vector<std::vector<float>> estimate_depth_plane_sweep(const LightField& light_field,
                                                            const PlaneSweepOptions& options, WorkerPool& pool,
-                                                           const std::function<void(double fraction)>& progress = {},
-                                                           bool* stopped = nullptr);
+                                                           const std::function<void(double fraction)>& progress = {});
 
 /// `light_field` with the estimated depth attached to each slab (samples shared, not copied).
 LightField with_estimated_depth(const LightField& light_field, const PlaneSweepOptions& options, WorkerPool& pool,

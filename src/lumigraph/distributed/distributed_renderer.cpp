@@ -61,13 +61,15 @@ DistributedRenderer::DistributedRenderer(const MpiWorld& world, const std::strin
     }
     world.agree_on([&] { m_light_field = read_light_field_share(path, m_share->owned, pool.thread_count()); });
 
-    // sw's resolution rule reads every node: each rank contributes its nodes' subsets (zero elsewhere).
-    for (const Slab& slab : m_light_field.slabs()) {
-        std::vector<Rgba8> samples = detail::node_contrast_samples(slab);
-        MPI_Allreduce(MPI_IN_PLACE, samples.data(), int(samples.size() * sizeof(Rgba8)), MPI_BYTE, MPI_BOR,
-                      MPI_COMM_WORLD);
-        m_share->node_contrasts.push_back(detail::node_contrast_of_samples(slab.geometry(), samples));
-    }
+    // sw's resolution rule reads every node: each rank contributes its nodes' subsets (zero elsewhere). The other
+    // methods have no such rule.
+    if (method == "sw")
+        for (const Slab& slab : m_light_field.slabs()) {
+            std::vector<Rgba8> samples = detail::node_contrast_samples(slab);
+            MPI_Allreduce(MPI_IN_PLACE, samples.data(), int(samples.size() * sizeof(Rgba8)), MPI_BYTE, MPI_BOR,
+                          MPI_COMM_WORLD);
+            m_share->node_contrasts.push_back(detail::node_contrast_of_samples(slab.geometry(), samples));
+        }
 
     RenderOptions mine = options;
     mine.share = m_share;

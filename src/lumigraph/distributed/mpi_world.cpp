@@ -32,12 +32,9 @@ void MpiWorld::agree(const std::optional<std::string>& error) const {
     int failing = m_size;
     if (MPI_Allreduce(&mine, &failing, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD) != MPI_SUCCESS) abort(1);
     if (failing == m_size) return;
-    int length = m_rank == failing ? int(error->size()) : 0;
-    if (MPI_Bcast(&length, 1, MPI_INT, failing, MPI_COMM_WORLD) != MPI_SUCCESS) abort(1);
-    std::vector<char> text = std::vector<char>(std::size_t(length) + 1, '\0');
-    if (m_rank == failing) error->copy(text.data(), error->size());
-    if (MPI_Bcast(text.data(), length, MPI_CHAR, failing, MPI_COMM_WORLD) != MPI_SUCCESS) abort(1);
-    throw AgreedError(fmt::format("rank {}: {}", failing, text.data()));
+    std::string text = m_rank == failing ? *error : std::string();
+    broadcast(text, failing);
+    throw AgreedError(fmt::format("rank {}: {}", failing, text));
 }
 
 void MpiWorld::broadcast(std::string& text, int root) const {

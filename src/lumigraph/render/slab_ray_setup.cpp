@@ -35,7 +35,7 @@ SlabRaySetup make_slab_ray_setup(const SlabGeometry& g, const Camera& world_came
     s.nv = g.nv;
     s.node_texels = std::int32_t(g.node_pixels());
     s.eye_can_see = eye_can_see_slab(g, c.eye);
-    if (c.focal_plane_z != 0 || c.aperture != 0) {
+    if (c.has_lens()) {
         if (!focal_plane_usable(g, c.focal_plane_z))
             fail(
                 "camera focal_plane_z = {} lies on a slab's ST plane (z = {}): the nodes' lines through it never reach "

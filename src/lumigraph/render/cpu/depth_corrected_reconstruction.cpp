@@ -93,14 +93,6 @@ double depth_proxy(const Slab& slab, const SlabHit& hit, const RayInSlab& r) {
     return std::isnan(z) ? 0 : z;
 }
 
-} // namespace
-
-double ray_depth_proxy(const Slab& slab, const SlabHit& hit) {
-    return depth_proxy(slab, hit, ray_in_slab(slab.geometry(), hit));
-}
-
-namespace {
-
 /// The depth-corrected colour of the ray that meets `slab` at `hit`.
 Color4 shade_with_depth(const Slab& slab, Basis basis, const SlabHit& hit) {
     const SlabGeometry& g = slab.geometry();

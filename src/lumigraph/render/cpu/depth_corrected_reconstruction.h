@@ -9,18 +9,15 @@
 
 namespace lumigraph {
 
-/// The depth proxy of a ray that meets slab `slab` at `hit` (slab space). Each of the four nodes around the ray's ST
-/// point looks for a fixed point of its depth map along the ray (start at the depth it sees at the ray's UV point,
-/// then look its map up where the line from it through the ray's point at the current depth meets the UV plane, up
-/// to three times; kept where the map then agrees to 0.03 st_z). The ray meets the surface nearest the eye first: the
-/// largest such z wins. Without any, the nearest node's depth at the ray's UV point; 0 (the UV plane) where that is
-/// unknown or the slab has no depth.
-double ray_depth_proxy(const Slab& slab, const SlabHit& hit);
-
 /// reconstruct_ray with depth correction: the basis nodes of the ray's ST point, each looked up bilinearly at the UV
-/// crossing of the line from the node through the ray's point at ray_depth_proxy. A node whose own depth map there
-/// sees a surface clearly nearer to it than the proxy (occluded from it) gets its weight cut to 1/64; the weights are
-/// renormalised to sum to one. Slabs without depth give reconstruct_ray's result.
+/// crossing of the line from the node through the ray's point at its depth proxy. The proxy: each of the four nodes
+/// around the ray's ST point looks for a fixed point of its depth map along the ray (start at the depth it sees at
+/// the ray's UV point, then look its map up where the line from it through the ray's point at the current depth meets
+/// the UV plane, up to three times; kept where the map then agrees to 0.03 st_z); the ray meets the surface nearest
+/// the eye first, so the largest such z wins; without any, the nearest node's depth at the ray's UV point; 0 (the UV
+/// plane) where that is unknown. A node whose own depth map there sees a surface clearly nearer to it than the proxy
+/// (occluded from it) gets its weight cut to 1/64; the weights are renormalised to sum to one. Slabs without depth
+/// give reconstruct_ray's result.
 std::optional<Color4> reconstruct_ray_with_depth(const LightField& lf, Basis basis, const Vec3& eye, const Vec3& ray);
 
 /// Every pixel of `camera` through reconstruct_ray_with_depth (the oracle of rt --depth stored), rounded to RGBA8.

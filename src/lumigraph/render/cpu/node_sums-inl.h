@@ -170,14 +170,6 @@ HWY_INLINE RgbaQ15<DF> reconstruct_sums(DF df, const SlabRaySetup& s, const Slab
     return acc;
 }
 
-/// The same as RGBA8 words.
-template <Basis B, class DF, class Rows>
-HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> reconstruct_lanes(DF df, const SlabRaySetup& s, const SlabLanes<DF>& l,
-                                                               hn::Mask<DF> active, WindowUse& windows,
-                                                               const Rows& rows) {
-    return reconstruct_sums<B>(df, s, l, active, windows, rows).pack();
-}
-
 /// The sums with the t axis from each lane's tau (rt).
 template <Basis B, class DF>
 HWY_INLINE RgbaQ15<DF> reconstruct_sums(DF df, const SlabRaySetup& s, const SlabLanes<DF>& l, hn::Mask<DF> active,

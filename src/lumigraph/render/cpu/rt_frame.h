@@ -22,6 +22,12 @@ struct FetchCounts {
         covered += o.covered;
         return *this;
     }
+    /// The total of every worker's counts.
+    static FetchCounts sum(const std::vector<FetchCounts>& per_worker) {
+        FetchCounts all;
+        for (const FetchCounts& c : per_worker) all += c;
+        return all;
+    }
 };
 
 struct RtFrame {

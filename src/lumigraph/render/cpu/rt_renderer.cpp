@@ -38,8 +38,39 @@ RtRenderer::RtRenderer(const LightField& light_field, const RenderOptions& optio
                  s.geometry().sample_count());
 }
 
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// Runs block(x0, x1, y0, y1, worker) over the film's blocks, taken from a guided queue (paper 4.1).
+template <class Block> GuidedForResult for_each_film_block(WorkerPool& pool, const Camera& camera, Block&& block) {
+    const int bw = RtRenderer::block_width, bh = RtRenderer::block_height;
+    const int blocks_x = (camera.width + bw - 1) / bw, blocks_y = (camera.height + bh - 1) / bh;
+    return guided_for(pool, std::size_t(blocks_x) * std::size_t(blocks_y), [&](std::size_t b, int worker) {
+        const int x0 = int(b % std::size_t(blocks_x)) * bw, y0 = int(b / std::size_t(blocks_x)) * bh;
+        block(x0, std::min(x0 + bw, camera.width), y0, std::min(y0 + bh, camera.height), worker);
+    });
+}
+
+/// A frame's statistics: its pixels, what the workers covered and fetched, its blocks and time since `start`.
+FrameStats frame_stats(const Camera& camera, const detail::FetchCounts& all, const GuidedForResult& run,
+                       Clock::time_point start, bool fetch_counters) {
+    FrameStats stats;
+    stats.pixels = std::int64_t(camera.width) * camera.height;
+    stats.covered = all.covered;
+    stats.counters.add("blocks", double(run.finished));
+    if (fetch_counters) {
+        stats.counters.add("simd_vectors", double(all.vectors));
+        stats.counters.add("windowed_vectors", double(all.windowed));
+    }
+    stats.milliseconds = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    return stats;
+}
+
+} // namespace
+
 FrameStats RtRenderer::render(const Camera& camera, Image& out) {
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = Clock::now();
     camera.validate("rt camera");
     if (out.width() != camera.width || out.height() != camera.height) out = Image(camera.width, camera.height);
     detail::RtFrame frame =
@@ -47,57 +78,29 @@ FrameStats RtRenderer::render(const Camera& camera, Image& out) {
     frame.texel_windows = m_texel_windows;
 
     if (m_options.depth == DepthSource::stored) return render_with_depth(camera, out, start);
-    const int blocks_x = (camera.width + block_width - 1) / block_width;
-    const int blocks_y = (camera.height + block_height - 1) / block_height;
     auto* pixels = reinterpret_cast<std::uint32_t*>(out.data());
     std::vector<detail::FetchCounts> fetches(std::size_t(m_pool.thread_count()));
-    const GuidedForResult run =
-        guided_for(m_pool, std::size_t(blocks_x) * std::size_t(blocks_y), [&](std::size_t b, int worker) {
-            const int x0 = int(b % std::size_t(blocks_x)) * block_width,
-                      y0 = int(b / std::size_t(blocks_x)) * block_height;
-            fetches[std::size_t(worker)] +=
-                detail::rt_render_block(frame, x0, std::min(x0 + block_width, camera.width), y0,
-                                        std::min(y0 + block_height, camera.height), pixels);
-        });
-    detail::FetchCounts all;
-    for (const detail::FetchCounts& c : fetches) all += c;
-    FrameStats stats;
-    stats.pixels = std::int64_t(camera.width) * camera.height;
-    stats.covered = all.covered;
-    stats.counters.add("blocks", double(run.finished));
-    stats.counters.add("simd_vectors", double(all.vectors));
-    stats.counters.add("windowed_vectors", double(all.windowed));
-    stats.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    return stats;
+    const GuidedForResult run = for_each_film_block(m_pool, camera, [&](int x0, int x1, int y0, int y1, int worker) {
+        fetches[std::size_t(worker)] += detail::rt_render_block(frame, x0, x1, y0, y1, pixels);
+    });
+    return frame_stats(camera, detail::FetchCounts::sum(fetches), run, start, true);
 }
 
-FrameStats RtRenderer::render_with_depth(const Camera& camera, Image& out,
-                                         std::chrono::steady_clock::time_point start) {
-    const int blocks_x = (camera.width + block_width - 1) / block_width;
-    const int blocks_y = (camera.height + block_height - 1) / block_height;
+FrameStats RtRenderer::render_with_depth(const Camera& camera, Image& out, Clock::time_point start) {
     auto* pixels = reinterpret_cast<std::uint32_t*>(out.data());
     const std::uint32_t background = pack_rgba(m_options.background);
-    std::vector<std::int64_t> covered(std::size_t(m_pool.thread_count()));
-    const GuidedForResult run =
-        guided_for(m_pool, std::size_t(blocks_x) * std::size_t(blocks_y), [&](std::size_t b, int worker) {
-            const int x0 = int(b % std::size_t(blocks_x)) * block_width,
-                      y0 = int(b / std::size_t(blocks_x)) * block_height;
-            covered[std::size_t(worker)] += reconstruct_block_with_depth(
-                m_light_field, m_options.basis, camera, background, x0, std::min(x0 + block_width, camera.width), y0,
-                std::min(y0 + block_height, camera.height), pixels);
-        });
-    FrameStats stats;
-    stats.pixels = std::int64_t(camera.width) * camera.height;
-    for (std::int64_t c : covered) stats.covered += c;
-    stats.counters.add("blocks", double(run.finished));
-    stats.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    return stats;
+    std::vector<detail::FetchCounts> covered(std::size_t(m_pool.thread_count()));
+    const GuidedForResult run = for_each_film_block(m_pool, camera, [&](int x0, int x1, int y0, int y1, int worker) {
+        covered[std::size_t(worker)].covered +=
+            reconstruct_block_with_depth(m_light_field, m_options.basis, camera, background, x0, x1, y0, y1, pixels);
+    });
+    return frame_stats(camera, detail::FetchCounts::sum(covered), run, start, false);
 }
 
 std::vector<SumImage> RtRenderer::render_sums(const Camera& camera, FrameStats& stats) {
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = Clock::now();
     camera.validate("rt camera");
-    if (m_options.depth == DepthSource::stored || camera.focal_plane_z != 0 || camera.aperture != 0)
+    if (m_options.depth == DepthSource::stored || camera.has_lens())
         fail("rt: partial sums (distributed rendering) have no lens or depth correction yet: render in one process");
     detail::RtFrame frame =
         detail::make_rt_frame(m_light_field, camera, m_options.basis, pack_rgba(m_options.background));
@@ -107,25 +110,11 @@ std::vector<SumImage> RtRenderer::render_sums(const Camera& camera, FrameStats& 
     std::vector<SumImage> sums;
     sums.push_back(SumImage::zeros(SumForm::q15, 3, camera.width, camera.height, m_options.background));
     std::uint32_t* words = sums[0].words.data();
-    const int blocks_x = (camera.width + block_width - 1) / block_width;
-    const int blocks_y = (camera.height + block_height - 1) / block_height;
     std::vector<detail::FetchCounts> fetches(std::size_t(m_pool.thread_count()));
-    const GuidedForResult run =
-        guided_for(m_pool, std::size_t(blocks_x) * std::size_t(blocks_y), [&](std::size_t b, int worker) {
-            const int x0 = int(b % std::size_t(blocks_x)) * block_width,
-                      y0 = int(b / std::size_t(blocks_x)) * block_height;
-            fetches[std::size_t(worker)] += detail::rt_sum_block(frame, x0, std::min(x0 + block_width, camera.width),
-                                                                 y0, std::min(y0 + block_height, camera.height), words);
-        });
-    detail::FetchCounts all;
-    for (const detail::FetchCounts& c : fetches) all += c;
-    stats = {};
-    stats.pixels = std::int64_t(camera.width) * camera.height;
-    stats.covered = all.covered;
-    stats.counters.add("blocks", double(run.finished));
-    stats.counters.add("simd_vectors", double(all.vectors));
-    stats.counters.add("windowed_vectors", double(all.windowed));
-    stats.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const GuidedForResult run = for_each_film_block(m_pool, camera, [&](int x0, int x1, int y0, int y1, int worker) {
+        fetches[std::size_t(worker)] += detail::rt_sum_block(frame, x0, x1, y0, y1, words);
+    });
+    stats = frame_stats(camera, detail::FetchCounts::sum(fetches), run, start, true);
     return sums;
 }
 

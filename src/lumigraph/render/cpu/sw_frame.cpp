@@ -99,16 +99,14 @@ int texels_per_sample(double st_step_per_sample, double contrast) {
 
 } // namespace
 
-namespace {
-std::size_t contrast_stride(const SlabGeometry& g) {
+std::size_t node_contrast_stride(const SlabGeometry& g) {
     const std::size_t pairs = std::size_t(g.ns - 1) * g.nt + std::size_t(g.nt - 1) * g.ns;
-    return std::max<std::size_t>(1, pairs * g.node_pixels() / (1u << 20)) | 1; // odd: no aliasing with rows
+    return std::max<std::size_t>(1, pairs * g.node_pixels() / (1u << 20)) | 1;
 }
-} // namespace
 
 std::vector<Rgba8> node_contrast_samples(const Slab& slab) {
     const SlabGeometry& g = slab.geometry();
-    const std::size_t pixels = g.node_pixels(), stride = contrast_stride(g);
+    const std::size_t pixels = g.node_pixels(), stride = node_contrast_stride(g);
     const std::size_t per_node = (pixels + stride - 1) / stride;
     std::vector<Rgba8> out(per_node * std::size_t(g.ns) * std::size_t(g.nt));
     for (int k = 0; k < g.nt; ++k)
@@ -121,30 +119,14 @@ std::vector<Rgba8> node_contrast_samples(const Slab& slab) {
 }
 
 double node_contrast_of_samples(const SlabGeometry& g, const std::vector<Rgba8>& samples) {
-    const std::size_t pixels = g.node_pixels();
-    const std::size_t pairs = std::size_t(g.ns - 1) * g.nt + std::size_t(g.nt - 1) * g.ns;
-    if (pairs == 0 || pixels == 0) return 0;
-    const std::size_t stride = contrast_stride(g), per_node = (pixels + stride - 1) / stride;
-    auto node = [&](int i, int k) { return samples.data() + (std::size_t(k) * g.ns + std::size_t(i)) * per_node; };
-    double sum = 0;
-    std::size_t count = 0;
-    auto add = [&](const Rgba8* a, const Rgba8* b) {
-        for (std::size_t m = 0; m < per_node; ++m) {
-            const double dr = double(a[m].r) - b[m].r, dg = double(a[m].g) - b[m].g, db = double(a[m].b) - b[m].b;
-            sum += dr * dr + dg * dg + db * db;
-            ++count;
-        }
-    };
-    for (int k = 0; k < g.nt; ++k)
-        for (int i = 0; i < g.ns; ++i) {
-            if (i + 1 < g.ns) add(node(i, k), node(i + 1, k));
-            if (k + 1 < g.nt) add(node(i, k), node(i, k + 1));
-        }
-    return count ? std::sqrt(sum / (3.0 * double(count))) : 0.0;
+    const std::size_t stride = node_contrast_stride(g), per_node = (g.node_pixels() + stride - 1) / stride;
+    return node_contrast_of(g, [&](int i, int k, std::size_t n) {
+        return samples[(std::size_t(k) * g.ns + std::size_t(i)) * per_node + n / stride];
+    });
 }
 
 double node_contrast(const Slab& slab) {
-    return node_contrast_of_samples(slab.geometry(), node_contrast_samples(slab));
+    return node_contrast_of(slab.geometry(), [&](int i, int k, std::size_t n) { return slab.node_image(i, k)[n]; });
 }
 
 SwFrame make_sw_frame(const LightField& lf, const Camera& camera, Basis basis, std::uint32_t background, double scale,

@@ -68,11 +68,15 @@ struct SwFrame {
 double node_contrast(const Slab& slab);
 /// The same with sample n of node (i, k) given by `sample_at(i, k, n)` (a compressed slab's samples decoded one by
 /// one): the same sums in the same order, so the same value as node_contrast of the decoded slab.
+template <class SampleAt> double node_contrast_of(const SlabGeometry& g, SampleAt&& sample_at);
+/// The step between the samples node_contrast reads of each node image (odd, so it does not alias with rows).
+std::size_t node_contrast_stride(const SlabGeometry& g);
+
 template <class SampleAt> double node_contrast_of(const SlabGeometry& g, SampleAt&& sample_at) {
     const std::size_t pixels = g.node_pixels();
     const std::size_t pairs = std::size_t(g.ns - 1) * g.nt + std::size_t(g.nt - 1) * g.ns;
     if (pairs == 0 || pixels == 0) return 0;
-    const std::size_t stride = std::max<std::size_t>(1, pairs * pixels / (1u << 20)) | 1; // odd: no aliasing with rows
+    const std::size_t stride = node_contrast_stride(g);
     double sum = 0;
     std::size_t count = 0;
     auto add = [&](int i0, int k0, int i1, int k1) {

@@ -82,15 +82,6 @@ template <Basis B> FetchCounts reconstruct_block_for(const SwFrame& f, int slab,
             tau = std::min(std::max(w.tau_a + w.tau_b * float(y), 0.0f), float(s.nt - 1));
             nu = w.nu_a + w.nu_b * float(y);
         }
-        const UniformRows<B, hn::ScalableTag<float>> rows(df, tau, s.nt);
-        const UniformRows<B, hn::CappedTag<float, 1>> rows1(d1, tau, s.nt);
-        auto lanes = [&](auto d, int x) {
-            if constexpr (hn::MaxLanes(d) == 1) {
-                return intermediate_lanes<B>(d, s, w, rows1, tau, nu, x, windows);
-            } else {
-                return intermediate_lanes<B>(d, s, w, rows, tau, nu, x, windows);
-            }
-        };
         // Lanes past the row's end compute texels that exist only as clamped indices.
         if (s.lens) { // partial sums have no lens (SwRenderer::render_sums refuses one)
             vectors += for_row_vectors(df, x0, x1, w.pixels + std::size_t(y) * std::size_t(w.width),
@@ -100,6 +91,15 @@ template <Basis B> FetchCounts reconstruct_block_for(const SwFrame& f, int slab,
                                        });
             continue;
         }
+        const UniformRows<B, hn::ScalableTag<float>> rows(df, tau, s.nt);
+        const UniformRows<B, hn::CappedTag<float, 1>> rows1(d1, tau, s.nt);
+        auto lanes = [&](auto d, int x) {
+            if constexpr (hn::MaxLanes(d) == 1) {
+                return intermediate_lanes<B>(d, s, w, rows1, tau, nu, x, windows);
+            } else {
+                return intermediate_lanes<B>(d, s, w, rows, tau, nu, x, windows);
+            }
+        };
         if (w.sums) {
             std::uint32_t* row = w.sums + std::size_t(y) * 2 * std::size_t(w.width);
             vectors += for_row_vectors_planes<2>(df, x0, x1, {row, row + w.width},

@@ -71,7 +71,7 @@ struct SwRenderer::Phases {
     std::chrono::steady_clock::time_point start, middle; ///< the frame's start, the reconstruction's end
     detail::SwFrame frame;
     std::vector<detail::FetchCounts> fetches; ///< per worker: no sharing
-    std::size_t tiles = 0, blocks = 0;
+    std::size_t tiles = 0;
     long long intermediate_texels = 0;
     double intermediate_ms = 0;
 };
@@ -148,8 +148,7 @@ FrameStats SwRenderer::warp(const Camera& camera, Phases& p, Image& out) {
                                       std::min(y0 + block_height, camera.height), pixels);
         });
     const auto done = clock::now();
-    detail::FetchCounts all;
-    for (const detail::FetchCounts& c : p.fetches) all += c;
+    const detail::FetchCounts all = detail::FetchCounts::sum(p.fetches);
     FrameStats stats;
     stats.pixels = std::int64_t(camera.width) * camera.height;
     stats.covered = all.covered;
@@ -169,12 +168,10 @@ FrameStats SwRenderer::render(const Camera& camera, Image& out) {
 }
 
 std::vector<SumImage> SwRenderer::render_sums(const Camera& camera, FrameStats& stats) {
-    if (camera.focal_plane_z != 0 || camera.aperture != 0)
-        fail("sw: partial sums (distributed rendering) have no lens yet: render in one process");
+    if (camera.has_lens()) fail("sw: partial sums (distributed rendering) have no lens yet: render in one process");
     std::vector<SumImage> sums;
     const Phases p = reconstruct(camera, &sums);
-    detail::FetchCounts all;
-    for (const detail::FetchCounts& c : p.fetches) all += c;
+    const detail::FetchCounts all = detail::FetchCounts::sum(p.fetches);
     stats = {};
     stats.pixels = std::int64_t(camera.width) * camera.height;
     stats.counters.add("intermediate_ms", p.intermediate_ms);

@@ -49,7 +49,6 @@ class DecodedTileCache {
     /// The light field the renderers read: raw slabs and views of the reserved ranges.
     const LightField& light_field() const { return m_light_field; }
     const TileLayout& layout() const { return m_layout; }
-    bool compressed(int slab) const { return bool(m_stored.compressed[std::size_t(slab)]); }
     std::size_t budget_bytes() const { return m_budget_bytes; }
     /// Decoded bytes resident now.
     std::size_t resident_bytes() const { return m_resident_bytes; }
