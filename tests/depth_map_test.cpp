@@ -193,6 +193,13 @@ TEST(DepthMap, StoredDepthReconstructsAPlaneOffTheUvPlaneExactly) {
     // rt's depth path is the oracle's per-ray reconstruction (its slab cameras mapped once per block: rounding).
     EXPECT_LE(test::max_channel_difference(corrected, reconstruct_reference_with_depth(lf, Basis::bilinear, view)), 1);
     EXPECT_EQ(test::max_channel_difference(corrected, render_rt(lf, view, DepthSource::stored, 1)), 0);
+    // The depth path has no lens: a focal plane or an aperture is refused, not silently dropped.
+    Camera lensed = view;
+    lensed.aperture = 2;
+    EXPECT_THROW(render_rt(lf, lensed, DepthSource::stored), Error);
+    lensed = view;
+    lensed.focal_plane_z = -0.2;
+    EXPECT_THROW(render_rt(lf, lensed, DepthSource::stored), Error);
 }
 
 TEST(DepthMap, PlaneSweepRecoversAKnownPlanesDepth) {

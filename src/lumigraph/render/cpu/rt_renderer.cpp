@@ -87,6 +87,9 @@ FrameStats RtRenderer::render(const Camera& camera, Image& out) {
 }
 
 FrameStats RtRenderer::render_with_depth(const Camera& camera, Image& out, Clock::time_point start) {
+    if (camera.has_lens())
+        fail("rt --depth stored has no lens yet (focal plane {}, aperture {}): the depth maps set each ray's focus",
+             camera.focal_plane_z, camera.aperture);
     auto* pixels = reinterpret_cast<std::uint32_t*>(out.data());
     const std::uint32_t background = pack_rgba(m_options.background);
     std::vector<detail::FetchCounts> covered(std::size_t(m_pool.thread_count()));
