@@ -10,6 +10,9 @@
 #include "lumigraph/render/cpu/reference_reconstruction.h"
 #include "lumigraph/render/cpu/rt_frame.h"
 #include "lumigraph/render/focal_surface.h"
+#ifdef LUMIGRAPH_WITH_GL
+#include "lumigraph/render/gl/egl_context.h"
+#endif
 #include "lumigraph/render/renderer_registry.h"
 #include "lumigraph/synth/scene.h"
 #include "lumigraph/synth/synthesize.h"
@@ -71,7 +74,7 @@ std::vector<std::string> methods() {
 
 // The lens's defaults take the plain path of every method: the bits of the code before the lens existed. The hashes
 // are of main's `lumigraph render` (commit 9feb0e9, before the lens) on this fruit file and view; they hold on the
-// SIMD target and GL driver they were made with (AVX3, Mesa llvmpipe), elsewhere the test skips.
+// SIMD target and GL driver they were made with (AVX3, Mesa llvmpipe); elsewhere the test, or its gl part, skips.
 TEST(Lens, DefaultsGiveTodaysBitsInEveryMethodAndBasis) {
     LUMIGRAPH_REQUIRE_CLI();
     if (std::string(detail::rt_simd_target()) != "AVX3")
@@ -90,7 +93,20 @@ TEST(Lens, DefaultsGiveTodaysBitsInEveryMethodAndBasis) {
         {"gl_bilinear", 0xed157c96325f7cc4ull}, {"gl_cubic", 0xe24b7e4822fa2c44ull},
     };
     std::string gl_reason;
-    const bool gl = gl_usable(&gl_reason);
+    bool gl = gl_usable(&gl_reason);
+#ifdef LUMIGRAPH_WITH_GL
+    if (gl && query_gl_info().renderer.find("llvmpipe") == std::string::npos) {
+        gl = false;
+        gl_reason = "the recorded gl hashes are of Mesa llvmpipe; this GL is " + query_gl_info().renderer;
+    }
+#endif
+    // A camera file's explicit zeros ("focal_plane_z": 0, "aperture": 0) give a camera without a lens: the same value
+    // as `c`, so the renders below stand for it too.
+    const Camera zeros = camera_from_json(nlohmann::json::parse(R"({"eye": [0.3, -0.2, 2.6], "look_at": [0, 0, 0],
+        "up": [0, 1, 0], "fov_deg": 36, "width": 64, "height": 48, "focal_plane_z": 0, "aperture": 0})"),
+                                          "zeros");
+    ASSERT_FALSE(zeros.has_lens());
+    ASSERT_EQ(camera_to_json(zeros), camera_to_json(c));
     for (const std::string& m : methods()) {
         if (m == "gl" && !gl) {
             std::printf("[ SKIP ] gl: %s\n", gl_reason.c_str());
@@ -99,9 +115,8 @@ TEST(Lens, DefaultsGiveTodaysBitsInEveryMethodAndBasis) {
         for (Basis b : all_bases) {
             const std::string name = m + "_" + basis_name(b);
             ASSERT_TRUE(today.count(name)) << name;
-            // Explicit zeros (as a camera file with "focal_plane_z": 0, "aperture": 0 gives) and the plain camera.
-            EXPECT_EQ(pixel_hash(render(lf, m, b, with_lens(c, 0, 0))), today.at(name)) << name;
-            EXPECT_EQ(pixel_hash(render(lf, m, b, c)), today.at(name)) << name;
+            EXPECT_EQ(pixel_hash(render(lf, m, b, c)), today.at(name))
+                << name << std::hex << ": recorded 0x" << today.at(name);
         }
     }
 }
