@@ -45,14 +45,15 @@ inline bool intersect_slab(const SlabGeometry& g, const Vec3& eye, const Vec3& r
 /// The slab rule over every slab of `lf` for a world-space ray: the index of the slab that covers it and faces it most
 /// squarely, ties to the lower index, with its intersection in `hit`; -1 if none covers it. (The SIMD kernels'
 /// choose_slabs and the gl shader's loop apply the same rule per lane and per fragment.)
-inline int choose_slab(const LightField& lf, const Vec3& world_eye, const Vec3& world_ray, SlabHit& hit) {
+/// The same rule given the ray in each slab's space: `ray_in(s, eye, ray)` sets slab s's slab-space eye and ray.
+template <class RayIn> int choose_slab_of(const LightField& lf, RayIn&& ray_in, SlabHit& hit) {
     int best = -1;
     double best_score = 0;
     for (int s = 0; s < lf.slab_count(); ++s) {
-        const RigidTransform slab_from_world = lf.slab(s).geometry().world_from_slab.inverse();
-        const Vec3 ray = slab_from_world.apply_vector(world_ray);
+        Vec3 eye, ray;
+        ray_in(s, eye, ray);
         SlabHit h;
-        if (!intersect_slab(lf.slab(s).geometry(), slab_from_world.apply_point(world_eye), ray, h)) continue;
+        if (!intersect_slab(lf.slab(s).geometry(), eye, ray, h)) continue;
         if (best < 0 || -ray.z > best_score) {
             best = s;
             best_score = -ray.z;
@@ -60,6 +61,17 @@ inline int choose_slab(const LightField& lf, const Vec3& world_eye, const Vec3& 
         }
     }
     return best;
+}
+
+inline int choose_slab(const LightField& lf, const Vec3& world_eye, const Vec3& world_ray, SlabHit& hit) {
+    return choose_slab_of(
+        lf,
+        [&](int s, Vec3& eye, Vec3& ray) {
+            const RigidTransform slab_from_world = lf.slab(s).geometry().world_from_slab.inverse();
+            eye = slab_from_world.apply_point(world_eye);
+            ray = slab_from_world.apply_vector(world_ray);
+        },
+        hit);
 }
 
 } // namespace lumigraph

@@ -96,16 +96,9 @@ double depth_proxy(const Slab& slab, const SlabHit& hit, const RayInSlab& r) {
 /// The depth-corrected colour of the ray that meets `slab` at `hit`.
 Color4 shade_with_depth(const Slab& slab, Basis basis, const SlabHit& hit) {
     const SlabGeometry& g = slab.geometry();
+    if (!slab.has_depth()) return shade_plain(slab, basis, hit);
     NodeWeight w[max_basis_nodes];
     const int n = st_weights(basis, float(hit.sigma), float(hit.tau), g.ns, g.nt, w);
-    if (!slab.has_depth()) {
-        Color4 sum{};
-        for (int j = 0; j < n; ++j) {
-            const Color4 c = bilinear_uv(slab, w[j].i, w[j].k, hit.mu, hit.nu);
-            for (int ch = 0; ch < 4; ++ch) sum[ch] += w[j].weight * c[ch];
-        }
-        return sum;
-    }
     const RayInSlab r = ray_in_slab(g, hit);
     const double z = depth_proxy(slab, hit, r);
     const double edge = same_surface * g.st_z;
@@ -136,20 +129,11 @@ std::optional<Color4> reconstruct_ray_with_depth(const LightField& lf, Basis bas
     return shade_with_depth(lf.slab(best), basis, hit);
 }
 
-namespace {
-
-Rgba8 rounded(const std::optional<Color4>& c, Rgba8 background) {
-    auto to8 = [](double v) { return std::uint8_t(std::clamp(std::floor(v + 0.5), 0.0, 255.0)); };
-    return c ? Rgba8{to8((*c)[0]), to8((*c)[1]), to8((*c)[2]), to8((*c)[3])} : background;
-}
-
-} // namespace
-
 Image reconstruct_reference_with_depth(const LightField& lf, Basis basis, const Camera& camera, Rgba8 background) {
     Image out(camera.width, camera.height);
     for (int y = 0; y < camera.height; ++y)
         for (int x = 0; x < camera.width; ++x)
-            out.at(x, y) = rounded(
+            out.at(x, y) = rounded_rgba8(
                 reconstruct_ray_with_depth(lf, basis, camera.eye, camera.ray_direction(x + 0.5, y + 0.5)), background);
     return out;
 }
@@ -157,34 +141,27 @@ Image reconstruct_reference_with_depth(const LightField& lf, Basis basis, const 
 std::int64_t reconstruct_block_with_depth(const LightField& lf, Basis basis, const Camera& camera,
                                           std::uint32_t background, int x0, int x1, int y0, int y1,
                                           std::uint32_t* out) {
-    // choose_slab per pixel, with each slab's camera mapped into its space once per block instead of once per ray
-    // (rigid maps keep -R.z comparable across slabs, so the rule picks the same slab).
+    // The slab rule per pixel, with each slab's camera mapped into its space once per block instead of once per ray.
     std::vector<Camera> slab_cameras;
     for (const Slab& slab : lf.slabs()) slab_cameras.push_back(slab_camera(slab.geometry(), camera));
     std::int64_t covered = 0;
     for (int y = y0; y < y1; ++y)
         for (int x = x0; x < x1; ++x) {
-            int best = -1;
-            double best_score = 0;
             SlabHit hit{};
-            for (int s = 0; s < lf.slab_count(); ++s) {
-                const Camera& c = slab_cameras[std::size_t(s)];
-                const Vec3 ray = c.ray_direction(x + 0.5, y + 0.5);
-                SlabHit h;
-                if (!intersect_slab(lf.slab(s).geometry(), c.eye, ray, h)) continue;
-                if (best < 0 || -ray.z > best_score) {
-                    best = s;
-                    best_score = -ray.z;
-                    hit = h;
-                }
-            }
+            const int best = choose_slab_of(
+                lf,
+                [&](int s, Vec3& eye, Vec3& ray) {
+                    eye = slab_cameras[std::size_t(s)].eye;
+                    ray = slab_cameras[std::size_t(s)].ray_direction(x + 0.5, y + 0.5);
+                },
+                hit);
             std::uint32_t& pixel = out[std::size_t(y) * camera.width + x];
             if (best < 0) {
                 pixel = background;
                 continue;
             }
             ++covered;
-            pixel = pack_rgba(rounded(shade_with_depth(lf.slab(best), basis, hit), {}));
+            pixel = pack_rgba(rounded_rgba8(shade_with_depth(lf.slab(best), basis, hit), {}));
         }
     return covered;
 }

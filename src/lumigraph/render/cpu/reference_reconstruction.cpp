@@ -38,6 +38,17 @@ Color4 bilinear_uv(const Slab& slab, int i, int k, double mu, double nu) {
     return c;
 }
 
+Color4 shade_plain(const Slab& slab, Basis basis, const SlabHit& hit) {
+    NodeWeight w[max_basis_nodes];
+    const int n = st_weights(basis, float(hit.sigma), float(hit.tau), slab.geometry().ns, slab.geometry().nt, w);
+    Color4 sum{};
+    for (int j = 0; j < n; ++j) {
+        const Color4 c = bilinear_uv(slab, w[j].i, w[j].k, hit.mu, hit.nu);
+        for (int ch = 0; ch < 4; ++ch) sum[ch] += w[j].weight * c[ch];
+    }
+    return sum;
+}
+
 std::optional<Color4> reconstruct_ray(const LightField& lf, Basis basis, const Vec3& eye, const Vec3& ray,
                                       double focal_plane_z, double aperture) {
     SlabHit best_hit{};
@@ -59,26 +70,21 @@ std::optional<Color4> reconstruct_ray(const LightField& lf, Basis basis, const V
         }
         return sum;
     }
-    NodeWeight w[max_basis_nodes];
-    const int n =
-        st_weights(basis, float(best_hit.sigma), float(best_hit.tau), slab.geometry().ns, slab.geometry().nt, w);
-    Color4 sum{};
-    for (int j = 0; j < n; ++j) {
-        const Color4 c = bilinear_uv(slab, w[j].i, w[j].k, best_hit.mu, best_hit.nu);
-        for (int ch = 0; ch < 4; ++ch) sum[ch] += w[j].weight * c[ch];
-    }
-    return sum;
+    return shade_plain(slab, basis, best_hit);
+}
+
+Rgba8 rounded_rgba8(const std::optional<Color4>& colour, Rgba8 background) {
+    auto to8 = [](double v) { return std::uint8_t(std::clamp(std::floor(v + 0.5), 0.0, 255.0)); };
+    return colour ? Rgba8{to8((*colour)[0]), to8((*colour)[1]), to8((*colour)[2]), to8((*colour)[3])} : background;
 }
 
 Image reconstruct_reference(const LightField& lf, Basis basis, const Camera& camera, Rgba8 background) {
     Image out(camera.width, camera.height);
-    auto to8 = [](double v) { return std::uint8_t(std::clamp(std::floor(v + 0.5), 0.0, 255.0)); };
     for (int y = 0; y < camera.height; ++y)
-        for (int x = 0; x < camera.width; ++x) {
-            const auto c = reconstruct_ray(lf, basis, camera.eye, camera.ray_direction(x + 0.5, y + 0.5),
-                                           camera.focal_plane_z, camera.aperture);
-            out.at(x, y) = c ? Rgba8{to8((*c)[0]), to8((*c)[1]), to8((*c)[2]), to8((*c)[3])} : background;
-        }
+        for (int x = 0; x < camera.width; ++x)
+            out.at(x, y) = rounded_rgba8(reconstruct_ray(lf, basis, camera.eye, camera.ray_direction(x + 0.5, y + 0.5),
+                                                         camera.focal_plane_z, camera.aperture),
+                                         background);
     return out;
 }
 

@@ -6,6 +6,7 @@
 #include "lumigraph/core/image.h"
 #include "lumigraph/lightfield/basis.h"
 #include "lumigraph/lightfield/light_field.h"
+#include "lumigraph/render/slab_rule.h"
 
 #include <array>
 #include <optional>
@@ -26,12 +27,19 @@ BilinearTaps bilinear_taps(const SlabGeometry& g, double mu, double nu);
 /// Node image (i, k) of `slab` bilinearly at continuous sample indices (mu, nu), clamped to the image.
 Color4 bilinear_uv(const Slab& slab, int i, int k, double mu, double nu);
 
+/// The plain reconstruction of the ray that meets `slab` at `hit`: the basis nodes of its ST point, each image
+/// bilinearly at the ray's own UV point.
+Color4 shade_plain(const Slab& slab, Basis basis, const SlabHit& hit);
+
 /// Sum over ST nodes of B(sigma - i, tau - k) * bilinear_UV(node image, mu, nu), by the slab rule of slab_rule.h.
 /// `eye` and `ray` in world space; nullopt where no slab covers the ray. With a lens (camera.h: focal_plane_z,
 /// aperture not both 0) the weights are aperture_kernel.h's and node (i, k) reads its image at uv_for_node
 /// (focal_surface.h) of the ray's point on the focal plane; coverage is the slab rule's as without one.
 std::optional<Color4> reconstruct_ray(const LightField& lf, Basis basis, const Vec3& eye, const Vec3& ray,
                                       double focal_plane_z = 0, double aperture = 0);
+
+/// A reconstructed colour rounded to RGBA8 (each channel to nearest, clamped); `background` where there is none.
+Rgba8 rounded_rgba8(const std::optional<Color4>& colour, Rgba8 background);
 
 /// Every pixel of `camera` (and its lens) through reconstruct_ray, rounded to RGBA8; uncovered pixels get `background`.
 Image reconstruct_reference(const LightField& lf, Basis basis, const Camera& camera, Rgba8 background = {});
