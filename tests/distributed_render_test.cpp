@@ -135,17 +135,7 @@ TEST(DistributedRender, BadFileOnOneRankEndsEveryRankWithOneLine) {
                                "; exec '" + LUMIGRAPH_CLI + "' render \"$f\" --distributed --size 32x32 --eye 0,0,3 " +
                                "--look-at 0,0,0 -o " + out.string();
     std::ofstream(f.dir / "rank.sh") << script << "\n";
-    CliResult r;
-    {
-        const std::string command = "timeout 120 " + mpirun(3) + "sh " + (f.dir / "rank.sh").string() + " 2>&1";
-        std::FILE* pipe = ::popen(command.c_str(), "r");
-        ASSERT_NE(pipe, nullptr);
-        char buffer[4096];
-        std::size_t n;
-        while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) r.output.append(buffer, n);
-        const int status = ::pclose(pipe);
-        r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    }
+    const CliResult r = run_command("timeout 120 " + mpirun(3) + "sh " + (f.dir / "rank.sh").string() + " 2>&1");
     EXPECT_NE(r.exit_code, 0) << r.output;
     EXPECT_NE(r.exit_code, 124) << "timed out: a rank hung\n" << r.output; // timeout's code
     const std::string line = "lumigraph: rank 1: " + bad.string();

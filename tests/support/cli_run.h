@@ -16,11 +16,10 @@ struct CliResult {
     std::string output; ///< stdout and stderr together
 };
 
-/// Runs `prefix LUMIGRAPH_CLI args redirect` through the shell (a prefix such as `timeout 60 ` bounds it).
-inline CliResult run_cli(const std::string& args, const std::string& prefix = "",
-                         const std::string& redirect = " 2>&1") {
+/// Runs `command` through the shell, capturing its stdout and exit code.
+inline CliResult run_command(const std::string& command) {
     CliResult r;
-    std::FILE* pipe = ::popen((prefix + "'" + LUMIGRAPH_CLI + "' " + args + redirect).c_str(), "r");
+    std::FILE* pipe = ::popen(command.c_str(), "r");
     if (!pipe) return r;
     char buffer[4096];
     std::size_t n;
@@ -28,6 +27,12 @@ inline CliResult run_cli(const std::string& args, const std::string& prefix = ""
     const int status = ::pclose(pipe);
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     return r;
+}
+
+/// Runs `prefix LUMIGRAPH_CLI args redirect` through the shell (a prefix such as `timeout 60 ` bounds it).
+inline CliResult run_cli(const std::string& args, const std::string& prefix = "",
+                         const std::string& redirect = " 2>&1") {
+    return run_command(prefix + "'" + LUMIGRAPH_CLI + "' " + args + redirect);
 }
 
 inline bool cli_built() {
