@@ -37,8 +37,9 @@ void run_depth(const DepthOptions& o) {
         ProgressBar bar("depth " + o.input);
         try {
             with_depth = with_estimated_depth(light_field, o.sweep, pool, [&](double f) { bar.update(f); });
+        } catch (const Interrupted&) {
+            throw;
         } catch (const Error& e) {
-            if (dynamic_cast<const Interrupted*>(&e)) throw;
             fail("{}: {}", o.input, e.what());
         }
     }
