@@ -6,6 +6,7 @@
 #include "lumigraph/compress/vq_codec.h"
 #include "lumigraph/lightfield/light_field.h"
 #include "lumigraph/parallel/guided_for.h"
+#include "lumigraph/render/decoded/decoded_tile_cache.h"
 #include "lumigraph/render/decoded/frame_bands.h"
 #include "lumigraph/render/tiled/tile_layout.h"
 #include "lumigraph/synth/scene.h"
@@ -27,7 +28,7 @@ std::vector<CodecDecodeRate> measure_decode_rates(WorkerPool& pool, int repeats)
     const std::vector<std::pair<std::string, CompressedSlab>> slabs{{"bc1", encode_bc1(lf.slab(0), fast, pool)},
                                                                     {"bc3", encode_bc3(lf.slab(0), fast, pool)},
                                                                     {"vq", encode_vq(lf.slab(0), vq, pool)}};
-    constexpr int rows = 16;
+    const int rows = default_rows_per_band(g); // the cache's unit of work
     const int bands = (g.nv + rows - 1) / rows;
     std::vector<Rgba8> out(g.sample_count());
     std::vector<CodecDecodeRate> rates;
@@ -51,7 +52,8 @@ std::vector<CodecDecodeRate> measure_decode_rates(WorkerPool& pool, int repeats)
 
 std::vector<double> rt_new_band_megatexels(const std::vector<SlabGeometry>& slabs, const std::vector<Camera>& cameras,
                                            Basis basis) {
-    const std::vector<int> rows(slabs.size(), 16);
+    std::vector<int> rows;
+    for (const SlabGeometry& g : slabs) rows.push_back(default_rows_per_band(g));
     const TileLayout layout = TileLayout::row_bands(slabs, rows);
     std::vector<std::uint8_t> seen(layout.tile_count(), 0);
     std::vector<double> out;
@@ -60,12 +62,9 @@ std::vector<double> rt_new_band_megatexels(const std::vector<SlabGeometry>& slab
         for (const std::size_t b : rt_frame_bands(slabs, layout, c, basis)) {
             if (seen[b]) continue;
             seen[b] = 1;
-            // Which slab: the one whose first band id is the largest not above b.
-            int s = 0;
-            while (s + 1 < int(slabs.size()) && layout.tile_id(s + 1, 0, 0, 0, 0) <= b) ++s;
-            const TileGrid& v = layout.v_grid(s);
-            const int ty = int((b - layout.tile_id(s, 0, 0, 0, 0)) % std::size_t(v.count));
-            texels += double(v.own_end(ty) - v.begin(ty)) * slabs[std::size_t(s)].nu;
+            const TileAddress a = layout.locate(b);
+            const TileGrid& v = layout.v_grid(a.slab);
+            texels += double(v.own_end(a.ty) - v.begin(a.ty)) * slabs[std::size_t(a.slab)].nu;
         }
         out.push_back(texels / 1e6);
     }

@@ -19,8 +19,8 @@ struct CodecDecodeRate {
 };
 
 /// Decode throughput of bc1, bc3 and vq (2x2x2x2, 1024 words) on `pool`: a synthesized 16x16x128x128 slab encoded
-/// once per codec, then all its node images decoded band by band (16 rows, as the decoded-tile cache does) in
-/// parallel, `repeats` times; Mtexel/s of the median run.
+/// once per codec, then all its node images decoded band by band (the decoded-tile cache's bands,
+/// default_rows_per_band) in parallel, `repeats` times; Mtexel/s of the median run.
 std::vector<CodecDecodeRate> measure_decode_rates(WorkerPool& pool, int repeats = 5);
 
 /// Megatexels per frame that rt's decoded-tile cache decodes along `cameras` with room for every band: the bands a

@@ -55,17 +55,12 @@ struct DecodedTileCache::Reservation {
     }
 };
 
-namespace {
-
-/// Band height: a multiple of 4 rows (BC1 blocks) of about 16 KiB, or the whole image.
 int default_rows_per_band(const SlabGeometry& g) {
     const std::size_t row_bytes = std::size_t(g.nu) * sizeof(Rgba8);
     int rows = 4;
     while (std::size_t(rows) * row_bytes < 16 * 1024 && rows < g.nv) rows *= 2;
     return rows;
 }
-
-} // namespace
 
 DecodedTileCache::DecodedTileCache(StoredLightField stored, std::size_t budget_bytes, const std::string& source,
                                    int rows_per_band)
@@ -96,40 +91,26 @@ DecodedTileCache::DecodedTileCache(StoredLightField stored, std::size_t budget_b
     }
     m_light_field = LightField(std::move(slabs));
     m_layout = TileLayout::row_bands(geometries, rows);
-    for (std::size_t n = 0; n < geometries.size(); ++n) m_slab_first.push_back(m_layout.tile_id(int(n), 0, 0, 0, 0));
     m_last_needed.assign(m_layout.tile_count(), -1);
     m_mark.assign(m_layout.tile_count(), 0);
 }
 
 DecodedTileCache::~DecodedTileCache() = default;
 
-void DecodedTileCache::locate(std::size_t band, int& slab, int& i, int& k, int& ty) const {
-    slab = int(std::upper_bound(m_slab_first.begin(), m_slab_first.end(), band) - m_slab_first.begin()) - 1;
-    const SlabGeometry& g = m_light_field.slab(slab).geometry();
-    const std::size_t local = band - m_slab_first[std::size_t(slab)];
-    const int bands = m_layout.v_grid(slab).count;
-    ty = int(local % std::size_t(bands));
-    const std::size_t node = local / std::size_t(bands);
-    i = int(node % std::size_t(g.ns));
-    k = int(node / std::size_t(g.ns));
-}
-
 std::size_t DecodedTileCache::band_bytes(std::size_t band) const {
-    int slab, i, k, ty;
-    locate(band, slab, i, k, ty);
-    const TileGrid& v = m_layout.v_grid(slab);
-    return std::size_t(v.own_end(ty) - v.begin(ty)) * std::size_t(m_light_field.slab(slab).geometry().nu) *
+    const TileAddress a = m_layout.locate(band);
+    const TileGrid& v = m_layout.v_grid(a.slab);
+    return std::size_t(v.own_end(a.ty) - v.begin(a.ty)) * std::size_t(m_light_field.slab(a.slab).geometry().nu) *
            sizeof(Rgba8);
 }
 
 void DecodedTileCache::evict(std::size_t band) {
-    int slab, i, k, ty;
-    locate(band, slab, i, k, ty);
-    const SlabGeometry& g = m_light_field.slab(slab).geometry();
+    const TileAddress a = m_layout.locate(band);
+    const Slab& slab = m_light_field.slab(a.slab);
     const Rgba8* first =
-        m_light_field.slab(slab).node_image(i, k) + std::size_t(m_layout.v_grid(slab).begin(ty)) * g.nu;
+        slab.node_image(a.i, a.k) + std::size_t(m_layout.v_grid(a.slab).begin(a.ty)) * slab.geometry().nu;
     const std::size_t bytes = band_bytes(band);
-    m_reservations[std::size_t(slab)]->release(first, bytes);
+    m_reservations[std::size_t(a.slab)]->release(first, bytes);
     m_last_needed[band] = -1;
     m_resident_bytes -= bytes;
 }
@@ -143,9 +124,7 @@ FrameDecode DecodedTileCache::make_resident(const std::vector<std::size_t>& band
     std::size_t needed_bytes = 0;
     for (const std::size_t b : bands) {
         if (b >= m_mark.size() || m_mark[b]) continue;
-        int slab, i, k, ty;
-        locate(b, slab, i, k, ty);
-        if (!m_reservations[std::size_t(slab)]) continue;
+        if (!m_reservations[std::size_t(m_layout.locate(b).slab)]) continue;
         m_mark[b] = 1;
         ++d.needed;
         needed_bytes += band_bytes(b);
@@ -176,27 +155,27 @@ FrameDecode DecodedTileCache::make_resident(const std::vector<std::size_t>& band
     // Commit the missing bands' pages, runs of consecutive bands (consecutive in memory) in one call each.
     std::sort(missing.begin(), missing.end());
     for (std::size_t a = 0; a < missing.size();) {
-        int slab, i, k, ty;
-        locate(missing[a], slab, i, k, ty);
+        const TileAddress first = m_layout.locate(missing[a]);
+        const std::size_t slab_end = m_layout.slab_end(first.slab);
         std::size_t b = a + 1, bytes = band_bytes(missing[a]);
-        while (b < missing.size() && missing[b] == missing[b - 1] + 1 &&
-               missing[b] < (std::size_t(slab) + 1 < m_slab_first.size() ? m_slab_first[std::size_t(slab) + 1]
-                                                                         : m_layout.tile_count()))
+        while (b < missing.size() && missing[b] == missing[b - 1] + 1 && missing[b] < slab_end)
             bytes += band_bytes(missing[b++]);
-        const SlabGeometry& g = m_light_field.slab(slab).geometry();
-        m_reservations[std::size_t(slab)]->commit(
-            m_light_field.slab(slab).node_image(i, k) + std::size_t(m_layout.v_grid(slab).begin(ty)) * g.nu, bytes);
+        const Slab& slab = m_light_field.slab(first.slab);
+        m_reservations[std::size_t(first.slab)]->commit(slab.node_image(first.i, first.k) +
+                                                            std::size_t(m_layout.v_grid(first.slab).begin(first.ty)) *
+                                                                slab.geometry().nu,
+                                                        bytes);
         a = b;
     }
     // Decode the missing bands in parallel: each writes its own rows only.
     guided_for(pool, missing.size(), [&](std::size_t n, int) {
-        int slab, i, k, ty;
-        locate(missing[n], slab, i, k, ty);
-        const TileGrid& v = m_layout.v_grid(slab);
-        const SlabGeometry& g = m_light_field.slab(slab).geometry();
-        Rgba8* image = static_cast<Rgba8*>(m_reservations[std::size_t(slab)]->base) +
-                       (std::size_t(k) * g.ns + i) * g.node_pixels();
-        decode_node_rows(*m_stored.compressed[std::size_t(slab)], i, k, v.begin(ty), v.own_end(ty), image);
+        const TileAddress at = m_layout.locate(missing[n]);
+        const TileGrid& v = m_layout.v_grid(at.slab);
+        const SlabGeometry& g = m_light_field.slab(at.slab).geometry();
+        Rgba8* image = static_cast<Rgba8*>(m_reservations[std::size_t(at.slab)]->base) +
+                       (std::size_t(at.k) * g.ns + at.i) * g.node_pixels();
+        decode_node_rows(*m_stored.compressed[std::size_t(at.slab)], at.i, at.k, v.begin(at.ty), v.own_end(at.ty),
+                         image);
     });
     for (const std::size_t b : missing) {
         m_resident.push_back(b);

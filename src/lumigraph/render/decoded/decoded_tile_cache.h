@@ -20,6 +20,10 @@ namespace lumigraph {
 /// Default --decode-budget: the decoded bands a cache keeps resident (MiB).
 inline constexpr double default_decode_budget_mib = 256;
 
+/// The band height a cache uses for slab `g` unless told otherwise: a multiple of 4 rows (BC1 blocks) of about
+/// 16 KiB, or the whole image. decode_rate's analysis counts bands by the same rule.
+int default_rows_per_band(const SlabGeometry& g);
+
 /// What make_resident did for one frame.
 struct FrameDecode {
     std::int64_t needed = 0;        ///< bands of compressed slabs the frame reads
@@ -64,14 +68,12 @@ class DecodedTileCache {
   private:
     struct Reservation;
     std::size_t band_bytes(std::size_t band) const;
-    void locate(std::size_t band, int& slab, int& i, int& k, int& ty) const;
     void evict(std::size_t band);
 
     StoredLightField m_stored;
     std::vector<std::shared_ptr<Reservation>> m_reservations; ///< per slab; null for raw slabs
     LightField m_light_field;
     TileLayout m_layout;
-    std::vector<std::size_t> m_slab_first; ///< first band id of each slab
     std::size_t m_budget_bytes = 0, m_resident_bytes = 0;
     std::vector<std::int64_t> m_last_needed; ///< per band: frame that last needed it; -1: not resident
     std::vector<std::size_t> m_resident;     ///< resident band ids (unordered)

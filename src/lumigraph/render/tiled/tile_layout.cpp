@@ -59,4 +59,18 @@ std::size_t TileLayout::tile_id(int slab, int i, int k, int tx, int ty) const {
     return m_offset[slab] + ((std::size_t(k) * m_ns[slab] + i) * v.count + ty) * u.count + tx;
 }
 
+TileAddress TileLayout::locate(std::size_t id) const {
+    TileAddress a;
+    a.slab = int(std::upper_bound(m_offset.begin(), m_offset.end(), id) - m_offset.begin()) - 1;
+    const TileGrid &u = m_u[a.slab], &v = m_v[a.slab];
+    std::size_t local = id - m_offset[a.slab];
+    a.tx = int(local % std::size_t(u.count));
+    local /= std::size_t(u.count);
+    a.ty = int(local % std::size_t(v.count));
+    local /= std::size_t(v.count);
+    a.i = int(local % std::size_t(m_ns[a.slab]));
+    a.k = int(local / std::size_t(m_ns[a.slab]));
+    return a;
+}
+
 } // namespace lumigraph

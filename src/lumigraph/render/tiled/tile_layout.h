@@ -29,6 +29,11 @@ struct TileGrid {
 /// `tiles` (>= 1) tiles along an axis of `samples` samples; fewer if the axis is too short.
 TileGrid make_tile_grid(int samples, int tiles);
 
+/// Where a tile id of a TileLayout lies: its slab, ST node (i, k) and tile (tx, ty) within the node image.
+struct TileAddress {
+    int slab = 0, i = 0, k = 0, tx = 0, ty = 0;
+};
+
 /// Tiles of every node image of every slab, with one global id per (slab, node, tile).
 class TileLayout {
   public:
@@ -45,6 +50,10 @@ class TileLayout {
     const TileGrid& v_grid(int slab) const { return m_v[slab]; }
     std::size_t tile_count() const { return m_count; }
     std::size_t tile_id(int slab, int i, int k, int tx, int ty) const;
+    /// The inverse of tile_id; `id` < tile_count().
+    TileAddress locate(std::size_t id) const;
+    /// One past the last tile id of `slab` (the ids of a slab are contiguous).
+    std::size_t slab_end(int slab) const { return slab + 1 < int(m_offset.size()) ? m_offset[slab + 1] : m_count; }
     /// Largest stored tile in bytes (RGBA8, border included).
     std::size_t largest_tile_bytes() const { return m_largest_bytes; }
 
