@@ -52,7 +52,9 @@ bench: build
 
 # Fuzz targets: a second, standalone build with clang + libFuzzer + ASan/UBSan of the parsers only (fuzz/README.md).
 fuzz: deps
-	@cmake -S fuzz -B build-fuzz -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ >/dev/null
+	@cmake -S fuzz -B build-fuzz -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+	  "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O2 -gline-tables-only -DNDEBUG" \
+	  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -gline-tables-only -DNDEBUG" >/dev/null
 	@cmake --build build-fuzz -j $(JOBS)
 
 # Each target over its seed corpus, its regressions and a fixed list of generated inputs (the same on every run);
