@@ -164,6 +164,20 @@ TEST(NodeShare, ShareHoldsOnlyItsNodes) {
         }
 }
 
+TEST(NodeShare, AShareSlabReadsEveryNodesDepth) {
+    // Depth maps are dense whatever the slab stores: node (i, k)'s map is the (k ns + i)-th, owned or not.
+    const SlabGeometry g = benchmark_slab_geometry(4, 3, 5, 2);
+    std::vector<std::uint8_t> owned(12, 0);
+    owned[1] = owned[7] = 1;
+    Slab share = Slab::share(g, owned);
+    auto depth = std::make_shared<std::vector<float>>(g.sample_count());
+    for (std::size_t n = 0; n < depth->size(); ++n) (*depth)[n] = -float(n / g.node_pixels()) * 0.01f;
+    share.set_depth(depth, "test");
+    for (int k = 0; k < g.nt; ++k)
+        for (int i = 0; i < g.ns; ++i)
+            EXPECT_EQ(share.node_depth(i, k)[g.node_pixels() - 1], -float(k * g.ns + i) * 0.01f) << i << "," << k;
+}
+
 TEST(NodeShare, RtSharesAddUpToTheSingleRender) {
     expect_shares_match("rt", 1);
     expect_shares_match("rt", 3);

@@ -95,7 +95,10 @@ class Slab {
     /// slab share it.
     bool has_depth() const { return m_depth != nullptr; }
     const float* depth() const { return m_depth ? m_depth->data() : nullptr; }
-    const float* node_depth(int i, int k) const { return depth() + node_offset(i, k); }
+    /// The depth map is always dense (sample_count() values), a share slab's too: not indexed by node_offset.
+    const float* node_depth(int i, int k) const {
+        return depth() + (std::size_t(k) * m_geometry.ns + i) * m_geometry.node_pixels();
+    }
     const std::shared_ptr<const std::vector<float>>& shared_depth() const { return m_depth; }
     /// Attaches `depth` (sample_count() values, checked by validate_depth_values); nullptr removes it.
     void set_depth(std::shared_ptr<const std::vector<float>> depth, const std::string& source);
