@@ -43,6 +43,7 @@ set(LUMIGRAPH_FOUNDATION_SOURCES
 # Synthesis, rendering (rt, sw, the GL-free half of gl) and measurement.
 set(LUMIGRAPH_RENDER_SOURCES
   analysis/decode_rate.cpp
+  analysis/disparity_scores.cpp
   analysis/frame_benchmark.cpp
   analysis/frame_stats_json.cpp
   analysis/held_out_evaluation.cpp
