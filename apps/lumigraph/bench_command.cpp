@@ -215,6 +215,11 @@ void add_bench_command(CLI::App& app) {
     cmd->add_option("--pipes", args->gl.pipes, "gl: pipe counts (rows)")->delimiter(',')->capture_default_str();
     cmd->add_option("--cache-mb", args->gl.cache_mb, "gl: texture cache per pipe, MiB")->capture_default_str();
     cmd->add_option("--tiles", args->gl.tiles, "gl --light-field: tile counts")->delimiter(',')->capture_default_str();
+    cmd->add_option("--texture-filter", args->gl.texture_filters,
+                    "gl --light-field: texture-filter values (0 = rt's exact fragment, 1 = the texture unit filters)")
+        ->delimiter(',')
+        ->check(CLI::IsMember({0, 1}))
+        ->capture_default_str();
     cmd->add_option("--path", args->gl.path_file, "gl --light-field: camera path JSON to replay");
     cmd->add_option("--camera", args->gl.camera_file, "gl --light-field: camera JSON, rendered --frames times")
         ->check(CLI::ExistingFile);

@@ -101,28 +101,30 @@ void run_light_field_bench(const GlBenchArgs& a, const Basis basis, WorkerPool& 
                lf.slab_count(), lf.slab_count() == 1 ? "" : "s", double(lf.sample_bytes()) / (1024.0 * 1024.0),
                cameras.size(), cameras.size() == 1 ? "" : "s", cameras[0].width, cameras[0].height,
                a.path_file.empty() ? "one camera" : a.path_file);
-    fmt::print("{:>6} {:>6} {:>10} {:>10} {:>10} {:>12} {:>10} {:>10}\n", "pipes", "tiles", "frames/s", "frame ms",
-               "pipe ms", "composite ms", "used Mtx", "upl. Mtx");
-    for (int pipes : a.pipes)
-        for (int tiles : a.tiles) {
-            const RenderOptions o{basis, {}, GlOptions{pipes, tiles, a.cache_mb, 4096}.values()};
-            const auto gl = make_renderer("gl", lf, o, pool);
-            std::vector<double> frame_ms, pipe_ms, composite_ms;
-            std::vector<TexelStats> texels;
-            std::chrono::steady_clock::time_point first, last;
-            gl->render_sequence(cameras, [&](std::size_t n, const Image&, const FrameStats& s) {
-                (n == 0 ? first : last) = std::chrono::steady_clock::now();
-                if (n == 0) return;
-                frame_ms.push_back(s.milliseconds);
-                pipe_ms.push_back(s.counters.get("pipe_ms"));
-                composite_ms.push_back(s.counters.get("composite_ms"));
-                texels.push_back(TexelStats::from(s.counters));
-            });
-            const TexelStats t = mean_texel_stats(texels);
-            const double fps = double(cameras.size() - 1) / std::chrono::duration<double>(last - first).count();
-            fmt::print("{:>6} {:>6} {:>10.2f} {:>10.2f} {:>10.2f} {:>12.2f} {:>10.3f} {:>10.3f}\n", pipes, tiles, fps,
-                       median(frame_ms), median(pipe_ms), median(composite_ms), t.used, t.uploaded);
-        }
+    fmt::print("{:>6} {:>6} {:>6} {:>10} {:>10} {:>10} {:>12} {:>10} {:>10}\n", "filter", "pipes", "tiles", "frames/s",
+               "frame ms", "pipe ms", "composite ms", "used Mtx", "upl. Mtx");
+    for (int filter : a.texture_filters)
+        for (int pipes : a.pipes)
+            for (int tiles : a.tiles) {
+                const RenderOptions o{basis, {}, GlOptions{pipes, tiles, a.cache_mb, 4096, filter != 0}.values()};
+                const auto gl = make_renderer("gl", lf, o, pool);
+                std::vector<double> frame_ms, pipe_ms, composite_ms;
+                std::vector<TexelStats> texels;
+                std::chrono::steady_clock::time_point first, last;
+                gl->render_sequence(cameras, [&](std::size_t n, const Image&, const FrameStats& s) {
+                    (n == 0 ? first : last) = std::chrono::steady_clock::now();
+                    if (n == 0) return;
+                    frame_ms.push_back(s.milliseconds);
+                    pipe_ms.push_back(s.counters.get("pipe_ms"));
+                    composite_ms.push_back(s.counters.get("composite_ms"));
+                    texels.push_back(TexelStats::from(s.counters));
+                });
+                const TexelStats t = mean_texel_stats(texels);
+                const double fps = double(cameras.size() - 1) / std::chrono::duration<double>(last - first).count();
+                fmt::print("{:>6} {:>6} {:>6} {:>10.2f} {:>10.2f} {:>10.2f} {:>12.2f} {:>10.3f} {:>10.3f}\n", filter,
+                           pipes, tiles, fps, median(frame_ms), median(pipe_ms), median(composite_ms), t.used,
+                           t.uploaded);
+            }
 }
 
 } // namespace

@@ -21,8 +21,42 @@ namespace {
 /// One vertex of a piece: clip-space position and the piece's flat integers.
 struct PieceVertex {
     float clip[4];
-    GLint piece[4]; ///< slab, i, k, 0
-    GLint tile[4];  ///< tx, ty, stored x0, stored y0
+    GLint piece[4];  ///< slab, i, k, 0
+    GLint tile[4];   ///< tx, ty, stored x0, stored y0
+    float ray[4];    ///< sigma, tau, mu, nu of the ray through the vertex
+    float lookup[2]; ///< the node's UV lookup there: mu, nu, moved by the lens
+};
+
+/// The continuous indices of the rays through points of one slab's ST plane and node (i, k)'s UV lookup along them:
+/// affine in the point's (sigma, tau), so the pipeline interpolates them across a node's quad.
+struct VertexIndices {
+    double eye[3] = {}, st_z = 0, mu_a = 0, mu_b = 0, nu_a = 0, nu_b = 0;
+    double st_x0 = 0, st_dx = 0, st_y0 = 0, st_dy = 0;
+    SlabRaySetup lens;
+
+    VertexIndices(const SlabGeometry& g, const Camera& world_camera) : lens(make_slab_ray_setup(g, world_camera)) {
+        const Camera c = slab_camera(g, world_camera);
+        for (int a = 0; a < 3; ++a) eye[a] = c.eye[a];
+        st_z = g.st_z;
+        const double mu_scale = g.nu / g.uv.width(), nu_scale = g.nv / g.uv.height();
+        mu_a = (c.eye.x - g.uv.x0) * mu_scale - 0.5;
+        mu_b = -c.eye.z * mu_scale;
+        nu_a = (c.eye.y - g.uv.y0) * nu_scale - 0.5;
+        nu_b = -c.eye.z * nu_scale;
+        st_x0 = g.st.x0, st_dx = g.st.width() / (g.ns - 1), st_y0 = g.st.y0, st_dy = g.st.height() / (g.nt - 1);
+    }
+    /// sigma, tau, mu, nu at ST index (sigma, tau), and node (i, k)'s lookup (mu, nu).
+    void at(double sigma, double tau, int i, int k, float ray[4], float lookup[2]) const {
+        const double rz = st_z - eye[2];
+        const double q = (st_x0 + sigma * st_dx - eye[0]) / rz, p = (st_y0 + tau * st_dy - eye[1]) / rz;
+        const double mu = mu_a + mu_b * q, nu = nu_a + nu_b * p;
+        ray[0] = float(sigma), ray[1] = float(tau), ray[2] = float(mu), ray[3] = float(nu);
+        lookup[0] = float(mu), lookup[1] = float(nu);
+        if (lens.lens) {
+            lookup[0] = float(lens.lens_mu_a + lens.lens_mu_b * mu + double(lens.lens_mu_node) * i);
+            lookup[1] = float(lens.lens_nu_a + lens.lens_nu_b * nu + double(lens.lens_nu_node) * k);
+        }
+    }
 };
 
 /// Slab space -> clip space of a camera in slab space: P - E = b X + c Y + a (F - E), pixel (b/a, c/a); clip
@@ -64,7 +98,8 @@ GlPipe::GlPipe(const LightField& light_field, Basis basis, const GlOptions& opti
               layout.largest_tile_bytes()) {
     for (const Slab& s : light_field.slabs()) m_geometries.push_back(s.geometry());
     m_context.make_current();
-    m_program = link_gl_program(gl_piece_vertex_shader, gl_piece_fragment_shader().c_str(), "gl");
+    m_program =
+        link_gl_program(gl_piece_vertex_shader, gl_piece_fragment_shader(options.texture_filter, false).c_str(), "gl");
     m_textures.assign(std::size_t(m_cache.slot_count()), 0);
     m_texture_size.assign(m_textures.size(), 0);
     glGenTextures(GLsizei(m_textures.size()), m_textures.data());
@@ -80,6 +115,12 @@ GlPipe::GlPipe(const LightField& light_field, Basis basis, const GlOptions& opti
     glVertexAttribIPointer(1, 4, GL_INT, sizeof(PieceVertex), reinterpret_cast<void*>(offsetof(PieceVertex, piece)));
     glEnableVertexAttribArray(2);
     glVertexAttribIPointer(2, 4, GL_INT, sizeof(PieceVertex), reinterpret_cast<void*>(offsetof(PieceVertex, tile)));
+    glEnableVertexAttribArray(3);
+    glVertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, sizeof(PieceVertex),
+                          reinterpret_cast<void*>(offsetof(PieceVertex, ray)));
+    glEnableVertexAttribArray(4);
+    glVertexAttribPointer(4, 2, GL_FLOAT, GL_FALSE, sizeof(PieceVertex),
+                          reinterpret_cast<void*>(offsetof(PieceVertex, lookup)));
     glGenFramebuffers(1, &m_fbo);
     glGenBuffers(2, m_pbo);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
@@ -210,7 +251,11 @@ PartialImage GlPipe::render(const Camera& camera, TexelStats& stats) {
 
     // Vertices of every piece in draw order: each convex polygon as a triangle fan, in clip space.
     std::vector<Projection> projections;
-    for (const SlabGeometry& g : m_geometries) projections.emplace_back(slab_camera(g, camera));
+    std::vector<VertexIndices> indices;
+    for (const SlabGeometry& g : m_geometries) {
+        projections.emplace_back(slab_camera(g, camera));
+        indices.emplace_back(g, camera);
+    }
     std::vector<PieceVertex> vertices;
     std::vector<GLint> first;
     for (const CacheStep& st : steps) {
@@ -222,8 +267,10 @@ PartialImage GlPipe::render(const Camera& camera, TexelStats& stats) {
             const Vec3 at{g.st.x0 + sigma * g.st.width() / (g.ns - 1), g.st.y0 + tau * g.st.height() / (g.nt - 1),
                           g.st_z};
             const auto c = projections[p.slab].clip(at);
-            vertices.push_back(
-                {{c[0], c[1], c[2], c[3]}, {p.slab, p.i, p.k, 0}, {p.tx, p.ty, p.stored_x0, p.stored_y0}});
+            PieceVertex v{
+                {c[0], c[1], c[2], c[3]}, {p.slab, p.i, p.k, 0}, {p.tx, p.ty, p.stored_x0, p.stored_y0}, {}, {}};
+            indices[p.slab].at(sigma, tau, p.i, p.k, v.ray, v.lookup);
+            vertices.push_back(v);
         };
         for (int n = 1; n + 1 < p.vertex_count; ++n) {
             vertex(0);

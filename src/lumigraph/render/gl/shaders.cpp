@@ -13,12 +13,18 @@ const char* const gl_piece_vertex_shader = R"glsl(#version 450 core
 layout(location = 0) in vec4 a_clip;
 layout(location = 1) in ivec4 a_piece; // slab, node i, node k, unused
 layout(location = 2) in ivec4 a_tile;  // tile tx, ty, stored origin x0, y0 (texels of the node image)
+layout(location = 3) in vec4 a_ray;    // sigma, tau, mu, nu of the ray through the vertex (filtered path)
+layout(location = 4) in vec2 a_lookup; // this node's UV lookup there (mu, nu; the lens moves it per node)
 flat out ivec4 v_piece;
 flat out ivec4 v_tile;
+out vec4 v_ray;
+out vec2 v_lookup;
 void main() {
     gl_Position = a_clip;
     v_piece = a_piece;
     v_tile = a_tile;
+    v_ray = a_ray;
+    v_lookup = a_lookup;
 }
 )glsl";
 
@@ -43,8 +49,6 @@ uniform vec2 u_lens_node[MAX_SLABS];
 
 flat in ivec4 v_piece;
 flat in ivec4 v_tile;
-layout(location = 0) out vec4 o_color;
-layout(location = 1) out float o_weight;
 
 // Continuous indices (sigma, tau, mu, nu) of the pixel's ray in slab s; false if s does not cover it (slab_rule.h).
 bool intersect(int s, vec2 pixel, out vec4 idx, out float score) {
@@ -160,6 +164,10 @@ float lens_node_weight(float sigma, float tau, int ns, int nt, int i, int k) {
     return total > 0.0 ? mine / total : 0.0;
 }
 
+#if !FILTERED
+layout(location = 0) out vec4 o_color;
+layout(location = 1) out float o_weight;
+
 void main() {
     vec2 pixel = gl_FragCoord.xy - vec2(0.5); // integer pixel coordinates, as rt's x and y
     int slab = v_piece.x;
@@ -211,16 +219,78 @@ void main() {
     o_color = floor(c * QUANTA + 0.5) / QUANTA;
     o_weight = floor(w * QUANTA + 0.5) / QUANTA;
 }
+#else
+in vec4 v_ray;
+in vec2 v_lookup;
+
+// rt's bilinear UV lookup by four texelFetch()es, at interpolated (mu, nu) (clamped to the image).
+vec4 fetch_uv(float mu, float nu, ivec4 g) {
+    int j0 = min(int(floor(mu)), max(g.z - 2, 0)), l0 = min(int(floor(nu)), max(g.w - 2, 0));
+    float fu = mu - float(j0), fv = nu - float(l0);
+    ivec2 at = ivec2(j0, l0) - v_tile.zw;
+    ivec2 su = ivec2(g.z > 1 ? 1 : 0, 0), sv = ivec2(0, g.w > 1 ? 1 : 0);
+    vec4 c00 = vec4(texelFetch(u_texels, at, 0)), c10 = vec4(texelFetch(u_texels, at + su, 0));
+    vec4 c01 = vec4(texelFetch(u_texels, at + sv, 0)), c11 = vec4(texelFetch(u_texels, at + su + sv, 0));
+    return mix(mix(c00, c10, fu), mix(c01, c11, fu), fv);
+}
+#define TEXEL_LOOKUP fetch_uv
+layout(location = 0) out vec4 o_color;
+#if !WEIGHT_IN_ALPHA
+layout(location = 1) out float o_weight;
+#endif
+
+void main() {
+    // sigma, tau, mu, nu are affine across the node's quad (it lies in the ST plane): interpolated, not recomputed.
+    int slab = v_piece.x;
+    ivec4 g = u_grid[slab];
+    vec4 idx = v_ray;
+    if (u_eye_beyond[slab] == 0 || !(idx.z >= -0.5 && idx.z <= float(g.z) - 0.5 && idx.w >= -0.5 &&
+                                     idx.w <= float(g.w) - 0.5))
+        discard;
+    if (u_slab_count > 1) {
+        // The slab rule against the other slabs, their rays as the exact path computes them.
+        vec2 pixel = gl_FragCoord.xy - vec2(0.5);
+        float score = -fma(pixel.x, u_dx[slab].z, u_r0[slab].z + pixel.y * u_dy[slab].z);
+        for (int s = 0; s < u_slab_count; ++s) {
+            vec4 m;
+            float other;
+            if (s != slab && intersect(s, pixel, m, other) && (other > score || (other == score && s < slab))) discard;
+        }
+    }
+    float w;
+    if (u_lens != 0)
+        w = lens_node_weight(idx.x, idx.y, g.x, g.y, v_piece.y, v_piece.z);
+    else if (u_basis == BASIS_BILINEAR)
+        w = max(1.0 - abs(idx.x - float(v_piece.y)), 0.0) * max(1.0 - abs(idx.y - float(v_piece.z)), 0.0);
+    else
+        w = node_weight(idx.x, idx.y, g.x, g.y, v_piece.y, v_piece.z);
+    if (!(w > 0.0)) discard;
+
+    float mu = clamp(v_lookup.x, 0.0, float(g.z - 1)), nu = clamp(v_lookup.y, 0.0, float(g.w - 1));
+    ivec4 t = u_tiles[slab];
+    if (t.z * t.w > 1) {
+        int j0 = min(int(floor(mu)), max(g.z - 2, 0)), l0 = min(int(floor(nu)), max(g.w - 2, 0));
+        if (min(j0 / t.x, t.z - 1) != v_tile.x || min(l0 / t.y, t.w - 1) != v_tile.y) discard;
+    }
+    vec4 c = w * TEXEL_LOOKUP(mu, nu, g);
+    o_color = floor(c * QUANTA + 0.5) / QUANTA;
+#if WEIGHT_IN_ALPHA
+    o_color.a = floor(w * QUANTA + 0.5) / QUANTA; // every sample is opaque: alpha is 255 times the weight
+#else
+    o_weight = floor(w * QUANTA + 0.5) / QUANTA;
+#endif
+}
+#endif
 )glsl";
 
 } // namespace
 
-std::string gl_piece_fragment_shader() {
-    return fmt::format(
-               "#version 450 core\nconst int MAX_SLABS = {};\nconst int BASIS_CONSTANT = {}, BASIS_LINEAR = {}, "
-               "BASIS_BILINEAR = {}, BASIS_CUBIC = {};\nconst float QUANTA = {:.1f};\n",
-               max_slabs, int(Basis::constant), int(Basis::linear), int(Basis::bilinear), int(Basis::cubic),
-               gl_partial_quanta) +
+std::string gl_piece_fragment_shader(bool filtered, bool weight_in_alpha) {
+    return fmt::format("#version 450 core\n#define FILTERED {}\n#define WEIGHT_IN_ALPHA {}\nconst int MAX_SLABS = "
+                       "{};\nconst int BASIS_CONSTANT = {}, BASIS_LINEAR = {}, "
+                       "BASIS_BILINEAR = {}, BASIS_CUBIC = {};\nconst float QUANTA = {:.1f};\n",
+                       int(filtered), int(weight_in_alpha), max_slabs, int(Basis::constant), int(Basis::linear),
+                       int(Basis::bilinear), int(Basis::cubic), gl_partial_quanta) +
            fragment_body;
 }
 

@@ -9,13 +9,17 @@ namespace lumigraph::detail {
 /// Every contribution a pipe adds is a multiple of 1 / gl_partial_quanta (2^-12): exact in float in any order.
 inline constexpr double gl_partial_quanta = 4096;
 
-/// Passes clip-space positions and the piece's flat integers (slab, node, tile) through.
+/// Passes clip-space positions and the piece's flat integers (slab, node, tile) through, and the ray's indices and the
+/// node's UV lookup at the vertex as perspective-correct varyings (read by the filtered fragment only).
 extern const char* const gl_piece_vertex_shader;
 /// Per fragment: the pixel's ray exactly as rt computes it, the slab rule over every slab, the node's basis weight
 /// (the st_weights rule with border clamping), the tile-ownership test, four texelFetch()es with rt's bilinear
 /// weights, and the contribution quantised to 2^-12 so that additive blending is exact in any order.
 /// The constants it shares with the C++ side (max_slabs, the Basis values, the 2^-12 quantum) are written into its
 /// prelude from their C++ definitions.
-std::string gl_piece_fragment_shader();
+/// `filtered` (GlOptions::texture_filter): the indices interpolated across the node's quad instead (they are affine in
+/// the ST plane), the slab rule recomputed only against other slabs, and the UV lookup filtered by the texture unit.
+/// `weight_in_alpha` (filtered only, every sample opaque): one target, the weight written as its alpha.
+std::string gl_piece_fragment_shader(bool filtered, bool weight_in_alpha);
 
 } // namespace lumigraph::detail

@@ -11,7 +11,10 @@ std::vector<OptionSpec> GlOptions::specs() {
         {"pipes", "gl: render contexts, one thread each", K::integer, double(d.pipes), 1, 64},
         {"tiles", "gl: UV tiles per node image side", K::integer, double(d.tiles), 1, 256},
         {"cache-mb", "gl: texture cache budget per pipe, MiB", K::real, d.cache_mb, 1, 65536},
-        {"max-textures", "gl: texture objects per pipe, at most", K::integer, double(d.max_texture_objects), 1, 65536}};
+        {"max-textures", "gl: texture objects per pipe, at most", K::integer, double(d.max_texture_objects), 1, 65536},
+        {"texture-filter",
+         "gl: 1 = interpolated indices and the texture unit's bilinear UV filter, 0 = rt's exact path", K::flag,
+         double(d.texture_filter), 0, 1}};
 }
 
 GlOptions GlOptions::from(const MethodOptions& values) {
@@ -21,6 +24,7 @@ GlOptions GlOptions::from(const MethodOptions& values) {
     o.tiles = v.get_int("tiles");
     o.cache_mb = v.get("cache-mb");
     o.max_texture_objects = v.get_int("max-textures");
+    o.texture_filter = v.get_flag("texture-filter");
     return o;
 }
 
@@ -30,6 +34,7 @@ MethodOptions GlOptions::values() const {
     v.set("tiles", tiles);
     v.set("cache-mb", cache_mb);
     v.set("max-textures", max_texture_objects);
+    v.set("texture-filter", texture_filter ? 1 : 0);
     return v;
 }
 

@@ -14,8 +14,12 @@ struct GlOptions {
     int tiles = 1;                  ///< every node image split into tiles x tiles UV tiles
     double cache_mb = 64;           ///< texture cache budget per pipe, MiB (the paper's 64 MB)
     int max_texture_objects = 4096; ///< cap on texture objects per pipe (the paper's 4096)
+    /// 0: each fragment recomputes its ray as rt does and filters four texelFetch()es itself (rt's coverage, 45+ dB);
+    /// 1: indices interpolated across each node's quad, UV filtered by the texture unit (docs/gl.md: the bounds).
+    bool texture_filter = false;
 
-    /// The declaration: "pipes" 1..64, "tiles" 1..256, "cache-mb" 1..65536, "max-textures" 1..65536.
+    /// The declaration: "pipes" 1..64, "tiles" 1..256, "cache-mb" 1..65536, "max-textures" 1..65536, "texture-filter"
+    /// 0|1.
     static std::vector<OptionSpec> specs();
     /// The options `values` hold, validated against specs() and completed with the defaults; throws
     /// lumigraph::Error naming the option and value.
