@@ -21,10 +21,11 @@ namespace {
 /// One vertex of a piece: clip-space position and the piece's flat integers.
 struct PieceVertex {
     float clip[4];
-    GLint piece[4];  ///< slab, i, k, 0
-    GLint tile[4];   ///< tx, ty, stored x0, stored y0
-    float ray[4];    ///< sigma, tau, mu, nu of the ray through the vertex
-    float lookup[2]; ///< the node's UV lookup there: mu, nu, moved by the lens
+    GLint piece[4];   ///< slab, i, k, 0
+    GLint tile[4];    ///< tx, ty, stored x0, stored y0
+    float ray[4];     ///< sigma, tau, mu, nu of the ray through the vertex
+    float lookup[2];  ///< the node's UV lookup there: mu, nu, moved by the lens
+    float texture[2]; ///< the lookup as normalised coordinates of the piece's tile texture
 };
 
 /// The continuous indices of the rays through points of one slab's ST plane and node (i, k)'s UV lookup along them:
@@ -93,9 +94,9 @@ struct Projection {
 
 GlPipe::GlPipe(const LightField& light_field, Basis basis, const GlOptions& options, const TileLayout& layout,
                const std::vector<std::vector<int>>& assignment, int pipe)
-    : m_light_field(light_field), m_basis(basis), m_layout(layout), m_assignment(assignment), m_pipe(pipe),
-      m_cache(layout.tile_count(), options.cache_mb * 1024 * 1024, options.max_texture_objects,
-              layout.largest_tile_bytes()) {
+    : m_light_field(light_field), m_basis(basis), m_filtered(options.texture_filter), m_layout(layout),
+      m_assignment(assignment), m_pipe(pipe), m_cache(layout.tile_count(), options.cache_mb * 1024 * 1024,
+                                                      options.max_texture_objects, layout.largest_tile_bytes()) {
     for (const Slab& s : light_field.slabs()) m_geometries.push_back(s.geometry());
     m_context.make_current();
     m_program =
@@ -121,6 +122,9 @@ GlPipe::GlPipe(const LightField& light_field, Basis basis, const GlOptions& opti
     glEnableVertexAttribArray(4);
     glVertexAttribPointer(4, 2, GL_FLOAT, GL_FALSE, sizeof(PieceVertex),
                           reinterpret_cast<void*>(offsetof(PieceVertex, lookup)));
+    glEnableVertexAttribArray(5);
+    glVertexAttribPointer(5, 2, GL_FLOAT, GL_FALSE, sizeof(PieceVertex),
+                          reinterpret_cast<void*>(offsetof(PieceVertex, texture)));
     glGenFramebuffers(1, &m_fbo);
     glGenBuffers(2, m_pbo);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
@@ -226,10 +230,13 @@ void GlPipe::upload(int slot, const TilePiece& p) {
     glBindTexture(GL_TEXTURE_2D, tex);
     const std::int64_t size = (std::int64_t(p.stored_w) << 32) | p.stored_h;
     if (m_texture_size[std::size_t(slot)] != size) {
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8UI, p.stored_w, p.stored_h, 0, GL_RGBA_INTEGER, GL_UNSIGNED_BYTE,
-                     nullptr);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        const GLint filter = m_filtered ? GL_LINEAR : GL_NEAREST;
+        glTexImage2D(GL_TEXTURE_2D, 0, m_filtered ? GL_RGBA8 : GL_RGBA8UI, p.stored_w, p.stored_h, 0,
+                     m_filtered ? GL_RGBA : GL_RGBA_INTEGER, GL_UNSIGNED_BYTE, nullptr);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
         m_texture_size[std::size_t(slot)] = size;
     }
@@ -237,8 +244,8 @@ void GlPipe::upload(int slot, const TilePiece& p) {
     const SlabGeometry& g = m_geometries[p.slab];
     const Rgba8* image = m_light_field.slab(p.slab).node_image(p.i, p.k);
     glPixelStorei(GL_UNPACK_ROW_LENGTH, g.nu);
-    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, p.stored_w, p.stored_h, GL_RGBA_INTEGER, GL_UNSIGNED_BYTE,
-                    image + std::size_t(p.stored_y0) * g.nu + p.stored_x0);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, p.stored_w, p.stored_h, m_filtered ? GL_RGBA : GL_RGBA_INTEGER,
+                    GL_UNSIGNED_BYTE, image + std::size_t(p.stored_y0) * g.nu + p.stored_x0);
     glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
 }
 
@@ -268,8 +275,10 @@ PartialImage GlPipe::render(const Camera& camera, TexelStats& stats) {
                           g.st_z};
             const auto c = projections[p.slab].clip(at);
             PieceVertex v{
-                {c[0], c[1], c[2], c[3]}, {p.slab, p.i, p.k, 0}, {p.tx, p.ty, p.stored_x0, p.stored_y0}, {}, {}};
+                {c[0], c[1], c[2], c[3]}, {p.slab, p.i, p.k, 0}, {p.tx, p.ty, p.stored_x0, p.stored_y0}, {}, {}, {}};
             indices[p.slab].at(sigma, tau, p.i, p.k, v.ray, v.lookup);
+            v.texture[0] = float((double(v.lookup[0]) - p.stored_x0 + 0.5) / p.stored_w);
+            v.texture[1] = float((double(v.lookup[1]) - p.stored_y0 + 0.5) / p.stored_h);
             vertices.push_back(v);
         };
         for (int n = 1; n + 1 < p.vertex_count; ++n) {

@@ -45,6 +45,7 @@ class GlPipe {
 
     const LightField& m_light_field;
     Basis m_basis;
+    bool m_filtered = false; ///< GlOptions::texture_filter: normalised, linearly filtered textures
     const TileLayout& m_layout;
     const std::vector<std::vector<int>>& m_assignment;
     int m_pipe = 0;

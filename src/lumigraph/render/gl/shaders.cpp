@@ -15,16 +15,19 @@ layout(location = 1) in ivec4 a_piece; // slab, node i, node k, unused
 layout(location = 2) in ivec4 a_tile;  // tile tx, ty, stored origin x0, y0 (texels of the node image)
 layout(location = 3) in vec4 a_ray;    // sigma, tau, mu, nu of the ray through the vertex (filtered path)
 layout(location = 4) in vec2 a_lookup; // this node's UV lookup there (mu, nu; the lens moves it per node)
+layout(location = 5) in vec2 a_texture; // the same as normalised coordinates of the piece's tile texture
 flat out ivec4 v_piece;
 flat out ivec4 v_tile;
 out vec4 v_ray;
 out vec2 v_lookup;
+out vec2 v_texture;
 void main() {
     gl_Position = a_clip;
     v_piece = a_piece;
     v_tile = a_tile;
     v_ray = a_ray;
     v_lookup = a_lookup;
+    v_texture = a_texture;
 }
 )glsl";
 
@@ -40,7 +43,11 @@ uniform vec4 u_uv_map[MAX_SLABS]; // mu = x + y q, nu = z + w p
 uniform ivec4 u_grid[MAX_SLABS];  // ns, nt, nu, nv
 uniform ivec4 u_tiles[MAX_SLABS]; // tile size along u and v, tile count along u and v
 uniform int u_eye_beyond[MAX_SLABS];
+#if FILTERED
+uniform sampler2D u_texels; // normalised RGBA8, GL_LINEAR, clamped to the edge (the image's edge or the tile border)
+#else
 uniform usampler2D u_texels;
+#endif
 // The camera's lens (slab_ray_setup.h): node (i, k) reads mu = x + y mu_ray + u_lens_node.x i, nu likewise.
 uniform int u_lens;
 uniform float u_aperture_scale;   // A of aperture_kernel.h
@@ -223,17 +230,7 @@ void main() {
 in vec4 v_ray;
 in vec2 v_lookup;
 
-// rt's bilinear UV lookup by four texelFetch()es, at interpolated (mu, nu) (clamped to the image).
-vec4 fetch_uv(float mu, float nu, ivec4 g) {
-    int j0 = min(int(floor(mu)), max(g.z - 2, 0)), l0 = min(int(floor(nu)), max(g.w - 2, 0));
-    float fu = mu - float(j0), fv = nu - float(l0);
-    ivec2 at = ivec2(j0, l0) - v_tile.zw;
-    ivec2 su = ivec2(g.z > 1 ? 1 : 0, 0), sv = ivec2(0, g.w > 1 ? 1 : 0);
-    vec4 c00 = vec4(texelFetch(u_texels, at, 0)), c10 = vec4(texelFetch(u_texels, at + su, 0));
-    vec4 c01 = vec4(texelFetch(u_texels, at + sv, 0)), c11 = vec4(texelFetch(u_texels, at + su + sv, 0));
-    return mix(mix(c00, c10, fu), mix(c01, c11, fu), fv);
-}
-#define TEXEL_LOOKUP fetch_uv
+in vec2 v_texture;
 layout(location = 0) out vec4 o_color;
 #if !WEIGHT_IN_ALPHA
 layout(location = 1) out float o_weight;
@@ -266,13 +263,14 @@ void main() {
         w = node_weight(idx.x, idx.y, g.x, g.y, v_piece.y, v_piece.z);
     if (!(w > 0.0)) discard;
 
-    float mu = clamp(v_lookup.x, 0.0, float(g.z - 1)), nu = clamp(v_lookup.y, 0.0, float(g.w - 1));
+    // Clamping to the edge texel equals clamping (mu, nu) to the image: only the tile test needs them clamped.
     ivec4 t = u_tiles[slab];
     if (t.z * t.w > 1) {
+        float mu = clamp(v_lookup.x, 0.0, float(g.z - 1)), nu = clamp(v_lookup.y, 0.0, float(g.w - 1));
         int j0 = min(int(floor(mu)), max(g.z - 2, 0)), l0 = min(int(floor(nu)), max(g.w - 2, 0));
         if (min(j0 / t.x, t.z - 1) != v_tile.x || min(l0 / t.y, t.w - 1) != v_tile.y) discard;
     }
-    vec4 c = w * TEXEL_LOOKUP(mu, nu, g);
+    vec4 c = (w * 255.0) * texture(u_texels, v_texture);
     o_color = floor(c * QUANTA + 0.5) / QUANTA;
 #if WEIGHT_IN_ALPHA
     o_color.a = floor(w * QUANTA + 0.5) / QUANTA; // every sample is opaque: alpha is 255 times the weight
