@@ -49,10 +49,12 @@ std::uint64_t pixel_hash(const Image& image) {
     return h;
 }
 
-Image render(const LightField& lf, const std::string& method, Basis basis, const Camera& c) {
+Image render(const LightField& lf, const std::string& method, Basis basis, const Camera& c,
+             const MethodOptions& options = {}) {
     WorkerPool pool(2);
     RenderOptions o;
     o.basis = basis;
+    o.method = options;
     Image out;
     make_renderer(method, lf, o, pool)->render(c, out);
     return out;
@@ -262,15 +264,25 @@ TEST(Lens, MethodsAgreeThroughTheLens) {
                 const Image sw = render(lf, "sw", b, c);
                 EXPECT_EQ(coverage_mismatches(sw, rt), 0);
                 const double p_sw = psnr(sw, rt);
-                double p_gl = INFINITY;
+                double p_gl = INFINITY, p_filtered = INFINITY;
                 if (gl) {
                     const Image g = render(lf, "gl", b, c);
                     EXPECT_EQ(coverage_mismatches(g, rt), 0);
                     EXPECT_LE(max_channel_difference(g, rt), 1) << "gl " << basis_name(b);
                     p_gl = psnr(g, rt);
+                    // The filtered path: the lens's per-node lookups interpolated, the texture unit filtering
+                    // (measured 54.8-60.3 dB, within one level).
+                    MethodOptions filtered;
+                    filtered.set("texture-filter", 1);
+                    const Image f = render(lf, "gl", b, c, filtered);
+                    EXPECT_EQ(coverage_mismatches(f, rt), 0);
+                    EXPECT_LE(max_channel_difference(f, rt), 1) << "gl texture-filter " << basis_name(b);
+                    p_filtered = psnr(f, rt);
+                    EXPECT_GE(p_filtered, 51.5) << "gl texture-filter " << basis_name(b);
                 }
-                std::printf("[ LENS ] %-8s focal %5.2f aperture %3.1f: sw vs rt %6.2f dB, gl vs rt %6.2f dB\n",
-                            basis_name(b), focal, aperture, p_sw, p_gl);
+                std::printf("[ LENS ] %-8s focal %5.2f aperture %3.1f: sw vs rt %6.2f dB, gl vs rt %6.2f dB, "
+                            "filtered %6.2f dB\n",
+                            basis_name(b), focal, aperture, p_sw, p_gl, p_filtered);
                 // Measured 39.0-49.3 dB (constant: its widened box jumps inside the warp's texels) and 54.6-56.9 dB.
                 EXPECT_GE(p_sw, b == Basis::constant ? 36.0 : 51.0) << basis_name(b);
             }

@@ -60,9 +60,13 @@ std::vector<ViewCase> view_cases() {
     return cases;
 }
 
+/// Every method, and gl's texture-filter path as "gl_filtered".
 std::vector<std::string> method_names() {
     std::vector<std::string> names;
-    for (const MethodSpec& m : renderer_methods()) names.push_back(m.name);
+    for (const MethodSpec& m : renderer_methods()) {
+        names.push_back(m.name);
+        if (m.name == "gl") names.push_back("gl_filtered");
+    }
     return names;
 }
 
@@ -80,8 +84,11 @@ const Rgba8 background{1, 2, 3, 4};
 /// differs from rt by at most one level, in up to 14% of the pixels (60.8 dB worst, on the film-plane
 /// view; 65.8 dB on the box). sw reconstructs a sheared intermediate and warps it, at the resolution its rule picks
 /// (docs/architecture.md, "sw"): within one level of rt here too, 56.1 dB worst on one slab, 56.7 dB on the box.
+/// gl_filtered (texture-filter 1: interpolated indices, the texture unit's 8-bit bilinear filter) also covers exactly
+/// what rt covers and stays within one level, in up to 64% of the pixels: 53.5 dB worst on one slab, 59.9 on the box.
 double psnr_bound(const std::string& method, Layout l) {
     if (method == "gl") return l == Layout::one_slab ? 57.0 : 62.0;
+    if (method == "gl_filtered") return l == Layout::one_slab ? 50.5 : 56.5;
     if (method == "sw") return l == Layout::one_slab ? 53.0 : 53.5;
     ADD_FAILURE() << "no PSNR bound for method " << method << ": measure it and add one";
     return INFINITY;
@@ -96,7 +103,8 @@ FrameStats render(const std::string& method, Basis basis, Layout l, const Camera
     RenderOptions o;
     o.basis = basis;
     o.background = background;
-    return make_renderer(method, light_field(l), o, pool)->render(c, out);
+    if (method == "gl_filtered") o.method.set("texture-filter", 1);
+    return make_renderer(method == "gl_filtered" ? "gl" : method, light_field(l), o, pool)->render(c, out);
 }
 
 std::string case_name(const testing::TestParamInfo<Param>& p) {
@@ -108,7 +116,7 @@ std::string case_name(const testing::TestParamInfo<Param>& p) {
 
 TEST_P(MethodAgreement, CoversWhatRtCoversAndMatchesItsColours) {
     const auto& [method, basis, view_case] = GetParam();
-    if (method == "gl") LUMIGRAPH_SKIP_WITHOUT_GL();
+    if (method == "gl" || method == "gl_filtered") LUMIGRAPH_SKIP_WITHOUT_GL();
     const Camera& c = view_case.view.camera;
     Image got, want;
     const FrameStats stats = render(method, basis, view_case.layout, c, got);

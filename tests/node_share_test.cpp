@@ -84,13 +84,16 @@ Image render_by_shares(const Shares& s, const std::string& method, RenderOptions
     return out;
 }
 
-void expect_shares_match(const std::string& method, int slabs) {
+/// `opaque`: a smooth opaque light field instead of ramps and noise in every channel (gl texture-filter's single
+/// renders then carry the weight in alpha, its sums apart).
+void expect_shares_match(const std::string& method, int slabs, const MethodOptions& method_options = {},
+                         bool opaque = false) {
     TempFolder folder;
     const std::string path = (folder.path() / "lf.h5").string();
     const std::vector<SlabGeometry> geometries = slabs == 1
                                                      ? std::vector<SlabGeometry>{benchmark_slab_geometry(7, 5, 24, 20)}
                                                      : box_slab_geometries(slabs, 5, 5, 16, 16);
-    write_light_field(path, ramp_noise_light_field(geometries, 7));
+    write_light_field(path, opaque ? smooth_light_field(geometries) : ramp_noise_light_field(geometries, 7));
     const LightField whole = read_light_field(path);
     WorkerPool pool(2);
     const std::vector<Camera> views =
@@ -101,6 +104,7 @@ void expect_shares_match(const std::string& method, int slabs) {
         RenderOptions options;
         options.basis = basis;
         options.background = Rgba8{10, 20, 30, 40};
+        options.method = method_options;
         auto single = make_renderer(method, whole, options, pool);
         for (const Shares& s : by_parts) {
             const int parts = int(s.shares.size());
@@ -177,4 +181,12 @@ TEST(NodeShare, SwSharesAddUpToTheSingleRender) {
 TEST(NodeShare, GlSharesAddUpToTheSingleRender) {
     LUMIGRAPH_SKIP_WITHOUT_GL();
     expect_shares_match("gl", 1);
+}
+
+TEST(NodeShare, GlTextureFilterSharesAddUpToTheSingleRender) {
+    LUMIGRAPH_SKIP_WITHOUT_GL();
+    MethodOptions filtered;
+    filtered.set("texture-filter", 1);
+    expect_shares_match("gl", 1, filtered);
+    expect_shares_match("gl", 1, filtered, true);
 }

@@ -93,7 +93,7 @@ struct Projection {
 } // namespace
 
 GlPipe::GlPipe(const LightField& light_field, Basis basis, const GlOptions& options, const TileLayout& layout,
-               const std::vector<std::vector<int>>& assignment, int pipe)
+               const std::vector<std::vector<int>>& assignment, int pipe, bool opaque)
     : m_light_field(light_field), m_basis(basis), m_filtered(options.texture_filter), m_layout(layout),
       m_assignment(assignment), m_pipe(pipe), m_cache(layout.tile_count(), options.cache_mb * 1024 * 1024,
                                                       options.max_texture_objects, layout.largest_tile_bytes()) {
@@ -101,6 +101,9 @@ GlPipe::GlPipe(const LightField& light_field, Basis basis, const GlOptions& opti
     m_context.make_current();
     m_program =
         link_gl_program(gl_piece_vertex_shader, gl_piece_fragment_shader(options.texture_filter, false).c_str(), "gl");
+    if (opaque && options.texture_filter)
+        m_one_target_program =
+            link_gl_program(gl_piece_vertex_shader, gl_piece_fragment_shader(true, true).c_str(), "gl");
     m_textures.assign(std::size_t(m_cache.slot_count()), 0);
     m_texture_size.assign(m_textures.size(), 0);
     glGenTextures(GLsizei(m_textures.size()), m_textures.data());
@@ -145,6 +148,7 @@ GlPipe::~GlPipe() {
     glDeleteBuffers(1, &m_vbo);
     glDeleteVertexArrays(1, &m_vao);
     glDeleteProgram(m_program);
+    if (m_one_target_program) glDeleteProgram(m_one_target_program);
     m_context.release_current();
 }
 
@@ -176,7 +180,7 @@ void GlPipe::resize(int width, int height) {
     }
 }
 
-void GlPipe::set_frame_uniforms(const Camera& camera) {
+void GlPipe::set_frame_uniforms(unsigned program, const Camera& camera) {
     const int n = m_light_field.slab_count();
     float r0[max_slabs][3] = {}, dx[max_slabs][3] = {}, dy[max_slabs][3] = {};
     float st[max_slabs][4] = {}, uv[max_slabs][4] = {};
@@ -207,7 +211,7 @@ void GlPipe::set_frame_uniforms(const Camera& camera) {
         // gl draws each slab's ST plane in front of the eye: only an eye beyond it (docs/gl.md).
         beyond[s] = r.eye_can_see && eye_beyond_st(m_geometries[s], slab_camera(m_geometries[s], camera).eye) ? 1 : 0;
     }
-    auto loc = [&](const char* name) { return glGetUniformLocation(m_program, name); };
+    auto loc = [&](const char* name) { return glGetUniformLocation(program, name); };
     glUniform1i(loc("u_slab_count"), n);
     glUniform1i(loc("u_basis"), int(m_basis));
     glUniform3fv(loc("u_r0"), n, &r0[0][0]);
@@ -249,7 +253,8 @@ void GlPipe::upload(int slot, const TilePiece& p) {
     glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
 }
 
-PartialImage GlPipe::render(const Camera& camera, TexelStats& stats) {
+PartialImage GlPipe::render(const Camera& camera, bool weight_in_alpha, TexelStats& stats) {
+    if (weight_in_alpha && !m_one_target_program) fail("gl: pipe {} has no one-target program", m_pipe);
     resize(camera.width, camera.height);
     const std::vector<TilePiece> pieces =
         visible_tile_pieces(m_geometries, m_layout, camera, m_basis, m_assignment, m_pipe);
@@ -292,10 +297,13 @@ PartialImage GlPipe::render(const Camera& camera, TexelStats& stats) {
     glBindFramebuffer(GL_FRAMEBUFFER, m_fbo);
     glViewport(0, 0, m_width, m_height);
     const float zero[4] = {0, 0, 0, 0};
+    const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+    glDrawBuffers(weight_in_alpha ? 1 : 2, buffers);
     glClearBufferfv(GL_COLOR, 0, zero);
-    glClearBufferfv(GL_COLOR, 1, zero);
-    glUseProgram(m_program);
-    set_frame_uniforms(camera);
+    if (!weight_in_alpha) glClearBufferfv(GL_COLOR, 1, zero);
+    const unsigned program = weight_in_alpha ? m_one_target_program : m_program;
+    glUseProgram(program);
+    set_frame_uniforms(program, camera);
     glEnable(GL_BLEND);
     glBlendFunc(GL_ONE, GL_ONE);
     glBlendEquation(GL_FUNC_ADD);
@@ -332,16 +340,18 @@ PartialImage GlPipe::render(const Camera& camera, TexelStats& stats) {
     m_mapped[b] = false;
     glReadBuffer(GL_COLOR_ATTACHMENT0);
     glReadPixels(0, 0, m_width, m_height, GL_RGBA, GL_FLOAT, nullptr);
-    glReadBuffer(GL_COLOR_ATTACHMENT1);
-    glReadPixels(0, 0, m_width, m_height, GL_RED, GL_FLOAT,
-                 reinterpret_cast<void*>(std::size_t(m_width) * m_height * 4 * sizeof(float)));
-    const std::size_t bytes = std::size_t(m_width) * m_height * 5 * sizeof(float);
+    if (!weight_in_alpha) {
+        glReadBuffer(GL_COLOR_ATTACHMENT1);
+        glReadPixels(0, 0, m_width, m_height, GL_RED, GL_FLOAT,
+                     reinterpret_cast<void*>(std::size_t(m_width) * m_height * 4 * sizeof(float)));
+    }
+    const std::size_t bytes = std::size_t(m_width) * m_height * (weight_in_alpha ? 4 : 5) * sizeof(float);
     const auto* data =
         static_cast<const float*>(glMapBufferRange(GL_PIXEL_PACK_BUFFER, 0, GLsizeiptr(bytes), GL_MAP_READ_BIT));
     if (!data) fail("gl: mapping the read-back buffer failed (GL error 0x{:x})", unsigned(glGetError()));
     m_mapped[b] = true;
     glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
-    return {data, data + std::size_t(m_width) * m_height * 4, m_width, m_height};
+    return {data, weight_in_alpha ? nullptr : data + std::size_t(m_width) * m_height * 4, m_width, m_height};
 }
 
 } // namespace lumigraph::detail

@@ -18,7 +18,8 @@
 namespace lumigraph::detail {
 
 /// A pipe's partial image of one frame, read back: RGBA sums (4 floats per pixel, row 0 at the bottom) and weight
-/// sums (1 float per pixel), both multiples of 2^-12 so that pipes add exactly.
+/// sums (1 float per pixel), both multiples of 2^-12 so that pipes add exactly. `weight` null: the weight sums are the
+/// colour's alpha (every sample opaque, so the alpha sums are 255 times them).
 struct PartialImage {
     const float* color = nullptr;
     const float* weight = nullptr;
@@ -29,18 +30,19 @@ struct PartialImage {
 class GlPipe {
   public:
     GlPipe(const LightField& light_field, Basis basis, const GlOptions& options, const TileLayout& layout,
-           const std::vector<std::vector<int>>& assignment, int pipe);
+           const std::vector<std::vector<int>>& assignment, int pipe, bool opaque);
     ~GlPipe();
     GlPipe(const GlPipe&) = delete;
     GlPipe& operator=(const GlPipe&) = delete;
 
     /// Draws `camera` (world space) into the accumulation targets and reads them back into the next of two pixel
     /// buffers; the returned partial stays valid until the call after next. Adds the frame's texel statistics.
-    PartialImage render(const Camera& camera, TexelStats& stats);
+    /// `weight_in_alpha` (the pipe made `opaque`): one target, the weight in its alpha.
+    PartialImage render(const Camera& camera, bool weight_in_alpha, TexelStats& stats);
 
   private:
     void resize(int width, int height);
-    void set_frame_uniforms(const Camera& camera);
+    void set_frame_uniforms(unsigned program, const Camera& camera);
     void upload(int slot, const TilePiece& piece);
 
     const LightField& m_light_field;
@@ -54,6 +56,7 @@ class GlPipe {
     TileCache m_cache;
     std::vector<unsigned> m_textures;         ///< one GL texture per cache slot
     std::vector<std::int64_t> m_texture_size; ///< (w << 32 | h) allocated for each, 0 if none
+    unsigned m_one_target_program = 0;        ///< the weight in alpha (made only for an opaque light field)
     unsigned m_program = 0, m_vao = 0, m_vbo = 0, m_fbo = 0, m_color = 0, m_weight = 0;
     unsigned m_pbo[2] = {0, 0};
     int m_next_pbo = 0;

@@ -44,6 +44,20 @@ std::vector<std::vector<int>> pipe_assignment(const LightField& lf, const NodeSh
     }
     return out;
 }
+/// Whether every sample of every slab has alpha 255 (then the filtered path carries the weight in alpha).
+bool every_sample_opaque(const LightField& light_field) {
+    for (const Slab& slab : light_field.slabs()) {
+        const SlabGeometry& g = slab.geometry();
+        for (int k = 0; k < g.nt; ++k)
+            for (int i = 0; i < g.ns; ++i) {
+                const Rgba8* image = slab.node_image(i, k);
+                std::uint8_t all = 255;
+                for (std::size_t n = 0; n < g.node_pixels(); ++n) all &= image[n].a;
+                if (all != 255) return false;
+            }
+    }
+    return true;
+}
 } // namespace
 
 MethodSpec gl_method() {
@@ -87,11 +101,13 @@ struct GlRenderer::Pipes {
     int started = 0;
     std::exception_ptr start_error;
     Camera camera;
+    bool sums = false; ///< the posted frame is for render_sums (both targets: the weight apart from alpha)
 
     void run(GlRenderer& r, int pipe) {
         std::unique_ptr<detail::GlPipe> gl;
         try {
-            gl = std::make_unique<detail::GlPipe>(r.m_light_field, r.m_basis, r.m_gl, r.m_layout, r.m_assignment, pipe);
+            gl = std::make_unique<detail::GlPipe>(r.m_light_field, r.m_basis, r.m_gl, r.m_layout, r.m_assignment, pipe,
+                                                  r.m_opaque);
         } catch (...) {
             std::lock_guard lock(mutex);
             if (!start_error) start_error = std::current_exception();
@@ -104,19 +120,21 @@ struct GlRenderer::Pipes {
         std::int64_t seen = -1;
         for (;;) {
             Camera c;
+            bool weight_in_alpha = false;
             {
                 std::unique_lock lock(mutex);
                 wake.wait(lock, [&] { return stop || posted > seen; });
                 if (stop) break;
                 seen = posted;
                 c = camera;
+                weight_in_alpha = r.m_opaque && !sums;
             }
             Slot& s = slots[std::size_t(pipe)];
             s.stats = {};
             const auto start = std::chrono::steady_clock::now();
             try {
                 if (!gl) fail("gl: pipe {} has no context", pipe);
-                s.partial = gl->render(c, s.stats);
+                s.partial = gl->render(c, weight_in_alpha, s.stats);
             } catch (...) {
                 s.error = std::current_exception();
             }
@@ -129,10 +147,11 @@ struct GlRenderer::Pipes {
         }
     }
 
-    void post(const Camera& c) {
+    void post(const Camera& c, bool for_sums) {
         {
             std::lock_guard lock(mutex);
             camera = c;
+            sums = for_sums;
             finished = 0;
             ++posted;
         }
@@ -162,7 +181,9 @@ struct GlRenderer::Pipes {
 GlRenderer::GlRenderer(const LightField& light_field, const RenderOptions& options, WorkerPool& pool)
     : m_light_field(light_field), m_basis(options.basis), m_background(options.background),
       m_gl(GlOptions::from(options.method)), m_pool(pool), m_layout(geometries_of(light_field), m_gl.tiles),
-      m_assignment(pipe_assignment(light_field, options.share.get(), m_gl.pipes)), m_pipes(std::make_unique<Pipes>()) {
+      m_assignment(pipe_assignment(light_field, options.share.get(), m_gl.pipes)),
+      m_opaque(m_gl.texture_filter && !options.share && every_sample_opaque(light_field)),
+      m_pipes(std::make_unique<Pipes>()) {
     Pipes& p = *m_pipes;
     p.slots.resize(std::size_t(m_gl.pipes));
     for (int i = 0; i < m_gl.pipes; ++i)
@@ -214,6 +235,10 @@ std::size_t GlRenderer::in_flight() const {
 }
 
 void GlRenderer::submit(const Camera& camera) {
+    submit_frame(camera, false);
+}
+
+void GlRenderer::submit_frame(const Camera& camera, bool sums) {
     if (m_frames.size() >= max_in_flight())
         fail("gl: {} frames submitted and not collected, at most {}", m_frames.size(), max_in_flight());
     camera.validate("gl camera");
@@ -230,7 +255,7 @@ void GlRenderer::submit(const Camera& camera) {
     f.camera = camera;
     f.start = std::chrono::steady_clock::now();
     m_frames.push_back(std::move(f));
-    m_pipes->post(camera);
+    m_pipes->post(camera, sums);
 }
 
 bool GlRenderer::collect(Image& out, FrameStats& stats) {
@@ -255,7 +280,7 @@ FrameStats GlRenderer::render(const Camera& camera, Image& out) {
 
 std::vector<SumImage> GlRenderer::render_sums(const Camera& camera, FrameStats& stats) {
     if (!m_frames.empty()) fail("gl: render_sums with {} frames in flight", m_frames.size());
-    submit(camera);
+    submit_frame(camera, true);
     Frame& f = m_frames.back();
     wait_for_pipes(f);
     const int width = camera.width, height = camera.height;

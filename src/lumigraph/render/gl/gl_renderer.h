@@ -43,6 +43,8 @@ class GlRenderer final : public Renderer {
     /// A submitted frame: posted to the pipes, then read back (its partials valid until the pipes' next frame but
     /// one), then composited.
     struct Frame;
+    /// submit(); `sums`: the pipes keep the weight apart from alpha (render_sums' planes).
+    void submit_frame(const Camera& camera, bool sums);
     void wait_for_pipes(Frame& f);
     void composite(Frame& f);
 
@@ -53,6 +55,8 @@ class GlRenderer final : public Renderer {
     WorkerPool& m_pool;
     TileLayout m_layout;
     std::vector<std::vector<int>> m_assignment;
+    /// texture-filter with every sample opaque and no share: frames take one target, the weight in alpha.
+    bool m_opaque = false;
     std::unique_ptr<Pipes> m_pipes;
     std::vector<Frame> m_frames; ///< oldest first, at most max_in_flight()
 };
