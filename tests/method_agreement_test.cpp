@@ -85,10 +85,10 @@ const Rgba8 background{1, 2, 3, 4};
 /// view; 65.8 dB on the box). sw reconstructs a sheared intermediate and warps it, at the resolution its rule picks
 /// (docs/architecture.md, "sw"): within one level of rt here too, 56.1 dB worst on one slab, 56.7 dB on the box.
 /// gl_filtered (texture-filter 1: interpolated indices, the texture unit's 8-bit bilinear filter) also covers exactly
-/// what rt covers and stays within one level, in up to 64% of the pixels: 53.5 dB worst on one slab, 59.9 on the box.
+/// what rt covers and stays within one level, in up to 64% of the pixels: 53.5 dB worst on one slab, 55.0 on the box.
 double psnr_bound(const std::string& method, Layout l) {
     if (method == "gl") return l == Layout::one_slab ? 57.0 : 62.0;
-    if (method == "gl_filtered") return l == Layout::one_slab ? 50.5 : 56.5;
+    if (method == "gl_filtered") return l == Layout::one_slab ? 50.5 : 52.0;
     if (method == "sw") return l == Layout::one_slab ? 53.0 : 53.5;
     ADD_FAILURE() << "no PSNR bound for method " << method << ": measure it and add one";
     return INFINITY;

@@ -94,16 +94,12 @@ struct Projection {
 
 GlPipe::GlPipe(const LightField& light_field, Basis basis, const GlOptions& options, const TileLayout& layout,
                const std::vector<std::vector<int>>& assignment, int pipe, bool opaque)
-    : m_light_field(light_field), m_basis(basis), m_filtered(options.texture_filter), m_layout(layout),
-      m_assignment(assignment), m_pipe(pipe), m_cache(layout.tile_count(), options.cache_mb * 1024 * 1024,
-                                                      options.max_texture_objects, layout.largest_tile_bytes()) {
+    : m_light_field(light_field), m_basis(basis), m_filtered(options.texture_filter), m_opaque(opaque),
+      m_layout(layout), m_assignment(assignment), m_pipe(pipe),
+      m_cache(layout.tile_count(), options.cache_mb * 1024 * 1024, options.max_texture_objects,
+              layout.largest_tile_bytes()) {
     for (const Slab& s : light_field.slabs()) m_geometries.push_back(s.geometry());
     m_context.make_current();
-    m_program =
-        link_gl_program(gl_piece_vertex_shader, gl_piece_fragment_shader(options.texture_filter, false).c_str(), "gl");
-    if (opaque && options.texture_filter)
-        m_one_target_program =
-            link_gl_program(gl_piece_vertex_shader, gl_piece_fragment_shader(true, true).c_str(), "gl");
     m_textures.assign(std::size_t(m_cache.slot_count()), 0);
     m_texture_size.assign(m_textures.size(), 0);
     glGenTextures(GLsizei(m_textures.size()), m_textures.data());
@@ -147,8 +143,9 @@ GlPipe::~GlPipe() {
     glDeleteFramebuffers(1, &m_fbo);
     glDeleteBuffers(1, &m_vbo);
     glDeleteVertexArrays(1, &m_vao);
-    glDeleteProgram(m_program);
-    if (m_one_target_program) glDeleteProgram(m_one_target_program);
+    for (const auto& lens : m_programs)
+        for (const unsigned program : lens)
+            if (program) glDeleteProgram(program);
     m_context.release_current();
 }
 
@@ -180,13 +177,26 @@ void GlPipe::resize(int width, int height) {
     }
 }
 
+unsigned GlPipe::program(bool lens, bool weight_in_alpha) {
+    unsigned& p = m_programs[lens][weight_in_alpha];
+    if (!p) {
+        FragmentVariant v;
+        v.filtered = m_filtered;
+        v.weight_in_alpha = weight_in_alpha;
+        v.basis = m_basis;
+        v.single_slab = m_light_field.slab_count() == 1;
+        v.lens = lens;
+        p = link_gl_program(gl_piece_vertex_shader, gl_piece_fragment_shader(v).c_str(), "gl");
+    }
+    return p;
+}
+
 void GlPipe::set_frame_uniforms(unsigned program, const Camera& camera) {
     const int n = m_light_field.slab_count();
     float r0[max_slabs][3] = {}, dx[max_slabs][3] = {}, dy[max_slabs][3] = {};
     float st[max_slabs][4] = {}, uv[max_slabs][4] = {};
     GLint grid[max_slabs][4] = {}, tiles[max_slabs][4] = {}, beyond[max_slabs] = {};
     float lens_uv[max_slabs][4] = {}, lens_node[max_slabs][2] = {};
-    GLint lens = 0;
     float aperture_scale = 1;
     for (int s = 0; s < n; ++s) {
         // rt's set-up, so both methods see the same float ray per pixel.
@@ -200,8 +210,8 @@ void GlPipe::set_frame_uniforms(unsigned program, const Camera& camera) {
         std::copy(st_map, st_map + 4, st[s]);
         std::copy(uv_map, uv_map + 4, uv[s]);
         grid[s][0] = r.ns, grid[s][1] = r.nt, grid[s][2] = r.nu, grid[s][3] = r.nv;
-        // The lens: the same per-node UV coefficients rt's kernel reads (focal_surface.h via slab_ray_setup.h).
-        lens = r.lens ? 1 : 0;
+        // The lens (the program is specialised to it): the same per-node UV coefficients rt's kernel reads
+        // (focal_surface.h via slab_ray_setup.h).
         aperture_scale = r.aperture_scale;
         const float lens_map[4] = {r.lens_mu_a, r.lens_mu_b, r.lens_nu_a, r.lens_nu_b};
         std::copy(lens_map, lens_map + 4, lens_uv[s]);
@@ -213,7 +223,6 @@ void GlPipe::set_frame_uniforms(unsigned program, const Camera& camera) {
     }
     auto loc = [&](const char* name) { return glGetUniformLocation(program, name); };
     glUniform1i(loc("u_slab_count"), n);
-    glUniform1i(loc("u_basis"), int(m_basis));
     glUniform3fv(loc("u_r0"), n, &r0[0][0]);
     glUniform3fv(loc("u_dx"), n, &dx[0][0]);
     glUniform3fv(loc("u_dy"), n, &dy[0][0]);
@@ -223,7 +232,6 @@ void GlPipe::set_frame_uniforms(unsigned program, const Camera& camera) {
     glUniform4iv(loc("u_tiles"), n, &tiles[0][0]);
     glUniform1iv(loc("u_eye_beyond"), n, beyond);
     glUniform1i(loc("u_texels"), 0);
-    glUniform1i(loc("u_lens"), lens);
     glUniform1f(loc("u_aperture_scale"), aperture_scale);
     glUniform4fv(loc("u_lens_uv"), n, &lens_uv[0][0]);
     glUniform2fv(loc("u_lens_node"), n, &lens_node[0][0]);
@@ -254,7 +262,7 @@ void GlPipe::upload(int slot, const TilePiece& p) {
 }
 
 PartialImage GlPipe::render(const Camera& camera, bool weight_in_alpha, TexelStats& stats) {
-    if (weight_in_alpha && !m_one_target_program) fail("gl: pipe {} has no one-target program", m_pipe);
+    if (weight_in_alpha && !(m_opaque && m_filtered)) fail("gl: pipe {} renders no weight in alpha", m_pipe);
     resize(camera.width, camera.height);
     const std::vector<TilePiece> pieces =
         visible_tile_pieces(m_geometries, m_layout, camera, m_basis, m_assignment, m_pipe);
@@ -301,7 +309,7 @@ PartialImage GlPipe::render(const Camera& camera, bool weight_in_alpha, TexelSta
     glDrawBuffers(weight_in_alpha ? 1 : 2, buffers);
     glClearBufferfv(GL_COLOR, 0, zero);
     if (!weight_in_alpha) glClearBufferfv(GL_COLOR, 1, zero);
-    const unsigned program = weight_in_alpha ? m_one_target_program : m_program;
+    const unsigned program = this->program(camera.has_lens(), weight_in_alpha);
     glUseProgram(program);
     set_frame_uniforms(program, camera);
     glEnable(GL_BLEND);

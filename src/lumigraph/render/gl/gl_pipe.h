@@ -42,12 +42,15 @@ class GlPipe {
 
   private:
     void resize(int width, int height);
+    /// The program for a frame with or without a lens and with the weight in alpha or apart.
+    unsigned program(bool lens, bool weight_in_alpha);
     void set_frame_uniforms(unsigned program, const Camera& camera);
     void upload(int slot, const TilePiece& piece);
 
     const LightField& m_light_field;
     Basis m_basis;
     bool m_filtered = false; ///< GlOptions::texture_filter: normalised, linearly filtered textures
+    bool m_opaque = false;   ///< every sample opaque: frames may carry the weight in alpha
     const TileLayout& m_layout;
     const std::vector<std::vector<int>>& m_assignment;
     int m_pipe = 0;
@@ -56,8 +59,9 @@ class GlPipe {
     TileCache m_cache;
     std::vector<unsigned> m_textures;         ///< one GL texture per cache slot
     std::vector<std::int64_t> m_texture_size; ///< (w << 32 | h) allocated for each, 0 if none
-    unsigned m_one_target_program = 0;        ///< the weight in alpha (made only for an opaque light field)
-    unsigned m_program = 0, m_vao = 0, m_vbo = 0, m_fbo = 0, m_color = 0, m_weight = 0;
+    /// [lens][weight in alpha]: the fragment variants, linked when first drawn.
+    unsigned m_programs[2][2] = {};
+    unsigned m_vao = 0, m_vbo = 0, m_fbo = 0, m_color = 0, m_weight = 0;
     unsigned m_pbo[2] = {0, 0};
     int m_next_pbo = 0;
     bool m_mapped[2] = {false, false};

@@ -33,8 +33,13 @@ void main() {
 
 namespace {
 const char* const fragment_body = R"glsl(
+// Specialised per program (llvmpipe runs every side of a branch on a uniform): the basis, one slab or several, the lens.
+#if SLAB_COUNT == 1
+const int u_slab_count = 1;
+#else
 uniform int u_slab_count;
-uniform int u_basis; // BASIS_CONSTANT, ...
+#endif
+const int u_basis = BASIS; // BASIS_CONSTANT, ...
 uniform vec3 u_r0[MAX_SLABS];    // slab-space ray through pixel centre (0, 0)
 uniform vec3 u_dx[MAX_SLABS];    // its step per pixel along x
 uniform vec3 u_dy[MAX_SLABS];    // and along y
@@ -49,7 +54,7 @@ uniform sampler2D u_texels; // normalised RGBA8, GL_LINEAR, clamped to the edge 
 uniform usampler2D u_texels;
 #endif
 // The camera's lens (slab_ray_setup.h): node (i, k) reads mu = x + y mu_ray + u_lens_node.x i, nu likewise.
-uniform int u_lens;
+const int u_lens = LENS;
 uniform float u_aperture_scale;   // A of aperture_kernel.h
 uniform vec4 u_lens_uv[MAX_SLABS];
 uniform vec2 u_lens_node[MAX_SLABS];
@@ -283,12 +288,13 @@ void main() {
 
 } // namespace
 
-std::string gl_piece_fragment_shader(bool filtered, bool weight_in_alpha) {
-    return fmt::format("#version 450 core\n#define FILTERED {}\n#define WEIGHT_IN_ALPHA {}\nconst int MAX_SLABS = "
-                       "{};\nconst int BASIS_CONSTANT = {}, BASIS_LINEAR = {}, "
-                       "BASIS_BILINEAR = {}, BASIS_CUBIC = {};\nconst float QUANTA = {:.1f};\n",
-                       int(filtered), int(weight_in_alpha), max_slabs, int(Basis::constant), int(Basis::linear),
-                       int(Basis::bilinear), int(Basis::cubic), gl_partial_quanta) +
+std::string gl_piece_fragment_shader(const FragmentVariant& v) {
+    return fmt::format(
+               "#version 450 core\n#define FILTERED {}\n#define WEIGHT_IN_ALPHA {}\n#define BASIS {}\n"
+               "#define SLAB_COUNT {}\n#define LENS {}\nconst int MAX_SLABS = {};\nconst int BASIS_CONSTANT = {}, "
+               "BASIS_LINEAR = {}, BASIS_BILINEAR = {}, BASIS_CUBIC = {};\nconst float QUANTA = {:.1f};\n",
+               int(v.filtered), int(v.weight_in_alpha), int(v.basis), v.single_slab ? 1 : 0, int(v.lens), max_slabs,
+               int(Basis::constant), int(Basis::linear), int(Basis::bilinear), int(Basis::cubic), gl_partial_quanta) +
            fragment_body;
 }
 

@@ -2,6 +2,8 @@
 // GLSL sources of the `gl` method (GLSL 4.50 core).
 #pragma once
 
+#include "lumigraph/lightfield/basis.h"
+
 #include <string>
 
 namespace lumigraph::detail {
@@ -17,9 +19,17 @@ extern const char* const gl_piece_vertex_shader;
 /// weights, and the contribution quantised to 2^-12 so that additive blending is exact in any order.
 /// The constants it shares with the C++ side (max_slabs, the Basis values, the 2^-12 quantum) are written into its
 /// prelude from their C++ definitions.
+/// Each program is specialised (`v`) to its basis, to one slab or several and to the lens or none, so that llvmpipe,
+/// which runs both sides of a branch on a uniform, runs only the code the frame needs.
 /// `filtered` (GlOptions::texture_filter): the indices interpolated across the node's quad instead (they are affine in
 /// the ST plane), the slab rule recomputed only against other slabs, and the UV lookup filtered by the texture unit.
 /// `weight_in_alpha` (filtered only, every sample opaque): one target, the weight written as its alpha.
-std::string gl_piece_fragment_shader(bool filtered, bool weight_in_alpha);
+struct FragmentVariant {
+    bool filtered = false, weight_in_alpha = false;
+    Basis basis = Basis::bilinear;
+    bool single_slab = false; ///< the light field has one slab (no slab rule loop)
+    bool lens = false;        ///< the camera has a lens (SlabRaySetup::lens)
+};
+std::string gl_piece_fragment_shader(const FragmentVariant& v);
 
 } // namespace lumigraph::detail
