@@ -171,9 +171,12 @@ TEST(Lens, ConstantLightFieldRendersConstantForEveryAperture) {
                 const Camera c = with_lens(view, focal, aperture);
                 for (Basis b : all_bases) {
                     std::vector<std::string> ms = methods();
+                    if (gl) ms.push_back("gl_filtered");
                     for (const std::string& m : ms) {
                         if (m == "gl" && !gl) continue;
-                        const Image img = render(lf, m, b, c);
+                        MethodOptions filtered;
+                        if (m == "gl_filtered") filtered.set("texture-filter", 1);
+                        const Image img = render(lf, m == "gl_filtered" ? "gl" : m, b, c, filtered);
                         std::int64_t covered = 0;
                         for (int y = 0; y < img.height(); ++y)
                             for (int x = 0; x < img.width(); ++x) {

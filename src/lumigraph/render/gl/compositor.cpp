@@ -23,10 +23,9 @@ std::int64_t composite_partials(const std::vector<PartialImage>& partials, Rgba8
             for (const PartialImage& p : partials) {
                 const float* color = p.color + std::size_t(y) * width * 4;
                 if (!p.weight) {
-                    // The weight in alpha: every sample's alpha is 255, so the alpha sum is 255 times it (exact).
+                    // The weight in alpha: every sample is opaque, so a covered pixel's alpha is 255 (set below).
                     for (std::size_t x = 0; x < std::size_t(width); ++x) {
                         for (std::size_t k = 0; k < 3; ++k) sum[x * 4 + k] += color[x * 4 + k];
-                        sum[x * 4 + 3] += 255.0f * color[x * 4 + 3];
                         sum[std::size_t(width) * 4 + x] += color[x * 4 + 3];
                     }
                     continue;
@@ -35,6 +34,8 @@ std::int64_t composite_partials(const std::vector<PartialImage>& partials, Rgba8
                 for (int x = 0; x < width * 4; ++x) sum[std::size_t(x)] += color[x];
                 for (int x = 0; x < width; ++x) sum[std::size_t(width) * 4 + x] += weight[x];
             }
+            if (!partials[0].weight)
+                for (std::size_t x = 0; x < std::size_t(width); ++x) sum[x * 4 + 3] = 255.0f;
             Rgba8* row = out.row(y);
             for (int x = 0; x < width; ++x) {
                 bool is_covered = false;
