@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // `lumigraph bench --json`: every measurement names the commit, the machine, the SIMD target and its threads;
-// `bench gl --light-field`: one row per pipes x tiles on a real container, camera or path.
+// `bench gl --light-field`: one row per texture filter x pipes x tiles on a real container, camera or path.
 #include "support/cli_run.h"
 #include "support/gl.h"
 #include "support/temp_folder.h"
@@ -58,7 +58,7 @@ TEST(BenchCommand, EveryBenchmarkViewIsCoveredEverywhere) {
     }
 }
 
-TEST(BenchCommand, GlOnALightFieldPrintsOneRowPerPipesAndTiles) {
+TEST(BenchCommand, GlOnALightFieldPrintsOneRowPerFilterPipesAndTiles) {
     LUMIGRAPH_REQUIRE_CLI();
     LUMIGRAPH_SKIP_WITHOUT_GL();
     TempFolder folder;
@@ -68,10 +68,14 @@ TEST(BenchCommand, GlOnALightFieldPrintsOneRowPerPipesAndTiles) {
     ASSERT_EQ(r.exit_code, 0) << r.output;
     r = run_cli("path wobble --frames 3 --size 24x24 --light-field " + lf + " -o " + path);
     ASSERT_EQ(r.exit_code, 0) << r.output;
-    r = run_cli("bench gl --light-field " + lf + " --path " + path + " --pipes 1,2 --tiles 1,2 --threads 1");
+    r = run_cli("bench gl --light-field " + lf + " --path " + path +
+                " --pipes 1,2 --tiles 1,2 --texture-filter 0,1 --threads 1");
     ASSERT_EQ(r.exit_code, 0) << r.output;
-    for (const char* row : {"\n     1      1 ", "\n     1      2 ", "\n     2      1 ", "\n     2      2 "})
-        EXPECT_NE(r.output.find(row), std::string::npos) << row << " in " << r.output;
+    for (const char* filter : {"0", "1"})
+        for (const char* row : {"     1      1 ", "     1      2 ", "     2      1 ", "     2      2 "}) {
+            const std::string line = std::string("\n     ") + filter + " " + row;
+            EXPECT_NE(r.output.find(line), std::string::npos) << line << " in " << r.output;
+        }
     EXPECT_NE(r.output.find("frames are not encoded"), std::string::npos) << r.output;
     // A camera and a path together, or neither, is refused with one line.
     r = run_cli("bench gl --light-field " + lf + " --pipes 1");
