@@ -115,24 +115,29 @@ TEST(GlRenderer, TiledUntiledAndAnyPipeCountGiveIdenticalImages) {
     }
 }
 
-// texture-filter 1: the pipes' sums add exactly in any order, so any pipe count gives the same image (a tile count
-// does not: each tile's quads interpolate their own texture coordinates). Its bounds against rt: method_agreement_test.
-TEST(GlRenderer, TextureFilterGivesIdenticalImagesForAnyPipeCount) {
+// texture-filter 1: the pipes' sums add exactly in any order, so any pipe count gives the same image. A tile count
+// need not (each tile's quads interpolate their own texture coordinates): it covers the same pixels, within a level.
+// Its bounds against rt: method_agreement_test.
+TEST(GlRenderer, TextureFilterGivesIdenticalImagesForAnyPipeCountAndCloseOnesTiled) {
     LUMIGRAPH_SKIP_WITHOUT_GL();
     WorkerPool pool(2);
     const LightField lf = ramp_noise_light_field(box_slab_geometries(2, 8, 8, 32, 32), 3);
     const LightField opaque = smooth_light_field({benchmark_slab_geometry(8, 8, 32, 32)});
     for (const LightField* field : {&lf, &opaque})
         for (Basis b : all_bases) {
-            GlOptions one = gl_options(1, 1), three = gl_options(3, 1, 1);
-            one.texture_filter = three.texture_filter = true;
+            GlOptions one = gl_options(1, 1), three = gl_options(3, 1, 1), tiles = gl_options(1, 3);
+            one.texture_filter = three.texture_filter = tiles.texture_filter = true;
             GlRenderer reference(*field, {b, {}, one.values()}, pool);
             GlRenderer piped(*field, {b, {}, three.values()}, pool); // a 1 MiB cache that thrashes
+            GlRenderer tiled(*field, {b, {}, tiles.values()}, pool);
             for (const Camera& c : {Camera::look_at({0.3, -0.2, 3.2}, {0, 0, -0.1}, {0, 1, 0}, 45, 64, 64),
                                     Camera::look_at({0.0, 0.0, 6.0}, {0, 0, -0.1}, {0, 1, 0}, 60, 48, 48)}) {
                 const Image want = render_with(reference, c);
                 EXPECT_GT(pixels_unlike(want, Rgba8{}), 0) << basis_name(b);
                 EXPECT_EQ(render_with(piped, c), want) << basis_name(b);
+                const Image got = render_with(tiled, c);
+                EXPECT_EQ(coverage_mask(got, Rgba8{}), coverage_mask(want, Rgba8{})) << basis_name(b);
+                EXPECT_LE(max_channel_difference(got, want), 1) << basis_name(b);
             }
         }
 }
