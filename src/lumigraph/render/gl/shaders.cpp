@@ -34,7 +34,7 @@ void main() {
 namespace {
 const char* const fragment_body = R"glsl(
 // Specialised per program (llvmpipe runs every side of a branch on a uniform): the basis, one slab or several, the lens.
-#if SLAB_COUNT == 1
+#if SINGLE_SLAB
 const int u_slab_count = 1;
 #else
 uniform int u_slab_count;
@@ -291,7 +291,7 @@ void main() {
 std::string gl_piece_fragment_shader(const FragmentVariant& v) {
     return fmt::format(
                "#version 450 core\n#define FILTERED {}\n#define WEIGHT_IN_ALPHA {}\n#define BASIS {}\n"
-               "#define SLAB_COUNT {}\n#define LENS {}\nconst int MAX_SLABS = {};\nconst int BASIS_CONSTANT = {}, "
+               "#define SINGLE_SLAB {}\n#define LENS {}\nconst int MAX_SLABS = {};\nconst int BASIS_CONSTANT = {}, "
                "BASIS_LINEAR = {}, BASIS_BILINEAR = {}, BASIS_CUBIC = {};\nconst float QUANTA = {:.1f};\n",
                int(v.filtered), int(v.weight_in_alpha), int(v.basis), v.single_slab ? 1 : 0, int(v.lens), max_slabs,
                int(Basis::constant), int(Basis::linear), int(Basis::bilinear), int(Basis::cubic), gl_partial_quanta) +
