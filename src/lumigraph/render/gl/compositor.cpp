@@ -19,6 +19,21 @@ std::int64_t composite_partials(const std::vector<PartialImage>& partials, Rgba8
         const int y0 = height * worker / workers, y1 = height * (worker + 1) / workers;
         std::vector<float> sum(std::size_t(width) * 5);
         for (int y = y0; y < y1; ++y) {
+            if (partials.size() == 1) {
+                // One pipe: its sums are the totals (0 + x is x), resolved where they lie.
+                const PartialImage& p = partials[0];
+                const float* color = p.color + std::size_t(y) * width * 4;
+                const float* weight = p.weight ? p.weight + std::size_t(y) * width : nullptr;
+                Rgba8* row = out.row(y);
+                for (std::size_t x = 0; x < std::size_t(width); ++x) {
+                    const float* c = color + x * 4;
+                    const float rgba[4] = {c[0], c[1], c[2], weight ? c[3] : 255.0f};
+                    bool is_covered = false;
+                    row[x] = resolve_gl_pixel(rgba, weight ? weight[x] : c[3], background, is_covered);
+                    covered[std::size_t(worker)] += is_covered;
+                }
+                continue;
+            }
             std::fill(sum.begin(), sum.end(), 0.0f);
             for (const PartialImage& p : partials) {
                 const float* color = p.color + std::size_t(y) * width * 4;
