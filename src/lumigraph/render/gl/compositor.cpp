@@ -19,13 +19,38 @@ std::int64_t composite_partials(const std::vector<PartialImage>& partials, Rgba8
         const int y0 = height * worker / workers, y1 = height * (worker + 1) / workers;
         std::vector<float> sum(std::size_t(width) * 5);
         for (int y = y0; y < y1; ++y) {
+            if (partials.size() == 1) {
+                // One pipe: its sums are the totals (0 + x is x), resolved where they lie.
+                const PartialImage& p = partials[0];
+                const float* color = p.color + std::size_t(y) * width * 4;
+                const float* weight = p.weight ? p.weight + std::size_t(y) * width : nullptr;
+                Rgba8* row = out.row(y);
+                for (std::size_t x = 0; x < std::size_t(width); ++x) {
+                    const float* c = color + x * 4;
+                    const float rgba[4] = {c[0], c[1], c[2], weight ? c[3] : 255.0f};
+                    bool is_covered = false;
+                    row[x] = resolve_gl_pixel(rgba, weight ? weight[x] : c[3], background, is_covered);
+                    covered[std::size_t(worker)] += is_covered;
+                }
+                continue;
+            }
             std::fill(sum.begin(), sum.end(), 0.0f);
             for (const PartialImage& p : partials) {
                 const float* color = p.color + std::size_t(y) * width * 4;
+                if (!p.weight) {
+                    // The weight in alpha: every sample is opaque, so a covered pixel's alpha is 255 (set below).
+                    for (std::size_t x = 0; x < std::size_t(width); ++x) {
+                        for (std::size_t k = 0; k < 3; ++k) sum[x * 4 + k] += color[x * 4 + k];
+                        sum[std::size_t(width) * 4 + x] += color[x * 4 + 3];
+                    }
+                    continue;
+                }
                 const float* weight = p.weight + std::size_t(y) * width;
                 for (int x = 0; x < width * 4; ++x) sum[std::size_t(x)] += color[x];
                 for (int x = 0; x < width; ++x) sum[std::size_t(width) * 4 + x] += weight[x];
             }
+            if (!partials[0].weight)
+                for (std::size_t x = 0; x < std::size_t(width); ++x) sum[x * 4 + 3] = 255.0f;
             Rgba8* row = out.row(y);
             for (int x = 0; x < width; ++x) {
                 bool is_covered = false;

@@ -21,8 +21,43 @@ namespace {
 /// One vertex of a piece: clip-space position and the piece's flat integers.
 struct PieceVertex {
     float clip[4];
-    GLint piece[4]; ///< slab, i, k, 0
-    GLint tile[4];  ///< tx, ty, stored x0, stored y0
+    GLint piece[4];   ///< slab, i, k, 0
+    GLint tile[4];    ///< tx, ty, stored x0, stored y0
+    float ray[4];     ///< sigma, tau, mu, nu of the ray through the vertex
+    float lookup[2];  ///< the node's UV lookup there: mu, nu, moved by the lens
+    float texture[2]; ///< the lookup as normalised coordinates of the piece's tile texture
+};
+
+/// The continuous indices of the rays through points of one slab's ST plane and node (i, k)'s UV lookup along them:
+/// affine in the point's (sigma, tau), so the pipeline interpolates them across a node's quad.
+struct VertexIndices {
+    double eye[3] = {}, st_z = 0, mu_a = 0, mu_b = 0, nu_a = 0, nu_b = 0;
+    double st_x0 = 0, st_dx = 0, st_y0 = 0, st_dy = 0;
+    SlabRaySetup lens;
+
+    VertexIndices(const SlabGeometry& g, const Camera& world_camera) : lens(make_slab_ray_setup(g, world_camera)) {
+        const Camera c = slab_camera(g, world_camera);
+        for (int a = 0; a < 3; ++a) eye[a] = c.eye[a];
+        st_z = g.st_z;
+        const double mu_scale = g.nu / g.uv.width(), nu_scale = g.nv / g.uv.height();
+        mu_a = (c.eye.x - g.uv.x0) * mu_scale - 0.5;
+        mu_b = -c.eye.z * mu_scale;
+        nu_a = (c.eye.y - g.uv.y0) * nu_scale - 0.5;
+        nu_b = -c.eye.z * nu_scale;
+        st_x0 = g.st.x0, st_dx = g.st.width() / (g.ns - 1), st_y0 = g.st.y0, st_dy = g.st.height() / (g.nt - 1);
+    }
+    /// sigma, tau, mu, nu at ST index (sigma, tau), and node (i, k)'s lookup (mu, nu).
+    void at(double sigma, double tau, int i, int k, float ray[4], float lookup[2]) const {
+        const double rz = st_z - eye[2];
+        const double q = (st_x0 + sigma * st_dx - eye[0]) / rz, p = (st_y0 + tau * st_dy - eye[1]) / rz;
+        const double mu = mu_a + mu_b * q, nu = nu_a + nu_b * p;
+        ray[0] = float(sigma), ray[1] = float(tau), ray[2] = float(mu), ray[3] = float(nu);
+        lookup[0] = float(mu), lookup[1] = float(nu);
+        if (lens.lens) {
+            lookup[0] = float(lens.lens_mu_a + lens.lens_mu_b * mu + double(lens.lens_mu_node) * i);
+            lookup[1] = float(lens.lens_nu_a + lens.lens_nu_b * nu + double(lens.lens_nu_node) * k);
+        }
+    }
 };
 
 /// Slab space -> clip space of a camera in slab space: P - E = b X + c Y + a (F - E), pixel (b/a, c/a); clip
@@ -58,13 +93,13 @@ struct Projection {
 } // namespace
 
 GlPipe::GlPipe(const LightField& light_field, Basis basis, const GlOptions& options, const TileLayout& layout,
-               const std::vector<std::vector<int>>& assignment, int pipe)
-    : m_light_field(light_field), m_basis(basis), m_layout(layout), m_assignment(assignment), m_pipe(pipe),
+               const std::vector<std::vector<int>>& assignment, int pipe, bool opaque)
+    : m_light_field(light_field), m_basis(basis), m_filtered(options.texture_filter), m_opaque(opaque),
+      m_layout(layout), m_assignment(assignment), m_pipe(pipe),
       m_cache(layout.tile_count(), options.cache_mb * 1024 * 1024, options.max_texture_objects,
               layout.largest_tile_bytes()) {
     for (const Slab& s : light_field.slabs()) m_geometries.push_back(s.geometry());
     m_context.make_current();
-    m_program = link_gl_program(gl_piece_vertex_shader, gl_piece_fragment_shader().c_str(), "gl");
     m_textures.assign(std::size_t(m_cache.slot_count()), 0);
     m_texture_size.assign(m_textures.size(), 0);
     glGenTextures(GLsizei(m_textures.size()), m_textures.data());
@@ -80,6 +115,15 @@ GlPipe::GlPipe(const LightField& light_field, Basis basis, const GlOptions& opti
     glVertexAttribIPointer(1, 4, GL_INT, sizeof(PieceVertex), reinterpret_cast<void*>(offsetof(PieceVertex, piece)));
     glEnableVertexAttribArray(2);
     glVertexAttribIPointer(2, 4, GL_INT, sizeof(PieceVertex), reinterpret_cast<void*>(offsetof(PieceVertex, tile)));
+    glEnableVertexAttribArray(3);
+    glVertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, sizeof(PieceVertex),
+                          reinterpret_cast<void*>(offsetof(PieceVertex, ray)));
+    glEnableVertexAttribArray(4);
+    glVertexAttribPointer(4, 2, GL_FLOAT, GL_FALSE, sizeof(PieceVertex),
+                          reinterpret_cast<void*>(offsetof(PieceVertex, lookup)));
+    glEnableVertexAttribArray(5);
+    glVertexAttribPointer(5, 2, GL_FLOAT, GL_FALSE, sizeof(PieceVertex),
+                          reinterpret_cast<void*>(offsetof(PieceVertex, texture)));
     glGenFramebuffers(1, &m_fbo);
     glGenBuffers(2, m_pbo);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
@@ -99,7 +143,9 @@ GlPipe::~GlPipe() {
     glDeleteFramebuffers(1, &m_fbo);
     glDeleteBuffers(1, &m_vbo);
     glDeleteVertexArrays(1, &m_vao);
-    glDeleteProgram(m_program);
+    for (const auto& lens : m_programs)
+        for (const unsigned program : lens)
+            if (program) glDeleteProgram(program);
     m_context.release_current();
 }
 
@@ -131,13 +177,26 @@ void GlPipe::resize(int width, int height) {
     }
 }
 
-void GlPipe::set_frame_uniforms(const Camera& camera) {
+unsigned GlPipe::program(bool lens, bool weight_in_alpha) {
+    unsigned& p = m_programs[lens][weight_in_alpha];
+    if (!p) {
+        FragmentVariant v;
+        v.filtered = m_filtered;
+        v.weight_in_alpha = weight_in_alpha;
+        v.basis = m_basis;
+        v.single_slab = m_light_field.slab_count() == 1;
+        v.lens = lens;
+        p = link_gl_program(gl_piece_vertex_shader, gl_piece_fragment_shader(v).c_str(), "gl");
+    }
+    return p;
+}
+
+void GlPipe::set_frame_uniforms(unsigned program, const Camera& camera) {
     const int n = m_light_field.slab_count();
     float r0[max_slabs][3] = {}, dx[max_slabs][3] = {}, dy[max_slabs][3] = {};
     float st[max_slabs][4] = {}, uv[max_slabs][4] = {};
     GLint grid[max_slabs][4] = {}, tiles[max_slabs][4] = {}, beyond[max_slabs] = {};
     float lens_uv[max_slabs][4] = {}, lens_node[max_slabs][2] = {};
-    GLint lens = 0;
     float aperture_scale = 1;
     for (int s = 0; s < n; ++s) {
         // rt's set-up, so both methods see the same float ray per pixel.
@@ -151,8 +210,8 @@ void GlPipe::set_frame_uniforms(const Camera& camera) {
         std::copy(st_map, st_map + 4, st[s]);
         std::copy(uv_map, uv_map + 4, uv[s]);
         grid[s][0] = r.ns, grid[s][1] = r.nt, grid[s][2] = r.nu, grid[s][3] = r.nv;
-        // The lens: the same per-node UV coefficients rt's kernel reads (focal_surface.h via slab_ray_setup.h).
-        lens = r.lens ? 1 : 0;
+        // The lens (the program is specialised to it): the same per-node UV coefficients rt's kernel reads
+        // (focal_surface.h via slab_ray_setup.h).
         aperture_scale = r.aperture_scale;
         const float lens_map[4] = {r.lens_mu_a, r.lens_mu_b, r.lens_nu_a, r.lens_nu_b};
         std::copy(lens_map, lens_map + 4, lens_uv[s]);
@@ -162,9 +221,8 @@ void GlPipe::set_frame_uniforms(const Camera& camera) {
         // gl draws each slab's ST plane in front of the eye: only an eye beyond it (docs/gl.md).
         beyond[s] = r.eye_can_see && eye_beyond_st(m_geometries[s], slab_camera(m_geometries[s], camera).eye) ? 1 : 0;
     }
-    auto loc = [&](const char* name) { return glGetUniformLocation(m_program, name); };
+    auto loc = [&](const char* name) { return glGetUniformLocation(program, name); };
     glUniform1i(loc("u_slab_count"), n);
-    glUniform1i(loc("u_basis"), int(m_basis));
     glUniform3fv(loc("u_r0"), n, &r0[0][0]);
     glUniform3fv(loc("u_dx"), n, &dx[0][0]);
     glUniform3fv(loc("u_dy"), n, &dy[0][0]);
@@ -174,7 +232,6 @@ void GlPipe::set_frame_uniforms(const Camera& camera) {
     glUniform4iv(loc("u_tiles"), n, &tiles[0][0]);
     glUniform1iv(loc("u_eye_beyond"), n, beyond);
     glUniform1i(loc("u_texels"), 0);
-    glUniform1i(loc("u_lens"), lens);
     glUniform1f(loc("u_aperture_scale"), aperture_scale);
     glUniform4fv(loc("u_lens_uv"), n, &lens_uv[0][0]);
     glUniform2fv(loc("u_lens_node"), n, &lens_node[0][0]);
@@ -185,10 +242,13 @@ void GlPipe::upload(int slot, const TilePiece& p) {
     glBindTexture(GL_TEXTURE_2D, tex);
     const std::int64_t size = (std::int64_t(p.stored_w) << 32) | p.stored_h;
     if (m_texture_size[std::size_t(slot)] != size) {
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8UI, p.stored_w, p.stored_h, 0, GL_RGBA_INTEGER, GL_UNSIGNED_BYTE,
-                     nullptr);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        const GLint filter = m_filtered ? GL_LINEAR : GL_NEAREST;
+        glTexImage2D(GL_TEXTURE_2D, 0, m_filtered ? GL_RGBA8 : GL_RGBA8UI, p.stored_w, p.stored_h, 0,
+                     m_filtered ? GL_RGBA : GL_RGBA_INTEGER, GL_UNSIGNED_BYTE, nullptr);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
         m_texture_size[std::size_t(slot)] = size;
     }
@@ -196,12 +256,13 @@ void GlPipe::upload(int slot, const TilePiece& p) {
     const SlabGeometry& g = m_geometries[p.slab];
     const Rgba8* image = m_light_field.slab(p.slab).node_image(p.i, p.k);
     glPixelStorei(GL_UNPACK_ROW_LENGTH, g.nu);
-    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, p.stored_w, p.stored_h, GL_RGBA_INTEGER, GL_UNSIGNED_BYTE,
-                    image + std::size_t(p.stored_y0) * g.nu + p.stored_x0);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, p.stored_w, p.stored_h, m_filtered ? GL_RGBA : GL_RGBA_INTEGER,
+                    GL_UNSIGNED_BYTE, image + std::size_t(p.stored_y0) * g.nu + p.stored_x0);
     glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
 }
 
-PartialImage GlPipe::render(const Camera& camera, TexelStats& stats) {
+PartialImage GlPipe::render(const Camera& camera, bool weight_in_alpha, TexelStats& stats) {
+    if (weight_in_alpha && !(m_opaque && m_filtered)) fail("gl: pipe {} renders no weight in alpha", m_pipe);
     resize(camera.width, camera.height);
     const std::vector<TilePiece> pieces =
         visible_tile_pieces(m_geometries, m_layout, camera, m_basis, m_assignment, m_pipe);
@@ -210,7 +271,11 @@ PartialImage GlPipe::render(const Camera& camera, TexelStats& stats) {
 
     // Vertices of every piece in draw order: each convex polygon as a triangle fan, in clip space.
     std::vector<Projection> projections;
-    for (const SlabGeometry& g : m_geometries) projections.emplace_back(slab_camera(g, camera));
+    std::vector<VertexIndices> indices;
+    for (const SlabGeometry& g : m_geometries) {
+        projections.emplace_back(slab_camera(g, camera));
+        indices.emplace_back(g, camera);
+    }
     std::vector<PieceVertex> vertices;
     std::vector<GLint> first;
     for (const CacheStep& st : steps) {
@@ -222,8 +287,12 @@ PartialImage GlPipe::render(const Camera& camera, TexelStats& stats) {
             const Vec3 at{g.st.x0 + sigma * g.st.width() / (g.ns - 1), g.st.y0 + tau * g.st.height() / (g.nt - 1),
                           g.st_z};
             const auto c = projections[p.slab].clip(at);
-            vertices.push_back(
-                {{c[0], c[1], c[2], c[3]}, {p.slab, p.i, p.k, 0}, {p.tx, p.ty, p.stored_x0, p.stored_y0}});
+            PieceVertex v{
+                {c[0], c[1], c[2], c[3]}, {p.slab, p.i, p.k, 0}, {p.tx, p.ty, p.stored_x0, p.stored_y0}, {}, {}, {}};
+            indices[p.slab].at(sigma, tau, p.i, p.k, v.ray, v.lookup);
+            v.texture[0] = float((double(v.lookup[0]) - p.stored_x0 + 0.5) / p.stored_w);
+            v.texture[1] = float((double(v.lookup[1]) - p.stored_y0 + 0.5) / p.stored_h);
+            vertices.push_back(v);
         };
         for (int n = 1; n + 1 < p.vertex_count; ++n) {
             vertex(0);
@@ -236,10 +305,13 @@ PartialImage GlPipe::render(const Camera& camera, TexelStats& stats) {
     glBindFramebuffer(GL_FRAMEBUFFER, m_fbo);
     glViewport(0, 0, m_width, m_height);
     const float zero[4] = {0, 0, 0, 0};
+    const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+    glDrawBuffers(weight_in_alpha ? 1 : 2, buffers);
     glClearBufferfv(GL_COLOR, 0, zero);
-    glClearBufferfv(GL_COLOR, 1, zero);
-    glUseProgram(m_program);
-    set_frame_uniforms(camera);
+    if (!weight_in_alpha) glClearBufferfv(GL_COLOR, 1, zero);
+    const unsigned program = this->program(camera.has_lens(), weight_in_alpha);
+    glUseProgram(program);
+    set_frame_uniforms(program, camera);
     glEnable(GL_BLEND);
     glBlendFunc(GL_ONE, GL_ONE);
     glBlendEquation(GL_FUNC_ADD);
@@ -276,16 +348,18 @@ PartialImage GlPipe::render(const Camera& camera, TexelStats& stats) {
     m_mapped[b] = false;
     glReadBuffer(GL_COLOR_ATTACHMENT0);
     glReadPixels(0, 0, m_width, m_height, GL_RGBA, GL_FLOAT, nullptr);
-    glReadBuffer(GL_COLOR_ATTACHMENT1);
-    glReadPixels(0, 0, m_width, m_height, GL_RED, GL_FLOAT,
-                 reinterpret_cast<void*>(std::size_t(m_width) * m_height * 4 * sizeof(float)));
-    const std::size_t bytes = std::size_t(m_width) * m_height * 5 * sizeof(float);
+    if (!weight_in_alpha) {
+        glReadBuffer(GL_COLOR_ATTACHMENT1);
+        glReadPixels(0, 0, m_width, m_height, GL_RED, GL_FLOAT,
+                     reinterpret_cast<void*>(std::size_t(m_width) * m_height * 4 * sizeof(float)));
+    }
+    const std::size_t bytes = std::size_t(m_width) * m_height * (weight_in_alpha ? 4 : 5) * sizeof(float);
     const auto* data =
         static_cast<const float*>(glMapBufferRange(GL_PIXEL_PACK_BUFFER, 0, GLsizeiptr(bytes), GL_MAP_READ_BIT));
     if (!data) fail("gl: mapping the read-back buffer failed (GL error 0x{:x})", unsigned(glGetError()));
     m_mapped[b] = true;
     glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
-    return {data, data + std::size_t(m_width) * m_height * 4, m_width, m_height};
+    return {data, weight_in_alpha ? nullptr : data + std::size_t(m_width) * m_height * 4, m_width, m_height};
 }
 
 } // namespace lumigraph::detail
