@@ -52,7 +52,8 @@ TEST(DisparityScores, TheBorderIsIgnoredAndTheThresholdIsStrict) {
     EXPECT_EQ(exact.pixels, std::size_t(40 * 36 - 1));
     EXPECT_EQ(exact.mse_x100, 0);
     EXPECT_EQ(exact.badpix_percent, 0);
-    test::expect_error_naming("estimate is 40x35, its ground truth 40x36", [&] { score_disparity(map_of(40, 35, 0), truth); });
+    test::expect_error_naming("estimate is 40x35, its ground truth 40x36",
+                              [&] { score_disparity(map_of(40, 35, 0), truth); });
     test::expect_error_naming("a border of 18 pixels", [&] { score_disparity(truth, truth, 18); });
 }
 
@@ -96,7 +97,8 @@ TEST(DisparityScores, TheCentreNodesDepthComesBackAsTheBenchmarksDisparity) {
     even.ns = even.nt = 4;
     HciParameters four = p;
     four.cams_x = four.cams_y = 4;
-    test::expect_error_naming("f.h5: a 4x4 camera grid has no centre camera", [&] { check_hci_slab(even, four, "f.h5"); });
+    test::expect_error_naming("f.h5: a 4x4 camera grid has no centre camera",
+                              [&] { check_hci_slab(even, four, "f.h5"); });
 }
 
 void write_text(const std::string& path, const std::string& text) {
