@@ -274,7 +274,7 @@ PartialImage GlPipe::render(const Camera& camera, bool weight_in_alpha, TexelSta
     std::vector<VertexIndices> indices;
     for (const SlabGeometry& g : m_geometries) {
         projections.emplace_back(slab_camera(g, camera));
-        indices.emplace_back(g, camera);
+        if (m_filtered) indices.emplace_back(g, camera); // the exact fragment recomputes its ray: no varyings
     }
     std::vector<PieceVertex> vertices;
     std::vector<GLint> first;
@@ -289,9 +289,11 @@ PartialImage GlPipe::render(const Camera& camera, bool weight_in_alpha, TexelSta
             const auto c = projections[p.slab].clip(at);
             PieceVertex v{
                 {c[0], c[1], c[2], c[3]}, {p.slab, p.i, p.k, 0}, {p.tx, p.ty, p.stored_x0, p.stored_y0}, {}, {}, {}};
-            indices[p.slab].at(sigma, tau, p.i, p.k, v.ray, v.lookup);
-            v.texture[0] = float((double(v.lookup[0]) - p.stored_x0 + 0.5) / p.stored_w);
-            v.texture[1] = float((double(v.lookup[1]) - p.stored_y0 + 0.5) / p.stored_h);
+            if (m_filtered) {
+                indices[p.slab].at(sigma, tau, p.i, p.k, v.ray, v.lookup);
+                v.texture[0] = float((double(v.lookup[0]) - p.stored_x0 + 0.5) / p.stored_w);
+                v.texture[1] = float((double(v.lookup[1]) - p.stored_y0 + 0.5) / p.stored_h);
+            }
             vertices.push_back(v);
         };
         for (int n = 1; n + 1 < p.vertex_count; ++n) {
