@@ -7,6 +7,7 @@
 #include "support/temp_folder.h"
 #include "support/views.h"
 
+#include "lumigraph/compress/bc1_codec.h"
 #include "lumigraph/io/container.h"
 #include "lumigraph/parallel/node_assignment.h"
 #include "lumigraph/render/cpu/sw_frame.h"
@@ -15,6 +16,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstring>
 #include <memory>
 
 using namespace lumigraph;
@@ -143,6 +146,41 @@ TEST(NodeShare, BalancedDealSpreadsEverySlab) {
     }
 }
 
+namespace {
+
+/// Expects `share` to read like `whole` at the owned nodes and as zeros everywhere else.
+void expect_share_reads(const LightField& share, const LightField& whole, const std::vector<std::uint8_t>& owned) {
+    const SlabGeometry& g = whole.slab(0).geometry();
+    for (int k = 0; k < g.nt; ++k)
+        for (int i = 0; i < g.ns; ++i) {
+            const Rgba8* a = share.slab(0).node_image(i, k);
+            const Rgba8* b = whole.slab(0).node_image(i, k);
+            const bool mine = owned[std::size_t(k * g.ns + i)] != 0;
+            for (std::size_t n = 0; n < g.node_pixels(); ++n)
+                ASSERT_EQ(pack_rgba(a[n]), mine ? pack_rgba(b[n]) : 0u) << i << "," << k;
+        }
+}
+
+/// Resident bytes (smaps "Rss") of this process's mappings that overlap [begin, end).
+std::size_t resident_bytes_in(const void* begin, const void* end) {
+    std::FILE* f = std::fopen("/proc/self/smaps", "r");
+    if (!f) return 0;
+    char line[512];
+    bool inside = false;
+    std::size_t kib = 0;
+    while (std::fgets(line, sizeof line, f)) {
+        unsigned long lo = 0, hi = 0, rss = 0;
+        if (std::sscanf(line, "%lx-%lx ", &lo, &hi) == 2 && std::strchr(line, '-') < std::strchr(line, ' '))
+            inside = lo < reinterpret_cast<std::uintptr_t>(end) && hi > reinterpret_cast<std::uintptr_t>(begin);
+        else if (inside && std::sscanf(line, "Rss: %lu kB", &rss) == 1)
+            kib += rss;
+    }
+    std::fclose(f);
+    return kib * 1024;
+}
+
+} // namespace
+
 TEST(NodeShare, ShareHoldsOnlyItsNodes) {
     TempFolder folder;
     const std::string path = (folder.path() / "lf.h5").string();
@@ -153,15 +191,42 @@ TEST(NodeShare, ShareHoldsOnlyItsNodes) {
     owned[0][5] = owned[0][10] = 1;
     const LightField share = read_light_field_share(path, owned);
     // Two node images and the zero image that stands for the rest (and a little padding), not the slab.
-    EXPECT_EQ(share.slab(0).stored_texels(), 3 * g.node_pixels() + std::size_t(g.nu) + Slab::share_padding_texels);
-    for (int k = 0; k < 4; ++k)
-        for (int i = 0; i < 4; ++i) {
-            const Rgba8* a = share.slab(0).node_image(i, k);
-            const Rgba8* b = whole.slab(0).node_image(i, k);
-            const bool mine = owned[0][std::size_t(k * 4 + i)] != 0;
-            for (std::size_t n = 0; n < g.node_pixels(); ++n)
-                ASSERT_EQ(pack_rgba(a[n]), mine ? pack_rgba(b[n]) : 0u) << i << "," << k;
-        }
+    EXPECT_EQ(share.slab(0).held_bytes(),
+              (3 * g.node_pixels() + std::size_t(g.nu) + Slab::share_padding_texels) * sizeof(Rgba8));
+    expect_share_reads(share, whole, owned[0]);
+    // A compressed container is decoded, then cut into a compact store of the same images.
+    const std::string packed = (folder.path() / "bc1.h5").string();
+    WorkerPool pool(1);
+    write_compressed_light_field(packed, {encode_bc1(whole.slab(0), Bc1Options{}, pool)});
+    const LightField decoded = read_light_field(packed);
+    const LightField compact = read_light_field_share(packed, owned);
+    EXPECT_EQ(compact.slab(0).stored_texels(), 3 * g.node_pixels() + std::size_t(g.nu) + Slab::share_padding_texels);
+    expect_share_reads(compact, decoded, owned[0]);
+}
+
+TEST(NodeShare, MappedShareMakesOnlyItsNodesResident) {
+    // Node images of 4 pages, every fourth node owned: reading every node (the foreign ones through the zero image)
+    // makes the owned images resident and nothing of the others (one mapping of the whole slab would fault every
+    // node in: the kernel maps 16 pages around each fault).
+    TempFolder folder;
+    const std::string path = (folder.path() / "lf.h5").string();
+    const SlabGeometry g = benchmark_slab_geometry(16, 16, 64, 64);
+    write_light_field(path, noise_light_field({g}, 5));
+    std::vector<std::vector<std::uint8_t>> owned{std::vector<std::uint8_t>(256, 0)};
+    for (std::size_t n = 1; n < 256; n += 4) owned[0][n] = 1;
+    const LightField share = read_light_field_share(path, owned);
+    const Slab& slab = share.slab(0);
+    std::uint64_t sum = 0;
+    for (int k = 0; k < g.nt; ++k)
+        for (int i = 0; i < g.ns; ++i)
+            for (std::size_t n = 0; n < g.node_pixels(); ++n) sum += slab.node_image(i, k)[n].r;
+    EXPECT_GT(sum, 0u);
+    const std::size_t node_bytes = g.node_pixels() * sizeof(Rgba8), owned_bytes = 64 * node_bytes;
+    const std::size_t resident = resident_bytes_in(slab.samples(), slab.samples() + slab.stored_texels());
+    EXPECT_GE(resident, owned_bytes);
+    // The owned images, the zero image and its padding, and at most two partial pages at each owned image's ends.
+    EXPECT_LE(resident, owned_bytes + slab.held_bytes() - owned_bytes + 64 * 2 * 4096 + 4096);
+    EXPECT_LT(resident, g.sample_bytes() / 2);
 }
 
 TEST(NodeShare, RtSharesAddUpToTheSingleRender) {

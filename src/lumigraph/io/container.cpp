@@ -10,6 +10,7 @@
 #include "lumigraph/io/container_isolation.h"
 #include "lumigraph/io/hdf5_handle.h"
 #include "lumigraph/io/mapped_file.h"
+#include "lumigraph/io/sparse_file_mapping.h"
 #include "lumigraph/parallel/worker_pool.h"
 
 #include <fmt/ranges.h>
@@ -849,8 +850,53 @@ LightField read_light_field(const std::string& path, int threads) {
     return decode_stored_light_field(read_stored_light_field(path), path, threads);
 }
 
+namespace {
+
+/// More separate node mappings than this (vm.max_map_count is 65530 by default, shared with the rest of the process)
+/// and a rank reads its node images into a compact store instead.
+constexpr std::size_t max_mapped_node_ranges = 16384;
+
+/// Owned nodes' byte ranges in the slab's samples, consecutive nodes merged.
+detail::ByteRanges owned_node_ranges(const SlabGeometry& g, const std::vector<std::uint8_t>& owned) {
+    const std::uint64_t node_bytes = g.node_pixels() * sizeof(Rgba8);
+    detail::ByteRanges ranges;
+    for (std::size_t n = 0; n < owned.size(); ++n) {
+        if (!owned[n]) continue;
+        if (!ranges.empty() && ranges.back().second == n * node_bytes)
+            ranges.back().second += node_bytes;
+        else
+            ranges.emplace_back(n * node_bytes, (n + 1) * node_bytes);
+    }
+    return ranges;
+}
+
+/// Reads the owned node images of a contiguous raw slab at file byte `at` into a compact share slab.
+Slab read_share_slab(int fd, const std::string& path, int si, const SlabGeometry& g,
+                     const std::vector<std::uint8_t>& owned, std::uint64_t file_offset) {
+    Slab slab = Slab::share(g, owned);
+    const std::size_t node_bytes = g.node_pixels() * sizeof(Rgba8);
+    for (int k = 0; k < g.nt; ++k)
+        for (int i = 0; i < g.ns; ++i) {
+            const std::size_t n = std::size_t(k) * g.ns + std::size_t(i);
+            if (!owned[n]) continue;
+            auto* dst = reinterpret_cast<char*>(slab.mutable_node_image(i, k));
+            const std::uint64_t at = file_offset + n * node_bytes;
+            for (std::size_t done = 0; done < node_bytes;) {
+                const ssize_t got = ::pread(fd, dst + done, node_bytes - done, off_t(at + done));
+                if (got < 0 && errno == EINTR) continue;
+                if (got <= 0)
+                    fail("{}: {}/{}: cannot read node ({}, {}) at byte {}: {}", path, slab_path(si), samples_name, i, k,
+                         at + done, got < 0 ? std::strerror(errno) : "truncated");
+                done += std::size_t(got);
+            }
+        }
+    return slab;
+}
+
+} // namespace
+
 LightField read_light_field_share(const std::string& path, const std::vector<std::vector<std::uint8_t>>& owned,
-                                  int threads) {
+                                  int threads, std::uint64_t memory_limit) {
     struct RawSlab {
         SlabGeometry geometry;
         std::optional<std::uint64_t> file_offset;
@@ -866,6 +912,23 @@ LightField read_light_field_share(const std::string& path, const std::vector<std
     }
     if (owned.size() != raw.size())
         fail("{}: a node share for {} slabs, the file has {}", path, owned.size(), raw.size());
+    std::uint64_t share_bytes = 0, decoded_bytes = 0;
+    for (std::size_t si = 0; si < raw.size(); ++si) {
+        const SlabGeometry& g = raw[si].geometry;
+        if (owned[si].size() != std::size_t(g.ns) * std::size_t(g.nt))
+            fail("{}: slab {}: a node share of {} nodes, the slab has {}", path, si, owned[si].size(),
+                 std::size_t(g.ns) * g.nt);
+        std::uint64_t held = 1; // the zero image
+        for (const std::uint8_t o : owned[si]) held += o ? 1 : 0;
+        share_bytes += held * g.node_pixels() * sizeof(Rgba8);
+        if (!raw[si].file_offset) decoded_bytes += g.sample_bytes();
+    }
+    if (memory_limit > 0 && share_bytes + decoded_bytes > memory_limit)
+        fail("{}: this share needs {} bytes of samples ({} of node images{}), more than the memory limit of {} bytes; "
+             "use more ranks",
+             path, share_bytes + decoded_bytes, share_bytes,
+             decoded_bytes ? fmt::format(", {} to decode compressed or chunked slabs whole first", decoded_bytes) : "",
+             memory_limit);
     for (const RawSlab& r : raw)
         if (!r.file_offset && !whole) whole = read_light_field(path, threads);
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
@@ -874,30 +937,30 @@ LightField read_light_field_share(const std::string& path, const std::vector<std
     try {
         for (std::size_t si = 0; si < raw.size(); ++si) {
             const SlabGeometry& g = raw[si].geometry;
-            if (owned[si].size() != std::size_t(g.ns) * std::size_t(g.nt))
-                fail("{}: slab {}: a node share of {} nodes, the slab has {}", path, si, owned[si].size(),
-                     std::size_t(g.ns) * g.nt);
-            Slab slab = Slab::share(g, owned[si]);
-            const std::size_t node_bytes = g.node_pixels() * sizeof(Rgba8);
-            for (int k = 0; k < g.nt; ++k)
-                for (int i = 0; i < g.ns; ++i) {
-                    const std::size_t n = std::size_t(k) * g.ns + std::size_t(i);
-                    if (!owned[si][n]) continue;
-                    auto* dst = reinterpret_cast<char*>(slab.mutable_node_image(i, k));
-                    if (!raw[si].file_offset) {
-                        std::memcpy(dst, whole->slab(int(si)).node_image(i, k), node_bytes);
-                        continue;
-                    }
-                    const std::uint64_t at = *raw[si].file_offset + n * node_bytes;
-                    for (std::size_t done = 0; done < node_bytes;) {
-                        const ssize_t got = ::pread(fd, dst + done, node_bytes - done, off_t(at + done));
-                        if (got < 0 && errno == EINTR) continue;
-                        if (got <= 0)
-                            fail("{}: {}/{}: cannot read node ({}, {}) at byte {}: {}", path, slab_path(int(si)),
-                                 samples_name, i, k, at + done, got < 0 ? std::strerror(errno) : "truncated");
-                        done += std::size_t(got);
-                    }
+            const std::size_t pixels = g.node_pixels();
+            if (raw[si].file_offset) {
+                const detail::ByteRanges ranges = owned_node_ranges(g, owned[si]);
+                if (ranges.size() > max_mapped_node_ranges) {
+                    slabs.push_back(read_share_slab(fd, path, int(si), g, owned[si], *raw[si].file_offset));
+                    continue;
                 }
+                // The owned node images mapped as a single process maps them (only the pages a view reads become
+                // resident); every other node reads the zero image after the window, never the file's pages.
+                const std::size_t tail_bytes =
+                    (pixels + std::size_t(g.nu) + Slab::share_padding_texels) * sizeof(Rgba8);
+                auto mapping =
+                    detail::SparseFileMapping::open(path, *raw[si].file_offset, g.sample_bytes(), ranges, tail_bytes);
+                const auto* samples = reinterpret_cast<const Rgba8*>(mapping->data());
+                const std::size_t zero_texel = mapping->tail_offset() / sizeof(Rgba8);
+                slabs.push_back(Slab::share_view(g, owned[si], samples, zero_texel, mapping));
+                continue;
+            }
+            Slab slab = Slab::share(g, owned[si]);
+            for (int k = 0; k < g.nt; ++k)
+                for (int i = 0; i < g.ns; ++i)
+                    if (owned[si][std::size_t(k) * g.ns + std::size_t(i)])
+                        std::memcpy(slab.mutable_node_image(i, k), whole->slab(int(si)).node_image(i, k),
+                                    pixels * sizeof(Rgba8));
             slabs.push_back(std::move(slab));
         }
     } catch (...) {

@@ -41,11 +41,13 @@ StoredLightField read_stored_light_field(const std::string& path);
 /// `path` names the file in errors.
 LightField decode_stored_light_field(StoredLightField stored, const std::string& path, int threads = 0);
 /// Opens a container as read_light_field does, but holds only the ST nodes where owned[slab][k * ns + i] is non-zero
-/// (distributed rendering): every slab is a share slab (Slab::share), one zero image standing for the other nodes, and
-/// raw samples are read node by node from the file, so the memory taken is about the owned nodes' alone. Compressed and
-/// chunked slabs are decoded whole first, then cut (their peak memory is the whole slab's).
+/// (distributed rendering): every slab is a share slab, one zero image standing for the other nodes. Contiguous raw
+/// slabs map only the owned node images (Slab::share_view over a SparseFileMapping: as with read_light_field, only
+/// the pages a view reads become resident, here of the owned nodes alone); compressed and chunked slabs are decoded
+/// whole first, then cut into a compact store (Slab::share; their peak memory is the whole slab's). A non-zero
+/// `memory_limit` refuses, naming the file, a share whose node images (plus any slab decoded whole) exceed it.
 LightField read_light_field_share(const std::string& path, const std::vector<std::vector<std::uint8_t>>& owned,
-                                  int threads = 0);
+                                  int threads = 0, std::uint64_t memory_limit = 0);
 
 /// What `lumigraph info` reports, read without touching the samples.
 struct ContainerInfo {

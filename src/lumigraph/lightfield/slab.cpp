@@ -73,7 +73,7 @@ Slab Slab::allocate(const SlabGeometry& geometry) {
     s.m_mutable = storage.get();
     s.m_samples = storage.get();
     s.m_owner = std::shared_ptr<const void>(storage, storage.get());
-    s.m_stored_texels = geometry.sample_count();
+    s.m_stored_texels = s.m_held_texels = geometry.sample_count();
     return s;
 }
 
@@ -89,11 +89,32 @@ Slab Slab::share(const SlabGeometry& geometry, const std::vector<std::uint8_t>& 
         if (owned[n]) s.m_node_offsets[n] = std::int64_t(held++ * pixels);
     for (std::size_t n = 0; n < nodes; ++n)
         if (!owned[n]) s.m_node_offsets[n] = std::int64_t(held * pixels); // the zero image
-    s.m_stored_texels = (held + 1) * pixels + std::size_t(geometry.nu) + share_padding_texels;
+    s.m_stored_texels = s.m_held_texels = (held + 1) * pixels + std::size_t(geometry.nu) + share_padding_texels;
     auto storage = std::shared_ptr<Rgba8[]>(new Rgba8[s.m_stored_texels]());
     s.m_mutable = storage.get();
     s.m_samples = storage.get();
     s.m_owner = std::shared_ptr<const void>(storage, storage.get());
+    return s;
+}
+
+Slab Slab::share_view(const SlabGeometry& geometry, const std::vector<std::uint8_t>& owned, const Rgba8* samples,
+                      std::size_t zero_image_texel, std::shared_ptr<const void> owner) {
+    geometry.validate("slab");
+    const std::size_t nodes = std::size_t(geometry.ns) * std::size_t(geometry.nt), pixels = geometry.node_pixels();
+    if (owned.size() != nodes) fail("slab: a node share of {} nodes for a slab of {}", owned.size(), nodes);
+    LUMIGRAPH_CHECK(zero_image_texel >= geometry.sample_count());
+    Slab s;
+    s.m_geometry = geometry;
+    s.m_samples = samples;
+    s.m_owner = std::move(owner);
+    s.m_node_offsets.resize(nodes);
+    std::size_t held = 1; // the zero image
+    for (std::size_t n = 0; n < nodes; ++n) {
+        s.m_node_offsets[n] = std::int64_t(owned[n] ? n * pixels : zero_image_texel);
+        held += owned[n] ? 1 : 0;
+    }
+    s.m_stored_texels = zero_image_texel + pixels + std::size_t(geometry.nu) + share_padding_texels;
+    s.m_held_texels = held * pixels + std::size_t(geometry.nu) + share_padding_texels;
     return s;
 }
 
@@ -102,7 +123,7 @@ Slab Slab::view(const SlabGeometry& geometry, const Rgba8* samples, std::shared_
     s.m_geometry = geometry;
     s.m_samples = samples;
     s.m_owner = std::move(owner);
-    s.m_stored_texels = geometry.sample_count();
+    s.m_stored_texels = s.m_held_texels = geometry.sample_count();
     return s;
 }
 

@@ -76,6 +76,11 @@ class Slab {
     /// zero image, then one UV row and share_padding_texels, so that a kernel's window past any image stays inside.
     static Slab share(const SlabGeometry& geometry, const std::vector<std::uint8_t>& owned);
     static constexpr std::size_t share_padding_texels = 64;
+    /// A share slab over storage owned elsewhere (a sparse file mapping kept alive by `owner`): node image n at
+    /// samples + n * node_pixels where owned[n] is non-zero, every other node at the zero image at zero_image_texel,
+    /// which must be followed by one UV row and share_padding_texels of readable texels.
+    static Slab share_view(const SlabGeometry& geometry, const std::vector<std::uint8_t>& owned, const Rgba8* samples,
+                           std::size_t zero_image_texel, std::shared_ptr<const void> owner);
     /// A slab viewing samples owned elsewhere (e.g. a memory-mapped file kept alive by `owner`).
     static Slab view(const SlabGeometry& geometry, const Rgba8* samples, std::shared_ptr<const void> owner);
 
@@ -84,8 +89,11 @@ class Slab {
     const Rgba8* samples() const { return m_samples; }
     /// Share slabs: the texel offset of node image (i, k) in samples() at [k * ns + i]; null for dense slabs.
     const std::int64_t* node_texel_offsets() const { return m_node_offsets.empty() ? nullptr : m_node_offsets.data(); }
-    /// Texels samples() holds (with a share slab's padding).
+    /// Texels samples() holds (with a share slab's padding): the extent of the texel offsets a kernel may read.
     std::size_t stored_texels() const { return m_stored_texels; }
+    /// Bytes of samples this slab can make resident: the whole slab, or a share's owned node images and zero image
+    /// (a mapped share's other pages are never read).
+    std::size_t held_bytes() const { return m_held_texels * sizeof(Rgba8); }
     const Rgba8* node_image(int i, int k) const { return m_samples + node_offset(i, k); }
     /// Writable node image; only for slabs made by allocate().
     Rgba8* mutable_node_image(int i, int k);
@@ -111,6 +119,7 @@ class Slab {
     const Rgba8* m_samples = nullptr;
     std::vector<std::int64_t> m_node_offsets; ///< share slabs only
     std::size_t m_stored_texels = 0;
+    std::size_t m_held_texels = 0;
     Rgba8* m_mutable = nullptr;
     std::shared_ptr<const std::vector<float>> m_depth;
 };
