@@ -151,14 +151,13 @@ void render_distributed_on(const MpiWorld& world, const RenderArgs& a) {
     if (root) writer.emplace(1, 2, sequence ? PngEncoding::fast : PngEncoding::small);
     std::vector<double> ms;
     std::vector<FrameStats> stats;
-    Image frame;
-    for (std::size_t i = 0; i < cameras.size(); ++i) {
-        const DistributedFrame f = renderer.render(cameras[i], frame);
-        if (!root) continue;
+    // Frame i is composited while frame i + 1 renders; rank 0 writes each as it arrives.
+    renderer.render_sequence(cameras, [&](std::size_t i, const Image& frame, const DistributedFrame& f) {
+        if (!root) return;
         ms.push_back(f.stats.milliseconds);
         stats.push_back(f.stats);
         writer->push(seq->outputs[i], frame);
-    }
+    });
     if (!root) return;
     writer->finish();
     if (!a.stats_file.empty()) write_frame_stats_file(a.stats_file, stats);

@@ -11,6 +11,7 @@
 
 #include <chrono>
 #include <cstring>
+#include <future>
 #include <optional>
 
 namespace lumigraph {
@@ -76,30 +77,34 @@ DistributedRenderer::DistributedRenderer(const MpiWorld& world, const std::strin
     world.agree_on([&] { m_renderer = make_renderer(method, m_light_field, mine, pool); });
 }
 
-DistributedFrame DistributedRenderer::render(const Camera& camera, Image& out) {
-    using clock = std::chrono::steady_clock;
-    DistributedFrame f;
-    const auto start = clock::now();
+std::vector<SumImage> DistributedRenderer::render_partial(const Camera& camera, FrameStats& method_stats) {
     std::vector<SumImage> sums;
-    FrameStats method_stats;
     m_world.agree_on([&] { sums = m_renderer->render_sums(camera, method_stats); });
-    f.render_ms = ms_since(start);
+    return sums;
+}
 
-    std::vector<Image> resolved(sums.size());
-    std::int64_t covered = 0;
+DistributedRenderer::Composited DistributedRenderer::composite(const std::vector<SumImage>& sums) const {
+    Composited c;
+    c.resolved.resize(sums.size());
     for (std::size_t n = 0; n < sums.size(); ++n) {
         if (sums[n].width == 0 || sums[n].height == 0) continue;
-        const CompositeTimes t = composite_sums(m_world, sums[n], resolved[n]);
-        f.composite.reduce_ms += t.reduce_ms;
-        f.composite.resolve_ms += t.resolve_ms;
-        f.composite.gather_ms += t.gather_ms;
-        f.composite.bytes_sent += t.bytes_sent;
-        covered += t.covered;
+        const CompositeTimes t = composite_sums(m_world, sums[n], c.resolved[n]);
+        c.times.reduce_ms += t.reduce_ms;
+        c.times.resolve_ms += t.resolve_ms;
+        c.times.gather_ms += t.gather_ms;
+        c.times.bytes_sent += t.bytes_sent;
+        c.covered += t.covered;
     }
-    sums.clear();
+    return c;
+}
 
-    const auto finish_start = clock::now();
-    if (m_world.rank() == 0) f.stats.covered = m_renderer->finish_sums(camera, resolved, covered, out);
+DistributedFrame DistributedRenderer::finish(const Camera& camera, Composited& c, double render_ms,
+                                             const FrameStats& method_stats, Image& out) {
+    DistributedFrame f;
+    f.render_ms = render_ms;
+    f.composite = c.times;
+    const auto finish_start = std::chrono::steady_clock::now();
+    if (m_world.rank() == 0) f.stats.covered = m_renderer->finish_sums(camera, c.resolved, c.covered, out);
     f.finish_ms = ms_since(finish_start);
 
     // The slowest rank sets the pace: its render and compositing times, to rank 0.
@@ -107,7 +112,6 @@ DistributedFrame DistributedRenderer::render(const Camera& camera, Image& out) {
     double most[2] = {0, 0};
     MPI_Reduce(mine, most, 2, MPI_DOUBLE, MPI_MAX, 0, MPI_COMM_WORLD);
     f.stats.pixels = std::int64_t(camera.width) * camera.height;
-    f.stats.milliseconds = ms_since(start);
     f.stats.counters.add("render_ms", f.render_ms);
     f.stats.counters.add("composite_ms", f.composite.reduce_ms + f.composite.resolve_ms);
     f.stats.counters.add("gather_ms", f.composite.gather_ms);
@@ -116,6 +120,52 @@ DistributedFrame DistributedRenderer::render(const Camera& camera, Image& out) {
     f.stats.counters.add("composite_ms_max", most[1]);
     for (const auto& [name, value] : method_stats.counters.entries()) f.stats.counters.add(name, value);
     return f;
+}
+
+DistributedFrame DistributedRenderer::render(const Camera& camera, Image& out) {
+    const auto start = std::chrono::steady_clock::now();
+    FrameStats method_stats;
+    const std::vector<SumImage> sums = render_partial(camera, method_stats);
+    const double render_ms = ms_since(start);
+    Composited c = composite(sums);
+    DistributedFrame f = finish(camera, c, render_ms, method_stats, out);
+    f.stats.milliseconds = ms_since(start);
+    return f;
+}
+
+void DistributedRenderer::render_sequence(const std::vector<Camera>& cameras, const FrameSink& sink) {
+    using clock = std::chrono::steady_clock;
+    // Frame n's compositing in flight while frame n + 1 renders. Only the compositing thread uses the compositing
+    // communicator, and only one frame at a time, in frame order on every rank.
+    struct InFlight {
+        std::size_t index = 0;
+        std::future<Composited> composited;
+        double render_ms = 0;
+        FrameStats method_stats;
+    };
+    const std::launch policy = m_world.compositing_thread_allowed() ? std::launch::async : std::launch::deferred;
+    std::optional<InFlight> in_flight;
+    Image frame;
+    auto last_delivery = clock::now();
+    auto deliver = [&](InFlight& done) {
+        Composited c = done.composited.get();
+        DistributedFrame f = finish(cameras[done.index], c, done.render_ms, done.method_stats, frame);
+        f.stats.milliseconds = ms_since(last_delivery);
+        sink(done.index, frame, f);
+        last_delivery = clock::now();
+    };
+    for (std::size_t i = 0; i < cameras.size(); ++i) {
+        InFlight next;
+        next.index = i;
+        const auto start = clock::now();
+        // If this throws, in_flight's future waits for its compositing, which every rank has started.
+        std::vector<SumImage> sums = render_partial(cameras[i], next.method_stats);
+        next.render_ms = ms_since(start);
+        if (in_flight) deliver(*in_flight);
+        next.composited = std::async(policy, [this, sums = std::move(sums)] { return composite(sums); });
+        in_flight = std::move(next);
+    }
+    if (in_flight) deliver(*in_flight);
 }
 
 } // namespace lumigraph

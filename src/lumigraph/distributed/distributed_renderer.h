@@ -10,6 +10,7 @@
 #include "lumigraph/parallel/worker_pool.h"
 #include "lumigraph/render/renderer.h"
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -35,6 +36,14 @@ class DistributedRenderer {
     /// A failure on any rank before compositing throws AgreedError on every rank.
     DistributedFrame render(const Camera& camera, Image& out);
 
+    /// Frame `index` of a sequence, on rank 0 (elsewhere the image is empty). stats.milliseconds is the time since the
+    /// previous frame was delivered (the first: since its render began), so the frames' times add up to the wall time.
+    using FrameSink = std::function<void(std::size_t index, const Image& frame, const DistributedFrame& f)>;
+    /// Collective: renders `cameras` in order with one frame of latency: frame n is composited on a compositing
+    /// thread (its own communicator) while frame n + 1 renders, as gl's pipes overlap frames; where MPI gives no
+    /// MPI_THREAD_MULTIPLE, frame by frame. Frames are bit-identical to render()'s. Failures as in render().
+    void render_sequence(const std::vector<Camera>& cameras, const FrameSink& sink);
+
     /// Rank 0's method renderer (for layers such as sw's "intermediate" after a frame).
     const Renderer& renderer() const { return *m_renderer; }
     /// Samples this rank holds, and the whole light field's.
@@ -42,6 +51,18 @@ class DistributedRenderer {
     std::size_t total_samples() const { return m_total_samples; }
 
   private:
+    /// One frame's sums composited: the resolved images (rank 0: whole; elsewhere empty) and what it cost.
+    struct Composited {
+        std::vector<Image> resolved;
+        std::int64_t covered = 0;
+        CompositeTimes times;
+    };
+    std::vector<SumImage> render_partial(const Camera& camera, FrameStats& method_stats);
+    Composited composite(const std::vector<SumImage>& sums) const;
+    /// Rank 0 finishes the frame into `out`; every rank sends its render and compositing times to rank 0.
+    DistributedFrame finish(const Camera& camera, Composited& c, double render_ms, const FrameStats& method_stats,
+                            Image& out);
+
     const MpiWorld& m_world;
     std::shared_ptr<NodeShare> m_share;
     LightField m_light_field;

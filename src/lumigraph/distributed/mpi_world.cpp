@@ -2,6 +2,8 @@
 // MPI initialisation and the agreement step.
 #include "lumigraph/distributed/mpi_world.h"
 
+#include "lumigraph/distributed/mpi_communicators.h"
+
 #include <mpi.h>
 
 #include <cstdlib>
@@ -13,17 +15,23 @@ MpiWorld::MpiWorld() {
     int initialized = 0;
     MPI_Initialized(&initialized);
     if (initialized) fail("MPI is already initialised in this process");
-    // Only the thread that made the world calls MPI.
+    // The thread that made the world calls MPI, and a compositing thread on its own communicator where MPI gives
+    // MPI_THREAD_MULTIPLE (otherwise frames are composited on this thread, one after the other).
     int provided = 0;
-    if (MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided) != MPI_SUCCESS)
+    if (MPI_Init_thread(nullptr, nullptr, MPI_THREAD_MULTIPLE, &provided) != MPI_SUCCESS)
         fail("--distributed: MPI_Init failed (run under mpirun)");
+    m_thread_multiple = provided >= MPI_THREAD_MULTIPLE;
     // Errors in collectives return codes instead of aborting; agree() and abort() decide what happens.
     MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN);
     MPI_Comm_rank(MPI_COMM_WORLD, &m_rank);
     MPI_Comm_size(MPI_COMM_WORLD, &m_size);
+    m_communicators = std::make_unique<Communicators>();
+    if (MPI_Comm_dup(MPI_COMM_WORLD, &m_communicators->compositing) != MPI_SUCCESS) abort(1);
+    MPI_Comm_set_errhandler(m_communicators->compositing, MPI_ERRORS_RETURN);
 }
 
 MpiWorld::~MpiWorld() {
+    if (m_communicators && m_communicators->compositing != MPI_COMM_NULL) MPI_Comm_free(&m_communicators->compositing);
     MPI_Finalize();
 }
 

@@ -5,6 +5,7 @@
 
 #include "lumigraph/core/error.h"
 
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -17,6 +18,9 @@ class AgreedError : public Error {
 };
 
 /// MPI_COMM_WORLD, initialised for the lifetime of the object (one per process; MPI cannot be initialised twice).
+/// Agreement and the other steps here run on MPI_COMM_WORLD from the thread that made the world; frames are
+/// composited on a duplicate of it (mpi_communicators.h), from a compositing thread where MPI allows it, so the two
+/// never see each other's collectives.
 class MpiWorld {
   public:
     MpiWorld();
@@ -26,6 +30,8 @@ class MpiWorld {
 
     int rank() const { return m_rank; }
     int size() const { return m_size; }
+    /// Whether MPI gave MPI_THREAD_MULTIPLE: a second thread may composite while this one renders and agrees.
+    bool compositing_thread_allowed() const { return m_thread_multiple; }
 
     /// Collective: returns if no rank passes an error; otherwise throws AgreedError on every rank, naming the lowest
     /// failing rank and its error.
@@ -51,8 +57,13 @@ class MpiWorld {
     /// Ends every rank of the job at once (a failure the others cannot learn of through agree()).
     [[noreturn]] void abort(int code) const;
 
+    struct Communicators;
+    const Communicators& communicators() const { return *m_communicators; }
+
   private:
     int m_rank = 0, m_size = 1;
+    bool m_thread_multiple = false;
+    std::unique_ptr<Communicators> m_communicators;
 };
 
 } // namespace lumigraph

@@ -3,7 +3,7 @@
 #include "lumigraph/distributed/sum_compositor.h"
 
 #include "lumigraph/core/error.h"
-#include "lumigraph/distributed/mpi_world.h"
+#include "lumigraph/distributed/mpi_communicators.h"
 
 #include <mpi.h>
 
@@ -30,6 +30,7 @@ CompositeTimes composite_sums(const MpiWorld& world, const SumImage& sums, Image
     using clock = std::chrono::steady_clock;
     CompositeTimes t;
     const int ranks = world.size(), me = world.rank();
+    MPI_Comm comm = world.communicators().compositing;
     const std::size_t row_words = sums.row_words();
     if (std::size_t(sums.height) * row_words > std::size_t(std::numeric_limits<int>::max()))
         fail("distributed compositing: an image of {} words exceeds MPI's int counts", sums.height * row_words);
@@ -42,7 +43,7 @@ CompositeTimes composite_sums(const MpiWorld& world, const SumImage& sums, Image
     std::vector<int> counts = std::vector<int>(std::size_t(ranks));
     for (int r = 0; r < ranks; ++r) counts[std::size_t(r)] = rows_of(r) * int(row_words);
     std::vector<std::uint32_t> band = std::vector<std::uint32_t>(std::size_t(counts[std::size_t(me)]));
-    check_mpi(MPI_Reduce_scatter(sums.words.data(), band.data(), counts.data(), MPI_UINT32_T, MPI_SUM, MPI_COMM_WORLD),
+    check_mpi(MPI_Reduce_scatter(sums.words.data(), band.data(), counts.data(), MPI_UINT32_T, MPI_SUM, comm),
               "MPI_Reduce_scatter");
     t.reduce_ms = ms_since(start);
     t.bytes_sent += (sums.words.size() - band.size()) * sizeof(std::uint32_t);
@@ -62,10 +63,10 @@ CompositeTimes composite_sums(const MpiWorld& world, const SumImage& sums, Image
     }
     if (me == 0 && (out.width() != sums.width || out.height() != sums.height)) out = Image(sums.width, sums.height);
     check_mpi(MPI_Gatherv(pixels.data(), int(pixels.size()), MPI_UINT32_T, me == 0 ? out.data() : nullptr,
-                          pixel_counts.data(), displacements.data(), MPI_UINT32_T, 0, MPI_COMM_WORLD),
+                          pixel_counts.data(), displacements.data(), MPI_UINT32_T, 0, comm),
               "MPI_Gatherv");
     std::int64_t covered = 0;
-    check_mpi(MPI_Reduce(&t.covered, &covered, 1, MPI_INT64_T, MPI_SUM, 0, MPI_COMM_WORLD), "MPI_Reduce");
+    check_mpi(MPI_Reduce(&t.covered, &covered, 1, MPI_INT64_T, MPI_SUM, 0, comm), "MPI_Reduce");
     if (me == 0) t.covered = covered;
     t.gather_ms = ms_since(gather_start);
     if (me != 0) t.bytes_sent += pixels.size() * sizeof(Rgba8);
