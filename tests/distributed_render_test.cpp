@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // `mpirun -np N lumigraph render ... --distributed`: 1 to 4 ranks give images bit-identical to the single-process
-// render for rt, sw and gl and every basis, paths included; a bad file on one rank ends every rank with one line
-// naming that rank. Skipped, with the reason, where the build has no MPI or no mpirun.
+// render for rt, sw and gl and every basis, paths included (frame n composited while frame n + 1 renders); a light
+// field larger than a per-rank --memory-limit renders across ranks; a bad file on one rank ends every rank with one
+// line naming that rank. Skipped, with the reason, where the build has no MPI or no mpirun.
 #include "support/cli_run.h"
 #include "support/gl.h"
 #include "support/temp_folder.h"
@@ -69,8 +70,9 @@ bool same_pixels(const fs::path& a, const fs::path& b) {
 }
 
 /// Renders `args` (a camera path into a folder) once alone and once on each rank count; every frame must match.
+/// `distributed_args` go to the distributed renders only.
 void expect_bit_identical(const Fixture& f, const fs::path& file, const std::string& args,
-                          const std::vector<int>& rank_counts) {
+                          const std::vector<int>& rank_counts, const std::string& distributed_args = "") {
     const fs::path single = f.dir / "single";
     fs::remove_all(single);
     CliResult r = run_cli("render " + file.string() + " " + args + " --threads 1 --path " + f.path.string() + " -o " +
@@ -79,8 +81,8 @@ void expect_bit_identical(const Fixture& f, const fs::path& file, const std::str
     for (const int ranks : rank_counts) {
         const fs::path out = f.dir / ("ranks" + std::to_string(ranks));
         fs::remove_all(out);
-        r = run_cli("render " + file.string() + " " + args + " --threads 1 --distributed --path " + f.path.string() +
-                        " -o " + out.string(),
+        r = run_cli("render " + file.string() + " " + args + " --threads 1 --distributed " + distributed_args +
+                        " --path " + f.path.string() + " -o " + out.string(),
                     "timeout 120 " + mpirun(ranks));
         ASSERT_EQ(r.exit_code, 0) << args << " on " << ranks << " ranks: " << r.output;
         EXPECT_NE(r.output.find("on " + std::to_string(ranks) + " ranks"), std::string::npos) << r.output;
@@ -146,4 +148,33 @@ TEST(DistributedRender, BadFileOnOneRankEndsEveryRankWithOneLine) {
         ++lines;
     EXPECT_EQ(lines, 1u) << r.output;
     EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(DistributedRender, LightFieldAboveTheMemoryLimitRendersAcrossRanks) {
+    LUMIGRAPH_SKIP_WITHOUT_MPI();
+    LUMIGRAPH_REQUIRE_CLI();
+    Fixture f;
+    // 6x5 node images of 24x24 samples: 69120 bytes. A limit of 32 KiB: one process (or 2 ranks, 15 images and
+    // the zero image each) cannot hold it, 4 ranks (8 images and the zero image at most) can.
+    const std::string limit = " --memory-limit 32K";
+    const fs::path out = f.dir / "one.png";
+    CliResult r =
+        run_cli("render " + f.lf.string() + limit + " --size 32x32 --eye 0,0,3 --look-at 0,0,0 -o " + out.string());
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("lumigraph: " + f.lf.string() +
+                            ": the light field's samples need 69120 bytes, more than "
+                            "--memory-limit 32K"),
+              std::string::npos)
+        << r.output;
+    EXPECT_FALSE(fs::exists(out));
+    r = run_cli("render " + f.lf.string() + limit + " --distributed --size 32x32 --eye 0,0,3 --look-at 0,0,0 -o " +
+                    out.string(),
+                "timeout 120 " + mpirun(2));
+    EXPECT_NE(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("lumigraph: rank 0: " + f.lf.string() + ": this share needs 36864 bytes"),
+              std::string::npos)
+        << r.output;
+    EXPECT_FALSE(fs::exists(out));
+    // The single process renders it without the limit; the ranks under it, bit for bit the same.
+    expect_bit_identical(f, f.lf, "--method rt --basis bilinear", {4}, limit);
 }

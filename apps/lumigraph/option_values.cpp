@@ -63,6 +63,19 @@ std::size_t DecodeFlags::budget_bytes() const {
     return std::size_t(mib * (1 << 20));
 }
 
+std::uint64_t memory_limit_option(const std::string& text) {
+    if (text.empty()) return 0;
+    std::size_t digits = 0;
+    while (digits < text.size() && text[digits] >= '0' && text[digits] <= '9') ++digits;
+    const std::string suffix = text.substr(digits);
+    const int shift = suffix.empty() ? 0 : suffix == "K" ? 10 : suffix == "M" ? 20 : suffix == "G" ? 30 : -1;
+    if (digits == 0 || digits > 12 || shift < 0)
+        fail("--memory-limit {}: expected a number of bytes, optionally with K, M or G (e.g. 512M)", text);
+    const std::uint64_t bytes = std::stoull(text.substr(0, digits)) << shift;
+    if (bytes == 0) fail("--memory-limit {}: must be more than 0 bytes", text);
+    return bytes;
+}
+
 int threads_option(int requested) {
     if (requested < 0 || requested > WorkerPool::max_threads)
         fail("--threads {} is outside 0..{} (0 = all hardware threads)", requested, WorkerPool::max_threads);

@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -28,6 +29,10 @@ struct CountPair {
     int a = 0, b = 0;
 };
 CountPair count_pair_option(const std::string& text, const char* option, int lo, int hi, const char* example);
+
+/// --memory-limit BYTES (a whole number, or with a K, M or G suffix: KiB, MiB, GiB); 0 for "" (no limit). Throws
+/// lumigraph::Error naming --memory-limit if it is not a positive size.
+std::uint64_t memory_limit_option(const std::string& text);
 
 /// The pool size for --threads `requested` (0 = all hardware threads); the error names --threads.
 int threads_option(int requested);

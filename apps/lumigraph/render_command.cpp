@@ -46,6 +46,7 @@ struct RenderArgs {
     std::string stats_file;
     DecodeFlags decode;
     bool distributed = false;
+    std::string memory_limit;
 };
 
 void run_render(const RenderArgs& a) {
@@ -62,6 +63,14 @@ void run_render(const RenderArgs& a) {
     FrameSequence seq =
         resolve_frame_sequence(a.camera, a.path_file, a.output, {a.stats_file, a.dump_intermediate}, {a.input});
     a.lens.apply(seq.cameras);
+    if (const std::uint64_t limit = memory_limit_option(a.memory_limit)) {
+        const ContainerInfo info = read_container_info(a.input);
+        if (info.sample_bytes > limit)
+            fail(
+                "{}: the light field's samples need {} bytes, more than --memory-limit {} ({} bytes); render it across "
+                "ranks (mpirun -np N lumigraph render ... --distributed --memory-limit {})",
+                a.input, info.sample_bytes, a.memory_limit, limit, a.memory_limit);
+    }
     WorkerPool pool(threads_option(a.threads));
     const DecodeMode decode = decode_mode_of(a.decode.mode);
     const RenderableLightField lf(a.input, method.name, decode, a.decode.budget_bytes(), pool.thread_count());
@@ -117,7 +126,9 @@ void render_distributed_on(const MpiWorld& world, const RenderArgs& a) {
     const MethodSpec* method = nullptr;
     std::optional<FrameSequence> seq;
     std::vector<Camera> cameras;
+    std::uint64_t memory_limit = 0;
     world.agree_on([&] {
+        memory_limit = memory_limit_option(a.memory_limit);
         options.basis = basis_option(a.basis);
         method = &method_option(a.method);
         options.method = a.method_flags.values_for(*method);
@@ -144,7 +155,7 @@ void render_distributed_on(const MpiWorld& world, const RenderArgs& a) {
         if (a.output.empty()) fail("--distributed needs -o (an output PNG, or a folder with --path)");
     });
     WorkerPool pool(threads_option(a.threads));
-    DistributedRenderer renderer(world, a.input, method->name, options, pool);
+    DistributedRenderer renderer(world, a.input, method->name, options, pool, memory_limit);
     const bool root = world.rank() == 0;
     const bool sequence = !a.path_file.empty();
     std::optional<PngWriteQueue> writer;
@@ -199,6 +210,9 @@ void add_render_command(CLI::App& app) {
     args->camera.add_to(*cmd);
     args->decode.add_to(*cmd);
     args->lens.add_to(*cmd);
+    cmd->add_option("--memory-limit", args->memory_limit,
+                    "most bytes of samples this process (with --distributed: each rank) may hold, e.g. 512M; a light "
+                    "field (a rank's share) that needs more is refused before it is read (docs/distributed.md)");
 #ifdef LUMIGRAPH_WITH_MPI
     cmd->add_flag("--distributed", args->distributed,
                   "render across the ranks of an MPI job (mpirun -np N lumigraph render ... --distributed): each rank "

@@ -43,7 +43,7 @@ void check_same_light_field(const MpiWorld& world, const ContainerInfo& info, co
 } // namespace
 
 DistributedRenderer::DistributedRenderer(const MpiWorld& world, const std::string& path, const std::string& method,
-                                         const RenderOptions& options, WorkerPool& pool)
+                                         const RenderOptions& options, WorkerPool& pool, std::uint64_t memory_limit)
     : m_world(world), m_share(std::make_shared<NodeShare>()) {
     ContainerInfo info;
     world.agree_on([&] { info = read_container_info(path); });
@@ -60,7 +60,8 @@ DistributedRenderer::DistributedRenderer(const MpiWorld& world, const std::strin
         m_total_samples += info.slabs[s].sample_count();
         m_share->owned.push_back(std::move(mine));
     }
-    world.agree_on([&] { m_light_field = read_light_field_share(path, m_share->owned, pool.thread_count()); });
+    world.agree_on(
+        [&] { m_light_field = read_light_field_share(path, m_share->owned, pool.thread_count(), memory_limit); });
 
     // sw's resolution rule reads every node: each rank contributes its nodes' subsets (zero elsewhere). The other
     // methods have no such rule.

@@ -10,6 +10,7 @@
 #include "lumigraph/parallel/worker_pool.h"
 #include "lumigraph/render/renderer.h"
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -27,10 +28,11 @@ struct DistributedFrame {
 
 class DistributedRenderer {
   public:
-    /// Collective: every rank reads its share of `path` (read_light_field_share), then makes `method`'s renderer over
-    /// it. A failure on any rank throws AgreedError on every rank. `pool` must outlive the renderer.
+    /// Collective: every rank reads its share of `path` (read_light_field_share, refusing a share above a non-zero
+    /// `memory_limit` in bytes), then makes `method`'s renderer over it. A failure on any rank throws AgreedError on
+    /// every rank. `pool` must outlive the renderer.
     DistributedRenderer(const MpiWorld& world, const std::string& path, const std::string& method,
-                        const RenderOptions& options, WorkerPool& pool);
+                        const RenderOptions& options, WorkerPool& pool, std::uint64_t memory_limit = 0);
 
     /// Collective: renders `camera`; on rank 0 `out` receives the frame, bit-identical to the single-process render.
     /// A failure on any rank before compositing throws AgreedError on every rank.

@@ -9,7 +9,7 @@
 namespace lumigraph {
 
 struct MpiWorld::Communicators {
-    MPI_Comm control = MPI_COMM_WORLD; ///< agreement, the renderer's set-up, per-frame timings
+    MPI_Comm control = MPI_COMM_WORLD;    ///< agreement, the renderer's set-up, per-frame timings
     MPI_Comm compositing = MPI_COMM_NULL; ///< composite_sums only (a duplicate of MPI_COMM_WORLD)
 };
 

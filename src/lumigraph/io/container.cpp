@@ -912,7 +912,7 @@ LightField read_light_field_share(const std::string& path, const std::vector<std
     }
     if (owned.size() != raw.size())
         fail("{}: a node share for {} slabs, the file has {}", path, owned.size(), raw.size());
-    std::uint64_t share_bytes = 0, decoded_bytes = 0;
+    std::uint64_t share_bytes = 0, decoded_bytes = 0, images = 0;
     for (std::size_t si = 0; si < raw.size(); ++si) {
         const SlabGeometry& g = raw[si].geometry;
         if (owned[si].size() != std::size_t(g.ns) * std::size_t(g.nt))
@@ -920,14 +920,17 @@ LightField read_light_field_share(const std::string& path, const std::vector<std
                  std::size_t(g.ns) * g.nt);
         std::uint64_t held = 1; // the zero image
         for (const std::uint8_t o : owned[si]) held += o ? 1 : 0;
+        images += held;
         share_bytes += held * g.node_pixels() * sizeof(Rgba8);
         if (!raw[si].file_offset) decoded_bytes += g.sample_bytes();
     }
     if (memory_limit > 0 && share_bytes + decoded_bytes > memory_limit)
-        fail("{}: this share needs {} bytes of samples ({} of node images{}), more than the memory limit of {} bytes; "
-             "use more ranks",
-             path, share_bytes + decoded_bytes, share_bytes,
-             decoded_bytes ? fmt::format(", {} to decode compressed or chunked slabs whole first", decoded_bytes) : "",
+        fail("{}: this share needs {} bytes of samples ({} node images with the zero image{}), more than the memory "
+             "limit of {} bytes; use more ranks",
+             path, share_bytes + decoded_bytes, images,
+             decoded_bytes
+                 ? fmt::format(", and {} bytes to decode compressed or chunked slabs whole first", decoded_bytes)
+                 : "",
              memory_limit);
     for (const RawSlab& r : raw)
         if (!r.file_offset && !whole) whole = read_light_field(path, threads);

@@ -18,9 +18,9 @@ class SparseFileMapping {
   public:
     /// Maps bytes [offset, offset + bytes) of `path`: the pages that hold `ranges` privately from the file, the other
     /// pages of the window and `tail_bytes` after it (from tail_offset()) as zeros from anonymous memory, which costs
-    /// only the pages that are read. Each range is its own mapping, so a fault in one never maps file pages outside it (the kernel's
-    /// fault-around stops at a mapping's end). Throws lumigraph::Error naming the file on failure, or if the window
-    /// runs past the file's end.
+    /// only the pages that are read. Each range is its own mapping, so a fault in one never maps file pages outside it
+    /// (the kernel's fault-around stops at a mapping's end). Throws lumigraph::Error naming the file on failure, or if
+    /// the window runs past the file's end.
     static std::shared_ptr<const SparseFileMapping> open(const std::string& path, std::uint64_t offset,
                                                          std::uint64_t bytes, const ByteRanges& ranges,
                                                          std::size_t tail_bytes);
