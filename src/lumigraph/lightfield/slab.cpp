@@ -87,8 +87,9 @@ Slab Slab::share(const SlabGeometry& geometry, const std::vector<std::uint8_t>& 
     std::size_t held = 0;
     for (std::size_t n = 0; n < nodes; ++n)
         if (owned[n]) s.m_node_offsets[n] = std::int64_t(held++ * pixels);
+    s.m_zero_texel = std::int64_t(held * pixels);
     for (std::size_t n = 0; n < nodes; ++n)
-        if (!owned[n]) s.m_node_offsets[n] = std::int64_t(held * pixels); // the zero image
+        if (!owned[n]) s.m_node_offsets[n] = s.m_zero_texel;
     s.m_stored_texels = s.m_held_texels = (held + 1) * pixels + std::size_t(geometry.nu) + share_padding_texels;
     auto storage = std::shared_ptr<Rgba8[]>(new Rgba8[s.m_stored_texels]());
     s.m_mutable = storage.get();
@@ -108,6 +109,7 @@ Slab Slab::share_view(const SlabGeometry& geometry, const std::vector<std::uint8
     s.m_samples = samples;
     s.m_owner = std::move(owner);
     s.m_node_offsets.resize(nodes);
+    s.m_zero_texel = std::int64_t(zero_image_texel);
     std::size_t held = 1; // the zero image
     for (std::size_t n = 0; n < nodes; ++n) {
         s.m_node_offsets[n] = std::int64_t(owned[n] ? n * pixels : zero_image_texel);

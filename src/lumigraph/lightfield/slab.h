@@ -89,6 +89,8 @@ class Slab {
     const Rgba8* samples() const { return m_samples; }
     /// Share slabs: the texel offset of node image (i, k) in samples() at [k * ns + i]; null for dense slabs.
     const std::int64_t* node_texel_offsets() const { return m_node_offsets.empty() ? nullptr : m_node_offsets.data(); }
+    /// Share slabs: the texel offset of the zero image every node that is not the share's reads; -1 otherwise.
+    std::int64_t zero_image_texel() const { return m_zero_texel; }
     /// Texels samples() holds (with a share slab's padding): the extent of the texel offsets a kernel may read.
     std::size_t stored_texels() const { return m_stored_texels; }
     /// Bytes of samples this slab can make resident: the whole slab, or a share's owned node images and zero image
@@ -120,6 +122,7 @@ class Slab {
     std::vector<std::int64_t> m_node_offsets; ///< share slabs only
     std::size_t m_stored_texels = 0;
     std::size_t m_held_texels = 0;
+    std::int64_t m_zero_texel = -1;
     Rgba8* m_mutable = nullptr;
     std::shared_ptr<const std::vector<float>> m_depth;
 };

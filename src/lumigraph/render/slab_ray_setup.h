@@ -21,6 +21,9 @@ struct SlabRaySetup {
     /// Share slabs (Slab::share): texel offset of node image (i, k) at [k * ns + i], below 2^31; null: dense, node n
     /// at n * node_texels.
     const std::int32_t* node_base = nullptr;
+    /// Share slabs: the zero image's texel offset (Slab::zero_image_texel), which the nodes that are not this
+    /// renderer's read; a gather whose every active lane reads it adds zero and is skipped. -1: none.
+    std::int32_t zero_texel = -1;
     float r0[3] = {}, dx[3] = {}, dy[3] = {};
     float sigma_a = 0, sigma_b = 0, tau_a = 0, tau_b = 0;
     float mu_a = 0, mu_b = 0, nu_a = 0, nu_b = 0;

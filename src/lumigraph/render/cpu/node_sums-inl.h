@@ -80,6 +80,19 @@ HWY_INLINE std::size_t node_texel_offset(const SlabRaySetup& s, int i, int k) {
                        : n * std::size_t(s.node_texels);
 }
 
+/// add_node_gathered, skipped where every active lane's node is not this share's (it reads the zero image: adding
+/// it changes no bit), so a rank's gathers fall with its share of the nodes.
+template <class DF>
+HWY_INLINE void add_node_gathered_if_held(DF df, const SlabRaySetup& s, const UvTaps<DF>& uv,
+                                          hn::Mask<hn::RebindToSigned<DF>> active,
+                                          hn::Vec<hn::RebindToSigned<DF>> node_offset,
+                                          hn::Vec<hn::RebindToUnsigned<DF>> w, RgbaQ15<DF>& acc) {
+    const hn::RebindToSigned<DF> di;
+    if (s.zero_texel >= 0 && hn::AllTrue(di, hn::Or(hn::Eq(node_offset, hn::Set(di, s.zero_texel)), hn::Not(active))))
+        return;
+    add_node_gathered(df, s.texels, uv, node_offset, w, acc);
+}
+
 /// The window path for a separable basis: every node that any active lane weights, each read from one window per UV
 /// row. False (nothing added) when the lanes' nodes or UV footprint spread too far for it to pay. `rows` is LaneRows
 /// or UniformRows.
@@ -131,11 +144,12 @@ HWY_INLINE void add_nodes(DF df, const SlabRaySetup& s, const StAxis<B, DF>& sa,
     const StAxis<B, DF>& ta = rows.axis();
     const hn::RebindToSigned<DF> di;
     const auto ns = hn::Set(di, s.ns);
+    const auto act = hn::RebindMask(di, active);
     for (int b = 0; b < StAxis<B, DF>::taps; ++b) {
         const auto row = hn::Mul(ta.node[b], ns);
         for (int a = 0; a < StAxis<B, DF>::taps; ++a)
-            add_node_gathered(df, s.texels, uv, node_texel_offsets(di, s, hn::Add(row, sa.node[a])),
-                              q15_mul(sa.w[a], ta.w[b]), acc);
+            add_node_gathered_if_held(df, s, uv, act, node_texel_offsets(di, s, hn::Add(row, sa.node[a])),
+                                      q15_mul(sa.w[a], ta.w[b]), acc);
     }
 }
 
@@ -161,9 +175,11 @@ HWY_INLINE RgbaQ15<DF> reconstruct_sums(DF df, const SlabRaySetup& s, const Slab
         const auto i1 = hn::Add(i, hn::Set(di, 1)), k1 = hn::Add(k, hn::Set(di, 1));
         const auto below = hn::Ge(fs, ft);
         const auto mid = hn::IfThenElse(hn::RebindMask(di, below), node(i1, k), node(i, k1));
-        add_node_gathered(df, s.texels, uv, node(i, k), q15(df, hn::Sub(one, hn::IfThenElse(below, fs, ft))), acc);
-        add_node_gathered(df, s.texels, uv, mid, q15(df, hn::Abs(hn::Sub(fs, ft))), acc);
-        add_node_gathered(df, s.texels, uv, node(i1, k1), q15(df, hn::Min(fs, ft)), acc);
+        const auto act = hn::RebindMask(di, active);
+        add_node_gathered_if_held(df, s, uv, act, node(i, k), q15(df, hn::Sub(one, hn::IfThenElse(below, fs, ft))),
+                                  acc);
+        add_node_gathered_if_held(df, s, uv, act, mid, q15(df, hn::Abs(hn::Sub(fs, ft))), acc);
+        add_node_gathered_if_held(df, s, uv, act, node(i1, k1), q15(df, hn::Min(fs, ft)), acc);
     } else {
         add_nodes(df, s, StAxis<B, DF>(df, l.sigma, s.ns), rows, uv, active, windows, acc);
     }

@@ -17,6 +17,7 @@ RtFrame make_rt_frame(const LightField& lf, const Camera& camera, Basis basis, s
             const std::size_t nodes = std::size_t(slab.geometry().ns) * std::size_t(slab.geometry().nt);
             f.node_bases.emplace_back(offsets, offsets + nodes); // below 2^31: the renderers check stored_texels
             s.node_base = f.node_bases.back().data();
+            s.zero_texel = std::int32_t(slab.zero_image_texel());
         }
         f.slabs.push_back(s);
     }
