@@ -61,7 +61,7 @@ void run_mpi_bench(const MpiBenchArgs& a) {
             options.basis = basis;
             WorkerPool pool(threads_option(a.threads));
             double total_ms = 0;
-            std::vector<double> frame_ms, render_ms, composite_ms, gather_ms, finish_ms;
+            std::vector<double> frame_ms, render_ms, render_cpu_ms, composite_ms, gather_ms, finish_ms;
             std::uint64_t bytes = 0;
             std::size_t share = 0, total = 0;
             {
@@ -75,6 +75,7 @@ void run_mpi_bench(const MpiBenchArgs& a) {
                     const DistributedFrame f = renderer.render(camera, frame);
                     frame_ms.push_back(f.stats.milliseconds);
                     render_ms.push_back(f.stats.counters.get("render_ms_max"));
+                    render_cpu_ms.push_back(f.stats.counters.get("render_cpu_ms_max"));
                     composite_ms.push_back(f.composite.reduce_ms + f.composite.resolve_ms);
                     gather_ms.push_back(f.composite.gather_ms);
                     finish_ms.push_back(f.finish_ms);
@@ -109,6 +110,7 @@ void run_mpi_bench(const MpiBenchArgs& a) {
                                  {"fps", fps},
                                  {"frame_ms_median", median(frame_ms)},
                                  {"render_ms_median", median(render_ms)},
+                                 {"render_cpu_ms_median", median(render_cpu_ms)},
                                  {"composite_ms_median", median(composite_ms)},
                                  {"gather_ms_median", median(gather_ms)},
                                  {"finish_ms_median", median(finish_ms)},
@@ -126,10 +128,10 @@ void run_mpi_bench(const MpiBenchArgs& a) {
             fmt::print("{} {} {}^2 on {} rank{} x {} thread{}: {:.2f} frames/s (median frame {:.2f} ms)\n", a.method,
                        basis_name(basis), a.size, world.size(), world.size() == 1 ? "" : "s", pool.thread_count(),
                        pool.thread_count() == 1 ? "" : "s", fps, median(frame_ms));
-            fmt::print("  per frame (medians): render {:.2f} ms (slowest rank), composite {:.2f} ms, gather {:.2f} ms, "
-                       "finish {:.2f} ms; rank 0 sent {:.2f} MB\n",
-                       median(render_ms), median(composite_ms), median(gather_ms), median(finish_ms),
-                       double(bytes) / 1e6);
+            fmt::print("  per frame (medians): render {:.2f} ms ({:.2f} ms of CPU; slowest rank), composite {:.2f} ms, "
+                       "gather {:.2f} ms, finish {:.2f} ms; rank 0 sent {:.2f} MB\n",
+                       median(render_ms), median(render_cpu_ms), median(composite_ms), median(gather_ms),
+                       median(finish_ms), double(bytes) / 1e6);
             fmt::print("  rank 0 holds {:.1f}% of the samples; largest resident set of any rank {:.1f} MiB\n",
                        total ? 100.0 * double(share) / double(total) : 0.0, rss_max);
             fmt::print("  compositing alone, 1024^2 rt sums (12 MB) across {} ranks: median {:.2f} ms (slowest rank)\n",

@@ -10,6 +10,7 @@
 #include <mpi.h>
 
 #include <chrono>
+#include <ctime>
 #include <cstring>
 #include <future>
 #include <optional>
@@ -19,6 +20,14 @@ namespace lumigraph {
 namespace {
 double ms_since(std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+
+/// CPU time of this process so far (every thread), ms: what a rank's render costs however often the scheduler parks
+/// it (ranks oversubscribing cores).
+double process_cpu_ms() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
 }
 
 /// Every rank's geometry must be the same light field's: compares counts and extents through a min/max reduction.
@@ -80,7 +89,11 @@ DistributedRenderer::DistributedRenderer(const MpiWorld& world, const std::strin
 
 std::vector<SumImage> DistributedRenderer::render_partial(const Camera& camera, FrameStats& method_stats) {
     std::vector<SumImage> sums;
-    m_world.agree_on([&] { sums = m_renderer->render_sums(camera, method_stats); });
+    m_world.agree_on([&] {
+        const double cpu = process_cpu_ms();
+        sums = m_renderer->render_sums(camera, method_stats);
+        method_stats.counters.add("render_cpu_ms", process_cpu_ms() - cpu);
+    });
     return sums;
 }
 
@@ -109,9 +122,10 @@ DistributedFrame DistributedRenderer::finish(const Camera& camera, Composited& c
     f.finish_ms = ms_since(finish_start);
 
     // The slowest rank sets the pace: its render and compositing times, to rank 0.
-    double mine[2] = {f.render_ms, f.composite.reduce_ms + f.composite.resolve_ms + f.composite.gather_ms};
-    double most[2] = {0, 0};
-    MPI_Reduce(mine, most, 2, MPI_DOUBLE, MPI_MAX, 0, MPI_COMM_WORLD);
+    double mine[3] = {f.render_ms, f.composite.reduce_ms + f.composite.resolve_ms + f.composite.gather_ms,
+                      method_stats.counters.get("render_cpu_ms")};
+    double most[3] = {0, 0, 0};
+    MPI_Reduce(mine, most, 3, MPI_DOUBLE, MPI_MAX, 0, MPI_COMM_WORLD);
     f.stats.pixels = std::int64_t(camera.width) * camera.height;
     f.stats.counters.add("render_ms", f.render_ms);
     f.stats.counters.add("composite_ms", f.composite.reduce_ms + f.composite.resolve_ms);
@@ -119,6 +133,7 @@ DistributedFrame DistributedRenderer::finish(const Camera& camera, Composited& c
     f.stats.counters.add("finish_ms", f.finish_ms);
     f.stats.counters.add("render_ms_max", most[0]);
     f.stats.counters.add("composite_ms_max", most[1]);
+    f.stats.counters.add("render_cpu_ms_max", most[2]);
     for (const auto& [name, value] : method_stats.counters.entries()) f.stats.counters.add(name, value);
     return f;
 }

@@ -18,8 +18,9 @@
 
 namespace lumigraph {
 
-/// One distributed frame's cost on this rank (rank 0: the frame's; counters "render_ms", "composite_ms",
-/// "gather_ms", "finish_ms" and the maxima over ranks "render_ms_max", "composite_ms_max").
+/// One distributed frame's cost on this rank (rank 0: the frame's; counters "render_ms", "render_cpu_ms" (the
+/// process's CPU time during the render: immune to ranks waiting for a core), "composite_ms", "gather_ms",
+/// "finish_ms" and the maxima over ranks "render_ms_max", "render_cpu_ms_max", "composite_ms_max").
 struct DistributedFrame {
     FrameStats stats;
     CompositeTimes composite;
