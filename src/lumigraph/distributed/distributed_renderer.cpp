@@ -10,8 +10,8 @@
 #include <mpi.h>
 
 #include <chrono>
-#include <ctime>
 #include <cstring>
+#include <ctime>
 #include <future>
 #include <optional>
 
