@@ -22,6 +22,7 @@
 #include <cstring>
 #include <fcntl.h>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <unistd.h>
 #include <vector>
@@ -943,7 +944,11 @@ LightField read_light_field_share(const std::string& path, const std::vector<std
             const std::size_t pixels = g.node_pixels();
             if (raw[si].file_offset) {
                 const detail::ByteRanges ranges = owned_node_ranges(g, owned[si]);
-                if (ranges.size() > max_mapped_node_ranges) {
+                // The zero image after the mapped window sits past the slab's samples: the 32-bit gathers must
+                // still reach it (else the compact store, whose offsets are the share's alone).
+                const std::size_t past_window = 2 * pixels + std::size_t(g.nu) + Slab::share_padding_texels + 4096;
+                if (ranges.size() > max_mapped_node_ranges ||
+                    g.sample_count() + past_window > std::size_t(std::numeric_limits<std::int32_t>::max())) {
                     slabs.push_back(read_share_slab(fd, path, int(si), g, owned[si], *raw[si].file_offset));
                     continue;
                 }
