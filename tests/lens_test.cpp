@@ -185,8 +185,8 @@ TEST(Lens, ConstantLightFieldRendersConstantForEveryAperture) {
                                 ++covered;
                                 ASSERT_TRUE(p.r == colour.r && p.g == colour.g && p.b == colour.b && p.a == colour.a)
                                     << m << " " << basis_name(b) << " focal " << focal << " aperture " << aperture
-                                    << " at " << x << "," << y << ": " << int(p.r) << " " << int(p.g) << " "
-                                    << int(p.b);
+                                    << " at " << x << "," << y << ": " << int(p.r) << " " << int(p.g) << " " << int(p.b)
+                                    << " " << int(p.a);
                             }
                         EXPECT_GT(covered, 0) << m;
                     }

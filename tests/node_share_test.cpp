@@ -99,8 +99,16 @@ void expect_shares_match(const std::string& method, int slabs, const MethodOptio
     write_light_field(path, opaque ? smooth_light_field(geometries) : ramp_noise_light_field(geometries, 7));
     const LightField whole = read_light_field(path);
     WorkerPool pool(2);
-    const std::vector<Camera> views =
+    std::vector<Camera> views =
         slabs == 1 ? std::vector<Camera>{off_axis_view({40, 32}), oblique_view({37, 29})} : box_views({40, 32});
+    if (method == "gl") {
+        // gl's sums carry a lens (rt's and sw's refuse one): a focal plane off UV and a wide aperture, whose
+        // weights near the grid's edge need not add up to one.
+        Camera lens = off_axis_view({40, 32});
+        lens.focal_plane_z = -0.3;
+        lens.aperture = 3.5;
+        views.push_back(lens);
+    }
     std::vector<Shares> by_parts;
     for (const int parts : {1, 2, 3, 4}) by_parts.push_back(read_shares(path, parts));
     for (const Basis basis : {Basis::constant, Basis::linear, Basis::bilinear, Basis::cubic}) {

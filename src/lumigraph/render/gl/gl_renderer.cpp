@@ -127,7 +127,9 @@ struct GlRenderer::Pipes {
                 if (stop) break;
                 seen = posted;
                 c = camera;
-                weight_in_alpha = r.m_opaque && !sums;
+                // Not through a lens: there a wide kernel's many small weights underflow the 2^-12 quanta, the
+                // weights' sum falls short of one, and the two targets' alpha (what render_sums resolves) says so.
+                weight_in_alpha = r.m_opaque && !sums && !c.has_lens();
             }
             Slot& s = slots[std::size_t(pipe)];
             s.stats = {};

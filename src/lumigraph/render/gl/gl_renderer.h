@@ -55,7 +55,8 @@ class GlRenderer final : public Renderer {
     WorkerPool& m_pool;
     TileLayout m_layout;
     std::vector<std::vector<int>> m_assignment;
-    /// texture-filter with every sample opaque and no share: frames take one target, the weight in alpha.
+    /// texture-filter with every sample opaque and no share: frames without a lens take one target, the weight in
+    /// alpha.
     bool m_opaque = false;
     std::unique_ptr<Pipes> m_pipes;
     std::vector<Frame> m_frames; ///< oldest first, at most max_in_flight()

@@ -62,9 +62,15 @@ uniform vec2 u_lens_node[MAX_SLABS];
 flat in ivec4 v_piece;
 flat in ivec4 v_tile;
 
+// The pixel's ray in slab s, the same operations wherever it is needed, so that slab-rule ties break alike.
+vec3 slab_ray(int s, vec2 pixel) {
+    precise vec3 r = fma(vec3(pixel.x), u_dx[s], u_r0[s] + pixel.y * u_dy[s]);
+    return r;
+}
+
 // Continuous indices (sigma, tau, mu, nu) of the pixel's ray in slab s; false if s does not cover it (slab_rule.h).
 bool intersect(int s, vec2 pixel, out vec4 idx, out float score) {
-    precise vec3 r = fma(vec3(pixel.x), u_dx[s], u_r0[s] + pixel.y * u_dy[s]);
+    precise vec3 r = slab_ray(s, pixel);
     score = -r.z;
     idx = vec4(0.0);
     if (u_eye_beyond[s] == 0 || !(r.z < 0.0)) return false;
@@ -252,7 +258,7 @@ void main() {
     if (u_slab_count > 1) {
         // The slab rule against the other slabs, their rays as the exact path computes them.
         vec2 pixel = gl_FragCoord.xy - vec2(0.5);
-        float score = -fma(pixel.x, u_dx[slab].z, u_r0[slab].z + pixel.y * u_dy[slab].z);
+        float score = -slab_ray(slab, pixel).z;
         for (int s = 0; s < u_slab_count; ++s) {
             vec4 m;
             float other;
