@@ -127,8 +127,9 @@ struct GlRenderer::Pipes {
                 if (stop) break;
                 seen = posted;
                 c = camera;
-                // Not through a lens: there a wide kernel's many small weights underflow the 2^-12 quanta, the
-                // weights' sum falls short of one, and the two targets' alpha (what render_sums resolves) says so.
+                // Not through a lens. Forcing alpha 255 equals the two targets' resolved alpha (render_sums') only
+                // while the alpha sums' rounding (2^-13 a node) stays under half a level: so with a basis's <= 16
+                // nodes, not with a wide aperture's hundreds to thousands.
                 weight_in_alpha = r.m_opaque && !sums && !c.has_lens();
             }
             Slot& s = slots[std::size_t(pipe)];
