@@ -101,8 +101,8 @@ void run_light_field_bench(const GlBenchArgs& a, const Basis basis, WorkerPool& 
                lf.slab_count(), lf.slab_count() == 1 ? "" : "s", double(lf.sample_bytes()) / (1024.0 * 1024.0),
                cameras.size(), cameras.size() == 1 ? "" : "s", cameras[0].width, cameras[0].height,
                a.path_file.empty() ? "one camera" : a.path_file);
-    fmt::print("{:>6} {:>6} {:>6} {:>10} {:>10} {:>10} {:>12} {:>10} {:>10}\n", "filter", "pipes", "tiles", "frames/s",
-               "frame ms", "pipe ms", "composite ms", "used Mtx", "upl. Mtx");
+    fmt::print("{:>6} {:>6} {:>6} {:>10} {:>10} {:>10} {:>12} {:>10} {:>10} {:>10}\n", "filter", "pipes", "tiles",
+               "frames/s", "frame ms", "pipe ms", "composite ms", "used Mtx", "upl. Mtx", "upl. MiB");
     for (int filter : a.texture_filters)
         for (int pipes : a.pipes)
             for (int tiles : a.tiles) {
@@ -121,9 +121,9 @@ void run_light_field_bench(const GlBenchArgs& a, const Basis basis, WorkerPool& 
                 });
                 const TexelStats t = mean_texel_stats(texels);
                 const double fps = double(cameras.size() - 1) / std::chrono::duration<double>(last - first).count();
-                fmt::print("{:>6} {:>6} {:>6} {:>10.2f} {:>10.2f} {:>10.2f} {:>12.2f} {:>10.3f} {:>10.3f}\n", filter,
-                           pipes, tiles, fps, median(frame_ms), median(pipe_ms), median(composite_ms), t.used,
-                           t.uploaded);
+                fmt::print("{:>6} {:>6} {:>6} {:>10.2f} {:>10.2f} {:>10.2f} {:>12.2f} {:>10.3f} {:>10.3f} {:>10.3f}\n",
+                           filter, pipes, tiles, fps, median(frame_ms), median(pipe_ms), median(composite_ms), t.used,
+                           t.uploaded, t.uploaded_mib);
             }
 }
 

@@ -31,7 +31,7 @@ TexelStats mean_texel_stats(const std::vector<TexelStats>& frames, std::size_t f
     if (frames.size() <= first) return m;
     for (std::size_t n = first; n < frames.size(); ++n) m += frames[n];
     const double k = 1.0 / double(frames.size() - first);
-    m.used *= k, m.bound *= k, m.added *= k, m.dropped *= k, m.uploaded *= k;
+    m.used *= k, m.bound *= k, m.added *= k, m.dropped *= k, m.uploaded *= k, m.uploaded_mib *= k;
     return m;
 }
 

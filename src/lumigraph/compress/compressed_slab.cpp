@@ -16,9 +16,11 @@ std::uint64_t CompressedSlab::payload_bytes() const {
 
 Slab decode_compressed_slab(const CompressedSlab& slab, WorkerPool& pool, const std::string& source) {
     Slab out = Slab::allocate(slab.geometry);
-    if (slab.codec != Codec::vq)
+    if (slab.codec != Codec::vq) {
         decode_s3tc(slab, out, pool, source);
-    else
+        out.set_s3tc_blocks(
+            {int(s3tc_block_bytes(slab.codec)), std::make_shared<const std::vector<std::uint8_t>>(slab.s3tc_blocks)});
+    } else
         decode_vq(slab, out, pool, source);
     out.set_depth(slab.depth, source);
     return out;

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace lumigraph {
@@ -66,6 +67,13 @@ Camera slab_camera(const SlabGeometry& g, const Camera& world_camera);
 /// memory (each one alone may fit: validate() checks one slab).
 void check_total_sample_memory(const std::vector<SlabGeometry>& slabs, const std::string& source);
 
+/// S3TC blocks a slab's samples were decoded from, which a GPU can sample as they are: `block_bytes` 8 (BC1, RGBA
+/// DXT1) or 16 (BC3, DXT5) per 4x4 texels, laid out [nt][ns][ceil(nv/4)][ceil(nu/4)] (compress/bc1_codec.h).
+struct S3tcBlocks {
+    int block_bytes = 0;
+    std::shared_ptr<const std::vector<std::uint8_t>> bytes; ///< null: the samples came from no S3TC blocks
+};
+
 /// Geometry plus samples. Node image (i, k) is nv rows of nu RGBA8 samples, row 0 at v0, contiguous per node.
 class Slab {
   public:
@@ -113,6 +121,11 @@ class Slab {
     /// Attaches `depth` (sample_count() values, checked by validate_depth_values); nullptr removes it.
     void set_depth(std::shared_ptr<const std::vector<float>> depth, const std::string& source);
 
+    /// The S3TC blocks the samples were decoded from (gl uploads them instead of the samples); none for raw data.
+    const S3tcBlocks& s3tc_blocks() const { return m_s3tc; }
+    /// Attaches the blocks these samples are the decoding of; their size is the decoder's to check.
+    void set_s3tc_blocks(S3tcBlocks blocks) { m_s3tc = std::move(blocks); }
+
   private:
     std::size_t node_offset(int i, int k) const {
         const std::size_t n = std::size_t(k) * m_geometry.ns + i;
@@ -128,6 +141,7 @@ class Slab {
     std::int64_t m_zero_texel = -1;
     Rgba8* m_mutable = nullptr;
     std::shared_ptr<const std::vector<float>> m_depth;
+    S3tcBlocks m_s3tc;
 };
 
 /// Depth values a slab may hold: NaN (unknown) or finite with -max_depth_behind_uv * st_z <= z < st_z (a surface at

@@ -2,6 +2,7 @@
 // One pipe of the `gl` method: cache-ordered draws of basis-function pieces, additive float targets, PBO read-back.
 #include "lumigraph/render/gl/gl_pipe.h"
 
+#include "lumigraph/compress/bc1_codec.h"
 #include "lumigraph/core/error.h"
 #include "lumigraph/render/gl/gl_program.h"
 #include "lumigraph/render/gl/shaders.h"
@@ -12,6 +13,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstring>
 #include <string>
 
 namespace lumigraph::detail {
@@ -100,6 +102,7 @@ GlPipe::GlPipe(const LightField& light_field, Basis basis, const GlOptions& opti
               layout.largest_tile_bytes()) {
     for (const Slab& s : light_field.slabs()) m_geometries.push_back(s.geometry());
     m_context.make_current();
+    m_s3tc = m_filtered && options.s3tc_textures && epoxy_has_gl_extension("GL_EXT_texture_compression_s3tc");
     m_textures.assign(std::size_t(m_cache.slot_count()), 0);
     m_texture_size.assign(m_textures.size(), 0);
     glGenTextures(GLsizei(m_textures.size()), m_textures.data());
@@ -237,14 +240,39 @@ void GlPipe::set_frame_uniforms(unsigned program, const Camera& camera) {
     glUniform2fv(loc("u_lens_node"), n, &lens_node[0][0]);
 }
 
-void GlPipe::upload(int slot, const TilePiece& p) {
+std::int64_t GlPipe::TextureRect::bytes() const {
+    if (!block_bytes) return std::int64_t(width) * height * std::int64_t(sizeof(Rgba8));
+    return std::int64_t(bc1_blocks_along(width)) * bc1_blocks_along(height) * block_bytes;
+}
+
+GlPipe::TextureRect GlPipe::texture_rect(const TilePiece& p) const {
+    TextureRect r{p.stored_x0, p.stored_y0, p.stored_w, p.stored_h, 0};
+    const S3tcBlocks& blocks = m_light_field.slab(p.slab).s3tc_blocks();
+    if (!m_s3tc || !blocks.bytes) return r;
+    // Whole blocks: a compressed texture's sub-images start on block boundaries (the image's own edge may cut one).
+    const SlabGeometry& g = m_geometries[p.slab];
+    const int b = bc1_block_side;
+    const int x1 = std::min((p.stored_x0 + p.stored_w + b - 1) / b * b, g.nu);
+    const int y1 = std::min((p.stored_y0 + p.stored_h + b - 1) / b * b, g.nv);
+    r.x0 = p.stored_x0 / b * b, r.y0 = p.stored_y0 / b * b;
+    r.width = x1 - r.x0, r.height = y1 - r.y0;
+    r.block_bytes = blocks.block_bytes;
+    return r;
+}
+
+void GlPipe::upload(int slot, const TilePiece& p, const TextureRect& r) {
     const GLuint tex = m_textures[std::size_t(slot)];
     glBindTexture(GL_TEXTURE_2D, tex);
-    const std::int64_t size = (std::int64_t(p.stored_w) << 32) | p.stored_h;
+    const GLenum s3tc_format =
+        r.block_bytes == 16 ? GL_COMPRESSED_RGBA_S3TC_DXT5_EXT : GL_COMPRESSED_RGBA_S3TC_DXT1_EXT;
+    const std::int64_t size = (std::int64_t(r.block_bytes) << 56) | (std::int64_t(r.width) << 28) | r.height;
     if (m_texture_size[std::size_t(slot)] != size) {
         const GLint filter = m_filtered ? GL_LINEAR : GL_NEAREST;
-        glTexImage2D(GL_TEXTURE_2D, 0, m_filtered ? GL_RGBA8 : GL_RGBA8UI, p.stored_w, p.stored_h, 0,
-                     m_filtered ? GL_RGBA : GL_RGBA_INTEGER, GL_UNSIGNED_BYTE, nullptr);
+        if (r.block_bytes)
+            glCompressedTexImage2D(GL_TEXTURE_2D, 0, s3tc_format, r.width, r.height, 0, GLsizei(r.bytes()), nullptr);
+        else
+            glTexImage2D(GL_TEXTURE_2D, 0, m_filtered ? GL_RGBA8 : GL_RGBA8UI, r.width, r.height, 0,
+                         m_filtered ? GL_RGBA : GL_RGBA_INTEGER, GL_UNSIGNED_BYTE, nullptr);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -252,12 +280,30 @@ void GlPipe::upload(int slot, const TilePiece& p) {
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
         m_texture_size[std::size_t(slot)] = size;
     }
-    // Straight from the node image: rows of nu texels, the tile a sub-rectangle of them.
     const SlabGeometry& g = m_geometries[p.slab];
+    if (r.block_bytes) {
+        // The tile's block rows, gathered from the node's [ceil(nv/4)][ceil(nu/4)] blocks.
+        const S3tcBlocks& blocks = m_light_field.slab(p.slab).s3tc_blocks();
+        const std::size_t per_row = std::size_t(bc1_blocks_along(g.nu)) * std::size_t(r.block_bytes);
+        const std::size_t node = std::size_t(p.k) * g.ns + std::size_t(p.i);
+        const std::uint8_t* image = blocks.bytes->data() + node * per_row * std::size_t(bc1_blocks_along(g.nv));
+        const std::size_t row_bytes = std::size_t(bc1_blocks_along(r.width)) * std::size_t(r.block_bytes);
+        const int rows = bc1_blocks_along(r.height);
+        m_staging.resize(row_bytes * std::size_t(rows));
+        for (int row = 0; row < rows; ++row)
+            std::memcpy(m_staging.data() + std::size_t(row) * row_bytes,
+                        image + std::size_t(r.y0 / bc1_block_side + row) * per_row +
+                            std::size_t(r.x0 / bc1_block_side) * std::size_t(r.block_bytes),
+                        row_bytes);
+        glCompressedTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, r.width, r.height, s3tc_format, GLsizei(m_staging.size()),
+                                  m_staging.data());
+        return;
+    }
+    // Straight from the node image: rows of nu texels, the tile a sub-rectangle of them.
     const Rgba8* image = m_light_field.slab(p.slab).node_image(p.i, p.k);
     glPixelStorei(GL_UNPACK_ROW_LENGTH, g.nu);
-    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, p.stored_w, p.stored_h, m_filtered ? GL_RGBA : GL_RGBA_INTEGER,
-                    GL_UNSIGNED_BYTE, image + std::size_t(p.stored_y0) * g.nu + p.stored_x0);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, r.width, r.height, m_filtered ? GL_RGBA : GL_RGBA_INTEGER, GL_UNSIGNED_BYTE,
+                    image + std::size_t(r.y0) * g.nu + r.x0);
     glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
 }
 
@@ -281,6 +327,7 @@ PartialImage GlPipe::render(const Camera& camera, bool weight_in_alpha, TexelSta
     for (const CacheStep& st : steps) {
         const TilePiece& p = pieces[st.piece];
         const SlabGeometry& g = m_geometries[p.slab];
+        const TextureRect rect = texture_rect(p);
         first.push_back(GLint(vertices.size()));
         auto vertex = [&](int n) {
             const double sigma = p.polygon[n][0], tau = p.polygon[n][1];
@@ -291,8 +338,8 @@ PartialImage GlPipe::render(const Camera& camera, bool weight_in_alpha, TexelSta
                 {c[0], c[1], c[2], c[3]}, {p.slab, p.i, p.k, 0}, {p.tx, p.ty, p.stored_x0, p.stored_y0}, {}, {}, {}};
             if (m_filtered) {
                 indices[p.slab].at(sigma, tau, p.i, p.k, v.ray, v.lookup);
-                v.texture[0] = float((double(v.lookup[0]) - p.stored_x0 + 0.5) / p.stored_w);
-                v.texture[1] = float((double(v.lookup[1]) - p.stored_y0 + 0.5) / p.stored_h);
+                v.texture[0] = float((double(v.lookup[0]) - rect.x0 + 0.5) / rect.width);
+                v.texture[1] = float((double(v.lookup[1]) - rect.y0 + 0.5) / rect.height);
             }
             vertices.push_back(v);
         };
@@ -324,12 +371,14 @@ PartialImage GlPipe::render(const Camera& camera, bool weight_in_alpha, TexelSta
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(PieceVertex)), vertices.data(), GL_STREAM_DRAW);
     glActiveTexture(GL_TEXTURE0);
     // Used and uploaded texels are counted here, from what is actually drawn and sent, not taken from the plan.
-    std::int64_t drawn = 0, sent = 0;
+    std::int64_t drawn = 0, sent = 0, sent_bytes = 0;
     for (std::size_t n = 0; n < steps.size(); ++n) {
         const TilePiece& p = pieces[steps[n].piece];
         if (steps[n].upload) {
-            upload(steps[n].slot, p);
-            sent += std::int64_t(p.stored_w) * p.stored_h;
+            const TextureRect rect = texture_rect(p);
+            upload(steps[n].slot, p, rect);
+            sent += std::int64_t(rect.width) * rect.height;
+            sent_bytes += rect.bytes();
         } else {
             glBindTexture(GL_TEXTURE_2D, m_textures[std::size_t(steps[n].slot)]);
         }
@@ -338,6 +387,7 @@ PartialImage GlPipe::render(const Camera& camera, bool weight_in_alpha, TexelSta
     }
     stats.used += double(drawn) / texels_per_megatexel;
     stats.uploaded += double(sent) / texels_per_megatexel;
+    stats.uploaded_mib += double(sent_bytes) / (1024.0 * 1024.0);
     stats.bound += planned.bound;
     stats.added += planned.added;
     stats.dropped += planned.dropped;

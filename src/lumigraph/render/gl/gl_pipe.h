@@ -45,12 +45,21 @@ class GlPipe {
     /// The program for a frame with or without a lens and with the weight in alpha or apart.
     unsigned program(bool lens, bool weight_in_alpha);
     void set_frame_uniforms(unsigned program, const Camera& camera);
-    void upload(int slot, const TilePiece& piece);
+    /// The texels of `piece`'s tile texture in its node image: the tile's stored rectangle, or where the slab's S3TC
+    /// blocks are uploaded, that rectangle widened to whole 4x4 blocks (clipped to the image).
+    struct TextureRect {
+        int x0 = 0, y0 = 0, width = 0, height = 0;
+        int block_bytes = 0; ///< 0: RGBA8 samples; 8 or 16: the slab's BC1 or BC3 blocks
+        std::int64_t bytes() const;
+    };
+    TextureRect texture_rect(const TilePiece& piece) const;
+    void upload(int slot, const TilePiece& piece, const TextureRect& rect);
 
     const LightField& m_light_field;
     Basis m_basis;
     bool m_filtered = false; ///< GlOptions::texture_filter: normalised, linearly filtered textures
     bool m_opaque = false;   ///< every sample opaque: frames may carry the weight in alpha
+    bool m_s3tc = false;     ///< filtered, GlOptions::s3tc_textures and a GL with S3TC: slabs' blocks are uploaded
     const TileLayout& m_layout;
     const std::vector<std::vector<int>>& m_assignment;
     int m_pipe = 0;
@@ -58,7 +67,8 @@ class GlPipe {
     EglContext m_context;
     TileCache m_cache;
     std::vector<unsigned> m_textures;         ///< one GL texture per cache slot
-    std::vector<std::int64_t> m_texture_size; ///< (w << 32 | h) allocated for each, 0 if none
+    std::vector<std::int64_t> m_texture_size; ///< (block bytes << 56 | w << 28 | h) allocated for each, 0 if none
+    std::vector<std::uint8_t> m_staging;      ///< a tile's S3TC blocks, gathered row by row for upload
     /// [lens][weight in alpha]: the fragment variants, linked when first drawn.
     unsigned m_programs[2][2] = {};
     unsigned m_vao = 0, m_vbo = 0, m_fbo = 0, m_color = 0, m_weight = 0;

@@ -14,7 +14,11 @@ std::vector<OptionSpec> GlOptions::specs() {
         {"max-textures", "gl: texture objects per pipe, at most", K::integer, double(d.max_texture_objects), 1, 65536},
         {"texture-filter",
          "gl: 1 = interpolated indices and the texture unit's bilinear UV filter, 0 = rt's exact path", K::flag,
-         double(d.texture_filter), 0, 1}};
+         double(d.texture_filter), 0, 1},
+        {"s3tc-textures",
+         "gl, texture-filter 1: 1 = upload a BC1/BC3 light field's blocks as compressed textures, 0 = its decoded "
+         "samples",
+         K::flag, double(d.s3tc_textures), 0, 1}};
 }
 
 GlOptions GlOptions::from(const MethodOptions& values) {
@@ -25,6 +29,7 @@ GlOptions GlOptions::from(const MethodOptions& values) {
     o.cache_mb = v.get("cache-mb");
     o.max_texture_objects = v.get_int("max-textures");
     o.texture_filter = v.get_flag("texture-filter");
+    o.s3tc_textures = v.get_flag("s3tc-textures");
     return o;
 }
 
@@ -35,6 +40,7 @@ MethodOptions GlOptions::values() const {
     v.set("cache-mb", cache_mb);
     v.set("max-textures", max_texture_objects);
     v.set("texture-filter", texture_filter ? 1 : 0);
+    v.set("s3tc-textures", s3tc_textures ? 1 : 0);
     return v;
 }
 

@@ -17,9 +17,13 @@ struct GlOptions {
     /// 0: each fragment recomputes its ray as rt does and filters four texelFetch()es itself (rt's coverage, 45+ dB);
     /// 1: indices interpolated across each node's quad, UV filtered by the texture unit (docs/gl.md: the bounds).
     bool texture_filter = false;
+    /// With texture_filter, where a slab was decoded from S3TC blocks (BC1, BC3) and the GL samples S3TC: upload the
+    /// blocks as compressed textures (8x or 4x fewer bytes; the GL's own decoding, within 2 levels of libsquish's)
+    /// instead of the decoded samples.
+    bool s3tc_textures = true;
 
     /// The declaration: "pipes" 1..64, "tiles" 1..256, "cache-mb" 1..65536, "max-textures" 1..65536, "texture-filter"
-    /// 0|1.
+    /// 0|1, "s3tc-textures" 0|1.
     static std::vector<OptionSpec> specs();
     /// The options `values` hold, validated against specs() and completed with the defaults; throws
     /// lumigraph::Error naming the option and value.

@@ -93,6 +93,7 @@ std::vector<CacheStep> TileCache::plan_frame(const std::vector<TilePiece>& piece
     stats.added += double(added) / texels_per_megatexel;
     stats.dropped += double(dropped) / texels_per_megatexel;
     stats.uploaded += double(uploaded) / texels_per_megatexel;
+    stats.uploaded_mib += double(uploaded) * sizeof(Rgba8) / (1024.0 * 1024.0); // as decoded samples
     return steps;
 }
 
