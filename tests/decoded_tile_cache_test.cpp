@@ -21,6 +21,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <tuple>
 
 namespace lumigraph {
 namespace {
@@ -209,6 +210,48 @@ TEST(DecodedTileCache, ContainerOpensBehindACacheForRtAndSwAndWholeForGl) {
     whole.make_renderer("sw", {}, pool)->render(benchmark_camera(32, 32), b);
     EXPECT_TRUE(same_image(a, b));
     EXPECT_THROW(decode_mode_of("some"), Error);
+}
+
+TEST(DecodedTileCache, ALightFieldAboveTheMemoryLimitRendersFromItsCompressedForm) {
+    WorkerPool pool(2);
+    test::TempFolder dir;
+    const std::string path = dir.file("bc1.h5");
+    const CompressedSlab& c = encodings()[0].slab;
+    write_compressed_light_field(path, {c});
+    const std::uint64_t raw = c.geometry.sample_bytes(), payload = c.payload_bytes();
+    ASSERT_LT(2 * payload, raw);
+    // Between the payload and the raw samples: the cache's budget is what the payload leaves, and the frames are
+    // those of the slab decoded whole.
+    const std::uint64_t limit = (payload + raw) / 2;
+    const RenderableLightField limited(path, "rt", DecodeMode::tiles, 64 << 20, 2, limit);
+    ASSERT_NE(limited.cache(), nullptr);
+    EXPECT_EQ(limited.cache()->budget_bytes(), limit - payload);
+    const RenderableLightField whole(path, "rt", DecodeMode::whole, 64 << 20);
+    for (const char* method : {"rt", "sw"}) {
+        const auto a = limited.make_renderer(method, {}, pool);
+        const auto b = whole.make_renderer(method, {}, pool);
+        for (const Camera& view : moving_views()) {
+            Image x, y;
+            a->render(view, x);
+            b->render(view, y);
+            EXPECT_TRUE(same_image(x, y)) << method;
+        }
+    }
+    // Decoded whole, or with the payload alone over the limit, it is refused: one line naming the file.
+    for (const auto& [mode, method, limit_bytes, expected] :
+         {std::tuple{DecodeMode::whole, "rt", limit, "more than the memory limit of"},
+          std::tuple{DecodeMode::tiles, "gl", limit, "--decode tiles"},
+          std::tuple{DecodeMode::tiles, "rt", payload, "leaves nothing of the memory limit"}}) {
+        try {
+            const RenderableLightField refused(path, method, mode, 64 << 20, 2, limit_bytes);
+            ADD_FAILURE() << method << " rendered under a limit of " << limit_bytes << " bytes";
+        } catch (const Error& e) {
+            const std::string what = e.what();
+            EXPECT_NE(what.find(path + ": "), std::string::npos) << what;
+            EXPECT_NE(what.find(expected), std::string::npos) << what;
+            EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+        }
+    }
 }
 
 } // namespace

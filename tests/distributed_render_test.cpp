@@ -162,8 +162,8 @@ TEST(DistributedRender, LightFieldAboveTheMemoryLimitRendersAcrossRanks) {
         run_cli("render " + f.lf.string() + limit + " --size 32x32 --eye 0,0,3 --look-at 0,0,0 -o " + out.string());
     EXPECT_EQ(r.exit_code, 1) << r.output;
     EXPECT_NE(r.output.find("lumigraph: " + f.lf.string() +
-                            ": the light field's samples need 69120 bytes, more than "
-                            "--memory-limit 32K"),
+                            ": the light field's samples need 69120 bytes, more than the memory limit of "
+                            "32768 bytes"),
               std::string::npos)
         << r.output;
     EXPECT_FALSE(fs::exists(out));

@@ -63,17 +63,10 @@ void run_render(const RenderArgs& a) {
     FrameSequence seq =
         resolve_frame_sequence(a.camera, a.path_file, a.output, {a.stats_file, a.dump_intermediate}, {a.input});
     a.lens.apply(seq.cameras);
-    if (const std::uint64_t limit = memory_limit_option(a.memory_limit)) {
-        const ContainerInfo info = read_container_info(a.input);
-        if (info.sample_bytes > limit)
-            fail(
-                "{}: the light field's samples need {} bytes, more than --memory-limit {} ({} bytes); render it across "
-                "ranks (mpirun -np N lumigraph render ... --distributed --memory-limit {})",
-                a.input, info.sample_bytes, a.memory_limit, limit, a.memory_limit);
-    }
     WorkerPool pool(threads_option(a.threads));
     const DecodeMode decode = decode_mode_of(a.decode.mode);
-    const RenderableLightField lf(a.input, method.name, decode, a.decode.budget_bytes(), pool.thread_count());
+    const RenderableLightField lf(a.input, method.name, decode, a.decode.budget_bytes(), pool.thread_count(),
+                                  memory_limit_option(a.memory_limit));
     options.depth = depth_source_option(a.depth, lf.light_field(), a.input);
     const auto renderer = lf.make_renderer(method.name, options, pool);
     std::vector<double> ms;
@@ -212,7 +205,8 @@ void add_render_command(CLI::App& app) {
     args->lens.add_to(*cmd);
     cmd->add_option("--memory-limit", args->memory_limit,
                     "most bytes of samples this process (with --distributed: each rank) may hold, e.g. 512M; a light "
-                    "field (a rank's share) that needs more is refused before it is read (docs/distributed.md)");
+                    "field (a rank's share) that needs more is refused before it is decoded; a compressed one renders "
+                    "within it through rt's and sw's decoded-tile cache (docs/distributed.md, docs/compression.md)");
 #ifdef LUMIGRAPH_WITH_MPI
     cmd->add_flag("--distributed", args->distributed,
                   "render across the ranks of an MPI job (mpirun -np N lumigraph render ... --distributed): each rank "

@@ -6,6 +6,7 @@
 #include "lumigraph/render/decoded/decoded_tile_cache.h"
 #include "lumigraph/render/renderer.h"
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -21,8 +22,11 @@ class RenderableLightField {
   public:
     /// Opens `path` (read_stored_light_field). A container with compressed slabs is decoded whole on `threads`
     /// workers when `mode` is whole or `method` cannot decode tiles; otherwise it gets a cache of `budget_bytes`.
+    /// `memory_limit` (bytes; 0: none) bounds what the light field holds: raw samples, compressed payloads and the
+    /// cache's bands. Through the cache the budget is cut to what the payloads leave of it; samples stored raw or
+    /// decoded whole above it are refused. Throws lumigraph::Error naming `path` and the bytes either way.
     RenderableLightField(const std::string& path, std::string_view method, DecodeMode mode, std::size_t budget_bytes,
-                         int threads = 0);
+                         int threads = 0, std::uint64_t memory_limit = 0);
 
     /// The light field as the renderers read it (behind a cache only the resident bands hold samples).
     const LightField& light_field() const { return m_cache ? m_cache->light_field() : m_whole; }
