@@ -28,8 +28,8 @@ const LightField& fruit() {
 /// The fruit encoded with `codec` and decoded again: the samples, and the blocks they came from.
 LightField encoded_fruit(Codec codec) {
     WorkerPool pool(2);
-    const CompressedSlab c = codec == Codec::bc3 ? encode_bc3(fruit().slab(0), {}, pool)
-                                                 : encode_bc1(fruit().slab(0), {}, pool);
+    const CompressedSlab c =
+        codec == Codec::bc3 ? encode_bc3(fruit().slab(0), {}, pool) : encode_bc1(fruit().slab(0), {}, pool);
     std::vector<Slab> slabs;
     slabs.push_back(decode_compressed_slab(c, pool, "test"));
     return LightField(std::move(slabs));
