@@ -16,11 +16,12 @@
 namespace lumigraph {
 namespace {
 
-/// Fruit on 7x6 nodes of 42x36 samples: u is not a whole number of blocks, so edge blocks are cut.
+/// Fruit on 7x6 nodes of 42x38 samples: neither side a whole number of blocks, so edge blocks are cut, and 3 tiles
+/// start off block boundaries along both (u at 14 and 28, v at 13 and 26).
 const LightField& fruit() {
     static const LightField lf = [] {
         WorkerPool pool(2);
-        return synthesize_light_field(*make_scene("fruit"), {benchmark_slab_geometry(7, 6, 42, 36)}, pool, {});
+        return synthesize_light_field(*make_scene("fruit"), {benchmark_slab_geometry(7, 6, 42, 38)}, pool, {});
     }();
     return lf;
 }
@@ -72,6 +73,7 @@ std::vector<Camera> views() {
 
 TEST(GlS3tcTextures, RenderWhatTheDecodedSamplesRenderForAFractionOfTheBytes) {
     LUMIGRAPH_SKIP_WITHOUT_GL();
+    if (!test::gl_samples_s3tc()) GTEST_SKIP() << "this GL samples no S3TC textures (GL_EXT_texture_compression_s3tc)";
     for (const Codec codec : {Codec::bc1, Codec::bc3}) {
         const LightField lf = encoded_fruit(codec);
         ASSERT_TRUE(lf.slab(0).s3tc_blocks().bytes) << codec_name(codec);
@@ -95,13 +97,14 @@ TEST(GlS3tcTextures, RenderWhatTheDecodedSamplesRenderForAFractionOfTheBytes) {
             EXPECT_GE(blocks.texels.uploaded, samples.texels.uploaded);
             const double per_texel = codec == Codec::bc3 ? 1.0 : 0.5;
             EXPECT_GE(blocks.texels.uploaded_mib, blocks.texels.uploaded * per_texel) << codec_name(codec);
-            EXPECT_LE(blocks.texels.uploaded_mib, blocks.texels.uploaded * per_texel * 16 / 14) << codec_name(codec);
+            EXPECT_LE(blocks.texels.uploaded_mib, blocks.texels.uploaded * per_texel * (16.0 / 14) * (16.0 / 13))
+                << codec_name(codec);
             EXPECT_NEAR(samples.texels.uploaded_mib, samples.texels.uploaded * 4, 1e-9);
             if (tiles == 1) {
-                // Whole node images, 42x36 texels = 11x9 blocks (44x36 texels of block storage).
+                // Whole node images, 42x38 texels = 11x10 blocks (44x40 texels of block storage).
                 EXPECT_NEAR(blocks.texels.uploaded / samples.texels.uploaded, 1.0, 1e-12);
                 EXPECT_NEAR(samples.texels.uploaded_mib / blocks.texels.uploaded_mib,
-                            42.0 * 36 * 4 / (11 * 9 * double(s3tc_block_bytes(codec))), 1e-9);
+                            42.0 * 38 * 4 / (11 * 10 * double(s3tc_block_bytes(codec))), 1e-9);
             }
         }
     }

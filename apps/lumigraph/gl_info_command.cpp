@@ -30,7 +30,8 @@ void run_gl_info([[maybe_unused]] bool json) {
                                   {"max_texture_size", i.max_texture_size},
                                   {"max_texture_units", i.max_texture_units},
                                   {"max_color_attachments", i.max_color_attachments},
-                                  {"max_viewport", {i.max_viewport_width, i.max_viewport_height}}};
+                                  {"max_viewport", {i.max_viewport_width, i.max_viewport_height}},
+                                  {"s3tc", i.s3tc}};
         fmt::print("{}\n", j.dump(1));
         return;
     }
@@ -38,9 +39,10 @@ void run_gl_info([[maybe_unused]] bool json) {
                i.egl_devices, i.egl_devices == 1 ? "" : "s");
     fmt::print("vendor:          {}\nrenderer:        {}\nversion:         {}\nGLSL:            {}\n", i.vendor,
                i.renderer, i.version, i.glsl_version);
-    fmt::print("max texture:     {}\ntexture units:   {}\ncolor targets:   {}\nmax viewport:    {}x{}\n",
-               i.max_texture_size, i.max_texture_units, i.max_color_attachments, i.max_viewport_width,
-               i.max_viewport_height);
+    fmt::print(
+        "max texture:     {}\ntexture units:   {}\ncolor targets:   {}\nmax viewport:    {}x{}\nS3TC textures:   {}\n",
+        i.max_texture_size, i.max_texture_units, i.max_color_attachments, i.max_viewport_width, i.max_viewport_height,
+        i.s3tc ? "yes" : "no");
 #else
     fail("gl-info: this build has no OpenGL (configure with -DLUMIGRAPH_WITH_GL=ON)");
 #endif

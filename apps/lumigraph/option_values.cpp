@@ -71,7 +71,9 @@ std::uint64_t memory_limit_option(const std::string& text) {
     const int shift = suffix.empty() ? 0 : suffix == "K" ? 10 : suffix == "M" ? 20 : suffix == "G" ? 30 : -1;
     if (digits == 0 || digits > 12 || shift < 0)
         fail("--memory-limit {}: expected a number of bytes, optionally with K, M or G (e.g. 512M)", text);
-    const std::uint64_t bytes = std::stoull(text.substr(0, digits)) << shift;
+    const std::uint64_t value = std::stoull(text.substr(0, digits));
+    if (value > (std::uint64_t(1) << 50) >> shift) fail("--memory-limit {}: more than 1 PiB", text);
+    const std::uint64_t bytes = value << shift;
     if (bytes == 0) fail("--memory-limit {}: must be more than 0 bytes", text);
     return bytes;
 }

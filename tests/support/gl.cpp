@@ -20,4 +20,13 @@ bool gl_usable(std::string* reason) {
 #endif
 }
 
+bool gl_samples_s3tc() {
+#ifdef LUMIGRAPH_WITH_GL
+    static const bool yes = gl_usable(nullptr) && lumigraph::query_gl_info().s3tc;
+    return yes;
+#else
+    return false;
+#endif
+}
+
 } // namespace lumigraph::test

@@ -10,6 +10,8 @@ namespace lumigraph::test {
 
 /// True if the build has `gl` and a headless EGL/OpenGL context can be made here; otherwise false and why.
 bool gl_usable(std::string* reason);
+/// True if gl_usable() and the GL samples S3TC textures (GL_EXT_texture_compression_s3tc).
+bool gl_samples_s3tc();
 
 } // namespace lumigraph::test
 

@@ -132,6 +132,7 @@ GlInfo query_gl_info() {
     glGetIntegerv(GL_MAX_VIEWPORT_DIMS, vp);
     info.max_viewport_width = vp[0];
     info.max_viewport_height = vp[1];
+    info.s3tc = epoxy_has_gl_extension("GL_EXT_texture_compression_s3tc");
     context.release_current();
     return info;
 }

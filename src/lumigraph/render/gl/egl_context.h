@@ -17,6 +17,7 @@ struct GlInfo {
     int max_color_attachments = 0;
     int max_viewport_width = 0, max_viewport_height = 0;
     int egl_devices = 0; ///< EGL devices enumerated (0 if the extension is missing)
+    bool s3tc = false;   ///< GL_EXT_texture_compression_s3tc: gl can upload BC1/BC3 blocks as they are
 };
 
 /// One OpenGL 4.5 core context on a headless EGL display, made current on the thread that calls make_current().
