@@ -159,7 +159,8 @@ void DistributedRenderer::render_sequence(const std::vector<Camera>& cameras, co
         double render_ms = 0;
         FrameStats method_stats;
     };
-    const std::launch policy = m_world.compositing_thread_allowed() ? std::launch::async : std::launch::deferred;
+    const bool overlap = m_world.compositing_thread_allowed();
+    const std::launch policy = overlap ? std::launch::async : std::launch::deferred;
     std::optional<InFlight> in_flight;
     Image frame;
     auto last_delivery = clock::now();
@@ -180,6 +181,11 @@ void DistributedRenderer::render_sequence(const std::vector<Camera>& cameras, co
         if (in_flight) deliver(*in_flight);
         next.composited = std::async(policy, [this, sums = std::move(sums)] { return composite(sums); });
         in_flight = std::move(next);
+        if (!overlap) {
+            // No compositing thread: composite (deferred, on this thread) and deliver now, frame by frame.
+            deliver(*in_flight);
+            in_flight.reset();
+        }
     }
     if (in_flight) deliver(*in_flight);
 }

@@ -853,8 +853,9 @@ LightField read_light_field(const std::string& path, int threads) {
 
 namespace {
 
-/// More separate node mappings than this (vm.max_map_count is 65530 by default, shared with the rest of the process)
-/// and a rank reads its node images into a compact store instead.
+/// More separate node mappings than this over all of a rank's slabs (each run costs about two mappings, as it splits
+/// the reservation around it; vm.max_map_count is 65530 by default, shared with the rest of the process) and the
+/// slab that would pass it is read into a compact store instead.
 constexpr std::size_t max_mapped_node_ranges = 16384;
 
 /// Owned nodes' byte ranges in the slab's samples, consecutive nodes merged.
@@ -938,6 +939,7 @@ LightField read_light_field_share(const std::string& path, const std::vector<std
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd < 0) fail("{}: cannot open: {}", path, std::strerror(errno));
     std::vector<Slab> slabs;
+    std::size_t mapped_ranges = 0; // over the slabs mapped so far
     try {
         for (std::size_t si = 0; si < raw.size(); ++si) {
             const SlabGeometry& g = raw[si].geometry;
@@ -947,11 +949,12 @@ LightField read_light_field_share(const std::string& path, const std::vector<std
                 // The zero image after the mapped window sits past the slab's samples: the 32-bit gathers must
                 // still reach it (else the compact store, whose offsets are the share's alone).
                 const std::size_t past_window = 2 * pixels + std::size_t(g.nu) + Slab::share_padding_texels + 4096;
-                if (ranges.size() > max_mapped_node_ranges ||
+                if (mapped_ranges + ranges.size() > max_mapped_node_ranges ||
                     g.sample_count() + past_window > std::size_t(std::numeric_limits<std::int32_t>::max())) {
                     slabs.push_back(read_share_slab(fd, path, int(si), g, owned[si], *raw[si].file_offset));
                     continue;
                 }
+                mapped_ranges += ranges.size();
                 // The owned node images mapped as a single process maps them (only the pages a view reads become
                 // resident); every other node reads the zero image after the window, never the file's pages.
                 const std::size_t tail_bytes =
