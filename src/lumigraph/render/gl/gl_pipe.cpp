@@ -37,7 +37,7 @@ struct VertexIndices {
     double st_x0 = 0, st_dx = 0, st_y0 = 0, st_dy = 0;
     SlabRaySetup lens;
 
-    VertexIndices(const SlabGeometry& g, const Camera& world_camera) : lens(make_slab_ray_setup(g, world_camera)) {
+    VertexIndices(const SlabGeometry& g, const Camera& world_camera, const SlabRaySetup& setup) : lens(setup) {
         const Camera c = slab_camera(g, world_camera);
         for (int a = 0; a < 3; ++a) eye[a] = c.eye[a];
         st_z = g.st_z;
@@ -147,8 +147,8 @@ GlPipe::~GlPipe() {
     glDeleteBuffers(1, &m_vbo);
     glDeleteVertexArrays(1, &m_vao);
     for (const auto& lens : m_programs)
-        for (const unsigned program : lens)
-            if (program) glDeleteProgram(program);
+        for (const PieceProgram& program : lens)
+            if (program.id) glDeleteProgram(program.id);
     m_context.release_current();
 }
 
@@ -180,21 +180,27 @@ void GlPipe::resize(int width, int height) {
     }
 }
 
-unsigned GlPipe::program(bool lens, bool weight_in_alpha) {
-    unsigned& p = m_programs[lens][weight_in_alpha];
-    if (!p) {
+const GlPipe::PieceProgram& GlPipe::program(bool lens, bool weight_in_alpha) {
+    PieceProgram& p = m_programs[lens][weight_in_alpha];
+    if (!p.id) {
         FragmentVariant v;
         v.filtered = m_filtered;
         v.weight_in_alpha = weight_in_alpha;
         v.basis = m_basis;
         v.single_slab = m_light_field.slab_count() == 1;
         v.lens = lens;
-        p = link_gl_program(gl_piece_vertex_shader, gl_piece_fragment_shader(v).c_str(), "gl");
+        p.id = link_gl_program(gl_piece_vertex_shader, gl_piece_fragment_shader(v).c_str(), "gl");
+        // Looked up once: a frame sets them all (a name the compiler dropped is -1, which glUniform ignores).
+        auto loc = [&](const char* name) { return glGetUniformLocation(p.id, name); };
+        p.slab_count = loc("u_slab_count"), p.r0 = loc("u_r0"), p.dx = loc("u_dx"), p.dy = loc("u_dy");
+        p.st_map = loc("u_st_map"), p.uv_map = loc("u_uv_map"), p.grid = loc("u_grid"), p.tiles = loc("u_tiles");
+        p.eye_beyond = loc("u_eye_beyond"), p.texels = loc("u_texels"), p.aperture_scale = loc("u_aperture_scale");
+        p.lens_uv = loc("u_lens_uv"), p.lens_node = loc("u_lens_node");
     }
     return p;
 }
 
-void GlPipe::set_frame_uniforms(unsigned program, const Camera& camera) {
+void GlPipe::set_frame_uniforms(const PieceProgram& p, const Camera& camera, const std::vector<SlabRaySetup>& setups) {
     const int n = m_light_field.slab_count();
     float r0[max_slabs][3] = {}, dx[max_slabs][3] = {}, dy[max_slabs][3] = {};
     float st[max_slabs][4] = {}, uv[max_slabs][4] = {};
@@ -203,7 +209,7 @@ void GlPipe::set_frame_uniforms(unsigned program, const Camera& camera) {
     float aperture_scale = 1;
     for (int s = 0; s < n; ++s) {
         // rt's set-up, so both methods see the same float ray per pixel.
-        const SlabRaySetup r = make_slab_ray_setup(m_geometries[s], camera);
+        const SlabRaySetup& r = setups[std::size_t(s)];
         for (int a = 0; a < 3; ++a) {
             r0[s][a] = r.r0[a];
             dx[s][a] = r.dx[a];
@@ -224,20 +230,19 @@ void GlPipe::set_frame_uniforms(unsigned program, const Camera& camera) {
         // gl draws each slab's ST plane in front of the eye: only an eye beyond it (docs/gl.md).
         beyond[s] = r.eye_can_see && eye_beyond_st(m_geometries[s], slab_camera(m_geometries[s], camera).eye) ? 1 : 0;
     }
-    auto loc = [&](const char* name) { return glGetUniformLocation(program, name); };
-    glUniform1i(loc("u_slab_count"), n);
-    glUniform3fv(loc("u_r0"), n, &r0[0][0]);
-    glUniform3fv(loc("u_dx"), n, &dx[0][0]);
-    glUniform3fv(loc("u_dy"), n, &dy[0][0]);
-    glUniform4fv(loc("u_st_map"), n, &st[0][0]);
-    glUniform4fv(loc("u_uv_map"), n, &uv[0][0]);
-    glUniform4iv(loc("u_grid"), n, &grid[0][0]);
-    glUniform4iv(loc("u_tiles"), n, &tiles[0][0]);
-    glUniform1iv(loc("u_eye_beyond"), n, beyond);
-    glUniform1i(loc("u_texels"), 0);
-    glUniform1f(loc("u_aperture_scale"), aperture_scale);
-    glUniform4fv(loc("u_lens_uv"), n, &lens_uv[0][0]);
-    glUniform2fv(loc("u_lens_node"), n, &lens_node[0][0]);
+    glUniform1i(p.slab_count, n);
+    glUniform3fv(p.r0, n, &r0[0][0]);
+    glUniform3fv(p.dx, n, &dx[0][0]);
+    glUniform3fv(p.dy, n, &dy[0][0]);
+    glUniform4fv(p.st_map, n, &st[0][0]);
+    glUniform4fv(p.uv_map, n, &uv[0][0]);
+    glUniform4iv(p.grid, n, &grid[0][0]);
+    glUniform4iv(p.tiles, n, &tiles[0][0]);
+    glUniform1iv(p.eye_beyond, n, beyond);
+    glUniform1i(p.texels, 0);
+    glUniform1f(p.aperture_scale, aperture_scale);
+    glUniform4fv(p.lens_uv, n, &lens_uv[0][0]);
+    glUniform2fv(p.lens_node, n, &lens_node[0][0]);
 }
 
 std::int64_t GlPipe::TextureRect::bytes() const {
@@ -318,16 +323,19 @@ PartialImage GlPipe::render(const Camera& camera, bool weight_in_alpha, TexelSta
     // Vertices of every piece in draw order: each convex polygon as a triangle fan, in clip space.
     std::vector<Projection> projections;
     std::vector<VertexIndices> indices;
+    std::vector<SlabRaySetup> setups; // rt's per-slab set-up: the uniforms, and the lens of the varyings
     for (const SlabGeometry& g : m_geometries) {
         projections.emplace_back(slab_camera(g, camera));
-        if (m_filtered) indices.emplace_back(g, camera); // the exact fragment recomputes its ray: no varyings
+        setups.push_back(make_slab_ray_setup(g, camera));
+        if (m_filtered) indices.emplace_back(g, camera, setups.back()); // the exact fragment needs no varyings
     }
     std::vector<PieceVertex> vertices;
     std::vector<GLint> first;
+    std::vector<TextureRect> rects; // per step
     for (const CacheStep& st : steps) {
         const TilePiece& p = pieces[st.piece];
         const SlabGeometry& g = m_geometries[p.slab];
-        const TextureRect rect = texture_rect(p);
+        const TextureRect& rect = rects.emplace_back(texture_rect(p));
         first.push_back(GLint(vertices.size()));
         auto vertex = [&](int n) {
             const double sigma = p.polygon[n][0], tau = p.polygon[n][1];
@@ -358,9 +366,9 @@ PartialImage GlPipe::render(const Camera& camera, bool weight_in_alpha, TexelSta
     glDrawBuffers(weight_in_alpha ? 1 : 2, buffers);
     glClearBufferfv(GL_COLOR, 0, zero);
     if (!weight_in_alpha) glClearBufferfv(GL_COLOR, 1, zero);
-    const unsigned program = this->program(camera.has_lens(), weight_in_alpha);
-    glUseProgram(program);
-    set_frame_uniforms(program, camera);
+    const PieceProgram& program = this->program(camera.has_lens(), weight_in_alpha);
+    glUseProgram(program.id);
+    set_frame_uniforms(program, camera, setups);
     glEnable(GL_BLEND);
     glBlendFunc(GL_ONE, GL_ONE);
     glBlendEquation(GL_FUNC_ADD);
@@ -375,7 +383,7 @@ PartialImage GlPipe::render(const Camera& camera, bool weight_in_alpha, TexelSta
     for (std::size_t n = 0; n < steps.size(); ++n) {
         const TilePiece& p = pieces[steps[n].piece];
         if (steps[n].upload) {
-            const TextureRect rect = texture_rect(p);
+            const TextureRect& rect = rects[n];
             upload(steps[n].slot, p, rect);
             sent += std::int64_t(rect.width) * rect.height;
             sent_bytes += rect.bytes();

@@ -5,6 +5,7 @@
 #include "lumigraph/lightfield/basis.h"
 #include "lumigraph/lightfield/light_field.h"
 #include "lumigraph/render/gl/egl_context.h"
+#include "lumigraph/render/slab_ray_setup.h"
 #include "lumigraph/render/tiled/gl_options.h"
 #include "lumigraph/render/tiled/texel_stats.h"
 #include "lumigraph/render/tiled/tile_cache.h"
@@ -42,9 +43,17 @@ class GlPipe {
 
   private:
     void resize(int width, int height);
-    /// The program for a frame with or without a lens and with the weight in alpha or apart.
-    unsigned program(bool lens, bool weight_in_alpha);
-    void set_frame_uniforms(unsigned program, const Camera& camera);
+    /// A linked fragment variant and its frame uniforms' locations.
+    struct PieceProgram {
+        unsigned id = 0;
+        int slab_count = -1, r0 = -1, dx = -1, dy = -1, st_map = -1, uv_map = -1, grid = -1, tiles = -1,
+            eye_beyond = -1, texels = -1, aperture_scale = -1, lens_uv = -1, lens_node = -1;
+    };
+    /// The program for a frame with or without a lens and with the weight in alpha or apart (linked when first
+    /// asked for).
+    const PieceProgram& program(bool lens, bool weight_in_alpha);
+    /// `setups`: make_slab_ray_setup of each slab for `camera`.
+    void set_frame_uniforms(const PieceProgram& program, const Camera& camera, const std::vector<SlabRaySetup>& setups);
     /// The texels of `piece`'s tile texture in its node image: the tile's stored rectangle, or where the slab's S3TC
     /// blocks are uploaded, that rectangle widened to whole 4x4 blocks (clipped to the image).
     struct TextureRect {
@@ -70,7 +79,7 @@ class GlPipe {
     std::vector<std::int64_t> m_texture_size; ///< (block bytes << 56 | w << 28 | h) allocated for each, 0 if none
     std::vector<std::uint8_t> m_staging;      ///< a tile's S3TC blocks, gathered row by row for upload
     /// [lens][weight in alpha]: the fragment variants, linked when first drawn.
-    unsigned m_programs[2][2] = {};
+    PieceProgram m_programs[2][2];
     unsigned m_vao = 0, m_vbo = 0, m_fbo = 0, m_color = 0, m_weight = 0;
     unsigned m_pbo[2] = {0, 0};
     int m_next_pbo = 0;
