@@ -12,8 +12,9 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
 # The largest input made, and libFuzzer's limit per input. The container check refuses a file HDF5 hangs on
-# after container_check_time_limit (2 s + 0.1 s per MiB: 2.0 s at this size) and libFuzzer may run an input
-# twice (its leak check), so 60 s leaves a handled hang far inside and still fails on one the product misses.
+# after container_check_time_limit of CPU time (2 s + 0.1 s per MiB: 2.0 s at this size; a child blocked without
+# computing after 8 times that of wall time) and libFuzzer may run an input twice (its leak check), so 60 s leaves
+# a handled hang inside and still fails on one the product misses.
 max_len=70000
 timeout=60
 

@@ -72,9 +72,9 @@ TEST(FuzzRegression, HangsAreRefusedWithinTheSizeBound) {
     for (const fs::path& p : files_in(regressions / "container_fuzzer")) {
         if (p.filename().string().rfind("hdf5_hang_", 0) != 0) continue;
         const auto limit = detail::container_check_time_limit(fs::file_size(p));
-        const std::string expected = p.string() +
-                                     ": corrupt HDF5 metadata (the HDF5 library hung reading it: no result after " +
-                                     fmt::format("{:.1f}", std::chrono::duration<double>(limit).count()) + " s)";
+        const std::string expected =
+            p.string() + ": corrupt HDF5 metadata (the HDF5 library hung reading it: no result after " +
+            fmt::format("{:.1f}", std::chrono::duration<double>(limit).count()) + " s of CPU time)";
         for (const bool info_only : {true, false}) {
             const auto start = std::chrono::steady_clock::now();
             const std::string error = error_of([&] {
@@ -87,7 +87,7 @@ TEST(FuzzRegression, HangsAreRefusedWithinTheSizeBound) {
             EXPECT_EQ(error, expected);
             std::printf("%s: refused in %.2f s (limit %.1f s)\n", p.filename().c_str(),
                         std::chrono::duration<double>(took).count(), std::chrono::duration<double>(limit).count());
-            EXPECT_LT(took, 5 * limit) << "the kill at the limit did not end the wait"; // sanity only
+            EXPECT_LT(took, detail::isolated_wall_limit(limit) + 2s) << "the kill did not end the wait"; // sanity
         }
     }
 }
@@ -199,11 +199,31 @@ TEST(CrashIsolation, HungChildIsKilledAndReaped) {
                 std::this_thread::sleep_for(30s);
             },
             "libhdf5", 300ms);
+        // Sleeping uses no CPU time: the wall-clock backstop ends it.
         EXPECT_EQ(r.outcome, detail::IsolatedOutcome::hung) << r.message;
-        EXPECT_EQ(r.message, "no result after 0.3 s");
+        EXPECT_EQ(r.message, "no result after 2.4 s");
         EXPECT_LT(std::chrono::steady_clock::now() - start, 10s);
         EXPECT_EQ(::waitpid(-1, nullptr, WNOHANG), -1); // ECHILD: no child left, dead or alive
     }
+}
+
+// The limit is CPU time: a child that computes for ever is killed once it has used it, and one that the machine
+// delays past the limit without using it (a loaded machine, here a sleep) is not hung.
+TEST(CrashIsolation, TheLimitIsTheChildsCpuTime) {
+    const auto start = std::chrono::steady_clock::now();
+    detail::IsolatedResult r = detail::run_isolated(
+        [] {
+            volatile std::uint64_t spin = 0;
+            for (;;) spin = spin + 1;
+        },
+        "libhdf5", 300ms);
+    EXPECT_EQ(r.outcome, detail::IsolatedOutcome::hung) << r.message;
+    EXPECT_EQ(r.message, "no result after 0.3 s of CPU time");
+    EXPECT_LT(std::chrono::steady_clock::now() - start, detail::isolated_wall_limit(300ms) + 2s);
+    EXPECT_EQ(::waitpid(-1, nullptr, WNOHANG), -1);
+
+    r = detail::run_isolated([] { std::this_thread::sleep_for(900ms); }, "libhdf5", 300ms);
+    EXPECT_EQ(r.outcome, detail::IsolatedOutcome::passed) << r.message;
 }
 
 #if defined(__SANITIZE_ADDRESS__)

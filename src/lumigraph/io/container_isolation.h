@@ -13,10 +13,10 @@
 
 namespace lumigraph::detail {
 
-/// How long the child may take to validate the metadata of a file of `file_bytes` bytes before it counts as
-/// hung: a base for the fork and HDF5's set-up, plus an allowance per MiB for metadata that grows with the
-/// file (a chunked dataset's index). Sound containers take milliseconds; the margin covers ASan and a loaded
-/// machine (docs/container.md has the measurements).
+/// How much CPU time the child may use to validate the metadata of a file of `file_bytes` bytes before it counts
+/// as hung (run_isolated): a base for the fork and HDF5's set-up, plus an allowance per MiB for metadata that grows
+/// with the file (a chunked dataset's index). Sound containers take milliseconds; the margin covers ASan
+/// (docs/container.md has the measurements), and being CPU time it does not shrink on a loaded machine.
 constexpr std::chrono::milliseconds container_check_time_limit(std::uint64_t file_bytes) {
     constexpr std::uint64_t base_ms = 2000, ms_per_mib = 100;
     return std::chrono::milliseconds(base_ms + file_bytes * ms_per_mib / (1u << 20));

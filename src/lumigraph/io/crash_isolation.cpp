@@ -9,9 +9,11 @@
 #include <csignal>
 #include <cstdint>
 #include <cstring>
+#include <ctime>
 #include <dlfcn.h>
 #include <execinfo.h>
 #include <fcntl.h>
+#include <optional>
 #include <poll.h>
 #include <sys/wait.h>
 #include <ucontext.h>
@@ -49,6 +51,9 @@ int g_report_fd = -1;
 // limit, so the parent then waits up to report_time_limit for the child to end instead.
 constexpr char marker_sanitizer_report = 'R';
 constexpr auto report_time_limit = std::chrono::seconds(60);
+
+// How often the parent reads the child's CPU clock while it waits.
+constexpr auto cpu_poll_interval = std::chrono::milliseconds(20);
 
 const void* program_counter(const void* context) {
     const auto* uc = static_cast<const ucontext_t*>(context);
@@ -124,8 +129,9 @@ void write_all(int fd, const char* data, std::size_t size) {
 #endif
     std::signal(SIGINT, SIG_IGN);  // Ctrl-C is the parent's business; the child finishes its few ms of work
     std::signal(SIGALRM, SIG_DFL); // the parent's handler (libFuzzer's timeout, say) must not run here
-    // The parent kills the child at the limit; this alarm, a second later, ends it should the parent be gone.
-    alarm(unsigned(std::chrono::ceil<std::chrono::seconds>(time_limit).count()) + 1);
+    // The parent kills the child at the limit; this alarm, a second after the wall-clock one, ends it should the
+    // parent be gone.
+    alarm(unsigned(std::chrono::ceil<std::chrono::seconds>(isolated_wall_limit(time_limit)).count()) + 1);
     int code = exit_passed;
     std::string message;
     try {
@@ -159,15 +165,26 @@ bool report_complete(const std::string& report) {
     return report.size() - report_header >= length;
 }
 
-enum class Wait { reported, pipe_closed, deadline, poll_failed };
+enum class Wait { reported, pipe_closed, deadline, cpu_limit, poll_failed };
 
-// Reads the child's report until it is whole, the pipe closes (the child ended without one) or the deadline.
-Wait read_report(int fd, Clock::time_point deadline, std::string& report) {
+// CPU time the process behind `clock` has used (its clock_getcpuclockid), or zero if it cannot be read.
+std::chrono::nanoseconds cpu_time(clockid_t clock) {
+    timespec t{};
+    if (::clock_gettime(clock, &t) != 0) return {};
+    return std::chrono::seconds(t.tv_sec) + std::chrono::nanoseconds(t.tv_nsec);
+}
+
+// Reads the child's report until it is whole, the pipe closes (the child ended without one), the wall-clock
+// deadline, or the child's CPU time passes cpu_limit (no CPU limit while a sanitizer symbolises a report).
+Wait read_report(int fd, Clock::time_point deadline, const std::optional<clockid_t>& child_clock,
+                 std::chrono::milliseconds cpu_limit, std::string& report) {
     char buffer[4096];
     bool reporting = false;
     while (!report_complete(report)) {
-        const auto left = std::chrono::ceil<std::chrono::milliseconds>(deadline - Clock::now()).count();
+        if (!reporting && child_clock && cpu_time(*child_clock) > cpu_limit) return Wait::cpu_limit;
+        auto left = std::chrono::ceil<std::chrono::milliseconds>(deadline - Clock::now()).count();
         if (left <= 0) return Wait::deadline;
+        if (!reporting && child_clock) left = std::min<long long>(left, cpu_poll_interval.count());
         pollfd p{fd, POLLIN, 0};
         const int ready = ::poll(&p, 1, int(std::min<long long>(left, 1 << 30)));
         if (ready < 0 && errno != EINTR) return Wait::poll_failed;
@@ -215,10 +232,16 @@ IsolatedResult run_isolated(const std::function<void()>& check, const char* libr
     }
     ::close(fds[1]);
     std::string report;
-    const Wait wait = read_report(fds[0], Clock::now() + time_limit, report);
+    // The limit is the child's CPU time, so a loaded machine, which delays the child, does not make a sound check
+    // look hung; the wall clock only backs it up (a child blocked without using CPU).
+    std::optional<clockid_t> child_clock;
+    if (clockid_t c{}; ::clock_getcpuclockid(pid, &c) == 0) child_clock = c;
+    const auto wall_limit = isolated_wall_limit(time_limit);
+    const Wait wait =
+        read_report(fds[0], Clock::now() + (child_clock ? wall_limit : time_limit), child_clock, time_limit, report);
     const int poll_error = errno;
     ::close(fds[0]);
-    if (wait == Wait::deadline || wait == Wait::poll_failed) ::kill(pid, SIGKILL);
+    if (wait == Wait::deadline || wait == Wait::cpu_limit || wait == Wait::poll_failed) ::kill(pid, SIGKILL);
     int status = 0;
     const pid_t waited = wait_for(pid, status); // reaps the killed child too: no zombie is left
     if (wait == Wait::poll_failed) fail("cannot wait for a child process: {}", std::strerror(poll_error));
@@ -234,9 +257,16 @@ IsolatedResult run_isolated(const std::function<void()>& check, const char* libr
         r.outcome = IsolatedOutcome::failed;
         return r;
     }
+    if (wait == Wait::cpu_limit) {
+        r.outcome = IsolatedOutcome::hung;
+        r.message =
+            fmt::format("no result after {:.1f} s of CPU time", std::chrono::duration<double>(time_limit).count());
+        return r;
+    }
     if (wait == Wait::deadline || (waited > 0 && WIFSIGNALED(status) && WTERMSIG(status) == SIGALRM)) {
         r.outcome = IsolatedOutcome::hung;
-        r.message = fmt::format("no result after {:.1f} s", std::chrono::duration<double>(time_limit).count());
+        r.message = fmt::format("no result after {:.1f} s",
+                                std::chrono::duration<double>(child_clock ? wall_limit : time_limit).count());
         return r;
     }
     if (waited < 0) {

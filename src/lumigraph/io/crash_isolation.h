@@ -23,13 +23,19 @@ struct IsolatedResult {
     std::string message; ///< the Error text for `failed`; what happened otherwise (signal, exit status)
 };
 
-/// Runs `check` in a child made with fork() and waits for it, at most `time_limit` from the fork: then the
-/// child is killed (SIGKILL) and reaped. The child never returns: it ends with _exit (no atexit handlers, no
-/// destructors, no stdio flush), after reporting through a pipe. `library` is a substring of the shared
-/// object's file name (e.g. "libhdf5") used to tell crashes inside that library from crashes in our code.
-/// The caller must make sure no other thread holds a lock that `check` needs (the child has only the calling
-/// thread); see docs/container.md for the HDF5 reasoning. Throws lumigraph::Error only if fork, pipe or poll
-/// fail.
+/// The wall-clock time run_isolated waits for a child that has not used up its CPU time: a backstop for a child
+/// blocked without computing, far enough past the CPU limit that a loaded machine does not reach it first.
+constexpr std::chrono::milliseconds isolated_wall_limit(std::chrono::milliseconds cpu_limit) {
+    return 8 * cpu_limit;
+}
+
+/// Runs `check` in a child made with fork() and waits for it until the child has used `time_limit` of CPU time
+/// (its clock_getcpuclockid; the wall clock where that cannot be read), or isolated_wall_limit(time_limit) of
+/// wall-clock time: then the child is killed (SIGKILL) and reaped. The child never returns: it ends with _exit (no
+/// atexit handlers, no destructors, no stdio flush), after reporting through a pipe. `library` is a substring of the
+/// shared object's file name (e.g. "libhdf5") used to tell crashes inside that library from crashes in our code. The
+/// caller must make sure no other thread holds a lock that `check` needs (the child has only the calling thread); see
+/// docs/container.md for the HDF5 reasoning. Throws lumigraph::Error only if fork, pipe or poll fail.
 IsolatedResult run_isolated(const std::function<void()>& check, const char* library,
                             std::chrono::milliseconds time_limit);
 
