@@ -49,8 +49,11 @@ struct CompressedSlab {
     std::uint64_t payload_bytes() const;
 };
 
-/// Decodes `slab` into raw RGBA8 samples, node images in parallel on `pool`. Throws lumigraph::Error naming
-/// `source` where the payload is inconsistent (an index past the codebook, a wrong size).
+/// Decodes `slab` into raw RGBA8 samples, node images in parallel on `pool`; a BC1/BC3 slab's result keeps a copy
+/// of its blocks (Slab::s3tc_blocks). Throws lumigraph::Error naming `source` where the payload is inconsistent
+/// (an index past the codebook, a wrong size).
 Slab decode_compressed_slab(const CompressedSlab& slab, WorkerPool& pool, const std::string& source);
+/// The same, the result taking the blocks over instead of a copy (a slab decoded as it loads).
+Slab decode_compressed_slab(CompressedSlab&& slab, WorkerPool& pool, const std::string& source);
 
 } // namespace lumigraph

@@ -1057,7 +1057,8 @@ LightField decode_stored_light_field(StoredLightField parts, const std::string& 
             continue;
         }
         if (!pool) pool = std::make_unique<WorkerPool>(WorkerPool::resolve_thread_count(threads));
-        slabs.push_back(decode_compressed_slab(*parts.compressed[i], *pool, path + ": " + slab_path(int(i))));
+        slabs.push_back(
+            decode_compressed_slab(std::move(*parts.compressed[i]), *pool, path + ": " + slab_path(int(i))));
         parts.compressed[i].reset();
     }
     return LightField(std::move(slabs));

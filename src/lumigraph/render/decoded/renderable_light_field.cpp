@@ -22,8 +22,10 @@ RenderableLightField::RenderableLightField(const std::string& path, std::string_
     if (memory_limit > 0) {
         // Samples decoded whole (or raw), against what the cache holds besides its bands: raw slabs and payloads.
         std::uint64_t samples = 0, beside_bands = 0;
+        bool any_raw = false;
         for (std::size_t s = 0; s < stored.raw.size(); ++s) {
             const auto& c = stored.compressed[s];
+            any_raw = any_raw || !c;
             const std::uint64_t bytes = c ? c->geometry.sample_bytes() : stored.raw[s].geometry().sample_bytes();
             samples += bytes;
             beside_bands += c ? c->payload_bytes() : bytes;
@@ -37,8 +39,7 @@ RenderableLightField::RenderableLightField(const std::string& path, std::string_
         if (cached && beside_bands >= memory_limit)
             fail("{}: the compressed payload{} need{} {} bytes, which leaves nothing of the memory limit of {} bytes "
                  "for decoded bands",
-                 path, stored.raw.size() > 1 ? "s and raw slabs" : "", stored.raw.size() > 1 ? "" : "s", beside_bands,
-                 memory_limit);
+                 path, any_raw ? "s and raw slabs" : "", any_raw ? "" : "s", beside_bands, memory_limit);
         if (cached) budget_bytes = std::size_t(std::min<std::uint64_t>(budget_bytes, memory_limit - beside_bands));
     }
     if (cached)
