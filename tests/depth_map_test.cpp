@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Depth maps: the container's optional depth dataset (round trip, hostile datasets), synth's ray-traced depth, and
 // rt's depth-corrected reconstruction against ray-traced truth.
+#include "lumigraph/analysis/image_metrics.h"
 #include "lumigraph/compress/bc1_codec.h"
 #include "lumigraph/depth/plane_sweep_depth.h"
 #include "lumigraph/io/container.h"
@@ -158,13 +159,19 @@ TEST(DepthMap, HostileDepthDatasetsAreRefusedNamingTheFile) {
     expect_refused(path, "needs schema version 2");
 }
 
-Image render_rt(const LightField& lf, const Camera& camera, DepthSource depth, int threads = 2) {
+Image render_with(const char* method, const LightField& lf, const Camera& camera, DepthSource depth,
+                  Basis basis = Basis::bilinear, int threads = 2) {
     RenderOptions options;
     options.depth = depth;
+    options.basis = basis;
     WorkerPool pool(threads);
     Image out;
-    make_renderer("rt", lf, options, pool)->render(camera, out);
+    make_renderer(method, lf, options, pool)->render(camera, out);
     return out;
+}
+
+Image render_rt(const LightField& lf, const Camera& camera, DepthSource depth, int threads = 2) {
+    return render_with("rt", lf, camera, depth, Basis::bilinear, threads);
 }
 
 Camera off_axis_view() {
@@ -200,6 +207,66 @@ TEST(DepthMap, StoredDepthReconstructsAPlaneOffTheUvPlaneExactly) {
     lensed = view;
     lensed.focal_plane_z = -0.2;
     EXPECT_THROW(render_rt(lf, lensed, DepthSource::stored), Error);
+}
+
+TEST(DepthMap, SwReconstructsAPlaneOffTheUvPlaneAsRtDoes) {
+    const LightField lf = plane_light_field(8, 128, true);
+    const Camera view = off_axis_view();
+    WorkerPool pool(2);
+    const Image truth = render_truth(plane_scene_at(plane_z), view, pool);
+    for (Basis basis : {Basis::constant, Basis::bilinear, Basis::cubic}) {
+        SCOPED_TRACE(basis_name(basis));
+        const Image sw = render_with("sw", lf, view, DepthSource::stored, basis);
+        ASSERT_EQ(test::pixels_unlike(sw, Rgba8{}), std::int64_t(view.width) * view.height);
+        EXPECT_LE(test::max_channel_difference(sw, truth), 3); // the bilinear warp's own error on the plane's waves
+        EXPECT_LE(test::max_channel_difference(sw, render_with("rt", lf, view, DepthSource::stored, basis)), 3);
+        EXPECT_GT(test::max_channel_difference(render_with("sw", lf, view, DepthSource::plane, basis), truth), 6);
+        EXPECT_EQ(test::max_channel_difference(sw, render_with("sw", lf, view, DepthSource::stored, basis, 1)), 0);
+    }
+    Camera lensed = view;
+    lensed.aperture = 2;
+    EXPECT_THROW(render_with("sw", lf, lensed, DepthSource::stored), Error);
+}
+
+/// A textured card at z = -0.1 in front of a textured wall at z = -0.45: silhouettes on every side.
+Scene card_scene() {
+    Scene scene;
+    Texture wall;
+    wall.kind = Texture::Kind::waves;
+    wall.colour_a = {0.25, 0.3, 0.6};
+    wall.colour_b = {0.1, 0.1, -0.15};
+    wall.frequency = {1.5, 2.5, 0};
+    scene.add_rectangle(-4, 4, -4, 4, -0.45, wall);
+    Texture card;
+    card.kind = Texture::Kind::waves;
+    card.colour_a = {0.85, 0.6, 0.2};
+    card.colour_b = {0.1, -0.2, 0.05};
+    card.frequency = {3.0, 2.0, 0};
+    scene.add_rectangle(-0.37, 0.29, -0.31, 0.42, -0.1, card);
+    return scene;
+}
+
+TEST(DepthMap, SilhouettesAreWhereTheRayTracedTruthHasThem) {
+    WorkerPool pool(2);
+    const Scene scene = card_scene();
+    const LightField lf = synthesize_light_field(scene, {benchmark_slab_geometry(16, 16, 96, 96)}, pool, {}, true);
+    const Camera view = Camera::look_at({0.3, -0.2, 2.6}, {0, 0, -0.2}, {0, 1, 0}, 30, 96, 96);
+    const Image truth = render_truth(scene, view, pool);
+    const double plain = psnr(render_rt(lf, view, DepthSource::plane), truth);
+    const double rt = psnr(render_rt(lf, view, DepthSource::stored), truth);
+    const double sw = psnr(render_with("sw", lf, view, DepthSource::stored), truth);
+    RecordProperty("psnr_plain", std::to_string(plain));
+    RecordProperty("psnr_rt", std::to_string(rt));
+    RecordProperty("psnr_sw", std::to_string(sw));
+    // Measured: plain 31.0 dB, rt 32.8, sw 31.8. Taking the winner of the vote whole, however split, put the card's
+    // edges a sample off along whole columns: 30.7 dB, below plain.
+    EXPECT_GT(rt, plain + 1.5) << plain << " dB without depth";
+    EXPECT_GT(rt, 32.3) << "rt with depth";
+    EXPECT_GT(sw, rt - 1.5) << "sw with depth, rt " << rt;
+    // The oracle's per-ray reconstruction is rt's, to rounding.
+    EXPECT_LE(test::max_channel_difference(render_rt(lf, view, DepthSource::stored),
+                                           reconstruct_reference_with_depth(lf, Basis::bilinear, view)),
+              1);
 }
 
 TEST(DepthMap, PlaneSweepRecoversAKnownPlanesDepth) {
@@ -251,8 +318,10 @@ TEST(DepthMap, CommandsEstimateRenderAndRefuseWithOneLine) {
     r = test::run_cli("render '" + out + "' --depth stored" + view + "-o '" + dir.file("x.png") + "'");
     EXPECT_EQ(r.exit_code, 0) << r.output;
     r = test::run_cli("render '" + out + "' --depth stored --method sw" + view + "-o '" + dir.file("y.png") + "'");
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    r = test::run_cli("render '" + out + "' --depth stored --method gl" + view + "-o '" + dir.file("z.png") + "'");
     EXPECT_NE(r.exit_code, 0);
-    EXPECT_NE(r.output.find("use rt"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("use rt or sw"), std::string::npos) << r.output;
 }
 
 } // namespace

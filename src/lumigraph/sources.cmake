@@ -57,6 +57,7 @@ set(LUMIGRAPH_RENDER_SOURCES
   render/cpu/rt_kernel.cpp
   render/cpu/rt_renderer.cpp
   render/cpu/simd_limit.cpp
+  render/cpu/sw_depth_reconstruction.cpp
   render/cpu/sw_frame.cpp
   render/cpu/sw_kernel.cpp
   render/cpu/sw_renderer.cpp

@@ -32,6 +32,36 @@ double node_depth_at(const Slab& slab, int i, int k, double mu, double nu, doubl
     return hi - lo > edge ? nearest : sum / weight;
 }
 
+/// Node (i, k)'s image at (mu, nu), bilinear over the samples whose depth lies within `edge` of the ray's depth z only
+/// (with `far`, over its misses), so that at a silhouette a ray on the foreground blends no background samples into
+/// it, nor a ray on the background foreground ones. Where none does: all four, or with `far` nothing (nullopt).
+std::optional<Color4> surface_colour(const Slab& slab, int i, int k, double mu, double nu, double z, double edge,
+                                     bool far) {
+    const float* d = slab.node_depth(i, k);
+    const Rgba8* img = slab.node_image(i, k);
+    const BilinearTaps taps = bilinear_taps(slab.geometry(), mu, nu);
+    double w[4], total = 0;
+    for (int t = 0; t < 4; ++t) {
+        const float dz = d[taps.at[t]];
+        w[t] = (std::isnan(dz) ? far : std::abs(dz - z) <= edge) ? taps.weight[t] : 0;
+        total += w[t];
+    }
+    if (!(total > 0)) {
+        if (far) return std::nullopt;
+        return bilinear_uv(slab, i, k, mu, nu);
+    }
+    Color4 c{};
+    for (int t = 0; t < 4; ++t) {
+        const Rgba8 p = img[taps.at[t]];
+        const double f = w[t] / total;
+        c[0] += f * p.r;
+        c[1] += f * p.g;
+        c[2] += f * p.b;
+        c[3] += f * p.a;
+    }
+    return c;
+}
+
 struct RayInSlab {
     double st_x, st_y, uv_x, uv_y; ///< the ray's crossings of the ST and UV planes (slab space)
     /// The ray's point at depth z: linear between the UV (z = 0) and ST (z = st_z) crossings.
@@ -72,55 +102,145 @@ double node_fixed_point(const Slab& slab, const SlabHit& hit, const RayInSlab& r
     return std::abs(node_depth_at(slab, i, k, mu, nu, edge) - z) <= edge ? z : NAN;
 }
 
-double depth_proxy(const Slab& slab, const SlabHit& hit, const RayInSlab& r) {
-    if (!slab.has_depth()) return 0;
-    const SlabGeometry& g = slab.geometry();
-    const double edge = same_surface * g.st_z;
-    // The four nodes around the ray's ST point each find the surface they see on the ray; the ray meets the one
-    // nearest the eye first (the largest z): a node that sees past a foreground edge must not hide it.
-    const int i0 = std::clamp(int(std::floor(hit.sigma)), 0, g.ns - 2),
-              k0 = std::clamp(int(std::floor(hit.tau)), 0, g.nt - 2);
-    double best = NAN;
-    for (int dk = 0; dk < 2; ++dk)
-        for (int di = 0; di < 2; ++di) {
-            const double z = node_fixed_point(slab, hit, r, i0 + di, k0 + dk, edge);
-            if (!std::isnan(z) && (std::isnan(best) || z > best)) best = z;
-        }
-    if (!std::isnan(best)) return best;
-    const int i = std::clamp(int(std::lround(hit.sigma)), 0, g.ns - 1);
-    const int k = std::clamp(int(std::lround(hit.tau)), 0, g.nt - 1);
-    const double z = node_depth_at(slab, i, k, hit.mu, hit.nu, edge);
-    return std::isnan(z) ? 0 : z;
+/// The surfaces a ray meets, as the depth maps place them: the nearest that is there, and where the nodes are divided
+/// about an edge within a sample of the ray, the nearer surface with its share of the vote.
+struct RayDepth {
+    double z = 0;            ///< the surface the ray meets (far_z: a miss), or behind the edge
+    double front_z = 0;      ///< the nearer surface of a divided vote
+    double front_weight = 0; ///< its share of the vote, the rest z's; 0: no divided vote
+};
+
+/// Far enough along any ray to stand for a miss (a NaN sample), within what the container accepts.
+double far_z(const SlabGeometry& g) {
+    return -1e3 * g.st_z;
 }
 
-/// The depth-corrected colour of the ray that meets `slab` at `hit`.
-Color4 shade_with_depth(const Slab& slab, Basis basis, const SlabHit& hit) {
+bool is_far(const SlabGeometry& g, double z) {
+    return z <= 0.5 * far_z(g);
+}
+
+RayDepth depth_proxy(const Slab& slab, const SlabHit& hit, const RayInSlab& r) {
+    RayDepth out;
+    if (!slab.has_depth()) return out;
     const SlabGeometry& g = slab.geometry();
-    if (!slab.has_depth()) return shade_plain(slab, basis, hit);
+    const double edge = same_surface * g.st_z;
+    // Candidates: each of the four nodes around the ray's ST point contributes the surface it finds on the ray (its
+    // fixed point) and the depth it sees at the ray's UV point. The ray meets the nearest (largest z) that is there:
+    // a node that sees past a foreground edge must not hide it. Whether a surface is there is put to a vote of the
+    // 4x4 nodes around the ray's ST point, each weighted by a tent of radius 2 in sigma and tau (continuous as the ray
+    // moves; nodes past the grid's edge repeat its last), each of its samples by its bilinear weight where the node
+    // looks for the surface: a sample at the surface's depth votes for it, one farther (or a miss) against, one nearer
+    // (occluding the surface from that node) abstains. A node's map places an edge only to within a sample; the
+    // nodes see it at different phases (their disparity), so their votes together place it to a fraction of one: the
+    // share falls from 1 to 0 over about a sample across the edge, sharpened to half a sample (docs/depth.md).
+    const int i0 = std::clamp(int(std::floor(hit.sigma)), 0, g.ns - 2),
+              k0 = std::clamp(int(std::floor(hit.tau)), 0, g.nt - 2);
+    double candidates[8];
+    int count = 0;
+    for (int n = 0; n < 4; ++n) {
+        const double fixed = node_fixed_point(slab, hit, r, i0 + n % 2, k0 + n / 2, edge);
+        if (!std::isnan(fixed)) candidates[count++] = fixed;
+        const double start = node_depth_at(slab, i0 + n % 2, k0 + n / 2, hit.mu, hit.nu, edge);
+        if (!std::isnan(start)) candidates[count++] = start;
+    }
+    for (int c = 1; c < count; ++c) // nearest first (largest z); an insertion sort of at most eight
+        for (int b = c; b > 0 && candidates[b] > candidates[b - 1]; --b) std::swap(candidates[b], candidates[b - 1]);
+    // The share of the vote for a surface at z, and the depth the largest sample voting against it sees (far_z for a
+    // miss), what lies behind z on the ray if it is not there.
+    struct Vote {
+        double share = 0, behind = 0;
+    };
+    auto vote_for = [&](double z) {
+        double yes = 0, no = 0, largest_no = 0;
+        Vote v;
+        v.behind = far_z(g);
+        for (int n = 0; n < 16; ++n) {
+            double mu = 0, nu = 0;
+            const int i = std::clamp(i0 - 1 + n % 4, 0, g.ns - 1), k = std::clamp(k0 - 1 + n / 4, 0, g.nt - 1);
+            const double node = std::max(0.0, 2 - std::abs(i0 - 1 + n % 4 - hit.sigma)) *
+                                std::max(0.0, 2 - std::abs(k0 - 1 + n / 4 - hit.tau));
+            node_lookup(g, r, i, k, z, mu, nu);
+            if (!(mu >= -0.5 && mu <= g.nu - 0.5 && nu >= -0.5 && nu <= g.nv - 0.5)) continue; // outside its image
+            const float* d = slab.node_depth(i, k);
+            const BilinearTaps taps = bilinear_taps(g, mu, nu);
+            for (int t = 0; t < 4; ++t) {
+                const float seen = d[taps.at[t]];
+                const double w = node * taps.weight[t];
+                if (std::abs(seen - z) <= edge) {
+                    yes += w;
+                } else if (!(seen > z)) { // NaN: the node's ray met nothing there
+                    no += w;
+                    if (w > largest_no) largest_no = w, v.behind = std::isnan(seen) ? far_z(g) : double(seen);
+                }
+            }
+        }
+        v.share = yes + no > 0 ? std::clamp(0.5 + 2 * (yes / (yes + no) - 0.5), 0.0, 1.0) : 0.0;
+        return v;
+    };
+    out.z = far_z(g);
+    for (int c = 0; c < count; ++c) {
+        if (c > 0 && candidates[c - 1] - candidates[c] <= 1e-9 * g.st_z) continue;
+        const Vote v = vote_for(candidates[c]);
+        if (v.share >= 0.5) {
+            out.z = candidates[c];
+            if (out.front_z - out.z <= edge) out.front_weight = 0; // the same surface
+            if (out.front_weight == 0 && v.share < 1) {
+                // Its own edge within a sample of the ray: what lies behind it takes the rest of the vote.
+                out.front_z = out.z;
+                out.front_weight = v.share;
+                out.z = v.behind;
+            }
+            return out;
+        }
+        if (v.share > out.front_weight) {
+            out.front_z = candidates[c];
+            out.front_weight = v.share;
+        }
+    }
+    // No sample of any node on the ray: a miss, as the samples of a miss hold (NaN depth).
+    return out;
+}
+
+/// The depth-corrected colour of the ray on the surface at depth z (far_z: the samples of a miss).
+Color4 surface_at(const Slab& slab, Basis basis, const SlabHit& hit, const RayInSlab& r, double z) {
+    const SlabGeometry& g = slab.geometry();
     NodeWeight w[max_basis_nodes];
     const int n = st_weights(basis, float(hit.sigma), float(hit.tau), g.ns, g.nt, w);
-    const RayInSlab r = ray_in_slab(g, hit);
-    const double z = depth_proxy(slab, hit, r);
     const double edge = same_surface * g.st_z;
+    const bool far = is_far(g, z);
     Color4 sum{};
     double total = 0;
     for (int j = 0; j < n; ++j) {
         if (w[j].weight == 0) continue;
         double mu = 0, nu = 0;
         node_lookup(g, r, w[j].i, w[j].k, z, mu, nu);
+        const std::optional<Color4> c = surface_colour(slab, w[j].i, w[j].k, mu, nu, z, edge, far);
+        if (!c) continue; // a miss this node has no sample of
         // Occluded from this node: what it sees there lies clearly nearer to it (larger z) than the ray's surface.
         const double seen = node_depth_at(slab, w[j].i, w[j].k, mu, nu, edge);
-        const double weight = seen > z + edge ? w[j].weight / 64 : w[j].weight;
-        const Color4 c = bilinear_uv(slab, w[j].i, w[j].k, mu, nu);
-        for (int ch = 0; ch < 4; ++ch) sum[ch] += weight * c[ch];
+        const double weight = !far && seen > z + edge ? w[j].weight / 64 : w[j].weight;
+        for (int ch = 0; ch < 4; ++ch) sum[ch] += weight * (*c)[ch];
         total += weight;
     }
     if (total > 0)
         for (double& c : sum) c /= total;
-    return sum;
+    return sum; // a miss no node has a sample of: (0, 0, 0, 0), as a miss's samples are
 }
 
 } // namespace
+
+Color4 shade_with_depth(const Slab& slab, Basis basis, const SlabHit& hit) {
+    if (!slab.has_depth()) return shade_plain(slab, basis, hit);
+    const RayInSlab r = ray_in_slab(slab.geometry(), hit);
+    const RayDepth d = depth_proxy(slab, hit, r);
+    Color4 c = surface_at(slab, basis, hit, r, d.z);
+    if (d.front_weight > 0) {
+        // An edge the nodes place within a sample: the expected colour over their vote, not a guess at one side.
+        const Color4 front = surface_at(slab, basis, hit, r, d.front_z);
+        for (int ch = 0; ch < 4; ++ch) c[ch] += d.front_weight * (front[ch] - c[ch]);
+    }
+    return c;
+}
 
 std::optional<Color4> reconstruct_ray_with_depth(const LightField& lf, Basis basis, const Vec3& eye, const Vec3& ray) {
     SlabHit hit{};

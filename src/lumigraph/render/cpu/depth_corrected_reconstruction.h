@@ -9,16 +9,21 @@
 
 namespace lumigraph {
 
-/// reconstruct_ray with depth correction: the basis nodes of the ray's ST point, each looked up bilinearly at the UV
-/// crossing of the line from the node through the ray's point at its depth proxy. The proxy: each of the four nodes
-/// around the ray's ST point looks for a fixed point of its depth map along the ray (start at the depth it sees at
-/// the ray's UV point, then look its map up where the line from it through the ray's point at the current depth meets
-/// the UV plane, up to three times; kept where the map then agrees to 0.03 st_z); the ray meets the surface nearest
-/// the eye first, so the largest such z wins; without any, the nearest node's depth at the ray's UV point; 0 (the UV
-/// plane) where that is unknown. A node whose own depth map there sees a surface clearly nearer to it than the proxy
-/// (occluded from it) gets its weight cut to 1/64; the weights are renormalised to sum to one. Slabs without depth
-/// give reconstruct_ray's result.
+/// reconstruct_ray with depth correction: the basis nodes of the ray's ST point, each looked up at the UV crossing of
+/// the line from the node through the ray's point at its depth, over the samples of that surface only. The depth:
+/// candidates are the four nodes around the ray's ST point's fixed points of their depth maps along the ray (start at
+/// the depth a node sees at the ray's UV point, then look its map up where the line from it through the ray's point
+/// at the current depth meets the UV plane, up to three times; kept where the map then agrees to 0.03 st_z) and those
+/// start depths. The ray meets the nearest candidate (largest z) that a vote of the 4x4 nodes around finds there
+/// (docs/depth.md); none: a miss (the samples of one). Where the vote for a nearer surface was split (its edge lies
+/// within a sample), the colour is the expected one: that surface's colour weighted by its share of the vote. A node
+/// whose own depth map sees a surface clearly nearer to it than the ray's (occluded from it) gets its weight cut to
+/// 1/64; the weights are renormalised to sum to one. Slabs without depth give reconstruct_ray's result.
 std::optional<Color4> reconstruct_ray_with_depth(const LightField& lf, Basis basis, const Vec3& eye, const Vec3& ray);
+
+/// The same for a ray already known to meet `slab` at `hit` (continuous indices; sigma and tau within the node grid):
+/// the colour reconstruct_ray_with_depth gives when the slab rule picks `slab`. sw's depth path, one texel at a time.
+Color4 shade_with_depth(const Slab& slab, Basis basis, const SlabHit& hit);
 
 /// Every pixel of `camera` through reconstruct_ray_with_depth (the oracle of rt --depth stored), rounded to RGBA8.
 Image reconstruct_reference_with_depth(const LightField& lf, Basis basis, const Camera& camera, Rgba8 background = {});

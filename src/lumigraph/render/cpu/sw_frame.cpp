@@ -130,9 +130,10 @@ double node_contrast(const Slab& slab) {
 }
 
 SwFrame make_sw_frame(const LightField& lf, const Camera& camera, Basis basis, std::uint32_t background, double scale,
-                      const std::vector<double>& contrasts) {
+                      const std::vector<double>& contrasts, bool depth_corrected) {
     SwFrame f;
     f.rt = make_rt_frame(lf, camera, basis, background);
+    if (depth_corrected) f.depth_maps = &lf;
     for (const Slab& slab : lf.slabs()) {
         const SlabGeometry& g = slab.geometry();
         const double contrast = f.slabs.size() < contrasts.size() ? contrasts[f.slabs.size()] : 0.0;
@@ -167,7 +168,8 @@ SwFrame make_sw_frame(const LightField& lf, const Camera& camera, Basis basis, s
         // Through a lens (camera.h) the constant basis is not cut (its widened box jumps at every node's edge), and a
         // node image stretched across the grid (|lens_mu_b| > 1 of its samples per grid sample) gets that many texels.
         const SlabRaySetup& rs = f.rt.slabs[f.slabs.size()];
-        const bool pieced = basis == Basis::constant && !rs.lens;
+        // Depth correction reconstructs each texel's own ray (no pieces: a texel's node lookups follow its depth).
+        const bool pieced = basis == Basis::constant && !rs.lens && !depth_corrected;
         int per_sample_x = pieced ? 1 : texels_per_sample(std::abs(fs) * texel_x * st_scale_x, contrast);
         int per_sample_y = pieced ? 1 : texels_per_sample(std::abs(fs) * texel_y * st_scale_y, contrast);
         if (rs.lens) {
@@ -184,6 +186,7 @@ SwFrame make_sw_frame(const LightField& lf, const Camera& camera, Basis basis, s
         w.origin_y = ay.origin;
         w.pitch_x = ax.pitch;
         w.pitch_y = ay.pitch;
+        w.eye = e;
         w.sigma_a = float(ax.sigma_a);
         w.sigma_b = float(ax.sigma_b);
         w.mu_a = float(ax.mu_a);

@@ -38,6 +38,7 @@ struct SwSlabSetup {
     int width = 0, height = 0;         ///< intermediate texels; 0 when the slab cannot cover any pixel this frame
     double origin_x = 0, origin_y = 0; ///< UV position of texel (0, 0)
     double pitch_x = 0, pitch_y = 0;   ///< UV distance between neighbouring texels
+    Vec3 eye{};                        ///< the eye in slab space (texel (i, j)'s ray runs from it through its UV point)
     float sigma_a = 0, sigma_b = 0, tau_a = 0, tau_b = 0;
     float mu_a = 0, mu_b = 0, nu_a = 0, nu_b = 0;
     /// The warp: grid column gx = gx_a + gx_b q and row gy = gy_a + gy_b p of a film pixel's ray (q = R.x / R.z,
@@ -59,6 +60,9 @@ struct SwSlabSetup {
 struct SwFrame {
     RtFrame rt; ///< per-slab ray set-up: the warp decides coverage and the slab exactly as rt does
     std::vector<SwSlabSetup> slabs;
+    /// Where set (render --depth stored), every texel is the depth-corrected reconstruction of its ray from this light
+    /// field's depth maps (depth_corrected_reconstruction.h, one texel at a time, no pieces); the warp is unchanged.
+    const LightField* depth_maps = nullptr;
 };
 
 /// How much a slab's neighbouring node images differ: the RMS over RGB channels, over pairs of nodes next to each other
@@ -103,12 +107,14 @@ double node_contrast_of_samples(const SlabGeometry& g, const std::vector<Rgba8>&
 
 /// Builds the frame set-up of `camera` (world space) for every slab of `lf`. `scale` multiplies the intermediate
 /// resolution that the rule in docs/architecture.md ("sw") picks; `contrasts` holds node_contrast of each slab (empty:
-/// taken as 0, one texel per UV sample).
+/// taken as 0, one texel per UV sample). `depth_corrected`: SwFrame::depth_maps is `lf`.
 SwFrame make_sw_frame(const LightField& lf, const Camera& camera, Basis basis, std::uint32_t background, double scale,
-                      const std::vector<double>& contrasts = {});
+                      const std::vector<double>& contrasts = {}, bool depth_corrected = false);
 
 /// Reconstructs intermediate texels [x0, x1) x [y0, y1) of slab `slab` into frame.slabs[slab].pixels (or .sums).
 FetchCounts sw_reconstruct_block(const SwFrame& frame, int slab, int x0, int x1, int y0, int y1);
+/// The same with depth correction (frame.depth_maps set; pixels only): scalar, double precision.
+FetchCounts sw_reconstruct_block_with_depth(const SwFrame& frame, int slab, int x0, int x1, int y0, int y1);
 
 /// Warps the intermediates onto film pixels [x0, x1) x [y0, y1) of `out` (frame.rt.width words per row).
 FetchCounts sw_warp_block(const SwFrame& frame, int x0, int x1, int y0, int y1, std::uint32_t* out);

@@ -248,6 +248,7 @@ HWY_EXPORT(SwWarpBlock);
 HWY_EXPORT(SwTargetName);
 
 FetchCounts sw_reconstruct_block(const SwFrame& frame, int slab, int x0, int x1, int y0, int y1) {
+    if (frame.depth_maps) return sw_reconstruct_block_with_depth(frame, slab, x0, x1, y0, y1);
     return HWY_DYNAMIC_DISPATCH(SwReconstructBlock)(frame, slab, x0, x1, y0, y1);
 }
 

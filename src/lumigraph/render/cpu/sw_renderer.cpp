@@ -81,8 +81,14 @@ SwRenderer::Phases SwRenderer::reconstruct(const Camera& camera, std::vector<Sum
     Phases p;
     p.start = clock::now();
     camera.validate("sw camera");
+    const bool depth = m_options.depth == DepthSource::stored;
+    if (depth && camera.has_lens())
+        fail("sw --depth stored has no lens yet (focal plane {}, aperture {}): the depth maps set each ray's focus",
+             camera.focal_plane_z, camera.aperture);
+    if (depth && sums)
+        fail("sw: partial sums (distributed rendering) have no depth correction yet: render in one process");
     p.frame = detail::make_sw_frame(m_light_field, camera, m_options.basis, pack_rgba(m_options.background), m_scale,
-                                    m_contrasts);
+                                    m_contrasts, depth);
     detail::SwFrame& frame = p.frame;
     frame.rt.texel_windows = m_texel_windows;
     if (sums && m_options.share)
@@ -189,7 +195,7 @@ std::int64_t SwRenderer::finish_sums(const Camera& camera, std::vector<Image>& r
     p.start = clock::now();
     camera.validate("sw camera");
     p.frame = detail::make_sw_frame(m_light_field, camera, m_options.basis, pack_rgba(m_options.background), m_scale,
-                                    m_contrasts);
+                                    m_contrasts, m_options.depth == DepthSource::stored);
     p.frame.rt.texel_windows = m_texel_windows;
     p.fetches.resize(std::size_t(m_pool.thread_count()));
     p.middle = p.start;

@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: MIT
+// sw's intermediate with depth correction: each texel is the depth-corrected reconstruction of the ray from the eye
+// through its UV point, the per-ray function rt's depth path runs (depth_corrected_reconstruction.h).
+#include "lumigraph/render/cpu/depth_corrected_reconstruction.h"
+#include "lumigraph/render/cpu/sw_frame.h"
+
+#include <algorithm>
+
+namespace lumigraph::detail {
+
+FetchCounts sw_reconstruct_block_with_depth(const SwFrame& frame, int slab, int x0, int x1, int y0, int y1) {
+    const Slab& s = frame.depth_maps->slab(slab);
+    const SlabGeometry& g = s.geometry();
+    const SwSlabSetup& w = frame.slabs[std::size_t(slab)];
+    const Vec3& e = w.eye;
+    for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x) {
+            // The ray through the texel's UV point; its ST crossing clamped to the node grid, as the plain kernel
+            // clamps sigma and tau for the margin.
+            const double ux = w.origin_x + x * w.pitch_x, uy = w.origin_y + y * w.pitch_y;
+            const double f = (e.z - g.st_z) / e.z; // the ST crossing is E + f (U - E)
+            SlabHit hit{};
+            hit.sigma = std::clamp(g.sigma_of(e.x + f * (ux - e.x)), 0.0, double(g.ns - 1));
+            hit.tau = std::clamp(g.tau_of(e.y + f * (uy - e.y)), 0.0, double(g.nt - 1));
+            hit.mu = g.mu_of(ux);
+            hit.nu = g.nu_of(uy);
+            w.pixels[std::size_t(y) * std::size_t(w.width) + std::size_t(x)] =
+                pack_rgba(rounded_rgba8(shade_with_depth(s, frame.rt.basis, hit), {}));
+        }
+    return {};
+}
+
+} // namespace lumigraph::detail
