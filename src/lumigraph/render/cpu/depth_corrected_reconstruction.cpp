@@ -178,6 +178,7 @@ RayDepth depth_proxy(const Slab& slab, const SlabHit& hit, const RayInSlab& r) {
         return v;
     };
     out.z = far_z(g);
+    double best_share = -1, best_behind = 0;
     for (int c = 0; c < count; ++c) {
         if (c > 0 && candidates[c - 1] - candidates[c] <= 1e-9 * g.st_z) continue;
         const Vote v = vote_for(candidates[c]);
@@ -192,12 +193,21 @@ RayDepth depth_proxy(const Slab& slab, const SlabHit& hit, const RayInSlab& r) {
             }
             return out;
         }
-        if (v.share > out.front_weight) {
+        if (v.share > out.front_weight || best_share < 0) {
             out.front_z = candidates[c];
             out.front_weight = v.share;
+            best_share = v.share;
+            best_behind = v.behind;
         }
     }
-    // No sample of any node on the ray: a miss, as the samples of a miss hold (NaN depth).
+    if (best_share < 0) return out; // no node knows a depth here (NaN everywhere): a miss
+    // No surface won its vote. Where the best supported one lost to a miss (its largest vote against saw NaN), the
+    // ray leaves it for nothing (a silhouette against the void of a synthetic scene); otherwise the depth maps are
+    // unsure of this ray (estimated ones are noisy), and it takes the best supported surface.
+    if (!is_far(g, best_behind)) {
+        out.z = out.front_z;
+        out.front_weight = 0;
+    }
     return out;
 }
 
