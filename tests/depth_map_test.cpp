@@ -20,6 +20,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <random>
 
 namespace lumigraph {
 namespace {
@@ -267,6 +268,28 @@ TEST(DepthMap, SilhouettesAreWhereTheRayTracedTruthHasThem) {
     EXPECT_LE(test::max_channel_difference(render_rt(lf, view, DepthSource::stored),
                                            reconstruct_reference_with_depth(lf, Basis::bilinear, view)),
               1);
+}
+
+TEST(DepthMap, NoisyDepthMapsStillRenderTheSurface) {
+    // Estimated depth maps are noisy and never NaN; noise beyond the same-surface tolerance (0.03 st_z) splits every
+    // vote. The ray must still get the surface, not a miss (a black pixel) nor a blend towards one.
+    std::vector<Slab> slabs = plane_light_field(8, 128, true).slabs();
+    Slab& slab = slabs[0];
+    std::vector<float> noisy(slab.depth(), slab.depth() + slab.geometry().sample_count());
+    std::mt19937 random(7);
+    std::uniform_real_distribution<float> noise(-0.2f, 0.2f);
+    for (float& z : noisy) z += noise(random);
+    slab.set_depth(std::make_shared<const std::vector<float>>(std::move(noisy)), "noisy");
+    const LightField lf(std::move(slabs));
+    const Camera view = off_axis_view();
+    WorkerPool pool(2);
+    const Image truth = render_truth(plane_scene_at(plane_z), view, pool);
+    for (const char* method : {"rt", "sw"}) {
+        SCOPED_TRACE(method);
+        const Image image = render_with(method, lf, view, DepthSource::stored);
+        EXPECT_EQ(test::pixels_with_alpha(image), std::int64_t(view.width) * view.height); // opaque: no miss
+        EXPECT_GT(psnr(image, truth), psnr(render_with(method, lf, view, DepthSource::plane), truth));
+    }
 }
 
 TEST(DepthMap, PlaneSweepRecoversAKnownPlanesDepth) {
