@@ -145,6 +145,12 @@ RayDepth depth_proxy(const Slab& slab, const SlabHit& hit, const RayInSlab& r) {
     }
     for (int c = 1; c < count; ++c) // nearest first (largest z); an insertion sort of at most eight
         for (int b = c; b > 0 && candidates[b] > candidates[b - 1]; --b) std::swap(candidates[b], candidates[b - 1]);
+    // Inside a surface (most rays): the four nodes find it and see it at the ray's UV point, all within the
+    // same-surface tolerance. No edge is near enough to put to a vote.
+    if (count == 8 && candidates[0] - candidates[7] <= edge) {
+        out.z = candidates[0];
+        return out;
+    }
     // The share of the vote for a surface at z, and the depth the largest sample voting against it sees (far_z for a
     // miss), what lies behind z on the ray if it is not there.
     struct Vote {
