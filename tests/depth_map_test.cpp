@@ -322,6 +322,31 @@ TEST(DepthMap, PlaneSweepRecoversAKnownPlanesDepth) {
               view.width * view.height / 100);
 }
 
+TEST(DepthMap, PlaneSweepRecoversStripesThatVaryAlongOneAxisOnly) {
+    // Horizontal stripes: the neighbours along s match at every depth, only those along t tell depths apart. The
+    // better two of four neighbours (the rule before) were the s pair: depth from noise.
+    Scene scene;
+    Texture t;
+    t.kind = Texture::Kind::waves;
+    t.colour_a = {0.5, 0.5, 0.5};
+    t.colour_b = {0.3, -0.2, 0.2};
+    t.frequency = {0, 1.3, 0};
+    scene.add_rectangle(-4, 4, -4, 4, plane_z, t);
+    WorkerPool pool(2);
+    const LightField lf = synthesize_light_field(scene, {benchmark_slab_geometry(6, 6, 64, 64)}, pool);
+    const std::vector<float> depth = estimate_depth_plane_sweep(lf, PlaneSweepOptions{}, pool)[0];
+    const SlabGeometry& g = lf.slab(0).geometry();
+    int off = 0, count = 0;
+    for (std::size_t n = 0; n < depth.size(); ++n) {
+        const std::size_t pixel = n % g.node_pixels();
+        const int j = int(pixel % std::size_t(g.nu)), l = int(pixel / std::size_t(g.nu));
+        if (j < 6 || l < 6 || j >= g.nu - 6 || l >= g.nv - 6) continue;
+        ++count;
+        off += std::fabs(depth[n] - plane_z) > 0.02;
+    }
+    EXPECT_LT(off, count / 50) << off << " of " << count << " samples more than 0.02 off z = " << plane_z;
+}
+
 TEST(DepthMap, CommandsEstimateRenderAndRefuseWithOneLine) {
     LUMIGRAPH_REQUIRE_CLI();
     test::TempFolder dir;

@@ -112,7 +112,10 @@ void estimate_node(const Slab& slab, int i, int k, const PlaneSweepOptions& o, W
     const double du = g.uv.width() / g.nu, dv = g.uv.height() / g.nv, ds = g.st.width() / (g.ns - 1);
     const Vec3 self = g.node_position(i, k);
     load_planar(slab, i, k, ws.self);
+    // The grid neighbours that exist, and whether each has the other neighbour on its axis (s or t) beside it.
     Vec3 neighbour[4];
+    int axis[4];
+    bool paired[4];
     int count = 0;
     const int di[4] = {-1, 1, 0, 0}, dk[4] = {0, 0, -1, 1};
     for (int m = 0; m < 4; ++m) {
@@ -120,7 +123,12 @@ void estimate_node(const Slab& slab, int i, int k, const PlaneSweepOptions& o, W
         if (mi < 0 || mi >= g.ns || mk < 0 || mk >= g.nt) continue;
         load_planar(slab, mi, mk, ws.neighbours[count]);
         neighbour[count] = g.node_position(mi, mk);
+        axis[count] = m / 2;
         ++count;
+    }
+    for (int c = 0; c < count; ++c) {
+        paired[c] = false;
+        for (int d = 0; d < count; ++d) paired[c] = paired[c] || (d != c && axis[d] == axis[c]);
     }
     const int planes = int(std::floor((o.max_disparity - o.min_disparity) / o.step + 1e-9)) + 1;
     ws.volume.resize(std::size_t(planes) * n);
@@ -141,18 +149,15 @@ void estimate_node(const Slab& slab, int i, int k, const PlaneSweepOptions& o, W
         }
         float* v = ws.volume.data() + std::size_t(p) * n;
         for (std::size_t s = 0; s < n; ++s) {
-            // The better two neighbours (all of them where there are two).
-            float best = std::numeric_limits<float>::infinity(), second = best;
+            // All neighbours but the worst (an occluder hides a point from one side), though never an axis's only
+            // one: a texture that varies along one axis only (stripes) is decided by that axis, where the other
+            // axis's neighbours match at every depth.
+            float sum = 0, worst = 0;
             for (int c = 0; c < count; ++c) {
-                const float x = ws.cost[c][s];
-                if (x < best) {
-                    second = best;
-                    best = x;
-                } else if (x < second) {
-                    second = x;
-                }
+                sum += ws.cost[c][s];
+                if (paired[c]) worst = std::max(worst, ws.cost[c][s]);
             }
-            v[s] = count >= 2 ? best + second : best;
+            v[s] = sum - worst;
         }
     }
     for (std::size_t s = 0; s < n; ++s) {

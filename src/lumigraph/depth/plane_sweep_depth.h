@@ -21,8 +21,10 @@ struct PlaneSweepOptions {
 /// neighbour's whole node image by one constant sub-sample shift (the line from node N through the point at depth z of
 /// N's ray through UV point p meets the UV plane at p + z/(st_z - z) (N - M) as seen from node M). One bilinear shift
 /// per node pair and plane, then windowed costs and a winner-take-all, parallel over nodes. Against occlusion each
-/// node keeps the better two of its four neighbours' costs per sample (a neighbour that sees the point occluded
-/// disagrees, the other side does not). The chosen disparity is refined by a parabola through its neighbours' costs.
+/// node sums per sample the costs of all its neighbours but the worst (a neighbour that sees the point occluded
+/// disagrees, the other side does not), never dropping an axis's only neighbour, so a texture that varies along one
+/// axis only decides the depth through that axis. The chosen disparity is refined by a parabola through its
+/// neighbours' costs.
 ///
 /// Returns the depth map of every slab of `light_field` (slab-space z per sample, Slab::depth's layout), computed on
 /// `pool` node by node; `progress(fraction)` is called from the calling thread. Stops early (returning what it has)
