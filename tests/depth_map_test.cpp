@@ -314,6 +314,20 @@ TEST(DepthMap, PlaneSweepRecoversAKnownPlanesDepth) {
         off += std::fabs(depth[0][n] - plane_z) > 0.02;
     }
     EXPECT_LT(off, count / 100) << off << " of " << count << " samples more than 0.02 off z = " << plane_z;
+    // Two baselines: the same plane, to a finer step.
+    PlaneSweepOptions two;
+    two.baselines = 2;
+    const std::vector<float> finer = estimate_depth_plane_sweep(lf, two, pool)[0];
+    int finer_off = 0;
+    for (std::size_t n = 0; n < finer.size(); ++n) {
+        const std::size_t pixel = n % g.node_pixels();
+        const int j = int(pixel % std::size_t(g.nu)), l = int(pixel / std::size_t(g.nu));
+        if (j < 12 || l < 12 || j >= g.nu - 12 || l >= g.nv - 12) continue; // the far neighbours shift twice as far
+        finer_off += std::fabs(finer[n] - plane_z) > 0.02;
+    }
+    EXPECT_LT(finer_off, count / 100);
+    two.baselines = 3;
+    EXPECT_THROW(estimate_depth_plane_sweep(lf, two, pool), Error);
     // The estimated maps render the plane as the ray-traced ones do.
     const LightField estimated = with_estimated_depth(lf, PlaneSweepOptions{}, pool);
     const Camera view = off_axis_view();

@@ -101,8 +101,8 @@ void box_sum(float* image, float* tmp, int w, int h, int r) {
 
 struct Workspace {
     PlanarImage self;
-    PlanarImage neighbours[4];
-    std::vector<float> cost[4], tmp, volume;
+    PlanarImage neighbours[4], far_neighbours[4];
+    std::vector<float> cost[4], far_cost[4], tmp, volume;
 };
 
 void estimate_node(const Slab& slab, int i, int k, const PlaneSweepOptions& o, Workspace& ws, float* depth) {
@@ -112,10 +112,11 @@ void estimate_node(const Slab& slab, int i, int k, const PlaneSweepOptions& o, W
     const double du = g.uv.width() / g.nu, dv = g.uv.height() / g.nv, ds = g.st.width() / (g.ns - 1);
     const Vec3 self = g.node_position(i, k);
     load_planar(slab, i, k, ws.self);
-    // The grid neighbours that exist, and whether each has the other neighbour on its axis (s or t) beside it.
-    Vec3 neighbour[4];
+    // The grid neighbours that exist, whether each has the other neighbour on its axis (s or t) beside it, and with
+    // two baselines the node beyond each (twice the disparity: finer in depth, more often occluded).
+    Vec3 neighbour[4], far_neighbour[4];
     int axis[4];
-    bool paired[4];
+    bool paired[4], has_far[4];
     int count = 0;
     const int di[4] = {-1, 1, 0, 0}, dk[4] = {0, 0, -1, 1};
     for (int m = 0; m < 4; ++m) {
@@ -124,6 +125,12 @@ void estimate_node(const Slab& slab, int i, int k, const PlaneSweepOptions& o, W
         load_planar(slab, mi, mk, ws.neighbours[count]);
         neighbour[count] = g.node_position(mi, mk);
         axis[count] = m / 2;
+        const int fi = i + 2 * di[m], fk = k + 2 * dk[m];
+        has_far[count] = o.baselines > 1 && fi >= 0 && fi < g.ns && fk >= 0 && fk < g.nt;
+        if (has_far[count]) {
+            load_planar(slab, fi, fk, ws.far_neighbours[count]);
+            far_neighbour[count] = g.node_position(fi, fk);
+        }
         ++count;
     }
     for (int c = 0; c < count; ++c) {
@@ -133,7 +140,7 @@ void estimate_node(const Slab& slab, int i, int k, const PlaneSweepOptions& o, W
     const int planes = int(std::floor((o.max_disparity - o.min_disparity) / o.step + 1e-9)) + 1;
     ws.volume.resize(std::size_t(planes) * n);
     ws.tmp.resize(n);
-    for (int c = 0; c < count; ++c) ws.cost[c].resize(n);
+    for (int c = 0; c < count; ++c) ws.cost[c].resize(n), ws.far_cost[c].resize(n);
     const int radius = o.window / 2;
     for (int p = 0; p < planes; ++p) {
         // Disparity in UV samples per node spacing along s -> delta = z / (st_z - z).
@@ -146,6 +153,14 @@ void estimate_node(const Slab& slab, int i, int k, const PlaneSweepOptions& o, W
             shifted_difference(ws.self, ws.neighbours[c], (seen.x - own.x) / du, (seen.y - own.y) / dv,
                                ws.cost[c].data());
             box_sum(ws.cost[c].data(), ws.tmp.data(), w, h, radius);
+            if (has_far[c]) {
+                const UvPoint far_seen = uv_for_node(far_neighbour[c], point);
+                shifted_difference(ws.self, ws.far_neighbours[c], (far_seen.x - own.x) / du, (far_seen.y - own.y) / dv,
+                                   ws.far_cost[c].data());
+                box_sum(ws.far_cost[c].data(), ws.tmp.data(), w, h, radius);
+                // The direction's cost: the mean over its two baselines (directions stay comparable at the edges).
+                for (std::size_t q = 0; q < n; ++q) ws.cost[c][q] = 0.5f * (ws.cost[c][q] + ws.far_cost[c][q]);
+            }
         }
         float* v = ws.volume.data() + std::size_t(p) * n;
         for (std::size_t s = 0; s < n; ++s) {
@@ -183,6 +198,7 @@ void check_options(const LightField& lf, const PlaneSweepOptions& o) {
         fail("depth: disparity step {} must be > 0 and give at most 1025 planes over [{}, {}]", o.step, o.min_disparity,
              o.max_disparity);
     if (o.window < 1 || o.window > 31 || o.window % 2 == 0) fail("depth: window {} must be odd, 1..31", o.window);
+    if (o.baselines < 1 || o.baselines > 2) fail("depth: baselines {} must be 1 or 2", o.baselines);
     for (const Slab& s : lf.slabs()) {
         const SlabGeometry& g = s.geometry();
         const double delta = o.min_disparity * (g.uv.width() / g.nu) / (g.st.width() / (g.ns - 1));
