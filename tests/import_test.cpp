@@ -236,6 +236,35 @@ TEST(ImportErrors, GridJsonMissingViews) {
     expect_import_fails(dir, "1 images for a 2x2 grid (expected 4): missing views");
 }
 
+// A 2x2 grid folder of identical 16x16 views with grid.json = {columns, rows, spacing, fov_deg} + `keys`.
+void write_grid(const TempDir& dir, const std::string& keys) {
+    for (int n = 0; n < 4; ++n) write_png((dir.path / fmt::format("v{}.png", n)).string(), tiny_image(16, 16, 9));
+    std::ofstream(dir.path / "grid.json")
+        << R"({"columns": 2, "rows": 2, "spacing": [0.1, 0.1], "fov_deg": 40, )" << keys << "}";
+}
+
+TEST(ImportErrors, GridJsonUnrectifiedFields) {
+    const std::pair<const char*, const char*> cases[] = {
+        {R"("rectified": "no", "focal_plane_distance": 1)", R"(grid.json: rectified = "no": expected true or false)"},
+        {R"("rectified": 0, "focal_plane_distance": 1)", "grid.json: rectified = 0: expected true or false"},
+        {R"("rectified": false, "focus_distance": 0)", "grid.json: focus_distance = 0: expected a positive number"},
+        {R"("rectified": false, "focus_distance": -2)", "grid.json: focus_distance = -2: expected a positive number"},
+        {R"("rectified": false, "focus_distance": "far")", "grid.json: focus_distance = \"far\": expected a positive"},
+        {R"("focal_plane_distance": 1, "focus_distance": 1)", "grid.json: focus_distance: only used with"},
+        {R"("rectified": false, "focal_plane_distance": 1)", "grid.json: focal_plane_distance: not used with"},
+        // The cameras 0.1 apart shift by more than the 16 px images at D = 0.01: no view in common
+        {R"("rectified": false, "focus_distance": 0.01)", "grid.json: focus_distance = 0.01: no part of the"},
+        // Identical views: no disparity to choose a plane from
+        {R"("rectified": false)", "grid.json: focus_distance: absent, and the views show no disparity"},
+    };
+    int n = 0;
+    for (const auto& [keys, message] : cases) {
+        TempDir dir(fmt::format("unrectified{}", n++));
+        write_grid(dir, keys);
+        expect_import_fails(dir, message);
+    }
+}
+
 TEST(ImportErrors, FailedImportLeavesAnExistingOutputUntouched) {
     LUMIGRAPH_REQUIRE_CLI();
     TempDir dir("keep");

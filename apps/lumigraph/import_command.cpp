@@ -50,6 +50,10 @@ void run_import(const ImportArgs& a) {
     fmt::print(
         "ST [{:.6g}, {:.6g}] x [{:.6g}, {:.6g}] at z = {:.6g}; UV [{:.6g}, {:.6g}] x [{:.6g}, {:.6g}] at z = 0\n",
         g.st.x0, g.st.x1, g.st.y0, g.st.y1, g.st_z, g.uv.x0, g.uv.x1, g.uv.y0, g.uv.y1);
+    if (grid.parallel_axes)
+        fmt::print("parallel-axis views shifted onto the reference plane at focus distance {:.6g} ({}); UV = the "
+                   "part every view sees\n",
+                   g.st_z, grid.parallel_axes->focus_estimated ? "estimated: zero median disparity" : "given");
     if (grid.max_deviation_s > 0 || grid.max_deviation_t > 0)
         fmt::print("camera positions snapped to a regular grid: largest deviation {:.3f} (s) and {:.3f} (t) grid "
                    "steps, rms {:.3f}\n",

@@ -23,9 +23,11 @@ set(LUMIGRAPH_FOUNDATION_SOURCES
   io/hdf5_handle.cpp
   io/image_file.cpp
   io/import/camera_grid.cpp
+  io/import/focus_distance_estimate.cpp
   io/import/grid_import.cpp
   io/import/hci_import.cpp
   io/import/light_field_import.cpp
+  io/import/parallel_axis_views.cpp
   io/import/pfm_file.cpp
   io/import/stanford_import.cpp
   io/jpeg_file.cpp

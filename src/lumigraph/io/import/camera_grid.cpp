@@ -5,6 +5,7 @@
 #include "lumigraph/core/error.h"
 #include "lumigraph/core/interrupt.h"
 #include "lumigraph/io/image_file.h"
+#include "lumigraph/io/import/focus_distance_estimate.h"
 #include "lumigraph/parallel/guided_for.h"
 
 #include <fmt/format.h>
@@ -68,6 +69,44 @@ std::string size_mismatch(const std::string& path, const Image& image, int nu, i
                        image.height(), reference, nu, nv);
 }
 
+// The focus distance of parallel-axis views from the neighbouring pairs of the centre row and the centre column
+// (decoded here, in parallel; decoded again by the load, which keeps one image per node in memory at a time).
+double estimate_grid_focus_distance(const CameraGrid& grid, const std::vector<int>& view_of_node, int width, int height,
+                                    const std::string& reference, WorkerPool& pool) {
+    const int centre_i = grid.ns / 2, centre_k = grid.nt / 2;
+    std::vector<int> nodes; // k * ns + i of every view used
+    for (int i = 0; i < grid.ns; ++i) nodes.push_back(centre_k * grid.ns + i);
+    for (int k = 0; k < grid.nt; ++k)
+        if (k != centre_k) nodes.push_back(k * grid.ns + centre_i);
+    std::vector<Image> images(nodes.size());
+    std::vector<std::optional<std::string>> errors(nodes.size());
+    guided_for(pool, nodes.size(), [&](std::size_t n, int) {
+        if (interrupt_requested()) return false;
+        const GridView& view = grid.views[std::size_t(view_of_node[std::size_t(nodes[n])])];
+        try {
+            images[n] = read_image(view.path);
+            if (images[n].width() != width || images[n].height() != height)
+                throw Error(size_mismatch(view.path, images[n], width, height, reference));
+        } catch (const std::exception& e) {
+            errors[n] = e.what();
+        }
+        return true;
+    });
+    throw_if_interrupted("import stopped while estimating the focus distance; nothing written");
+    for (const auto& e : errors)
+        if (e) throw Error(*e);
+    const auto image_of = [&](int i, int k) {
+        return &images[std::size_t(std::find(nodes.begin(), nodes.end(), k * grid.ns + i) - nodes.begin())];
+    };
+    const double step_s = grid.st.width() / (grid.ns - 1), step_t = grid.st.height() / (grid.nt - 1);
+    std::vector<NeighbourViews> pairs;
+    for (int i = 0; i + 1 < grid.ns; ++i)
+        pairs.push_back({image_of(i, centre_k), image_of(i + 1, centre_k), false, step_s});
+    for (int k = 0; k + 1 < grid.nt; ++k)
+        pairs.push_back({image_of(centre_i, k), image_of(centre_i, k + 1), true, step_t});
+    return estimate_focus_distance(pairs, grid.parallel_axes->tan_half_fov, pool, grid.parallel_axes->description);
+}
+
 } // namespace
 
 LightField load_camera_grid(const CameraGrid& grid, WorkerPool& pool, const std::function<void(double)>& progress) {
@@ -95,16 +134,33 @@ LightField load_camera_grid(const CameraGrid& grid, WorkerPool& pool, const std:
         fail("{}: image is {}x{}, larger than {} per side", grid.views[0].path, nu, nv, max_uv_samples_per_axis);
 
     SlabGeometry g;
-    g.ns = grid.ns;
-    g.nt = grid.nt;
-    g.nu = nu;
-    g.nv = nv;
-    g.st = grid.st;
-    g.st_z = grid.st_z;
-    g.uv = grid.uv_extent(nu, nv);
+    if (grid.parallel_axes) {
+        ParallelAxisCameras cameras = *grid.parallel_axes;
+        if (cameras.focus_distance == 0) {
+            cameras.focus_distance = estimate_grid_focus_distance(grid, view_of_node, nu, nv, reference, pool);
+            cameras.focus_estimated = true;
+        }
+        g = parallel_axis_slab(grid.st, grid.ns, grid.nt, nu, nv, cameras);
+    } else {
+        g.ns = grid.ns;
+        g.nt = grid.nt;
+        g.nu = nu;
+        g.nv = nv;
+        g.st = grid.st;
+        g.st_z = grid.st_z;
+        g.uv = grid.uv_extent(nu, nv);
+    }
     g.validate(grid.source);
     Slab slab = Slab::allocate(g);
-    copy_node_image(first, slab.mutable_node_image(grid.views[0].i, grid.views[0].k));
+    // A decoded view into its node image: as it is, or shifted onto the reference plane
+    const auto place = [&](const Image& image, const GridView& view) {
+        Rgba8* node = slab.mutable_node_image(view.i, view.k);
+        if (grid.parallel_axes)
+            shift_view(image, view_offset(g, nu, nv, view.i, view.k), g.nu, g.nv, node);
+        else
+            copy_node_image(image, node);
+    };
+    place(first, grid.views[0]);
 
     // Decode the rest in parallel; errors are kept per view so the lowest-numbered bad view is reported
     const std::size_t count = grid.views.size();
@@ -120,7 +176,7 @@ LightField load_camera_grid(const CameraGrid& grid, WorkerPool& pool, const std:
                 const Image image = read_image(view.path);
                 if (image.width() != nu || image.height() != nv)
                     throw Error(size_mismatch(view.path, image, nu, nv, reference));
-                copy_node_image(image, slab.mutable_node_image(view.i, view.k));
+                place(image, view);
             } catch (const std::exception& e) {
                 errors[q + 1] = e.what();
                 failed = true;

@@ -2,10 +2,12 @@
 // A rectified camera grid on disk (one image file per ST node) and its parallel loading into a one-slab light field.
 #pragma once
 
+#include "lumigraph/io/import/parallel_axis_views.h"
 #include "lumigraph/lightfield/light_field.h"
 #include "lumigraph/parallel/worker_pool.h"
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,7 +22,8 @@ struct GridView {
 };
 
 /// Everything an importer learned from a source before decoding images. Each image must be the view of the UV
-/// rectangle from its camera (a node image, DESIGN.md 1); the UV rectangle may depend on the image size.
+/// rectangle from its camera (a node image, DESIGN.md 1), the UV rectangle may depend on the image size; or, with
+/// `parallel_axes`, the view of a parallel-axis camera, which the load shifts onto the common reference plane.
 struct CameraGrid {
     std::string format;                   ///< "stanford", "hci" or "grid"
     std::string source;                   ///< the folder, for messages
@@ -30,6 +33,9 @@ struct CameraGrid {
     int required_nu = 0, required_nv = 0; ///< image size the source declares (0 = take the first image's)
     /// UV extent (slab space) for images of nu x nv pixels.
     std::function<Rect(int nu, int nv)> uv_extent;
+    /// Set for unrectified parallel-axis views: then st_z and uv_extent are unused, the slab is parallel_axis_slab's
+    /// at the focus distance (estimated from the views where it is 0).
+    std::optional<ParallelAxisCameras> parallel_axes;
     std::vector<GridView> views; ///< exactly one per node, any order
     /// Largest distance of a measured position from its node, in grid steps along s and t (0 for exact grids).
     double max_deviation_s = 0, max_deviation_t = 0;
@@ -47,9 +53,11 @@ GridFit fit_regular_grid(const std::vector<double>& coordinate, const std::vecto
 void measure_grid_deviation(CameraGrid& grid);
 
 /// Decodes every view's image in parallel on `pool` (guided queue over views) straight into its node image; row 0 of
-/// each image (the bottom, as read_image returns it) is v0. Checks that every node has exactly one view and that
-/// every image has the same size (and the declared one, if any). Throws lumigraph::Error naming the offending file.
-/// `progress(fraction)` is called from the calling thread only.
+/// each image (the bottom, as read_image returns it) is v0. Parallel-axis views are shifted onto the reference plane
+/// as they are decoded (shift_view); without a focus distance, the centre row's and centre column's views are
+/// decoded first to estimate it (estimate_focus_distance) from their neighbouring pairs. Checks that every node has
+/// exactly one view and that every image has the same size (and the declared one, if any). Throws lumigraph::Error
+/// naming the offending file. `progress(fraction)` is called from the calling thread only.
 LightField load_camera_grid(const CameraGrid& grid, WorkerPool& pool,
                             const std::function<void(double fraction)>& progress = {});
 

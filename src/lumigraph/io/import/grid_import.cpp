@@ -50,7 +50,22 @@ CameraGrid scan_grid(const std::string& folder) {
         !(j["spacing"][1].get<double>() > 0))
         fail("{}: spacing: expected [step along columns, step along rows], both positive", path);
     const double step_s = j["spacing"][0].get<double>(), step_t = j["spacing"][1].get<double>();
-    const double distance = positive(j, path, "focal_plane_distance");
+    if (j.contains("rectified") && !j["rectified"].is_boolean())
+        fail("{}: rectified = {}: expected true or false", path, json_excerpt(j["rectified"]));
+    const bool rectified = j.value("rectified", true);
+    // Rectified views share the plane at focal_plane_distance; unrectified ones are shifted onto the plane at
+    // focus_distance, which then is the reference plane (one distance, never two that could disagree).
+    if (rectified && j.contains("focus_distance"))
+        fail("{}: focus_distance: only used with \"rectified\": false (rectified views lie on the plane at "
+             "focal_plane_distance)",
+             path);
+    if (!rectified && j.contains("focal_plane_distance"))
+        fail("{}: focal_plane_distance: not used with \"rectified\": false (the views are shifted onto the plane at "
+             "focus_distance, estimated where absent)",
+             path);
+    const double distance = rectified                      ? positive(j, path, "focal_plane_distance")
+                            : j.contains("focus_distance") ? positive(j, path, "focus_distance")
+                                                           : 0;
     const double fov = positive(j, path, "fov_deg");
     if (fov >= 180) fail("{}: fov_deg = {}: expected less than 180", path, fov);
     const std::string order = text(j, path, "order", "row_major"), first = text(j, path, "first", "top_left");
@@ -87,12 +102,17 @@ CameraGrid scan_grid(const std::string& folder) {
     grid.nt = rows;
     const double half_s = 0.5 * step_s * (cols - 1), half_t = 0.5 * step_t * (rows - 1);
     grid.st = {-half_s, half_s, -half_t, half_t};
-    grid.st_z = distance;
-    const double width = 2 * distance * std::tan(fov * 3.14159265358979323846 / 360);
-    grid.uv_extent = [width](int nu, int nv) {
-        const double h = width * nv / nu;
-        return Rect{-width / 2, width / 2, -h / 2, h / 2};
-    };
+    const double tan_half_fov = std::tan(fov * 3.14159265358979323846 / 360);
+    if (rectified) {
+        grid.st_z = distance;
+        const double width = 2 * distance * tan_half_fov;
+        grid.uv_extent = [width](int nu, int nv) {
+            const double h = width * nv / nu;
+            return Rect{-width / 2, width / 2, -h / 2, h / 2};
+        };
+    } else {
+        grid.parallel_axes = ParallelAxisCameras{tan_half_fov, distance, false, path};
+    }
     const bool from_right = first.ends_with("right"), from_top = first.starts_with("top");
     for (std::size_t n = 0; n < files.size(); ++n) {
         const int a = int(n % std::size_t(order == "row_major" ? cols : rows));

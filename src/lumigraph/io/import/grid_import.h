@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The generic grid format: a folder of rectified images plus grid.json (grid size, order, spacing, focal plane).
+// The generic grid format: a folder of images plus grid.json (grid size, order, spacing, focal plane; rectified or
+// parallel-axis views).
 #pragma once
 
 #include "lumigraph/io/import/camera_grid.h"
@@ -19,6 +20,9 @@ inline constexpr const char* grid_description_name = "grid.json";
 /// "bottom_left", "top_right", "bottom_right" as the images show the scene). Columns move with the images' x axis.
 /// `spacing` is the camera step along columns and rows, `focal_plane_distance` the camera plane -> reference plane
 /// distance, `fov_deg` the horizontal field of view of each rectified image (its footprint on the reference plane).
+/// With `"rectified": false` (default true) the images are parallel-axis views, each centred on its own camera
+/// (CameraGrid::parallel_axes): `focal_plane_distance` is refused and the optional `"focus_distance": D` names the
+/// reference plane they are shifted onto (absent: estimated from the views); `fov_deg` is each camera's.
 /// Throws lumigraph::Error naming grid.json and the field, or the offending image file.
 CameraGrid scan_grid(const std::string& folder);
 

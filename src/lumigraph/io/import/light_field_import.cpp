@@ -41,6 +41,10 @@ ImportedLightField import_light_field(const std::string& folder, const ImportOpt
     ImportedLightField out;
     out.grid = scan_import_source(folder, options);
     out.light_field = load_camera_grid(out.grid, pool, progress);
+    if (out.grid.parallel_axes && out.grid.parallel_axes->focus_distance == 0) {
+        out.grid.parallel_axes->focus_distance = out.light_field.slab(0).geometry().st_z;
+        out.grid.parallel_axes->focus_estimated = true;
+    }
     return out;
 }
 
