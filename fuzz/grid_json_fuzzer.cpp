@@ -45,7 +45,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                          grid.views.size());
             std::abort();
         }
-        if (grid.uv_extent) (void)grid.uv_extent(64, 48); // the UV rectangle for some image size
+        if (grid.uv_extent) (void)grid.uv_extent(64, 48);                 // the UV rectangle for some image size
+        if (grid.parallel_axes && grid.parallel_axes->focus_distance > 0) // the common view of 64x48 images
+            (void)parallel_axis_slab(grid.st, grid.ns, grid.nt, 64, 48, *grid.parallel_axes);
     } catch (const Error&) {
     }
     return 0;
