@@ -292,6 +292,27 @@ TEST(DepthMap, NoisyDepthMapsStillRenderTheSurface) {
     }
 }
 
+TEST(DepthMap, ASurfaceFarBehindTheUvPlaneIsNoMiss) {
+    // Depth maps may hold surfaces up to 1e6 st_z behind the UV plane; none of them may be taken for a miss.
+    Scene scene;
+    Texture t;
+    t.kind = Texture::Kind::waves;
+    t.colour_a = {0.5, 0.45, 0.5};
+    t.colour_b = {0.3, -0.25, 0.2};
+    t.frequency = {0.002, 0.003, 0};
+    scene.add_rectangle(-1e5, 1e5, -1e5, 1e5, -600, t);
+    WorkerPool pool(2);
+    const LightField lf = synthesize_light_field(scene, {benchmark_slab_geometry(6, 6, 32, 32)}, pool, {}, true);
+    ASSERT_NEAR(lf.slab(0).depth()[0], -600, 1e-2);
+    const Camera view = Camera::look_at({0.3, -0.2, 2.4}, {0, 0, 0}, {0, 1, 0}, 20, 48, 48);
+    for (const char* method : {"rt", "sw"}) {
+        SCOPED_TRACE(method);
+        const Image image = render_with(method, lf, view, DepthSource::stored);
+        EXPECT_EQ(test::pixels_with_alpha(image), std::int64_t(view.width) * view.height);
+        EXPECT_LE(test::max_channel_difference(image, render_truth(scene, view, pool)), 3);
+    }
+}
+
 TEST(DepthMap, PlaneSweepRecoversAKnownPlanesDepth) {
     Scene scene;
     Texture t;
@@ -314,18 +335,20 @@ TEST(DepthMap, PlaneSweepRecoversAKnownPlanesDepth) {
         off += std::fabs(depth[0][n] - plane_z) > 0.02;
     }
     EXPECT_LT(off, count / 100) << off << " of " << count << " samples more than 0.02 off z = " << plane_z;
-    // Two baselines: the same plane, to a finer step.
+    // Two baselines: the same plane (over the samples away from the edges, where the far neighbours, shifted twice
+    // as far, still overlap). Whether they are finer is measured on HCI against its ground truth (docs/depth.md).
     PlaneSweepOptions two;
     two.baselines = 2;
     const std::vector<float> finer = estimate_depth_plane_sweep(lf, two, pool)[0];
-    int finer_off = 0;
+    int inner = 0, inner_off = 0;
     for (std::size_t n = 0; n < finer.size(); ++n) {
         const std::size_t pixel = n % g.node_pixels();
         const int j = int(pixel % std::size_t(g.nu)), l = int(pixel / std::size_t(g.nu));
-        if (j < 12 || l < 12 || j >= g.nu - 12 || l >= g.nv - 12) continue; // the far neighbours shift twice as far
-        finer_off += std::fabs(finer[n] - plane_z) > 0.02;
+        if (j < 12 || l < 12 || j >= g.nu - 12 || l >= g.nv - 12) continue;
+        ++inner;
+        inner_off += std::fabs(finer[n] - plane_z) > 0.02;
     }
-    EXPECT_LT(finer_off, count / 100);
+    EXPECT_LT(inner_off, inner / 100) << inner_off << " of " << inner;
     two.baselines = 3;
     EXPECT_THROW(estimate_depth_plane_sweep(lf, two, pool), Error);
     // The estimated maps render the plane as the ray-traced ones do.

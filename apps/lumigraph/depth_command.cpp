@@ -111,8 +111,9 @@ void add_depth_command(CLI::App& app) {
         ->capture_default_str();
     cmd->add_option("--step", o->sweep.step, "disparity step between swept planes")->capture_default_str();
     cmd->add_option("--window", o->sweep.window, "side of the matching window in samples (odd)")->capture_default_str();
-    cmd->add_option("--baselines", o->sweep.baselines,
-                    "1: match each node's grid neighbours; 2: also the nodes beyond them (finer depth, twice the time)")
+    cmd->add_option(
+           "--baselines", o->sweep.baselines,
+           "1: match each node's grid neighbours; 2: also the nodes beyond them (longer baselines, twice the time)")
         ->capture_default_str();
     cmd->add_option("--threads", o->threads, "worker threads (0 = all hardware threads)")->capture_default_str();
     cmd->add_option("--hci-truth", o->hci_truth,

@@ -16,7 +16,7 @@ struct PlaneSweepOptions {
     double min_disparity = -4, max_disparity = 4, step = 0.25;
     int window = 7; ///< side of the square window the matching cost is summed over (odd, 1..31)
     /// 1: each node matches its grid neighbours; 2: also the node beyond each (twice the baseline), each direction's
-    /// cost the mean of its two: finer depth steps (HCI's centre view BadPix(0.07) 26 % -> 14 %), twice the time.
+    /// cost the mean of its two (HCI's centre view BadPix(0.07) 26 % -> 14 %), twice the time.
     int baselines = 1;
 };
 

@@ -123,6 +123,10 @@ LightField load_camera_grid(const CameraGrid& grid, WorkerPool& pool, const std:
         if (slot >= 0) fail("{}: same camera as {}", view.path, grid.views[std::size_t(slot)].path);
         slot = int(v);
     }
+    for (std::size_t n = 0; n < view_of_node.size(); ++n)
+        if (view_of_node[n] < 0)
+            fail("{}: no view of camera ({}, {}) of the {}x{} grid", grid.source, int(n % std::size_t(grid.ns)),
+                 int(n / std::size_t(grid.ns)), grid.ns, grid.nt);
 
     // The first view fixes the size (unless the source declared it)
     const Image first = read_image(grid.views[0].path);

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// A rectified camera grid on disk (one image file per ST node) and its parallel loading into a one-slab light field.
+// A camera grid on disk (one image file per ST node; rectified, or parallel-axis views shifted onto a common plane)
+// and its parallel loading into a one-slab light field.
 #pragma once
 
 #include "lumigraph/io/import/parallel_axis_views.h"

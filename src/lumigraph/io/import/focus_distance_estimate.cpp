@@ -94,6 +94,10 @@ double estimate_focus_distance(const std::vector<NeighbourViews>& pairs, double 
     });
     std::vector<double> per_baseline(pairs.size()), baselines(pairs.size());
     for (std::size_t p = 0; p < pairs.size(); ++p) {
+        if (shift[p] >= max_shift) // the search's end: the true shift may lie beyond it
+            fail("{}: focus_distance: absent, and neighbouring views shift by {} px or more (a quarter of the "
+                 "image), too far to estimate it from: give focus_distance",
+                 description, max_shift);
         per_baseline[p] = shift[p] / pairs[p].baseline;
         baselines[p] = pairs[p].baseline;
     }

@@ -110,13 +110,14 @@ struct RayDepth {
     double front_weight = 0; ///< its share of the vote, the rest z's; 0: no divided vote
 };
 
-/// Far enough along any ray to stand for a miss (a NaN sample), within what the container accepts.
+/// The depth that stands for a miss (a NaN sample): beyond what any depth map may hold (max_depth_behind_uv), so no
+/// real surface is taken for one.
 double far_z(const SlabGeometry& g) {
-    return -1e3 * g.st_z;
+    return -10 * max_depth_behind_uv * g.st_z;
 }
 
 bool is_far(const SlabGeometry& g, double z) {
-    return z <= 0.5 * far_z(g);
+    return z < -2 * max_depth_behind_uv * g.st_z;
 }
 
 RayDepth depth_proxy(const Slab& slab, const SlabHit& hit, const RayInSlab& r) {
@@ -155,6 +156,7 @@ RayDepth depth_proxy(const Slab& slab, const SlabHit& hit, const RayInSlab& r) {
     // miss), what lies behind z on the ray if it is not there.
     struct Vote {
         double share = 0, behind = 0;
+        bool counted = false; ///< some sample voted (none where every lookup left its image or abstained)
     };
     auto vote_for = [&](double z) {
         double yes = 0, no = 0, largest_no = 0;
@@ -180,11 +182,13 @@ RayDepth depth_proxy(const Slab& slab, const SlabHit& hit, const RayInSlab& r) {
                 }
             }
         }
-        v.share = yes + no > 0 ? std::clamp(0.5 + 2 * (yes / (yes + no) - 0.5), 0.0, 1.0) : 0.0;
+        v.counted = yes + no > 0;
+        v.share = v.counted ? std::clamp(0.5 + 2 * (yes / (yes + no) - 0.5), 0.0, 1.0) : 0.0;
         return v;
     };
     out.z = far_z(g);
     double best_share = -1, best_behind = 0;
+    bool best_counted = false;
     for (int c = 0; c < count; ++c) {
         if (c > 0 && candidates[c - 1] - candidates[c] <= 1e-9 * g.st_z) continue;
         const Vote v = vote_for(candidates[c]);
@@ -204,13 +208,14 @@ RayDepth depth_proxy(const Slab& slab, const SlabHit& hit, const RayInSlab& r) {
             out.front_weight = v.share;
             best_share = v.share;
             best_behind = v.behind;
+            best_counted = v.counted;
         }
     }
     if (best_share < 0) return out; // no node knows a depth here (NaN everywhere): a miss
     // No surface won its vote. Where the best supported one lost to a miss (its largest vote against saw NaN), the
     // ray leaves it for nothing (a silhouette against the void of a synthetic scene); otherwise the depth maps are
-    // unsure of this ray (estimated ones are noisy), and it takes the best supported surface.
-    if (!is_far(g, best_behind)) {
+    // unsure of this ray (estimated ones are noisy) or no sample voted at all, and it takes the best supported one.
+    if (!best_counted || !is_far(g, best_behind)) {
         out.z = out.front_z;
         out.front_weight = 0;
     }

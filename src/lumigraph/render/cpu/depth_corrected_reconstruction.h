@@ -15,8 +15,9 @@ namespace lumigraph {
 /// the depth a node sees at the ray's UV point, then look its map up where the line from it through the ray's point
 /// at the current depth meets the UV plane, up to three times; kept where the map then agrees to 0.03 st_z) and those
 /// start depths. The ray meets the nearest candidate (largest z) that a vote of the 4x4 nodes around finds there
-/// (docs/depth.md); none: a miss (the samples of one). Where the vote for a nearer surface was split (its edge lies
-/// within a sample), the colour is the expected one: that surface's colour weighted by its share of the vote. A node
+/// (docs/depth.md), or where all eight agree (inside a surface) that one without a vote; where none wins, the best
+/// supported one, or a miss (the samples of one) where that lost to a miss. Where the vote about an edge was split
+/// (it lies within a sample), the colour is the expected one: each side's colour weighted by its share. A node
 /// whose own depth map sees a surface clearly nearer to it than the ray's (occluded from it) gets its weight cut to
 /// 1/64; the weights are renormalised to sum to one. Slabs without depth give reconstruct_ray's result.
 std::optional<Color4> reconstruct_ray_with_depth(const LightField& lf, Basis basis, const Vec3& eye, const Vec3& ray);

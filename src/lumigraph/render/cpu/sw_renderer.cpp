@@ -194,8 +194,10 @@ std::int64_t SwRenderer::finish_sums(const Camera& camera, std::vector<Image>& r
     Phases p;
     p.start = clock::now();
     camera.validate("sw camera");
+    if (m_options.depth == DepthSource::stored)
+        fail("sw: partial sums (distributed rendering) have no depth correction yet: render in one process");
     p.frame = detail::make_sw_frame(m_light_field, camera, m_options.basis, pack_rgba(m_options.background), m_scale,
-                                    m_contrasts, m_options.depth == DepthSource::stored);
+                                    m_contrasts);
     p.frame.rt.texel_windows = m_texel_windows;
     p.fetches.resize(std::size_t(m_pool.thread_count()));
     p.middle = p.start;
