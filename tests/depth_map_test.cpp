@@ -313,6 +313,23 @@ TEST(DepthMap, ASurfaceFarBehindTheUvPlaneIsNoMiss) {
     }
 }
 
+/// Of the estimated samples at least `border` samples inside their node image (shifted neighbours clamp at the
+/// edges), how many there are and how many lie more than 0.02 off z = plane_z.
+struct OffPlane {
+    int samples = 0, off = 0;
+};
+OffPlane off_plane(const std::vector<float>& depth, const SlabGeometry& g, int border) {
+    OffPlane r;
+    for (std::size_t n = 0; n < depth.size(); ++n) {
+        const std::size_t pixel = n % g.node_pixels();
+        const int j = int(pixel % std::size_t(g.nu)), l = int(pixel / std::size_t(g.nu));
+        if (j < border || l < border || j >= g.nu - border || l >= g.nv - border) continue;
+        ++r.samples;
+        r.off += std::fabs(depth[n] - plane_z) > 0.02;
+    }
+    return r;
+}
+
 TEST(DepthMap, PlaneSweepRecoversAKnownPlanesDepth) {
     Scene scene;
     Texture t;
@@ -326,29 +343,15 @@ TEST(DepthMap, PlaneSweepRecoversAKnownPlanesDepth) {
     const std::vector<std::vector<float>> depth = estimate_depth_plane_sweep(lf, PlaneSweepOptions{}, pool);
     ASSERT_EQ(depth.size(), 1u);
     const SlabGeometry& g = lf.slab(0).geometry();
-    int off = 0, count = 0;
-    for (std::size_t n = 0; n < depth[0].size(); ++n) {
-        const std::size_t pixel = n % g.node_pixels();
-        const int j = int(pixel % std::size_t(g.nu)), l = int(pixel / std::size_t(g.nu));
-        if (j < 6 || l < 6 || j >= g.nu - 6 || l >= g.nv - 6) continue; // shifted neighbours clamp at the edges
-        ++count;
-        off += std::fabs(depth[0][n] - plane_z) > 0.02;
-    }
-    EXPECT_LT(off, count / 100) << off << " of " << count << " samples more than 0.02 off z = " << plane_z;
+    const OffPlane one = off_plane(depth[0], g, 6);
+    EXPECT_LT(one.off, one.samples / 100) << one.off << " of " << one.samples << " samples more than 0.02 off";
     // Two baselines: the same plane (over the samples away from the edges, where the far neighbours, shifted twice
     // as far, still overlap). Whether they are finer is measured on HCI against its ground truth (docs/depth.md).
     PlaneSweepOptions two;
     two.baselines = 2;
     const std::vector<float> finer = estimate_depth_plane_sweep(lf, two, pool)[0];
-    int inner = 0, inner_off = 0;
-    for (std::size_t n = 0; n < finer.size(); ++n) {
-        const std::size_t pixel = n % g.node_pixels();
-        const int j = int(pixel % std::size_t(g.nu)), l = int(pixel / std::size_t(g.nu));
-        if (j < 12 || l < 12 || j >= g.nu - 12 || l >= g.nv - 12) continue;
-        ++inner;
-        inner_off += std::fabs(finer[n] - plane_z) > 0.02;
-    }
-    EXPECT_LT(inner_off, inner / 100) << inner_off << " of " << inner;
+    const OffPlane inner = off_plane(finer, g, 12);
+    EXPECT_LT(inner.off, inner.samples / 100) << inner.off << " of " << inner.samples;
     two.baselines = 3;
     EXPECT_THROW(estimate_depth_plane_sweep(lf, two, pool), Error);
     // The estimated maps render the plane as the ray-traced ones do.
@@ -373,15 +376,8 @@ TEST(DepthMap, PlaneSweepRecoversStripesThatVaryAlongOneAxisOnly) {
     const LightField lf = synthesize_light_field(scene, {benchmark_slab_geometry(6, 6, 64, 64)}, pool);
     const std::vector<float> depth = estimate_depth_plane_sweep(lf, PlaneSweepOptions{}, pool)[0];
     const SlabGeometry& g = lf.slab(0).geometry();
-    int off = 0, count = 0;
-    for (std::size_t n = 0; n < depth.size(); ++n) {
-        const std::size_t pixel = n % g.node_pixels();
-        const int j = int(pixel % std::size_t(g.nu)), l = int(pixel / std::size_t(g.nu));
-        if (j < 6 || l < 6 || j >= g.nu - 6 || l >= g.nv - 6) continue;
-        ++count;
-        off += std::fabs(depth[n] - plane_z) > 0.02;
-    }
-    EXPECT_LT(off, count / 50) << off << " of " << count << " samples more than 0.02 off z = " << plane_z;
+    const OffPlane stripes = off_plane(depth, g, 6);
+    EXPECT_LT(stripes.off, stripes.samples / 50) << stripes.off << " of " << stripes.samples << " samples off";
 }
 
 TEST(DepthMap, CommandsEstimateRenderAndRefuseWithOneLine) {
