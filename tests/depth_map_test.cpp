@@ -27,16 +27,21 @@ namespace {
 
 constexpr double plane_z = -0.4;
 
-/// One smoothly textured plane at z = plane_z (slab space of the benchmark slab), far wider than the slab sees.
-Scene plane_scene_at(double z) {
+/// One plane at z of waves of `frequency` (per slab unit along x, y), `half_width` to each side of the axis.
+Scene waves_plane(double z, Vec3 frequency, double half_width = 4) {
     Scene scene;
     Texture t;
     t.kind = Texture::Kind::waves;
     t.colour_a = {0.5, 0.45, 0.5};
     t.colour_b = {0.3, -0.25, 0.2};
-    t.frequency = {2.0, 3.0, 0};
-    scene.add_rectangle(-4, 4, -4, 4, z, t);
+    t.frequency = frequency;
+    scene.add_rectangle(-half_width, half_width, -half_width, half_width, z, t);
     return scene;
+}
+
+/// One smoothly textured plane at z, far wider than the benchmark slab sees.
+Scene plane_scene_at(double z) {
+    return waves_plane(z, {2.0, 3.0, 0});
 }
 
 LightField plane_light_field(int ns, int nu, bool with_depth) {
@@ -294,13 +299,7 @@ TEST(DepthMap, NoisyDepthMapsStillRenderTheSurface) {
 
 TEST(DepthMap, ASurfaceFarBehindTheUvPlaneIsNoMiss) {
     // Depth maps may hold surfaces up to 1e6 st_z behind the UV plane; none of them may be taken for a miss.
-    Scene scene;
-    Texture t;
-    t.kind = Texture::Kind::waves;
-    t.colour_a = {0.5, 0.45, 0.5};
-    t.colour_b = {0.3, -0.25, 0.2};
-    t.frequency = {0.002, 0.003, 0};
-    scene.add_rectangle(-1e5, 1e5, -1e5, 1e5, -600, t);
+    const Scene scene = waves_plane(-600, {0.002, 0.003, 0}, 1e5);
     WorkerPool pool(2);
     const LightField lf = synthesize_light_field(scene, {benchmark_slab_geometry(6, 6, 32, 32)}, pool, {}, true);
     ASSERT_NEAR(lf.slab(0).depth()[0], -600, 1e-2);
@@ -331,13 +330,7 @@ OffPlane off_plane(const std::vector<float>& depth, const SlabGeometry& g, int b
 }
 
 TEST(DepthMap, PlaneSweepRecoversAKnownPlanesDepth) {
-    Scene scene;
-    Texture t;
-    t.kind = Texture::Kind::waves;
-    t.colour_a = {0.5, 0.5, 0.5};
-    t.colour_b = {0.25, -0.2, 0.15};
-    t.frequency = {1.1, 1.7, 0}; // periods of 15-30 samples: no second match within the sweep
-    scene.add_rectangle(-4, 4, -4, 4, plane_z, t);
+    const Scene scene = waves_plane(plane_z, {1.1, 1.7, 0}); // periods of 15-30 samples: no second match
     WorkerPool pool(2);
     const LightField lf = synthesize_light_field(scene, {benchmark_slab_geometry(6, 6, 64, 64)}, pool);
     const std::vector<std::vector<float>> depth = estimate_depth_plane_sweep(lf, PlaneSweepOptions{}, pool);
@@ -365,13 +358,7 @@ TEST(DepthMap, PlaneSweepRecoversAKnownPlanesDepth) {
 TEST(DepthMap, PlaneSweepRecoversStripesThatVaryAlongOneAxisOnly) {
     // Horizontal stripes: the neighbours along s match at every depth, only those along t tell depths apart. The
     // better two of four neighbours (the rule before) were the s pair: depth from noise.
-    Scene scene;
-    Texture t;
-    t.kind = Texture::Kind::waves;
-    t.colour_a = {0.5, 0.5, 0.5};
-    t.colour_b = {0.3, -0.2, 0.2};
-    t.frequency = {0, 1.3, 0};
-    scene.add_rectangle(-4, 4, -4, 4, plane_z, t);
+    const Scene scene = waves_plane(plane_z, {0, 1.3, 0});
     WorkerPool pool(2);
     const LightField lf = synthesize_light_field(scene, {benchmark_slab_geometry(6, 6, 64, 64)}, pool);
     const std::vector<float> depth = estimate_depth_plane_sweep(lf, PlaneSweepOptions{}, pool)[0];
