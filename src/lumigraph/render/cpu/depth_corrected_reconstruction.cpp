@@ -85,10 +85,11 @@ void node_lookup(const SlabGeometry& g, const RayInSlab& r, int i, int k, double
 }
 
 /// Node (i, k)'s fixed point along the ray: a depth z at which the node's own map, looked up where the line from it
-/// through the ray's point at z meets the UV plane, gives z back (to `edge`). NaN where it has none after three steps.
-double node_fixed_point(const Slab& slab, const SlabHit& hit, const RayInSlab& r, int i, int k, double edge) {
+/// through the ray's point at z meets the UV plane, gives z back (to `edge`), from `start` (its depth at the ray's UV
+/// point). NaN where it has none after three steps.
+double node_fixed_point(const Slab& slab, const RayInSlab& r, int i, int k, double start, double edge) {
     const SlabGeometry& g = slab.geometry();
-    double z = node_depth_at(slab, i, k, hit.mu, hit.nu, edge);
+    double z = start;
     for (int iteration = 0; iteration < 3 && !std::isnan(z); ++iteration) {
         double mu = 0, nu = 0;
         node_lookup(g, r, i, k, z, mu, nu);
@@ -139,9 +140,9 @@ RayDepth depth_proxy(const Slab& slab, const SlabHit& hit, const RayInSlab& r) {
     double candidates[8];
     int count = 0;
     for (int n = 0; n < 4; ++n) {
-        const double fixed = node_fixed_point(slab, hit, r, i0 + n % 2, k0 + n / 2, edge);
-        if (!std::isnan(fixed)) candidates[count++] = fixed;
         const double start = node_depth_at(slab, i0 + n % 2, k0 + n / 2, hit.mu, hit.nu, edge);
+        const double fixed = node_fixed_point(slab, r, i0 + n % 2, k0 + n / 2, start, edge);
+        if (!std::isnan(fixed)) candidates[count++] = fixed;
         if (!std::isnan(start)) candidates[count++] = start;
     }
     for (int c = 1; c < count; ++c) // nearest first (largest z); an insertion sort of at most eight

@@ -13,12 +13,12 @@ FetchCounts sw_reconstruct_block_with_depth(const SwFrame& frame, int slab, int 
     const SlabGeometry& g = s.geometry();
     const SwSlabSetup& w = frame.slabs[std::size_t(slab)];
     const Vec3& e = w.eye;
+    const double f = (e.z - g.st_z) / e.z; // a texel's ray crosses the ST plane at E + f (U - E)
     for (int y = y0; y < y1; ++y)
         for (int x = x0; x < x1; ++x) {
             // The ray through the texel's UV point; its ST crossing clamped to the node grid, as the plain kernel
             // clamps sigma and tau for the margin.
             const double ux = w.origin_x + x * w.pitch_x, uy = w.origin_y + y * w.pitch_y;
-            const double f = (e.z - g.st_z) / e.z; // the ST crossing is E + f (U - E)
             SlabHit hit{};
             hit.sigma = std::clamp(g.sigma_of(e.x + f * (ux - e.x)), 0.0, double(g.ns - 1));
             hit.tau = std::clamp(g.tau_of(e.y + f * (uy - e.y)), 0.0, double(g.nt - 1));
