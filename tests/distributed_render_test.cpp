@@ -178,3 +178,15 @@ TEST(DistributedRender, LightFieldAboveTheMemoryLimitRendersAcrossRanks) {
     // The single process renders it without the limit; the ranks under it, bit for bit the same.
     expect_bit_identical(f, f.lf, "--method rt --basis bilinear", {4}, limit);
 }
+
+TEST(DistributedRender, BenchMpiReportsEveryPartOfAFrame) {
+    LUMIGRAPH_SKIP_WITHOUT_MPI();
+    LUMIGRAPH_REQUIRE_CLI();
+    Fixture f;
+    const CliResult r = run_cli("bench mpi --light-field " + f.lf.string() + " --size 32 --frames 3 --threads 1",
+                                "timeout 120 " + mpirun(2));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    for (const char* part : {"rt bilinear 32^2 on 2 ranks x 1 thread: ", "render ", "composite ", "gather ",
+                             "rank 0 holds ", "compositing alone, 1024^2 rt sums (12 MB) across 2 ranks"})
+        EXPECT_NE(r.output.find(part), std::string::npos) << part << " missing in:\n" << r.output;
+}

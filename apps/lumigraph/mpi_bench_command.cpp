@@ -43,13 +43,13 @@ void run_mpi_bench(const MpiBenchArgs& a) {
             const Basis basis = basis_option(a.basis);
             if (a.frames < 1 || a.frames > 100000) fail("--frames {} is outside 1..100000", a.frames);
             if (a.size < 1 || a.size > max_image_side) fail("--size {} is outside 1..{}", a.size, max_image_side);
+            WorkerPool pool(threads_option(a.threads));
             std::string path = a.light_field;
             std::string made;
             world.agree_on([&] {
                 if (!path.empty() || !root) return;
                 made = (std::filesystem::temp_directory_path() / fmt::format("lumigraph-bench-mpi-{}.h5", getpid()))
                            .string();
-                WorkerPool pool(0);
                 write_light_field(made, synthesize_light_field(*make_scene("plane"),
                                                                {benchmark_slab_geometry(32, 32, 256, 256)}, pool));
             });
@@ -59,7 +59,6 @@ void run_mpi_bench(const MpiBenchArgs& a) {
             }
             RenderOptions options;
             options.basis = basis;
-            WorkerPool pool(threads_option(a.threads));
             double total_ms = 0;
             std::vector<double> frame_ms, render_ms, render_cpu_ms, composite_ms, gather_ms, finish_ms;
             std::uint64_t bytes = 0;
