@@ -47,6 +47,7 @@ add_library(squish::squish UNKNOWN IMPORTED)
 set_target_properties(squish::squish PROPERTIES IMPORTED_LOCATION ${SQUISH_LIBRARY}
                       INTERFACE_INCLUDE_DIRECTORIES ${SQUISH_INCLUDE_DIR})
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 if(LUMIGRAPH_WITH_GL)
   pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 endif()

@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config git
   libhdf5-dev libcli11-dev nlohmann-json3-dev libfmt-dev
-  libpng-dev libjpeg62-turbo-dev libhwy-dev libsquish-dev libzstd-dev
+  libpng-dev libjpeg62-turbo-dev libhwy-dev libsquish-dev libzstd-dev libdeflate-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libepoxy-dev libegl-mesa0 libgl1-mesa-dri
   libglfw3-dev libimgui-dev libgl1 libglx-mesa0 xvfb xauth xdotool

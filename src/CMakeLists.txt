@@ -10,7 +10,7 @@ add_library(lumigraph::lumigraph ALIAS lumigraph)
 target_include_directories(lumigraph PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lumigraph
   PUBLIC fmt::fmt nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE lumigraph_warnings PNG::PNG JPEG::JPEG hdf5::hdf5 hwy::hwy squish::squish PkgConfig::ZSTD)
+  PRIVATE lumigraph_warnings PNG::PNG JPEG::JPEG hdf5::hdf5 hwy::hwy squish::squish PkgConfig::ZSTD PkgConfig::DEFLATE)
 if(LUMIGRAPH_WITH_GL)
   target_sources(lumigraph PRIVATE ${LUMIGRAPH_GL_SOURCES})
   target_link_libraries(lumigraph PRIVATE PkgConfig::EPOXY)

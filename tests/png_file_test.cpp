@@ -29,22 +29,46 @@ Image gradient_image(int w, int h) {
     return image;
 }
 
-} // namespace
-
-TEST(PngFile, RoundTripIsExact) {
-    const TempFolder f;
-    const std::string path = f.file("round_trip.png");
-    const Image image = gradient_image(37, 23);
-    write_png(path, image);
-    EXPECT_EQ(read_png(path), image);
-    EXPECT_EQ(read_image(path), image);
+// Incompressible: deflate falls back to stored blocks, which the fast encoding must frame as well.
+Image noise_image(int w, int h) {
+    Image image(w, h);
+    std::uint32_t state = 12345;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            state = state * 1664525u + 1013904223u;
+            image.at(x, y) = {std::uint8_t(state >> 24), std::uint8_t(state >> 16), std::uint8_t(state >> 8),
+                              std::uint8_t(state)};
+        }
+    return image;
 }
 
-TEST(PngFile, FileFirstRowIsTheImageTopRow) {
+class PngEncodings : public ::testing::TestWithParam<PngEncoding> {};
+
+std::string encoding_name(const ::testing::TestParamInfo<PngEncoding>& param) {
+    return param.param == PngEncoding::fast ? "fast" : "small";
+}
+
+} // namespace
+
+INSTANTIATE_TEST_SUITE_P(BothEncodings, PngEncodings, ::testing::Values(PngEncoding::small, PngEncoding::fast),
+                         encoding_name);
+
+TEST_P(PngEncodings, RoundTripIsExact) {
+    const TempFolder f;
+    const std::string path = f.file("round_trip.png");
+    for (const Image& image : {gradient_image(37, 23), gradient_image(1, 1), gradient_image(1, 9),
+                               gradient_image(300, 1), noise_image(61, 47)}) {
+        write_png(path, image, GetParam());
+        EXPECT_EQ(read_png(path), image) << image.width() << "x" << image.height();
+        EXPECT_EQ(read_image(path), image) << image.width() << "x" << image.height();
+    }
+}
+
+TEST_P(PngEncodings, FileFirstRowIsTheImageTopRow) {
     const TempFolder f;
     const std::string path = f.file("orientation.png");
     const Image image = gradient_image(5, 4);
-    write_png(path, image);
+    write_png(path, image, GetParam());
     // Decode with libpng directly, top-down as the file stores it.
     png_image png{};
     png.version = PNG_IMAGE_VERSION;

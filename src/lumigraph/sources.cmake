@@ -33,6 +33,7 @@ set(LUMIGRAPH_FOUNDATION_SOURCES
   io/jpeg_file.cpp
   io/mapped_file.cpp
   io/sparse_file_mapping.cpp
+  io/png_fast_encoding.cpp
   io/png_file.cpp
   io/png_write_queue.cpp
   lightfield/aperture_kernel.cpp

@@ -6,6 +6,7 @@
 #include "lumigraph/core/camera.h"
 #include "lumigraph/core/error.h"
 #include "lumigraph/io/image_file.h"
+#include "lumigraph/io/png_fast_encoding.h"
 
 #include <png.h>
 
@@ -15,6 +16,7 @@
 #include <cstring>
 #include <memory>
 #include <sys/stat.h>
+#include <vector>
 
 namespace lumigraph {
 namespace {
@@ -46,12 +48,16 @@ bool has_png_signature(const unsigned char* bytes, std::size_t size) {
 
 void write_png(const std::string& path, const Image& image, PngEncoding encoding) {
     if (image.empty()) fail("{}: cannot write an empty image as PNG", path);
+    if (encoding == PngEncoding::fast) {
+        const std::vector<unsigned char> bytes = encode_png_fast(image);
+        write_text_atomically(path, {reinterpret_cast<const char*>(bytes.data()), bytes.size()});
+        return;
+    }
     write_file_atomically(path, [&](const std::string& tmp_path) {
         PngImage png;
         png.image.width = png_uint_32(image.width());
         png.image.height = png_uint_32(image.height());
         png.image.format = PNG_FORMAT_RGBA;
-        if (encoding == PngEncoding::fast) png.image.flags |= PNG_IMAGE_FLAG_FAST;
         if (!png_image_write_to_file(&png.image, tmp_path.c_str(), 0, image.data(), bottom_up_stride(image.width()),
                                      nullptr))
             fail("{}: cannot write PNG: {}", path, png.image.message);

@@ -9,9 +9,9 @@
 
 namespace lumigraph {
 
-/// How hard the encoder works: `small` is zlib's default level with adaptive filters, `fast` writes without
-/// filtering at zlib's fastest level (libpng's PNG_IMAGE_FLAG_FAST: larger files, several times less CPU), for
-/// sequences whose frames are written while the next ones render.
+/// How hard the encoder works: `small` is libpng at zlib's default level with adaptive filters, `fast` is
+/// encode_png_fast (Up filter, libdeflate's fastest level), for sequences whose frames are written while the next
+/// ones render. A 512x512 Lego frame: small 76 ms and 288 KB, fast 5-6 ms and 330 KB (libpng's fastest: 20 ms).
 enum class PngEncoding { small, fast };
 
 /// Writes `image` to `path` as an 8-bit RGBA PNG, atomically (temporary file, then rename). The file's first row is

@@ -29,11 +29,20 @@ void PngWriteQueue::rethrow_error_locked() {
     if (m_error) std::rethrow_exception(m_error);
 }
 
-void PngWriteQueue::push(std::string path, Image image) {
+void PngWriteQueue::push(std::string path, const Image& image) {
     std::unique_lock lock(m_mutex);
     m_changed.wait(lock, [&] { return m_jobs.size() < m_capacity || m_error; });
     rethrow_error_locked();
-    m_jobs.push_back({std::move(path), std::move(image)});
+    Image copy;
+    if (!m_spare.empty()) {
+        copy = std::move(m_spare.back());
+        m_spare.pop_back();
+    }
+    lock.unlock();
+    copy = image; // into a written frame's pixels where there is one: no fresh pages to fault in
+    lock.lock();
+    rethrow_error_locked();
+    m_jobs.push_back({std::move(path), std::move(copy)});
     lock.unlock();
     m_changed.notify_all();
 }
@@ -61,6 +70,7 @@ void PngWriteQueue::run() {
             error = std::current_exception();
         }
         lock.lock();
+        if (m_spare.size() <= m_capacity) m_spare.push_back(std::move(job.image));
         --m_busy;
         if (error && !m_error) m_error = error;
         m_changed.notify_all();

@@ -30,7 +30,8 @@ class PngWriteQueue {
     PngWriteQueue(const PngWriteQueue&) = delete;
     PngWriteQueue& operator=(const PngWriteQueue&) = delete;
 
-    void push(std::string path, Image image);
+    /// Queues a copy of `image` (made in the pixels of an image already written, where one is spare).
+    void push(std::string path, const Image& image);
     /// Waits until every pushed image is written; rethrows the first write error.
     void finish();
 
@@ -47,6 +48,7 @@ class PngWriteQueue {
     std::mutex m_mutex;
     std::condition_variable m_changed;
     std::deque<Job> m_jobs;
+    std::vector<Image> m_spare; ///< written images, their pixels kept for the next copies
     int m_busy = 0;
     bool m_closing = false;
     std::exception_ptr m_error;
