@@ -90,9 +90,10 @@ void run_mpi_bench(const MpiBenchArgs& a) {
                 sums.words[n] = std::uint32_t(n * 2654435761u) & 0x00FF00FFu;
             std::vector<double> alone;
             Image composited;
+            SumCompositor compositor;
             for (int i = 0; i < 21; ++i) {
                 world.barrier();
-                const CompositeTimes t = composite_sums(world, sums, composited);
+                const CompositeTimes t = compositor.composite(world, sums, composited);
                 const double most = world.max_on_root(t.reduce_ms + t.resolve_ms + t.gather_ms);
                 if (i > 0) alone.push_back(most);
             }

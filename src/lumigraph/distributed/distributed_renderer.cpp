@@ -97,12 +97,12 @@ std::vector<SumImage> DistributedRenderer::render_partial(const Camera& camera, 
     return sums;
 }
 
-DistributedRenderer::Composited DistributedRenderer::composite(const std::vector<SumImage>& sums) const {
+DistributedRenderer::Composited DistributedRenderer::composite(const std::vector<SumImage>& sums) {
     Composited c;
     c.resolved.resize(sums.size());
     for (std::size_t n = 0; n < sums.size(); ++n) {
         if (sums[n].width == 0 || sums[n].height == 0) continue;
-        const CompositeTimes t = composite_sums(m_world, sums[n], c.resolved[n]);
+        const CompositeTimes t = m_compositor.composite(m_world, sums[n], c.resolved[n]);
         c.times.reduce_ms += t.reduce_ms;
         c.times.resolve_ms += t.resolve_ms;
         c.times.gather_ms += t.gather_ms;

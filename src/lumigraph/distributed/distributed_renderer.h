@@ -61,7 +61,7 @@ class DistributedRenderer {
         CompositeTimes times;
     };
     std::vector<SumImage> render_partial(const Camera& camera, FrameStats& method_stats);
-    Composited composite(const std::vector<SumImage>& sums) const;
+    Composited composite(const std::vector<SumImage>& sums);
     /// Rank 0 finishes the frame into `out`; every rank sends its render and compositing times to rank 0.
     DistributedFrame finish(const Camera& camera, Composited& c, double render_ms, const FrameStats& method_stats,
                             Image& out);
@@ -71,6 +71,7 @@ class DistributedRenderer {
     LightField m_light_field;
     std::unique_ptr<Renderer> m_renderer;
     std::size_t m_share_samples = 0, m_total_samples = 0;
+    SumCompositor m_compositor; ///< one frame's compositing at a time, on the compositing thread or this one
 };
 
 } // namespace lumigraph

@@ -10,7 +10,7 @@ namespace lumigraph {
 
 struct MpiWorld::Communicators {
     MPI_Comm control = MPI_COMM_WORLD;    ///< agreement, the renderer's set-up, per-frame timings
-    MPI_Comm compositing = MPI_COMM_NULL; ///< composite_sums only (a duplicate of MPI_COMM_WORLD)
+    MPI_Comm compositing = MPI_COMM_NULL; ///< SumCompositor only (a duplicate of MPI_COMM_WORLD)
 };
 
 } // namespace lumigraph

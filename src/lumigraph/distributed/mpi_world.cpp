@@ -7,6 +7,7 @@
 #include <mpi.h>
 
 #include <cstdlib>
+#include <malloc.h>
 #include <vector>
 
 namespace lumigraph {
@@ -21,6 +22,11 @@ MpiWorld::MpiWorld() {
     if (MPI_Init_thread(nullptr, nullptr, MPI_THREAD_MULTIPLE, &provided) != MPI_SUCCESS)
         fail("--distributed: MPI_Init failed (run under mpirun)");
     m_thread_multiple = provided >= MPI_THREAD_MULTIPLE;
+    // A frame's buffers (sums, bands, resolved images: megabytes each) come from the heap and stay there for the next
+    // frame. glibc's default maps and unmaps each such block per frame, which in a rank (MPI's threads beside ours)
+    // made 1024^2 rt frames 6x slower: 10.4 against 61.6 frames/s on 2 ranks, compositing alone 123 ms against 3.2.
+    mallopt(M_MMAP_THRESHOLD, 64 << 20); // a 2048^2 frame's 48 MB of sums still from the heap
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
     // Errors in collectives return codes instead of aborting; agree() and abort() decide what happens.
     MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN);
     MPI_Comm_rank(MPI_COMM_WORLD, &m_rank);

@@ -7,6 +7,7 @@
 #include "lumigraph/render/sum_image.h"
 
 #include <cstdint>
+#include <vector>
 
 namespace lumigraph {
 
@@ -21,10 +22,20 @@ struct CompositeTimes {
     std::uint64_t bytes_sent = 0; ///< this rank's payload (reduce-scatter and gather)
 };
 
-/// Collective over `world`: sums every rank's `sums` (the same form, planes and size on every rank), rank r getting
-/// rows [h r / N, h (r + 1) / N) of the total, resolves each band (resolve_sum_rows) and gathers the bands into `out`
-/// on rank 0 (resized there; untouched elsewhere). Bit-identical to resolve_sums of the single-process total.
-/// Throws lumigraph::Error if MPI reports a failure.
-CompositeTimes composite_sums(const MpiWorld& world, const SumImage& sums, Image& out);
+/// Composites frame after frame in buffers it keeps: a frame's megabytes freshly allocated cost more in page faults
+/// than the reduction itself (here 120 ms against 5 for 1024^2 on 2 ranks). One frame at a time.
+class SumCompositor {
+  public:
+    /// Collective over `world`: sums every rank's `sums` (the same form, planes and size on every rank, and with q15's
+    /// three planes the same coverage plane, which is not summed), rank r getting rows [h r / N, h (r + 1) / N) of
+    /// the total, resolves each band (resolve_sum_rows) and gathers the bands
+    /// into `out` on rank 0 (resized there; untouched elsewhere). Bit-identical to resolve_sums of the single-process
+    /// total. Throws lumigraph::Error if MPI reports a failure.
+    CompositeTimes composite(const MpiWorld& world, const SumImage& sums, Image& out);
+
+  private:
+    std::vector<std::uint32_t> m_send, m_band;
+    std::vector<Rgba8> m_pixels;
+};
 
 } // namespace lumigraph
