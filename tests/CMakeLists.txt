@@ -89,6 +89,8 @@ target_compile_definitions(fuzz_regression_test PRIVATE LUMIGRAPH_SOURCE_DIR="${
 target_link_libraries(fuzz_regression_test PRIVATE hdf5::hdf5)
 lumigraph_test(hostile_input_test fast RUNS_CLI)
 lumigraph_test(compress_test fast RUNS_CLI)
+lumigraph_test(s3tc_block_decoder_test fast)
+target_link_libraries(s3tc_block_decoder_test PRIVATE squish::squish)
 lumigraph_test(decoded_tile_cache_test fast)
 lumigraph_test(decode_rate_test fast)
 target_link_libraries(compress_test PRIVATE hdf5::hdf5)

@@ -2,10 +2,9 @@
 #include "lumigraph/compress/compressed_rows.h"
 
 #include "lumigraph/compress/bc1_codec.h"
+#include "lumigraph/compress/s3tc_block_decoder.h"
 #include "lumigraph/compress/vq_codec.h"
 #include "lumigraph/core/error.h"
-
-#include <squish.h>
 
 #include <algorithm>
 #include <array>
@@ -72,16 +71,11 @@ void decode_node_rows(const CompressedSlab& slab, int i, int k, int v0, int v1, 
         const int bu = bc1_blocks_along(g.nu);
         const std::uint8_t* blocks = s3tc_node_blocks(slab, i, k);
         const std::size_t block_bytes = s3tc_block_bytes(slab.codec);
-        const int flags = squish_codec_flags(slab.codec);
-        std::array<Rgba8, 16> texels;
         for (int by = v0 / 4; by * 4 < v1; ++by)
-            for (int bx = 0; bx < bu; ++bx) {
-                squish::Decompress(reinterpret_cast<squish::u8*>(texels.data()),
-                                   blocks + (std::size_t(by) * bu + bx) * block_bytes, flags);
-                const int h = std::min(4, v1 - by * 4), w = std::min(4, g.nu - bx * 4);
-                for (int y = 0; y < h; ++y)
-                    std::copy_n(texels.data() + y * 4, w, node_image + std::size_t(by * 4 + y) * g.nu + bx * 4);
-            }
+            for (int bx = 0; bx < bu; ++bx)
+                decode_s3tc_block(slab.codec, blocks + (std::size_t(by) * bu + bx) * block_bytes,
+                                  node_image + std::size_t(by * 4) * g.nu + bx * 4, std::size_t(g.nu),
+                                  std::min(4, g.nu - bx * 4), std::min(4, v1 - by * 4));
         return;
     }
     const VqGrid grid(slab);
@@ -100,10 +94,10 @@ Rgba8 decode_sample(const CompressedSlab& slab, int i, int k, std::size_t n) {
     Rgba8 out;
     if (slab.codec != Codec::vq) {
         std::array<Rgba8, 16> texels;
-        squish::Decompress(reinterpret_cast<squish::u8*>(texels.data()),
-                           s3tc_node_blocks(slab, i, k) +
-                               (std::size_t(v / 4) * bc1_blocks_along(g.nu) + u / 4) * s3tc_block_bytes(slab.codec),
-                           squish_codec_flags(slab.codec));
+        decode_s3tc_block(slab.codec,
+                          s3tc_node_blocks(slab, i, k) +
+                              (std::size_t(v / 4) * bc1_blocks_along(g.nu) + u / 4) * s3tc_block_bytes(slab.codec),
+                          texels.data(), 4, 4, 4);
         return texels[std::size_t(v % 4 * 4 + u % 4)];
     }
     const int bu = slab.block.bu;
