@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // One BC1 (DXT1) or BC3 (DXT5) block decoded straight into rows of texels, bit for bit what libsquish's Decompress
-// gives (its arithmetic, not the GL's), about 5x faster: the decoded-tile cache decodes a moving path's bands per frame.
+// gives (its arithmetic, not the GL's), with no intermediate block: 1.33x its rate here, for the decoded-tile cache,
+// which decodes a moving path's new bands every frame.
 #pragma once
 
 #include "lumigraph/compress/compressed_slab.h"
@@ -13,7 +14,6 @@ namespace lumigraph {
 
 /// Decodes the block at `block` (8 bytes for bc1, 16 for bc3) and writes its top-left `width` x `height` texels
 /// (each 1..4; block row y to dst + y * stride) in texels of RGBA8.
-void decode_s3tc_block(Codec codec, const std::uint8_t* block, Rgba8* dst, std::size_t stride, int width,
-                       int height);
+void decode_s3tc_block(Codec codec, const std::uint8_t* block, Rgba8* dst, std::size_t stride, int width, int height);
 
 } // namespace lumigraph
