@@ -30,6 +30,7 @@ add_library(squish::squish UNKNOWN IMPORTED)
 set_target_properties(squish::squish PROPERTIES IMPORTED_LOCATION ${SQUISH_LIBRARY}
                       INTERFACE_INCLUDE_DIRECTORIES ${SQUISH_INCLUDE_DIR})
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 
 set(sanitizers -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
 set(lumigraph_src ${CMAKE_CURRENT_SOURCE_DIR}/../src)
@@ -45,7 +46,7 @@ add_library(lumigraph_io STATIC ${LUMIGRAPH_FOUNDATION_SOURCES})
 target_include_directories(lumigraph_io PUBLIC ${lumigraph_src})
 target_compile_options(lumigraph_io PRIVATE -fsanitize=fuzzer-no-link ${sanitizers})
 target_link_libraries(lumigraph_io
-  PUBLIC fmt::fmt nlohmann_json::nlohmann_json Threads::Threads PNG::PNG JPEG::JPEG hdf5::hdf5 squish::squish PkgConfig::ZSTD
+  PUBLIC fmt::fmt nlohmann_json::nlohmann_json Threads::Threads PNG::PNG JPEG::JPEG hdf5::hdf5 squish::squish PkgConfig::ZSTD PkgConfig::DEFLATE
          ${CMAKE_DL_LIBS}
   PRIVATE lumigraph_fuzz_warnings)
 
