@@ -17,6 +17,7 @@ set(LUMIGRAPH_FOUNDATION_SOURCES
   core/error.cpp
   core/interrupt.cpp
   core/json_file.cpp
+  core/median.cpp
   core/progress_bar.cpp
   core/transform.cpp
   io/container.cpp

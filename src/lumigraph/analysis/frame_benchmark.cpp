@@ -29,13 +29,6 @@ std::vector<BenchmarkView> benchmark_views(int width, int height) {
     return {{"benchmark", paper}, {"rolled", rolled}, {"off-axis", off_axis}};
 }
 
-double median(std::vector<double> values) {
-    if (values.empty()) return 0;
-    const auto middle = values.begin() + std::ptrdiff_t(values.size() / 2);
-    std::nth_element(values.begin(), middle, values.end());
-    return *middle;
-}
-
 FrameBenchResult benchmark_frames(Renderer& renderer, const Camera& camera, Basis basis, int threads, int frames,
                                   int warmup) {
     Image image;

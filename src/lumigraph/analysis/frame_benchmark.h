@@ -3,6 +3,7 @@
 #pragma once
 
 #include "lumigraph/core/camera.h"
+#include "lumigraph/core/median.h"
 #include "lumigraph/lightfield/basis.h"
 #include "lumigraph/render/renderer.h"
 
@@ -33,9 +34,6 @@ struct BenchmarkView {
 /// "rolled" (the same eye rolled 30 degrees about its axis, narrowed to stay inside the UV square) and "off-axis"
 /// (the eye moved off the axis, looking at a point off the centre).
 std::vector<BenchmarkView> benchmark_views(int width, int height);
-
-/// The middle of `values` once sorted (the upper of the two middle ones for an even count); 0 for none.
-double median(std::vector<double> values);
 
 /// Renders `camera` `warmup` times unmeasured, then `frames` times; frames/s from each frame's own time.
 FrameBenchResult benchmark_frames(Renderer& renderer, const Camera& camera, Basis basis, int threads, int frames,

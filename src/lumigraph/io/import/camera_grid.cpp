@@ -93,8 +93,12 @@ double estimate_grid_focus_distance(const CameraGrid& grid, const std::vector<in
         return true;
     });
     throw_if_interrupted("import stopped while estimating the focus distance; nothing written");
-    for (const auto& e : errors)
-        if (e) throw Error(*e);
+    // The lowest-numbered bad view, as the load reports it.
+    std::optional<std::size_t> bad;
+    for (std::size_t n = 0; n < nodes.size(); ++n)
+        if (errors[n] && (!bad || view_of_node[std::size_t(nodes[n])] < view_of_node[std::size_t(nodes[*bad])]))
+            bad = n;
+    if (bad) throw Error(*errors[*bad]);
     const auto image_of = [&](int i, int k) {
         return &images[std::size_t(std::find(nodes.begin(), nodes.end(), k * grid.ns + i) - nodes.begin())];
     };

@@ -3,6 +3,7 @@
 #include "lumigraph/io/import/focus_distance_estimate.h"
 
 #include "lumigraph/core/error.h"
+#include "lumigraph/core/median.h"
 #include "lumigraph/parallel/guided_for.h"
 
 #include <algorithm>
@@ -49,12 +50,6 @@ double shifted_difference(const GreyPlane& a, const GreyPlane& b, double delta, 
         n += std::size_t(a.width - 2 * margin);
     }
     return n ? sum / double(n) : 0;
-}
-
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    const std::size_t m = v.size() / 2;
-    return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
 }
 
 } // namespace
