@@ -187,6 +187,15 @@ TEST(DistributedRender, BenchMpiReportsEveryPartOfAFrame) {
                                 "timeout 120 " + mpirun(2));
     ASSERT_EQ(r.exit_code, 0) << r.output;
     for (const char* part : {"rt bilinear 32^2 on 2 ranks x 1 thread: ", "render ", "composite ", "gather ",
-                             "rank 0 holds ", "compositing alone, 1024^2 rt sums (12 MB) across 2 ranks"})
+                             "rank 0 holds ", "compositing alone, 1024^2 rt sums (12 MB, 8 MB reduced) across 2 ranks"})
         EXPECT_NE(r.output.find(part), std::string::npos) << part << " missing in:\n" << r.output;
+}
+
+TEST(DistributedRender, BenchMpiSynthesizesItsDefaultLightField) {
+    LUMIGRAPH_SKIP_WITHOUT_MPI();
+    LUMIGRAPH_REQUIRE_CLI();
+    // Without --light-field rank 0 synthesizes the paper's plane (32x32x256x256, about 10 s here): it aborted once.
+    const CliResult r = run_cli("bench mpi --size 16 --frames 1 --threads 0", "timeout 300 " + mpirun(1));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("rank 0 holds 100.0% of the samples"), std::string::npos) << r.output;
 }

@@ -24,8 +24,8 @@ std::uint8_t mix(unsigned a, unsigned b, unsigned wa, unsigned wb, unsigned d) {
 void decode_s3tc_block(Codec codec, const std::uint8_t* block, Rgba8* dst, std::size_t stride, int width, int height) {
     const bool bc3 = codec == Codec::bc3;
     const std::uint8_t* colour = bc3 ? block + 8 : block;
-    const unsigned a = unsigned(colour[0]) | unsigned(colour[1]) << 8, b = unsigned(colour[2]) | unsigned(colour[3])
-                                                                                                     << 8;
+    const unsigned a = unsigned(colour[0]) | unsigned(colour[1]) << 8;
+    const unsigned b = unsigned(colour[2]) | unsigned(colour[3]) << 8;
     Rgba8 palette[4] = {expand_565(a), expand_565(b), {}, {}};
     const Rgba8 c = palette[0], d = palette[1];
     if (!bc3 && a <= b) { // three colours and transparent black

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// nth_element: linear, and the value it returns is one of the sample's.
 #include "lumigraph/core/median.h"
 
 #include <algorithm>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The median of a sample, as every report of this project takes it.
+// The median of a sample, as the benchmarks, the CLI's reports and the importers take it.
 #pragma once
 
 #include <vector>

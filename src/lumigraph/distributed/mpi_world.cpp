@@ -25,8 +25,11 @@ MpiWorld::MpiWorld() {
     // A frame's buffers (sums, bands, resolved images: megabytes each) come from the heap and stay there for the next
     // frame. glibc's default maps and unmaps each such block per frame, which in a rank (MPI's threads beside ours)
     // made 1024^2 rt frames 6x slower: 10.4 against 61.6 frames/s on 2 ranks, compositing alone 123 ms against 3.2.
-    mallopt(M_MMAP_THRESHOLD, 64 << 20); // a 2048^2 frame's 48 MB of sums still from the heap
+#ifdef __GLIBC__
+    // Process-wide, like MPI_Init itself; where glibc refuses a value its default stays, which is only slower.
+    mallopt(M_MMAP_THRESHOLD, 32 << 20); // glibc's largest: a 1024^2 frame's 12 MB of sums from the heap
     mallopt(M_TRIM_THRESHOLD, 256 << 20);
+#endif
     // Errors in collectives return codes instead of aborting; agree() and abort() decide what happens.
     MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN);
     MPI_Comm_rank(MPI_COMM_WORLD, &m_rank);

@@ -32,8 +32,9 @@ CompositeTimes SumCompositor::composite(const MpiWorld& world, const SumImage& s
     CompositeTimes t;
     const int ranks = world.size(), me = world.rank();
     MPI_Comm comm = world.communicators().compositing;
-    // q15's coverage plane is the slab rule's, the same on every rank: it is read from this rank's own sums, not
-    // summed, so a frame moves 8 bytes a pixel instead of 12.
+    // rt's coverage plane (q15, 3 planes) is the slab rule's, the same on every rank of one job (they run one SIMD
+    // target, as bit-identical sums need anyway): it is read from this rank's own sums, not summed, so a frame moves
+    // 8 bytes a pixel instead of 12.
     const bool own_coverage = sums.form == SumForm::q15 && sums.planes == 3;
     const std::size_t w = std::size_t(sums.width);
     const std::size_t summed_words = (own_coverage ? 2 : std::size_t(sums.planes)) * w; // of a row

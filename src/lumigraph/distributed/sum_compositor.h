@@ -23,7 +23,8 @@ struct CompositeTimes {
 };
 
 /// Composites frame after frame in buffers it keeps: a frame's megabytes freshly allocated cost more in page faults
-/// than the reduction itself (here 120 ms against 5 for 1024^2 on 2 ranks). One frame at a time.
+/// than the reduction itself (with MpiWorld's malloc thresholds, which keep MPI's and the frame's other buffers in the
+/// heap: 123 ms before both, 3-5 ms after, for 1024^2 on 2 ranks). One frame at a time.
 class SumCompositor {
   public:
     /// Collective over `world`: sums every rank's `sums` (the same form, planes and size on every rank, and with q15's

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // PNG's container is a signature and length-typed chunks, each with a CRC-32 (PNG specification, sections 5.2-5.3):
-// here IHDR, one IDAT holding the zlib stream, IEND. Compression and CRC are libdeflate's.
+// here IHDR, the zlib stream in IDATs (one below 1 GiB), IEND. Compression and CRC are libdeflate's.
 #include "lumigraph/io/png_fast_encoding.h"
 
 #include "lumigraph/core/error.h"
@@ -60,8 +60,10 @@ std::vector<unsigned char> encode_png_fast(const Image& image) {
     if (!compressor) fail("cannot allocate a PNG compressor (out of memory)");
     const std::size_t bound = libdeflate_zlib_compress_bound(compressor.get(), filtered.size());
 
+    // A chunk holds less than 2^31 bytes; the largest images need several IDATs, which readers concatenate.
+    constexpr std::size_t max_chunk = std::size_t(1) << 30;
     std::vector<unsigned char> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-    png.reserve(bound + 64);
+    png.reserve(bound + 12 * (bound / max_chunk + 1) + 64);
     std::vector<unsigned char> header;
     put_u32(header, static_cast<std::uint32_t>(image.width()));
     put_u32(header, static_cast<std::uint32_t>(height));
@@ -72,13 +74,11 @@ std::vector<unsigned char> encode_png_fast(const Image& image) {
     const std::size_t size =
         libdeflate_zlib_compress(compressor.get(), filtered.data(), filtered.size(), stream.data(), bound);
     LUMIGRAPH_CHECK(size > 0 && size <= bound);
-    // A chunk holds less than 2^31 bytes; the largest images need several IDATs, which readers concatenate.
-    constexpr std::size_t max_chunk = std::size_t(1) << 30;
     for (std::size_t at = 0; at < size; at += max_chunk)
         add_chunk(png, "IDAT", stream.data() + at, std::min(max_chunk, size - at));
 
     add_chunk(png, "IEND", nullptr, 0);
-    constexpr std::size_t keep_bytes = std::size_t(64) << 20; // a 4096^2 frame's; larger ones are not kept
+    constexpr std::size_t keep_bytes = (std::size_t(4096) * 4 + 1) * 4096 * 2; // up to a 4096^2 frame's, kept
     if (filtered.capacity() > keep_bytes) std::vector<unsigned char>().swap(filtered);
     if (stream.capacity() > keep_bytes) std::vector<unsigned char>().swap(stream);
     return png;

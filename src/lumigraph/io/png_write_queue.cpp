@@ -47,6 +47,15 @@ void PngWriteQueue::push(std::string path, const Image& image) {
     m_changed.notify_all();
 }
 
+void PngWriteQueue::push(std::string path, Image&& image) {
+    std::unique_lock lock(m_mutex);
+    m_changed.wait(lock, [&] { return m_jobs.size() < m_capacity || m_error; });
+    rethrow_error_locked();
+    m_jobs.push_back({std::move(path), std::move(image)});
+    lock.unlock();
+    m_changed.notify_all();
+}
+
 void PngWriteQueue::finish() {
     std::unique_lock lock(m_mutex);
     m_changed.wait(lock, [&] { return (m_jobs.empty() && m_busy == 0) || m_error; });
@@ -70,7 +79,7 @@ void PngWriteQueue::run() {
             error = std::current_exception();
         }
         lock.lock();
-        if (m_spare.size() <= m_capacity) m_spare.push_back(std::move(job.image));
+        if (m_spare.size() < m_capacity) m_spare.push_back(std::move(job.image));
         --m_busy;
         if (error && !m_error) m_error = error;
         m_changed.notify_all();

@@ -18,7 +18,8 @@ namespace lumigraph {
 
 /// A bounded queue of images to write as PNG files (each atomically, as write_png does), drained by its own
 /// writer threads in the order pushed. push() blocks while `capacity` images wait, so memory stays bounded when
-/// encoding is slower than rendering. A write error is rethrown by the next push() or by finish(); the images
+/// encoding is slower than rendering (those, the ones being written and up to `capacity` spare ones, whose pixels
+/// the next copies reuse). A write error is rethrown by the next push() or by finish(); the images
 /// pushed after it are not written.
 class PngWriteQueue {
   public:
@@ -32,6 +33,8 @@ class PngWriteQueue {
 
     /// Queues a copy of `image` (made in the pixels of an image already written, where one is spare).
     void push(std::string path, const Image& image);
+    /// Queues `image` itself.
+    void push(std::string path, Image&& image);
     /// Waits until every pushed image is written; rethrows the first write error.
     void finish();
 
@@ -48,7 +51,7 @@ class PngWriteQueue {
     std::mutex m_mutex;
     std::condition_variable m_changed;
     std::deque<Job> m_jobs;
-    std::vector<Image> m_spare; ///< written images, their pixels kept for the next copies
+    std::vector<Image> m_spare; ///< up to `capacity` written images, their pixels kept for the next copies
     int m_busy = 0;
     bool m_closing = false;
     std::exception_ptr m_error;

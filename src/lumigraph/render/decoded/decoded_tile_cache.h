@@ -30,7 +30,8 @@ struct FrameDecode {
     std::int64_t decoded = 0;       ///< of those, decoded now (not resident before)
     std::int64_t evicted = 0;       ///< bands dropped to stay within the budget
     double decode_ms = 0;           ///< wall time of decoding (and evicting)
-    std::size_t resident_bytes = 0; ///< decoded bytes resident after the frame
+    std::size_t resident_bytes = 0; ///< decoded bytes resident after the frame (of bands: with huge pages the
+                                    ///< process holds whole 2 MiB pages around them, at most the raw size)
     bool over_budget = false;       ///< the frame alone needs more than the budget (all its bands kept anyway)
 };
 
