@@ -27,7 +27,7 @@ MpiWorld::MpiWorld() {
     // made 1024^2 rt frames 6x slower: 10.4 against 61.6 frames/s on 2 ranks, compositing alone 123 ms against 3.2.
 #ifdef __GLIBC__
     // Process-wide, like MPI_Init itself; where glibc refuses a value its default stays, which is only slower.
-    mallopt(M_MMAP_THRESHOLD, 32 << 20); // glibc's largest: a 1024^2 frame's 12 MB of sums from the heap
+    mallopt(M_MMAP_THRESHOLD, 32 << 20); // the most mallopt(3) documents: a 1024^2 frame's sums from the heap
     mallopt(M_TRIM_THRESHOLD, 256 << 20);
 #endif
     // Errors in collectives return codes instead of aborting; agree() and abort() decide what happens.
