@@ -30,7 +30,8 @@ inline int bc1_blocks_along(int samples) {
 }
 /// Bytes of a slab's blocks of `codec` (bc1 or bc3): nt * ns * ceil(nv/4) * ceil(nu/4) * (8 or 16).
 std::size_t s3tc_slab_bytes(const SlabGeometry& g, Codec codec);
-/// libsquish's flags for `codec` (bc1 or bc3) with no fit chosen (what libsquish's own decoder takes; the tests use it).
+/// libsquish's flags for `codec` (bc1 or bc3) with no fit chosen (what libsquish's own decoder takes; the tests use
+/// it).
 int squish_codec_flags(Codec codec);
 
 /// Encodes every node image of `slab` on `pool` (node images in parallel); the same bytes for any thread count.
