@@ -35,7 +35,8 @@ CompositeTimes SumCompositor::composite(const MpiWorld& world, const SumImage& s
     // rt's coverage plane (q15, 3 planes) is the slab rule's, the same on every rank of one job (they run one SIMD
     // target, as bit-identical sums need anyway): it is read from this rank's own sums, not summed, so a frame moves
     // 8 bytes a pixel instead of 12.
-    const bool own_coverage = sums.form == SumForm::q15 && sums.planes == 3;
+    const bool alone = ranks == 1; // the total is this rank's own sums: nothing to pack or reduce
+    const bool own_coverage = !alone && sums.form == SumForm::q15 && sums.planes == 3;
     const std::size_t w = std::size_t(sums.width);
     const std::size_t summed_words = (own_coverage ? 2 : std::size_t(sums.planes)) * w; // of a row
     if (std::size_t(sums.height) * summed_words > std::size_t(std::numeric_limits<int>::max()))
@@ -47,20 +48,24 @@ CompositeTimes SumCompositor::composite(const MpiWorld& world, const SumImage& s
 
     // Sum the bands: rank r receives the total of rows first_row[r] .. first_row[r + 1].
     const auto start = clock::now();
-    const std::uint32_t* send = sums.words.data();
-    if (own_coverage) {
-        m_send.resize(std::size_t(sums.height) * summed_words);
-        for (int y = 0; y < sums.height; ++y)
-            std::copy_n(sums.row(y), summed_words, m_send.data() + std::size_t(y) * summed_words);
-        send = m_send.data();
+    const std::uint32_t* band = sums.words.data();
+    if (!alone) {
+        const std::uint32_t* send = sums.words.data();
+        if (own_coverage) {
+            m_send.resize(std::size_t(sums.height) * summed_words);
+            for (int y = 0; y < sums.height; ++y)
+                std::copy_n(sums.row(y), summed_words, m_send.data() + std::size_t(y) * summed_words);
+            send = m_send.data();
+        }
+        std::vector<int> counts = std::vector<int>(std::size_t(ranks));
+        for (int r = 0; r < ranks; ++r) counts[std::size_t(r)] = rows_of(r) * int(summed_words);
+        m_band.resize(std::size_t(counts[std::size_t(me)]));
+        check_mpi(MPI_Reduce_scatter(send, m_band.data(), counts.data(), MPI_UINT32_T, MPI_SUM, comm),
+                  "MPI_Reduce_scatter");
+        t.bytes_sent += (std::size_t(sums.height) * summed_words - m_band.size()) * sizeof(std::uint32_t);
+        band = m_band.data();
     }
-    std::vector<int> counts = std::vector<int>(std::size_t(ranks));
-    for (int r = 0; r < ranks; ++r) counts[std::size_t(r)] = rows_of(r) * int(summed_words);
-    m_band.resize(std::size_t(counts[std::size_t(me)]));
-    check_mpi(MPI_Reduce_scatter(send, m_band.data(), counts.data(), MPI_UINT32_T, MPI_SUM, comm),
-              "MPI_Reduce_scatter");
     t.reduce_ms = ms_since(start);
-    t.bytes_sent += (std::size_t(sums.height) * summed_words - m_band.size()) * sizeof(std::uint32_t);
 
     // Resolve this band.
     const auto resolve_start = clock::now();
@@ -68,7 +73,7 @@ CompositeTimes SumCompositor::composite(const MpiWorld& world, const SumImage& s
     if (!m_pixels.empty()) {
         SumImage layout{sums.form, sums.planes, sums.width, sums.height, sums.background, {}};
         if (own_coverage) layout.planes = 2; // every pixel covered; the coverage is applied below
-        t.covered = resolve_sum_rows(layout, m_band.data(), my_rows, m_pixels.data());
+        t.covered = resolve_sum_rows(layout, band, my_rows, m_pixels.data());
         if (own_coverage) {
             t.covered = 0;
             for (int y = 0; y < my_rows; ++y) {
