@@ -62,18 +62,18 @@ std::vector<unsigned char> encode_png_fast(const Image& image) {
 
     // A chunk holds less than 2^31 bytes; the largest images need several IDATs, which readers concatenate.
     constexpr std::size_t max_chunk = std::size_t(1) << 30;
+    stream.resize(bound);
+    const std::size_t size =
+        libdeflate_zlib_compress(compressor.get(), filtered.data(), filtered.size(), stream.data(), bound);
+    LUMIGRAPH_CHECK(size > 0 && size <= bound);
+
     std::vector<unsigned char> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-    png.reserve(bound + 12 * (bound / max_chunk + 1) + 64);
+    png.reserve(size + 12 * (size / max_chunk + 1) + 64); // the stream's size, known now: no page beyond it
     std::vector<unsigned char> header;
     put_u32(header, static_cast<std::uint32_t>(image.width()));
     put_u32(header, static_cast<std::uint32_t>(height));
     header.insert(header.end(), {8, 6, 0, 0, 0}); // 8 bits per channel, RGBA, deflate, adaptive filters, no interlace
     add_chunk(png, "IHDR", header.data(), header.size());
-
-    stream.resize(bound);
-    const std::size_t size =
-        libdeflate_zlib_compress(compressor.get(), filtered.data(), filtered.size(), stream.data(), bound);
-    LUMIGRAPH_CHECK(size > 0 && size <= bound);
     for (std::size_t at = 0; at < size; at += max_chunk)
         add_chunk(png, "IDAT", stream.data() + at, std::min(max_chunk, size - at));
 

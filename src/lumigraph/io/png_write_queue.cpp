@@ -29,10 +29,20 @@ void PngWriteQueue::rethrow_error_locked() {
     if (m_error) std::rethrow_exception(m_error);
 }
 
-void PngWriteQueue::push(std::string path, const Image& image) {
-    std::unique_lock lock(m_mutex);
+void PngWriteQueue::wait_for_room_locked(std::unique_lock<std::mutex>& lock) {
     m_changed.wait(lock, [&] { return m_jobs.size() < m_capacity || m_error; });
     rethrow_error_locked();
+}
+
+void PngWriteQueue::enqueue_locked(std::unique_lock<std::mutex>& lock, std::string path, Image image) {
+    m_jobs.push_back({std::move(path), std::move(image)});
+    lock.unlock();
+    m_changed.notify_all();
+}
+
+void PngWriteQueue::push(std::string path, const Image& image) {
+    std::unique_lock lock(m_mutex);
+    wait_for_room_locked(lock);
     Image copy;
     if (!m_spare.empty()) {
         copy = std::move(m_spare.back());
@@ -42,18 +52,13 @@ void PngWriteQueue::push(std::string path, const Image& image) {
     copy = image; // into a written frame's pixels where there is one: no fresh pages to fault in
     lock.lock();
     rethrow_error_locked();
-    m_jobs.push_back({std::move(path), std::move(copy)});
-    lock.unlock();
-    m_changed.notify_all();
+    enqueue_locked(lock, std::move(path), std::move(copy));
 }
 
 void PngWriteQueue::push(std::string path, Image&& image) {
     std::unique_lock lock(m_mutex);
-    m_changed.wait(lock, [&] { return m_jobs.size() < m_capacity || m_error; });
-    rethrow_error_locked();
-    m_jobs.push_back({std::move(path), std::move(image)});
-    lock.unlock();
-    m_changed.notify_all();
+    wait_for_room_locked(lock);
+    enqueue_locked(lock, std::move(path), std::move(image));
 }
 
 void PngWriteQueue::finish() {

@@ -45,6 +45,10 @@ class PngWriteQueue {
     };
     void run();
     void rethrow_error_locked();
+    /// Blocks until fewer than `capacity` images wait (or a write failed: rethrown).
+    void wait_for_room_locked(std::unique_lock<std::mutex>& lock);
+    /// Appends the job, unlocks and wakes the writers.
+    void enqueue_locked(std::unique_lock<std::mutex>& lock, std::string path, Image image);
 
     PngEncoding m_encoding;
     std::size_t m_capacity;
