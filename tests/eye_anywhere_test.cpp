@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The slab rule for an eye anywhere on the viewing side of the UV plane (slab_rule.h): beyond the ST plane, on it
-// (a node camera returns its node image exactly), between the planes; rt against the naive oracle, sw against rt.
+// (a node camera returns its node image exactly), between the planes; rt against the naive oracle, sw against rt (gl
+// against rt: gl_renderer_test).
 #include "lumigraph/render/cpu/reference_reconstruction.h"
 #include "lumigraph/render/renderer_registry.h"
 #include "lumigraph/synth/synthesize.h"
@@ -33,27 +34,6 @@ Image render(const std::string& method, const LightField& lf, Basis basis, const
     return out;
 }
 
-/// Eyes of the benchmark slab (UV plane z = 0, ST plane z = 1), looking at the UV plane's centre.
-std::vector<NamedView> one_slab_views() {
-    const Size s{48, 40};
-    return {
-        {"between_the_planes", Camera::look_at({0.1, 0.05, 0.8}, {0, 0, 0}, {0, 1, 0}, 60, s.width, s.height)},
-        {"near_the_uv_plane", Camera::look_at({-0.2, 0.3, 0.35}, {0.1, 0, 0}, {0, 1, 0}, 70, s.width, s.height)},
-        {"on_the_st_plane", Camera::look_at({0.1, 0.05, 1.0}, {0, 0, 0}, {0, 1, 0}, 60, s.width, s.height)},
-        {"beyond_the_st_plane", Camera::look_at({0.1, 0.05, 1.4}, {0, 0, 0}, {0, 1, 0}, 60, s.width, s.height)},
-        {"looking_sideways", Camera::look_at({0.0, 0.0, 0.6}, {1, 0.2, 0.3}, {0, 0, 1}, 50, s.width, s.height)},
-    };
-}
-
-/// Eyes inside the box of six slabs but outside the object (within 1 of its centre), between +z's planes.
-std::vector<NamedView> box_views_inside() {
-    const Size s{40, 40};
-    return {
-        {"inside_box_front", Camera::look_at({0.2, 0.1, 1.6}, {0, 0, -0.1}, {0, 1, 0}, 60, s.width, s.height)},
-        {"inside_box_corner", Camera::look_at({1.3, 1.2, 1.4}, {0, 0, -0.1}, {0, 0, 1}, 60, s.width, s.height)},
-    };
-}
-
 } // namespace
 
 TEST(EyeAnywhere, NodeCameraReturnsItsNodeImageExactly) {
@@ -75,7 +55,7 @@ TEST(EyeAnywhere, RtMatchesTheOracleWithTheEyeBetweenOnAndBeyondTheStPlane) {
     const LightField one = noise_light_field({benchmark_slab_geometry(9, 7, 24, 20)}, 1);
     const LightField box = noise_light_field(box_slab_geometries(6, 6, 5, 16, 12), 2);
     for (Basis b : all_bases) {
-        for (const NamedView& v : one_slab_views()) {
+        for (const NamedView& v : eye_anywhere_views()) {
             const Image fast = render("rt", one, b, v.camera),
                         ref = reconstruct_reference(one, b, v.camera, background);
             EXPECT_GT(pixels_unlike(ref, background), v.camera.width * v.camera.height / 5) << v.name;
@@ -84,7 +64,7 @@ TEST(EyeAnywhere, RtMatchesTheOracleWithTheEyeBetweenOnAndBeyondTheStPlane) {
             EXPECT_EQ(coverage_mask(fast, background), coverage_mask(ref, background))
                 << v.name << " " << basis_name(b);
         }
-        for (const NamedView& v : box_views_inside()) {
+        for (const NamedView& v : inside_box_views()) {
             const Image fast = render("rt", box, b, v.camera),
                         ref = reconstruct_reference(box, b, v.camera, background);
             EXPECT_GT(pixels_unlike(ref, background), v.camera.width * v.camera.height / 4) << v.name;
@@ -99,8 +79,8 @@ TEST(EyeAnywhere, SwFollowsRtWithTheEyeBetweenOnAndBeyondTheStPlane) {
     const LightField box = smooth_light_field(box_slab_geometries(6, 6, 5, 16, 12));
     for (Basis b : all_bases) {
         std::vector<std::pair<const LightField*, NamedView>> cases;
-        for (const NamedView& v : one_slab_views()) cases.push_back({&one, v});
-        for (const NamedView& v : box_views_inside()) cases.push_back({&box, v});
+        for (const NamedView& v : eye_anywhere_views()) cases.push_back({&one, v});
+        for (const NamedView& v : inside_box_views()) cases.push_back({&box, v});
         for (const auto& [lf, v] : cases) {
             FrameStats rt_stats, sw_stats;
             const Image rt = render("rt", *lf, b, v.camera, &rt_stats), sw = render("sw", *lf, b, v.camera, &sw_stats);

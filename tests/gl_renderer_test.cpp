@@ -20,6 +20,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 
 using namespace lumigraph;
 using namespace lumigraph::test;
@@ -33,8 +34,17 @@ Image render_with(Renderer& r, const Camera& c, FrameStats* stats = nullptr) {
     return out;
 }
 
+/// The standard views, and eyes on or below the ST plane (pieces on the UV plane).
 std::vector<Camera> one_slab_views() {
-    return standard_views({64, 64}, {64, 48}, {50, 50}, {48, 48}, {48, 40});
+    std::vector<Camera> v = standard_views({64, 64}, {64, 48}, {50, 50}, {48, 48}, {48, 40});
+    for (const NamedView& n : eye_anywhere_views()) v.push_back(n.camera);
+    return v;
+}
+
+std::vector<Camera> box_of_slabs_views() {
+    std::vector<Camera> v = box_views({48, 40});
+    for (const NamedView& n : inside_box_views()) v.push_back(n.camera);
+    return v;
 }
 
 GlOptions gl_options(int pipes = 1, int tiles = 1, double cache_mb = 64) {
@@ -57,7 +67,7 @@ TEST(GlRenderer, MatchesRtForEveryBasisOnOneSlabAndOnABoxOfSlabs) {
     const LightField one = ramp_noise_light_field({benchmark_slab_geometry(8, 8, 32, 32)}, 1);
     const LightField box = ramp_noise_light_field(box_slab_geometries(6, 6, 6, 32, 32), 2);
     for (Basis b : all_bases) {
-        for (const auto& [lf, views] : {std::pair{&one, one_slab_views()}, std::pair{&box, box_views({48, 40})}}) {
+        for (const auto& [lf, views] : {std::pair{&one, one_slab_views()}, std::pair{&box, box_of_slabs_views()}}) {
             RtRenderer rt(*lf, {b, {}}, pool);
             GlRenderer gl(*lf, gl_options(b, 1, 2), pool);
             for (const Camera& c : views) {
@@ -71,6 +81,28 @@ TEST(GlRenderer, MatchesRtForEveryBasisOnOneSlabAndOnABoxOfSlabs) {
                 EXPECT_EQ(coverage_mask(got, Rgba8{}), coverage_mask(want, Rgba8{})) << what;
                 EXPECT_EQ(got_stats.covered, want_stats.covered) << what;
                 EXPECT_GT(pixels_unlike(want, Rgba8{}), c.width * c.height / 10);
+            }
+        }
+    }
+}
+
+TEST(GlRenderer, NodeCameraReturnsItsNodeImageExactly) {
+    // The eye on the ST plane at a node: every ray crosses the plane there, so the interpolating bases give the node
+    // image itself; the pieces lie on the UV plane (tile_pieces.h), tiled or not, in any pipe.
+    LUMIGRAPH_SKIP_WITHOUT_GL();
+    WorkerPool pool(2);
+    const SlabGeometry g = benchmark_slab_geometry(5, 4, 16, 12);
+    const LightField lf = noise_light_field({g}, 3);
+    for (Basis b : {Basis::constant, Basis::linear, Basis::bilinear}) {
+        GlRenderer untiled(lf, gl_options(b, 1, 1), pool), tiled(lf, gl_options(b, 2, 3), pool);
+        for (const auto& [i, k] : {std::pair{0, 0}, std::pair{2, 1}, std::pair{4, 3}}) {
+            Image want(g.nu, g.nv);
+            std::memcpy(want.data(), lf.slab(0).node_image(i, k), g.node_pixels() * sizeof(Rgba8));
+            for (GlRenderer* gl : {&untiled, &tiled}) {
+                FrameStats stats;
+                const Image got = render_with(*gl, node_camera(g, i, k), &stats);
+                EXPECT_EQ(max_channel_difference(got, want), 0) << basis_name(b) << " " << i << k;
+                EXPECT_EQ(stats.covered, stats.pixels) << basis_name(b) << " " << i << k;
             }
         }
     }

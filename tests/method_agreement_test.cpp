@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Every method of this build against `rt`, for every basis and the standard views of one slab and of a box of
-// six: the same covered pixels exactly (coverage masks and FrameStats::covered), colours within a measured
-// PSNR; and, on an opaque light field, FrameStats::covered is the count of pixels that differ from the
-// background.
+// six, and eyes on or below an ST plane: the same covered pixels exactly (coverage masks and FrameStats::covered),
+// colours within a measured PSNR; and, on an opaque light field, FrameStats::covered is the count of pixels that differ
+// from the background.
 #include "lumigraph/render/renderer_registry.h"
 #include "support/gl.h"
 #include "support/image_compare.h"
@@ -57,6 +57,10 @@ std::vector<ViewCase> view_cases() {
     const char* box_names[] = {"front", "two_faces", "corner"};
     const std::vector<Camera> box = box_views(s);
     for (std::size_t n = 0; n < box.size(); ++n) cases.push_back({Layout::box, {box_names[n], box[n]}});
+    // The eye on the ST plane or between the planes: every method covers these rays too (the slab rule).
+    for (const NamedView& v : eye_anywhere_views())
+        if (v.name != "beyond_the_st_plane") cases.push_back({Layout::one_slab, v});
+    for (const NamedView& v : inside_box_views()) cases.push_back({Layout::box, v});
     return cases;
 }
 

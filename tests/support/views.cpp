@@ -48,4 +48,23 @@ std::vector<Camera> box_views(Size s) {
     };
 }
 
+std::vector<NamedView> eye_anywhere_views() {
+    const Size s{48, 40};
+    return {
+        {"between_the_planes", Camera::look_at({0.1, 0.05, 0.8}, {0, 0, 0}, {0, 1, 0}, 60, s.width, s.height)},
+        {"near_the_uv_plane", Camera::look_at({-0.2, 0.3, 0.35}, {0.1, 0, 0}, {0, 1, 0}, 70, s.width, s.height)},
+        {"on_the_st_plane", Camera::look_at({0.1, 0.05, 1.0}, {0, 0, 0}, {0, 1, 0}, 60, s.width, s.height)},
+        {"beyond_the_st_plane", Camera::look_at({0.1, 0.05, 1.4}, {0, 0, 0}, {0, 1, 0}, 60, s.width, s.height)},
+        {"looking_sideways", Camera::look_at({0.0, 0.0, 0.6}, {1, 0.2, 0.3}, {0, 0, 1}, 50, s.width, s.height)},
+    };
+}
+
+std::vector<NamedView> inside_box_views() {
+    const Size s{40, 40};
+    return {
+        {"inside_box_front", Camera::look_at({0.2, 0.1, 1.6}, {0, 0, -0.1}, {0, 1, 0}, 60, s.width, s.height)},
+        {"inside_box_corner", Camera::look_at({1.3, 1.2, 1.4}, {0, 0, -0.1}, {0, 0, 1}, 60, s.width, s.height)},
+    };
+}
+
 } // namespace lumigraph::test

@@ -36,4 +36,10 @@ struct NamedView {
     Camera camera;
 };
 
+/// Eyes of the benchmark slab (UV plane z = 0, ST plane z = 1) anywhere on its viewing side: between the planes, near
+/// the UV plane, on the ST plane, beyond it, and between them looking sideways (48 x 40).
+std::vector<NamedView> eye_anywhere_views();
+/// Eyes inside the box of six slabs but outside the object (within 1 of its centre), between +z's planes (40 x 40).
+std::vector<NamedView> inside_box_views();
+
 } // namespace lumigraph::test

@@ -24,7 +24,8 @@ inline bool eye_can_see_slab(const SlabGeometry&, const Vec3& eye) {
     return eye.z > 0;
 }
 
-/// Whether the eye lies beyond the ST plane of `g` (slab space), where gl can draw that plane in front of it.
+/// Whether the eye lies beyond the ST plane of `g` (slab space): gl then draws its pieces on that plane, else on the UV
+/// plane (tile_pieces.h).
 inline bool eye_beyond_st(const SlabGeometry& g, const Vec3& eye) {
     return eye.z > g.st_z;
 }

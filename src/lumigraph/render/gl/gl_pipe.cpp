@@ -30,8 +30,9 @@ struct PieceVertex {
     float texture[2]; ///< the lookup as normalised coordinates of the piece's tile texture
 };
 
-/// The continuous indices of the rays through points of one slab's ST plane and node (i, k)'s UV lookup along them:
-/// affine in the point's (sigma, tau), so the pipeline interpolates them across a node's quad.
+/// The continuous indices of the rays through points of one slab's ST plane (or, for an eye on or below it, its UV
+/// plane) and node (i, k)'s UV lookup along them: affine in the point's (sigma, tau) (or (mu, nu)), so the pipeline
+/// interpolates them across a piece.
 struct VertexIndices {
     double eye[3] = {}, st_z = 0, mu_a = 0, mu_b = 0, nu_a = 0, nu_b = 0;
     double st_x0 = 0, st_dx = 0, st_y0 = 0, st_dy = 0;
@@ -52,8 +53,20 @@ struct VertexIndices {
     void at(double sigma, double tau, int i, int k, float ray[4], float lookup[2]) const {
         const double rz = st_z - eye[2];
         const double q = (st_x0 + sigma * st_dx - eye[0]) / rz, p = (st_y0 + tau * st_dy - eye[1]) / rz;
+        ray[0] = float(sigma), ray[1] = float(tau);
+        uv_at(q, p, i, k, ray, lookup);
+    }
+    /// The same at UV index (mu, nu) of the ray's own UV point.
+    void at_uv(double mu, double nu, int i, int k, float ray[4], float lookup[2]) const {
+        const double q = (mu - mu_a) / mu_b, p = (nu - nu_a) / nu_b;
+        const double rz = st_z - eye[2];
+        ray[0] = float((eye[0] + rz * q - st_x0) / st_dx), ray[1] = float((eye[1] + rz * p - st_y0) / st_dy);
+        uv_at(q, p, i, k, ray, lookup);
+    }
+    /// mu, nu and the lookup of the ray with q = R.x / R.z, p = R.y / R.z.
+    void uv_at(double q, double p, int i, int k, float ray[4], float lookup[2]) const {
         const double mu = mu_a + mu_b * q, nu = nu_a + nu_b * p;
-        ray[0] = float(sigma), ray[1] = float(tau), ray[2] = float(mu), ray[3] = float(nu);
+        ray[2] = float(mu), ray[3] = float(nu);
         lookup[0] = float(mu), lookup[1] = float(nu);
         if (lens.lens) {
             lookup[0] = float(lens.lens_mu_a + lens.lens_mu_b * mu + double(lens.lens_mu_node) * i);
@@ -194,17 +207,17 @@ const GlPipe::PieceProgram& GlPipe::program(bool lens, bool weight_in_alpha) {
         auto loc = [&](const char* name) { return glGetUniformLocation(p.id, name); };
         p.slab_count = loc("u_slab_count"), p.r0 = loc("u_r0"), p.dx = loc("u_dx"), p.dy = loc("u_dy");
         p.st_map = loc("u_st_map"), p.uv_map = loc("u_uv_map"), p.grid = loc("u_grid"), p.tiles = loc("u_tiles");
-        p.eye_beyond = loc("u_eye_beyond"), p.texels = loc("u_texels"), p.aperture_scale = loc("u_aperture_scale");
+        p.eye_sees = loc("u_eye_sees"), p.texels = loc("u_texels"), p.aperture_scale = loc("u_aperture_scale");
         p.lens_uv = loc("u_lens_uv"), p.lens_node = loc("u_lens_node");
     }
     return p;
 }
 
-void GlPipe::set_frame_uniforms(const PieceProgram& p, const Camera& camera, const std::vector<SlabRaySetup>& setups) {
+void GlPipe::set_frame_uniforms(const PieceProgram& p, const std::vector<SlabRaySetup>& setups) {
     const int n = m_light_field.slab_count();
     float r0[max_slabs][3] = {}, dx[max_slabs][3] = {}, dy[max_slabs][3] = {};
     float st[max_slabs][4] = {}, uv[max_slabs][4] = {};
-    GLint grid[max_slabs][4] = {}, tiles[max_slabs][4] = {}, beyond[max_slabs] = {};
+    GLint grid[max_slabs][4] = {}, tiles[max_slabs][4] = {}, sees[max_slabs] = {};
     float lens_uv[max_slabs][4] = {}, lens_node[max_slabs][2] = {};
     float aperture_scale = 1;
     for (int s = 0; s < n; ++s) {
@@ -227,8 +240,7 @@ void GlPipe::set_frame_uniforms(const PieceProgram& p, const Camera& camera, con
         lens_node[s][0] = r.lens_mu_node, lens_node[s][1] = r.lens_nu_node;
         const TileGrid &ug = m_layout.u_grid(s), &vg = m_layout.v_grid(s);
         tiles[s][0] = ug.size, tiles[s][1] = vg.size, tiles[s][2] = ug.count, tiles[s][3] = vg.count;
-        // gl draws each slab's ST plane in front of the eye: only an eye beyond it (docs/gl.md).
-        beyond[s] = r.eye_can_see && eye_beyond_st(m_geometries[s], slab_camera(m_geometries[s], camera).eye) ? 1 : 0;
+        sees[s] = r.eye_can_see ? 1 : 0;
     }
     glUniform1i(p.slab_count, n);
     glUniform3fv(p.r0, n, &r0[0][0]);
@@ -238,7 +250,7 @@ void GlPipe::set_frame_uniforms(const PieceProgram& p, const Camera& camera, con
     glUniform4fv(p.uv_map, n, &uv[0][0]);
     glUniform4iv(p.grid, n, &grid[0][0]);
     glUniform4iv(p.tiles, n, &tiles[0][0]);
-    glUniform1iv(p.eye_beyond, n, beyond);
+    glUniform1iv(p.eye_sees, n, sees);
     glUniform1i(p.texels, 0);
     glUniform1f(p.aperture_scale, aperture_scale);
     glUniform4fv(p.lens_uv, n, &lens_uv[0][0]);
@@ -338,14 +350,19 @@ PartialImage GlPipe::render(const Camera& camera, bool weight_in_alpha, TexelSta
         const TextureRect& rect = rects.emplace_back(texture_rect(p));
         first.push_back(GLint(vertices.size()));
         auto vertex = [&](int n) {
-            const double sigma = p.polygon[n][0], tau = p.polygon[n][1];
-            const Vec3 at{g.st.x0 + sigma * g.st.width() / (g.ns - 1), g.st.y0 + tau * g.st.height() / (g.nt - 1),
-                          g.st_z};
+            const double a = p.polygon[n][0], b = p.polygon[n][1]; // (sigma, tau), or (mu, nu) on the UV plane
+            const Vec3 at =
+                p.on_uv
+                    ? Vec3{g.uv.x0 + (a + 0.5) * g.uv.width() / g.nu, g.uv.y0 + (b + 0.5) * g.uv.height() / g.nv, 0.0}
+                    : Vec3{g.st.x0 + a * g.st.width() / (g.ns - 1), g.st.y0 + b * g.st.height() / (g.nt - 1), g.st_z};
             const auto c = projections[p.slab].clip(at);
             PieceVertex v{
                 {c[0], c[1], c[2], c[3]}, {p.slab, p.i, p.k, 0}, {p.tx, p.ty, p.stored_x0, p.stored_y0}, {}, {}, {}};
             if (m_filtered) {
-                indices[p.slab].at(sigma, tau, p.i, p.k, v.ray, v.lookup);
+                if (p.on_uv)
+                    indices[p.slab].at_uv(a, b, p.i, p.k, v.ray, v.lookup);
+                else
+                    indices[p.slab].at(a, b, p.i, p.k, v.ray, v.lookup);
                 v.texture[0] = float((double(v.lookup[0]) - rect.x0 + 0.5) / rect.width);
                 v.texture[1] = float((double(v.lookup[1]) - rect.y0 + 0.5) / rect.height);
             }
@@ -368,7 +385,7 @@ PartialImage GlPipe::render(const Camera& camera, bool weight_in_alpha, TexelSta
     if (!weight_in_alpha) glClearBufferfv(GL_COLOR, 1, zero);
     const PieceProgram& program = this->program(camera.has_lens(), weight_in_alpha);
     glUseProgram(program.id);
-    set_frame_uniforms(program, camera, setups);
+    set_frame_uniforms(program, setups);
     glEnable(GL_BLEND);
     glBlendFunc(GL_ONE, GL_ONE);
     glBlendEquation(GL_FUNC_ADD);

@@ -46,14 +46,14 @@ class GlPipe {
     /// A linked fragment variant and its frame uniforms' locations.
     struct PieceProgram {
         unsigned id = 0;
-        int slab_count = -1, r0 = -1, dx = -1, dy = -1, st_map = -1, uv_map = -1, grid = -1, tiles = -1,
-            eye_beyond = -1, texels = -1, aperture_scale = -1, lens_uv = -1, lens_node = -1;
+        int slab_count = -1, r0 = -1, dx = -1, dy = -1, st_map = -1, uv_map = -1, grid = -1, tiles = -1, eye_sees = -1,
+            texels = -1, aperture_scale = -1, lens_uv = -1, lens_node = -1;
     };
     /// The program for a frame with or without a lens and with the weight in alpha or apart (linked when first
     /// asked for).
     const PieceProgram& program(bool lens, bool weight_in_alpha);
-    /// `setups`: make_slab_ray_setup of each slab for `camera`.
-    void set_frame_uniforms(const PieceProgram& program, const Camera& camera, const std::vector<SlabRaySetup>& setups);
+    /// `setups`: make_slab_ray_setup of each slab for the frame's camera.
+    void set_frame_uniforms(const PieceProgram& program, const std::vector<SlabRaySetup>& setups);
     /// The texels of `piece`'s tile texture in its node image: the tile's stored rectangle, or where the slab's S3TC
     /// blocks are uploaded, that rectangle widened to whole 4x4 blocks (clipped to the image).
     struct TextureRect {

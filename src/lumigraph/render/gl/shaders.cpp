@@ -47,7 +47,7 @@ uniform vec4 u_st_map[MAX_SLABS]; // sigma = x + y q, tau = z + w p (q = R.x/R.z
 uniform vec4 u_uv_map[MAX_SLABS]; // mu = x + y q, nu = z + w p
 uniform ivec4 u_grid[MAX_SLABS];  // ns, nt, nu, nv
 uniform ivec4 u_tiles[MAX_SLABS]; // tile size along u and v, tile count along u and v
-uniform int u_eye_beyond[MAX_SLABS];
+uniform int u_eye_sees[MAX_SLABS]; // the eye on the viewing side of the UV plane (slab_rule.h)
 #if FILTERED
 uniform sampler2D u_texels; // normalised RGBA8, GL_LINEAR, clamped to the edge (the image's edge or the tile border)
 #else
@@ -73,7 +73,7 @@ bool intersect(int s, vec2 pixel, out vec4 idx, out float score) {
     precise vec3 r = slab_ray(s, pixel);
     score = -r.z;
     idx = vec4(0.0);
-    if (u_eye_beyond[s] == 0 || !(r.z < 0.0)) return false;
+    if (u_eye_sees[s] == 0 || !(r.z < 0.0)) return false;
     precise float inv = 1.0 / r.z;
     precise float q = r.x * inv, p = r.y * inv;
     precise vec4 m = vec4(fma(u_st_map[s].y, q, u_st_map[s].x), fma(u_st_map[s].w, p, u_st_map[s].z),
@@ -248,11 +248,11 @@ layout(location = 1) out float o_weight;
 #endif
 
 void main() {
-    // sigma, tau, mu, nu are affine across the node's quad (it lies in the ST plane): interpolated, not recomputed.
+    // sigma, tau, mu, nu are affine across the piece (it lies in the ST or the UV plane): interpolated, not recomputed.
     int slab = v_piece.x;
     ivec4 g = u_grid[slab];
     vec4 idx = v_ray;
-    if (u_eye_beyond[slab] == 0 || !(idx.z >= -0.5 && idx.z <= float(g.z) - 0.5 && idx.w >= -0.5 &&
+    if (u_eye_sees[slab] == 0 || !(idx.z >= -0.5 && idx.z <= float(g.z) - 0.5 && idx.w >= -0.5 &&
                                      idx.w <= float(g.w) - 0.5))
         discard;
     if (u_slab_count > 1) {

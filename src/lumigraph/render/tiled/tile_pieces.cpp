@@ -80,6 +80,89 @@ Polygon clip(const Polygon& p, double a, double b, double c) {
     return out;
 }
 
+/// Fills the piece of node (i, k) of slab si and tile (tx, ty) with polygon `poly`.
+TilePiece make_piece(const TileLayout& layout, int si, int i, int k, int tx, int ty, bool on_uv, const Polygon& poly) {
+    const TileGrid &ug = layout.u_grid(si), &vg = layout.v_grid(si);
+    TilePiece p;
+    p.slab = si, p.i = i, p.k = k, p.tx = tx, p.ty = ty;
+    p.tile = layout.tile_id(si, i, k, tx, ty);
+    p.own_texels = std::int64_t(ug.own_end(tx) - ug.begin(tx)) * (vg.own_end(ty) - vg.begin(ty));
+    p.stored_x0 = ug.begin(tx);
+    p.stored_y0 = vg.begin(ty);
+    p.stored_w = ug.stored_end(tx) - ug.begin(tx);
+    p.stored_h = vg.stored_end(ty) - vg.begin(ty);
+    p.on_uv = on_uv;
+    p.vertex_count = int(poly.size());
+    for (std::size_t n = 0; n < poly.size(); ++n) p.polygon[n] = poly[n];
+    return p;
+}
+
+/// The range of the rays' own mu whose node lookup (through the lens) falls in the footprints tile tx owns.
+Interval owned_mu(const TileGrid& grid, int tx, const LensMap& lens) {
+    return ordered(lens.inverse(tx == 0 ? -inf : grid.begin(tx)),
+                   lens.inverse(tx == grid.count - 1 ? inf : grid.begin(tx + 1)));
+}
+
+/// One axis of a slab for an eye on or below its ST plane: the ray's continuous node index as an affine function of
+/// its own sample index, sigma = a + b * mu (b = 0 with the eye on the ST plane: every line crosses it at the eye).
+struct UvAxis {
+    double a = 0, b = 0;
+    /// The mu whose rays have sigma in [lo, hi]: everything or nothing where b = 0.
+    Interval mu_of(double lo, double hi) const {
+        if (b == 0) return a >= lo && a <= hi ? Interval{} : Interval{inf, -inf};
+        return ordered((lo - a) / b, (hi - a) / b);
+    }
+};
+
+/// UvAxis from the slab's spacing: S = E + (U - E) f with f = (E.z - d) / E.z, U = uv0 + (mu + 0.5) uv_step.
+UvAxis uv_axis(double st0, double st_step, double uv0, double uv_step, double eye, double f) {
+    return {(eye + (uv0 + 0.5 * uv_step - eye) * f - st0) / st_step, f * uv_step / st_step};
+}
+
+/// The pieces of slab si for an eye on or below its ST plane (eye.z in (0, d]), as polygons on the UV plane: the same
+/// nodes and tiles the rays need, found from the rays' UV points instead of their ST points.
+void add_uv_plane_pieces(const SlabGeometry& g, const Camera& c, const SlabRaySetup& lens, double radius,
+                         const TileLayout& layout, int si, const std::vector<std::vector<int>>& assignment, int pipe,
+                         Basis basis, std::vector<TilePiece>& pieces) {
+    const double f = (c.eye.z - g.st_z) / c.eye.z;
+    const UvAxis ax = uv_axis(g.st.x0, g.st.width() / (g.ns - 1), g.uv.x0, g.uv.width() / g.nu, c.eye.x, f);
+    const UvAxis ay = uv_axis(g.st.y0, g.st.height() / (g.nt - 1), g.uv.y0, g.uv.height() / g.nv, c.eye.y, f);
+    const Rect visible = visible_uv_region(g, c, 0.0);
+    Interval vm{g.mu_of(visible.x0), g.mu_of(visible.x1)}, vn{g.nu_of(visible.y0), g.nu_of(visible.y1)};
+    if (vm.empty() || vn.empty()) return;
+    vm = vm.padded();
+    vn = vn.padded();
+    const TileGrid &ug = layout.u_grid(si), &vg = layout.v_grid(si);
+    for (int k = 0; k < g.nt; ++k)
+        for (int i = 0; i < g.ns; ++i) {
+            if (pipe >= 0 && assignment[si][std::size_t(k) * g.ns + i] != pipe) continue;
+            const Interval rm = ax.mu_of(i - radius - pad, i + radius + pad) & vm;
+            const Interval rn = ay.mu_of(k - radius - pad, k + radius + pad) & vn;
+            if (rm.empty() || rn.empty()) continue;
+            const LensMap lu{lens.lens ? lens.lens_mu_a + double(lens.lens_mu_node) * i : 0.0,
+                             lens.lens ? double(lens.lens_mu_b) : 1.0};
+            const LensMap lv{lens.lens ? lens.lens_nu_a + double(lens.lens_nu_node) * k : 0.0,
+                             lens.lens ? double(lens.lens_nu_b) : 1.0};
+            const int ua = ug.tile_of(footprint_of(lu.of(rm.lo), g.nu)),
+                      ub = ug.tile_of(footprint_of(lu.of(rm.hi), g.nu));
+            const int va = vg.tile_of(footprint_of(lv.of(rn.lo), g.nv)),
+                      vb = vg.tile_of(footprint_of(lv.of(rn.hi), g.nv));
+            for (int ty = std::min(va, vb); ty <= std::max(va, vb); ++ty)
+                for (int tx = std::min(ua, ub); tx <= std::max(ua, ub); ++tx) {
+                    const Interval pm = rm & owned_mu(ug, tx, lu).padded(), pn = rn & owned_mu(vg, ty, lv).padded();
+                    if (pm.empty() || pn.empty()) continue;
+                    Polygon poly{{pm.lo, pn.lo}, {pm.hi, pn.lo}, {pm.hi, pn.hi}, {pm.lo, pn.hi}};
+                    if (basis == Basis::linear && !lens.lens) {
+                        // |(sigma - i) - (tau - k)| <= 1 with sigma and tau affine in mu and nu.
+                        poly = clip(poly, ax.b, -ay.b, i - k + 1 + pad - ax.a + ay.a);
+                        poly = clip(poly, -ax.b, ay.b, k - i + 1 + pad + ax.a - ay.a);
+                        if (poly.size() < 3) continue;
+                    }
+                    pieces.push_back(make_piece(layout, si, i, k, tx, ty, true, poly));
+                }
+        }
+}
+
 } // namespace
 
 std::vector<TilePiece> visible_tile_pieces(const std::vector<SlabGeometry>& slabs, const TileLayout& layout,
@@ -89,10 +172,14 @@ std::vector<TilePiece> visible_tile_pieces(const std::vector<SlabGeometry>& slab
     for (int si = 0; si < int(slabs.size()); ++si) {
         const SlabGeometry& g = slabs[si];
         const Camera c = slab_camera(g, camera);
-        if (!eye_beyond_st(g, c.eye)) continue; // gl draws the ST plane in front of the eye
+        if (!eye_can_see_slab(g, c.eye)) continue;
         // The support widened by the aperture; through a lens each node reads its own UV point (slab_ray_setup.h).
         const SlabRaySetup lens = make_slab_ray_setup(g, camera);
         const double radius = basis_radius(basis) * lens.aperture_scale;
+        if (!eye_beyond_st(g, c.eye)) {
+            add_uv_plane_pieces(g, c, lens, radius, layout, si, assignment, pipe, basis, pieces);
+            continue;
+        }
         const double scale = c.eye.z / (c.eye.z - g.st_z);
         const AxisMap ax{g.st.x0, g.st.width() / (g.ns - 1), g.uv.x0, g.uv.width() / g.nu, c.eye.x, scale};
         const AxisMap ay{g.st.y0, g.st.height() / (g.nt - 1), g.uv.y0, g.uv.height() / g.nv, c.eye.y, scale};
@@ -125,11 +212,9 @@ std::vector<TilePiece> visible_tile_pieces(const std::vector<SlabGeometry>& slab
                     for (int tx = tx0; tx <= tx1; ++tx) {
                         // The node indices whose footprints this tile owns.
                         const Interval ts =
-                            ordered(ax.sigma_of_mu(lu.inverse(tx == 0 ? -inf : ug.begin(tx))),
-                                    ax.sigma_of_mu(lu.inverse(tx == ug.count - 1 ? inf : ug.begin(tx + 1))));
+                            ordered(ax.sigma_of_mu(owned_mu(ug, tx, lu).lo), ax.sigma_of_mu(owned_mu(ug, tx, lu).hi));
                         const Interval tt =
-                            ordered(ay.sigma_of_mu(lv.inverse(ty == 0 ? -inf : vg.begin(ty))),
-                                    ay.sigma_of_mu(lv.inverse(ty == vg.count - 1 ? inf : vg.begin(ty + 1))));
+                            ordered(ay.sigma_of_mu(owned_mu(vg, ty, lv).lo), ay.sigma_of_mu(owned_mu(vg, ty, lv).hi));
                         const Interval ps = rs & ts.padded(), pt = rt & tt.padded();
                         if (ps.empty() || pt.empty()) continue;
                         Polygon poly{{ps.lo, pt.lo}, {ps.hi, pt.lo}, {ps.hi, pt.hi}, {ps.lo, pt.hi}};
@@ -139,17 +224,7 @@ std::vector<TilePiece> visible_tile_pieces(const std::vector<SlabGeometry>& slab
                             poly = clip(poly, -1, 1, k - i + 1 + pad);
                             if (poly.size() < 3) continue;
                         }
-                        TilePiece p;
-                        p.slab = si, p.i = i, p.k = k, p.tx = tx, p.ty = ty;
-                        p.tile = layout.tile_id(si, i, k, tx, ty);
-                        p.own_texels = std::int64_t(ug.own_end(tx) - ug.begin(tx)) * (vg.own_end(ty) - vg.begin(ty));
-                        p.stored_x0 = ug.begin(tx);
-                        p.stored_y0 = vg.begin(ty);
-                        p.stored_w = ug.stored_end(tx) - ug.begin(tx);
-                        p.stored_h = vg.stored_end(ty) - vg.begin(ty);
-                        p.vertex_count = int(poly.size());
-                        for (std::size_t n = 0; n < poly.size(); ++n) p.polygon[n] = poly[n];
-                        pieces.push_back(p);
+                        pieces.push_back(make_piece(layout, si, i, k, tx, ty, false, poly));
                     }
             }
     }
