@@ -11,12 +11,10 @@
 namespace lumigraph {
 namespace {
 
-/// Node (i, k)'s depth map at continuous sample indices (mu, nu): bilinear over the known samples of the four around
-/// it, or the nearest known one where they straddle an edge in depth (more than `edge` apart), so an interpolated
-/// depth never floats between a foreground and a background. NaN where none is known.
-double node_depth_at(const Slab& slab, int i, int k, double mu, double nu, double edge) {
-    const float* d = slab.node_depth(i, k);
-    const BilinearTaps taps = bilinear_taps(slab.geometry(), mu, nu);
+/// Node image (i, k)'s depth map over the taps of some (mu, nu): bilinear over the known samples of the four, or the
+/// nearest known one where they straddle an edge in depth (more than `edge` apart), so an interpolated depth never
+/// floats between a foreground and a background. NaN where none is known.
+double depth_over_taps(const float* d, const BilinearTaps& taps, double edge) {
     const float z[4] = {d[taps.at[0]], d[taps.at[1]], d[taps.at[2]], d[taps.at[3]]};
     const double* w = taps.weight;
     double sum = 0, weight = 0, lo = std::numeric_limits<double>::infinity(), hi = -lo, best_w = -1, nearest = NAN;
@@ -32,14 +30,14 @@ double node_depth_at(const Slab& slab, int i, int k, double mu, double nu, doubl
     return hi - lo > edge ? nearest : sum / weight;
 }
 
-/// Node (i, k)'s image at (mu, nu), bilinear over the samples whose depth lies within `edge` of the ray's depth z only
-/// (with `far`, over its misses), so that at a silhouette a ray on the foreground blends no background samples into
-/// it, nor a ray on the background foreground ones. Where none does: all four, or with `far` nothing (nullopt).
-std::optional<Color4> surface_colour(const Slab& slab, int i, int k, double mu, double nu, double z, double edge,
+/// Node (i, k)'s image over the taps of (mu, nu), bilinear over the samples whose depth lies within `edge` of the
+/// ray's depth z only (with `far`, over its misses), so that at a silhouette a ray on the foreground blends no
+/// background samples into it, nor a ray on the background foreground ones. Where none does: all four, or with `far`
+/// nothing (nullopt).
+std::optional<Color4> surface_colour(const Slab& slab, int i, int k, const BilinearTaps& taps, double z, double edge,
                                      bool far) {
     const float* d = slab.node_depth(i, k);
     const Rgba8* img = slab.node_image(i, k);
-    const BilinearTaps taps = bilinear_taps(slab.geometry(), mu, nu);
     double w[4], total = 0;
     for (int t = 0; t < 4; ++t) {
         const float dz = d[taps.at[t]];
@@ -48,7 +46,8 @@ std::optional<Color4> surface_colour(const Slab& slab, int i, int k, double mu, 
     }
     if (!(total > 0)) {
         if (far) return std::nullopt;
-        return bilinear_uv(slab, i, k, mu, nu);
+        std::copy(taps.weight, taps.weight + 4, w); // bilinear_uv's sum
+        total = 1;
     }
     Color4 c{};
     for (int t = 0; t < 4; ++t) {
@@ -77,11 +76,26 @@ RayInSlab ray_in_slab(const SlabGeometry& g, const SlabHit& hit) {
 /// Depth differences below this (slab space, as a fraction of st_z) are one surface.
 constexpr double same_surface = 0.03;
 
-/// Node (i, k)'s continuous sample indices of the ray's point at depth z.
-void node_lookup(const SlabGeometry& g, const RayInSlab& r, int i, int k, double z, double& mu, double& nu) {
-    const UvPoint p = uv_for_node(g.node_position(i, k), {r.x_at(z, g.st_z), r.y_at(z, g.st_z), z});
-    mu = g.mu_of(p.x);
-    nu = g.nu_of(p.y);
+/// The ray's point at depth z as the nodes look it up: the line parameter of uv_for_node from a node through it is the
+/// same for every node (all lie on the ST plane), so it is found once per depth.
+struct DepthPoint {
+    double x = 0, y = 0, z = 0, k = 1;
+};
+
+DepthPoint depth_point(const SlabGeometry& g, const RayInSlab& r, double z) {
+    return {r.x_at(z, g.st_z), r.y_at(z, g.st_z), z, g.st_z / (g.st_z - z)};
+}
+
+/// Node (i, k)'s continuous sample indices of p: uv_for_node's arithmetic.
+void node_lookup(const SlabGeometry& g, const DepthPoint& p, int i, int k, double& mu, double& nu) {
+    double x = p.x, y = p.y;
+    if (p.z != 0) {
+        const Vec3 n = g.node_position(i, k);
+        x = n.x + p.k * (p.x - n.x);
+        y = n.y + p.k * (p.y - n.y);
+    }
+    mu = g.mu_of(x);
+    nu = g.nu_of(y);
 }
 
 /// Node (i, k)'s fixed point along the ray: a depth z at which the node's own map, looked up where the line from it
@@ -89,18 +103,20 @@ void node_lookup(const SlabGeometry& g, const RayInSlab& r, int i, int k, double
 /// point). NaN where it has none after three steps.
 double node_fixed_point(const Slab& slab, const RayInSlab& r, int i, int k, double start, double edge) {
     const SlabGeometry& g = slab.geometry();
+    const float* d = slab.node_depth(i, k);
+    auto depth_seen = [&](double z) {
+        double mu = 0, nu = 0;
+        node_lookup(g, depth_point(g, r, z), i, k, mu, nu);
+        return depth_over_taps(d, bilinear_taps(g, mu, nu), edge);
+    };
     double z = start;
     for (int iteration = 0; iteration < 3 && !std::isnan(z); ++iteration) {
-        double mu = 0, nu = 0;
-        node_lookup(g, r, i, k, z, mu, nu);
-        const double next = node_depth_at(slab, i, k, mu, nu, edge);
+        const double next = depth_seen(z);
         if (std::abs(next - z) <= 1e-4 * g.st_z) return next;
         z = next;
     }
     if (std::isnan(z)) return NAN;
-    double mu = 0, nu = 0;
-    node_lookup(g, r, i, k, z, mu, nu);
-    return std::abs(node_depth_at(slab, i, k, mu, nu, edge) - z) <= edge ? z : NAN;
+    return std::abs(depth_seen(z) - z) <= edge ? z : NAN;
 }
 
 /// The surfaces a ray meets, as the depth maps place them: the nearest that is there, and where the nodes are divided
@@ -139,8 +155,9 @@ RayDepth depth_proxy(const Slab& slab, const SlabHit& hit, const RayInSlab& r) {
               k0 = std::clamp(int(std::floor(hit.tau)), 0, g.nt - 2);
     double candidates[8];
     int count = 0;
+    const BilinearTaps at_ray = bilinear_taps(g, hit.mu, hit.nu); // every node's lookup of the ray's own UV point
     for (int n = 0; n < 4; ++n) {
-        const double start = node_depth_at(slab, i0 + n % 2, k0 + n / 2, hit.mu, hit.nu, edge);
+        const double start = depth_over_taps(slab.node_depth(i0 + n % 2, k0 + n / 2), at_ray, edge);
         const double fixed = node_fixed_point(slab, r, i0 + n % 2, k0 + n / 2, start, edge);
         if (!std::isnan(fixed)) candidates[count++] = fixed;
         if (!std::isnan(start)) candidates[count++] = start;
@@ -163,12 +180,13 @@ RayDepth depth_proxy(const Slab& slab, const SlabHit& hit, const RayInSlab& r) {
         double yes = 0, no = 0, largest_no = 0;
         Vote v;
         v.behind = far_z(g);
+        const DepthPoint at = depth_point(g, r, z);
         for (int n = 0; n < 16; ++n) {
             double mu = 0, nu = 0;
             const int i = std::clamp(i0 - 1 + n % 4, 0, g.ns - 1), k = std::clamp(k0 - 1 + n / 4, 0, g.nt - 1);
             const double node = std::max(0.0, 2 - std::abs(i0 - 1 + n % 4 - hit.sigma)) *
                                 std::max(0.0, 2 - std::abs(k0 - 1 + n / 4 - hit.tau));
-            node_lookup(g, r, i, k, z, mu, nu);
+            node_lookup(g, at, i, k, mu, nu);
             if (!(mu >= -0.5 && mu <= g.nu - 0.5 && nu >= -0.5 && nu <= g.nv - 0.5)) continue; // outside its image
             const float* d = slab.node_depth(i, k);
             const BilinearTaps taps = bilinear_taps(g, mu, nu);
@@ -230,16 +248,18 @@ Color4 surface_at(const Slab& slab, Basis basis, const SlabHit& hit, const RayIn
     const int n = st_weights(basis, float(hit.sigma), float(hit.tau), g.ns, g.nt, w);
     const double edge = same_surface * g.st_z;
     const bool far = is_far(g, z);
+    const DepthPoint at = depth_point(g, r, z);
     Color4 sum{};
     double total = 0;
     for (int j = 0; j < n; ++j) {
         if (w[j].weight == 0) continue;
         double mu = 0, nu = 0;
-        node_lookup(g, r, w[j].i, w[j].k, z, mu, nu);
-        const std::optional<Color4> c = surface_colour(slab, w[j].i, w[j].k, mu, nu, z, edge, far);
+        node_lookup(g, at, w[j].i, w[j].k, mu, nu);
+        const BilinearTaps taps = bilinear_taps(g, mu, nu);
+        const std::optional<Color4> c = surface_colour(slab, w[j].i, w[j].k, taps, z, edge, far);
         if (!c) continue; // a miss this node has no sample of
         // Occluded from this node: what it sees there lies clearly nearer to it (larger z) than the ray's surface.
-        const double seen = node_depth_at(slab, w[j].i, w[j].k, mu, nu, edge);
+        const double seen = depth_over_taps(slab.node_depth(w[j].i, w[j].k), taps, edge);
         const double weight = !far && seen > z + edge ? w[j].weight / 64 : w[j].weight;
         for (int ch = 0; ch < 4; ++ch) sum[ch] += weight * (*c)[ch];
         total += weight;

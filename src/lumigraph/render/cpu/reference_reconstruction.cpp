@@ -12,17 +12,6 @@
 
 namespace lumigraph {
 
-BilinearTaps bilinear_taps(const SlabGeometry& g, double mu, double nu) {
-    mu = std::clamp(mu, 0.0, double(g.nu - 1));
-    nu = std::clamp(nu, 0.0, double(g.nv - 1));
-    const int j0 = int(std::floor(mu)), l0 = int(std::floor(nu));
-    const int j1 = std::min(j0 + 1, g.nu - 1), l1 = std::min(l0 + 1, g.nv - 1);
-    const double fu = mu - j0, fv = nu - l0;
-    return {{std::size_t(l0) * g.nu + j0, std::size_t(l0) * g.nu + j1, std::size_t(l1) * g.nu + j0,
-             std::size_t(l1) * g.nu + j1},
-            {(1 - fu) * (1 - fv), fu * (1 - fv), (1 - fu) * fv, fu * fv}};
-}
-
 Color4 bilinear_uv(const Slab& slab, int i, int k, double mu, double nu) {
     const Rgba8* img = slab.node_image(i, k);
     const BilinearTaps taps = bilinear_taps(slab.geometry(), mu, nu);

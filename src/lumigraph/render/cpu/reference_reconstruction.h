@@ -8,6 +8,7 @@
 #include "lumigraph/lightfield/light_field.h"
 #include "lumigraph/render/slab_rule.h"
 
+#include <algorithm>
 #include <array>
 #include <optional>
 
@@ -22,7 +23,17 @@ struct BilinearTaps {
     std::size_t at[4];
     double weight[4];
 };
-BilinearTaps bilinear_taps(const SlabGeometry& g, double mu, double nu);
+/// (Inline: the depth path takes dozens per ray. The index is clamped to [0, n - 1] first, so truncation is floor.)
+inline BilinearTaps bilinear_taps(const SlabGeometry& g, double mu, double nu) {
+    mu = std::clamp(mu, 0.0, double(g.nu - 1));
+    nu = std::clamp(nu, 0.0, double(g.nv - 1));
+    const int j0 = int(mu), l0 = int(nu);
+    const int j1 = std::min(j0 + 1, g.nu - 1), l1 = std::min(l0 + 1, g.nv - 1);
+    const double fu = mu - j0, fv = nu - l0;
+    return {{std::size_t(l0) * g.nu + j0, std::size_t(l0) * g.nu + j1, std::size_t(l1) * g.nu + j0,
+             std::size_t(l1) * g.nu + j1},
+            {(1 - fu) * (1 - fv), fu * (1 - fv), (1 - fu) * fv, fu * fv}};
+}
 
 /// Node image (i, k) of `slab` bilinearly at continuous sample indices (mu, nu), clamped to the image.
 Color4 bilinear_uv(const Slab& slab, int i, int k, double mu, double nu);
