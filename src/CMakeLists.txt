@@ -11,6 +11,9 @@ target_include_directories(lumigraph PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lumigraph
   PUBLIC fmt::fmt nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE lumigraph_warnings PNG::PNG JPEG::JPEG hdf5::hdf5 hwy::hwy squish::squish PkgConfig::ZSTD PkgConfig::DEFLATE)
+# The depth path's SIMD lanes reproduce its per-ray code bit for bit: no fused multiply-adds in either.
+set_source_files_properties(lumigraph/render/cpu/depth_corrected_reconstruction.cpp lumigraph/render/cpu/depth_lanes.cpp
+  PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 if(LUMIGRAPH_WITH_GL)
   target_sources(lumigraph PRIVATE ${LUMIGRAPH_GL_SOURCES})
   target_link_libraries(lumigraph PRIVATE PkgConfig::EPOXY)

@@ -3,15 +3,17 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# tests/support: light-field makers, standard views, image comparison, temporary folders, the GL skip, the CLI runner.
+# tests/support: light-field makers, standard views, image comparison, temporary folders, the GL skip, the CLI runner,
+# every SIMD target in turn.
 add_library(lumigraph_test_support STATIC
   support/gl.cpp
   support/image_compare.cpp
   support/light_fields.cpp
+  support/simd_targets.cpp
   support/temp_folder.cpp
   support/views.cpp)
 target_include_directories(lumigraph_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lumigraph_test_support PUBLIC lumigraph::lumigraph GTest::gtest PRIVATE lumigraph_warnings)
+target_link_libraries(lumigraph_test_support PUBLIC lumigraph::lumigraph GTest::gtest PRIVATE lumigraph_warnings hwy::hwy)
 
 # lumigraph_test(NAME LABEL [RUNS_CLI]): one executable per test file, its cases discovered by CTest. RUNS_CLI: the test
 # runs the CLI (tests/support/cli_run.h), which it then depends on; the others do not wait for the CLI to build, so the
@@ -61,6 +63,7 @@ lumigraph_test(sw_exactness_test fast)
 lumigraph_test(eye_anywhere_test fast)
 lumigraph_test(bench_command_test fast RUNS_CLI)
 lumigraph_test(simd_targets_test fast)
+lumigraph_test(depth_lanes_test fast)
 target_link_libraries(simd_targets_test PRIVATE hwy::hwy)
 lumigraph_test(interrupt_test fast RUNS_CLI)
 lumigraph_test(bad_input_test fast RUNS_CLI)

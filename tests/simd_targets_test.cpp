@@ -10,13 +10,12 @@
 #include "lumigraph/synth/synthesize.h"
 #include "support/image_compare.h"
 #include "support/light_fields.h"
+#include "support/simd_targets.h"
 #include "support/views.h"
 
 #include <gtest/gtest.h>
-#include <hwy/targets.h>
 
 #include <cstring>
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -24,19 +23,6 @@ using namespace lumigraph;
 using namespace lumigraph::test;
 
 namespace {
-
-/// Runs body once per target with dispatch forced to it; restores the normal choice afterwards.
-void for_each_simd_target(const std::function<void(const std::string&)>& body) {
-    const std::vector<std::int64_t> targets = hwy::SupportedAndGeneratedTargets();
-    ASSERT_FALSE(targets.empty());
-    for (const std::int64_t t : targets) {
-        hwy::SetSupportedTargetsForTest(t);
-        const std::string name = hwy::TargetName(t);
-        SCOPED_TRACE(name);
-        body(name);
-    }
-    hwy::SetSupportedTargetsForTest(0);
-}
 
 Image render(const std::string& method, const LightField& lf, Basis basis, const Camera& c, bool windows = true,
              FrameStats* stats = nullptr) {

@@ -2,6 +2,7 @@
 // Depth-corrected reconstruction per ray in double precision: rt's --depth stored path and its oracle.
 #include "lumigraph/render/cpu/depth_corrected_reconstruction.h"
 
+#include "lumigraph/render/cpu/depth_lanes.h"
 #include "lumigraph/render/focal_surface.h"
 
 #include <algorithm>
@@ -73,8 +74,9 @@ RayInSlab ray_in_slab(const SlabGeometry& g, const SlabHit& hit) {
             g.uv.x0 + (hit.mu + 0.5) * g.uv.width() / g.nu, g.uv.y0 + (hit.nu + 0.5) * g.uv.height() / g.nv};
 }
 
-/// Depth differences below this (slab space, as a fraction of st_z) are one surface.
-constexpr double same_surface = 0.03;
+using depth_rule::far_z;
+using depth_rule::is_far;
+using depth_rule::same_surface;
 
 /// The ray's point at depth z as the nodes look it up: the line parameter of uv_for_node from a node through it is the
 /// same for every node (all lie on the ST plane), so it is found once per depth.
@@ -110,9 +112,9 @@ double node_fixed_point(const Slab& slab, const RayInSlab& r, int i, int k, doub
         return depth_over_taps(d, bilinear_taps(g, mu, nu), edge);
     };
     double z = start;
-    for (int iteration = 0; iteration < 3 && !std::isnan(z); ++iteration) {
+    for (int iteration = 0; iteration < depth_rule::fixed_point_steps && !std::isnan(z); ++iteration) {
         const double next = depth_seen(z);
-        if (std::abs(next - z) <= 1e-4 * g.st_z) return next;
+        if (std::abs(next - z) <= depth_rule::fixed_point_tolerance * g.st_z) return next;
         z = next;
     }
     if (std::isnan(z)) return NAN;
@@ -126,16 +128,6 @@ struct RayDepth {
     double front_z = 0;      ///< the nearer surface of a divided vote
     double front_weight = 0; ///< its share of the vote, the rest z's; 0: no divided vote
 };
-
-/// The depth that stands for a miss (a NaN sample): beyond what any depth map may hold (max_depth_behind_uv), so no
-/// real surface is taken for one.
-double far_z(const SlabGeometry& g) {
-    return -10 * max_depth_behind_uv * g.st_z;
-}
-
-bool is_far(const SlabGeometry& g, double z) {
-    return z < -2 * max_depth_behind_uv * g.st_z;
-}
 
 RayDepth depth_proxy(const Slab& slab, const SlabHit& hit, const RayInSlab& r) {
     RayDepth out;
@@ -260,7 +252,7 @@ Color4 surface_at(const Slab& slab, Basis basis, const SlabHit& hit, const RayIn
         if (!c) continue; // a miss this node has no sample of
         // Occluded from this node: what it sees there lies clearly nearer to it (larger z) than the ray's surface.
         const double seen = depth_over_taps(slab.node_depth(w[j].i, w[j].k), taps, edge);
-        const double weight = !far && seen > z + edge ? w[j].weight / 64 : w[j].weight;
+        const double weight = !far && seen > z + edge ? w[j].weight / depth_rule::occluded_weight_divisor : w[j].weight;
         for (int ch = 0; ch < 4; ++ch) sum[ch] += weight * (*c)[ch];
         total += weight;
     }
@@ -303,9 +295,12 @@ Image reconstruct_reference_with_depth(const LightField& lf, Basis basis, const 
 std::int64_t reconstruct_block_with_depth(const LightField& lf, Basis basis, const Camera& camera,
                                           std::uint32_t background, int x0, int x1, int y0, int y1,
                                           std::uint32_t* out) {
-    // The slab rule per pixel, with each slab's camera mapped into its space once per block instead of once per ray.
+    // The slab rule per pixel, with each slab's camera mapped into its space once per block instead of once per ray;
+    // then each slab's rays shaded together (detail::shade_hits_with_depth: SIMD lanes where they can).
     std::vector<Camera> slab_cameras;
     for (const Slab& slab : lf.slabs()) slab_cameras.push_back(slab_camera(slab.geometry(), camera));
+    std::vector<std::vector<SlabHit>> hits(lf.slabs().size());
+    std::vector<std::vector<std::uint32_t*>> pixels(lf.slabs().size());
     std::int64_t covered = 0;
     for (int y = y0; y < y1; ++y)
         for (int x = x0; x < x1; ++x) {
@@ -323,8 +318,15 @@ std::int64_t reconstruct_block_with_depth(const LightField& lf, Basis basis, con
                 continue;
             }
             ++covered;
-            pixel = pack_rgba(rounded_rgba8(shade_with_depth(lf.slab(best), basis, hit), {}));
+            hits[std::size_t(best)].push_back(hit);
+            pixels[std::size_t(best)].push_back(&pixel);
         }
+    std::vector<std::uint32_t> words;
+    for (std::size_t s = 0; s < hits.size(); ++s) {
+        words.resize(hits[s].size());
+        detail::shade_hits_with_depth(lf.slab(int(s)), basis, hits[s].data(), int(hits[s].size()), words.data());
+        for (std::size_t n = 0; n < words.size(); ++n) *pixels[s][n] = words[n];
+    }
     return covered;
 }
 

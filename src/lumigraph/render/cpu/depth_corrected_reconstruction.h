@@ -9,6 +9,30 @@
 
 namespace lumigraph {
 
+/// The depth path's numbers, one copy for the per-ray code and its SIMD twin (detail/depth_lanes.h).
+namespace depth_rule {
+/// Depth differences below this (slab space, as a fraction of st_z) are one surface.
+inline constexpr double same_surface = 0.03;
+/// A node's fixed-point iteration along the ray has converged when a step moves less than this (fraction of st_z)...
+inline constexpr double fixed_point_tolerance = 1e-4;
+/// ... within this many steps (then one more lookup checks the last depth to same_surface).
+inline constexpr int fixed_point_steps = 3;
+/// The weight of a node that sees a surface clearly nearer to it than the ray's is divided by this.
+inline constexpr float occluded_weight_divisor = 64;
+/// The depth that stands for a miss (a NaN sample): beyond what any depth map may hold (max_depth_behind_uv), so no
+/// real surface is taken for one.
+inline double far_z(const SlabGeometry& g) {
+    return -10 * max_depth_behind_uv * g.st_z;
+}
+inline double far_limit(const SlabGeometry& g) {
+    return -2 * max_depth_behind_uv * g.st_z;
+}
+/// Whether z stands for a miss.
+inline bool is_far(const SlabGeometry& g, double z) {
+    return z < far_limit(g);
+}
+} // namespace depth_rule
+
 /// reconstruct_ray with depth correction: the basis nodes of the ray's ST point, each looked up at the UV crossing of
 /// the line from the node through the ray's point at its depth, over the samples of that surface only. The depth:
 /// candidates are the four nodes around the ray's ST point's fixed points of their depth maps along the ray (start at

@@ -1,0 +1,103 @@
+// SPDX-License-Identifier: MIT
+// The depth path's SIMD lanes (render/cpu/depth_lanes.h) against its per-ray code: the same bits for every ray of
+// scenes with silhouettes, misses and occlusion, every basis, under every SIMD target; most rays in lanes, some not.
+#include "lumigraph/render/cpu/depth_corrected_reconstruction.h"
+#include "lumigraph/render/cpu/depth_lanes.h"
+#include "lumigraph/synth/scene.h"
+#include "lumigraph/synth/synthesize.h"
+#include "support/simd_targets.h"
+#include "support/views.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <cstdint>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <tuple>
+#include <vector>
+
+using namespace lumigraph;
+using namespace lumigraph::test;
+
+namespace {
+
+LightField scene_with_depth(const char* name) {
+    WorkerPool pool(2);
+    return synthesize_light_field(*make_scene(name), {benchmark_slab_geometry(8, 7, 40, 36)}, pool, {}, true);
+}
+
+/// The hits of every pixel of `camera` that the slab covers.
+std::vector<SlabHit> hits_of(const LightField& lf, const Camera& camera) {
+    std::vector<SlabHit> hits;
+    for (int y = 0; y < camera.height; ++y)
+        for (int x = 0; x < camera.width; ++x) {
+            SlabHit hit{};
+            if (choose_slab(lf, camera.eye, camera.ray_direction(x + 0.5, y + 0.5), hit) == 0) hits.push_back(hit);
+        }
+    return hits;
+}
+
+} // namespace
+
+TEST(DepthLanes, EveryRayHasThePerRayCodesBitsUnderEveryTarget) {
+    const LightField fruit = scene_with_depth("fruit"), depth = scene_with_depth("depth");
+    // Noisy maps (as estimated ones are), the noise within the same-surface tolerance (0.03 st_z): fixed points that
+    // take every step, lanes that finish at different steps.
+    std::vector<Slab> slabs = depth.slabs();
+    std::vector<float> noisy(slabs[0].depth(), slabs[0].depth() + slabs[0].geometry().sample_count());
+    std::mt19937 random(11);
+    std::uniform_real_distribution<float> noise(-0.01f, 0.01f);
+    for (float& z : noisy)
+        if (!std::isnan(z)) z += noise(random);
+    slabs[0].set_depth(std::make_shared<const std::vector<float>>(std::move(noisy)), "noisy");
+    const LightField noisy_depth(std::move(slabs));
+    const std::vector<Camera> views = {
+        Camera::look_at({0.25, -0.15, 3.2}, {0, 0, 0}, {0, 1, 0}, 32, 40, 40), // fruit's off-axis view
+        rolled_view({36, 32}),
+        Camera::look_at({0.1, 0.05, 0.8}, {0, 0, -0.3}, {0, 1, 0}, 60, 32, 30), // between the planes
+        Camera::look_at({0.1, 0.05, 1.0}, {0, 0, 0}, {0, 1, 0}, 60, 32, 30),    // on the ST plane
+    };
+    for_each_simd_target([&](const std::string&) {
+        // Measured in lanes: fruit 59.7 %, depth and noisy 8.6 and 8.3 % (at this size its layers leave few rays
+        // whose four nodes agree).
+        for (const auto& [name, lf, least] : {std::tuple{"fruit", &fruit, 0.5}, std::tuple{"depth", &depth, 0.05},
+                                              std::tuple{"noisy", &noisy_depth, 0.05}})
+            for (Basis b : all_bases) {
+                std::int64_t rays = 0, in_lanes = 0;
+                for (const Camera& c : views) {
+                    const std::vector<SlabHit> hits = hits_of(*lf, c);
+                    std::vector<std::uint32_t> got(hits.size());
+                    in_lanes +=
+                        detail::shade_hits_with_depth(lf->slab(0), b, hits.data(), int(hits.size()), got.data());
+                    rays += std::int64_t(hits.size());
+                    int wrong = 0;
+                    for (std::size_t n = 0; n < hits.size(); ++n)
+                        wrong += got[n] != pack_rgba(rounded_rgba8(shade_with_depth(lf->slab(0), b, hits[n]), {}));
+                    EXPECT_EQ(wrong, 0) << name << " " << basis_name(b) << " of " << hits.size();
+                }
+                // Both paths taken: the lanes for most rays, the per-ray vote near edges (and for the noisy maps).
+                EXPECT_GT(double(in_lanes), least * double(rays)) << name << " " << basis_name(b);
+                EXPECT_LT(in_lanes, rays) << name << " " << basis_name(b);
+                std::printf("[ LANES ] %-5s %-8s %5.1f %% of %lld rays\n", name, basis_name(b),
+                            100.0 * double(in_lanes) / double(rays), static_cast<long long>(rays));
+            }
+    });
+}
+
+TEST(DepthLanes, AnyCountOfRaysIncludingNoneAndAShortTail) {
+    const LightField lf = scene_with_depth("depth");
+    const std::vector<SlabHit> hits = hits_of(lf, Camera::look_at({0.2, 0.1, 2.8}, {0, 0, 0}, {0, 1, 0}, 30, 16, 8));
+    ASSERT_GT(hits.size(), 20u);
+    for (int count : {0, 1, 3, 7, 9, 17}) {
+        std::vector<std::uint32_t> got(std::size_t(count) + 1, 0xDEADBEEFu);
+        detail::shade_hits_with_depth(lf.slab(0), Basis::bilinear, hits.data(), count, got.data());
+        for (int n = 0; n < count; ++n)
+            EXPECT_EQ(got[std::size_t(n)],
+                      pack_rgba(rounded_rgba8(shade_with_depth(lf.slab(0), Basis::bilinear, hits[std::size_t(n)]), {})))
+                << count << " " << n;
+        EXPECT_EQ(got[std::size_t(count)], 0xDEADBEEFu) << count; // nothing written past the end
+    }
+}
