@@ -14,6 +14,7 @@
 #include <hwy/highway.h>
 
 #include "lumigraph/lightfield/aperture_kernel.h"
+#include "lumigraph/render/cpu/texel_sums-inl.h"
 #include "lumigraph/render/slab_ray_setup.h"
 
 #include <algorithm>
@@ -119,10 +120,17 @@ HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> reconstruct_lens_lanes(DF df, const
             const auto fx = hn::Sub(x, x0), gx = hn::Sub(hn::Set(df, 1.0f), fx);
             const std::int32_t node = (kc * s.ns + ic) * s.node_texels;
             const auto at = hn::Add(hn::Add(row, hn::ConvertTo(di, x0)), hn::Set(di, node));
-            const auto t00 = hn::GatherIndex(du, s.texels, at);
-            const auto t10 = hn::GatherIndex(du, s.texels, hn::Add(at, hn::Set(di, step_u)));
-            const auto t01 = hn::GatherIndex(du, s.texels, hn::Add(at, hn::Set(di, step_v)));
-            const auto t11 = hn::GatherIndex(du, s.texels, hn::Add(at, hn::Set(di, step_u + step_v)));
+            const auto at_v = hn::Add(at, hn::Set(di, step_v));
+            TexelPairs<hn::RebindToUnsigned<DF>> lower, upper;
+            if (step_u == 1) { // (x0 <= nu - 2: texel x0 + 1 follows in its row)
+                lower = gather_pairs(du, s.texels, at);
+                upper = gather_pairs(du, s.texels, at_v);
+            } else { // one column: texel x0 + 1 is x0
+                const auto low = hn::GatherIndex(du, s.texels, at), high = hn::GatherIndex(du, s.texels, at_v);
+                lower = {low, low};
+                upper = {high, high};
+            }
+            const auto t00 = lower.first, t10 = lower.second, t01 = upper.first, t11 = upper.second;
             const auto w00 = hn::Mul(w, hn::Mul(gx, gy)), w10 = hn::Mul(w, hn::Mul(fx, gy));
             const auto w01 = hn::Mul(w, hn::Mul(gx, fy)), w11 = hn::Mul(w, hn::Mul(fx, fy));
             auto add = [&](hn::Vec<DF>& acc, int c) {

@@ -128,6 +128,41 @@ template <class DF> HWY_INLINE UvTaps<DF> bilinear_taps(DF df, hn::Vec<DF> x, hn
     return t;
 }
 
+/// The texels at index i (per lane) of `texels` and the ones after them (i + 1).
+template <class DU> struct TexelPairs { hn::Vec<DU> first, second; };
+
+/// TexelPairs by one 64-bit gather per pair (half the elements of two 32-bit gathers: a gather's cost grows with its
+/// elements), where the target has them; else two gathers. Every i + 1 must lie inside `texels`.
+template <class DU>
+HWY_INLINE TexelPairs<DU> gather_pairs(DU du, const std::uint32_t* texels, hn::Vec<hn::RebindToSigned<DU>> i) {
+#if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX3
+    if constexpr (hn::MaxLanes(du) == 16) {
+        const auto* base = reinterpret_cast<const long long*>(texels);
+        const __m512i lo = _mm512_i32gather_epi64(_mm512_castsi512_si256(i.raw), base, 4);
+        const __m512i hi = _mm512_i32gather_epi64(_mm512_extracti64x4_epi64(i.raw, 1), base, 4);
+        const __m512i even = _mm512_set_epi32(30, 28, 26, 24, 22, 20, 18, 16, 14, 12, 10, 8, 6, 4, 2, 0);
+        const __m512i odd = _mm512_set_epi32(31, 29, 27, 25, 23, 21, 19, 17, 15, 13, 11, 9, 7, 5, 3, 1);
+        return {hn::Vec<DU>{_mm512_permutex2var_epi32(lo, even, hi)},
+                hn::Vec<DU>{_mm512_permutex2var_epi32(lo, odd, hi)}};
+    }
+#endif
+#if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX2
+    if constexpr (hn::MaxLanes(du) == 8) {
+        const auto* base = reinterpret_cast<const long long*>(texels);
+        const __m256 lo = _mm256_castsi256_ps(_mm256_i32gather_epi64(base, _mm256_castsi256_si128(i.raw), 4));
+        const __m256 hi = _mm256_castsi256_ps(_mm256_i32gather_epi64(base, _mm256_extracti128_si256(i.raw, 1), 4));
+        // Per 128-bit half: lo's two pairs, then hi's; then the halves' 64-bit blocks in lane order.
+        auto ordered = [](__m256 v) {
+            return _mm256_permute4x64_epi64(_mm256_castps_si256(v), _MM_SHUFFLE(3, 1, 2, 0));
+        };
+        return {hn::Vec<DU>{ordered(_mm256_shuffle_ps(lo, hi, _MM_SHUFFLE(2, 0, 2, 0)))},
+                hn::Vec<DU>{ordered(_mm256_shuffle_ps(lo, hi, _MM_SHUFFLE(3, 1, 3, 1)))}};
+    }
+#endif
+    const hn::RebindToSigned<DU> di;
+    return {hn::GatherIndex(du, texels, i), hn::GatherIndex(du, texels, hn::Add(i, hn::Set(di, 1)))};
+}
+
 /// Adds the bilinear footprint whose texel (j0, l0) is index i00 (per lane) of `texels`, with Q15 weights w00 .. w11,
 /// by gathers; su and sv step to the next column and row.
 template <class DF>
@@ -137,7 +172,16 @@ HWY_INLINE void add_quad_gathered(DF, const std::uint32_t* texels, hn::Vec<hn::R
                                   hn::Vec<hn::RebindToUnsigned<DF>> w11, RgbaQ15<DF>& acc) {
     const hn::RebindToSigned<DF> di;
     const hn::RebindToUnsigned<DF> du;
-    const auto i10 = hn::Add(i00, hn::Set(di, su)), i01 = hn::Add(i00, hn::Set(di, sv));
+    const auto i01 = hn::Add(i00, hn::Set(di, sv));
+    if (su == 1) { // texel j0 + 1 follows j0 in its row (bilinear_taps keeps j0 <= nu - 2)
+        const auto lower = gather_pairs(du, texels, i00), upper = gather_pairs(du, texels, i01);
+        acc.add(lower.first, w00);
+        acc.add(lower.second, w10);
+        acc.add(upper.first, w01);
+        acc.add(upper.second, w11);
+        return;
+    }
+    const auto i10 = hn::Add(i00, hn::Set(di, su));
     acc.add(hn::GatherIndex(du, texels, i00), w00);
     acc.add(hn::GatherIndex(du, texels, i10), w10);
     acc.add(hn::GatherIndex(du, texels, i01), w01);
