@@ -201,42 +201,46 @@ HWY_INLINE V lane_fixed_point(const Slab& slab, const LaneRay& r, V i, V k, V st
     return result;
 }
 
-/// The lanes' rays: their colours (surface_at on the surface the four nodes agree on) where `inside` is set, which
-/// says where depth_proxy would take that surface without a vote.
-struct LaneShade {
-    M inside;
-    V rgba[4];
+/// What depth_proxy starts from, per lane: the ray, its cell, and the eight candidates (each of the four nodes' start
+/// depth and fixed point; NaN where it has none).
+struct LaneCandidates {
+    LaneRay ray;
+    V i0, k0;
+    V start[4], fixed[4];
 };
 
-HWY_INLINE LaneShade shade_lanes(const Slab& slab, Basis basis, V sigma, V tau, V mu, V nu) {
+/// The ray and its cell of LaneCandidates (the candidates left to fill).
+HWY_INLINE LaneCandidates lane_cell(const SlabGeometry& g, V sigma, V tau, V mu, V nu) {
+    const D d;
+    LaneCandidates c;
+    c.ray = lane_ray(g, sigma, tau, mu, nu);
+    c.i0 = hn::Min(hn::Max(hn::Floor(sigma), hn::Zero(d)), hn::Set(d, double(g.ns - 2)));
+    c.k0 = hn::Min(hn::Max(hn::Floor(tau), hn::Zero(d)), hn::Set(d, double(g.nt - 2)));
+    return c;
+}
+
+HWY_INLINE LaneCandidates lane_candidates(const Slab& slab, V sigma, V tau, V mu, V nu, V edge) {
     const D d;
     const SlabGeometry& g = slab.geometry();
-    const V edge = hn::Set(d, depth_rule::same_surface * g.st_z);
-    const LaneRay r = lane_ray(g, sigma, tau, mu, nu);
-    const V i0 = hn::Min(hn::Max(hn::Floor(sigma), hn::Zero(d)), hn::Set(d, double(g.ns - 2)));
-    const V k0 = hn::Min(hn::Max(hn::Floor(tau), hn::Zero(d)), hn::Set(d, double(g.nt - 2)));
+    LaneCandidates c = lane_cell(g, sigma, tau, mu, nu);
     const V one = hn::Set(d, 1.0);
-
-    // depth_proxy's candidates, and whether they take its first branch (all eight known, within one surface).
     const LaneTaps at_ray = lane_taps(g, mu, nu);
-    LaneShade out;
-    out.inside = hn::FirstN(d, hn::Lanes(d));
-    V nearest = hn::Set(d, -std::numeric_limits<double>::infinity()), farthest = hn::Neg(nearest);
     for (int n = 0; n < 4; ++n) {
-        const V i = n % 2 ? hn::Add(i0, one) : i0, k = n / 2 ? hn::Add(k0, one) : k0;
+        const V i = n % 2 ? hn::Add(c.i0, one) : c.i0, k = n / 2 ? hn::Add(c.k0, one) : c.k0;
         V z[4];
         LaneTexels(g, i, k, at_ray).depths(slab, z);
-        const V start = lane_depth_over_taps(z, at_ray.w, edge);
-        const V fixed = lane_fixed_point(slab, r, i, k, start, edge);
-        out.inside = hn::AndNot(hn::Or(hn::IsNaN(start), hn::IsNaN(fixed)), out.inside);
-        nearest = hn::Max(nearest, hn::Max(start, fixed));
-        farthest = hn::Min(farthest, hn::Min(start, fixed));
+        c.start[n] = lane_depth_over_taps(z, at_ray.w, edge);
+        c.fixed[n] = lane_fixed_point(slab, c.ray, i, k, c.start[n], edge);
     }
-    out.inside = hn::And(out.inside, hn::Le(hn::Sub(nearest, farthest), edge));
-    if (hn::AllFalse(d, out.inside)) return out;
+    return c;
+}
 
-    // surface_at(nearest): the basis's nodes per lane, each looked up on the surface.
-    const V z = nearest;
+/// surface_at per lane, for the lanes `active`, each on its own surface z (depth_rule::far_z: a miss).
+HWY_INLINE void lane_surface_at(const Slab& slab, Basis basis, V sigma, V tau, const LaneRay& r, V z, M active,
+                                V out[4]) {
+    const D d;
+    const SlabGeometry& g = slab.geometry();
+    const V edge = hn::Set(d, depth_rule::same_surface * g.st_z), one = hn::Set(d, 1.0);
     const M far = hn::Lt(z, hn::Set(d, depth_rule::far_limit(g)));
     const hn::Rebind<float, D> df;
     HWY_ALIGN double node_i[max_basis_nodes][most_lanes], node_k[max_basis_nodes][most_lanes];
@@ -259,7 +263,7 @@ HWY_INLINE LaneShade shade_lanes(const Slab& slab, Basis basis, V sigma, V tau, 
     for (int j = 0; j < count; ++j) {
         const auto wf = hn::LoadU(df, node_w[j]);
         const V w = hn::PromoteTo(d, wf);
-        const M use = hn::And(out.inside, hn::Ne(w, hn::Zero(d)));
+        const M use = hn::And(active, hn::Ne(w, hn::Zero(d)));
         if (hn::AllFalse(d, use)) continue;
         const V i = hn::LoadU(d, node_i[j]), k = hn::LoadU(d, node_k[j]);
         V node_mu, node_nu;
@@ -297,45 +301,245 @@ HWY_INLINE LaneShade shade_lanes(const Slab& slab, Basis basis, V sigma, V tau, 
         total = hn::IfThenElse(adds, hn::Add(total, weight), total);
     }
     const M some = hn::Gt(total, hn::Zero(d));
-    for (int ch = 0; ch < 4; ++ch) out.rgba[ch] = hn::IfThenElse(some, hn::Div(sum[ch], total), sum[ch]);
+    for (int ch = 0; ch < 4; ++ch) out[ch] = hn::IfThenElse(some, hn::Div(sum[ch], total), sum[ch]);
+}
+
+/// RayDepth per lane.
+struct LaneDepth {
+    V z, front_z, front_weight;
+};
+
+/// vote_for per lane: the share of the 4x4 nodes' vote for a surface at z, the depth behind it, whether any sample
+/// voted.
+struct LaneVote {
+    V share, behind;
+    M counted;
+};
+
+HWY_INLINE LaneVote lane_vote_for(const Slab& slab, const LaneCandidates& c, V sigma, V tau, V z, V edge) {
+    const D d;
+    const SlabGeometry& g = slab.geometry();
+    const V zero = hn::Zero(d), two = hn::Set(d, 2.0), far = hn::Set(d, depth_rule::far_z(g));
+    const V last_i = hn::Set(d, double(g.ns - 1)), last_k = hn::Set(d, double(g.nt - 1));
+    const V lo_u = hn::Set(d, -0.5), hi_u = hn::Set(d, g.nu - 0.5), hi_v = hn::Set(d, g.nv - 0.5);
+    V yes = zero, no = zero, largest_no = zero;
+    LaneVote v;
+    v.behind = far;
+    const LanePoint at = lane_point(g, c.ray, z);
+    for (int n = 0; n < 16; ++n) {
+        const V ui = hn::Add(c.i0, hn::Set(d, double(n % 4 - 1))), uk = hn::Add(c.k0, hn::Set(d, double(n / 4 - 1)));
+        const V i = hn::Min(hn::Max(ui, zero), last_i), k = hn::Min(hn::Max(uk, zero), last_k);
+        const V node = hn::Mul(hn::Max(zero, hn::Sub(two, hn::Abs(hn::Sub(ui, sigma)))),
+                               hn::Max(zero, hn::Sub(two, hn::Abs(hn::Sub(uk, tau)))));
+        V mu, nu;
+        lane_lookup(g, at, i, k, mu, nu);
+        const M inside = hn::And(hn::And(hn::Ge(mu, lo_u), hn::Le(mu, hi_u)), hn::And(hn::Ge(nu, lo_u), hn::Le(nu, hi_v)));
+        if (hn::AllFalse(d, inside)) continue;
+        const LaneTaps taps = lane_taps(g, mu, nu);
+        V seen[4];
+        LaneTexels(g, i, k, taps).depths(slab, seen);
+        for (int t = 0; t < 4; ++t) {
+            const V w = hn::Mul(node, taps.w[t]);
+            const M on = hn::And(inside, hn::Le(hn::Abs(hn::Sub(seen[t], z)), edge));
+            const M against = hn::AndNot(on, hn::AndNot(hn::Gt(seen[t], z), inside)); // farther, or NaN: a miss
+            yes = hn::IfThenElse(on, hn::Add(yes, w), yes);
+            no = hn::IfThenElse(against, hn::Add(no, w), no);
+            const M larger = hn::And(against, hn::Gt(w, largest_no));
+            largest_no = hn::IfThenElse(larger, w, largest_no);
+            v.behind = hn::IfThenElse(larger, hn::IfThenElse(hn::IsNaN(seen[t]), far, seen[t]), v.behind);
+        }
+    }
+    const V both = hn::Add(yes, no);
+    v.counted = hn::Gt(both, zero);
+    const V half = hn::Set(d, 0.5);
+    const V share = hn::Min(hn::Max(hn::Add(half, hn::Mul(two, hn::Sub(hn::Div(yes, both), half))), zero), hn::Set(d, 1.0));
+    v.share = hn::IfThenElseZero(v.counted, share);
+    return v;
+}
+
+/// Where depth_proxy needs no vote: all eight candidates within one surface (the nearest then), or none known (a miss).
+/// `z` gets that depth in those lanes.
+HWY_INLINE M lane_depth_without_vote(const SlabGeometry& g, const LaneCandidates& c, V edge, V& z) {
+    const D d;
+    const V neg_inf = hn::Set(d, -std::numeric_limits<double>::infinity());
+    V nearest = neg_inf, farthest = hn::Neg(neg_inf);
+    M all = hn::FirstN(d, hn::Lanes(d)), none = all;
+    for (int n = 0; n < 4; ++n)
+        for (const V x : {c.fixed[n], c.start[n]}) {
+            all = hn::AndNot(hn::IsNaN(x), all);
+            none = hn::And(hn::IsNaN(x), none);
+            nearest = hn::Max(nearest, hn::IfThenElse(hn::IsNaN(x), neg_inf, x));
+            farthest = hn::Min(farthest, hn::IfThenElse(hn::IsNaN(x), hn::Neg(neg_inf), x));
+        }
+    const M inside = hn::And(all, hn::Le(hn::Sub(nearest, farthest), edge));
+    z = hn::IfThenElse(inside, nearest, hn::Set(d, depth_rule::far_z(g)));
+    return hn::Or(inside, none);
+}
+
+/// depth_proxy per lane from its candidates: the nearest candidate its vote finds there (the first branch, all eight
+/// within one surface, included).
+HWY_INLINE LaneDepth lane_depth_proxy(const Slab& slab, const LaneCandidates& c, V sigma, V tau, V edge) {
+    const D d;
+    const SlabGeometry& g = slab.geometry();
+    const V neg_inf = hn::Set(d, -std::numeric_limits<double>::infinity()), zero = hn::Zero(d);
+    // The candidates nearest first (largest z); the unknown ones (NaN) last, as -infinity, and counted out.
+    V cand[8];
+    V count = zero;
+    for (int n = 0; n < 4; ++n) {
+        for (const V x : {c.fixed[n], c.start[n]}) {
+            count = hn::Add(count, hn::IfThenElseZero(hn::Not(hn::IsNaN(x)), hn::Set(d, 1.0)));
+        }
+        cand[2 * n] = hn::IfThenElse(hn::IsNaN(c.fixed[n]), neg_inf, c.fixed[n]);
+        cand[2 * n + 1] = hn::IfThenElse(hn::IsNaN(c.start[n]), neg_inf, c.start[n]);
+    }
+    for (int pass = 0; pass < 8; ++pass) // odd-even transposition sort: eight passes sort eight
+        for (int b = pass % 2; b + 1 < 8; b += 2) {
+            const V hi = hn::Max(cand[b], cand[b + 1]), lo = hn::Min(cand[b], cand[b + 1]);
+            cand[b] = hi;
+            cand[b + 1] = lo;
+        }
+    LaneDepth out{hn::Set(d, depth_rule::far_z(g)), zero, zero};
+    const M inside = hn::And(hn::Eq(count, hn::Set(d, 8.0)), hn::Le(hn::Sub(cand[0], cand[7]), edge));
+    out.z = hn::IfThenElse(inside, cand[0], out.z);
+    M open = hn::Not(inside); // lanes whose vote has not decided yet
+    V best_share = hn::Set(d, -1.0), best_behind = zero;
+    M best_counted = hn::Not(hn::FirstN(d, hn::Lanes(d)));
+    const V dedup = hn::Set(d, 1e-9 * g.st_z), half = hn::Set(d, 0.5), one = hn::Set(d, 1.0);
+    for (int k = 0; k < 8; ++k) {
+        M here = hn::And(open, hn::Gt(count, hn::Set(d, double(k))));
+        if (k > 0) here = hn::AndNot(hn::Le(hn::Sub(cand[k - 1], cand[k]), dedup), here);
+        if (hn::AllFalse(d, here)) continue;
+        const LaneVote v = lane_vote_for(slab, c, sigma, tau, cand[k], edge);
+        // A winner: the lane is decided.
+        const M wins = hn::And(here, hn::Ge(v.share, half));
+        if (!hn::AllFalse(d, wins)) {
+            V z = cand[k], fw = hn::IfThenElseZero(hn::Gt(hn::Sub(out.front_z, cand[k]), edge), out.front_weight);
+            V fz = out.front_z;
+            const M split = hn::And(hn::Eq(fw, zero), hn::Lt(v.share, one));
+            fz = hn::IfThenElse(split, z, fz);
+            fw = hn::IfThenElse(split, v.share, fw);
+            z = hn::IfThenElse(split, v.behind, z);
+            out.z = hn::IfThenElse(wins, z, out.z);
+            out.front_z = hn::IfThenElse(wins, fz, out.front_z);
+            out.front_weight = hn::IfThenElse(wins, fw, out.front_weight);
+            open = hn::AndNot(wins, open);
+        }
+        // A loser better supported than the best so far.
+        const M better =
+            hn::AndNot(wins, hn::And(here, hn::Or(hn::Gt(v.share, out.front_weight), hn::Lt(best_share, zero))));
+        out.front_z = hn::IfThenElse(better, cand[k], out.front_z);
+        out.front_weight = hn::IfThenElse(better, v.share, out.front_weight);
+        best_share = hn::IfThenElse(better, v.share, best_share);
+        best_behind = hn::IfThenElse(better, v.behind, best_behind);
+        best_counted = hn::Or(hn::And(better, v.counted), hn::AndNot(better, best_counted));
+    }
+    // No winner: the best supported one, unless it lost to a miss; none at all (no node knows a depth): a miss.
+    const M undecided = hn::And(open, hn::Ge(best_share, zero));
+    const M unsure = hn::Or(hn::Not(best_counted), hn::Not(hn::Lt(best_behind, hn::Set(d, depth_rule::far_limit(g)))));
+    const M take_best = hn::And(undecided, unsure);
+    out.z = hn::IfThenElse(take_best, out.front_z, out.z);
+    out.front_weight = hn::IfThenElseZero(hn::Not(take_best), out.front_weight);
     return out;
 }
+
+/// shade_with_depth per lane, from the lanes' candidates (the vote where they need one).
+HWY_INLINE void shade_lanes(const Slab& slab, Basis basis, V sigma, V tau, const LaneCandidates& c, V edge, V rgba[4]) {
+    const D d;
+    const LaneDepth depth = lane_depth_proxy(slab, c, sigma, tau, edge);
+    lane_surface_at(slab, basis, sigma, tau, c.ray, depth.z, hn::FirstN(d, hn::Lanes(d)), rgba);
+    const M divided = hn::Gt(depth.front_weight, hn::Zero(d));
+    if (hn::AllFalse(d, divided)) return;
+    V front[4];
+    lane_surface_at(slab, basis, sigma, tau, c.ray, depth.front_z, divided, front);
+    for (int ch = 0; ch < 4; ++ch)
+        rgba[ch] = hn::IfThenElse(divided, hn::Add(rgba[ch], hn::Mul(depth.front_weight, hn::Sub(front[ch], rgba[ch]))),
+                                  rgba[ch]);
+}
+
+/// The rounded, packed colours of the first `here` lanes of rgba into out[at[n]], where `take` (bit n) is set.
+HWY_INLINE void store_lanes(const V rgba[4], int here, std::uint64_t take, const int* at, std::uint32_t* out) {
+    const D d;
+    HWY_ALIGN double c[4][most_lanes];
+    for (int ch = 0; ch < 4; ++ch) hn::StoreU(rgba[ch], d, c[ch]);
+    for (int n = 0; n < here; ++n)
+        if (take >> n & 1) out[at[n]] = pack_rgba(rounded_rgba8(Color4{c[0][n], c[1][n], c[2][n], c[3][n]}, {}));
+}
+
+/// The rays that need a vote, kept with their candidates until a vector of them is full.
+struct VoteQueue {
+    static constexpr int fields = 12; ///< sigma, tau, mu, nu, start[4], fixed[4]
+    HWY_ALIGN double lane[fields][most_lanes];
+    int at[most_lanes];
+    int size = 0;
+};
 
 } // namespace depth_lanes
 
 int ShadeHitsWithDepth(const Slab& slab, Basis basis, const SlabHit* hits, int count, std::uint32_t* out) {
-    auto per_ray = [&](int n) { out[n] = pack_rgba(rounded_rgba8(shade_with_depth(slab, basis, hits[n]), {})); };
     if (!slab.has_depth()) {
-        for (int n = 0; n < count; ++n) per_ray(n);
+        for (int n = 0; n < count; ++n) out[n] = pack_rgba(rounded_rgba8(shade_with_depth(slab, basis, hits[n]), {}));
         return 0;
     }
     using namespace depth_lanes;
     const D d;
+    const SlabGeometry& g = slab.geometry();
     const int lanes = int(hn::Lanes(d));
-    int in_lanes = 0;
+    const V edge = hn::Set(d, depth_rule::same_surface * g.st_z);
+    const std::uint64_t every = lanes >= 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << lanes) - 1;
+    VoteQueue queue;
+    // The queue's rays, a full vector of them (or the last few, the tail repeating its last ray).
+    auto vote = [&]() {
+        V v[VoteQueue::fields];
+        for (int f = 0; f < VoteQueue::fields; ++f) {
+            for (int n = queue.size; n < lanes; ++n) queue.lane[f][n] = queue.lane[f][queue.size - 1];
+            v[f] = hn::Load(d, queue.lane[f]);
+        }
+        LaneCandidates c = lane_cell(g, v[0], v[1], v[2], v[3]);
+        for (int n = 0; n < 4; ++n) c.start[n] = v[4 + n], c.fixed[n] = v[8 + n];
+        V rgba[4];
+        shade_lanes(slab, basis, v[0], v[1], c, edge, rgba);
+        store_lanes(rgba, queue.size, every, queue.at, out);
+        queue.size = 0;
+    };
     for (int base = 0; base < count; base += lanes) {
         const int here = std::min(lanes, count - base);
-        HWY_ALIGN double sigma[most_lanes], tau[most_lanes], mu[most_lanes], nu[most_lanes];
+        HWY_ALIGN double ray[4][most_lanes] = {};
+        int at[most_lanes];
         for (int n = 0; n < lanes; ++n) {
             const SlabHit& h = hits[base + std::min(n, here - 1)]; // a short tail repeats its last ray
-            sigma[n] = h.sigma, tau[n] = h.tau, mu[n] = h.mu, nu[n] = h.nu;
+            ray[0][n] = h.sigma, ray[1][n] = h.tau, ray[2][n] = h.mu, ray[3][n] = h.nu;
+            at[n] = base + n;
         }
-        const LaneShade s =
-            shade_lanes(slab, basis, hn::Load(d, sigma), hn::Load(d, tau), hn::Load(d, mu), hn::Load(d, nu));
-        HWY_ALIGN double rgba[4][most_lanes];
-        for (int ch = 0; ch < 4; ++ch) hn::StoreU(s.rgba[ch], d, rgba[ch]);
-        HWY_ALIGN std::uint8_t inside[most_lanes > 8 ? most_lanes : 8];
-        hn::StoreMaskBits(d, s.inside, inside);
+        const V sigma = hn::Load(d, ray[0]), tau = hn::Load(d, ray[1]);
+        const LaneCandidates c = lane_candidates(slab, sigma, tau, hn::Load(d, ray[2]), hn::Load(d, ray[3]), edge);
+        // Most rays need no vote: shaded here. The others wait in the queue for a vector of their kind.
+        V z;
+        const M decided = lane_depth_without_vote(g, c, edge, z);
+        HWY_ALIGN std::uint8_t bits[8] = {};
+        hn::StoreMaskBits(d, decided, bits);
+        std::uint64_t mask = 0;
+        for (int byte = 0; byte < 8; ++byte) mask |= std::uint64_t(bits[byte]) << (8 * byte);
+        if (mask & every) {
+            V rgba[4];
+            lane_surface_at(slab, basis, sigma, tau, c.ray, z, decided, rgba);
+            store_lanes(rgba, here, mask, at, out);
+        }
+        if ((mask & every) == every) continue;
+        HWY_ALIGN double cand[8][most_lanes];
+        for (int n = 0; n < 4; ++n) {
+            hn::Store(c.start[n], d, cand[n]);
+            hn::Store(c.fixed[n], d, cand[4 + n]);
+        }
         for (int n = 0; n < here; ++n) {
-            if (inside[n / 8] >> (n % 8) & 1) {
-                out[base + n] = pack_rgba(rounded_rgba8(Color4{rgba[0][n], rgba[1][n], rgba[2][n], rgba[3][n]}, {}));
-                ++in_lanes;
-            } else {
-                per_ray(base + n);
-            }
+            if (mask >> n & 1) continue;
+            for (int f = 0; f < 4; ++f) queue.lane[f][queue.size] = ray[f][n];
+            for (int f = 0; f < 8; ++f) queue.lane[4 + f][queue.size] = cand[f][n];
+            queue.at[queue.size++] = base + n;
+            if (queue.size == lanes) vote();
         }
     }
-    return in_lanes;
+    if (queue.size > 0) vote();
+    return count;
 }
 
 const char* DepthTargetName() {
