@@ -52,47 +52,82 @@ HWY_INLINE LaneTaps lane_taps(const SlabGeometry& g, V mu, V nu) {
     return t;
 }
 
-/// The lanes' texel offsets within a node image for the four taps, and each lane's node (i, k).
+/// The lanes' four taps in node (i, k) of each lane: texel offsets into the slab's depth maps (always dense) and, for a
+/// dense slab, its samples; as exact doubles (below 2^53). Fetched by hardware gathers with 64-bit indices on AVX2 and
+/// AVX3, lane by lane elsewhere and for a share slab's samples (Slab::node_image).
 struct LaneTexels {
-    HWY_ALIGN double i[most_lanes], k[most_lanes];
-    std::size_t at[4][most_lanes];
+    V at[4];
+    V node_i, node_k;
 
-    LaneTexels(const SlabGeometry& g, V node_i, V node_k, const LaneTaps& t) {
+    LaneTexels(const SlabGeometry& g, V i, V k, const LaneTaps& t) : node_i(i), node_k(k) {
         const D d;
-        HWY_ALIGN double j0[most_lanes], j1[most_lanes], l0[most_lanes], l1[most_lanes];
-        hn::Store(node_i, d, i);
-        hn::Store(node_k, d, k);
-        hn::Store(t.j0, d, j0);
-        hn::Store(t.j1, d, j1);
-        hn::Store(t.l0, d, l0);
-        hn::Store(t.l1, d, l1);
-        const std::size_t nu = std::size_t(g.nu);
-        for (std::size_t n = 0; n < hn::Lanes(d); ++n) {
-            const std::size_t r0 = std::size_t(l0[n]) * nu, r1 = std::size_t(l1[n]) * nu;
-            at[0][n] = r0 + std::size_t(j0[n]);
-            at[1][n] = r0 + std::size_t(j1[n]);
-            at[2][n] = r1 + std::size_t(j0[n]);
-            at[3][n] = r1 + std::size_t(j1[n]);
-        }
+        const V node = hn::Mul(hn::Add(hn::Mul(k, hn::Set(d, double(g.ns))), i), hn::Set(d, double(g.node_pixels())));
+        const V nu = hn::Set(d, double(g.nu));
+        const V r0 = hn::Add(node, hn::Mul(t.l0, nu)), r1 = hn::Add(node, hn::Mul(t.l1, nu));
+        at[0] = hn::Add(r0, t.j0);
+        at[1] = hn::Add(r0, t.j1);
+        at[2] = hn::Add(r1, t.j0);
+        at[3] = hn::Add(r1, t.j1);
     }
     /// The depth samples of the four taps.
     void depths(const Slab& slab, V z[4]) const {
         const D d;
-        HWY_ALIGN double out[4][most_lanes];
-        for (std::size_t n = 0; n < hn::Lanes(d); ++n) {
-            const float* node = slab.node_depth(int(i[n]), int(k[n]));
-            for (int t = 0; t < 4; ++t) out[t][n] = node[at[t][n]];
+#if HWY_ARCH_X86 && (HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX2)
+        const hn::RebindToSigned<D> di;
+        const hn::Rebind<float, D> df;
+        for (int t = 0; t < 4; ++t) {
+            const auto index = hn::ConvertTo(di, at[t]);
+#if HWY_TARGET == HWY_AVX3
+            z[t] = hn::PromoteTo(d, hn::Vec<decltype(df)>{_mm512_i64gather_ps(index.raw, slab.depth(), 4)});
+#else
+            z[t] = hn::PromoteTo(d, hn::Vec<decltype(df)>{_mm256_i64gather_ps(slab.depth(), index.raw, 4)});
+#endif
         }
-        for (int t = 0; t < 4; ++t) z[t] = hn::LoadU(d, out[t]);
+#else
+        HWY_ALIGN double offset[4][most_lanes], out[4][most_lanes];
+        for (int t = 0; t < 4; ++t) hn::Store(at[t], d, offset[t]);
+        const float* depth = slab.depth();
+        for (std::size_t n = 0; n < hn::Lanes(d); ++n)
+            for (int t = 0; t < 4; ++t) out[t][n] = depth[std::size_t(offset[t][n])];
+        for (int t = 0; t < 4; ++t) z[t] = hn::Load(d, out[t]);
+#endif
     }
     /// The RGBA channels of the four taps: rgba[t][channel].
     void colours(const Slab& slab, V rgba[4][4]) const {
         const D d;
-        HWY_ALIGN double out[4][4][most_lanes];
-        for (std::size_t n = 0; n < hn::Lanes(d); ++n) {
-            const Rgba8* node = slab.node_image(int(i[n]), int(k[n]));
+#if HWY_ARCH_X86 && (HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX2)
+        if (!slab.node_texel_offsets()) {
+            const hn::RebindToSigned<D> di;
+            const hn::Rebind<std::int32_t, D> d32;
+            const auto* base = reinterpret_cast<const int*>(slab.samples());
+            const auto byte = hn::Set(d32, 0xFF);
             for (int t = 0; t < 4; ++t) {
-                const Rgba8 p = node[at[t][n]];
+                const auto index = hn::ConvertTo(di, at[t]);
+#if HWY_TARGET == HWY_AVX3
+                const hn::Vec<decltype(d32)> word{_mm512_i64gather_epi32(index.raw, base, 4)};
+#else
+                const hn::Vec<decltype(d32)> word{_mm256_i64gather_epi32(base, index.raw, 4)};
+#endif
+                rgba[t][0] = hn::PromoteTo(d, hn::And(word, byte));
+                rgba[t][1] = hn::PromoteTo(d, hn::And(hn::ShiftRight<8>(word), byte));
+                rgba[t][2] = hn::PromoteTo(d, hn::And(hn::ShiftRight<16>(word), byte));
+                rgba[t][3] = hn::PromoteTo(d, hn::And(hn::ShiftRight<24>(word), byte));
+            }
+            return;
+        }
+#endif
+        HWY_ALIGN double offset[4][most_lanes], out[4][4][most_lanes], i[most_lanes], k[most_lanes];
+        for (int t = 0; t < 4; ++t) hn::Store(at[t], d, offset[t]);
+        hn::Store(node_i, d, i);
+        hn::Store(node_k, d, k);
+        const std::size_t node_pixels = slab.geometry().node_pixels();
+        for (std::size_t n = 0; n < hn::Lanes(d); ++n) {
+            // (The offsets count from node (0, 0) of a dense layout; node_image knows the share's.)
+            const Rgba8* node = slab.node_image(int(i[n]), int(k[n]));
+            const std::size_t own =
+                (std::size_t(k[n]) * std::size_t(slab.geometry().ns) + std::size_t(i[n])) * node_pixels;
+            for (int t = 0; t < 4; ++t) {
+                const Rgba8 p = node[std::size_t(offset[t][n]) - own];
                 out[t][0][n] = p.r;
                 out[t][1][n] = p.g;
                 out[t][2][n] = p.b;
@@ -100,7 +135,7 @@ struct LaneTexels {
             }
         }
         for (int t = 0; t < 4; ++t)
-            for (int c = 0; c < 4; ++c) rgba[t][c] = hn::LoadU(d, out[t][c]);
+            for (int c = 0; c < 4; ++c) rgba[t][c] = hn::Load(d, out[t][c]);
     }
 };
 
@@ -333,7 +368,8 @@ HWY_INLINE LaneVote lane_vote_for(const Slab& slab, const LaneCandidates& c, V s
                                hn::Max(zero, hn::Sub(two, hn::Abs(hn::Sub(uk, tau)))));
         V mu, nu;
         lane_lookup(g, at, i, k, mu, nu);
-        const M inside = hn::And(hn::And(hn::Ge(mu, lo_u), hn::Le(mu, hi_u)), hn::And(hn::Ge(nu, lo_u), hn::Le(nu, hi_v)));
+        const M inside =
+            hn::And(hn::And(hn::Ge(mu, lo_u), hn::Le(mu, hi_u)), hn::And(hn::Ge(nu, lo_u), hn::Le(nu, hi_v)));
         if (hn::AllFalse(d, inside)) continue;
         const LaneTaps taps = lane_taps(g, mu, nu);
         V seen[4];
@@ -352,7 +388,8 @@ HWY_INLINE LaneVote lane_vote_for(const Slab& slab, const LaneCandidates& c, V s
     const V both = hn::Add(yes, no);
     v.counted = hn::Gt(both, zero);
     const V half = hn::Set(d, 0.5);
-    const V share = hn::Min(hn::Max(hn::Add(half, hn::Mul(two, hn::Sub(hn::Div(yes, both), half))), zero), hn::Set(d, 1.0));
+    const V share =
+        hn::Min(hn::Max(hn::Add(half, hn::Mul(two, hn::Sub(hn::Div(yes, both), half))), zero), hn::Set(d, 1.0));
     v.share = hn::IfThenElseZero(v.counted, share);
     return v;
 }
