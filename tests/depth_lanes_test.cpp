@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The depth path's SIMD lanes (render/cpu/depth_lanes.h) against its per-ray code: the same bits for every ray of
-// scenes with silhouettes, misses and occlusion, every basis, under every SIMD target; most rays in lanes, some not.
+// scenes with silhouettes, misses and occlusion, every basis, under every SIMD target; rays with and without a vote.
 #include "lumigraph/render/cpu/depth_corrected_reconstruction.h"
 #include "lumigraph/render/cpu/depth_lanes.h"
 #include "lumigraph/synth/scene.h"
@@ -16,7 +16,6 @@
 #include <cstdio>
 #include <random>
 #include <string>
-#include <tuple>
 #include <vector>
 
 using namespace lumigraph;
@@ -61,28 +60,26 @@ TEST(DepthLanes, EveryRayHasThePerRayCodesBitsUnderEveryTarget) {
         Camera::look_at({0.1, 0.05, 1.0}, {0, 0, 0}, {0, 1, 0}, 60, 32, 30),    // on the ST plane
     };
     for_each_simd_target([&](const std::string&) {
-        // Measured in lanes: fruit 59.7 %, depth and noisy 8.6 and 8.3 % (at this size its layers leave few rays
-        // whose four nodes agree).
-        for (const auto& [name, lf, least] : {std::tuple{"fruit", &fruit, 0.5}, std::tuple{"depth", &depth, 0.05},
-                                              std::tuple{"noisy", &noisy_depth, 0.05}})
+        for (const auto& [name, lf] :
+             {std::pair{"fruit", &fruit}, std::pair{"depth", &depth}, std::pair{"noisy", &noisy_depth}})
             for (Basis b : all_bases) {
-                std::int64_t rays = 0, in_lanes = 0;
+                std::int64_t rays = 0, voted = 0;
                 for (const Camera& c : views) {
                     const std::vector<SlabHit> hits = hits_of(*lf, c);
                     std::vector<std::uint32_t> got(hits.size());
-                    in_lanes +=
-                        detail::shade_hits_with_depth(lf->slab(0), b, hits.data(), int(hits.size()), got.data());
+                    voted += detail::shade_hits_with_depth(lf->slab(0), b, hits.data(), int(hits.size()), got.data());
                     rays += std::int64_t(hits.size());
                     int wrong = 0;
                     for (std::size_t n = 0; n < hits.size(); ++n)
                         wrong += got[n] != pack_rgba(rounded_rgba8(shade_with_depth(lf->slab(0), b, hits[n]), {}));
                     EXPECT_EQ(wrong, 0) << name << " " << basis_name(b) << " of " << hits.size();
                 }
-                // Both paths taken: the lanes for most rays, the per-ray vote near edges (and for the noisy maps).
-                EXPECT_GT(double(in_lanes), least * double(rays)) << name << " " << basis_name(b);
-                EXPECT_LT(in_lanes, rays) << name << " " << basis_name(b);
-                std::printf("[ LANES ] %-5s %-8s %5.1f %% of %lld rays\n", name, basis_name(b),
-                            100.0 * double(in_lanes) / double(rays), static_cast<long long>(rays));
+                // Both kinds of ray, in vectors of their own: with the vote (edges, misses beside surfaces) and
+                // without (inside a surface, or where no node knows a depth).
+                EXPECT_GT(voted, 0) << name << " " << basis_name(b);
+                EXPECT_LT(voted, rays) << name << " " << basis_name(b);
+                std::printf("[ VOTES ] %-5s %-8s %5.1f %% of %lld rays\n", name, basis_name(b),
+                            100.0 * double(voted) / double(rays), static_cast<long long>(rays));
             }
     });
 }

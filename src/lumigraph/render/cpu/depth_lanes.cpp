@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
-// The depth path's rays inside a surface, a SIMD vector of them at a time, in double precision: every function here is
-// the lane-wise twin of one in depth_corrected_reconstruction.cpp, with the same operations in the same order (no
-// contraction into fused multiply-adds: ISO C++ mode, -ffp-contract=off), so each lane gets the per-ray code's bits.
-// Texels are fetched lane by lane (node images may lie beyond 32-bit offsets); the arithmetic is what the lanes share.
+// The depth path a SIMD vector of rays at a time, in double precision: every function here is the lane-wise twin of
+// one in depth_corrected_reconstruction.cpp, with the same operations in the same order (no contraction into fused
+// multiply-adds: ISO C++ mode, -ffp-contract=off), so each lane gets the per-ray code's bits. Rays whose candidates
+// need the vote of the 4x4 nodes wait in a queue until they fill a vector of their own.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "lumigraph/render/cpu/depth_lanes.cpp"
 #include <hwy/foreach_target.h> // IWYU pragma: keep
@@ -206,34 +206,47 @@ HWY_INLINE void lane_lookup(const SlabGeometry& g, const LanePoint& p, V i, V k,
                  half);
 }
 
-/// node_fixed_point per lane, for node (i, k) of each lane from `start`.
-HWY_INLINE V lane_fixed_point(const Slab& slab, const LaneRay& r, V i, V k, V start, V edge) {
+/// node_fixed_point per lane for the four nodes around each lane's ray at once (nodes[n]: i0 + n % 2, k0 + n / 2),
+/// step by step, so that the four chains of dependent gathers overlap.
+HWY_INLINE void lane_fixed_points(const Slab& slab, const LaneRay& r, const V i[4], const V k[4], const V start[4],
+                                  V edge, V fixed[4]) {
     const D d;
     const SlabGeometry& g = slab.geometry();
     const V tolerance = hn::Set(d, depth_rule::fixed_point_tolerance * g.st_z);
-    auto depth_seen = [&](V z) {
+    auto depth_seen = [&](int n, V z) {
         V mu, nu;
-        lane_lookup(g, lane_point(g, r, z), i, k, mu, nu);
+        lane_lookup(g, lane_point(g, r, z), i[n], k[n], mu, nu);
         const LaneTaps t = lane_taps(g, mu, nu);
         V seen[4];
-        LaneTexels(g, i, k, t).depths(slab, seen);
+        LaneTexels(g, i[n], k[n], t).depths(slab, seen);
         return lane_depth_over_taps(seen, t.w, edge);
     };
-    V z = start, result = hn::Set(d, std::numeric_limits<double>::quiet_NaN());
-    M active = hn::Not(hn::IsNaN(z));
-    for (int step = 0; step < depth_rule::fixed_point_steps && !hn::AllFalse(d, active); ++step) {
-        const V next = depth_seen(hn::IfThenElseZero(active, z)); // (finished lanes look up somewhere harmless)
-        const M done = hn::And(active, hn::Le(hn::Abs(hn::Sub(next, z)), tolerance));
-        result = hn::IfThenElse(done, next, result);
-        active = hn::AndNot(done, active);
-        z = hn::IfThenElse(active, next, z);
-        active = hn::AndNot(hn::IsNaN(z), active);
+    V z[4];
+    M active[4];
+    for (int n = 0; n < 4; ++n) {
+        z[n] = start[n];
+        fixed[n] = hn::Set(d, std::numeric_limits<double>::quiet_NaN());
+        active[n] = hn::Not(hn::IsNaN(z[n]));
     }
-    if (!hn::AllFalse(d, active)) {
-        const V seen = depth_seen(hn::IfThenElseZero(active, z));
-        result = hn::IfThenElse(hn::And(active, hn::Le(hn::Abs(hn::Sub(seen, z)), edge)), z, result);
+    for (int step = 0; step < depth_rule::fixed_point_steps; ++step) {
+        bool any = false;
+        for (int n = 0; n < 4; ++n) {
+            if (hn::AllFalse(d, active[n])) continue;
+            any = true;
+            const V next = depth_seen(n, hn::IfThenElseZero(active[n], z[n])); // (finished lanes: somewhere harmless)
+            const M done = hn::And(active[n], hn::Le(hn::Abs(hn::Sub(next, z[n])), tolerance));
+            fixed[n] = hn::IfThenElse(done, next, fixed[n]);
+            active[n] = hn::AndNot(done, active[n]);
+            z[n] = hn::IfThenElse(active[n], next, z[n]);
+            active[n] = hn::AndNot(hn::IsNaN(z[n]), active[n]);
+        }
+        if (!any) break;
     }
-    return result;
+    for (int n = 0; n < 4; ++n) {
+        if (hn::AllFalse(d, active[n])) continue;
+        const V seen = depth_seen(n, hn::IfThenElseZero(active[n], z[n]));
+        fixed[n] = hn::IfThenElse(hn::And(active[n], hn::Le(hn::Abs(hn::Sub(seen, z[n])), edge)), z[n], fixed[n]);
+    }
 }
 
 /// What depth_proxy starts from, per lane: the ray, its cell, and the eight candidates (each of the four nodes' start
@@ -260,13 +273,15 @@ HWY_INLINE LaneCandidates lane_candidates(const Slab& slab, V sigma, V tau, V mu
     LaneCandidates c = lane_cell(g, sigma, tau, mu, nu);
     const V one = hn::Set(d, 1.0);
     const LaneTaps at_ray = lane_taps(g, mu, nu);
+    V i[4], k[4];
     for (int n = 0; n < 4; ++n) {
-        const V i = n % 2 ? hn::Add(c.i0, one) : c.i0, k = n / 2 ? hn::Add(c.k0, one) : c.k0;
+        i[n] = n % 2 ? hn::Add(c.i0, one) : c.i0;
+        k[n] = n / 2 ? hn::Add(c.k0, one) : c.k0;
         V z[4];
-        LaneTexels(g, i, k, at_ray).depths(slab, z);
+        LaneTexels(g, i[n], k[n], at_ray).depths(slab, z);
         c.start[n] = lane_depth_over_taps(z, at_ray.w, edge);
-        c.fixed[n] = lane_fixed_point(slab, c.ray, i, k, c.start[n], edge);
     }
+    lane_fixed_points(slab, c.ray, i, k, c.start, edge, c.fixed);
     return c;
 }
 
@@ -524,6 +539,7 @@ int ShadeHitsWithDepth(const Slab& slab, Basis basis, const SlabHit* hits, int c
     const V edge = hn::Set(d, depth_rule::same_surface * g.st_z);
     const std::uint64_t every = lanes >= 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << lanes) - 1;
     VoteQueue queue;
+    int voted = 0;
     // The queue's rays, a full vector of them (or the last few, the tail repeating its last ray).
     auto vote = [&]() {
         V v[VoteQueue::fields];
@@ -572,11 +588,12 @@ int ShadeHitsWithDepth(const Slab& slab, Basis basis, const SlabHit* hits, int c
             for (int f = 0; f < 4; ++f) queue.lane[f][queue.size] = ray[f][n];
             for (int f = 0; f < 8; ++f) queue.lane[4 + f][queue.size] = cand[f][n];
             queue.at[queue.size++] = base + n;
+            ++voted;
             if (queue.size == lanes) vote();
         }
     }
     if (queue.size > 0) vote();
-    return count;
+    return voted;
 }
 
 const char* DepthTargetName() {
