@@ -103,64 +103,37 @@ Interval owned_mu(const TileGrid& grid, int tx, const LensMap& lens) {
                    lens.inverse(tx == grid.count - 1 ? inf : grid.begin(tx + 1)));
 }
 
-/// One axis of a slab for an eye on or below its ST plane: the ray's continuous node index as an affine function of
-/// its own sample index, sigma = a + b * mu (b = 0 with the eye on the ST plane: every line crosses it at the eye).
-struct UvAxis {
-    double a = 0, b = 0;
-    /// The mu whose rays have sigma in [lo, hi]: everything or nothing where b = 0.
-    Interval mu_of(double lo, double hi) const {
+/// One axis of the plane a slab's pieces lie on, in its continuous index x: sigma on the ST plane (an eye beyond it),
+/// the ray's own mu on the UV plane (an eye on or below it). The ray's node index there is sigma = a + b x (b = 0 with
+/// the eye on the ST plane: every line crosses that plane at the eye).
+struct PieceAxis {
+    bool on_uv = false;
+    AxisMap map{}; ///< (ST plane) the ray's mu from its sigma and back
+    double a = 0, b = 1;
+
+    double ray_mu(double x) const { return on_uv ? x : map.mu_of_sigma(x); }
+    double x_of_ray_mu(double mu) const { return on_uv ? mu : map.sigma_of_mu(mu); }
+    /// The x whose rays have sigma in [lo, hi]: everything or nothing where b = 0.
+    Interval support(double lo, double hi) const {
         if (b == 0) return a >= lo && a <= hi ? Interval{} : Interval{inf, -inf};
         return ordered((lo - a) / b, (hi - a) / b);
     }
 };
 
-/// UvAxis from the slab's spacing: S = E + (U - E) f with f = (E.z - d) / E.z, U = uv0 + (mu + 0.5) uv_step.
-UvAxis uv_axis(double st0, double st_step, double uv0, double uv_step, double eye, double f) {
-    return {(eye + (uv0 + 0.5 * uv_step - eye) * f - st0) / st_step, f * uv_step / st_step};
-}
-
-/// The pieces of slab si for an eye on or below its ST plane (eye.z in (0, d]), as polygons on the UV plane: the same
-/// nodes and tiles the rays need, found from the rays' UV points instead of their ST points.
-void add_uv_plane_pieces(const SlabGeometry& g, const Camera& c, const SlabRaySetup& lens, double radius,
-                         const TileLayout& layout, int si, const std::vector<std::vector<int>>& assignment, int pipe,
-                         Basis basis, std::vector<TilePiece>& pieces) {
-    const double f = (c.eye.z - g.st_z) / c.eye.z;
-    const UvAxis ax = uv_axis(g.st.x0, g.st.width() / (g.ns - 1), g.uv.x0, g.uv.width() / g.nu, c.eye.x, f);
-    const UvAxis ay = uv_axis(g.st.y0, g.st.height() / (g.nt - 1), g.uv.y0, g.uv.height() / g.nv, c.eye.y, f);
-    const Rect visible = visible_uv_region(g, c, 0.0);
-    Interval vm{g.mu_of(visible.x0), g.mu_of(visible.x1)}, vn{g.nu_of(visible.y0), g.nu_of(visible.y1)};
-    if (vm.empty() || vn.empty()) return;
-    vm = vm.padded();
-    vn = vn.padded();
-    const TileGrid &ug = layout.u_grid(si), &vg = layout.v_grid(si);
-    for (int k = 0; k < g.nt; ++k)
-        for (int i = 0; i < g.ns; ++i) {
-            if (pipe >= 0 && assignment[si][std::size_t(k) * g.ns + i] != pipe) continue;
-            const Interval rm = ax.mu_of(i - radius - pad, i + radius + pad) & vm;
-            const Interval rn = ay.mu_of(k - radius - pad, k + radius + pad) & vn;
-            if (rm.empty() || rn.empty()) continue;
-            const LensMap lu{lens.lens ? lens.lens_mu_a + double(lens.lens_mu_node) * i : 0.0,
-                             lens.lens ? double(lens.lens_mu_b) : 1.0};
-            const LensMap lv{lens.lens ? lens.lens_nu_a + double(lens.lens_nu_node) * k : 0.0,
-                             lens.lens ? double(lens.lens_nu_b) : 1.0};
-            const int ua = ug.tile_of(footprint_of(lu.of(rm.lo), g.nu)),
-                      ub = ug.tile_of(footprint_of(lu.of(rm.hi), g.nu));
-            const int va = vg.tile_of(footprint_of(lv.of(rn.lo), g.nv)),
-                      vb = vg.tile_of(footprint_of(lv.of(rn.hi), g.nv));
-            for (int ty = std::min(va, vb); ty <= std::max(va, vb); ++ty)
-                for (int tx = std::min(ua, ub); tx <= std::max(ua, ub); ++tx) {
-                    const Interval pm = rm & owned_mu(ug, tx, lu).padded(), pn = rn & owned_mu(vg, ty, lv).padded();
-                    if (pm.empty() || pn.empty()) continue;
-                    Polygon poly{{pm.lo, pn.lo}, {pm.hi, pn.lo}, {pm.hi, pn.hi}, {pm.lo, pn.hi}};
-                    if (basis == Basis::linear && !lens.lens) {
-                        // |(sigma - i) - (tau - k)| <= 1 with sigma and tau affine in mu and nu.
-                        poly = clip(poly, ax.b, -ay.b, i - k + 1 + pad - ax.a + ay.a);
-                        poly = clip(poly, -ax.b, ay.b, k - i + 1 + pad + ax.a - ay.a);
-                        if (poly.size() < 3) continue;
-                    }
-                    pieces.push_back(make_piece(layout, si, i, k, tx, ty, true, poly));
-                }
-        }
+/// The axes of slab g's piece plane for eye E (slab space) along x (st0, st_step, uv0, uv_step, eye: that axis's).
+PieceAxis piece_axis(bool on_uv, double st0, double st_step, double uv0, double uv_step, double eye, double eye_z,
+                     double d) {
+    PieceAxis p;
+    p.on_uv = on_uv;
+    if (!on_uv) {
+        p.map = {st0, st_step, uv0, uv_step, eye, eye_z / (eye_z - d)};
+        return p;
+    }
+    // S = E + (U - E) f with f = (E.z - d) / E.z <= 0, U = uv0 + (mu + 0.5) uv_step.
+    const double f = (eye_z - d) / eye_z;
+    p.a = (eye + (uv0 + 0.5 * uv_step - eye) * f - st0) / st_step;
+    p.b = f * uv_step / st_step;
+    return p;
 }
 
 } // namespace
@@ -176,55 +149,61 @@ std::vector<TilePiece> visible_tile_pieces(const std::vector<SlabGeometry>& slab
         // The support widened by the aperture; through a lens each node reads its own UV point (slab_ray_setup.h).
         const SlabRaySetup lens = make_slab_ray_setup(g, camera);
         const double radius = basis_radius(basis) * lens.aperture_scale;
-        if (!eye_beyond_st(g, c.eye)) {
-            add_uv_plane_pieces(g, c, lens, radius, layout, si, assignment, pipe, basis, pieces);
-            continue;
-        }
-        const double scale = c.eye.z / (c.eye.z - g.st_z);
-        const AxisMap ax{g.st.x0, g.st.width() / (g.ns - 1), g.uv.x0, g.uv.width() / g.nu, c.eye.x, scale};
-        const AxisMap ay{g.st.y0, g.st.height() / (g.nt - 1), g.uv.y0, g.uv.height() / g.nv, c.eye.y, scale};
+        // Beyond the ST plane the pieces lie on it; on it or below, its points are at or behind the eye, and the
+        // same lines are drawn where they cross the UV plane.
+        const bool on_uv = !eye_beyond_st(g, c.eye);
+        const PieceAxis ax = piece_axis(on_uv, g.st.x0, g.st.width() / (g.ns - 1), g.uv.x0, g.uv.width() / g.nu,
+                                        c.eye.x, c.eye.z, g.st_z);
+        const PieceAxis ay = piece_axis(on_uv, g.st.y0, g.st.height() / (g.nt - 1), g.uv.y0, g.uv.height() / g.nv,
+                                        c.eye.y, c.eye.z, g.st_z);
 
-        // Visible part of the ST grid, in node indices; the film's edges, so that every pixel's support is drawn.
-        const Rect visible = visible_st_region(g, c, 0.0);
-        Interval vs{g.sigma_of(visible.x0), g.sigma_of(visible.x1)}, vt{g.tau_of(visible.y0), g.tau_of(visible.y1)};
-        if (vs.empty() || vt.empty()) continue;
-        vs = vs.padded();
-        vt = vt.padded();
+        // The visible part of the plane, in its indices; the film's edges, so that every pixel's support is drawn.
+        Interval vx, vy;
+        if (on_uv) {
+            const Rect visible = visible_uv_region(g, c, 0.0);
+            vx = {g.mu_of(visible.x0), g.mu_of(visible.x1)};
+            vy = {g.nu_of(visible.y0), g.nu_of(visible.y1)};
+        } else {
+            const Rect visible = visible_st_region(g, c, 0.0);
+            vx = {g.sigma_of(visible.x0), g.sigma_of(visible.x1)};
+            vy = {g.tau_of(visible.y0), g.tau_of(visible.y1)};
+        }
+        if (vx.empty() || vy.empty()) continue;
+        vx = vx.padded();
+        vy = vy.padded();
 
         const TileGrid &ug = layout.u_grid(si), &vg = layout.v_grid(si);
         for (int k = 0; k < g.nt; ++k)
             for (int i = 0; i < g.ns; ++i) {
                 if (pipe >= 0 && assignment[si][std::size_t(k) * g.ns + i] != pipe) continue;
-                const Interval rs = Interval{i - radius - pad, i + radius + pad} & vs;
-                const Interval rt = Interval{k - radius - pad, k + radius + pad} & vt;
-                if (rs.empty() || rt.empty()) continue;
+                const Interval rx = ax.support(i - radius - pad, i + radius + pad) & vx;
+                const Interval ry = ay.support(k - radius - pad, k + radius + pad) & vy;
+                if (rx.empty() || ry.empty()) continue;
                 const LensMap lu{lens.lens ? lens.lens_mu_a + double(lens.lens_mu_node) * i : 0.0,
                                  lens.lens ? double(lens.lens_mu_b) : 1.0};
                 const LensMap lv{lens.lens ? lens.lens_nu_a + double(lens.lens_nu_node) * k : 0.0,
                                  lens.lens ? double(lens.lens_nu_b) : 1.0};
-                const int ua = ug.tile_of(footprint_of(lu.of(ax.mu_of_sigma(rs.lo)), g.nu));
-                const int ub = ug.tile_of(footprint_of(lu.of(ax.mu_of_sigma(rs.hi)), g.nu));
-                const int va = vg.tile_of(footprint_of(lv.of(ay.mu_of_sigma(rt.lo)), g.nv));
-                const int vb = vg.tile_of(footprint_of(lv.of(ay.mu_of_sigma(rt.hi)), g.nv));
-                const int tx0 = std::min(ua, ub), tx1 = std::max(ua, ub), ty0 = std::min(va, vb),
-                          ty1 = std::max(va, vb);
-                for (int ty = ty0; ty <= ty1; ++ty)
-                    for (int tx = tx0; tx <= tx1; ++tx) {
-                        // The node indices whose footprints this tile owns.
-                        const Interval ts =
-                            ordered(ax.sigma_of_mu(owned_mu(ug, tx, lu).lo), ax.sigma_of_mu(owned_mu(ug, tx, lu).hi));
-                        const Interval tt =
-                            ordered(ay.sigma_of_mu(owned_mu(vg, ty, lv).lo), ay.sigma_of_mu(owned_mu(vg, ty, lv).hi));
-                        const Interval ps = rs & ts.padded(), pt = rt & tt.padded();
-                        if (ps.empty() || pt.empty()) continue;
-                        Polygon poly{{ps.lo, pt.lo}, {ps.hi, pt.lo}, {ps.hi, pt.hi}, {ps.lo, pt.hi}};
+                const int ua = ug.tile_of(footprint_of(lu.of(ax.ray_mu(rx.lo)), g.nu));
+                const int ub = ug.tile_of(footprint_of(lu.of(ax.ray_mu(rx.hi)), g.nu));
+                const int va = vg.tile_of(footprint_of(lv.of(ay.ray_mu(ry.lo)), g.nv));
+                const int vb = vg.tile_of(footprint_of(lv.of(ay.ray_mu(ry.hi)), g.nv));
+                for (int ty = std::min(va, vb); ty <= std::max(va, vb); ++ty)
+                    for (int tx = std::min(ua, ub); tx <= std::max(ua, ub); ++tx) {
+                        // The part of the plane whose footprints this tile owns.
+                        const Interval owned_u = owned_mu(ug, tx, lu), owned_v = owned_mu(vg, ty, lv);
+                        const Interval tx_range = ordered(ax.x_of_ray_mu(owned_u.lo), ax.x_of_ray_mu(owned_u.hi));
+                        const Interval ty_range = ordered(ay.x_of_ray_mu(owned_v.lo), ay.x_of_ray_mu(owned_v.hi));
+                        const Interval px = rx & tx_range.padded(), py = ry & ty_range.padded();
+                        if (px.empty() || py.empty()) continue;
+                        Polygon poly{{px.lo, py.lo}, {px.hi, py.lo}, {px.hi, py.hi}, {px.lo, py.hi}};
                         if (basis == Basis::linear && !lens.lens) {
-                            // The hexagon of the six triangles around the node: |(sigma - i) - (tau - k)| <= 1.
-                            poly = clip(poly, 1, -1, i - k + 1 + pad);
-                            poly = clip(poly, -1, 1, k - i + 1 + pad);
+                            // The hexagon of the six triangles around the node, |(sigma - i) - (tau - k)| <= 1, with
+                            // sigma and tau affine in the plane's indices.
+                            poly = clip(poly, ax.b, -ay.b, i - k + 1 + pad - ax.a + ay.a);
+                            poly = clip(poly, -ax.b, ay.b, k - i + 1 + pad + ax.a - ay.a);
                             if (poly.size() < 3) continue;
                         }
-                        pieces.push_back(make_piece(layout, si, i, k, tx, ty, false, poly));
+                        pieces.push_back(make_piece(layout, si, i, k, tx, ty, on_uv, poly));
                     }
             }
     }
