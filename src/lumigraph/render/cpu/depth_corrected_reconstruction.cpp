@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Depth-corrected reconstruction per ray in double precision: rt's --depth stored path and its oracle.
+// Depth-corrected reconstruction per ray in double precision: the oracle of --depth stored, which rt and sw run in SIMD
+// lanes with these operations (depth_lanes.cpp).
 #include "lumigraph/render/cpu/depth_corrected_reconstruction.h"
 
 #include "lumigraph/render/cpu/depth_lanes.h"

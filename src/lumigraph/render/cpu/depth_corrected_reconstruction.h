@@ -9,7 +9,7 @@
 
 namespace lumigraph {
 
-/// The depth path's numbers, one copy for the per-ray code and its SIMD twin (detail/depth_lanes.h).
+/// The depth path's numbers, one copy for the per-ray code and its SIMD twin (render/cpu/depth_lanes.h).
 namespace depth_rule {
 /// Depth differences below this (slab space, as a fraction of st_z) are one surface.
 inline constexpr double same_surface = 0.03;
@@ -47,14 +47,17 @@ inline bool is_far(const SlabGeometry& g, double z) {
 std::optional<Color4> reconstruct_ray_with_depth(const LightField& lf, Basis basis, const Vec3& eye, const Vec3& ray);
 
 /// The same for a ray already known to meet `slab` at `hit` (continuous indices; sigma and tau within the node grid):
-/// the colour reconstruct_ray_with_depth gives when the slab rule picks `slab`. sw's depth path, one texel at a time.
+/// the colour reconstruct_ray_with_depth gives when the slab rule picks `slab`; what rt's and sw's depth paths compute
+/// for each of their rays, in SIMD lanes (detail::shade_hits_with_depth).
 Color4 shade_with_depth(const Slab& slab, Basis basis, const SlabHit& hit);
 
 /// Every pixel of `camera` through reconstruct_ray_with_depth (the oracle of rt --depth stored), rounded to RGBA8.
 Image reconstruct_reference_with_depth(const LightField& lf, Basis basis, const Camera& camera, Rgba8 background = {});
 
-/// Pixels [x0, x1) x [y0, y1) of `camera` through reconstruct_ray_with_depth into `out` (RGBA8 words, camera.width per
-/// row, row 0 at the bottom); returns how many some slab covered. rt's depth path, one film block at a time.
+/// Pixels [x0, x1) x [y0, y1) of `camera` into `out` (RGBA8 words, camera.width per row, row 0 at the bottom): the slab
+/// rule per pixel, then each slab's rays through detail::shade_hits_with_depth (reconstruct_ray_with_depth's colour,
+/// the slab cameras mapped once per block); returns how many some slab covered. rt's depth path, a film block at a
+/// time.
 std::int64_t reconstruct_block_with_depth(const LightField& lf, Basis basis, const Camera& camera,
                                           std::uint32_t background, int x0, int x1, int y0, int y1, std::uint32_t* out);
 

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The depth path a SIMD vector of rays at a time, in double precision: every function here is the lane-wise twin of
 // one in depth_corrected_reconstruction.cpp, with the same operations in the same order (no contraction into fused
-// multiply-adds: ISO C++ mode, -ffp-contract=off), so each lane gets the per-ray code's bits. Rays whose candidates
-// need the vote of the 4x4 nodes wait in a queue until they fill a vector of their own.
+// multiply-adds: both files are built with -ffp-contract=off), so each lane gets the per-ray code's bits. Rays whose
+// candidates need the vote of the 4x4 nodes wait in a queue until they fill a vector of their own.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "lumigraph/render/cpu/depth_lanes.cpp"
 #include <hwy/foreach_target.h> // IWYU pragma: keep
@@ -11,7 +11,6 @@
 
 #include "lumigraph/render/cpu/depth_corrected_reconstruction.h"
 #include "lumigraph/render/cpu/depth_lanes.h"
-#include "lumigraph/render/cpu/simd_limit.h"
 
 #include <algorithm>
 #include <cmath>
@@ -72,12 +71,12 @@ struct LaneTexels {
     /// The depth samples of the four taps.
     void depths(const Slab& slab, V z[4]) const {
         const D d;
-#if HWY_ARCH_X86 && (HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX2)
+#if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX2 // (AVX2, and every AVX-512 target below)
         const hn::RebindToSigned<D> di;
         const hn::Rebind<float, D> df;
         for (int t = 0; t < 4; ++t) {
             const auto index = hn::ConvertTo(di, at[t]);
-#if HWY_TARGET == HWY_AVX3
+#if HWY_TARGET <= HWY_AVX3
             z[t] = hn::PromoteTo(d, hn::Vec<decltype(df)>{_mm512_i64gather_ps(index.raw, slab.depth(), 4)});
 #else
             z[t] = hn::PromoteTo(d, hn::Vec<decltype(df)>{_mm256_i64gather_ps(slab.depth(), index.raw, 4)});
@@ -95,7 +94,7 @@ struct LaneTexels {
     /// The RGBA channels of the four taps: rgba[t][channel].
     void colours(const Slab& slab, V rgba[4][4]) const {
         const D d;
-#if HWY_ARCH_X86 && (HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX2)
+#if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX2
         if (!slab.node_texel_offsets()) {
             const hn::RebindToSigned<D> di;
             const hn::Rebind<std::int32_t, D> d32;
@@ -103,7 +102,7 @@ struct LaneTexels {
             const auto byte = hn::Set(d32, 0xFF);
             for (int t = 0; t < 4; ++t) {
                 const auto index = hn::ConvertTo(di, at[t]);
-#if HWY_TARGET == HWY_AVX3
+#if HWY_TARGET <= HWY_AVX3
                 const hn::Vec<decltype(d32)> word{_mm512_i64gather_epi32(index.raw, base, 4)};
 #else
                 const hn::Vec<decltype(d32)> word{_mm256_i64gather_epi32(base, index.raw, 4)};
@@ -298,7 +297,7 @@ HWY_INLINE void lane_surface_at(const Slab& slab, Basis basis, V sigma, V tau, c
     HWY_ALIGN double lane_sigma[most_lanes], lane_tau[most_lanes];
     hn::Store(sigma, d, lane_sigma);
     hn::Store(tau, d, lane_tau);
-    int count = 0;
+    int count = 0; // (st_weights's count depends on the basis alone: the same in every lane)
     for (std::size_t n = 0; n < hn::Lanes(d); ++n) {
         NodeWeight w[max_basis_nodes];
         count = st_weights(basis, float(lane_sigma[n]), float(lane_tau[n]), g.ns, g.nt, w);
@@ -461,7 +460,8 @@ HWY_INLINE LaneDepth lane_depth_proxy(const Slab& slab, const LaneCandidates& c,
         M here = hn::And(open, hn::Gt(count, hn::Set(d, double(k))));
         if (k > 0) here = hn::AndNot(hn::Le(hn::Sub(cand[k - 1], cand[k]), dedup), here);
         if (hn::AllFalse(d, here)) continue;
-        const LaneVote v = lane_vote_for(slab, c, sigma, tau, cand[k], edge);
+        // (Lanes not voting here look up depth 0, inside every image, not their -infinity.)
+        const LaneVote v = lane_vote_for(slab, c, sigma, tau, hn::IfThenElseZero(here, cand[k]), edge);
         // A winner: the lane is decided.
         const M wins = hn::And(here, hn::Ge(v.share, half));
         if (!hn::AllFalse(d, wins)) {
@@ -596,10 +596,6 @@ int ShadeHitsWithDepth(const Slab& slab, Basis basis, const SlabHit* hits, int c
     return voted;
 }
 
-const char* DepthTargetName() {
-    return hwy::TargetName(HWY_TARGET);
-}
-
 } // namespace lumigraph::detail::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
@@ -607,15 +603,9 @@ HWY_AFTER_NAMESPACE();
 namespace lumigraph::detail {
 
 HWY_EXPORT(ShadeHitsWithDepth);
-HWY_EXPORT(DepthTargetName);
 
 int shade_hits_with_depth(const Slab& slab, Basis basis, const SlabHit* hits, int count, std::uint32_t* out) {
     return HWY_DYNAMIC_DISPATCH(ShadeHitsWithDepth)(slab, basis, hits, count, out);
-}
-
-const char* depth_simd_target() {
-    apply_simd_limit_from_environment();
-    return HWY_DYNAMIC_DISPATCH(DepthTargetName)();
 }
 
 } // namespace lumigraph::detail

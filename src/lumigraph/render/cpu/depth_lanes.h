@@ -15,7 +15,4 @@ namespace lumigraph::detail {
 /// the vote (depth_proxy's candidates neither all on one surface nor all unknown).
 int shade_hits_with_depth(const Slab& slab, Basis basis, const SlabHit* hits, int count, std::uint32_t* out);
 
-/// Name of the SIMD target shade_hits_with_depth dispatches to on this CPU.
-const char* depth_simd_target();
-
 } // namespace lumigraph::detail

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // sw's intermediate with depth correction: each texel is the depth-corrected reconstruction of the ray from the eye
-// through its UV point, the per-ray function rt's depth path runs (depth_corrected_reconstruction.h).
+// through its UV point (depth_corrected_reconstruction.h), a row of them at a time in SIMD lanes (depth_lanes.h).
 #include "lumigraph/render/cpu/depth_corrected_reconstruction.h"
 #include "lumigraph/render/cpu/depth_lanes.h"
 #include "lumigraph/render/cpu/sw_frame.h"

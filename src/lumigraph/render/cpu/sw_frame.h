@@ -61,7 +61,8 @@ struct SwFrame {
     RtFrame rt; ///< per-slab ray set-up: the warp decides coverage and the slab exactly as rt does
     std::vector<SwSlabSetup> slabs;
     /// Where set (render --depth stored), every texel is the depth-corrected reconstruction of its ray from this light
-    /// field's depth maps (depth_corrected_reconstruction.h, one texel at a time, no pieces); the warp is unchanged.
+    /// field's depth maps (depth_corrected_reconstruction.h, a row of texels at a time in SIMD lanes, no pieces); the
+    /// warp is unchanged.
     const LightField* depth_maps = nullptr;
 };
 
@@ -113,7 +114,7 @@ SwFrame make_sw_frame(const LightField& lf, const Camera& camera, Basis basis, s
 
 /// Reconstructs intermediate texels [x0, x1) x [y0, y1) of slab `slab` into frame.slabs[slab].pixels (or .sums).
 FetchCounts sw_reconstruct_block(const SwFrame& frame, int slab, int x0, int x1, int y0, int y1);
-/// The same with depth correction (frame.depth_maps set; pixels only): scalar, double precision.
+/// The same with depth correction (frame.depth_maps set; pixels only): double precision, SIMD lanes (depth_lanes.h).
 FetchCounts sw_reconstruct_block_with_depth(const SwFrame& frame, int slab, int x0, int x1, int y0, int y1);
 
 /// Warps the intermediates onto film pixels [x0, x1) x [y0, y1) of `out` (frame.rt.width words per row).

@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "lumigraph/render/decoded/frame_bands.h"
 
-#include "lumigraph/render/slab_rule.h"
 #include "lumigraph/render/tiled/tile_pieces.h"
 
 #include <algorithm>
@@ -41,11 +40,6 @@ std::vector<std::size_t> rt_frame_bands(const std::vector<SlabGeometry>& slabs, 
         out.push_back(p.tile);
         // The tile's border row is the next band's first.
         if (p.ty + 1 < layout.v_grid(p.slab).count) out.push_back(p.tile + 1);
-    }
-    for (int s = 0; s < int(slabs.size()); ++s) {
-        const Vec3 eye = slab_camera(slabs[std::size_t(s)], camera).eye;
-        if (eye_can_see_slab(slabs[std::size_t(s)], eye) && !eye_beyond_st(slabs[std::size_t(s)], eye))
-            add_all_bands(slabs[std::size_t(s)], layout, s, out);
     }
     return out;
 }

@@ -15,8 +15,7 @@
 namespace lumigraph {
 
 /// Bands (ids of `layout`, made by TileLayout::row_bands for `slabs`) holding every sample rt's kernels weight for
-/// `camera` (world space): the pieces gl draws, each tile with its border row. A slab seen from between its planes
-/// (gl draws nothing there, rt does) gives all its bands.
+/// `camera` (world space): the pieces gl draws (for any eye: tile_pieces.h), each tile with its border row.
 std::vector<std::size_t> rt_frame_bands(const std::vector<SlabGeometry>& slabs, const TileLayout& layout,
                                         const Camera& camera, Basis basis);
 

@@ -21,9 +21,10 @@ extern const char* const gl_piece_vertex_shader;
 /// prelude from their C++ definitions.
 /// Each program is specialised (`v`) to its basis, to one slab or several and to the lens or none, so that llvmpipe,
 /// which runs both sides of a branch on a uniform, runs only the code the frame needs.
-/// `filtered` (GlOptions::texture_filter): the indices interpolated across the node's quad instead (they are affine in
-/// the ST plane), the slab rule recomputed only against other slabs, and the UV lookup filtered by the texture unit.
-/// `weight_in_alpha` (filtered only, every sample opaque): one target, the weight written as its alpha.
+/// `filtered` (GlOptions::texture_filter): the indices interpolated across the node's piece instead (they are affine in
+/// its plane, the ST or the UV one), the slab rule recomputed only against other slabs, and the UV lookup filtered by
+/// the texture unit. `weight_in_alpha` (filtered only, every sample opaque): one target, the weight written as its
+/// alpha.
 struct FragmentVariant {
     bool filtered = false, weight_in_alpha = false;
     Basis basis = Basis::bilinear;

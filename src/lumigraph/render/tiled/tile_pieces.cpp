@@ -120,7 +120,8 @@ struct PieceAxis {
     }
 };
 
-/// The axes of slab g's piece plane for eye E (slab space) along x (st0, st_step, uv0, uv_step, eye: that axis's).
+/// One axis of a slab's piece plane: st0, st_step, uv0, uv_step and eye (slab space) along that axis, eye_z the eye's
+/// height and d the ST plane's.
 PieceAxis piece_axis(bool on_uv, double st0, double st_step, double uv0, double uv_step, double eye, double eye_z,
                      double d) {
     PieceAxis p;
