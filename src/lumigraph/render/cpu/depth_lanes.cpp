@@ -427,8 +427,8 @@ HWY_INLINE M lane_depth_without_vote(const SlabGeometry& g, const LaneCandidates
     return hn::Or(inside, none);
 }
 
-/// depth_proxy per lane from its candidates: the nearest candidate its vote finds there (the first branch, all eight
-/// within one surface, included).
+/// depth_proxy per lane from its candidates, for rays that lane_depth_without_vote left undecided: the nearest
+/// candidate its vote finds there.
 HWY_INLINE LaneDepth lane_depth_proxy(const Slab& slab, const LaneCandidates& c, V sigma, V tau, V edge) {
     const D d;
     const SlabGeometry& g = slab.geometry();
@@ -450,9 +450,7 @@ HWY_INLINE LaneDepth lane_depth_proxy(const Slab& slab, const LaneCandidates& c,
             cand[b + 1] = lo;
         }
     LaneDepth out{hn::Set(d, depth_rule::far_z(g)), zero, zero};
-    const M inside = hn::And(hn::Eq(count, hn::Set(d, 8.0)), hn::Le(hn::Sub(cand[0], cand[7]), edge));
-    out.z = hn::IfThenElse(inside, cand[0], out.z);
-    M open = hn::Not(inside); // lanes whose vote has not decided yet
+    M open = hn::FirstN(d, hn::Lanes(d)); // lanes whose vote has not decided yet
     V best_share = hn::Set(d, -1.0), best_behind = zero;
     M best_counted = hn::Not(hn::FirstN(d, hn::Lanes(d)));
     const V dedup = hn::Set(d, 1e-9 * g.st_z), half = hn::Set(d, 0.5), one = hn::Set(d, 1.0);
@@ -494,7 +492,7 @@ HWY_INLINE LaneDepth lane_depth_proxy(const Slab& slab, const LaneCandidates& c,
     return out;
 }
 
-/// shade_with_depth per lane, from the lanes' candidates (the vote where they need one).
+/// shade_with_depth per lane, from the candidates of rays that need the vote.
 HWY_INLINE void shade_lanes(const Slab& slab, Basis basis, V sigma, V tau, const LaneCandidates& c, V edge, V rgba[4]) {
     const D d;
     const LaneDepth depth = lane_depth_proxy(slab, c, sigma, tau, edge);
