@@ -156,12 +156,13 @@ TEST(DecodedTileCache, AViewOfFewNodesDecodesPartOfTheSlabAndAReplayDecodesNothi
     }
 }
 
-TEST(DecodedTileCache, SwNodeContrastEqualsTheWholeDecodedOne) {
+TEST(DecodedTileCache, SwContrastEqualsTheWholeDecodedOne) {
     WorkerPool pool(2);
     for (const Encoded& e : encodings()) {
         const Slab whole = decode_compressed_slab(e.slab, pool, e.name);
         const DecodedTileCache cache(stored(e.slab), 1 << 20, "test");
-        EXPECT_EQ(cache.node_contrast(0), detail::node_contrast(whole)) << e.name;
+        EXPECT_EQ(cache.contrast(0).nodes, detail::node_contrast(whole)) << e.name;
+        EXPECT_EQ(cache.contrast(0).uv_curvature, detail::slab_contrast(whole).uv_curvature) << e.name;
     }
 }
 

@@ -45,18 +45,21 @@ Shares read_shares(const std::string& path, int parts) {
         s.light_fields.push_back(read_light_field_share(path, share->owned));
         s.shares.push_back(share);
     }
-    // sw's contrasts: the shares' subsets or-ed together, as the ranks do.
+    // sw's contrasts: the shares' subsets or-ed together and their curvature sums added, as the ranks do.
     for (std::size_t si = 0; si < info.slabs.size(); ++si) {
         std::vector<Rgba8> all;
+        std::uint64_t squares = 0;
         for (const LightField& lf : s.light_fields) {
+            squares += detail::uv_curvature_squares(lf.slab(int(si)));
             const std::vector<Rgba8> part = detail::node_contrast_samples(lf.slab(int(si)));
             if (all.empty()) all.assign(part.size(), Rgba8{0, 0, 0, 0});
             for (std::size_t n = 0; n < part.size(); ++n)
                 all[n] = Rgba8{std::uint8_t(all[n].r | part[n].r), std::uint8_t(all[n].g | part[n].g),
                                std::uint8_t(all[n].b | part[n].b), std::uint8_t(all[n].a | part[n].a)};
         }
-        const double c = detail::node_contrast_of_samples(info.slabs[si], all);
-        for (auto& share : s.shares) share->node_contrasts.push_back(c);
+        const SlabContrast c{detail::node_contrast_of_samples(info.slabs[si], all),
+                             detail::uv_curvature_of_squares(info.slabs[si], squares)};
+        for (auto& share : s.shares) share->contrasts.push_back(c);
     }
     return s;
 }

@@ -146,3 +146,32 @@ TEST(SwExactness, HeldOutLegoKnightsViewMatchesRt) {
         EXPECT_GE(psnr(sw, rt), 45.0) << i << "," << k;
     }
 }
+
+TEST(SwExactness, AgreesWithRtThroughAFocalPlaneFromAnyEye) {
+    // A focal plane off the UV plane moves each node's lookups by its own fraction of a sample: the intermediate's
+    // texels straddle the node images' samples, and the warp's linear blend misses the kink of the bilinear UV
+    // reconstruction there unless the grid is fine enough for the images' curvature. The eyes near the ST plane are
+    // where the ST rule alone asks for one texel per sample (measured 34.9-37.3 dB before the curvature rule).
+    const LightField& lf = scene_light_field("fruit", false);
+    std::vector<NamedView> views = eye_anywhere_views();
+    views.push_back({"off_axis", off_axis_view({48, 40})});
+    for (const NamedView& v : views)
+        for (const auto& [focal, aperture] : std::vector<std::pair<double, double>>{{-0.3, 0}, {0.4, 0}, {-0.3, 2}})
+            for (Basis b : all_bases) {
+                Camera c = v.camera;
+                c.focal_plane_z = focal;
+                c.aperture = aperture;
+                FrameStats rt_stats, sw_stats;
+                const Image rt = render("rt", lf, b, c, &rt_stats), sw = render("sw", lf, b, c, &sw_stats);
+                const double p = psnr(rt, sw);
+                std::printf("[ lens sw vs rt ] %-19s focal %5.2f aperture %3.1f %-9s %6.2f dB, max %3d\n",
+                            v.name.c_str(), focal, aperture, basis_name(b), p, max_channel_difference(rt, sw));
+                EXPECT_EQ(sw_stats.covered, rt_stats.covered) << v.name << " " << basis_name(b);
+                // Measured 47.9-64 dB: where both rules ask for more than sw_max_texels_per_sample the worst is a
+                // focal plane between the planes seen from afar (--sw-scale 2: 54 dB). The constant basis's pieces
+                // hold without a widened kernel (45.8-62.7 dB, 29.8 uncut); its widened box jumps inside the warp's
+                // texels (41.5-57.2 dB).
+                const double floor = b != Basis::constant ? 47.0 : aperture > 1 ? 41.0 : 45.0;
+                EXPECT_GE(p, floor) << v.name << " focal " << focal << " aperture " << aperture << " " << basis_name(b);
+            }
+}

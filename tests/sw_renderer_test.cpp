@@ -144,9 +144,9 @@ TEST(SwRenderer, ReconstructsOnlyTheContributingRegionAtTheResolutionRule) {
     EXPECT_NEAR(detail::make_sw_frame(lf, c, Basis::bilinear, 0, 2.0).slabs[0].width,
                 512 + 2 * detail::sw_margin_texels, 3);
     const double st_step = 31.0 / 256 * (c.eye.z - 1) / c.eye.z;
-    EXPECT_NEAR(detail::make_sw_frame(lf, c, Basis::bilinear, 0, 1.0, {3.0 / st_step}).slabs[0].width,
+    EXPECT_NEAR(detail::make_sw_frame(lf, c, Basis::bilinear, 0, 1.0, {{3.0 / st_step}}).slabs[0].width,
                 512 + 2 * detail::sw_margin_texels, 3);
-    EXPECT_NEAR(detail::make_sw_frame(lf, c, Basis::bilinear, 0, 1.0, {1.9 / st_step}).slabs[0].width,
+    EXPECT_NEAR(detail::make_sw_frame(lf, c, Basis::bilinear, 0, 1.0, {{1.9 / st_step}}).slabs[0].width,
                 256 + 2 * detail::sw_margin_texels + 1, 2);
     // Rolled by 45 degrees, 20 degree field of view: the corner rays reach +-tan(10 deg) E.z sqrt(2) on the
     // UV plane.
@@ -155,6 +155,41 @@ TEST(SwRenderer, ReconstructsOnlyTheContributingRegionAtTheResolutionRule) {
     const double half = std::tan(10 * M_PI / 180) * c.eye.z * std::sqrt(2.0) * (1 - 1.0 / 256);
     EXPECT_NEAR(fr.slabs[0].region.x1, half, 1e-6);
     EXPECT_NEAR(fr.slabs[0].region.y0, -half, 1e-6);
+}
+
+TEST(SwRenderer, ThroughAFocalPlaneTheGridFollowsTheNodeImagesCurvature) {
+    // Node images alike (node contrast 0): a ramp along u (curvature 0) and stripes one sample wide along u (second
+    // differences of 510 levels along u, 0 along v).
+    const SlabGeometry g = benchmark_slab_geometry(8, 8, 64, 64);
+    auto light_field = [&](bool stripes) {
+        Slab slab = Slab::allocate(g);
+        for (int k = 0; k < g.nt; ++k)
+            for (int i = 0; i < g.ns; ++i)
+                for (int v = 0; v < g.nv; ++v)
+                    for (int u = 0; u < g.nu; ++u) {
+                        const auto level = std::uint8_t(stripes ? 255 * (u % 2) : 4 * u);
+                        slab.mutable_node_image(i, k)[v * g.nu + u] = {level, level, level, 255};
+                    }
+        std::vector<Slab> slabs;
+        slabs.push_back(std::move(slab));
+        return LightField(std::move(slabs));
+    };
+    const LightField ramp = light_field(false), stripes = light_field(true);
+    const SlabContrast flat = detail::slab_contrast(ramp.slab(0)), curved = detail::slab_contrast(stripes.slab(0));
+    EXPECT_EQ(flat.nodes, 0);
+    EXPECT_EQ(flat.uv_curvature, 0);
+    EXPECT_EQ(curved.nodes, 0);
+    // About as many u terms as v terms, half of them 510: the RMS lies near 510 / sqrt(2).
+    EXPECT_NEAR(curved.uv_curvature, 510 / std::sqrt(2.0), 20);
+    // An eye just beyond the ST plane: the ST step per UV sample is about 0, so only the curvature asks for texels.
+    Camera near = Camera::look_at({0.1, 0.05, 1.02}, {0, 0, 0}, {0, 1, 0}, 60, 64, 64);
+    const double plain_pitch = detail::make_sw_frame(stripes, near, Basis::bilinear, 0, 1.0, {curved}).slabs[0].pitch_x;
+    EXPECT_NEAR(plain_pitch, g.uv.width() / g.nu, 1e-12) << "without a lens every lookup lies on a sample";
+    near.focal_plane_z = -0.3;
+    const detail::SwFrame off = detail::make_sw_frame(stripes, near, Basis::bilinear, 0, 1.0, {curved});
+    EXPECT_NEAR(off.slabs[0].pitch_x, plain_pitch / detail::sw_max_texels_per_sample, 1e-12);
+    const detail::SwFrame smooth = detail::make_sw_frame(ramp, near, Basis::bilinear, 0, 1.0, {flat});
+    EXPECT_NEAR(smooth.slabs[0].pitch_x, plain_pitch, 1e-12) << "a ramp has no kinks to miss";
 }
 
 TEST(SwRenderer, ReportsTheIntermediateAndTheTimeSplit) {

@@ -72,14 +72,17 @@ DistributedRenderer::DistributedRenderer(const MpiWorld& world, const std::strin
     world.agree_on(
         [&] { m_light_field = read_light_field_share(path, m_share->owned, pool.thread_count(), memory_limit); });
 
-    // sw's resolution rule reads every node: each rank contributes its nodes' subsets (zero elsewhere). The other
-    // methods have no such rule.
+    // sw's resolution rule reads every node: each rank contributes its nodes' subsets (zero elsewhere) and its nodes'
+    // integer sum of squared second differences (zero elsewhere). The other methods have no such rule.
     if (method == "sw")
         for (const Slab& slab : m_light_field.slabs()) {
             std::vector<Rgba8> samples = detail::node_contrast_samples(slab);
             MPI_Allreduce(MPI_IN_PLACE, samples.data(), int(samples.size() * sizeof(Rgba8)), MPI_BYTE, MPI_BOR,
                           MPI_COMM_WORLD);
-            m_share->node_contrasts.push_back(detail::node_contrast_of_samples(slab.geometry(), samples));
+            std::uint64_t squares = detail::uv_curvature_squares(slab);
+            MPI_Allreduce(MPI_IN_PLACE, &squares, 1, MPI_UINT64_T, MPI_SUM, MPI_COMM_WORLD);
+            m_share->contrasts.push_back({detail::node_contrast_of_samples(slab.geometry(), samples),
+                                          detail::uv_curvature_of_squares(slab.geometry(), squares)});
         }
 
     RenderOptions mine = options;

@@ -7,6 +7,7 @@
 #include "lumigraph/core/image.h"
 #include "lumigraph/lightfield/basis.h"
 #include "lumigraph/render/method_options.h"
+#include "lumigraph/render/slab_contrast.h"
 #include "lumigraph/render/sum_image.h"
 
 #include <cstdint>
@@ -29,8 +30,8 @@ enum class DepthSource { plane, stored };
 struct NodeShare {
     /// [slab][k * ns + i]: 1 where the node is this renderer's; its light field holds zeros at the others.
     std::vector<std::vector<std::uint8_t>> owned;
-    /// sw: node_contrast of each whole slab (its rule for the intermediate resolution reads every node).
-    std::vector<double> node_contrasts;
+    /// sw: the contrast of each whole slab (its rule for the intermediate resolution reads every node).
+    std::vector<SlabContrast> contrasts;
 
     bool owns(std::size_t slab, std::size_t node) const { return owned[slab][node] != 0; }
 };

@@ -47,7 +47,6 @@ Axis lay_axis(double lo, double hi, double pitch, double f, double e, double uv0
 
 /// The largest ST step per intermediate texel times the slab's node contrast (levels) that the resolution rule allows.
 constexpr double sw_blend_budget = 2.0;
-constexpr double sw_max_texels_per_sample = 4;
 
 /// Entries past the end of the pieces' tables: the widest float vector (AVX-512) of the kernels.
 constexpr std::size_t sw_table_padding = 16;
@@ -129,14 +128,31 @@ double node_contrast(const Slab& slab) {
     return node_contrast_of(slab.geometry(), [&](int i, int k, std::size_t n) { return slab.node_image(i, k)[n]; });
 }
 
+std::uint64_t uv_curvature_squares(const Slab& slab) {
+    return uv_curvature_squares_of(slab.geometry(),
+                                   [&](int i, int k, std::size_t n) { return slab.node_image(i, k)[n]; });
+}
+
+double uv_curvature_of_squares(const SlabGeometry& g, std::uint64_t squares) {
+    const std::size_t pixels = g.node_pixels(), stride = node_contrast_stride(g), nu = std::size_t(g.nu);
+    std::uint64_t terms = 0; // per node, then times the nodes and the three channels
+    for (std::size_t n = 0; n < pixels; n += stride) terms += (n % nu + 2 < nu) + (n + 2 * nu < pixels);
+    terms *= 3 * std::uint64_t(g.ns) * std::uint64_t(g.nt);
+    return terms ? std::sqrt(double(squares) / double(terms)) : 0.0;
+}
+
+SlabContrast slab_contrast(const Slab& slab) {
+    return {node_contrast(slab), uv_curvature_of_squares(slab.geometry(), uv_curvature_squares(slab))};
+}
+
 SwFrame make_sw_frame(const LightField& lf, const Camera& camera, Basis basis, std::uint32_t background, double scale,
-                      const std::vector<double>& contrasts, bool depth_corrected) {
+                      const std::vector<SlabContrast>& contrasts, bool depth_corrected) {
     SwFrame f;
     f.rt = make_rt_frame(lf, camera, basis, background);
     if (depth_corrected) f.depth_maps = &lf;
     for (const Slab& slab : lf.slabs()) {
         const SlabGeometry& g = slab.geometry();
-        const double contrast = f.slabs.size() < contrasts.size() ? contrasts[f.slabs.size()] : 0.0;
+        const SlabContrast contrast = f.slabs.size() < contrasts.size() ? contrasts[f.slabs.size()] : SlabContrast{};
         const Camera c = slab_camera(g, camera);
         SwSlabSetup w;
         const Vec3 e = c.eye;
@@ -165,13 +181,27 @@ SwFrame make_sw_frame(const LightField& lf, const Camera& camera, Basis basis, s
         // (below): one texel per UV sample is exact.
         const double texel_x = g.uv.width() / g.nu, texel_y = g.uv.height() / g.nv;
         const double st_scale_x = (g.ns - 1) / g.st.width(), st_scale_y = (g.nt - 1) / g.st.height();
-        // Through a lens (camera.h) the constant basis is not cut (its widened box jumps at every node's edge), and a
-        // node image stretched across the grid (|lens_mu_b| > 1 of its samples per grid sample) gets that many texels.
+        // Through a lens (camera.h) with a widened kernel (aperture > 1) the constant basis is not cut (its widened
+        // box jumps at several nodes' edges in a cell); without one a piece is still one node's, each node looking
+        // up its own UV point. A node image stretched across the grid (|lens_mu_b| > 1 of its samples per grid
+        // sample) gets that many texels.
         const SlabRaySetup& rs = f.rt.slabs[f.slabs.size()];
         // Depth correction reconstructs each texel's own ray (no pieces: a texel's node lookups follow its depth).
-        const bool pieced = basis == Basis::constant && !rs.lens && !depth_corrected;
-        int per_sample_x = pieced ? 1 : texels_per_sample(std::abs(fs) * texel_x * st_scale_x, contrast);
-        int per_sample_y = pieced ? 1 : texels_per_sample(std::abs(fs) * texel_y * st_scale_y, contrast);
+        const bool pieced = basis == Basis::constant && (!rs.lens || rs.aperture_scale == 1) && !depth_corrected;
+        int per_sample_x = pieced ? 1 : texels_per_sample(std::abs(fs) * texel_x * st_scale_x, contrast.nodes);
+        int per_sample_y = pieced ? 1 : texels_per_sample(std::abs(fs) * texel_y * st_scale_y, contrast.nodes);
+        // Lookups between the node images' samples: a focal plane off the UV plane moves each node's by its own
+        // fraction of a sample (lens_mu_node). The warp's linear blend between two texels then misses the kink of the
+        // bilinear UV reconstruction at a sample between them by up to the UV curvature times their distance in
+        // samples (|lens_mu_b| / texels per sample) / 4: held to the same budget. (Depth correction moves each
+        // texel's lookups too, but there the silhouettes dominate the error and its texels cost rt's rays: a finer
+        // grid made sw three times slower than rt for 4-6 dB closer to it; docs/depth.md.)
+        const auto off_samples = [&](float b, float node) {
+            const bool off = rs.lens && (node != 0 || b != 1);
+            return off ? texels_per_sample(std::max(1.0, std::abs(double(b))) / 4, contrast.uv_curvature) : 1;
+        };
+        per_sample_x = std::max(per_sample_x, off_samples(rs.lens_mu_b, rs.lens_mu_node));
+        per_sample_y = std::max(per_sample_y, off_samples(rs.lens_nu_b, rs.lens_nu_node));
         if (rs.lens) {
             const auto stretch = [](float b) { return int(std::clamp(std::ceil(std::abs(double(b))), 1.0, 4.0)); };
             per_sample_x = std::max(per_sample_x, stretch(rs.lens_mu_b));

@@ -6,6 +6,7 @@
 #include "lumigraph/lightfield/basis.h"
 #include "lumigraph/lightfield/light_field.h"
 #include "lumigraph/render/cpu/rt_frame.h"
+#include "lumigraph/render/slab_contrast.h"
 
 #include <algorithm>
 #include <cmath>
@@ -24,6 +25,9 @@ inline constexpr int sw_piece_margin_texels = 1;
 
 /// Film block size of the warp, in pixels (the unit of its work queue; the separable warp's tables hold one row).
 inline constexpr int sw_film_block_width = 64, sw_film_block_height = 16;
+
+/// The most texels per UV sample the resolution rule asks for on an axis (--sw-scale multiplies past it).
+inline constexpr double sw_max_texels_per_sample = 4;
 
 /// Largest intermediate side; a finer request (huge --sw-scale) widens the pitch to fit.
 inline constexpr int sw_max_intermediate_side = 8192;
@@ -106,11 +110,45 @@ std::vector<Rgba8> node_contrast_samples(const Slab& slab);
 /// node_contrast from the subsets of node_contrast_samples: the same value, bit for bit.
 double node_contrast_of_samples(const SlabGeometry& g, const std::vector<Rgba8>& samples);
 
+/// The sum over node images, RGB channels and the samples node_contrast reads of the squared second differences
+/// I[j - 1] - 2 I[j] + I[j + 1] along u and along v (where the three lie in the image), with sample n of node (i, k)
+/// given by `sample_at(i, k, n)`. An integer, so the sums of disjoint shares of the nodes (zeros elsewhere) add up to
+/// the whole slab's exactly, in any order.
+template <class SampleAt> std::uint64_t uv_curvature_squares_of(const SlabGeometry& g, SampleAt&& sample_at);
+std::uint64_t uv_curvature_squares(const Slab& slab);
+/// The RMS second difference (levels) from uv_curvature_squares_of's sum: how curved the node images are along u
+/// and v. Between two lookups that straddle a sample the bilinear UV reconstruction has a kink that a linear blend
+/// of the two misses by up to this times their distance in samples / 4.
+double uv_curvature_of_squares(const SlabGeometry& g, std::uint64_t squares);
+
+/// Both of sw's statistics of a whole slab.
+SlabContrast slab_contrast(const Slab& slab);
+
+template <class SampleAt> std::uint64_t uv_curvature_squares_of(const SlabGeometry& g, SampleAt&& sample_at) {
+    const std::size_t pixels = g.node_pixels(), stride = node_contrast_stride(g), nu = std::size_t(g.nu);
+    std::uint64_t sum = 0;
+    auto add = [&](Rgba8 a, Rgba8 b, Rgba8 c) {
+        const auto second = [](int x, int y, int z) {
+            const int d = x - 2 * y + z;
+            return std::uint64_t(d * d);
+        };
+        sum += second(a.r, b.r, c.r) + second(a.g, b.g, c.g) + second(a.b, b.b, c.b);
+    };
+    for (int k = 0; k < g.nt; ++k)
+        for (int i = 0; i < g.ns; ++i)
+            for (std::size_t n = 0; n < pixels; n += stride) {
+                const Rgba8 here = sample_at(i, k, n);
+                if (n % nu + 2 < nu) add(here, sample_at(i, k, n + 1), sample_at(i, k, n + 2));
+                if (n + 2 * nu < pixels) add(here, sample_at(i, k, n + nu), sample_at(i, k, n + 2 * nu));
+            }
+    return sum;
+}
+
 /// Builds the frame set-up of `camera` (world space) for every slab of `lf`. `scale` multiplies the intermediate
-/// resolution that the rule in docs/architecture.md ("sw") picks; `contrasts` holds node_contrast of each slab (empty:
+/// resolution that the rule in docs/architecture.md ("sw") picks; `contrasts` holds slab_contrast of each slab (empty:
 /// taken as 0, one texel per UV sample). `depth_corrected`: SwFrame::depth_maps is `lf`.
 SwFrame make_sw_frame(const LightField& lf, const Camera& camera, Basis basis, std::uint32_t background, double scale,
-                      const std::vector<double>& contrasts = {}, bool depth_corrected = false);
+                      const std::vector<SlabContrast>& contrasts = {}, bool depth_corrected = false);
 
 /// Reconstructs intermediate texels [x0, x1) x [y0, y1) of slab `slab` into frame.slabs[slab].pixels (or .sums).
 FetchCounts sw_reconstruct_block(const SwFrame& frame, int slab, int x0, int x1, int y0, int y1);

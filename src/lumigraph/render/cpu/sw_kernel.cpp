@@ -52,15 +52,19 @@ HWY_INLINE RgbaQ15<DF> intermediate_lanes(DF df, const SlabRaySetup& s, const Sw
     return reconstruct_sums<B>(df, s, l, l.covered, windows, rows);
 }
 
-/// The same through the camera's lens, as RGBA8 words: every index affine in the column (no pieces), the per-node
-/// path of rt (lens_sums-inl.h).
+/// The same through the camera's lens, as RGBA8 words: the per-node path of rt (lens_sums-inl.h), the indices affine
+/// in the column or, for the constant basis's pieces (a lens without a widened kernel), the pieces' tables.
 template <Basis B, class DF>
 HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> intermediate_lens_lanes(DF df, const SlabRaySetup& s, const SwSlabSetup& w,
                                                                      float tau, float nu, int i) {
     const auto fi = hn::Add(hn::Iota(df, 0.0f), hn::Set(df, float(i)));
-    const auto sigma = hn::Min(hn::Max(hn::MulAdd(fi, hn::Set(df, w.sigma_b), hn::Set(df, w.sigma_a)), hn::Zero(df)),
-                               hn::Set(df, float(s.ns - 1)));
-    const auto mu = hn::MulAdd(fi, hn::Set(df, w.mu_b), hn::Set(df, w.mu_a));
+    auto sigma = hn::Min(hn::Max(hn::MulAdd(fi, hn::Set(df, w.sigma_b), hn::Set(df, w.sigma_a)), hn::Zero(df)),
+                         hn::Set(df, float(s.ns - 1)));
+    auto mu = hn::MulAdd(fi, hn::Set(df, w.mu_b), hn::Set(df, w.mu_a));
+    if (B == Basis::constant && !w.column_sigma.empty()) {
+        sigma = hn::LoadU(df, w.column_sigma.data() + i);
+        mu = hn::LoadU(df, w.column_mu.data() + i);
+    }
     return reconstruct_lens_lanes<B>(df, s, sigma, hn::Set(df, tau), mu, hn::Set(df, nu),
                                      hn::FirstN(df, hn::Lanes(df)));
 }
@@ -75,7 +79,7 @@ template <Basis B> FetchCounts reconstruct_block_for(const SwFrame& f, int slab,
     std::int64_t vectors = 0;
     for (int y = y0; y < y1; ++y) {
         float tau = 0, nu = 0;
-        if (B == Basis::constant && !s.lens) {
+        if (B == Basis::constant && !w.row_tau.empty()) {
             tau = w.row_tau[std::size_t(y)];
             nu = w.row_nu[std::size_t(y)];
         } else {

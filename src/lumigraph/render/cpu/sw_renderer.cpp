@@ -40,8 +40,8 @@ SwRenderer::SwRenderer(const LightField& light_field, const RenderOptions& optio
     : SwRenderer(light_field, options, pool, {}) {}
 
 SwRenderer::SwRenderer(const LightField& light_field, const RenderOptions& options, WorkerPool& pool,
-                       std::vector<double> node_contrasts)
-    : m_light_field(light_field), m_options(options), m_contrasts(std::move(node_contrasts)), m_pool(pool),
+                       std::vector<SlabContrast> contrasts)
+    : m_light_field(light_field), m_options(options), m_contrasts(std::move(contrasts)), m_pool(pool),
       m_intermediates(std::size_t(light_field.slab_count())) {
     const bool measure = m_contrasts.empty();
     apply_simd_limit_from_environment();
@@ -53,13 +53,13 @@ SwRenderer::SwRenderer(const LightField& light_field, const RenderOptions& optio
             std::size_t(std::numeric_limits<std::int32_t>::max()))
             fail("sw: a slab of {} samples exceeds the 2^31 that 32-bit gather indices reach",
                  s.geometry().sample_count());
-        if (measure && !options.share) m_contrasts.push_back(detail::node_contrast(s));
+        if (measure && !options.share) m_contrasts.push_back(detail::slab_contrast(s));
     }
     if (options.share) {
-        if (options.share->node_contrasts.size() != light_field.slabs().size())
-            fail("sw: a node share needs the node contrast of each of the {} slabs, got {}", light_field.slab_count(),
-                 options.share->node_contrasts.size());
-        m_contrasts = options.share->node_contrasts;
+        if (options.share->contrasts.size() != light_field.slabs().size())
+            fail("sw: a node share needs the contrast of each of the {} slabs, got {}", light_field.slab_count(),
+                 options.share->contrasts.size());
+        m_contrasts = options.share->contrasts;
     }
 }
 

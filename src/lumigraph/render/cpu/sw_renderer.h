@@ -27,10 +27,10 @@ class SwRenderer final : public Renderer {
     /// `light_field` and `pool` must outlive the renderer. Throws lumigraph::Error on a bad option ("sw-scale" outside
     /// [1/16, 16]) or a slab too large for 32-bit gather indices.
     SwRenderer(const LightField& light_field, const RenderOptions& options, WorkerPool& pool);
-    /// The same with each slab's detail::node_contrast given (a light field whose samples are decoded on demand,
+    /// The same with each slab's detail::slab_contrast given (a light field whose samples are decoded on demand,
     /// render/decoded/: not all of them are there to measure).
     SwRenderer(const LightField& light_field, const RenderOptions& options, WorkerPool& pool,
-               std::vector<double> node_contrasts);
+               std::vector<SlabContrast> contrasts);
 
     const char* method() const override { return "sw"; }
     FrameStats render(const Camera& camera, Image& out) override;
@@ -51,7 +51,7 @@ class SwRenderer final : public Renderer {
     const LightField& m_light_field;
     RenderOptions m_options;
     double m_scale = 1;
-    std::vector<double> m_contrasts; ///< detail::node_contrast of each slab
+    std::vector<SlabContrast> m_contrasts; ///< detail::slab_contrast of each slab
     bool m_texel_windows = true;
     WorkerPool& m_pool;
     std::vector<Image> m_intermediates; ///< one per slab, reused across frames

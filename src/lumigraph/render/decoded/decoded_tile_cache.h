@@ -7,6 +7,7 @@
 #include "lumigraph/io/container.h"
 #include "lumigraph/lightfield/light_field.h"
 #include "lumigraph/parallel/worker_pool.h"
+#include "lumigraph/render/slab_contrast.h"
 #include "lumigraph/render/tiled/tile_layout.h"
 
 #include <cstddef>
@@ -63,8 +64,8 @@ class DecodedTileCache {
     /// in `bands` until the budget holds.
     FrameDecode make_resident(const std::vector<std::size_t>& bands, WorkerPool& pool);
 
-    /// detail::node_contrast of slab `slab` as if decoded whole, from single decoded samples (sw's resolution rule).
-    double node_contrast(int slab) const;
+    /// detail::slab_contrast of slab `slab` as if decoded whole, from single decoded samples (sw's resolution rule).
+    SlabContrast contrast(int slab) const;
 
   private:
     struct Reservation;

@@ -57,7 +57,7 @@ std::vector<std::size_t> sw_frame_bands(const detail::SwFrame& frame, const std:
             continue;
         }
         const TileGrid& vg = layout.v_grid(s);
-        const bool pieces = basis == Basis::constant; // make_sw_frame cuts pieces for the constant basis, lens-free
+        const bool pieces = basis == Basis::constant; // make_sw_frame cuts pieces for the constant basis here
         // Node columns: every stored texel column's sigma (the UV columns are whole rows of a band).
         std::vector<std::uint8_t> columns(std::size_t(g.ns), 0);
         for (int c = 0; c < w.width; ++c)

@@ -28,7 +28,7 @@ TileDecodingRenderer::TileDecodingRenderer(std::string_view method, DecodedTileC
     if (m_sw) {
         const MethodSpec& spec = renderer_method("sw");
         m_sw_scale = resolve_method_options("sw", spec.options, options.method).get("sw-scale");
-        for (int s = 0; s < cache.light_field().slab_count(); ++s) m_contrasts.push_back(cache.node_contrast(s));
+        for (int s = 0; s < cache.light_field().slab_count(); ++s) m_contrasts.push_back(cache.contrast(s));
         m_inner = std::make_unique<SwRenderer>(cache.light_field(), options, pool, m_contrasts);
     } else {
         m_inner = std::make_unique<RtRenderer>(cache.light_field(), options, pool);
