@@ -28,7 +28,8 @@ if(LUMIGRAPH_SANITIZE STREQUAL "address")
   add_link_options(-fsanitize=address,undefined)
 elseif(LUMIGRAPH_SANITIZE STREQUAL "thread")
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=thread)
+  # UBSan's runtime too: the SIMD kernels are compiled with it here (src/CMakeLists.txt).
+  add_link_options(-fsanitize=thread,undefined)
 endif()
 
 find_package(Threads REQUIRED)

@@ -14,6 +14,18 @@ target_link_libraries(lumigraph
 # The depth path's SIMD lanes reproduce its per-ray code bit for bit: no fused multiply-adds in either.
 set_source_files_properties(lumigraph/render/cpu/depth_corrected_reconstruction.cpp lumigraph/render/cpu/depth_lanes.cpp
   PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+# GCC compiles the Highway kernels under AddressSanitizer and UBSan together many times slower than under either alone
+# (rt_kernel.cpp, three targets: 1207 s against 216 s with ASan alone and 70 s with TSan + UBSan), which was most of
+# CI's time. So the asan build checks their memory and the tsan build their undefined behaviour; the kernels' tests
+# (the per-target ones included) run in both.
+set(LUMIGRAPH_SIMD_KERNEL_SOURCES lumigraph/render/cpu/rt_kernel.cpp lumigraph/render/cpu/sw_kernel.cpp
+  lumigraph/render/cpu/depth_lanes.cpp)
+if(LUMIGRAPH_SANITIZE STREQUAL "address")
+  set_property(SOURCE ${LUMIGRAPH_SIMD_KERNEL_SOURCES} APPEND PROPERTY COMPILE_OPTIONS -fno-sanitize=undefined)
+elseif(LUMIGRAPH_SANITIZE STREQUAL "thread")
+  set_property(SOURCE ${LUMIGRAPH_SIMD_KERNEL_SOURCES} APPEND PROPERTY COMPILE_OPTIONS -fsanitize=undefined
+    -fno-sanitize-recover=all)
+endif()
 if(LUMIGRAPH_WITH_GL)
   target_sources(lumigraph PRIVATE ${LUMIGRAPH_GL_SOURCES})
   target_link_libraries(lumigraph PRIVATE PkgConfig::EPOXY)
