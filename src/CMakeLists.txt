@@ -12,12 +12,12 @@ target_link_libraries(lumigraph
   PUBLIC fmt::fmt nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE lumigraph_warnings PNG::PNG JPEG::JPEG hdf5::hdf5 hwy::hwy squish::squish PkgConfig::ZSTD PkgConfig::DEFLATE)
 # The depth path's SIMD lanes reproduce its per-ray code bit for bit: no fused multiply-adds in either.
-set_source_files_properties(lumigraph/render/cpu/depth_corrected_reconstruction.cpp lumigraph/render/cpu/depth_lanes.cpp
-  PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+set_property(SOURCE lumigraph/render/cpu/depth_corrected_reconstruction.cpp lumigraph/render/cpu/depth_lanes.cpp
+  APPEND PROPERTY COMPILE_OPTIONS -ffp-contract=off)
 # GCC compiles the Highway kernels under AddressSanitizer and UBSan together many times slower than under either alone
 # (rt_kernel.cpp, three targets: 1207 s against 216 s with ASan alone and 70 s with TSan + UBSan), which was most of
-# CI's time. So the asan build checks their memory and the tsan build their undefined behaviour; the kernels' tests
-# (the per-target ones included) run in both.
+# CI's time. So the asan build checks their memory (every fast test) and the tsan build their undefined behaviour
+# (the renderers' tests and the per-target kernel tests, SimdTargets and DepthLanes).
 set(LUMIGRAPH_SIMD_KERNEL_SOURCES lumigraph/render/cpu/rt_kernel.cpp lumigraph/render/cpu/sw_kernel.cpp
   lumigraph/render/cpu/depth_lanes.cpp)
 if(LUMIGRAPH_SANITIZE STREQUAL "address")

@@ -46,6 +46,7 @@ Shares read_shares(const std::string& path, int parts) {
         s.shares.push_back(share);
     }
     // sw's contrasts: the shares' subsets or-ed together and their curvature sums added, as the ranks do.
+    const LightField whole = read_light_field(path);
     for (std::size_t si = 0; si < info.slabs.size(); ++si) {
         std::vector<Rgba8> all;
         std::uint64_t squares = 0;
@@ -57,6 +58,7 @@ Shares read_shares(const std::string& path, int parts) {
                 all[n] = Rgba8{std::uint8_t(all[n].r | part[n].r), std::uint8_t(all[n].g | part[n].g),
                                std::uint8_t(all[n].b | part[n].b), std::uint8_t(all[n].a | part[n].a)};
         }
+        EXPECT_EQ(squares, detail::uv_curvature_squares(whole.slab(int(si)))) << "the shares' sums add up exactly";
         const SlabContrast c{detail::node_contrast_of_samples(info.slabs[si], all),
                              detail::uv_curvature_of_squares(info.slabs[si], squares)};
         for (auto& share : s.shares) share->contrasts.push_back(c);

@@ -73,7 +73,8 @@ DistributedRenderer::DistributedRenderer(const MpiWorld& world, const std::strin
         [&] { m_light_field = read_light_field_share(path, m_share->owned, pool.thread_count(), memory_limit); });
 
     // sw's resolution rule reads every node: each rank contributes its nodes' subsets (zero elsewhere) and its nodes'
-    // integer sum of squared second differences (zero elsewhere). The other methods have no such rule.
+    // integer sum of squared second differences (zero elsewhere). The other methods have no such rule. (The curvature
+    // counts only through a lens, which partial sums refuse for now: it is kept so a share's contrast is the whole's.)
     if (method == "sw")
         for (const Slab& slab : m_light_field.slabs()) {
             std::vector<Rgba8> samples = detail::node_contrast_samples(slab);

@@ -178,7 +178,7 @@ SwFrame make_sw_frame(const LightField& lf, const Camera& camera, Basis basis, s
 
         // Resolution: a whole number of texels per UV sample, from the ST step per UV sample and the node contrast,
         // times --sw-scale. See docs/architecture.md, "sw". The constant basis is cut at its cell boundaries
-        // (below): one texel per UV sample is exact.
+        // (below): without a lens one texel per UV sample is exact.
         const double texel_x = g.uv.width() / g.nu, texel_y = g.uv.height() / g.nv;
         const double st_scale_x = (g.ns - 1) / g.st.width(), st_scale_y = (g.nt - 1) / g.st.height();
         // Through a lens (camera.h) with a widened kernel (aperture > 1) the constant basis is not cut (its widened
@@ -203,7 +203,9 @@ SwFrame make_sw_frame(const LightField& lf, const Camera& camera, Basis basis, s
         per_sample_x = std::max(per_sample_x, off_samples(rs.lens_mu_b, rs.lens_mu_node));
         per_sample_y = std::max(per_sample_y, off_samples(rs.lens_nu_b, rs.lens_nu_node));
         if (rs.lens) {
-            const auto stretch = [](float b) { return int(std::clamp(std::ceil(std::abs(double(b))), 1.0, 4.0)); };
+            const auto stretch = [](float b) {
+                return int(std::clamp(std::ceil(std::abs(double(b))), 1.0, sw_max_texels_per_sample));
+            };
             per_sample_x = std::max(per_sample_x, stretch(rs.lens_mu_b));
             per_sample_y = std::max(per_sample_y, stretch(rs.lens_nu_b));
         }

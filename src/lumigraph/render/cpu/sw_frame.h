@@ -52,7 +52,8 @@ struct SwSlabSetup {
     /// Constant basis only: the intermediate is cut into pieces, one per node column (row) whose cell the region
     /// meets, each reconstructed with its own node alone over the cell plus sw_piece_margin_texels, so that the warp
     /// never blends across a cell boundary. Stored column c holds grid column c - column_offset[m] of node column
-    /// m's piece, reconstructed at column_sigma[c] (= m) and column_mu[c]; rows likewise. Empty for other bases.
+    /// m's piece, reconstructed at column_sigma[c] (= m) and column_mu[c]; rows likewise. Empty for other bases, and
+    /// for the constant basis under depth correction or through a lens with a widened kernel.
     std::vector<float> column_sigma, column_mu, row_tau, row_nu;
     std::vector<std::int32_t> column_offset, row_offset; ///< per node column (ns) and row (nt)
     std::uint32_t* pixels = nullptr; ///< width * height RGBA8 words, row 0 at the lowest t; set by the renderer

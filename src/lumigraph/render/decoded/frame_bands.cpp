@@ -52,7 +52,8 @@ std::vector<std::size_t> sw_frame_bands(const detail::SwFrame& frame, const std:
         if (w.width <= 0 || w.height <= 0) continue;
         const SlabGeometry& g = slabs[std::size_t(s)];
         if (frame.rt.slabs[std::size_t(s)].lens) {
-            // Through a lens every node reads its own UV rows over a widened kernel: take the whole slab.
+            // Through a lens every node reads its own UV rows (over a widened kernel where the aperture is): take
+            // the whole slab.
             add_all_bands(g, layout, s, out);
             continue;
         }
