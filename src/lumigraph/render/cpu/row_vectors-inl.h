@@ -37,13 +37,17 @@ HWY_INLINE std::int64_t for_row_vectors_planes(DF df, int x0, int x1, const std:
         return dst;
     };
     for (; x + n <= x1; x += n, ++vectors) body(df, x, at(x));
-    if (x1 - x >= 4) {
-        HWY_ALIGN std::uint32_t tail[Planes][hn::MaxLanes(df)];
-        std::array<std::uint32_t*, Planes> dst;
-        for (std::size_t p = 0; p < Planes; ++p) dst[p] = tail[p];
-        body(df, x, dst);
-        for (std::size_t p = 0; p < Planes; ++p) std::copy(tail[p], tail[p] + (x1 - x), rows[p] + x);
-        return vectors + 1;
+    // A tail of 4 or more lanes is left only by vectors wider than 4 (the narrower ones' copy below would read past
+    // their one-vector buffer, which GCC warns of in the sanitizer builds).
+    if constexpr (hn::MaxLanes(df) > 4) {
+        if (x1 - x >= 4) {
+            HWY_ALIGN std::uint32_t tail[Planes][hn::MaxLanes(df)];
+            std::array<std::uint32_t*, Planes> dst;
+            for (std::size_t p = 0; p < Planes; ++p) dst[p] = tail[p];
+            body(df, x, dst);
+            for (std::size_t p = 0; p < Planes; ++p) std::copy(tail[p], tail[p] + (x1 - x), rows[p] + x);
+            return vectors + 1;
+        }
     }
     for (; x < x1; ++x) body(hn::CappedTag<float, 1>(), x, at(x));
     return vectors;
