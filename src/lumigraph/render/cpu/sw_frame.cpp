@@ -142,7 +142,7 @@ double uv_curvature_of_squares(const SlabGeometry& g, std::uint64_t squares) {
 }
 
 SlabContrast slab_contrast(const Slab& slab) {
-    return {node_contrast(slab), uv_curvature_of_squares(slab.geometry(), uv_curvature_squares(slab))};
+    return slab_contrast_of(slab.geometry(), [&](int i, int k, std::size_t n) { return slab.node_image(i, k)[n]; });
 }
 
 SwFrame make_sw_frame(const LightField& lf, const Camera& camera, Basis basis, std::uint32_t background, double scale,

@@ -124,6 +124,11 @@ double uv_curvature_of_squares(const SlabGeometry& g, std::uint64_t squares);
 
 /// Both of sw's statistics of a whole slab.
 SlabContrast slab_contrast(const Slab& slab);
+/// The same with sample n of node (i, k) given by `sample_at(i, k, n)` (a compressed slab's samples decoded one by
+/// one): the same value as slab_contrast of the decoded slab.
+template <class SampleAt> SlabContrast slab_contrast_of(const SlabGeometry& g, SampleAt&& sample_at) {
+    return {node_contrast_of(g, sample_at), uv_curvature_of_squares(g, uv_curvature_squares_of(g, sample_at))};
+}
 
 template <class SampleAt> std::uint64_t uv_curvature_squares_of(const SlabGeometry& g, SampleAt&& sample_at) {
     const std::size_t pixels = g.node_pixels(), stride = node_contrast_stride(g), nu = std::size_t(g.nu);

@@ -57,13 +57,15 @@ HWY_INLINE RgbaQ15<DF> intermediate_lanes(DF df, const SlabRaySetup& s, const Sw
 template <Basis B, class DF>
 HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> intermediate_lens_lanes(DF df, const SlabRaySetup& s, const SwSlabSetup& w,
                                                                      float tau, float nu, int i) {
-    const auto fi = hn::Add(hn::Iota(df, 0.0f), hn::Set(df, float(i)));
-    auto sigma = hn::Min(hn::Max(hn::MulAdd(fi, hn::Set(df, w.sigma_b), hn::Set(df, w.sigma_a)), hn::Zero(df)),
-                         hn::Set(df, float(s.ns - 1)));
-    auto mu = hn::MulAdd(fi, hn::Set(df, w.mu_b), hn::Set(df, w.mu_a));
+    hn::Vec<DF> sigma, mu;
     if (B == Basis::constant && !w.column_sigma.empty()) {
         sigma = hn::LoadU(df, w.column_sigma.data() + i);
         mu = hn::LoadU(df, w.column_mu.data() + i);
+    } else {
+        const auto fi = hn::Add(hn::Iota(df, 0.0f), hn::Set(df, float(i)));
+        sigma = hn::Min(hn::Max(hn::MulAdd(fi, hn::Set(df, w.sigma_b), hn::Set(df, w.sigma_a)), hn::Zero(df)),
+                        hn::Set(df, float(s.ns - 1)));
+        mu = hn::MulAdd(fi, hn::Set(df, w.mu_b), hn::Set(df, w.mu_a));
     }
     return reconstruct_lens_lanes<B>(df, s, sigma, hn::Set(df, tau), mu, hn::Set(df, nu),
                                      hn::FirstN(df, hn::Lanes(df)));

@@ -198,9 +198,8 @@ FrameDecode DecodedTileCache::make_resident(const std::vector<std::size_t>& band
 SlabContrast DecodedTileCache::contrast(int slab) const {
     const auto& c = m_stored.compressed[std::size_t(slab)];
     if (!c) return detail::slab_contrast(m_light_field.slab(slab));
-    const auto sample_at = [&](int i, int k, std::size_t n) { return decode_sample(*c, i, k, n); };
-    return {detail::node_contrast_of(c->geometry, sample_at),
-            detail::uv_curvature_of_squares(c->geometry, detail::uv_curvature_squares_of(c->geometry, sample_at))};
+    return detail::slab_contrast_of(c->geometry,
+                                    [&](int i, int k, std::size_t n) { return decode_sample(*c, i, k, n); });
 }
 
 } // namespace lumigraph
