@@ -14,6 +14,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <random>
 #include <string>
 #include <vector>
@@ -81,6 +82,25 @@ TEST(DepthLanes, EveryRayHasThePerRayCodesBitsUnderEveryTarget) {
                 std::printf("[ VOTES ] %-5s %-8s %5.1f %% of %lld rays\n", name, basis_name(b),
                             100.0 * double(voted) / double(rays), static_cast<long long>(rays));
             }
+        // The depths alone (gl's per-pixel pass): ray_depth's bits, both kinds of ray again.
+        for (const auto& [name, lf] :
+             {std::pair{"fruit", &fruit}, std::pair{"depth", &depth}, std::pair{"noisy", &noisy_depth}}) {
+            int voted = 0, divided = 0;
+            for (const Camera& c : views) {
+                const std::vector<SlabHit> hits = hits_of(*lf, c);
+                std::vector<RayDepth> got(hits.size());
+                voted += detail::depths_of_hits(lf->slab(0), hits.data(), int(hits.size()), got.data());
+                int wrong = 0;
+                for (std::size_t n = 0; n < hits.size(); ++n) {
+                    const RayDepth want = ray_depth(lf->slab(0), hits[n]);
+                    wrong += std::memcmp(&got[n], &want, sizeof want) != 0;
+                    divided += want.front_weight > 0;
+                }
+                EXPECT_EQ(wrong, 0) << name << " depths of " << hits.size();
+            }
+            EXPECT_GT(voted, 0) << name;
+            EXPECT_GT(divided, 0) << name;
+        }
     });
 }
 

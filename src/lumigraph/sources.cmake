@@ -57,6 +57,7 @@ set(LUMIGRAPH_RENDER_SOURCES
   analysis/tile_access.cpp
   render/cpu/reference_reconstruction.cpp
   render/cpu/depth_corrected_reconstruction.cpp
+  render/cpu/depth_film.cpp
   render/cpu/depth_lanes.cpp
   depth/plane_sweep_depth.cpp
   render/cpu/rt_frame.cpp

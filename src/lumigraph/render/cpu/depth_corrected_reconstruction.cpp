@@ -122,14 +122,6 @@ double node_fixed_point(const Slab& slab, const RayInSlab& r, int i, int k, doub
     return std::abs(depth_seen(z) - z) <= edge ? z : NAN;
 }
 
-/// The surfaces a ray meets, as the depth maps place them: the nearest that is there, and where the nodes are divided
-/// about an edge within a sample of the ray, the nearer surface with its share of the vote.
-struct RayDepth {
-    double z = 0;            ///< the surface the ray meets (far_z: a miss), or behind the edge
-    double front_z = 0;      ///< the nearer surface of a divided vote
-    double front_weight = 0; ///< its share of the vote, the rest z's; 0: no divided vote
-};
-
 RayDepth depth_proxy(const Slab& slab, const SlabHit& hit, const RayInSlab& r) {
     RayDepth out;
     if (!slab.has_depth()) return out;
@@ -277,6 +269,16 @@ Color4 shade_with_depth(const Slab& slab, Basis basis, const SlabHit& hit) {
     return c;
 }
 
+RayDepth ray_depth(const Slab& slab, const SlabHit& hit) {
+    if (!slab.has_depth()) return {};
+    return depth_proxy(slab, hit, ray_in_slab(slab.geometry(), hit));
+}
+
+Color4 surface_colour_at(const Slab& slab, Basis basis, const SlabHit& hit, double z) {
+    if (!slab.has_depth()) return shade_plain(slab, basis, hit);
+    return surface_at(slab, basis, hit, ray_in_slab(slab.geometry(), hit), z);
+}
+
 std::optional<Color4> reconstruct_ray_with_depth(const LightField& lf, Basis basis, const Vec3& eye, const Vec3& ray) {
     SlabHit hit{};
     const int best = choose_slab(lf, eye, ray, hit);
@@ -293,16 +295,16 @@ Image reconstruct_reference_with_depth(const LightField& lf, Basis basis, const 
     return out;
 }
 
-std::int64_t reconstruct_block_with_depth(const LightField& lf, Basis basis, const Camera& camera,
-                                          std::uint32_t background, int x0, int x1, int y0, int y1,
-                                          std::uint32_t* out) {
-    // The slab rule per pixel, with each slab's camera mapped into its space once per block instead of once per ray;
-    // then each slab's rays shaded together (detail::shade_hits_with_depth: SIMD lanes where they can).
-    std::vector<Camera> slab_cameras;
-    for (const Slab& slab : lf.slabs()) slab_cameras.push_back(slab_camera(slab.geometry(), camera));
-    std::vector<std::vector<SlabHit>> hits(lf.slabs().size());
-    std::vector<std::vector<std::uint32_t*>> pixels(lf.slabs().size());
-    std::int64_t covered = 0;
+void block_hits(const LightField& lf, const std::vector<Camera>& slab_cameras, int x0, int x1, int y0, int y1,
+                BlockHits& out) {
+    // The slab rule per pixel, with each slab's camera mapped into its space once per block instead of once per ray.
+    out.hits.resize(lf.slabs().size());
+    out.pixels.resize(lf.slabs().size());
+    for (std::size_t s = 0; s < out.hits.size(); ++s) {
+        out.hits[s].clear();
+        out.pixels[s].clear();
+    }
+    const std::int64_t width = slab_cameras.empty() ? 0 : slab_cameras[0].width;
     for (int y = y0; y < y1; ++y)
         for (int x = x0; x < x1; ++x) {
             SlabHit hit{};
@@ -313,20 +315,30 @@ std::int64_t reconstruct_block_with_depth(const LightField& lf, Basis basis, con
                     ray = slab_cameras[std::size_t(s)].ray_direction(x + 0.5, y + 0.5);
                 },
                 hit);
-            std::uint32_t& pixel = out[std::size_t(y) * camera.width + x];
-            if (best < 0) {
-                pixel = background;
-                continue;
-            }
-            ++covered;
-            hits[std::size_t(best)].push_back(hit);
-            pixels[std::size_t(best)].push_back(&pixel);
+            if (best < 0) continue;
+            out.hits[std::size_t(best)].push_back(hit);
+            out.pixels[std::size_t(best)].push_back(std::int64_t(y) * width + x);
         }
+}
+
+std::int64_t reconstruct_block_with_depth(const LightField& lf, Basis basis, const Camera& camera,
+                                          std::uint32_t background, int x0, int x1, int y0, int y1,
+                                          std::uint32_t* out) {
+    // Each slab's rays shaded together (detail::shade_hits_with_depth: SIMD lanes where they can).
+    std::vector<Camera> slab_cameras;
+    for (const Slab& slab : lf.slabs()) slab_cameras.push_back(slab_camera(slab.geometry(), camera));
+    for (int y = y0; y < y1; ++y)
+        std::fill(out + std::size_t(y) * camera.width + x0, out + std::size_t(y) * camera.width + x1, background);
+    BlockHits block;
+    block_hits(lf, slab_cameras, x0, x1, y0, y1, block);
+    std::int64_t covered = 0;
     std::vector<std::uint32_t> words;
-    for (std::size_t s = 0; s < hits.size(); ++s) {
-        words.resize(hits[s].size());
-        detail::shade_hits_with_depth(lf.slab(int(s)), basis, hits[s].data(), int(hits[s].size()), words.data());
-        for (std::size_t n = 0; n < words.size(); ++n) *pixels[s][n] = words[n];
+    for (std::size_t s = 0; s < block.hits.size(); ++s) {
+        const std::vector<SlabHit>& hits = block.hits[s];
+        words.resize(hits.size());
+        detail::shade_hits_with_depth(lf.slab(int(s)), basis, hits.data(), int(hits.size()), words.data());
+        for (std::size_t n = 0; n < words.size(); ++n) out[block.pixels[s][n]] = words[n];
+        covered += std::int64_t(hits.size());
     }
     return covered;
 }

@@ -7,6 +7,9 @@
 #include "lumigraph/render/cpu/reference_reconstruction.h"
 #include "lumigraph/render/slab_rule.h"
 
+#include <cstdint>
+#include <vector>
+
 namespace lumigraph {
 
 /// The depth path's numbers, one copy for the per-ray code and its SIMD twin (render/cpu/depth_lanes.h).
@@ -33,6 +36,14 @@ inline bool is_far(const SlabGeometry& g, double z) {
 }
 } // namespace depth_rule
 
+/// The surfaces a ray meets, as the depth maps place them: the nearest that is there, and where the nodes are divided
+/// about an edge within a sample of the ray, the nearer surface with its share of the vote.
+struct RayDepth {
+    double z = 0;            ///< the surface the ray meets (depth_rule::far_z: a miss), or behind the edge
+    double front_z = 0;      ///< the nearer surface of a divided vote
+    double front_weight = 0; ///< its share of the vote, the rest z's; 0: no divided vote
+};
+
 /// reconstruct_ray with depth correction: the basis nodes of the ray's ST point, each looked up at the UV crossing of
 /// the line from the node through the ray's point at its depth, over the samples of that surface only. The depth:
 /// candidates are the four nodes around the ray's ST point's fixed points of their depth maps along the ray (start at
@@ -51,6 +62,14 @@ std::optional<Color4> reconstruct_ray_with_depth(const LightField& lf, Basis bas
 /// for each of their rays, in SIMD lanes (detail::shade_hits_with_depth).
 Color4 shade_with_depth(const Slab& slab, Basis basis, const SlabHit& hit);
 
+/// The depth shade_with_depth gives the ray (the candidates and their vote above); (0, 0, 0) for a slab without depth.
+RayDepth ray_depth(const Slab& slab, const SlabHit& hit);
+
+/// The colour shade_with_depth gives the ray on the surface at depth z alone (its weights renormalised over the nodes
+/// that see it; far_z: the samples of a miss): shade_with_depth is surface_colour_at(z) blended towards
+/// surface_colour_at(front_z) by front_weight.
+Color4 surface_colour_at(const Slab& slab, Basis basis, const SlabHit& hit, double z);
+
 /// Every pixel of `camera` through reconstruct_ray_with_depth (the oracle of rt --depth stored), rounded to RGBA8.
 Image reconstruct_reference_with_depth(const LightField& lf, Basis basis, const Camera& camera, Rgba8 background = {});
 
@@ -58,6 +77,15 @@ Image reconstruct_reference_with_depth(const LightField& lf, Basis basis, const 
 /// rule per pixel, then each slab's rays through detail::shade_hits_with_depth (reconstruct_ray_with_depth's colour,
 /// the slab cameras mapped once per block); returns how many some slab covered. rt's depth path, a film block at a
 /// time.
+/// The rays of pixels [x0, x1) x [y0, y1) of `camera` that some slab covers, by the slab rule, grouped by slab: the
+/// hits and the pixels' indices (y * camera.width + x) of each. `slab_cameras`: slab_camera of each slab.
+struct BlockHits {
+    std::vector<std::vector<SlabHit>> hits;
+    std::vector<std::vector<std::int64_t>> pixels;
+};
+void block_hits(const LightField& lf, const std::vector<Camera>& slab_cameras, int x0, int x1, int y0, int y1,
+                BlockHits& out);
+
 std::int64_t reconstruct_block_with_depth(const LightField& lf, Basis basis, const Camera& camera,
                                           std::uint32_t background, int x0, int x1, int y0, int y1, std::uint32_t* out);
 

@@ -523,22 +523,19 @@ struct VoteQueue {
     int size = 0;
 };
 
-} // namespace depth_lanes
-
-int ShadeHitsWithDepth(const Slab& slab, Basis basis, const SlabHit* hits, int count, std::uint32_t* out) {
-    if (!slab.has_depth()) {
-        for (int n = 0; n < count; ++n) out[n] = pack_rgba(rounded_rgba8(shade_with_depth(slab, basis, hits[n]), {}));
-        return 0;
-    }
-    using namespace depth_lanes;
+/// The depth path's rays a vector at a time: each vector's candidates, then `decided(sigma, tau, c, z, mask, here,
+/// at)` for its lanes (bits of `mask`) that need no vote, on depth z; the others queued until a vector of them is full
+/// (or the last few, the tail repeating its last ray), then `voted(sigma, tau, c, size, at)`. `at` holds the rays'
+/// indices into `hits`. Returns how many rays needed the vote.
+template <class Decided, class Voted>
+HWY_INLINE int for_each_ray_depth(const Slab& slab, const SlabHit* hits, int count, Decided&& decided, Voted&& voted) {
     const D d;
     const SlabGeometry& g = slab.geometry();
     const int lanes = int(hn::Lanes(d));
     const V edge = hn::Set(d, depth_rule::same_surface * g.st_z);
     const std::uint64_t every = lanes >= 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << lanes) - 1;
     VoteQueue queue;
-    int voted = 0;
-    // The queue's rays, a full vector of them (or the last few, the tail repeating its last ray).
+    int voted_rays = 0;
     auto vote = [&]() {
         V v[VoteQueue::fields];
         for (int f = 0; f < VoteQueue::fields; ++f) {
@@ -547,9 +544,7 @@ int ShadeHitsWithDepth(const Slab& slab, Basis basis, const SlabHit* hits, int c
         }
         LaneCandidates c = lane_cell(g, v[0], v[1], v[2], v[3]);
         for (int n = 0; n < 4; ++n) c.start[n] = v[4 + n], c.fixed[n] = v[8 + n];
-        V rgba[4];
-        shade_lanes(slab, basis, v[0], v[1], c, edge, rgba);
-        store_lanes(rgba, queue.size, every, queue.at, out);
+        voted(v[0], v[1], c, queue.size, queue.at);
         queue.size = 0;
     };
     for (int base = 0; base < count; base += lanes) {
@@ -563,18 +558,14 @@ int ShadeHitsWithDepth(const Slab& slab, Basis basis, const SlabHit* hits, int c
         }
         const V sigma = hn::Load(d, ray[0]), tau = hn::Load(d, ray[1]);
         const LaneCandidates c = lane_candidates(slab, sigma, tau, hn::Load(d, ray[2]), hn::Load(d, ray[3]), edge);
-        // Most rays need no vote: shaded here. The others wait in the queue for a vector of their kind.
+        // Most rays need no vote: done here. The others wait in the queue for a vector of their kind.
         V z;
-        const M decided = lane_depth_without_vote(g, c, edge, z);
+        const M without_vote = lane_depth_without_vote(g, c, edge, z);
         HWY_ALIGN std::uint8_t bits[8] = {};
-        hn::StoreMaskBits(d, decided, bits);
+        hn::StoreMaskBits(d, without_vote, bits);
         std::uint64_t mask = 0;
         for (int byte = 0; byte < 8; ++byte) mask |= std::uint64_t(bits[byte]) << (8 * byte);
-        if (mask & every) {
-            V rgba[4];
-            lane_surface_at(slab, basis, sigma, tau, c.ray, z, decided, rgba);
-            store_lanes(rgba, here, mask, at, out);
-        }
+        if (mask & every) decided(sigma, tau, c, z, without_vote, mask, here, at);
         if ((mask & every) == every) continue;
         HWY_ALIGN double cand[8][most_lanes];
         for (int n = 0; n < 4; ++n) {
@@ -586,12 +577,64 @@ int ShadeHitsWithDepth(const Slab& slab, Basis basis, const SlabHit* hits, int c
             for (int f = 0; f < 4; ++f) queue.lane[f][queue.size] = ray[f][n];
             for (int f = 0; f < 8; ++f) queue.lane[4 + f][queue.size] = cand[f][n];
             queue.at[queue.size++] = base + n;
-            ++voted;
+            ++voted_rays;
             if (queue.size == lanes) vote();
         }
     }
     if (queue.size > 0) vote();
-    return voted;
+    return voted_rays;
+}
+
+} // namespace depth_lanes
+
+int ShadeHitsWithDepth(const Slab& slab, Basis basis, const SlabHit* hits, int count, std::uint32_t* out) {
+    if (!slab.has_depth()) {
+        for (int n = 0; n < count; ++n) out[n] = pack_rgba(rounded_rgba8(shade_with_depth(slab, basis, hits[n]), {}));
+        return 0;
+    }
+    using namespace depth_lanes;
+    const D d;
+    const int lanes = int(hn::Lanes(d));
+    const V edge = hn::Set(d, depth_rule::same_surface * slab.geometry().st_z);
+    const std::uint64_t every = lanes >= 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << lanes) - 1;
+    return for_each_ray_depth(
+        slab, hits, count,
+        [&](V sigma, V tau, const LaneCandidates& c, V z, M decided, std::uint64_t mask, int here, const int* at) {
+            V rgba[4];
+            lane_surface_at(slab, basis, sigma, tau, c.ray, z, decided, rgba);
+            store_lanes(rgba, here, mask, at, out);
+        },
+        [&](V sigma, V tau, const LaneCandidates& c, int size, const int* at) {
+            V rgba[4];
+            shade_lanes(slab, basis, sigma, tau, c, edge, rgba);
+            store_lanes(rgba, size, every, at, out);
+        });
+}
+
+int DepthsOfHits(const Slab& slab, const SlabHit* hits, int count, RayDepth* out) {
+    if (!slab.has_depth()) {
+        for (int n = 0; n < count; ++n) out[n] = RayDepth{};
+        return 0;
+    }
+    using namespace depth_lanes;
+    const D d;
+    const V edge = hn::Set(d, depth_rule::same_surface * slab.geometry().st_z);
+    auto store = [&](const LaneDepth& depth, int here, std::uint64_t take, const int* at) {
+        HWY_ALIGN double z[most_lanes], front_z[most_lanes], front_weight[most_lanes];
+        hn::Store(depth.z, d, z);
+        hn::Store(depth.front_z, d, front_z);
+        hn::Store(depth.front_weight, d, front_weight);
+        for (int n = 0; n < here; ++n)
+            if (take >> n & 1) out[at[n]] = RayDepth{z[n], front_z[n], front_weight[n]};
+    };
+    return for_each_ray_depth(
+        slab, hits, count,
+        [&](V, V, const LaneCandidates&, V z, M, std::uint64_t mask, int here, const int* at) {
+            store(LaneDepth{z, hn::Zero(d), hn::Zero(d)}, here, mask, at);
+        },
+        [&](V sigma, V tau, const LaneCandidates& c, int size, const int* at) {
+            store(lane_depth_proxy(slab, c, sigma, tau, edge), size, ~std::uint64_t(0), at);
+        });
 }
 
 } // namespace lumigraph::detail::HWY_NAMESPACE
@@ -601,9 +644,14 @@ HWY_AFTER_NAMESPACE();
 namespace lumigraph::detail {
 
 HWY_EXPORT(ShadeHitsWithDepth);
+HWY_EXPORT(DepthsOfHits);
 
 int shade_hits_with_depth(const Slab& slab, Basis basis, const SlabHit* hits, int count, std::uint32_t* out) {
     return HWY_DYNAMIC_DISPATCH(ShadeHitsWithDepth)(slab, basis, hits, count, out);
+}
+
+int depths_of_hits(const Slab& slab, const SlabHit* hits, int count, RayDepth* out) {
+    return HWY_DYNAMIC_DISPATCH(DepthsOfHits)(slab, hits, count, out);
 }
 
 } // namespace lumigraph::detail

@@ -4,6 +4,7 @@
 
 #include "lumigraph/lightfield/basis.h"
 #include "lumigraph/lightfield/slab.h"
+#include "lumigraph/render/cpu/depth_corrected_reconstruction.h"
 #include "lumigraph/render/slab_rule.h"
 
 #include <cstdint>
@@ -14,5 +15,9 @@ namespace lumigraph::detail {
 /// rays at a time in double precision with the per-ray code's operations in its order. Returns how many rays needed
 /// the vote (depth_proxy's candidates neither all on one surface nor all unknown).
 int shade_hits_with_depth(const Slab& slab, Basis basis, const SlabHit* hits, int count, std::uint32_t* out);
+
+/// ray_depth(slab, hits[n]) for n < count, bit for bit, the same way (the depth an object-order method's fragments
+/// take per pixel: gl's depth path). Returns how many rays needed the vote.
+int depths_of_hits(const Slab& slab, const SlabHit* hits, int count, RayDepth* out);
 
 } // namespace lumigraph::detail
