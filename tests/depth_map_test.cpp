@@ -11,6 +11,7 @@
 #include "lumigraph/synth/truth.h"
 #include "support/cli_run.h"
 #include "support/errors.h"
+#include "support/gl.h"
 #include "support/image_compare.h"
 #include "support/temp_folder.h"
 
@@ -387,9 +388,15 @@ TEST(DepthMap, CommandsEstimateRenderAndRefuseWithOneLine) {
     EXPECT_EQ(r.exit_code, 0) << r.output;
     r = test::run_cli("render '" + out + "' --depth stored --method sw" + view + "-o '" + dir.file("y.png") + "'");
     EXPECT_EQ(r.exit_code, 0) << r.output;
+    std::string no_gl;
+    if (!test::gl_usable(&no_gl)) return; // (gl's own tests say why)
     r = test::run_cli("render '" + out + "' --depth stored --method gl" + view + "-o '" + dir.file("z.png") + "'");
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    r = test::run_cli("render '" + out + "' --depth stored --method gl --tiles 2" + view + "-o '" + dir.file("w.png") +
+                      "'");
     EXPECT_NE(r.exit_code, 0);
-    EXPECT_NE(r.output.find("use rt or sw"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("tiles must be 1"), std::string::npos) << r.output;
+    EXPECT_FALSE(std::filesystem::exists(dir.file("w.png")));
 }
 
 } // namespace

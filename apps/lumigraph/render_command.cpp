@@ -188,8 +188,9 @@ void add_render_command(CLI::App& app) {
     cmd->add_option("--method", args->method, "reconstruction method: " + renderer_method_names())
         ->capture_default_str();
     cmd->add_option("--basis", args->basis, "ST basis: " + basis_names())->capture_default_str();
-    cmd->add_option("--depth", args->depth,
-                    "focus of each node's UV lookup: plane (the UV plane) or stored (the file's depth maps; rt)")
+    cmd->add_option(
+           "--depth", args->depth,
+           "focus of each node's UV lookup: plane (the UV plane) or stored (the file's depth maps; rt, sw, gl)")
         ->capture_default_str();
     cmd->add_option("--threads", args->threads, "worker threads (0 = all cores)")->capture_default_str();
     cmd->add_option("--path", args->path_file, "camera path JSON: renders every camera into the -o folder");

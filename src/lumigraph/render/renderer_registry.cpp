@@ -39,8 +39,8 @@ const MethodSpec& renderer_method(std::string_view name) {
 std::unique_ptr<Renderer> make_renderer(std::string_view method, const LightField& light_field,
                                         const RenderOptions& options, WorkerPool& pool) {
     if (options.depth == DepthSource::stored) {
-        if (method != "rt" && method != "sw")
-            fail("--depth stored: method '{}' has no depth correction yet; use rt or sw", method);
+        if (method != "rt" && method != "sw" && method != "gl")
+            fail("--depth stored: method '{}' has no depth correction yet; use rt, sw or gl", method);
         bool any = false;
         for (const Slab& s : light_field.slabs()) any = any || s.has_depth();
         if (!any)

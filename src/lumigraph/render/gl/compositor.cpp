@@ -2,6 +2,7 @@
 // Software compositing of the pipes' partial images.
 #include "lumigraph/render/gl/compositor.h"
 
+#include "lumigraph/render/cpu/reference_reconstruction.h"
 #include "lumigraph/render/sum_image.h"
 
 #include <algorithm>
@@ -63,6 +64,46 @@ std::int64_t composite_partials(const std::vector<PartialImage>& partials, Rgba8
     std::int64_t all = 0;
     for (const std::int64_t c : covered) all += c;
     return all;
+}
+
+std::int64_t composite_depth_partials(const std::vector<PartialImage>& partials, const DepthFilm& film,
+                                      Rgba8 background, WorkerPool& pool, Image& out) {
+    const int width = film.width, height = film.height;
+    if (out.width() != width || out.height() != height) out = Image(width, height);
+    const int workers = pool.thread_count();
+    pool.run([&](int worker) {
+        const int y0 = height * worker / workers, y1 = height * (worker + 1) / workers;
+        for (int y = y0; y < y1; ++y) {
+            Rgba8* row = out.row(y);
+            for (int x = 0; x < width; ++x) {
+                const std::size_t p = std::size_t(y) * std::size_t(width) + std::size_t(x);
+                const float* depth = &film.depth[p * 4];
+                if (depth[3] < 0) {
+                    row[x] = background;
+                    continue;
+                }
+                // Exact sums of multiples of 2^-12, so in any pipe order; then surface_at's division per surface.
+                float back[5] = {}, front[5] = {};
+                for (const PartialImage& part : partials) {
+                    for (std::size_t k = 0; k < 4; ++k) {
+                        back[k] += part.color[p * 4 + k];
+                        front[k] += part.front_color[p * 4 + k];
+                    }
+                    back[4] += part.weight[p];
+                    front[4] += part.front_weight[p];
+                }
+                Color4 c{};
+                for (std::size_t k = 0; k < 4; ++k) c[k] = back[4] > 0 ? 255.0 * back[k] / back[4] : 0.0;
+                if (depth[2] > 0)
+                    for (std::size_t k = 0; k < 4; ++k) {
+                        const double f = front[4] > 0 ? 255.0 * front[k] / front[4] : 0.0;
+                        c[k] += double(depth[2]) * (f - c[k]);
+                    }
+                row[x] = rounded_rgba8(c, background);
+            }
+        }
+    });
+    return film.covered;
 }
 
 } // namespace lumigraph::detail

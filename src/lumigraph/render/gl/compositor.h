@@ -17,4 +17,10 @@ namespace lumigraph::detail {
 std::int64_t composite_partials(const std::vector<PartialImage>& partials, Rgba8 background, WorkerPool& pool,
                                 Image& out);
 
+/// The depth path's compositing: `film`'s covered pixels get surface_at's colour from the summed pairs (colour over
+/// weight; where the vote was divided, blended towards the front pair's by its share, as shade_with_depth blends),
+/// rounded as rt rounds; the others `background`. Returns the covered pixels.
+std::int64_t composite_depth_partials(const std::vector<PartialImage>& partials, const DepthFilm& film,
+                                      Rgba8 background, WorkerPool& pool, Image& out);
+
 } // namespace lumigraph::detail

@@ -4,6 +4,7 @@
 
 #include "lumigraph/compress/bc1_codec.h"
 #include "lumigraph/core/error.h"
+#include "lumigraph/render/cpu/depth_corrected_reconstruction.h"
 #include "lumigraph/render/gl/gl_program.h"
 #include "lumigraph/render/gl/shaders.h"
 #include "lumigraph/render/slab_ray_setup.h"
@@ -13,6 +14,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstring>
 #include <string>
 
@@ -108,10 +110,11 @@ struct Projection {
 } // namespace
 
 GlPipe::GlPipe(const LightField& light_field, Basis basis, const GlOptions& options, const TileLayout& layout,
-               const std::vector<std::vector<int>>& assignment, int pipe, bool opaque)
-    : m_light_field(light_field), m_basis(basis), m_filtered(options.texture_filter), m_opaque(opaque),
+               const std::vector<std::vector<int>>& assignment, int pipe, bool opaque, bool depth)
+    : m_light_field(light_field), m_basis(basis), m_filtered(options.texture_filter), m_opaque(opaque), m_depth(depth),
       m_layout(layout), m_assignment(assignment), m_pipe(pipe),
-      m_cache(layout.tile_count(), options.cache_mb * 1024 * 1024, options.max_texture_objects,
+      // The cache counts a tile's RGBA8 bytes; the depth path keeps as many again in its depth maps (R32F).
+      m_cache(layout.tile_count(), options.cache_mb * 1024 * 1024 / (depth ? 2 : 1), options.max_texture_objects,
               layout.largest_tile_bytes()) {
     for (const Slab& s : light_field.slabs()) m_geometries.push_back(s.geometry());
     m_context.make_current();
@@ -119,6 +122,10 @@ GlPipe::GlPipe(const LightField& light_field, Basis basis, const GlOptions& opti
     m_textures.assign(std::size_t(m_cache.slot_count()), 0);
     m_texture_size.assign(m_textures.size(), 0);
     glGenTextures(GLsizei(m_textures.size()), m_textures.data());
+    if (m_depth) {
+        m_depth_textures.assign(m_textures.size(), 0);
+        glGenTextures(GLsizei(m_depth_textures.size()), m_depth_textures.data());
+    }
 
     glGenVertexArrays(1, &m_vao);
     glGenBuffers(1, &m_vbo);
@@ -154,14 +161,16 @@ GlPipe::~GlPipe() {
         }
     glDeleteBuffers(2, m_pbo);
     glDeleteTextures(GLsizei(m_textures.size()), m_textures.data());
-    glDeleteTextures(1, &m_color);
-    glDeleteTextures(1, &m_weight);
+    if (!m_depth_textures.empty()) glDeleteTextures(GLsizei(m_depth_textures.size()), m_depth_textures.data());
+    const unsigned targets[6] = {m_color, m_weight, m_front_color, m_front_weight, m_film_ray, m_film_depth};
+    glDeleteTextures(6, targets);
     glDeleteFramebuffers(1, &m_fbo);
     glDeleteBuffers(1, &m_vbo);
     glDeleteVertexArrays(1, &m_vao);
     for (const auto& lens : m_programs)
         for (const PieceProgram& program : lens)
             if (program.id) glDeleteProgram(program.id);
+    if (m_depth_program.id) glDeleteProgram(m_depth_program.id);
     m_context.release_current();
 }
 
@@ -169,22 +178,31 @@ void GlPipe::resize(int width, int height) {
     if (width == m_width && height == m_height) return;
     m_width = width;
     m_height = height;
-    glDeleteTextures(1, &m_color);
-    glDeleteTextures(1, &m_weight);
-    glGenTextures(1, &m_color);
-    glBindTexture(GL_TEXTURE_2D, m_color);
-    glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA32F, width, height);
-    glGenTextures(1, &m_weight);
-    glBindTexture(GL_TEXTURE_2D, m_weight);
-    glTexStorage2D(GL_TEXTURE_2D, 1, GL_R32F, width, height);
+    auto remake = [&](unsigned& texture, GLenum format) {
+        glDeleteTextures(1, &texture);
+        glGenTextures(1, &texture);
+        glBindTexture(GL_TEXTURE_2D, texture);
+        glTexStorage2D(GL_TEXTURE_2D, 1, format, width, height);
+    };
+    remake(m_color, GL_RGBA32F);
+    remake(m_weight, GL_R32F);
     glBindFramebuffer(GL_FRAMEBUFFER, m_fbo);
     glFramebufferTexture(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, m_color, 0);
     glFramebufferTexture(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, m_weight, 0);
-    const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
-    glDrawBuffers(2, buffers);
+    if (m_depth) {
+        // The front surface's pair, and the film's rays and depths read by every fragment.
+        remake(m_front_color, GL_RGBA32F);
+        remake(m_front_weight, GL_R32F);
+        remake(m_film_ray, GL_RGBA32F);
+        remake(m_film_depth, GL_RGBA32F);
+        glFramebufferTexture(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT2, m_front_color, 0);
+        glFramebufferTexture(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT3, m_front_weight, 0);
+    }
+    const GLenum buffers[4] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2, GL_COLOR_ATTACHMENT3};
+    glDrawBuffers(m_depth ? 4 : 2, buffers);
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
         fail("gl: the float accumulation framebuffer ({}x{}) is incomplete", width, height);
-    const GLsizeiptr bytes = GLsizeiptr(width) * height * 5 * GLsizeiptr(sizeof(float));
+    const GLsizeiptr bytes = GLsizeiptr(width) * height * (m_depth ? 10 : 5) * GLsizeiptr(sizeof(float));
     for (int b = 0; b < 2; ++b) {
         glBindBuffer(GL_PIXEL_PACK_BUFFER, m_pbo[b]);
         if (m_mapped[b]) glUnmapBuffer(GL_PIXEL_PACK_BUFFER);
@@ -194,14 +212,15 @@ void GlPipe::resize(int width, int height) {
 }
 
 const GlPipe::PieceProgram& GlPipe::program(bool lens, bool weight_in_alpha) {
-    PieceProgram& p = m_programs[lens][weight_in_alpha];
+    PieceProgram& p = m_depth ? m_depth_program : m_programs[lens][weight_in_alpha];
     if (!p.id) {
         FragmentVariant v;
         v.filtered = m_filtered;
-        v.weight_in_alpha = weight_in_alpha;
+        v.weight_in_alpha = weight_in_alpha && !m_depth;
         v.basis = m_basis;
         v.single_slab = m_light_field.slab_count() == 1;
-        v.lens = lens;
+        v.lens = lens && !m_depth;
+        v.depth = m_depth;
         p.id = link_gl_program(gl_piece_vertex_shader, gl_piece_fragment_shader(v).c_str(), "gl");
         // Looked up once: a frame sets them all (a name the compiler dropped is -1, which glUniform ignores).
         auto loc = [&](const char* name) { return glGetUniformLocation(p.id, name); };
@@ -209,6 +228,8 @@ const GlPipe::PieceProgram& GlPipe::program(bool lens, bool weight_in_alpha) {
         p.st_map = loc("u_st_map"), p.uv_map = loc("u_uv_map"), p.grid = loc("u_grid"), p.tiles = loc("u_tiles");
         p.eye_sees = loc("u_eye_sees"), p.texels = loc("u_texels"), p.aperture_scale = loc("u_aperture_scale");
         p.lens_uv = loc("u_lens_uv"), p.lens_node = loc("u_lens_node");
+        p.depths = loc("u_depths"), p.film_ray = loc("u_film_ray"), p.film_depth = loc("u_film_depth");
+        p.st_step = loc("u_st_step"), p.uv_step = loc("u_uv_step"), p.depth_rule = loc("u_depth_rule");
     }
     return p;
 }
@@ -255,6 +276,26 @@ void GlPipe::set_frame_uniforms(const PieceProgram& p, const std::vector<SlabRay
     glUniform1f(p.aperture_scale, aperture_scale);
     glUniform4fv(p.lens_uv, n, &lens_uv[0][0]);
     glUniform2fv(p.lens_node, n, &lens_node[0][0]);
+    if (!m_depth) return;
+    float st_step[max_slabs][4] = {}, uv_step[max_slabs][4] = {}, rule[max_slabs][3] = {};
+    for (int s = 0; s < n; ++s) {
+        const SlabGeometry& g = m_geometries[std::size_t(s)];
+        const float st_map[4] = {float(g.st.x0), float(g.st.width() / (g.ns - 1)), float(g.st.y0),
+                                 float(g.st.height() / (g.nt - 1))};
+        const float uv_map[4] = {float(g.uv.x0), float(g.uv.width() / g.nu), float(g.uv.y0),
+                                 float(g.uv.height() / g.nv)};
+        std::copy(st_map, st_map + 4, st_step[s]);
+        std::copy(uv_map, uv_map + 4, uv_step[s]);
+        rule[s][0] = float(g.st_z);
+        rule[s][1] = float(depth_rule::same_surface * g.st_z);
+        rule[s][2] = float(depth_rule::far_limit(g));
+    }
+    glUniform4fv(p.st_step, n, &st_step[0][0]);
+    glUniform4fv(p.uv_step, n, &uv_step[0][0]);
+    glUniform3fv(p.depth_rule, n, &rule[0][0]);
+    glUniform1i(p.depths, 1);
+    glUniform1i(p.film_ray, 2);
+    glUniform1i(p.film_depth, 3);
 }
 
 std::int64_t GlPipe::TextureRect::bytes() const {
@@ -324,8 +365,29 @@ void GlPipe::upload(int slot, const TilePiece& p, const TextureRect& r) {
     glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
 }
 
-PartialImage GlPipe::render(const Camera& camera, bool weight_in_alpha, TexelStats& stats) {
+void GlPipe::upload_depth(int slot, const TilePiece& p, const TextureRect& r) {
+    glBindTexture(GL_TEXTURE_2D, m_depth_textures[std::size_t(slot)]);
+    // (Re-)allocated with the colour texture's rectangle, which upload() has just set for this slot.
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, r.width, r.height, 0, GL_RED, GL_FLOAT, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+    const SlabGeometry& g = m_geometries[p.slab];
+    const float* depth = m_light_field.slab(p.slab).node_depth(p.i, p.k);
+    m_depth_staging.resize(std::size_t(r.width) * std::size_t(r.height));
+    for (int y = 0; y < r.height; ++y)
+        for (int x = 0; x < r.width; ++x) {
+            const float z = depth[std::size_t(r.y0 + y) * std::size_t(g.nu) + std::size_t(r.x0 + x)];
+            m_depth_staging[std::size_t(y) * std::size_t(r.width) + std::size_t(x)] = std::isnan(z) ? gl_miss_depth : z;
+        }
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, r.width, r.height, GL_RED, GL_FLOAT, m_depth_staging.data());
+}
+
+PartialImage GlPipe::render(const Camera& camera, bool weight_in_alpha, TexelStats& stats, const DepthFilm* film) {
     if (weight_in_alpha && !(m_opaque && m_filtered)) fail("gl: pipe {} renders no weight in alpha", m_pipe);
+    if (m_depth && (!film || film->width != camera.width || film->height != camera.height))
+        fail("gl: pipe {}'s depth path has no depth film of the frame's size", m_pipe);
+    if (m_depth && weight_in_alpha) fail("gl: pipe {}'s depth path keeps its weights apart", m_pipe);
     resize(camera.width, camera.height);
     const std::vector<TilePiece> pieces =
         visible_tile_pieces(m_geometries, m_layout, camera, m_basis, m_assignment, m_pipe);
@@ -379,10 +441,19 @@ PartialImage GlPipe::render(const Camera& camera, bool weight_in_alpha, TexelSta
     glBindFramebuffer(GL_FRAMEBUFFER, m_fbo);
     glViewport(0, 0, m_width, m_height);
     const float zero[4] = {0, 0, 0, 0};
-    const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
-    glDrawBuffers(weight_in_alpha ? 1 : 2, buffers);
-    glClearBufferfv(GL_COLOR, 0, zero);
-    if (!weight_in_alpha) glClearBufferfv(GL_COLOR, 1, zero);
+    const GLenum buffers[4] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2, GL_COLOR_ATTACHMENT3};
+    const int targets = m_depth ? 4 : weight_in_alpha ? 1 : 2;
+    glDrawBuffers(targets, buffers);
+    for (int t = 0; t < targets; ++t) glClearBufferfv(GL_COLOR, t, zero);
+    if (m_depth) {
+        glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+        glActiveTexture(GL_TEXTURE2);
+        glBindTexture(GL_TEXTURE_2D, m_film_ray);
+        glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, m_width, m_height, GL_RGBA, GL_FLOAT, film->ray.data());
+        glActiveTexture(GL_TEXTURE3);
+        glBindTexture(GL_TEXTURE_2D, m_film_depth);
+        glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, m_width, m_height, GL_RGBA, GL_FLOAT, film->depth.data());
+    }
     const PieceProgram& program = this->program(camera.has_lens(), weight_in_alpha);
     glUseProgram(program.id);
     set_frame_uniforms(program, setups);
@@ -401,10 +472,21 @@ PartialImage GlPipe::render(const Camera& camera, bool weight_in_alpha, TexelSta
         const TilePiece& p = pieces[steps[n].piece];
         if (steps[n].upload) {
             const TextureRect& rect = rects[n];
+            if (m_depth) {
+                glActiveTexture(GL_TEXTURE1);
+                upload_depth(steps[n].slot, p, rect);
+                sent_bytes += std::int64_t(rect.width) * rect.height * std::int64_t(sizeof(float));
+                glActiveTexture(GL_TEXTURE0);
+            }
             upload(steps[n].slot, p, rect);
             sent += std::int64_t(rect.width) * rect.height;
             sent_bytes += rect.bytes();
         } else {
+            if (m_depth) {
+                glActiveTexture(GL_TEXTURE1);
+                glBindTexture(GL_TEXTURE_2D, m_depth_textures[std::size_t(steps[n].slot)]);
+                glActiveTexture(GL_TEXTURE0);
+            }
             glBindTexture(GL_TEXTURE_2D, m_textures[std::size_t(steps[n].slot)]);
         }
         glDrawArrays(GL_TRIANGLES, first[n], first[n + 1] - first[n]);
@@ -423,20 +505,23 @@ PartialImage GlPipe::render(const Camera& camera, bool weight_in_alpha, TexelSta
     glBindBuffer(GL_PIXEL_PACK_BUFFER, m_pbo[b]);
     if (m_mapped[b]) glUnmapBuffer(GL_PIXEL_PACK_BUFFER);
     m_mapped[b] = false;
-    glReadBuffer(GL_COLOR_ATTACHMENT0);
-    glReadPixels(0, 0, m_width, m_height, GL_RGBA, GL_FLOAT, nullptr);
-    if (!weight_in_alpha) {
-        glReadBuffer(GL_COLOR_ATTACHMENT1);
-        glReadPixels(0, 0, m_width, m_height, GL_RED, GL_FLOAT,
-                     reinterpret_cast<void*>(std::size_t(m_width) * m_height * 4 * sizeof(float)));
+    // Planes one after another: colour (4 floats a pixel), weight (1), and on the depth path the front pair.
+    const std::size_t pixels = std::size_t(m_width) * std::size_t(m_height);
+    const std::size_t offset[4] = {0, pixels * 4, pixels * 5, pixels * 9};
+    for (int t = 0; t < targets; ++t) {
+        glReadBuffer(GLenum(GL_COLOR_ATTACHMENT0 + t));
+        glReadPixels(0, 0, m_width, m_height, t % 2 ? GL_RED : GL_RGBA, GL_FLOAT,
+                     reinterpret_cast<void*>(offset[t] * sizeof(float)));
     }
-    const std::size_t bytes = std::size_t(m_width) * m_height * (weight_in_alpha ? 4 : 5) * sizeof(float);
+    const std::size_t bytes = pixels * (m_depth ? 10 : weight_in_alpha ? 4 : 5) * sizeof(float);
     const auto* data =
         static_cast<const float*>(glMapBufferRange(GL_PIXEL_PACK_BUFFER, 0, GLsizeiptr(bytes), GL_MAP_READ_BIT));
     if (!data) fail("gl: mapping the read-back buffer failed (GL error 0x{:x})", unsigned(glGetError()));
     m_mapped[b] = true;
     glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
-    return {data, weight_in_alpha ? nullptr : data + std::size_t(m_width) * m_height * 4, m_width, m_height};
+    PartialImage partial{data, weight_in_alpha ? nullptr : data + offset[1], nullptr, nullptr, m_width, m_height};
+    if (m_depth) partial.front_color = data + offset[2], partial.front_weight = data + offset[3];
+    return partial;
 }
 
 } // namespace lumigraph::detail

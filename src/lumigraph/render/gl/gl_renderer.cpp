@@ -5,6 +5,7 @@
 #include "lumigraph/core/error.h"
 #include "lumigraph/parallel/hilbert.h"
 #include "lumigraph/parallel/node_assignment.h"
+#include "lumigraph/render/cpu/depth_film.h"
 #include "lumigraph/render/gl/compositor.h"
 #include "lumigraph/render/gl/gl_pipe.h"
 #include "lumigraph/render/tiled/texel_stats.h"
@@ -13,6 +14,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <exception>
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <utility>
@@ -79,6 +81,9 @@ struct GlRenderer::Frame {
     std::vector<detail::PartialImage> partials;
     TexelStats texels;
     double pipe_ms = 0; ///< the slowest pipe's rendering of this frame, read-back included
+    /// The depth path's film of this frame (read by the pipes until it is read back, then by the compositing).
+    std::shared_ptr<const DepthFilm> film;
+    double film_ms = 0;
     FrameStats stats;
     Image image;
 };
@@ -102,12 +107,13 @@ struct GlRenderer::Pipes {
     std::exception_ptr start_error;
     Camera camera;
     bool sums = false; ///< the posted frame is for render_sums (both targets: the weight apart from alpha)
+    const DepthFilm* film = nullptr; ///< the posted frame's depth film (the depth path)
 
     void run(GlRenderer& r, int pipe) {
         std::unique_ptr<detail::GlPipe> gl;
         try {
             gl = std::make_unique<detail::GlPipe>(r.m_light_field, r.m_basis, r.m_gl, r.m_layout, r.m_assignment, pipe,
-                                                  r.m_opaque);
+                                                  r.m_opaque, r.m_depth);
         } catch (...) {
             std::lock_guard lock(mutex);
             if (!start_error) start_error = std::current_exception();
@@ -120,6 +126,7 @@ struct GlRenderer::Pipes {
         std::int64_t seen = -1;
         for (;;) {
             Camera c;
+            const DepthFilm* frame_film = nullptr;
             bool weight_in_alpha = false;
             {
                 std::unique_lock lock(mutex);
@@ -127,6 +134,7 @@ struct GlRenderer::Pipes {
                 if (stop) break;
                 seen = posted;
                 c = camera;
+                frame_film = film;
                 // Not through a lens. Forcing alpha 255 equals the two targets' resolved alpha (render_sums') only
                 // while the alpha sums' rounding (2^-13 a node) stays under half a level: so with a basis's <= 16
                 // nodes, not with a wide aperture's hundreds to thousands.
@@ -137,7 +145,7 @@ struct GlRenderer::Pipes {
             const auto start = std::chrono::steady_clock::now();
             try {
                 if (!gl) fail("gl: pipe {} has no context", pipe);
-                s.partial = gl->render(c, weight_in_alpha, s.stats);
+                s.partial = gl->render(c, weight_in_alpha, s.stats, frame_film);
             } catch (...) {
                 s.error = std::current_exception();
             }
@@ -150,11 +158,12 @@ struct GlRenderer::Pipes {
         }
     }
 
-    void post(const Camera& c, bool for_sums) {
+    void post(const Camera& c, bool for_sums, const DepthFilm* frame_film) {
         {
             std::lock_guard lock(mutex);
             camera = c;
             sums = for_sums;
+            film = frame_film;
             finished = 0;
             ++posted;
         }
@@ -185,8 +194,16 @@ GlRenderer::GlRenderer(const LightField& light_field, const RenderOptions& optio
     : m_light_field(light_field), m_basis(options.basis), m_background(options.background),
       m_gl(GlOptions::from(options.method)), m_pool(pool), m_layout(geometries_of(light_field), m_gl.tiles),
       m_assignment(pipe_assignment(light_field, options.share.get(), m_gl.pipes)),
-      m_opaque(m_gl.texture_filter && !options.share && every_sample_opaque(light_field)),
+      m_depth(options.depth == DepthSource::stored),
+      m_opaque(m_gl.texture_filter && !options.share && !m_depth && every_sample_opaque(light_field)),
       m_pipes(std::make_unique<Pipes>()) {
+    if (m_depth && m_gl.tiles != 1)
+        fail("gl --depth stored: tiles {} (option tiles): the depth path draws whole node images, tiles must be 1 "
+             "(depth-corrected lookups leave a plain lookup's tile)",
+             m_gl.tiles);
+    if (m_depth && options.share)
+        fail("gl --depth stored: partial sums (distributed rendering) have no depth correction yet: render in one "
+             "process");
     Pipes& p = *m_pipes;
     p.slots.resize(std::size_t(m_gl.pipes));
     for (int i = 0; i < m_gl.pipes; ++i)
@@ -220,7 +237,12 @@ void GlRenderer::wait_for_pipes(Frame& f) {
 
 void GlRenderer::composite(Frame& f) {
     const auto start = std::chrono::steady_clock::now();
-    f.stats.covered = detail::composite_partials(f.partials, m_background, m_pool, f.image);
+    f.stats.covered = f.film ? detail::composite_depth_partials(f.partials, *f.film, m_background, m_pool, f.image)
+                             : detail::composite_partials(f.partials, m_background, m_pool, f.image);
+    if (f.film) {
+        f.stats.counters.add("depth_film_ms", f.film_ms);
+        f.stats.counters.add("voted", double(f.film->voted));
+    }
     f.stats.pixels = std::int64_t(f.camera.width) * f.camera.height;
     f.texels.add_to(f.stats.counters);
     // Render-only time (what a viewer waits for) apart from compositing, which overlaps the next frame's drawing.
@@ -230,6 +252,7 @@ void GlRenderer::composite(Frame& f) {
     f.stats.milliseconds =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - f.start).count();
     f.partials.clear();
+    f.film.reset();
     f.state = Frame::State::composited;
 }
 
@@ -245,6 +268,17 @@ void GlRenderer::submit_frame(const Camera& camera, bool sums) {
     if (m_frames.size() >= max_in_flight())
         fail("gl: {} frames submitted and not collected, at most {}", m_frames.size(), max_in_flight());
     camera.validate("gl camera");
+    Frame f;
+    f.camera = camera;
+    f.start = std::chrono::steady_clock::now();
+    if (m_depth) {
+        if (camera.has_lens())
+            fail("gl --depth stored has no lens yet (focal plane {}, aperture {}): the depth maps set each ray's focus",
+                 camera.focal_plane_z, camera.aperture);
+        // On the pool while the pipes may still draw the frame before (whose compositing waits for collect()).
+        f.film = std::make_shared<const DepthFilm>(depth_film(m_light_field, camera, m_pool));
+        f.film_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - f.start).count();
+    }
     if (!m_frames.empty()) {
         // The pipes take one frame at a time; the one they hold must be read back before the next is posted.
         Frame& last = m_frames.back();
@@ -254,11 +288,9 @@ void GlRenderer::submit_frame(const Camera& camera, bool sums) {
             (camera.width != last.camera.width || camera.height != last.camera.height))
             composite(last);
     }
-    Frame f;
-    f.camera = camera;
-    f.start = std::chrono::steady_clock::now();
+    const DepthFilm* film = f.film.get();
     m_frames.push_back(std::move(f));
-    m_pipes->post(camera, sums);
+    m_pipes->post(camera, sums, film);
 }
 
 bool GlRenderer::collect(Image& out, FrameStats& stats) {
@@ -283,6 +315,7 @@ FrameStats GlRenderer::render(const Camera& camera, Image& out) {
 
 std::vector<SumImage> GlRenderer::render_sums(const Camera& camera, FrameStats& stats) {
     if (!m_frames.empty()) fail("gl: render_sums with {} frames in flight", m_frames.size());
+    if (m_depth) fail("gl: partial sums (distributed rendering) have no depth correction yet: render in one process");
     submit_frame(camera, true);
     Frame& f = m_frames.back();
     wait_for_pipes(f);

@@ -22,6 +22,8 @@ MethodSpec gl_method();
 /// texture cache; the pool's threads composite the partial images in strips. Any number of pipes and tiles gives the
 /// same image bit for bit (docs/gl.md). Up to two frames in flight: frame n is composited while the pipes draw frame
 /// n+1. Counters: the texel statistics (TexelStats: "used", "bound", "new", "old", "uploaded", megatexels).
+/// With `--depth stored` (RenderOptions::depth) the depth path: the CPU finds each pixel's slab, ray and depth, the
+/// pipes add each node's term of the depth-corrected reconstruction (whole node images as tiles: `tiles` must be 1).
 /// Throws lumigraph::Error if no headless GL context can be made.
 class GlRenderer final : public Renderer {
   public:
@@ -55,6 +57,8 @@ class GlRenderer final : public Renderer {
     WorkerPool& m_pool;
     TileLayout m_layout;
     std::vector<std::vector<int>> m_assignment;
+    /// --depth stored: each frame's depth film made on the pool (render/cpu/depth_film.h) before the pipes draw it.
+    bool m_depth = false;
     /// texture-filter with every sample opaque and no share: frames without a lens take one target, the weight in
     /// alpha.
     bool m_opaque = false;

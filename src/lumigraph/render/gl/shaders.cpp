@@ -4,6 +4,7 @@
 
 #include "lumigraph/lightfield/basis.h"
 #include "lumigraph/lightfield/light_field.h"
+#include "lumigraph/render/cpu/depth_corrected_reconstruction.h"
 
 #include <fmt/format.h>
 
@@ -182,7 +183,113 @@ float lens_node_weight(float sigma, float tau, int ns, int nt, int i, int k) {
     return total > 0.0 ? mine / total : 0.0;
 }
 
-#if !FILTERED
+#if DEPTH
+// The depth path (depth_corrected_reconstruction.cpp): the film's slab, ray and depth per pixel come from the CPU
+// (render/cpu/depth_film.h); each node adds its term of surface_at, on the ray's surface and, where the vote about an
+// edge was divided, on the front surface, as weight x colour and the weight (both x 255: the weights cut for
+// occlusion to 1/64 keep their precision in the 2^-12 quanta). The whole node image is the tile (tiles = 1).
+uniform sampler2D u_depths;     // this node's depth map (R32F, misses as MISS_DEPTH)
+uniform sampler2D u_film_ray;   // sigma, tau, mu, nu of the pixel's ray
+uniform sampler2D u_film_depth; // z, front_z, front_weight, slab (-1: none)
+uniform vec4 u_st_step[MAX_SLABS];    // the node grid: x0, dx, y0, dy (slab space)
+uniform vec4 u_uv_step[MAX_SLABS];    // the sample grid: x0, width / nu, y0, height / nv
+uniform vec3 u_depth_rule[MAX_SLABS]; // st_z, the same-surface tolerance, the far limit (depth_rule::)
+layout(location = 0) out vec4 o_color;
+layout(location = 1) out float o_weight;
+layout(location = 2) out vec4 o_front_color;
+layout(location = 3) out float o_front_weight;
+
+vec4 sample_at(ivec2 at) {
+#if FILTERED
+    return floor(texelFetch(u_texels, at, 0) * 255.0 + 0.5);
+#else
+    return vec4(texelFetch(u_texels, at, 0));
+#endif
+}
+
+bool is_miss(float d) { return d < MISS_LIMIT; }
+
+// This node's term of surface_at on the surface at depth z (far_limit and below: a miss): weight x colour and the
+// weight, or nothing where the node has no sample of a miss.
+void node_on_surface(int slab, vec4 ray, float z, float basis_weight, out vec4 sum, out float weight) {
+    sum = vec4(0.0);
+    weight = 0.0;
+    vec4 st = u_st_step[slab], uv = u_uv_step[slab];
+    vec3 rule = u_depth_rule[slab];
+    float st_z = rule.x, edge = rule.y;
+    bool far = z < rule.z;
+    ivec4 g = u_grid[slab];
+    // ray_in_slab, depth_point and node_lookup.
+    float st_x = st.x + ray.x * st.y, st_y = st.z + ray.y * st.w;
+    float uv_x = uv.x + (ray.z + 0.5) * uv.y, uv_y = uv.z + (ray.w + 0.5) * uv.w;
+    float x = uv_x + z / st_z * (st_x - uv_x), y = uv_y + z / st_z * (st_y - uv_y);
+    if (z != 0.0) {
+        float k = st_z / (st_z - z);
+        float nx = st.x + float(v_piece.y) * st.y, ny = st.z + float(v_piece.z) * st.w;
+        x = nx + k * (x - nx);
+        y = ny + k * (y - ny);
+    }
+    // bilinear_taps
+    float mu = clamp((x - uv.x) / uv.y - 0.5, 0.0, float(g.z - 1));
+    float nu = clamp((y - uv.z) / uv.w - 0.5, 0.0, float(g.w - 1));
+    int j0 = int(mu), l0 = int(nu);
+    int j1 = min(j0 + 1, g.z - 1), l1 = min(l0 + 1, g.w - 1);
+    float fu = mu - float(j0), fv = nu - float(l0);
+    float tw[4] = float[4]((1.0 - fu) * (1.0 - fv), fu * (1.0 - fv), (1.0 - fu) * fv, fu * fv);
+    ivec2 at[4] = ivec2[4](ivec2(j0, l0), ivec2(j1, l0), ivec2(j0, l1), ivec2(j1, l1));
+    // surface_colour: the samples on the surface (a miss: the misses), else all four, or (a miss) none.
+    float d[4], w[4];
+    float total = 0.0;
+    for (int t = 0; t < 4; ++t) {
+        d[t] = texelFetch(u_depths, at[t] - v_tile.zw, 0).r;
+        w[t] = (is_miss(d[t]) ? far : abs(d[t] - z) <= edge) ? tw[t] : 0.0;
+        total += w[t];
+    }
+    if (!(total > 0.0)) {
+        if (far) return;
+        w = tw;
+        total = 1.0;
+    }
+    vec4 c = vec4(0.0);
+    for (int t = 0; t < 4; ++t) c += (w[t] / total) * sample_at(at[t] - v_tile.zw);
+    // depth_over_taps: occluded from this node where what it sees there lies clearly nearer to it.
+    float known = 0.0, mean = 0.0, lo = 3.0e38, hi = -3.0e38, best_w = -1.0, nearest = 0.0;
+    for (int t = 0; t < 4; ++t) {
+        if (is_miss(d[t])) continue;
+        mean += tw[t] * d[t];
+        known += tw[t];
+        lo = min(lo, d[t]);
+        hi = max(hi, d[t]);
+        if (tw[t] > best_w) {
+            best_w = tw[t];
+            nearest = d[t];
+        }
+    }
+    bool occluded = false;
+    if (!far && known > 0.0) occluded = (hi - lo > edge ? nearest : mean / known) > z + edge;
+    weight = occluded ? basis_weight / OCCLUDED_DIVISOR : basis_weight;
+    sum = weight * c;
+}
+
+void main() {
+    ivec2 pixel = ivec2(gl_FragCoord.xy);
+    vec4 film = texelFetch(u_film_depth, pixel, 0);
+    int slab = v_piece.x;
+    if (int(film.w) != slab) discard; // another slab's pixel, or none's
+    vec4 ray = texelFetch(u_film_ray, pixel, 0);
+    ivec4 g = u_grid[slab];
+    float w = node_weight(ray.x, ray.y, g.x, g.y, v_piece.y, v_piece.z);
+    if (!(w > 0.0)) discard;
+    vec4 sum, front = vec4(0.0);
+    float weight, front_weight = 0.0;
+    node_on_surface(slab, ray, film.x, w, sum, weight);
+    if (film.z > 0.0) node_on_surface(slab, ray, film.y, w, front, front_weight);
+    o_color = floor(sum * QUANTA + 0.5) / QUANTA;
+    o_weight = floor(weight * 255.0 * QUANTA + 0.5) / QUANTA;
+    o_front_color = floor(front * QUANTA + 0.5) / QUANTA;
+    o_front_weight = floor(front_weight * 255.0 * QUANTA + 0.5) / QUANTA;
+}
+#elif !FILTERED
 layout(location = 0) out vec4 o_color;
 layout(location = 1) out float o_weight;
 
@@ -295,12 +402,15 @@ void main() {
 } // namespace
 
 std::string gl_piece_fragment_shader(const FragmentVariant& v) {
-    return fmt::format(
-               "#version 450 core\n#define FILTERED {}\n#define WEIGHT_IN_ALPHA {}\n#define BASIS {}\n"
-               "#define SINGLE_SLAB {}\n#define LENS {}\nconst int MAX_SLABS = {};\nconst int BASIS_CONSTANT = {}, "
-               "BASIS_LINEAR = {}, BASIS_BILINEAR = {}, BASIS_CUBIC = {};\nconst float QUANTA = {:.1f};\n",
-               int(v.filtered), int(v.weight_in_alpha), int(v.basis), v.single_slab ? 1 : 0, int(v.lens), max_slabs,
-               int(Basis::constant), int(Basis::linear), int(Basis::bilinear), int(Basis::cubic), gl_partial_quanta) +
+    return fmt::format("#version 450 core\n#define FILTERED {}\n#define WEIGHT_IN_ALPHA {}\n#define BASIS {}\n"
+                       "#define SINGLE_SLAB {}\n#define LENS {}\n#define DEPTH {}\nconst int MAX_SLABS = {};\n"
+                       "const int BASIS_CONSTANT = {}, BASIS_LINEAR = {}, BASIS_BILINEAR = {}, BASIS_CUBIC = {};\n"
+                       "const float QUANTA = {:.1f};\nconst float MISS_DEPTH = {:e}, MISS_LIMIT = {:e};\n"
+                       "const float OCCLUDED_DIVISOR = {:.1f};\n",
+                       int(v.filtered), int(v.weight_in_alpha), int(v.basis), v.single_slab ? 1 : 0, int(v.lens),
+                       int(v.depth), max_slabs, int(Basis::constant), int(Basis::linear), int(Basis::bilinear),
+                       int(Basis::cubic), gl_partial_quanta, gl_miss_depth, gl_miss_limit,
+                       depth_rule::occluded_weight_divisor) +
            fragment_body;
 }
 

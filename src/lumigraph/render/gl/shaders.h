@@ -10,6 +10,9 @@ namespace lumigraph::detail {
 
 /// Every contribution a pipe adds is a multiple of 1 / gl_partial_quanta (2^-12): exact in float in any order.
 inline constexpr double gl_partial_quanta = 4096;
+/// A depth map's miss (NaN) as the depth path's textures hold it, and the limit below which a depth is one.
+inline constexpr float gl_miss_depth = -3.0e38f;
+inline constexpr float gl_miss_limit = -1.0e38f;
 
 /// Passes clip-space positions and the piece's flat integers (slab, node, tile) through, and the ray's indices and the
 /// node's UV lookup at the vertex as perspective-correct varyings (read by the filtered fragment only).
@@ -30,6 +33,10 @@ struct FragmentVariant {
     Basis basis = Basis::bilinear;
     bool single_slab = false; ///< the light field has one slab (no slab rule loop)
     bool lens = false;        ///< the camera has a lens (SlabRaySetup::lens)
+    /// The depth path (--depth stored): the film's slab, ray and depth from textures (render/cpu/depth_film.h), each
+    /// node's term of surface_at on that surface and on a divided vote's front one, into four targets. Whole node
+    /// images as tiles; no lens.
+    bool depth = false;
 };
 std::string gl_piece_fragment_shader(const FragmentVariant& v);
 

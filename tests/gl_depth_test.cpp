@@ -1,0 +1,177 @@
+// SPDX-License-Identifier: MIT
+// gl's depth path (--depth stored) against rt's: every basis, eyes anywhere, one slab and a box of slabs, any pipe count
+// and cache; the plane off the UV plane against its ray-traced truth; what it refuses.
+#include "lumigraph/analysis/image_metrics.h"
+#include "lumigraph/core/error.h"
+#include "lumigraph/render/cpu/rt_renderer.h"
+#include "lumigraph/render/gl/gl_renderer.h"
+#include "lumigraph/synth/scene.h"
+#include "lumigraph/synth/synthesize.h"
+#include "lumigraph/synth/truth.h"
+#include "support/gl.h"
+#include "support/image_compare.h"
+#include "support/views.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+using namespace lumigraph;
+using namespace lumigraph::test;
+
+namespace {
+
+LightField scene_with_depth(const char* name, const std::vector<SlabGeometry>& geometries) {
+    WorkerPool pool(2);
+    return synthesize_light_field(*make_scene(name), geometries, pool, {}, true);
+}
+
+RenderOptions depth_options(Basis basis, const MethodOptions& method = {}) {
+    RenderOptions o{basis, {}, method};
+    o.depth = DepthSource::stored;
+    return o;
+}
+
+RenderOptions gl_depth_options(Basis basis, const GlOptions& gl = {}) {
+    return depth_options(basis, gl.values());
+}
+
+Image render_with(Renderer& r, const Camera& c, FrameStats* stats = nullptr) {
+    Image out;
+    const FrameStats s = r.render(c, out);
+    if (stats) *stats = s;
+    return out;
+}
+
+/// Views of one slab: off-axis (fruit's), rolled, wide, and eyes between the planes and on the ST plane.
+std::vector<Camera> one_slab_views() {
+    return {Camera::look_at({0.25, -0.15, 3.2}, {0, 0, 0}, {0, 1, 0}, 32, 40, 40), rolled_view({36, 32}),
+            wide_view({40, 32}), Camera::look_at({0.1, 0.05, 0.8}, {0, 0, -0.3}, {0, 1, 0}, 60, 32, 30),
+            Camera::look_at({0.1, 0.05, 1.0}, {0, 0, 0}, {0, 1, 0}, 60, 32, 30)};
+}
+
+/// The images' agreement: every covered pixel alike, within `levels` everywhere and one level at nearly every pixel.
+void expect_agree(const Image& got, const Image& want, const std::string& what) {
+    EXPECT_EQ(coverage_mask(got, Rgba8{}), coverage_mask(want, Rgba8{})) << what;
+    EXPECT_GT(pixels_unlike(want, Rgba8{}), want.width() * want.height() / 20) << what; // (a miss is 0, 0, 0, 0)
+    int off = 0, worst = 0;
+    for (int y = 0; y < want.height(); ++y)
+        for (int x = 0; x < want.width(); ++x) {
+            const Rgba8 a = got.at(x, y), b = want.at(x, y);
+            const int d = std::max({std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b), std::abs(a.a - b.a)});
+            off += d > 1;
+            worst = std::max(worst, d);
+        }
+    EXPECT_LE(off, want.width() * want.height() / 500) << what << ", worst " << worst;
+    EXPECT_GE(psnr(got, want), 50.0) << what;
+}
+
+} // namespace
+
+TEST(GlDepth, AgreesWithRtsDepthPathForEveryBasisOneSlabAndABoxOfSlabs) {
+    LUMIGRAPH_SKIP_WITHOUT_GL();
+    WorkerPool pool(2);
+    const LightField fruit = scene_with_depth("fruit", {benchmark_slab_geometry(8, 7, 40, 36)});
+    const LightField depth = scene_with_depth("depth", {benchmark_slab_geometry(8, 7, 40, 36)});
+    const LightField box = scene_with_depth("fruit", box_slab_geometries(6, 6, 6, 32, 32));
+    std::vector<Camera> inside;
+    for (const NamedView& n : inside_box_views()) inside.push_back(n.camera);
+    std::vector<Camera> around = box_views({40, 32});
+    around.insert(around.end(), inside.begin(), inside.end());
+    for (Basis b : all_bases)
+        for (const auto& [name, lf, views] :
+             {std::tuple{"fruit", &fruit, one_slab_views()}, std::tuple{"depth", &depth, one_slab_views()},
+              std::tuple{"box", &box, around}}) {
+            RtRenderer rt(*lf, depth_options(b), pool);
+            GlRenderer gl(*lf, gl_depth_options(b), pool);
+            for (std::size_t v = 0; v < views.size(); ++v) {
+                FrameStats want_stats, got_stats;
+                const Image want = render_with(rt, views[v], &want_stats), got = render_with(gl, views[v], &got_stats);
+                const std::string what = std::string(name) + " " + basis_name(b) + " view " + std::to_string(v);
+                expect_agree(got, want, what);
+                EXPECT_EQ(got_stats.covered, want_stats.covered) << what;
+                std::printf("[ GL-RT ] %-5s %-8s view %zu: %6.1f dB\n", name, basis_name(b), v, psnr(got, want));
+            }
+        }
+}
+
+TEST(GlDepth, AnyPipeCountCacheSizeAndTextureFilterGiveTheSameImage) {
+    LUMIGRAPH_SKIP_WITHOUT_GL();
+    WorkerPool pool(2);
+    const LightField lf = scene_with_depth("fruit", {benchmark_slab_geometry(8, 7, 40, 36)});
+    for (Basis b : {Basis::constant, Basis::cubic}) {
+        GlRenderer one(lf, gl_depth_options(b), pool);
+        GlOptions many;
+        many.pipes = 3;
+        many.max_texture_objects = 3; // a few node images at a time: every frame uploads again
+        GlRenderer three(lf, gl_depth_options(b, many), pool);
+        GlOptions filtered;
+        filtered.texture_filter = true;
+        GlRenderer unit(lf, gl_depth_options(b, filtered), pool);
+        for (const Camera& c : one_slab_views()) {
+            const Image want = render_with(one, c);
+            EXPECT_EQ(max_channel_difference(render_with(three, c), want), 0) << basis_name(b);
+            EXPECT_EQ(max_channel_difference(render_with(unit, c), want), 0) << basis_name(b);
+        }
+        // Frames in flight (submit, then collect): each its own camera's image.
+        const std::vector<Camera> views = one_slab_views();
+        three.submit(views[0]);
+        three.submit(views[1]);
+        Image first, second;
+        FrameStats stats;
+        ASSERT_TRUE(three.collect(first, stats));
+        ASSERT_TRUE(three.collect(second, stats));
+        EXPECT_EQ(max_channel_difference(first, render_with(one, views[0])), 0);
+        EXPECT_EQ(max_channel_difference(second, render_with(one, views[1])), 0);
+        EXPECT_GT(stats.counters.get("depth_film_ms"), 0.0);
+    }
+}
+
+TEST(GlDepth, ReconstructsAPlaneOffTheUvPlaneWithinTwoLevelsOfItsTruth) {
+    LUMIGRAPH_SKIP_WITHOUT_GL();
+    WorkerPool pool(2);
+    Scene scene;
+    Texture t;
+    t.kind = Texture::Kind::waves;
+    t.colour_a = {0.5, 0.45, 0.5};
+    t.colour_b = {0.3, -0.25, 0.2};
+    t.frequency = {2.0, 3.0, 0};
+    scene.add_rectangle(-4, 4, -4, 4, -0.4, t);
+    const LightField lf = synthesize_light_field(scene, {benchmark_slab_geometry(8, 8, 128, 128)}, pool, {}, true);
+    const Camera view = Camera::look_at({0.35, -0.25, 2.4}, {0.05, 0.02, 0}, {0, 1, 0}, 20, 96, 96); // covered
+    const Image truth = render_truth(scene, view, pool);
+    GlRenderer gl(lf, gl_depth_options(Basis::bilinear), pool);
+    const Image got = render_with(gl, view);
+    RtRenderer rt(lf, depth_options(Basis::bilinear), pool);
+    const Image want = render_with(rt, view);
+    EXPECT_LE(max_channel_difference(got, want), 1) << "rt's, to rounding";
+    ASSERT_EQ(pixels_unlike(got, Rgba8{}), std::int64_t(view.width) * view.height);
+    EXPECT_LE(max_channel_difference(got, truth), 2);
+    GlRenderer plain(lf, {Basis::bilinear, {}, GlOptions{}.values()}, pool);
+    EXPECT_GT(max_channel_difference(render_with(plain, view), truth), 6); // the plane alone is far off
+}
+
+TEST(GlDepth, RefusesTilesALensAndPartialSumsNamingThem) {
+    LUMIGRAPH_SKIP_WITHOUT_GL();
+    WorkerPool pool(2);
+    const LightField lf = scene_with_depth("depth", {benchmark_slab_geometry(4, 4, 16, 16)});
+    GlOptions tiled;
+    tiled.tiles = 2;
+    try {
+        GlRenderer gl(lf, gl_depth_options(Basis::bilinear, tiled), pool);
+        ADD_FAILURE() << "tiles 2 accepted";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("tiles must be 1"), std::string::npos) << e.what();
+    }
+    GlRenderer gl(lf, gl_depth_options(Basis::bilinear), pool);
+    Camera lensed = off_axis_view({16, 16});
+    lensed.aperture = 2;
+    Image out;
+    EXPECT_THROW(gl.render(lensed, out), Error);
+    FrameStats stats;
+    EXPECT_THROW(gl.render_sums(off_axis_view({16, 16}), stats), Error);
+    // Still usable after a refusal.
+    EXPECT_GT(pixels_unlike(render_with(gl, off_axis_view({16, 16})), Rgba8{}), 0);
+}
