@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
-// gl's depth path (--depth stored) against rt's: every basis, eyes anywhere, one slab and a box of slabs, any pipe count
-// and cache; the plane off the UV plane against its ray-traced truth; what it refuses.
+// gl's depth path (--depth stored) against rt's: every basis, eyes anywhere, one slab and a box of slabs, any pipe
+// count and cache; the plane off the UV plane against its ray-traced truth; what it refuses.
 #include "lumigraph/analysis/image_metrics.h"
+#include "lumigraph/compress/bc1_codec.h"
+#include "lumigraph/compress/compressed_slab.h"
 #include "lumigraph/core/error.h"
 #include "lumigraph/render/cpu/rt_renderer.h"
 #include "lumigraph/render/gl/gl_renderer.h"
@@ -15,6 +17,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -60,7 +63,8 @@ void expect_agree(const Image& got, const Image& want, const std::string& what) 
     for (int y = 0; y < want.height(); ++y)
         for (int x = 0; x < want.width(); ++x) {
             const Rgba8 a = got.at(x, y), b = want.at(x, y);
-            const int d = std::max({std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b), std::abs(a.a - b.a)});
+            const int d =
+                std::max({std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b), std::abs(a.a - b.a)});
             off += d > 1;
             worst = std::max(worst, d);
         }
@@ -76,6 +80,10 @@ TEST(GlDepth, AgreesWithRtsDepthPathForEveryBasisOneSlabAndABoxOfSlabs) {
     const LightField fruit = scene_with_depth("fruit", {benchmark_slab_geometry(8, 7, 40, 36)});
     const LightField depth = scene_with_depth("depth", {benchmark_slab_geometry(8, 7, 40, 36)});
     const LightField box = scene_with_depth("fruit", box_slab_geometries(6, 6, 6, 32, 32));
+    // Some slabs without depth maps (a container may hold them so): those take the plain reconstruction, in both.
+    std::vector<Slab> slabs = box.slabs();
+    for (std::size_t s = 0; s < slabs.size(); s += 2) slabs[s].set_depth(nullptr, "test");
+    const LightField mixed(std::move(slabs));
     std::vector<Camera> inside;
     for (const NamedView& n : inside_box_views()) inside.push_back(n.camera);
     std::vector<Camera> around = box_views({40, 32});
@@ -83,7 +91,7 @@ TEST(GlDepth, AgreesWithRtsDepthPathForEveryBasisOneSlabAndABoxOfSlabs) {
     for (Basis b : all_bases)
         for (const auto& [name, lf, views] :
              {std::tuple{"fruit", &fruit, one_slab_views()}, std::tuple{"depth", &depth, one_slab_views()},
-              std::tuple{"box", &box, around}}) {
+              std::tuple{"box", &box, around}, std::tuple{"mixed", &mixed, around}}) {
             RtRenderer rt(*lf, depth_options(b), pool);
             GlRenderer gl(*lf, gl_depth_options(b), pool);
             for (std::size_t v = 0; v < views.size(); ++v) {
@@ -127,6 +135,28 @@ TEST(GlDepth, AnyPipeCountCacheSizeAndTextureFilterGiveTheSameImage) {
         EXPECT_EQ(max_channel_difference(second, render_with(one, views[1])), 0);
         EXPECT_GT(stats.counters.get("depth_film_ms"), 0.0);
     }
+}
+
+TEST(GlDepth, AnS3tcLightFieldsFilteredTexturesGiveItsDecodedSamplesImage) {
+    // With texture-filter 1 a BC1 slab's blocks would be uploaded as compressed textures; the depth path fetches the
+    // decoded samples themselves, so it renders what rt renders from them.
+    LUMIGRAPH_SKIP_WITHOUT_GL();
+    WorkerPool pool(2);
+    const LightField raw = scene_with_depth("fruit", {benchmark_slab_geometry(8, 7, 40, 36)});
+    const CompressedSlab c = encode_bc1(raw.slab(0), {}, pool);
+    std::vector<Slab> slabs;
+    slabs.push_back(decode_compressed_slab(c, pool, "test"));
+    slabs[0].set_depth(std::make_shared<const std::vector<float>>(
+                           raw.slab(0).depth(), raw.slab(0).depth() + raw.slab(0).geometry().sample_count()),
+                       "test");
+    const LightField lf(std::move(slabs));
+    ASSERT_TRUE(lf.slab(0).s3tc_blocks().bytes);
+    GlOptions filtered;
+    filtered.texture_filter = true;
+    GlRenderer gl(lf, gl_depth_options(Basis::bilinear, filtered), pool),
+        exact(lf, gl_depth_options(Basis::bilinear), pool);
+    for (const Camera& v : one_slab_views())
+        EXPECT_EQ(max_channel_difference(render_with(gl, v), render_with(exact, v)), 0);
 }
 
 TEST(GlDepth, ReconstructsAPlaneOffTheUvPlaneWithinTwoLevelsOfItsTruth) {

@@ -274,11 +274,6 @@ RayDepth ray_depth(const Slab& slab, const SlabHit& hit) {
     return depth_proxy(slab, hit, ray_in_slab(slab.geometry(), hit));
 }
 
-Color4 surface_colour_at(const Slab& slab, Basis basis, const SlabHit& hit, double z) {
-    if (!slab.has_depth()) return shade_plain(slab, basis, hit);
-    return surface_at(slab, basis, hit, ray_in_slab(slab.geometry(), hit), z);
-}
-
 std::optional<Color4> reconstruct_ray_with_depth(const LightField& lf, Basis basis, const Vec3& eye, const Vec3& ray) {
     SlabHit hit{};
     const int best = choose_slab(lf, eye, ray, hit);

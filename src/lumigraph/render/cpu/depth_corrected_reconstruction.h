@@ -65,18 +65,9 @@ Color4 shade_with_depth(const Slab& slab, Basis basis, const SlabHit& hit);
 /// The depth shade_with_depth gives the ray (the candidates and their vote above); (0, 0, 0) for a slab without depth.
 RayDepth ray_depth(const Slab& slab, const SlabHit& hit);
 
-/// The colour shade_with_depth gives the ray on the surface at depth z alone (its weights renormalised over the nodes
-/// that see it; far_z: the samples of a miss): shade_with_depth is surface_colour_at(z) blended towards
-/// surface_colour_at(front_z) by front_weight.
-Color4 surface_colour_at(const Slab& slab, Basis basis, const SlabHit& hit, double z);
-
 /// Every pixel of `camera` through reconstruct_ray_with_depth (the oracle of rt --depth stored), rounded to RGBA8.
 Image reconstruct_reference_with_depth(const LightField& lf, Basis basis, const Camera& camera, Rgba8 background = {});
 
-/// Pixels [x0, x1) x [y0, y1) of `camera` into `out` (RGBA8 words, camera.width per row, row 0 at the bottom): the slab
-/// rule per pixel, then each slab's rays through detail::shade_hits_with_depth (reconstruct_ray_with_depth's colour,
-/// the slab cameras mapped once per block); returns how many some slab covered. rt's depth path, a film block at a
-/// time.
 /// The rays of pixels [x0, x1) x [y0, y1) of `camera` that some slab covers, by the slab rule, grouped by slab: the
 /// hits and the pixels' indices (y * camera.width + x) of each. `slab_cameras`: slab_camera of each slab.
 struct BlockHits {
@@ -86,6 +77,10 @@ struct BlockHits {
 void block_hits(const LightField& lf, const std::vector<Camera>& slab_cameras, int x0, int x1, int y0, int y1,
                 BlockHits& out);
 
+/// Pixels [x0, x1) x [y0, y1) of `camera` into `out` (RGBA8 words, camera.width per row, row 0 at the bottom): the slab
+/// rule per pixel, then each slab's rays through detail::shade_hits_with_depth (reconstruct_ray_with_depth's colour,
+/// the slab cameras mapped once per block); returns how many some slab covered. rt's depth path, a film block at a
+/// time.
 std::int64_t reconstruct_block_with_depth(const LightField& lf, Basis basis, const Camera& camera,
                                           std::uint32_t background, int x0, int x1, int y0, int y1, std::uint32_t* out);
 

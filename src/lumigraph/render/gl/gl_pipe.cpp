@@ -113,12 +113,16 @@ GlPipe::GlPipe(const LightField& light_field, Basis basis, const GlOptions& opti
                const std::vector<std::vector<int>>& assignment, int pipe, bool opaque, bool depth)
     : m_light_field(light_field), m_basis(basis), m_filtered(options.texture_filter), m_opaque(opaque), m_depth(depth),
       m_layout(layout), m_assignment(assignment), m_pipe(pipe),
-      // The cache counts a tile's RGBA8 bytes; the depth path keeps as many again in its depth maps (R32F).
-      m_cache(layout.tile_count(), options.cache_mb * 1024 * 1024 / (depth ? 2 : 1), options.max_texture_objects,
+      // The cache counts a tile's RGBA8 bytes and texture; the depth path keeps as many bytes again and a second
+      // texture per slot in its depth maps (R32F).
+      m_cache(layout.tile_count(), options.cache_mb * 1024 * 1024 / (depth ? 2 : 1),
+              depth ? std::max(options.max_texture_objects / 2, 1) : options.max_texture_objects,
               layout.largest_tile_bytes()) {
     for (const Slab& s : light_field.slabs()) m_geometries.push_back(s.geometry());
     m_context.make_current();
-    m_s3tc = m_filtered && options.s3tc_textures && epoxy_has_gl_extension("GL_EXT_texture_compression_s3tc");
+    // (The depth path fetches texels itself: from the samples, as rt reads them, never the GL's own S3TC decoding.)
+    m_s3tc =
+        m_filtered && !m_depth && options.s3tc_textures && epoxy_has_gl_extension("GL_EXT_texture_compression_s3tc");
     m_textures.assign(std::size_t(m_cache.slot_count()), 0);
     m_texture_size.assign(m_textures.size(), 0);
     glGenTextures(GLsizei(m_textures.size()), m_textures.data());
@@ -367,15 +371,18 @@ void GlPipe::upload(int slot, const TilePiece& p, const TextureRect& r) {
 
 void GlPipe::upload_depth(int slot, const TilePiece& p, const TextureRect& r) {
     glBindTexture(GL_TEXTURE_2D, m_depth_textures[std::size_t(slot)]);
-    // (Re-)allocated with the colour texture's rectangle, which upload() has just set for this slot.
+    // Allocated to the piece's rectangle, the one its colour texture gets.
     glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, r.width, r.height, 0, GL_RED, GL_FLOAT, nullptr);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
     const SlabGeometry& g = m_geometries[p.slab];
-    const float* depth = m_light_field.slab(p.slab).node_depth(p.i, p.k);
-    m_depth_staging.resize(std::size_t(r.width) * std::size_t(r.height));
-    for (int y = 0; y < r.height; ++y)
+    const Slab& slab = m_light_field.slab(p.slab);
+    m_depth_staging.assign(std::size_t(r.width) * std::size_t(r.height), 0.0f);
+    // A slab without depth maps: depth 0 everywhere, as its film rays' (so every tap is on the surface and none
+    // occluded: the plain reconstruction, as rt's depth path gives there).
+    const float* depth = slab.has_depth() ? slab.node_depth(p.i, p.k) : nullptr;
+    for (int y = 0; depth && y < r.height; ++y)
         for (int x = 0; x < r.width; ++x) {
             const float z = depth[std::size_t(r.y0 + y) * std::size_t(g.nu) + std::size_t(r.x0 + x)];
             m_depth_staging[std::size_t(y) * std::size_t(r.width) + std::size_t(x)] = std::isnan(z) ? gl_miss_depth : z;

@@ -46,6 +46,15 @@ std::vector<std::vector<int>> pipe_assignment(const LightField& lf, const NodeSh
     }
     return out;
 }
+/// The tiles a node image is cut into; the depth path's lookups leave a plain lookup's tile, so it takes whole images.
+int tiles_of(const GlOptions& gl, const RenderOptions& options) {
+    if (options.depth == DepthSource::stored && gl.tiles != 1)
+        fail("gl --depth stored: tiles {} (option tiles): the depth path draws whole node images, tiles must be 1 "
+             "(depth-corrected lookups leave a plain lookup's tile)",
+             gl.tiles);
+    return gl.tiles;
+}
+
 /// Whether every sample of every slab has alpha 255 (then the filtered path carries the weight in alpha).
 bool every_sample_opaque(const LightField& light_field) {
     for (const Slab& slab : light_field.slabs()) {
@@ -192,15 +201,12 @@ struct GlRenderer::Pipes {
 
 GlRenderer::GlRenderer(const LightField& light_field, const RenderOptions& options, WorkerPool& pool)
     : m_light_field(light_field), m_basis(options.basis), m_background(options.background),
-      m_gl(GlOptions::from(options.method)), m_pool(pool), m_layout(geometries_of(light_field), m_gl.tiles),
+      m_gl(GlOptions::from(options.method)), m_pool(pool),
+      m_layout(geometries_of(light_field), tiles_of(m_gl, options)),
       m_assignment(pipe_assignment(light_field, options.share.get(), m_gl.pipes)),
       m_depth(options.depth == DepthSource::stored),
       m_opaque(m_gl.texture_filter && !options.share && !m_depth && every_sample_opaque(light_field)),
       m_pipes(std::make_unique<Pipes>()) {
-    if (m_depth && m_gl.tiles != 1)
-        fail("gl --depth stored: tiles {} (option tiles): the depth path draws whole node images, tiles must be 1 "
-             "(depth-corrected lookups leave a plain lookup's tile)",
-             m_gl.tiles);
     if (m_depth && options.share)
         fail("gl --depth stored: partial sums (distributed rendering) have no depth correction yet: render in one "
              "process");
