@@ -6,6 +6,7 @@ include(GoogleTest)
 # tests/support: light-field makers, standard views, image comparison, temporary folders, the GL skip, the CLI runner,
 # every SIMD target in turn.
 add_library(lumigraph_test_support STATIC
+  support/frames.cpp
   support/gl.cpp
   support/image_compare.cpp
   support/light_fields.cpp

@@ -235,6 +235,23 @@ TEST(DepthMap, SwReconstructsAPlaneOffTheUvPlaneAsRtDoes) {
     EXPECT_THROW(render_with("sw", lf, lensed, DepthSource::stored), Error);
 }
 
+TEST(DepthMap, GlReconstructsAPlaneOffTheUvPlaneAsRtDoes) {
+    std::string no_gl;
+    if (!test::gl_usable(&no_gl)) GTEST_SKIP() << no_gl;
+    const LightField lf = plane_light_field(8, 128, true);
+    const Camera view = off_axis_view();
+    WorkerPool pool(2);
+    const Image truth = render_truth(plane_scene_at(plane_z), view, pool);
+    for (Basis basis : {Basis::constant, Basis::bilinear, Basis::cubic}) {
+        SCOPED_TRACE(basis_name(basis));
+        const Image gl = render_with("gl", lf, view, DepthSource::stored, basis);
+        ASSERT_EQ(test::pixels_unlike(gl, Rgba8{}), std::int64_t(view.width) * view.height);
+        EXPECT_LE(test::max_channel_difference(gl, truth), 2);
+        EXPECT_LE(test::max_channel_difference(gl, render_with("rt", lf, view, DepthSource::stored, basis)), 1);
+        EXPECT_GT(test::max_channel_difference(render_with("gl", lf, view, DepthSource::plane, basis), truth), 6);
+    }
+}
+
 /// A textured card at z = -0.1 in front of a textured wall at z = -0.45: silhouettes on every side.
 Scene card_scene() {
     Scene scene;

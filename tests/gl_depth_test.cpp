@@ -9,7 +9,7 @@
 #include "lumigraph/render/gl/gl_renderer.h"
 #include "lumigraph/synth/scene.h"
 #include "lumigraph/synth/synthesize.h"
-#include "lumigraph/synth/truth.h"
+#include "support/frames.h"
 #include "support/gl.h"
 #include "support/image_compare.h"
 #include "support/views.h"
@@ -39,13 +39,6 @@ RenderOptions depth_options(Basis basis, const MethodOptions& method = {}) {
 
 RenderOptions gl_depth_options(Basis basis, const GlOptions& gl = {}) {
     return depth_options(basis, gl.values());
-}
-
-Image render_with(Renderer& r, const Camera& c, FrameStats* stats = nullptr) {
-    Image out;
-    const FrameStats s = r.render(c, out);
-    if (stats) *stats = s;
-    return out;
 }
 
 /// Views of one slab: off-axis (fruit's), rolled, wide, and eyes between the planes and on the ST plane.
@@ -96,7 +89,8 @@ TEST(GlDepth, AgreesWithRtsDepthPathForEveryBasisOneSlabAndABoxOfSlabs) {
             GlRenderer gl(*lf, gl_depth_options(b), pool);
             for (std::size_t v = 0; v < views.size(); ++v) {
                 FrameStats want_stats, got_stats;
-                const Image want = render_with(rt, views[v], &want_stats), got = render_with(gl, views[v], &got_stats);
+                const Image want = render_frame(rt, views[v], &want_stats),
+                            got = render_frame(gl, views[v], &got_stats);
                 const std::string what = std::string(name) + " " + basis_name(b) + " view " + std::to_string(v);
                 expect_agree(got, want, what);
                 EXPECT_EQ(got_stats.covered, want_stats.covered) << what;
@@ -119,9 +113,9 @@ TEST(GlDepth, AnyPipeCountCacheSizeAndTextureFilterGiveTheSameImage) {
         filtered.texture_filter = true;
         GlRenderer unit(lf, gl_depth_options(b, filtered), pool);
         for (const Camera& c : one_slab_views()) {
-            const Image want = render_with(one, c);
-            EXPECT_EQ(max_channel_difference(render_with(three, c), want), 0) << basis_name(b);
-            EXPECT_EQ(max_channel_difference(render_with(unit, c), want), 0) << basis_name(b);
+            const Image want = render_frame(one, c);
+            EXPECT_EQ(max_channel_difference(render_frame(three, c), want), 0) << basis_name(b);
+            EXPECT_EQ(max_channel_difference(render_frame(unit, c), want), 0) << basis_name(b);
         }
         // Frames in flight (submit, then collect): each its own camera's image.
         const std::vector<Camera> views = one_slab_views();
@@ -131,8 +125,8 @@ TEST(GlDepth, AnyPipeCountCacheSizeAndTextureFilterGiveTheSameImage) {
         FrameStats stats;
         ASSERT_TRUE(three.collect(first, stats));
         ASSERT_TRUE(three.collect(second, stats));
-        EXPECT_EQ(max_channel_difference(first, render_with(one, views[0])), 0);
-        EXPECT_EQ(max_channel_difference(second, render_with(one, views[1])), 0);
+        EXPECT_EQ(max_channel_difference(first, render_frame(one, views[0])), 0);
+        EXPECT_EQ(max_channel_difference(second, render_frame(one, views[1])), 0);
         EXPECT_GT(stats.counters.get("depth_film_ms"), 0.0);
     }
 }
@@ -156,31 +150,7 @@ TEST(GlDepth, AnS3tcLightFieldsFilteredTexturesGiveItsDecodedSamplesImage) {
     GlRenderer gl(lf, gl_depth_options(Basis::bilinear, filtered), pool),
         exact(lf, gl_depth_options(Basis::bilinear), pool);
     for (const Camera& v : one_slab_views())
-        EXPECT_EQ(max_channel_difference(render_with(gl, v), render_with(exact, v)), 0);
-}
-
-TEST(GlDepth, ReconstructsAPlaneOffTheUvPlaneWithinTwoLevelsOfItsTruth) {
-    LUMIGRAPH_SKIP_WITHOUT_GL();
-    WorkerPool pool(2);
-    Scene scene;
-    Texture t;
-    t.kind = Texture::Kind::waves;
-    t.colour_a = {0.5, 0.45, 0.5};
-    t.colour_b = {0.3, -0.25, 0.2};
-    t.frequency = {2.0, 3.0, 0};
-    scene.add_rectangle(-4, 4, -4, 4, -0.4, t);
-    const LightField lf = synthesize_light_field(scene, {benchmark_slab_geometry(8, 8, 128, 128)}, pool, {}, true);
-    const Camera view = Camera::look_at({0.35, -0.25, 2.4}, {0.05, 0.02, 0}, {0, 1, 0}, 20, 96, 96); // covered
-    const Image truth = render_truth(scene, view, pool);
-    GlRenderer gl(lf, gl_depth_options(Basis::bilinear), pool);
-    const Image got = render_with(gl, view);
-    RtRenderer rt(lf, depth_options(Basis::bilinear), pool);
-    const Image want = render_with(rt, view);
-    EXPECT_LE(max_channel_difference(got, want), 1) << "rt's, to rounding";
-    ASSERT_EQ(pixels_unlike(got, Rgba8{}), std::int64_t(view.width) * view.height);
-    EXPECT_LE(max_channel_difference(got, truth), 2);
-    GlRenderer plain(lf, {Basis::bilinear, {}, GlOptions{}.values()}, pool);
-    EXPECT_GT(max_channel_difference(render_with(plain, view), truth), 6); // the plane alone is far off
+        EXPECT_EQ(max_channel_difference(render_frame(gl, v), render_frame(exact, v)), 0);
 }
 
 TEST(GlDepth, RefusesTilesALensAndPartialSumsNamingThem) {
@@ -203,5 +173,5 @@ TEST(GlDepth, RefusesTilesALensAndPartialSumsNamingThem) {
     FrameStats stats;
     EXPECT_THROW(gl.render_sums(off_axis_view({16, 16}), stats), Error);
     // Still usable after a refusal.
-    EXPECT_GT(pixels_unlike(render_with(gl, off_axis_view({16, 16})), Rgba8{}), 0);
+    EXPECT_GT(pixels_unlike(render_frame(gl, off_axis_view({16, 16})), Rgba8{}), 0);
 }

@@ -11,6 +11,7 @@
 #include "lumigraph/synth/scene.h"
 #include "lumigraph/synth/synthesize.h"
 #include "lumigraph/synth/truth.h"
+#include "support/frames.h"
 #include "support/gl.h"
 #include "support/image_compare.h"
 #include "support/light_fields.h"
@@ -26,13 +27,6 @@ using namespace lumigraph;
 using namespace lumigraph::test;
 
 namespace {
-
-Image render_with(Renderer& r, const Camera& c, FrameStats* stats = nullptr) {
-    Image out;
-    const FrameStats s = r.render(c, out);
-    if (stats) *stats = s;
-    return out;
-}
 
 /// The standard views, and eyes on or below the ST plane (pieces on the UV plane).
 std::vector<Camera> one_slab_views() {
@@ -72,7 +66,7 @@ TEST(GlRenderer, MatchesRtForEveryBasisOnOneSlabAndOnABoxOfSlabs) {
             GlRenderer gl(*lf, gl_options(b, 1, 2), pool);
             for (const Camera& c : views) {
                 FrameStats want_stats, got_stats;
-                const Image want = render_with(rt, c, &want_stats), got = render_with(gl, c, &got_stats);
+                const Image want = render_frame(rt, c, &want_stats), got = render_frame(gl, c, &got_stats);
                 const std::string what = std::string(basis_name(b)) + " " + std::to_string(lf->slab_count()) + " slabs";
                 // Measured on llvmpipe (Mesa 22.3.6): 60.2 to 77 dB, every difference one level (rounding).
                 EXPECT_GE(psnr(got, want), 57.0) << what;
@@ -100,7 +94,7 @@ TEST(GlRenderer, NodeCameraReturnsItsNodeImageExactly) {
             std::memcpy(want.data(), lf.slab(0).node_image(i, k), g.node_pixels() * sizeof(Rgba8));
             for (GlRenderer* gl : {&untiled, &tiled}) {
                 FrameStats stats;
-                const Image got = render_with(*gl, node_camera(g, i, k), &stats);
+                const Image got = render_frame(*gl, node_camera(g, i, k), &stats);
                 EXPECT_EQ(max_channel_difference(got, want), 0) << basis_name(b) << " " << i << k;
                 EXPECT_EQ(stats.covered, stats.pixels) << basis_name(b) << " " << i << k;
             }
@@ -121,7 +115,7 @@ TEST(GlRenderer, PlaneOnTheUvPlaneReconstructsItsTruthWithinTwoLevels) {
         GlRenderer gl(lf, gl_options(b, 2, 2), pool);
         for (const Camera& c : cameras) {
             const Image truth = render_truth(*scene, c, pool);
-            const Image img = render_with(gl, c);
+            const Image img = render_frame(gl, c);
             const CoveredDifference d = rgb_difference_where_covered(img, truth); // (alpha 0: outside the slab)
             EXPECT_GT(d.covered, c.width * c.height / 3) << basis_name(b);
             EXPECT_LE(d.worst, 2) << basis_name(b);
@@ -140,9 +134,9 @@ TEST(GlRenderer, TiledUntiledAndAnyPipeCountGiveIdenticalImages) {
         GlRenderer tiled(lf, gl_options(b, 1, 4), pool);
         GlRenderer piped(lf, gl_options(b, 3, 3, 1), pool); // 3 pipes, 3x3 tiles, a 1 MiB cache that thrashes
         for (const Camera& c : views) {
-            const Image want = render_with(reference, c);
-            EXPECT_EQ(render_with(tiled, c), want) << basis_name(b);
-            EXPECT_EQ(render_with(piped, c), want) << basis_name(b);
+            const Image want = render_frame(reference, c);
+            EXPECT_EQ(render_frame(tiled, c), want) << basis_name(b);
+            EXPECT_EQ(render_frame(piped, c), want) << basis_name(b);
         }
     }
 }
@@ -164,10 +158,10 @@ TEST(GlRenderer, TextureFilterGivesIdenticalImagesForAnyPipeCountAndCloseOnesTil
             GlRenderer tiled(*field, {b, {}, tiles.values()}, pool);
             for (const Camera& c : {Camera::look_at({0.3, -0.2, 3.2}, {0, 0, -0.1}, {0, 1, 0}, 45, 64, 64),
                                     Camera::look_at({0.0, 0.0, 6.0}, {0, 0, -0.1}, {0, 1, 0}, 60, 48, 48)}) {
-                const Image want = render_with(reference, c);
+                const Image want = render_frame(reference, c);
                 EXPECT_GT(pixels_unlike(want, Rgba8{}), 0) << basis_name(b);
-                EXPECT_EQ(render_with(piped, c), want) << basis_name(b);
-                const Image got = render_with(tiled, c);
+                EXPECT_EQ(render_frame(piped, c), want) << basis_name(b);
+                const Image got = render_frame(tiled, c);
                 EXPECT_EQ(coverage_mask(got, Rgba8{}), coverage_mask(want, Rgba8{})) << basis_name(b);
                 EXPECT_LE(max_channel_difference(got, want), 1) << basis_name(b);
             }
