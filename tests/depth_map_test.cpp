@@ -19,9 +19,12 @@
 #include <hdf5.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <random>
+#include <string>
+#include <tuple>
 
 namespace lumigraph {
 namespace {
@@ -216,39 +219,33 @@ TEST(DepthMap, StoredDepthReconstructsAPlaneOffTheUvPlaneExactly) {
     EXPECT_THROW(render_rt(lf, lensed, DepthSource::stored), Error);
 }
 
-TEST(DepthMap, SwReconstructsAPlaneOffTheUvPlaneAsRtDoes) {
+TEST(DepthMap, SwAndGlReconstructAPlaneOffTheUvPlaneAsRtDoes) {
     const LightField lf = plane_light_field(8, 128, true);
     const Camera view = off_axis_view();
     WorkerPool pool(2);
     const Image truth = render_truth(plane_scene_at(plane_z), view, pool);
-    for (Basis basis : {Basis::constant, Basis::bilinear, Basis::cubic}) {
-        SCOPED_TRACE(basis_name(basis));
-        const Image sw = render_with("sw", lf, view, DepthSource::stored, basis);
-        ASSERT_EQ(test::pixels_unlike(sw, Rgba8{}), std::int64_t(view.width) * view.height);
-        EXPECT_LE(test::max_channel_difference(sw, truth), 3); // the bilinear warp's own error on the plane's waves
-        EXPECT_LE(test::max_channel_difference(sw, render_with("rt", lf, view, DepthSource::stored, basis)), 3);
-        EXPECT_GT(test::max_channel_difference(render_with("sw", lf, view, DepthSource::plane, basis), truth), 6);
-        EXPECT_EQ(test::max_channel_difference(sw, render_with("sw", lf, view, DepthSource::stored, basis, 1)), 0);
-    }
-    Camera lensed = view;
-    lensed.aperture = 2;
-    EXPECT_THROW(render_with("sw", lf, lensed, DepthSource::stored), Error);
-}
-
-TEST(DepthMap, GlReconstructsAPlaneOffTheUvPlaneAsRtDoes) {
     std::string no_gl;
-    if (!test::gl_usable(&no_gl)) GTEST_SKIP() << no_gl;
-    const LightField lf = plane_light_field(8, 128, true);
-    const Camera view = off_axis_view();
-    WorkerPool pool(2);
-    const Image truth = render_truth(plane_scene_at(plane_z), view, pool);
-    for (Basis basis : {Basis::constant, Basis::bilinear, Basis::cubic}) {
-        SCOPED_TRACE(basis_name(basis));
-        const Image gl = render_with("gl", lf, view, DepthSource::stored, basis);
-        ASSERT_EQ(test::pixels_unlike(gl, Rgba8{}), std::int64_t(view.width) * view.height);
-        EXPECT_LE(test::max_channel_difference(gl, truth), 2);
-        EXPECT_LE(test::max_channel_difference(gl, render_with("rt", lf, view, DepthSource::stored, basis)), 1);
-        EXPECT_GT(test::max_channel_difference(render_with("gl", lf, view, DepthSource::plane, basis), truth), 6);
+    const bool gl = test::gl_usable(&no_gl);
+    // sw: the bilinear warp's own error on the plane's waves; gl: rt's fragments in float.
+    for (const auto& [method, to_truth, to_rt] : {std::tuple{"sw", 3, 3}, std::tuple{"gl", 2, 1}}) {
+        if (std::string(method) == "gl" && !gl) {
+            std::printf("[ SKIPPED ] gl: %s\n", no_gl.c_str());
+            continue;
+        }
+        for (Basis basis : {Basis::constant, Basis::bilinear, Basis::cubic}) {
+            SCOPED_TRACE(std::string(method) + " " + basis_name(basis));
+            const Image image = render_with(method, lf, view, DepthSource::stored, basis);
+            ASSERT_EQ(test::pixels_unlike(image, Rgba8{}), std::int64_t(view.width) * view.height);
+            EXPECT_LE(test::max_channel_difference(image, truth), to_truth);
+            EXPECT_LE(test::max_channel_difference(image, render_with("rt", lf, view, DepthSource::stored, basis)),
+                      to_rt);
+            EXPECT_GT(test::max_channel_difference(render_with(method, lf, view, DepthSource::plane, basis), truth), 6);
+            EXPECT_EQ(test::max_channel_difference(image, render_with(method, lf, view, DepthSource::stored, basis, 1)),
+                      0);
+        }
+        Camera lensed = view;
+        lensed.aperture = 2;
+        EXPECT_THROW(render_with(method, lf, lensed, DepthSource::stored), Error);
     }
 }
 
