@@ -43,8 +43,10 @@ struct Fixture {
     TempFolder folder;
     std::string lf = folder.file("fruit.h5");
     std::string path = folder.file("wobble.json");
-    Fixture() {
-        CliResult r = run_cli("synth --scene fruit --st 6x6 --uv 32x32 -o " + lf);
+    /// `depth`: the light field with its ray-traced depth maps.
+    explicit Fixture(bool depth = false) {
+        CliResult r =
+            run_cli("synth --scene fruit --st 6x6 --uv 32x32 " + std::string(depth ? "--depth " : "") + "-o " + lf);
         EXPECT_EQ(r.exit_code, 0) << r.output;
         r = run_cli("path wobble --frames 3 --size 64x48 --light-field " + lf + " -o " + path);
         EXPECT_EQ(r.exit_code, 0) << r.output;
@@ -53,8 +55,8 @@ struct Fixture {
 
 /// Replays the path in the window and through `render --path` with `method` and `flags`; returns the largest
 /// channel difference over all frames, and checks the readout against the stats on the way.
-int replay_against_render(const std::string& method, const std::string& flags) {
-    Fixture f;
+int replay_against_render(const std::string& method, const std::string& flags, bool depth = false) {
+    Fixture f(depth);
     const std::string common = " --method " + method + " --basis bilinear --threads 2 " + flags;
     CliResult r = run_cli("render " + f.lf + common + " --path " + f.path + " -o " + f.folder.file("render") +
                           " --stats " + f.folder.file("render.json"));
@@ -90,6 +92,7 @@ int replay_against_render(const std::string& method, const std::string& flags) {
     const nlohmann::json& readout = vs["readout"];
     EXPECT_EQ(readout["method"], method);
     EXPECT_EQ(readout["basis"], "bilinear");
+    EXPECT_EQ(readout["depth"], depth ? "stored" : "plane");
     EXPECT_EQ(readout["threads"], 2);
     EXPECT_EQ(readout["width"], cameras.back().width);
     EXPECT_EQ(readout["divisor"], 1);
@@ -144,11 +147,18 @@ TEST(Viewer, ReplayMatchesRenderPathGl) {
     EXPECT_LE(replay_against_render("gl", "--pipes 2 --tiles 2"), 1);
 }
 
+TEST(Viewer, ReplayWithDepthMapsEqualsRenderPath) {
+    LUMIGRAPH_REQUIRE_CLI();
+    SKIP_WITHOUT_DISPLAY();
+    EXPECT_EQ(replay_against_render("rt", "--depth stored", true), 0);
+    EXPECT_LE(replay_against_render("gl", "--depth stored", true), 1);
+}
+
 TEST(Viewer, SyntheticInputMovesTheCameraAndSwitchesTheBasis) {
     LUMIGRAPH_REQUIRE_CLI();
     SKIP_WITHOUT_DISPLAY();
     if (std::system("command -v xdotool >/dev/null") != 0) GTEST_SKIP() << "xdotool is not installed";
-    Fixture f;
+    Fixture f(true);
     const std::string stats = f.folder.file("input.json");
     // The viewer in the background; xdotool waits for its window, then drags, presses 1 (constant) and Esc.
     const std::string script =
@@ -157,12 +167,13 @@ TEST(Viewer, SyntheticInputMovesTheCameraAndSwitchesTheBasis) {
         " & viewer=$!; " + "w=$(timeout 30 xdotool search --sync --name 'lumigraph view' | head -n 1); " +
         "xdotool mousemove --window $w 80 60 sleep 0.2 key p mousedown 1 mousemove --window $w 100 70 "
         "mousemove --window $w 120 80 mouseup 1 sleep 0.2 key p key 1 sleep 0.3 key shift+s sleep 0.2 "
-        "key bracketleft key bracketleft key period key period key period sleep 0.2 key Escape; "
+        "key bracketleft key bracketleft key period key period key period sleep 0.2 key z sleep 0.3 key Escape; "
         "wait $viewer )";
     ASSERT_EQ(std::system(script.c_str()), 0) << script;
     const nlohmann::json s = read_json(stats);
     const nlohmann::json& view = s["view"];
     EXPECT_EQ(view["basis"], "constant") << view.dump();
+    EXPECT_EQ(view["depth"], "stored") << view.dump(); // Z: the depth maps on
     // [ [ moved the focal plane two steps of st_z / 20 towards -z; . . . widened the aperture 0 -> 1 -> 1.5 -> 2.
     EXPECT_DOUBLE_EQ(view["focal_plane_z"].get<double>(), -0.1) << view.dump(); // the benchmark slab: st_z = 1
     EXPECT_EQ(view["aperture"], 2.0) << view.dump();
@@ -215,4 +226,7 @@ TEST(Viewer, BadOptionsGetOneLineNamingTheOption) {
     const CliResult missing = run_cli("view " + f.lf + " --replay " + f.folder.file("none.json"), "timeout 60 ");
     EXPECT_EQ(missing.exit_code, 1) << missing.output;
     EXPECT_NE(missing.output.find("none.json"), std::string::npos) << missing.output;
+    const CliResult no_depth = run_cli("view " + f.lf + " --depth stored", "timeout 60 ");
+    EXPECT_EQ(no_depth.exit_code, 1) << no_depth.output;
+    EXPECT_NE(no_depth.output.find("has no depth maps"), std::string::npos) << no_depth.output;
 }

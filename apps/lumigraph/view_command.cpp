@@ -24,6 +24,7 @@ struct ViewArgs {
     std::string input;
     std::string method = "rt";
     std::string basis = "bilinear";
+    std::string depth = "plane";
     std::string size = "512x512";
     int threads = 0;
     double fov_deg = 36;
@@ -90,6 +91,7 @@ void run_view(const ViewArgs& a) {
         check_outputs({a.stats_file}, {a.input});
     }
     const LightField lf = read_light_field(a.input);
+    s.depth = depth_source_option(a.depth, lf, a.input);
     viewer::run_viewer(lf, s);
 }
 
@@ -98,13 +100,17 @@ void run_view(const ViewArgs& a) {
 void add_view_command(CLI::App& app) {
     auto args = std::make_shared<ViewArgs>();
     CLI::App* cmd = app.add_subcommand(
-        "view", "interactive viewer (a window on an X display): drag to orbit, right-drag to pan, scroll to dolly, "
-                "WASD/QE to fly, 1-4 basis, M method, R reset, Shift+S screenshot (Ctrl+S: the window), P record "
-                "path, O slab overlay, H panel, Esc quit");
+        "view",
+        "interactive viewer (a window on an X display): drag to orbit, right-drag to pan, scroll to dolly, "
+        "WASD/QE to fly, 1-4 basis, M method, Z depth maps, R reset, Shift+S screenshot (Ctrl+S: the window), P record "
+        "path, O slab overlay, H panel, Esc quit");
     cmd->add_option("file", args->input, "light field container (.h5)")->required();
     cmd->add_option("--method", args->method, "first method (M cycles): " + renderer_method_names())
         ->capture_default_str();
     cmd->add_option("--basis", args->basis, "first ST basis (1-4 choose): " + basis_names())->capture_default_str();
+    cmd->add_option("--depth", args->depth,
+                    "first depth (Z toggles): plane (the UV plane) or stored (the file's depth maps; no lens then)")
+        ->capture_default_str();
     cmd->add_option("--size", args->size, "window and full-size frame WxH (the frame follows the window)")
         ->capture_default_str();
     cmd->add_option("--threads", args->threads, "worker threads (0 = all cores)")->capture_default_str();

@@ -69,6 +69,7 @@ void FrameWorker::run() {
     std::unique_ptr<Renderer> renderer;
     std::string renderer_method;
     Basis renderer_basis = Basis::bilinear;
+    DepthSource renderer_depth = DepthSource::plane;
     for (;;) {
         FrameRequest r;
         {
@@ -82,14 +83,16 @@ void FrameWorker::run() {
         std::optional<std::string> error;
         FinishedFrame f;
         try {
-            if (!renderer || renderer_method != r.method || renderer_basis != r.basis) {
+            if (!renderer || renderer_method != r.method || renderer_basis != r.basis || renderer_depth != r.depth) {
                 RenderOptions options;
                 options.basis = r.basis;
+                options.depth = r.depth;
                 if (auto it = m_options.find(r.method); it != m_options.end()) options.method = it->second;
                 auto made = make_renderer(r.method, m_light_field, options, pool);
                 renderer = std::move(made);
                 renderer_method = r.method;
                 renderer_basis = r.basis;
+                renderer_depth = r.depth;
             }
             renderer->submit(r.camera);
             renderer->collect(f.image, f.stats);

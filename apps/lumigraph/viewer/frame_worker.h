@@ -29,6 +29,7 @@ struct FrameRequest {
     Camera camera;
     std::string method;
     Basis basis = Basis::bilinear;
+    DepthSource depth = DepthSource::plane;    ///< --depth: the UV plane or the file's depth maps
     int divisor = 1;                           ///< the camera is 1/divisor of the window's size per side
     std::optional<Clock::time_point> input_at; ///< the first input this view answers that no frame shown yet did
     Clock::time_point requested_at;            ///< when the window asked for it

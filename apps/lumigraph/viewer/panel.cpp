@@ -96,7 +96,8 @@ PanelChoices Panel::draw(const PanelReadout& r, bool visible, const std::vector<
         ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
         ImGui::SetNextWindowBgAlpha(0.8f);
         ImGui::Begin("lumigraph", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
-        ImGui::Text("method %s   basis %s   threads %d", r.method.c_str(), r.basis.c_str(), r.threads);
+        ImGui::Text("method %s   basis %s   depth %s   threads %d", r.method.c_str(), r.basis.c_str(), r.depth.c_str(),
+                    r.threads);
         ImGui::Text("frame %dx%d%s", r.frame_width, r.frame_height,
                     r.divisor > 1 ? fmt::format(" (1/{} while moving)", r.divisor).c_str() : "");
         ImGui::Text("last second: median %.1f ms, worst %.1f ms", r.rates.median_ms, r.rates.worst_ms);
@@ -139,7 +140,8 @@ PanelChoices Panel::draw(const PanelReadout& r, bool visible, const std::vector<
         if (!r.message.empty()) ImGui::TextWrapped("%s", r.message.c_str());
         ImGui::TextDisabled(
             "drag: orbit / pan (right)  scroll: dolly  WASD QE: fly  1-4 basis  M method  [ ] focus  , . aperture");
-        ImGui::TextDisabled("R reset  Shift+S frame PNG  Ctrl+S window PNG  P record path  O overlay  H panel  Esc");
+        ImGui::TextDisabled(
+            "R reset  Z depth maps  Shift+S frame PNG  Ctrl+S window PNG  P record path  O overlay  H panel  Esc");
         ImGui::TextDisabled("%s", r.gl_version.c_str());
         ImGui::End();
     }

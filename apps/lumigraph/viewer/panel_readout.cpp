@@ -25,6 +25,7 @@ nlohmann::json readout_json(const PanelReadout& r) {
             {"overlay", r.overlay},
             {"focal_plane_z", r.focal_plane_z},
             {"aperture", r.aperture},
+            {"depth", r.depth},
             {"input_to_photon_ms", r.last_input_to_photon_ms},
             {"gl", r.gl_version}};
 }

@@ -27,6 +27,7 @@ struct PanelReadout {
     Vec3 eye, look_at;
     bool overlay = false;
     double focal_plane_z = 0, aperture = 0; ///< the view's lens
+    std::string depth = "plane";            ///< the shown frame's depth: "plane" or "stored" (the depth maps)
     double st_z = 1;                        ///< slab 0's depth: the focal plane slider's scale
     bool recording = false;
     double last_input_to_photon_ms = 0; ///< 0 until an input was answered on screen

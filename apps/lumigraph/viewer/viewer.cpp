@@ -53,7 +53,7 @@ class Viewer final : public InputHandler {
   public:
     Viewer(const LightField& light_field, const ViewerSettings& s)
         : m_light_field(light_field), m_settings(s), m_home(home_view(light_field, s)), m_view(m_home),
-          m_method(s.method), m_basis(s.basis), m_panel_visible(s.panel), m_overlay(s.overlay),
+          m_method(s.method), m_basis(s.basis), m_depth(s.depth), m_panel_visible(s.panel), m_overlay(s.overlay),
           m_window(s.width, s.height, "lumigraph view", *this), m_panel(m_window.handle()),
           m_worker(light_field, s.threads, s.options_by_method, [] { Window::wake(); }), m_recorder(s.output_folder) {
         m_readout.gl_version = m_window.gl_version();
@@ -89,6 +89,11 @@ class Viewer final : public InputHandler {
         std::fflush(stdout);
         m_readout.message = std::move(text);
     }
+    bool has_depth_maps() const {
+        for (const Slab& s : m_light_field.slabs())
+            if (s.has_depth()) return true;
+        return false;
+    }
 
     const LightField& m_light_field;
     const ViewerSettings& m_settings;
@@ -96,6 +101,7 @@ class Viewer final : public InputHandler {
     ViewCamera m_view;
     std::string m_method;
     Basis m_basis;
+    DepthSource m_depth;
     bool m_panel_visible;
     bool m_overlay = false;
     bool m_capture_window = false;
@@ -126,6 +132,7 @@ class Viewer final : public InputHandler {
     std::vector<FrameStats> m_shown_stats; ///< every frame shown, for --stats
     nlohmann::json m_shown_log = nlohmann::json::array();
     std::string m_last_method_ok;
+    DepthSource m_last_depth_ok = DepthSource::plane;
 };
 
 void Viewer::full_size(int& w, int& h) const {
@@ -179,6 +186,15 @@ void Viewer::key_pressed(int key, int mods) {
     case GLFW_KEY_COMMA:
     case GLFW_KEY_PERIOD:
         m_view.aperture = lens_aperture_step(m_view.aperture, key == GLFW_KEY_PERIOD ? 1 : -1);
+        return moved();
+    case GLFW_KEY_Z:
+        if (!has_depth_maps()) {
+            message("Z: this light field has no depth maps (`lumigraph depth FILE` estimates them)");
+            return;
+        }
+        m_depth = m_depth == DepthSource::plane ? DepthSource::stored : DepthSource::plane;
+        message(m_depth == DepthSource::stored ? "depth maps on: each ray focused on its surface (no lens)"
+                                               : "depth maps off: the UV plane (or the lens) focuses");
         return moved();
     case GLFW_KEY_H:
         m_panel_visible = !m_panel_visible;
@@ -238,9 +254,11 @@ void Viewer::request_if_changed(Clock::time_point now) {
     r.camera = m_view.camera(std::max(1, w / d), std::max(1, h / d));
     r.method = m_method;
     r.basis = m_basis;
+    r.depth = m_depth;
     r.divisor = d;
+    if (m_depth == DepthSource::stored) r.camera.focal_plane_z = 0, r.camera.aperture = 0; // the maps focus each ray
     if (m_requested && same_camera(r.camera, m_last_request.camera) && r.method == m_last_request.method &&
-        r.basis == m_last_request.basis)
+        r.basis == m_last_request.basis && r.depth == m_last_request.depth)
         return;
     if (!m_inputs.empty()) r.input_at = m_inputs.front();
     r.requested_at = now;
@@ -255,6 +273,7 @@ bool Viewer::take_frame() {
         message(*error);
         // The worker kept the renderer it had: the view follows it (the first method if it had none yet).
         m_method = m_last_method_ok.empty() ? m_settings.methods.front() : m_last_method_ok;
+        if (!m_last_method_ok.empty()) m_depth = m_last_depth_ok;
         m_requested = false;
     }
     std::optional<FinishedFrame> f = m_worker.take_newest();
@@ -263,6 +282,7 @@ bool Viewer::take_frame() {
     m_history.rendered(f->finished_at, f->stats.milliseconds);
     m_motion.observe(key_of(f->request.method, f->request.basis), f->request.divisor, f->stats.milliseconds);
     m_last_method_ok = f->request.method;
+    m_last_depth_ok = f->request.depth;
     m_shown = std::move(f);
     return true;
 }
@@ -300,6 +320,7 @@ void Viewer::redraw() {
     }
     m_readout.overlay = m_overlay;
     m_readout.focal_plane_z = m_view.focal_plane_z;
+    m_readout.depth = (m_shown ? m_shown->request.depth : m_depth) == DepthSource::stored ? "stored" : "plane";
     m_readout.aperture = m_view.aperture;
     m_readout.st_z = m_light_field.slab(0).geometry().st_z;
     m_readout.recording = m_recorder.recording();
@@ -405,6 +426,7 @@ void Viewer::run_replay() {
         r.camera = cameras[i];
         r.method = m_method;
         r.basis = m_basis;
+        r.depth = m_depth;
         r.requested_at = Clock::now();
         return m_worker.request(std::move(r));
     };
@@ -454,7 +476,8 @@ void Viewer::write_stats() const {
                  {"up", vec(m_view.up)},
                  {"home_eye", vec(m_home.eye)},
                  {"focal_plane_z", m_view.focal_plane_z},
-                 {"aperture", m_view.aperture}};
+                 {"aperture", m_view.aperture},
+                 {"depth", m_depth == DepthSource::stored ? "stored" : "plane"}};
     write_text_atomically(m_settings.stats_file, j.dump(1) + "\n");
 }
 

@@ -7,6 +7,7 @@
 #include "lumigraph/lightfield/basis.h"
 #include "lumigraph/lightfield/light_field.h"
 #include "lumigraph/render/method_options.h"
+#include "lumigraph/render/renderer.h"
 
 #include <map>
 #include <string>
@@ -20,7 +21,10 @@ struct ViewerSettings {
     int threads = 1;
     int width = 512, height = 512; ///< the window's initial size, and the full-size frame's until it is resized
     double fov_deg = 36;
-    double focal_plane_z = 0, aperture = 0;                 ///< the initial lens (camera.h); R resets to it
+    double focal_plane_z = 0, aperture = 0; ///< the initial lens (camera.h); R resets to it
+    /// The initial depth (render --depth); Z toggles it where the file has depth maps. With the depth maps the view
+    /// has no lens (they set each ray's focus).
+    DepthSource depth = DepthSource::plane;
     std::map<std::string, MethodOptions> options_by_method; ///< every method's own options
     std::vector<std::string> methods;                       ///< what M cycles through, in order
     std::string output_folder = ".";                        ///< where S and P write
