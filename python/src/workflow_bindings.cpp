@@ -82,7 +82,7 @@ void bind_workflow(py::module_& m) {
 
     m.def(
         "synth",
-        [](const std::string& scene, std::array<int, 2> st, std::array<int, 2> uv, int slabs, int threads) {
+        [](const std::string& scene, std::array<int, 2> st, std::array<int, 2> uv, int slabs, int threads, bool depth) {
             return std::make_shared<LightFieldHandle>(without_gil(ErrorKind::value, [&] {
                 check_pair(st, "st", 2, max_st_nodes_per_axis);
                 check_pair(uv, "uv", 1, max_uv_samples_per_axis);
@@ -92,15 +92,16 @@ void bind_workflow(py::module_& m) {
                 check_total_sample_memory(
                     geometries, fmt::format("st ({}, {}) uv ({}, {}) slabs {}", st[0], st[1], uv[0], uv[1], slabs));
                 WorkerPool pool(thread_count(threads));
-                return synthesize_light_field(*s, geometries, pool);
+                return synthesize_light_field(*s, geometries, pool, {}, depth);
             }));
         },
         py::arg("scene"), py::arg("st") = std::array<int, 2>{32, 32}, py::arg("uv") = std::array<int, 2>{256, 256},
-        py::arg("slabs") = 1, py::arg("threads") = 0,
+        py::arg("slabs") = 1, py::arg("threads") = 0, py::arg("depth") = false,
         R"(Ray-traces a procedural scene into a light field in memory (as `lumigraph synth`; save() writes it).
 
 scene: "fruit", "plane" or "depth" (lumigraph.scenes()). st: ST nodes (ns, nt), each >= 2. uv: UV samples per node
 image (nu, nv). slabs: 1..6 slabs around the object (1 = the paper's benchmark slab). threads: 0 = all cores.
+depth: also store each sample's ray-traced depth (`synth --depth`; render(depth="stored") uses it).
 Releases the GIL; Ctrl-C raises KeyboardInterrupt.)");
 
     m.def(

@@ -134,3 +134,31 @@ def test_render_into_out(fruit, view):
                 np.zeros((80, 192, 4), np.uint8)[:, ::2]):
         with pytest.raises(ValueError, match="out: expected a writable C-contiguous uint8 array of shape \\(80, 96, 4\\)"):
             fruit.render(view, out=bad)
+
+
+@pytest.mark.parametrize("method", ["rt", "sw", "gl"])
+def test_depth_maps_render_as_the_cli_flag(cli, view, tmp_path, method):
+    if method not in lumigraph.methods():
+        pytest.skip(f"this build has no {method} method")
+    path = tmp_path / "fruit_depth.h5"
+    lumigraph.synth("fruit", st=(6, 6), uv=(48, 48), threads=2, depth=True).save(str(path))
+    lf = lumigraph.open(str(path))
+    camera_file = tmp_path / "camera.json"
+    camera_file.write_text(json.dumps(view.to_json()))
+    png = tmp_path / "view.png"
+    try:
+        image = lf.render(view, method=method, depth="stored", threads=2)
+    except ValueError as e:
+        if "EGL" in str(e):
+            pytest.skip(f"no EGL context: {e}")
+        raise
+    run_cli(cli, "render", path, "--method", method, "--depth", "stored", "--camera", camera_file, "-o", png)
+    assert np.array_equal(image, lumigraph.read_image(str(png)))
+    assert not np.array_equal(image, lf.render(view, method=method, threads=2))
+    with pytest.raises(ValueError, match="depth 'nowhere'"):
+        lf.render(view, depth="nowhere")
+
+
+def test_depth_stored_without_depth_maps_is_a_value_error(fruit, view):
+    with pytest.raises(ValueError, match="no depth maps"):
+        fruit.render(view, depth="stored")
