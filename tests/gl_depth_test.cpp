@@ -16,8 +16,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <memory>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -77,6 +79,15 @@ TEST(GlDepth, AgreesWithRtsDepthPathForEveryBasisOneSlabAndABoxOfSlabs) {
     std::vector<Slab> slabs = box.slabs();
     for (std::size_t s = 0; s < slabs.size(); s += 2) slabs[s].set_depth(nullptr, "test");
     const LightField mixed(std::move(slabs));
+    // Estimated maps are noisy: noise beyond the same-surface tolerance splits votes and the per-node surface tests.
+    std::vector<Slab> noisy_slabs = depth.slabs();
+    std::vector<float> noisy(noisy_slabs[0].depth(), noisy_slabs[0].depth() + noisy_slabs[0].geometry().sample_count());
+    std::mt19937 random(5);
+    std::uniform_real_distribution<float> noise(-0.1f, 0.1f);
+    for (float& z : noisy)
+        if (!std::isnan(z)) z += noise(random);
+    noisy_slabs[0].set_depth(std::make_shared<const std::vector<float>>(std::move(noisy)), "noisy");
+    const LightField noisy_depth(std::move(noisy_slabs));
     std::vector<Camera> inside;
     for (const NamedView& n : inside_box_views()) inside.push_back(n.camera);
     std::vector<Camera> around = box_views({40, 32});
@@ -84,7 +95,8 @@ TEST(GlDepth, AgreesWithRtsDepthPathForEveryBasisOneSlabAndABoxOfSlabs) {
     for (Basis b : all_bases)
         for (const auto& [name, lf, views] :
              {std::tuple{"fruit", &fruit, one_slab_views()}, std::tuple{"depth", &depth, one_slab_views()},
-              std::tuple{"box", &box, around}, std::tuple{"mixed", &mixed, around}}) {
+              std::tuple{"noisy", &noisy_depth, one_slab_views()}, std::tuple{"box", &box, around},
+              std::tuple{"mixed", &mixed, around}}) {
             RtRenderer rt(*lf, depth_options(b), pool);
             GlRenderer gl(*lf, gl_depth_options(b), pool);
             for (std::size_t v = 0; v < views.size(); ++v) {
