@@ -370,6 +370,30 @@ TEST(DepthMap, PlaneSweepRecoversAKnownPlanesDepth) {
               view.width * view.height / 100);
 }
 
+TEST(DepthMap, ShiftableWindowsPlaceDepthEdgesCloserToTheTruth) {
+    // A card before a wall: a plain window that straddles the card's silhouette gives the card's depth to wall samples
+    // beside it (edge fattening); the best window within the radius keeps them on the wall.
+    WorkerPool pool(2);
+    const LightField lf = synthesize_light_field(card_scene(), {benchmark_slab_geometry(8, 8, 64, 64)}, pool, {}, true);
+    const float* truth = lf.slab(0).depth();
+    auto wrong = [&](const std::vector<float>& depth) {
+        int count = 0;
+        for (std::size_t n = 0; n < depth.size(); ++n) count += std::fabs(depth[n] - truth[n]) > 0.03;
+        return count;
+    };
+    PlaneSweepOptions plain;
+    plain.window = 7;
+    PlaneSweepOptions shifted = plain;
+    shifted.shift_radius = 3;
+    const int plain_wrong = wrong(estimate_depth_plane_sweep(lf, plain, pool)[0]);
+    const int shifted_wrong = wrong(estimate_depth_plane_sweep(lf, shifted, pool)[0]);
+    RecordProperty("wrong_plain", plain_wrong);
+    RecordProperty("wrong_shifted", shifted_wrong);
+    EXPECT_LT(shifted_wrong, plain_wrong * 3 / 4) << plain_wrong << " samples off with plain windows";
+    shifted.shift_radius = 16;
+    EXPECT_THROW(estimate_depth_plane_sweep(lf, shifted, pool), Error);
+}
+
 TEST(DepthMap, PlaneSweepRecoversStripesThatVaryAlongOneAxisOnly) {
     // Horizontal stripes: the neighbours along s match at every depth, only those along t tell depths apart. The
     // better two of four neighbours (the rule before) were the s pair: depth from noise.

@@ -115,6 +115,10 @@ void add_depth_command(CLI::App& app) {
            "--baselines", o->sweep.baselines,
            "1: match each node's grid neighbours; 2: also the nodes beyond them (longer baselines, twice the time)")
         ->capture_default_str();
+    cmd->add_option("--shift-radius", o->sweep.shift_radius,
+                    "0: each sample's own window; r: the best window within r samples (shiftable windows: sharper "
+                    "depth edges on clean images, noisier on noisy ones)")
+        ->capture_default_str();
     cmd->add_option("--threads", o->threads, "worker threads (0 = all hardware threads)")->capture_default_str();
     cmd->add_option("--hci-truth", o->hci_truth,
                     "HCI benchmark folder (parameters.cfg, gt_disp_lowres.pfm): score the centre view's estimate "

@@ -69,6 +69,26 @@ void shifted_difference(const PlanarImage& self, const PlanarImage& other, doubl
     }
 }
 
+/// In-place min filter of side 2r+1 (clamped at the edges), separable, `tmp` of the same size.
+void min_filter(float* image, float* tmp, int w, int h, int r) {
+    for (int l = 0; l < h; ++l) {
+        const float* row = image + std::size_t(l) * w;
+        float* out = tmp + std::size_t(l) * w;
+        for (int j = 0; j < w; ++j) {
+            float m = row[j];
+            for (int d = std::max(0, j - r); d <= std::min(w - 1, j + r); ++d) m = std::min(m, row[d]);
+            out[j] = m;
+        }
+    }
+    for (int l = 0; l < h; ++l)
+        for (int j = 0; j < w; ++j) {
+            float m = tmp[std::size_t(l) * w + j];
+            for (int d = std::max(0, l - r); d <= std::min(h - 1, l + r); ++d)
+                m = std::min(m, tmp[std::size_t(d) * w + j]);
+            image[std::size_t(l) * w + j] = m;
+        }
+}
+
 /// In-place box sum of side 2r+1 (clamped at the edges: a window is cut, not padded), `tmp` of the same size.
 void box_sum(float* image, float* tmp, int w, int h, int r) {
     for (int l = 0; l < h; ++l) {
@@ -174,6 +194,17 @@ void estimate_node(const Slab& slab, int i, int k, const PlaneSweepOptions& o, W
             }
             v[s] = sum - worst;
         }
+        if (o.shift_radius > 0) {
+            // Shiftable windows: each sample takes the best of the windows within shift_radius (means: edge windows
+            // are cut), so a window straddling a depth edge does not decide the samples beside the edge.
+            for (int l = 0; l < h; ++l)
+                for (int j = 0; j < w; ++j) {
+                    const int cw = std::min(w - 1, j + radius) - std::max(0, j - radius) + 1;
+                    const int ch = std::min(h - 1, l + radius) - std::max(0, l - radius) + 1;
+                    v[std::size_t(l) * w + j] /= float(cw * ch);
+                }
+            min_filter(v, ws.tmp.data(), w, h, o.shift_radius);
+        }
     }
     for (std::size_t s = 0; s < n; ++s) {
         int best = 0;
@@ -199,6 +230,7 @@ void check_options(const LightField& lf, const PlaneSweepOptions& o) {
              o.max_disparity);
     if (o.window < 1 || o.window > 31 || o.window % 2 == 0) fail("depth: window {} must be odd, 1..31", o.window);
     if (o.baselines < 1 || o.baselines > 2) fail("depth: baselines {} must be 1 or 2", o.baselines);
+    if (o.shift_radius < 0 || o.shift_radius > 15) fail("depth: shift radius {} must be 0..15", o.shift_radius);
     for (const Slab& s : lf.slabs()) {
         const SlabGeometry& g = s.geometry();
         const double delta = o.min_disparity * (g.uv.width() / g.nu) / (g.st.width() / (g.ns - 1));
