@@ -5,17 +5,15 @@
 #include "lumigraph/render/cpu/depth_lanes.h"
 #include "lumigraph/synth/scene.h"
 #include "lumigraph/synth/synthesize.h"
+#include "support/light_fields.h"
 #include "support/simd_targets.h"
 #include "support/views.h"
 
 #include <gtest/gtest.h>
 
-#include <cmath>
-
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -46,14 +44,7 @@ TEST(DepthLanes, EveryRayHasThePerRayCodesBitsUnderEveryTarget) {
     const LightField fruit = scene_with_depth("fruit"), depth = scene_with_depth("depth");
     // Noisy maps (as estimated ones are), the noise within the same-surface tolerance (0.03 st_z): fixed points that
     // take every step, lanes that finish at different steps.
-    std::vector<Slab> slabs = depth.slabs();
-    std::vector<float> noisy(slabs[0].depth(), slabs[0].depth() + slabs[0].geometry().sample_count());
-    std::mt19937 random(11);
-    std::uniform_real_distribution<float> noise(-0.01f, 0.01f);
-    for (float& z : noisy)
-        if (!std::isnan(z)) z += noise(random);
-    slabs[0].set_depth(std::make_shared<const std::vector<float>>(std::move(noisy)), "noisy");
-    const LightField noisy_depth(std::move(slabs));
+    const LightField noisy_depth = with_noisy_depth(depth, 0.01f, 11);
     const std::vector<Camera> views = {
         Camera::look_at({0.25, -0.15, 3.2}, {0, 0, 0}, {0, 1, 0}, 32, 40, 40), // fruit's off-axis view
         rolled_view({36, 32}),

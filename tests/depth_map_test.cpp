@@ -13,6 +13,7 @@
 #include "support/errors.h"
 #include "support/gl.h"
 #include "support/image_compare.h"
+#include "support/light_fields.h"
 #include "support/temp_folder.h"
 
 #include <gtest/gtest.h>
@@ -22,7 +23,6 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <random>
 #include <string>
 #include <tuple>
 
@@ -293,14 +293,7 @@ TEST(DepthMap, SilhouettesAreWhereTheRayTracedTruthHasThem) {
 TEST(DepthMap, NoisyDepthMapsStillRenderTheSurface) {
     // Estimated depth maps are noisy and never NaN; noise beyond the same-surface tolerance (0.03 st_z) splits every
     // vote. The ray must still get the surface, not a miss (a black pixel) nor a blend towards one.
-    std::vector<Slab> slabs = plane_light_field(8, 128, true).slabs();
-    Slab& slab = slabs[0];
-    std::vector<float> noisy(slab.depth(), slab.depth() + slab.geometry().sample_count());
-    std::mt19937 random(7);
-    std::uniform_real_distribution<float> noise(-0.2f, 0.2f);
-    for (float& z : noisy) z += noise(random);
-    slab.set_depth(std::make_shared<const std::vector<float>>(std::move(noisy)), "noisy");
-    const LightField lf(std::move(slabs));
+    const LightField lf = test::with_noisy_depth(plane_light_field(8, 128, true), 0.2f, 7);
     const Camera view = off_axis_view();
     WorkerPool pool(2);
     const Image truth = render_truth(plane_scene_at(plane_z), view, pool);

@@ -12,6 +12,7 @@
 #include "support/frames.h"
 #include "support/gl.h"
 #include "support/image_compare.h"
+#include "support/light_fields.h"
 #include "support/views.h"
 
 #include <gtest/gtest.h>
@@ -19,7 +20,6 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -80,14 +80,7 @@ TEST(GlDepth, AgreesWithRtsDepthPathForEveryBasisOneSlabAndABoxOfSlabs) {
     for (std::size_t s = 0; s < slabs.size(); s += 2) slabs[s].set_depth(nullptr, "test");
     const LightField mixed(std::move(slabs));
     // Estimated maps are noisy: noise beyond the same-surface tolerance splits votes and the per-node surface tests.
-    std::vector<Slab> noisy_slabs = depth.slabs();
-    std::vector<float> noisy(noisy_slabs[0].depth(), noisy_slabs[0].depth() + noisy_slabs[0].geometry().sample_count());
-    std::mt19937 random(5);
-    std::uniform_real_distribution<float> noise(-0.1f, 0.1f);
-    for (float& z : noisy)
-        if (!std::isnan(z)) z += noise(random);
-    noisy_slabs[0].set_depth(std::make_shared<const std::vector<float>>(std::move(noisy)), "noisy");
-    const LightField noisy_depth(std::move(noisy_slabs));
+    const LightField noisy_depth = with_noisy_depth(depth, 0.1f, 5);
     std::vector<Camera> inside;
     for (const NamedView& n : inside_box_views()) inside.push_back(n.camera);
     std::vector<Camera> around = box_views({40, 32});

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <memory>
 #include <random>
 
 namespace lumigraph::test {
@@ -114,6 +115,20 @@ PlaneError uv_plane_error(const Image& img, const Camera& c) {
                                 std::abs(p.b - int(std::lround(uv_plane_texture(u, v, 2))))});
         }
     return e;
+}
+
+LightField with_noisy_depth(const LightField& lf, float amplitude, unsigned seed) {
+    std::vector<Slab> slabs = lf.slabs();
+    for (std::size_t s = 0; s < slabs.size(); ++s) {
+        if (!slabs[s].has_depth()) continue;
+        std::vector<float> noisy(slabs[s].depth(), slabs[s].depth() + slabs[s].geometry().sample_count());
+        std::mt19937 random(seed + unsigned(s));
+        std::uniform_real_distribution<float> noise(-amplitude, amplitude);
+        for (float& z : noisy)
+            if (!std::isnan(z)) z += noise(random);
+        slabs[s].set_depth(std::make_shared<const std::vector<float>>(std::move(noisy)), "noisy");
+    }
+    return LightField(std::move(slabs));
 }
 
 } // namespace lumigraph::test

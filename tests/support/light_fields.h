@@ -35,6 +35,10 @@ double uv_plane_texture(double u, double v, int ch);
 /// exact, any eye ray's colour is the texture at its UV point.
 LightField uv_plane_light_field(const SlabGeometry& geometry);
 
+/// `lf` with uniform noise in [-amplitude, amplitude] added to every known sample of each slab's depth maps (NaN misses
+/// kept), as estimated maps are noisy; slab s's noise from seed + s. Slabs without depth maps stay so.
+LightField with_noisy_depth(const LightField& lf, float amplitude, unsigned seed);
+
 /// How far an image of uv_plane_light_field(benchmark_slab_geometry(.., .., 128, 128)) is from the texture.
 struct PlaneError {
     int worst = 0;   ///< largest RGB difference from the texture, in levels
