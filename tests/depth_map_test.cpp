@@ -383,7 +383,7 @@ TEST(DepthMap, ShiftableWindowsPlaceDepthEdgesCloserToTheTruth) {
     RecordProperty("wrong_plain", plain_wrong);
     RecordProperty("wrong_shifted", shifted_wrong);
     EXPECT_LT(shifted_wrong, plain_wrong * 3 / 4) << plain_wrong << " samples off with plain windows";
-    shifted.shift_radius = 16;
+    shifted.shift_radius = 4; // a window of 7 shifted by 4 would no longer hold the sample
     EXPECT_THROW(estimate_depth_plane_sweep(lf, shifted, pool), Error);
 }
 

@@ -173,7 +173,8 @@ TEST(Viewer, SyntheticInputMovesTheCameraAndSwitchesTheBasis) {
     const nlohmann::json s = read_json(stats);
     const nlohmann::json& view = s["view"];
     EXPECT_EQ(view["basis"], "constant") << view.dump();
-    EXPECT_EQ(view["depth"], "stored") << view.dump(); // Z: the depth maps on
+    EXPECT_EQ(view["depth"], "stored") << view.dump(); // Z: the depth maps on, and a frame with them shown
+    EXPECT_EQ(s["readout"]["depth"], "stored") << s["readout"].dump();
     // [ [ moved the focal plane two steps of st_z / 20 towards -z; . . . widened the aperture 0 -> 1 -> 1.5 -> 2.
     EXPECT_DOUBLE_EQ(view["focal_plane_z"].get<double>(), -0.1) << view.dump(); // the benchmark slab: st_z = 1
     EXPECT_EQ(view["aperture"], 2.0) << view.dump();

@@ -89,6 +89,12 @@ class Viewer final : public InputHandler {
         std::fflush(stdout);
         m_readout.message = std::move(text);
     }
+    /// The view's camera at w x h as frames show it: without the lens while the depth maps focus each ray.
+    Camera shown_camera(int w, int h) const {
+        Camera c = m_view.camera(w, h);
+        if (m_depth == DepthSource::stored) c.focal_plane_z = 0, c.aperture = 0;
+        return c;
+    }
     bool has_depth_maps() const {
         for (const Slab& s : m_light_field.slabs())
             if (s.has_depth()) return true;
@@ -144,6 +150,10 @@ void Viewer::full_size(int& w, int& h) const {
 void Viewer::key_pressed(int key, int mods) {
     if (key == GLFW_KEY_ESCAPE) return m_window.request_close();
     if (m_panel.wants_keyboard()) return;
+    const bool lens_key = key == GLFW_KEY_LEFT_BRACKET || key == GLFW_KEY_RIGHT_BRACKET || key == GLFW_KEY_COMMA ||
+                          key == GLFW_KEY_PERIOD;
+    if (lens_key && m_depth == DepthSource::stored)
+        return message("the depth maps focus each ray: Z turns them off to use the lens");
     switch (key) {
     case GLFW_KEY_R:
         m_view = m_home;
@@ -170,7 +180,7 @@ void Viewer::key_pressed(int key, int mods) {
         if (m_recorder.recording()) {
             int w, h;
             full_size(w, h);
-            m_recorder.add(m_view.camera(w, h)); // the view as it is now, even if no frame was asked for it yet
+            m_recorder.add(shown_camera(w, h)); // the view as it is now, even if no frame was asked for it yet
             message(m_recorder.stop());
         } else {
             m_recorder.start();
@@ -251,12 +261,11 @@ void Viewer::request_if_changed(Clock::time_point now) {
     full_size(w, h);
     const int d = m_settings.reduce_while_moving ? m_motion.divisor(key_of(m_method, m_basis), moving(now)) : 1;
     FrameRequest r;
-    r.camera = m_view.camera(std::max(1, w / d), std::max(1, h / d));
+    r.camera = shown_camera(std::max(1, w / d), std::max(1, h / d));
     r.method = m_method;
     r.basis = m_basis;
     r.depth = m_depth;
     r.divisor = d;
-    if (m_depth == DepthSource::stored) r.camera.focal_plane_z = 0, r.camera.aperture = 0; // the maps focus each ray
     if (m_requested && same_camera(r.camera, m_last_request.camera) && r.method == m_last_request.method &&
         r.basis == m_last_request.basis && r.depth == m_last_request.depth)
         return;
@@ -265,10 +274,16 @@ void Viewer::request_if_changed(Clock::time_point now) {
     m_last_request = r;
     m_last_request.id = m_worker.request(std::move(r));
     m_requested = true;
-    if (m_recorder.recording()) m_recorder.add(m_view.camera(w, h));
+    if (m_recorder.recording()) m_recorder.add(shown_camera(w, h));
 }
 
 bool Viewer::take_frame() {
+    // The newest finished frame first: the renderer an error leaves in place is at least as new as it.
+    std::optional<FinishedFrame> f = m_worker.take_newest();
+    if (f) {
+        m_last_method_ok = f->request.method;
+        m_last_depth_ok = f->request.depth;
+    }
     if (auto error = m_worker.take_error()) {
         message(*error);
         // The worker kept the renderer it had: the view follows it (the first method if it had none yet).
@@ -276,13 +291,10 @@ bool Viewer::take_frame() {
         if (!m_last_method_ok.empty()) m_depth = m_last_depth_ok;
         m_requested = false;
     }
-    std::optional<FinishedFrame> f = m_worker.take_newest();
     if (!f) return false;
     m_display.upload(f->image);
     m_history.rendered(f->finished_at, f->stats.milliseconds);
     m_motion.observe(key_of(f->request.method, f->request.basis), f->request.divisor, f->stats.milliseconds);
-    m_last_method_ok = f->request.method;
-    m_last_depth_ok = f->request.depth;
     m_shown = std::move(f);
     return true;
 }

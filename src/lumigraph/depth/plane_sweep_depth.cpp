@@ -230,7 +230,9 @@ void check_options(const LightField& lf, const PlaneSweepOptions& o) {
              o.max_disparity);
     if (o.window < 1 || o.window > 31 || o.window % 2 == 0) fail("depth: window {} must be odd, 1..31", o.window);
     if (o.baselines < 1 || o.baselines > 2) fail("depth: baselines {} must be 1 or 2", o.baselines);
-    if (o.shift_radius < 0 || o.shift_radius > 15) fail("depth: shift radius {} must be 0..15", o.shift_radius);
+    if (o.shift_radius < 0 || o.shift_radius > o.window / 2)
+        fail("depth: shift radius {} must be 0..{} (half the window {}: every window taken holds the sample)",
+             o.shift_radius, o.window / 2, o.window);
     for (const Slab& s : lf.slabs()) {
         const SlabGeometry& g = s.geometry();
         const double delta = o.min_disparity * (g.uv.width() / g.nu) / (g.st.width() / (g.ns - 1));

@@ -18,10 +18,11 @@ struct PlaneSweepOptions {
     /// 1: each node matches its grid neighbours; 2: also the node beyond each (twice the baseline), each direction's
     /// cost the mean of its two (HCI's centre view BadPix(0.07) 26 % -> 14 %), twice the time.
     int baselines = 1;
-    /// 0: each sample's cost is its own window's; r >= 1: the least window mean over the windows within r samples
-    /// (shiftable windows), so a window that straddles a depth edge does not decide the samples beside it. Sharper
-    /// edges where the images are clean (HCI backgammon held-out, window 3: 35.58 -> 35.90 dB), worse where they are
-    /// noisy (Lego Knights, window 3: 34.74 -> 33.37 dB): off by default.
+    /// 0: each sample's cost is its own window's; 1 <= r <= window / 2: the least window mean over the windows within
+    /// r samples (shiftable windows: every one still holds the sample; 2 (2r + 1) comparisons a sample and plane), so a
+    /// window that straddles a depth edge does not decide the samples beside it. Sharper edges where the images are
+    /// clean (HCI backgammon held-out, window 3: 35.58 -> 35.90 dB), worse where they are noisy (Lego Knights, window
+    /// 3: 34.74 -> 33.37 dB): off by default.
     int shift_radius = 0;
 };
 
