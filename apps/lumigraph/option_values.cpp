@@ -25,8 +25,7 @@ const MethodSpec& method_option(const std::string& name) {
 DepthSource depth_source_option(const std::string& text, const LightField& light_field, const std::string& file) {
     if (text == "plane") return DepthSource::plane;
     if (text != "stored") fail("--depth '{}' is not one of: plane, stored", text);
-    for (const Slab& s : light_field.slabs())
-        if (s.has_depth()) return DepthSource::stored;
+    if (light_field.has_depth_maps()) return DepthSource::stored;
     fail("--depth stored: {} has no depth maps (make them with `synth --depth` or `lumigraph depth`)", file);
 }
 

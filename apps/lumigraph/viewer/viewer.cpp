@@ -95,11 +95,6 @@ class Viewer final : public InputHandler {
         if (m_depth == DepthSource::stored) c.focal_plane_z = 0, c.aperture = 0;
         return c;
     }
-    bool has_depth_maps() const {
-        for (const Slab& s : m_light_field.slabs())
-            if (s.has_depth()) return true;
-        return false;
-    }
 
     const LightField& m_light_field;
     const ViewerSettings& m_settings;
@@ -198,7 +193,7 @@ void Viewer::key_pressed(int key, int mods) {
         m_view.aperture = lens_aperture_step(m_view.aperture, key == GLFW_KEY_PERIOD ? 1 : -1);
         return moved();
     case GLFW_KEY_Z:
-        if (!has_depth_maps()) {
+        if (!m_light_field.has_depth_maps()) {
             message("Z: this light field has no depth maps (`lumigraph depth FILE` estimates them)");
             return;
         }

@@ -15,6 +15,12 @@ class LightField {
 
     const std::vector<Slab>& slabs() const { return m_slabs; }
     int slab_count() const { return int(m_slabs.size()); }
+    /// Whether some slab holds depth maps (what --depth stored needs).
+    bool has_depth_maps() const {
+        for (const Slab& s : m_slabs)
+            if (s.has_depth()) return true;
+        return false;
+    }
     const Slab& slab(int i) const { return m_slabs[i]; }
     std::size_t sample_bytes() const;
 

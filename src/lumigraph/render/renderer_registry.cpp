@@ -41,9 +41,7 @@ std::unique_ptr<Renderer> make_renderer(std::string_view method, const LightFiel
     if (options.depth == DepthSource::stored) {
         if (method != "rt" && method != "sw" && method != "gl")
             fail("--depth stored: method '{}' has no depth correction yet; use rt, sw or gl", method);
-        bool any = false;
-        for (const Slab& s : light_field.slabs()) any = any || s.has_depth();
-        if (!any)
+        if (!light_field.has_depth_maps())
             fail("--depth stored: the light field has no depth maps (make them with `synth --depth` or `lumigraph "
                  "depth`)");
     }

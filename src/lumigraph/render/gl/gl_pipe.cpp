@@ -302,6 +302,10 @@ void GlPipe::set_frame_uniforms(const PieceProgram& p, const std::vector<SlabRay
     glUniform1i(p.film_depth, 3);
 }
 
+std::int64_t GlPipe::TextureRect::key() const {
+    return (std::int64_t(block_bytes) << 56) | (std::int64_t(width) << 28) | height;
+}
+
 std::int64_t GlPipe::TextureRect::bytes() const {
     if (!block_bytes) return std::int64_t(width) * height * std::int64_t(sizeof(Rgba8));
     return std::int64_t(bc1_blocks_along(width)) * bc1_blocks_along(height) * block_bytes;
@@ -327,7 +331,7 @@ void GlPipe::upload(int slot, const TilePiece& p, const TextureRect& r) {
     glBindTexture(GL_TEXTURE_2D, tex);
     const GLenum s3tc_format =
         r.block_bytes == 16 ? GL_COMPRESSED_RGBA_S3TC_DXT5_EXT : GL_COMPRESSED_RGBA_S3TC_DXT1_EXT;
-    const std::int64_t size = (std::int64_t(r.block_bytes) << 56) | (std::int64_t(r.width) << 28) | r.height;
+    const std::int64_t size = r.key();
     if (m_texture_size[std::size_t(slot)] != size) {
         const GLint filter = m_filtered ? GL_LINEAR : GL_NEAREST;
         if (r.block_bytes)
@@ -371,11 +375,13 @@ void GlPipe::upload(int slot, const TilePiece& p, const TextureRect& r) {
 
 void GlPipe::upload_depth(int slot, const TilePiece& p, const TextureRect& r) {
     glBindTexture(GL_TEXTURE_2D, m_depth_textures[std::size_t(slot)]);
-    // Allocated to the piece's rectangle, the one its colour texture gets.
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, r.width, r.height, 0, GL_RED, GL_FLOAT, nullptr);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+    // Allocated to the piece's rectangle where the slot's colour texture is (upload() follows and records it).
+    if (m_texture_size[std::size_t(slot)] != r.key()) {
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, r.width, r.height, 0, GL_RED, GL_FLOAT, nullptr);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+    }
     const SlabGeometry& g = m_geometries[p.slab];
     const Slab& slab = m_light_field.slab(p.slab);
     m_depth_staging.assign(std::size_t(r.width) * std::size_t(r.height), 0.0f);

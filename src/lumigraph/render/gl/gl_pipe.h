@@ -68,6 +68,8 @@ class GlPipe {
         int x0 = 0, y0 = 0, width = 0, height = 0;
         int block_bytes = 0; ///< 0: RGBA8 samples; 8 or 16: the slab's BC1 or BC3 blocks
         std::int64_t bytes() const;
+        /// (block bytes << 56 | width << 28 | height): what a slot's texture is allocated as.
+        std::int64_t key() const;
     };
     TextureRect texture_rect(const TilePiece& piece) const;
     void upload(int slot, const TilePiece& piece, const TextureRect& rect);
