@@ -387,6 +387,35 @@ TEST(DepthMap, ShiftableWindowsPlaceDepthEdgesCloserToTheTruth) {
     EXPECT_THROW(estimate_depth_plane_sweep(lf, shifted, pool), Error);
 }
 
+TEST(DepthMap, TruncatedCostsKeepOccludedSamplesFromOutvotingTheWindow) {
+    // The card before a wall again, with a small window: at the card's silhouette one neighbour sees the wall where
+    // the node sees the card; untruncated, that one large difference decides the window's sum.
+    WorkerPool pool(2);
+    const LightField lf = synthesize_light_field(card_scene(), {benchmark_slab_geometry(8, 8, 64, 64)}, pool, {}, true);
+    const float* truth = lf.slab(0).depth();
+    auto wrong = [&](const std::vector<float>& depth) {
+        int count = 0;
+        for (std::size_t n = 0; n < depth.size(); ++n) count += std::fabs(depth[n] - truth[n]) > 0.03;
+        return count;
+    };
+    PlaneSweepOptions plain;
+    plain.window = 3;
+    PlaneSweepOptions truncated = plain;
+    truncated.truncation = 30;
+    const int plain_wrong = wrong(estimate_depth_plane_sweep(lf, plain, pool)[0]);
+    const int truncated_wrong = wrong(estimate_depth_plane_sweep(lf, truncated, pool)[0]);
+    RecordProperty("wrong_plain", plain_wrong);
+    RecordProperty("wrong_truncated", truncated_wrong);
+    EXPECT_LT(truncated_wrong, plain_wrong * 3 / 4) << plain_wrong << " samples off untruncated";
+    // A cap above any difference (3 x 255) is no cap: the same bits as none.
+    truncated.truncation = 766;
+    EXPECT_EQ(estimate_depth_plane_sweep(lf, truncated, pool)[0], estimate_depth_plane_sweep(lf, plain, pool)[0]);
+    for (double bad : {-1.0, double(NAN), double(INFINITY)}) {
+        truncated.truncation = bad;
+        EXPECT_THROW(estimate_depth_plane_sweep(lf, truncated, pool), Error) << bad;
+    }
+}
+
 TEST(DepthMap, PlaneSweepRecoversStripesThatVaryAlongOneAxisOnly) {
     // Horizontal stripes: the neighbours along s match at every depth, only those along t tell depths apart. The
     // better two of four neighbours (the rule before) were the s pair: depth from noise.

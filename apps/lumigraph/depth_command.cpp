@@ -119,6 +119,10 @@ void add_depth_command(CLI::App& app) {
                     "0: each sample's own window; r: the best window within r samples (shiftable windows: sharper "
                     "depth edges on clean images, noisier on noisy ones)")
         ->capture_default_str();
+    cmd->add_option("--truncate", o->sweep.truncation,
+                    "0: each sample's whole difference; T: at most T (8-bit levels summed over RGB) before the window "
+                    "sums it (robust to occlusion on clean images, worse on noisy ones; HCI: 30 with --window 3)")
+        ->capture_default_str();
     cmd->add_option("--threads", o->threads, "worker threads (0 = all hardware threads)")->capture_default_str();
     cmd->add_option("--hci-truth", o->hci_truth,
                     "HCI benchmark folder (parameters.cfg, gt_disp_lowres.pfm): score the centre view's estimate "

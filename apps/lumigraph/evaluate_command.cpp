@@ -141,6 +141,9 @@ void add_evaluate_command(CLI::App& app) {
     cmd->add_option("--depth-shift-radius", args->sweep.shift_radius,
                     "--depth estimate: shiftable windows (lumigraph depth --shift-radius)")
         ->capture_default_str();
+    cmd->add_option("--depth-truncate", args->sweep.truncation,
+                    "--depth estimate: truncated costs (lumigraph depth --truncate)")
+        ->capture_default_str();
     cmd->add_option("--baseline", args->baseline,
                     "nearest: also score the kept view nearest each held-out one by ST position, unchanged")
         ->capture_default_str();

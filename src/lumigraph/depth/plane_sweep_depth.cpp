@@ -35,8 +35,10 @@ void load_planar(const Slab& slab, int i, int k, PlanarImage& out) {
     }
 }
 
-/// cost[l][j] = sum over RGB of |self(j, l) - other(j + a, l + b)|, `other` bilinear, clamped at its edges.
-void shifted_difference(const PlanarImage& self, const PlanarImage& other, double a, double b, float* cost) {
+/// cost[l][j] = sum over RGB of |self(j, l) - other(j + a, l + b)|, `other` bilinear, clamped at its edges; at most
+/// `truncation` where that is > 0.
+void shifted_difference(const PlanarImage& self, const PlanarImage& other, double a, double b, double truncation,
+                        float* cost) {
     const int w = self.width, h = self.height;
     const int ja = int(std::floor(a)), lb = int(std::floor(b));
     const float fa = float(a - ja), fb = float(b - lb);
@@ -66,6 +68,10 @@ void shifted_difference(const PlanarImage& self, const PlanarImage& other, doubl
             }
             for (int j = j_hi; j < w; ++j) edge(j);
         }
+    }
+    if (truncation > 0) {
+        const float cap = float(truncation);
+        for (std::size_t q = 0; q < std::size_t(w) * h; ++q) cost[q] = std::min(cost[q], cap);
     }
 }
 
@@ -170,13 +176,13 @@ void estimate_node(const Slab& slab, int i, int k, const PlaneSweepOptions& o, W
         const Vec3 point{z / g.st_z * self.x, z / g.st_z * self.y, z};
         for (int c = 0; c < count; ++c) {
             const UvPoint seen = uv_for_node(neighbour[c], point), own = uv_for_node(self, point);
-            shifted_difference(ws.self, ws.neighbours[c], (seen.x - own.x) / du, (seen.y - own.y) / dv,
+            shifted_difference(ws.self, ws.neighbours[c], (seen.x - own.x) / du, (seen.y - own.y) / dv, o.truncation,
                                ws.cost[c].data());
             box_sum(ws.cost[c].data(), ws.tmp.data(), w, h, radius);
             if (has_far[c]) {
                 const UvPoint far_seen = uv_for_node(far_neighbour[c], point);
                 shifted_difference(ws.self, ws.far_neighbours[c], (far_seen.x - own.x) / du, (far_seen.y - own.y) / dv,
-                                   ws.far_cost[c].data());
+                                   o.truncation, ws.far_cost[c].data());
                 box_sum(ws.far_cost[c].data(), ws.tmp.data(), w, h, radius);
                 // The direction's cost: the mean over its two baselines (directions stay comparable at the edges).
                 for (std::size_t q = 0; q < n; ++q) ws.cost[c][q] = 0.5f * (ws.cost[c][q] + ws.far_cost[c][q]);
@@ -233,6 +239,8 @@ void check_options(const LightField& lf, const PlaneSweepOptions& o) {
     if (o.shift_radius < 0 || o.shift_radius > o.window / 2)
         fail("depth: shift radius {} must be 0..{} (half the window {}: every window taken holds the sample)",
              o.shift_radius, o.window / 2, o.window);
+    if (!std::isfinite(o.truncation) || o.truncation < 0)
+        fail("depth: truncation {} must be 0 (none) or a positive cost in 8-bit levels summed over RGB", o.truncation);
     for (const Slab& s : lf.slabs()) {
         const SlabGeometry& g = s.geometry();
         const double delta = o.min_disparity * (g.uv.width() / g.nu) / (g.st.width() / (g.ns - 1));

@@ -24,6 +24,12 @@ struct PlaneSweepOptions {
     /// clean (HCI backgammon held-out, window 3: 35.58 -> 35.90 dB), worse where they are noisy (Lego Knights, window
     /// 3: 34.74 -> 33.37 dB): off by default.
     int shift_radius = 0;
+    /// 0: a sample's cost is its whole difference; T > 0: at most T (8-bit levels summed over RGB) before the window
+    /// sums it (truncated absolute differences), so a sample that one view sees occluded or in a highlight cannot
+    /// outvote the window's others. Clean images gain (HCI backgammon held-out, window 3: 35.58 -> 36.32 dB at
+    /// T = 30, the centre view's MSE x100 6.73 -> 2.62), noisy ones lose (Lego Knights, window 7: 34.77 -> 34.48):
+    /// off by default.
+    double truncation = 0;
 };
 
 /// Why a plane sweep: a light field's nodes are a regular grid of rectified views, so each candidate depth moves a
