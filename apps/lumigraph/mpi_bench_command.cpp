@@ -84,16 +84,19 @@ void run_mpi_bench(const MpiBenchArgs& a) {
             }
             if (!made.empty() && root) std::filesystem::remove(made);
 
-            // Compositing alone: a 1024^2 frame of rt's sums (3 words a pixel).
-            SumImage sums = SumImage::zeros(SumForm::q15, 3, 1024, 1024, Rgba8{0, 0, 0, 0});
+            // Compositing alone: a 1024^2 frame of rt's sums (2 words and a coverage byte a pixel).
+            SumImage sums = SumImage::zeros(SumForm::q15, 2, 1024, 1024, Rgba8{0, 0, 0, 0}, true);
             for (std::size_t n = 0; n < sums.words.size(); ++n)
                 sums.words[n] = std::uint32_t(n * 2654435761u) & 0x00FF00FFu;
+            for (std::size_t n = 0; n < sums.coverage.size(); ++n) sums.coverage[n] = std::uint8_t(n % 7 != 0);
             std::vector<double> alone;
             Image composited;
             SumCompositor compositor;
+            SumImage summed = sums;
             for (int i = 0; i < 21; ++i) {
+                std::copy(sums.words.begin(), sums.words.end(), summed.words.begin()); // composite sums in place
                 world.barrier();
-                const CompositeTimes t = compositor.composite(world, sums, composited);
+                const CompositeTimes t = compositor.composite(world, summed, composited);
                 const double most = world.max_on_root(t.reduce_ms + t.resolve_ms + t.gather_ms);
                 if (i > 0) alone.push_back(most);
             }

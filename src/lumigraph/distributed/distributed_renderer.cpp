@@ -101,7 +101,7 @@ std::vector<SumImage> DistributedRenderer::render_partial(const Camera& camera, 
     return sums;
 }
 
-DistributedRenderer::Composited DistributedRenderer::composite(const std::vector<SumImage>& sums) {
+DistributedRenderer::Composited DistributedRenderer::composite(std::vector<SumImage>& sums) {
     Composited c;
     c.resolved.resize(sums.size());
     for (std::size_t n = 0; n < sums.size(); ++n) {
@@ -145,7 +145,7 @@ DistributedFrame DistributedRenderer::finish(const Camera& camera, Composited& c
 DistributedFrame DistributedRenderer::render(const Camera& camera, Image& out) {
     const auto start = std::chrono::steady_clock::now();
     FrameStats method_stats;
-    const std::vector<SumImage> sums = render_partial(camera, method_stats);
+    std::vector<SumImage> sums = render_partial(camera, method_stats);
     const double render_ms = ms_since(start);
     Composited c = composite(sums);
     DistributedFrame f = finish(camera, c, render_ms, method_stats, out);
@@ -183,7 +183,7 @@ void DistributedRenderer::render_sequence(const std::vector<Camera>& cameras, co
         std::vector<SumImage> sums = render_partial(cameras[i], next.method_stats);
         next.render_ms = ms_since(start);
         if (in_flight) deliver(*in_flight);
-        next.composited = std::async(policy, [this, sums = std::move(sums)] { return composite(sums); });
+        next.composited = std::async(policy, [this, sums = std::move(sums)]() mutable { return composite(sums); });
         in_flight = std::move(next);
         if (!overlap) {
             // No compositing thread: composite (deferred, on this thread) and deliver now, frame by frame.

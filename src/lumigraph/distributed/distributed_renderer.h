@@ -61,7 +61,7 @@ class DistributedRenderer {
         CompositeTimes times;
     };
     std::vector<SumImage> render_partial(const Camera& camera, FrameStats& method_stats);
-    Composited composite(const std::vector<SumImage>& sums);
+    Composited composite(std::vector<SumImage>& sums); ///< sums in place (SumCompositor::composite)
     /// Rank 0 finishes the frame into `out`; every rank sends its render and compositing times to rank 0.
     DistributedFrame finish(const Camera& camera, Composited& c, double render_ms, const FrameStats& method_stats,
                             Image& out);

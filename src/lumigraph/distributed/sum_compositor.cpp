@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Reduce-scatter of row bands, band resolve, gather to rank 0.
+// Reduce-scatter of row bands around a ring, band resolve, gather to rank 0.
 #include "lumigraph/distributed/sum_compositor.h"
 
 #include "lumigraph/core/error.h"
@@ -27,67 +27,49 @@ double ms_since(std::chrono::steady_clock::time_point t) {
 }
 } // namespace
 
-CompositeTimes SumCompositor::composite(const MpiWorld& world, const SumImage& sums, Image& out) {
+CompositeTimes SumCompositor::composite(const MpiWorld& world, SumImage& sums, Image& out) {
     using clock = std::chrono::steady_clock;
     CompositeTimes t;
     const int ranks = world.size(), me = world.rank();
     MPI_Comm comm = world.communicators().compositing;
-    // rt's coverage plane (q15, 3 planes) is the slab rule's, the same on every rank of one job (they run one SIMD
-    // target, as bit-identical sums need anyway): it is read from this rank's own sums, not summed, so a frame moves
-    // 8 bytes a pixel instead of 12.
-    const bool alone = ranks == 1; // the total is this rank's own sums: nothing to pack or reduce
-    const bool own_coverage = !alone && sums.form == SumForm::q15 && sums.planes == 3;
-    const std::size_t w = std::size_t(sums.width);
-    const std::size_t summed_words = (own_coverage ? 2 : std::size_t(sums.planes)) * w; // of a row
-    if (std::size_t(sums.height) * summed_words > std::size_t(std::numeric_limits<int>::max()))
-        fail("distributed compositing: an image of {} words exceeds MPI's int counts", sums.height * summed_words);
+    // rt's coverage bytes are the slab rule's, the same on every rank of one job (they run one SIMD target, as
+    // bit-identical sums need anyway): each rank reads its band's from its own sums; only the words are summed.
+    const std::size_t w = std::size_t(sums.width), row_words = sums.row_words();
+    if (std::size_t(sums.height) * row_words > std::size_t(std::numeric_limits<int>::max()))
+        fail("distributed compositing: an image of {} words exceeds MPI's int counts", sums.height * row_words);
     std::vector<int> first_row = std::vector<int>(std::size_t(ranks) + 1);
     for (int r = 0; r <= ranks; ++r) first_row[std::size_t(r)] = int(std::int64_t(sums.height) * r / ranks);
     auto rows_of = [&](int r) { return first_row[std::size_t(r) + 1] - first_row[std::size_t(r)]; };
     const int my_rows = rows_of(me), my_first = first_row[std::size_t(me)];
 
-    // Sum the bands: rank r receives the total of rows first_row[r] .. first_row[r + 1].
+    // Sum the bands in place, around a ring: at step k rank r sends its partial sum of band r - k - 1 to rank r + 1
+    // and adds rank r - 1's partial of band r - k - 2 into its own rows, so after N - 1 steps its own band r holds
+    // every rank's sum. One band's receive buffer is all it needs beside the sums (MPI_Reduce_scatter, used before,
+    // allocated a frame's worth of temporaries per call, and the sums had to be packed for it).
     const auto start = clock::now();
-    const std::uint32_t* band = sums.words.data();
-    if (!alone) {
-        const std::uint32_t* send = sums.words.data();
-        if (own_coverage) {
-            m_send.resize(std::size_t(sums.height) * summed_words);
-            for (int y = 0; y < sums.height; ++y)
-                std::copy_n(sums.row(y), summed_words, m_send.data() + std::size_t(y) * summed_words);
-            send = m_send.data();
+    if (ranks > 1) {
+        int most_rows = 0;
+        for (int r = 0; r < ranks; ++r) most_rows = std::max(most_rows, rows_of(r));
+        m_band.resize(std::size_t(most_rows) * row_words);
+        const int next = (me + 1) % ranks, previous = (me + ranks - 1) % ranks;
+        for (int k = 0; k < ranks - 1; ++k) {
+            const int send_band = (me - k - 1 + 2 * ranks) % ranks, receive_band = (me - k - 2 + 2 * ranks) % ranks;
+            const int send_words = rows_of(send_band) * int(row_words);
+            const int receive_words = rows_of(receive_band) * int(row_words);
+            check_mpi(MPI_Sendrecv(sums.row(first_row[std::size_t(send_band)]), send_words, MPI_UINT32_T, next, k,
+                                   m_band.data(), receive_words, MPI_UINT32_T, previous, k, comm, MPI_STATUS_IGNORE),
+                      "MPI_Sendrecv");
+            add_sum_words(m_band.data(), sums.row(first_row[std::size_t(receive_band)]), std::size_t(receive_words));
+            t.bytes_sent += std::size_t(send_words) * sizeof(std::uint32_t);
         }
-        std::vector<int> counts = std::vector<int>(std::size_t(ranks));
-        for (int r = 0; r < ranks; ++r) counts[std::size_t(r)] = rows_of(r) * int(summed_words);
-        m_band.resize(std::size_t(counts[std::size_t(me)]));
-        check_mpi(MPI_Reduce_scatter(send, m_band.data(), counts.data(), MPI_UINT32_T, MPI_SUM, comm),
-                  "MPI_Reduce_scatter");
-        t.bytes_sent += (std::size_t(sums.height) * summed_words - m_band.size()) * sizeof(std::uint32_t);
-        band = m_band.data();
     }
     t.reduce_ms = ms_since(start);
 
-    // Resolve this band.
+    // Resolve this band, with its coverage where the sums have one.
     const auto resolve_start = clock::now();
     m_pixels.resize(std::size_t(my_rows) * w);
-    if (!m_pixels.empty()) {
-        SumImage layout{sums.form, sums.planes, sums.width, sums.height, sums.background, {}};
-        if (own_coverage) layout.planes = 2; // every pixel covered; the coverage is applied below
-        t.covered = resolve_sum_rows(layout, band, my_rows, m_pixels.data());
-        if (own_coverage) {
-            t.covered = 0;
-            for (int y = 0; y < my_rows; ++y) {
-                const std::uint32_t* coverage = sums.row(my_first + y) + 2 * w;
-                Rgba8* dst = m_pixels.data() + std::size_t(y) * w;
-                for (std::size_t x = 0; x < w; ++x) {
-                    if (coverage[x])
-                        ++t.covered;
-                    else
-                        dst[x] = sums.background;
-                }
-            }
-        }
-    }
+    const std::uint8_t* coverage = sums.coverage.empty() ? nullptr : sums.coverage.data() + std::size_t(my_first) * w;
+    if (!m_pixels.empty()) t.covered = resolve_sum_rows(sums, sums.row(my_first), coverage, my_rows, m_pixels.data());
     t.resolve_ms = ms_since(resolve_start);
 
     // Gather the resolved bands (and the covered counts) to rank 0.

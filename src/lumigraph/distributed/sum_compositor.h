@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Sort-last compositing of fixed-point sum images across MPI ranks: a reduce-scatter of row bands, each rank resolving
-// its band, and a gather of the resolved bands to rank 0.
+// Sort-last compositing of fixed-point sum images across MPI ranks: a reduce-scatter of row bands (a ring, in place),
+// each rank resolving its band, and a gather of the resolved bands to rank 0.
 #pragma once
 
 #include "lumigraph/core/image.h"
@@ -27,15 +27,16 @@ struct CompositeTimes {
 /// heap: 123 ms before both, 3-5 ms after, for 1024^2 on 2 ranks). One frame at a time.
 class SumCompositor {
   public:
-    /// Collective over `world`: sums every rank's `sums` (the same form, planes and size on every rank, and with q15's
-    /// three planes the same coverage plane, which is not summed), rank r getting rows [h r / N, h (r + 1) / N) of
-    /// the total, resolves each band (resolve_sum_rows) and gathers the bands
-    /// into `out` on rank 0 (resized there; untouched elsewhere). Bit-identical to resolve_sums of the single-process
-    /// total. Throws lumigraph::Error if MPI reports a failure.
-    CompositeTimes composite(const MpiWorld& world, const SumImage& sums, Image& out);
+    /// Collective over `world`: sums every rank's `sums` (the same form, planes and size on every rank, and the same
+    /// coverage, which is not summed), rank r getting rows [h r / N, h (r + 1) / N) of
+    /// the total, resolves each band (resolve_sum_rows) and gathers the bands into `out` on rank 0 (resized there;
+    /// untouched elsewhere). Bit-identical to resolve_sums of the single-process total. The sums are summed in
+    /// place: afterwards this rank's band holds the total, other rows partial sums. Throws lumigraph::Error if MPI
+    /// reports a failure.
+    CompositeTimes composite(const MpiWorld& world, SumImage& sums, Image& out);
 
   private:
-    std::vector<std::uint32_t> m_send, m_band;
+    std::vector<std::uint32_t> m_band; ///< one band of another rank's partial sums, as received
     std::vector<Rgba8> m_pixels;
 };
 

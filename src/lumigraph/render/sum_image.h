@@ -13,8 +13,8 @@ namespace lumigraph {
 /// The fixed-point form of a SumImage. Every word is a non-negative integer sum; a sum over all nodes is the sum of
 /// the sums over any partition of them, in any order, so the resolved image does not depend on the partition.
 enum class SumForm {
-    /// rt and sw (texel_sums-inl.h): planes R|B and G|A, two 16-bit sums per word at 1/128 level per unit, then (with
-    /// 3 planes) a coverage count, non-zero where some slab covers the pixel; with 2 planes every pixel is covered.
+    /// rt and sw (texel_sums-inl.h): planes R|B and G|A, two 16-bit sums per word at 1/128 level per unit; rt's also
+    /// carry the coverage (SumImage::coverage), sw's intermediates none (every texel covered).
     q15,
     /// gl: planes R, G, B, A (levels) and the basis weight, each in units of 2^-12 (gl_fixed_point_scale); a pixel is
     /// covered where its weight exceeds one half (the weights of a covered pixel sum to one).
@@ -32,9 +32,13 @@ struct SumImage {
     int width = 0, height = 0;
     Rgba8 background{0, 0, 0, 0}; ///< what uncovered pixels resolve to
     std::vector<std::uint32_t> words;
+    /// q15 from rt: one byte a pixel (row by row), non-zero where some slab covers it. The slab rule's, geometry alone,
+    /// so every share of a frame has the same one: it is never summed. Empty: every pixel covered (or q12's weights).
+    std::vector<std::uint8_t> coverage;
 
-    /// A zeroed image.
-    static SumImage zeros(SumForm form, int planes, int width, int height, Rgba8 background);
+    /// A zeroed image (and a zeroed coverage plane, where `with_coverage`).
+    static SumImage zeros(SumForm form, int planes, int width, int height, Rgba8 background,
+                          bool with_coverage = false);
     std::size_t row_words() const { return std::size_t(planes) * std::size_t(width); }
     std::uint32_t* row(int y) { return words.data() + std::size_t(y) * row_words(); }
     const std::uint32_t* row(int y) const { return words.data() + std::size_t(y) * row_words(); }
@@ -50,8 +54,10 @@ inline Rgba8 resolve_gl_pixel(const float c[4], float weight, Rgba8 background, 
 }
 
 /// Resolves `rows` rows of sums laid out as `layout`'s rows (form, planes, width, background), starting at `sums`,
-/// into RGBA8 pixels `out` (width per row). Returns the covered pixels.
-std::int64_t resolve_sum_rows(const SumImage& layout, const std::uint32_t* sums, int rows, Rgba8* out);
+/// with those rows' coverage bytes (nullptr: every pixel covered; q15 only), into RGBA8 pixels `out` (width per row).
+/// Returns the covered pixels.
+std::int64_t resolve_sum_rows(const SumImage& layout, const std::uint32_t* sums, const std::uint8_t* coverage, int rows,
+                              Rgba8* out);
 
 /// The whole image resolved into `out` (resized). Returns the covered pixels.
 std::int64_t resolve_sums(const SumImage& sums, Image& out);

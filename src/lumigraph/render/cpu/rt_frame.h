@@ -45,10 +45,12 @@ RtFrame make_rt_frame(const LightField& lf, const Camera& camera, Basis basis, s
 /// Reconstructs pixels [x0, x1) x [y0, y1) into `out` (frame.width words per row, row 0 at the bottom).
 FetchCounts rt_render_block(const RtFrame& frame, int x0, int x1, int y0, int y1, std::uint32_t* out);
 
-/// The same pixels as fixed-point sums over the nodes of every slab: row y of `sums` (3 * frame.width words) holds the
-/// planes R|B and G|A (two 16-bit sums per word, 1/128 level per unit; zero where no slab covers a pixel) and the
-/// coverage (1 or 0). Sums over disjoint node sets add exactly; pack_q15_sums turns the total into rt's RGBA8.
-FetchCounts rt_sum_block(const RtFrame& frame, int x0, int x1, int y0, int y1, std::uint32_t* sums);
+/// The same pixels as fixed-point sums over the nodes of every slab: row y of `sums` (2 * frame.width words) holds the
+/// planes R|B and G|A (two 16-bit sums per word, 1/128 level per unit; zero where no slab covers a pixel), row y of
+/// `coverage` (frame.width bytes) 1 or 0. Sums over disjoint node sets add exactly; pack_q15_sums turns the total
+/// into rt's RGBA8.
+FetchCounts rt_sum_block(const RtFrame& frame, int x0, int x1, int y0, int y1, std::uint32_t* sums,
+                         std::uint8_t* coverage);
 
 /// RGBA8 words (rounded to nearest, saturated) of `count` R|B and G|A sums, as the rt and sw kernels pack their own.
 void pack_q15_sums(const std::uint32_t* rb, const std::uint32_t* ga, int count, std::uint32_t* out);

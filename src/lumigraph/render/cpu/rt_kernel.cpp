@@ -118,22 +118,29 @@ template <Basis B> FetchCounts render_block_for(const RtFrame& f, int x0, int x1
     return {vectors, windows.vectors, covered};
 }
 
-/// The sums form of render_block_for: rows of `sums` hold planes R|B, G|A and coverage (1 or 0), f.width words each.
-template <Basis B> FetchCounts sum_block_for(const RtFrame& f, int x0, int x1, int y0, int y1, std::uint32_t* sums) {
+/// The sums form of render_block_for: rows of `sums` hold planes R|B and G|A, f.width words each; rows of `coverage`
+/// f.width bytes, 1 or 0.
+template <Basis B>
+FetchCounts sum_block_for(const RtFrame& f, int x0, int x1, int y0, int y1, std::uint32_t* sums,
+                          std::uint8_t* coverage) {
     WindowUse windows{f.texel_windows};
     std::int64_t vectors = 0, covered = 0;
     const std::size_t w = std::size_t(f.width);
     for (int y = y0; y < y1; ++y) {
-        std::uint32_t* row = sums + std::size_t(y) * 3 * w;
-        vectors += for_row_vectors_planes<3>(
-            hn::ScalableTag<float>(), x0, x1, {row, row + w, row + 2 * w},
-            [&](auto d, int x, const std::array<std::uint32_t*, 3>& dst) {
+        std::uint32_t* row = sums + std::size_t(y) * 2 * w;
+        std::uint8_t* coverage_row = coverage + std::size_t(y) * w;
+        vectors += for_row_vectors_planes<2>(
+            hn::ScalableTag<float>(), x0, x1, {row, row + w},
+            [&](auto d, int x, const std::array<std::uint32_t*, 2>& dst) {
                 const hn::RebindToUnsigned<decltype(d)> du;
                 const LaneSums<decltype(d)> l = sum_lanes<B>(d, f, x, y, windows);
                 const auto m = hn::RebindMask(du, l.covered);
                 hn::StoreU(hn::IfThenElseZero(m, l.sums.rb), du, dst[0]);
                 hn::StoreU(hn::IfThenElseZero(m, l.sums.ga), du, dst[1]);
-                hn::StoreU(hn::IfThenElseZero(m, hn::Set(du, 1u)), du, dst[2]);
+                HWY_ALIGN std::uint32_t lanes[hn::MaxLanes(du)];
+                hn::Store(hn::IfThenElseZero(m, hn::Set(du, 1u)), du, lanes);
+                const int in_row = std::min(int(hn::Lanes(d)), x1 - x);
+                for (int i = 0; i < in_row; ++i) coverage_row[x + i] = std::uint8_t(lanes[i]);
                 covered += std::int64_t(hn::CountTrue(d, hn::And(l.covered, hn::FirstN(d, std::size_t(x1 - x)))));
             });
     }
@@ -154,16 +161,16 @@ FetchCounts RenderBlock(const RtFrame& f, int x0, int x1, int y0, int y1, std::u
     return {};
 }
 
-FetchCounts SumBlock(const RtFrame& f, int x0, int x1, int y0, int y1, std::uint32_t* sums) {
+FetchCounts SumBlock(const RtFrame& f, int x0, int x1, int y0, int y1, std::uint32_t* sums, std::uint8_t* coverage) {
     switch (f.basis) {
     case Basis::constant:
-        return sum_block_for<Basis::constant>(f, x0, x1, y0, y1, sums);
+        return sum_block_for<Basis::constant>(f, x0, x1, y0, y1, sums, coverage);
     case Basis::linear:
-        return sum_block_for<Basis::linear>(f, x0, x1, y0, y1, sums);
+        return sum_block_for<Basis::linear>(f, x0, x1, y0, y1, sums, coverage);
     case Basis::bilinear:
-        return sum_block_for<Basis::bilinear>(f, x0, x1, y0, y1, sums);
+        return sum_block_for<Basis::bilinear>(f, x0, x1, y0, y1, sums, coverage);
     case Basis::cubic:
-        return sum_block_for<Basis::cubic>(f, x0, x1, y0, y1, sums);
+        return sum_block_for<Basis::cubic>(f, x0, x1, y0, y1, sums, coverage);
     }
     return {};
 }
@@ -198,8 +205,9 @@ HWY_EXPORT(SumBlock);
 HWY_EXPORT(PackQ15Sums);
 HWY_EXPORT(TargetName);
 
-FetchCounts rt_sum_block(const RtFrame& frame, int x0, int x1, int y0, int y1, std::uint32_t* sums) {
-    return HWY_DYNAMIC_DISPATCH(SumBlock)(frame, x0, x1, y0, y1, sums);
+FetchCounts rt_sum_block(const RtFrame& frame, int x0, int x1, int y0, int y1, std::uint32_t* sums,
+                         std::uint8_t* coverage) {
+    return HWY_DYNAMIC_DISPATCH(SumBlock)(frame, x0, x1, y0, y1, sums, coverage);
 }
 
 void pack_q15_sums(const std::uint32_t* rb, const std::uint32_t* ga, int count, std::uint32_t* out) {

@@ -111,11 +111,12 @@ std::vector<SumImage> RtRenderer::render_sums(const Camera& camera, FrameStats& 
     if (m_options.share)
         for (std::size_t n = 0; n < frame.slabs.size(); ++n) frame.slabs[n].owned = m_options.share->owned[n].data();
     std::vector<SumImage> sums;
-    sums.push_back(SumImage::zeros(SumForm::q15, 3, camera.width, camera.height, m_options.background));
+    sums.push_back(SumImage::zeros(SumForm::q15, 2, camera.width, camera.height, m_options.background, true));
     std::uint32_t* words = sums[0].words.data();
+    std::uint8_t* coverage = sums[0].coverage.data();
     std::vector<detail::FetchCounts> fetches(std::size_t(m_pool.thread_count()));
     const GuidedForResult run = for_each_film_block(m_pool, camera, [&](int x0, int x1, int y0, int y1, int worker) {
-        fetches[std::size_t(worker)] += detail::rt_sum_block(frame, x0, x1, y0, y1, words);
+        fetches[std::size_t(worker)] += detail::rt_sum_block(frame, x0, x1, y0, y1, words, coverage);
     });
     stats = frame_stats(camera, detail::FetchCounts::sum(fetches), run, start, true);
     return sums;
