@@ -186,8 +186,9 @@ TEST(DistributedRender, BenchMpiReportsEveryPartOfAFrame) {
     const CliResult r = run_cli("bench mpi --light-field " + f.lf.string() + " --size 32 --frames 3 --threads 1",
                                 "timeout 120 " + mpirun(2));
     ASSERT_EQ(r.exit_code, 0) << r.output;
-    for (const char* part : {"rt bilinear 32^2 on 2 ranks x 1 thread: ", "render ", "composite ", "gather ",
-                             "rank 0 holds ", "compositing alone, 1024^2 rt sums (12 MB, 8 MB reduced) across 2 ranks"})
+    for (const char* part :
+         {"rt bilinear 32^2 on 2 ranks x 1 thread: ", "render ", "composite ", "gather ", "rank 0 holds ",
+          "compositing alone, 1024^2 rt sums (8 MB and 1 MB of coverage, 8 MB reduced) across 2 ranks"})
         EXPECT_NE(r.output.find(part), std::string::npos) << part << " missing in:\n" << r.output;
 }
 

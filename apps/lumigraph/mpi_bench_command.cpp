@@ -137,7 +137,8 @@ void run_mpi_bench(const MpiBenchArgs& a) {
                        median(finish_ms), double(bytes) / 1e6);
             fmt::print("  rank 0 holds {:.1f}% of the samples; largest resident set of any rank {:.1f} MiB\n",
                        total ? 100.0 * double(share) / double(total) : 0.0, rss_max);
-            fmt::print("  compositing alone, 1024^2 rt sums (12 MB, 8 MB reduced) across {} ranks: median {:.2f} ms "
+            fmt::print("  compositing alone, 1024^2 rt sums (8 MB and 1 MB of coverage, 8 MB reduced) across {} ranks: "
+                       "median {:.2f} ms "
                        "(slowest rank)\n",
                        world.size(), median(alone));
         }
