@@ -407,10 +407,16 @@ TEST(DepthMap, TruncatedCostsKeepOccludedSamplesFromOutvotingTheWindow) {
     RecordProperty("wrong_plain", plain_wrong);
     RecordProperty("wrong_truncated", truncated_wrong);
     EXPECT_LT(truncated_wrong, plain_wrong * 3 / 4) << plain_wrong << " samples off untruncated";
-    // A cap above any difference (3 x 255) is no cap: the same bits as none.
-    truncated.truncation = 766;
+    // The far neighbours' costs are capped too.
+    PlaneSweepOptions two = plain, two_truncated = truncated;
+    two.baselines = two_truncated.baselines = 2;
+    const int two_wrong = wrong(estimate_depth_plane_sweep(lf, two, pool)[0]);
+    const int two_truncated_wrong = wrong(estimate_depth_plane_sweep(lf, two_truncated, pool)[0]);
+    EXPECT_LT(two_truncated_wrong, two_wrong * 3 / 4) << two_wrong << " samples off untruncated, two baselines";
+    // A cap at every difference's largest (3 x 255) is no cap: the same bits as none.
+    truncated.truncation = 765;
     EXPECT_EQ(estimate_depth_plane_sweep(lf, truncated, pool)[0], estimate_depth_plane_sweep(lf, plain, pool)[0]);
-    for (double bad : {-1.0, double(NAN), double(INFINITY)}) {
+    for (double bad : {-1.0, 0.5, 766.0, double(NAN), double(INFINITY)}) {
         truncated.truncation = bad;
         EXPECT_THROW(estimate_depth_plane_sweep(lf, truncated, pool), Error) << bad;
     }

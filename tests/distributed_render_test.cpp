@@ -125,6 +125,22 @@ TEST(DistributedRender, GlOneToFourRanksAreBitIdentical) {
     expect_each_basis_on_its_rank_count(f, "--method gl --pipes 2");
 }
 
+TEST(DistributedRender, MoreRanksThanFilmRowsStillAddUp) {
+    // 4 ranks, 3 rows: one rank's band is empty, the others' one row each (rt's sums are the film's; sw's intermediate
+    // has its own rows, more of them).
+    const Fixture f;
+    for (const char* method : {"rt", "sw"}) {
+        const std::string view = std::string(" --method ") + method + " --size 24x3 --eye 0.2,0.1,3 --look-at 0,0,0";
+        const fs::path single = f.dir / "single.png", ranks = f.dir / "ranks.png";
+        CliResult r = run_cli("render " + f.lf.string() + view + " --threads 1 -o " + single.string());
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+        r = run_cli("render " + f.lf.string() + view + " --threads 1 --distributed -o " + ranks.string(),
+                    "timeout 120 " + mpirun(4));
+        ASSERT_EQ(r.exit_code, 0) << method << ": " << r.output;
+        EXPECT_TRUE(same_pixels(single, ranks)) << method;
+    }
+}
+
 TEST(DistributedRender, BadFileOnOneRankEndsEveryRankWithOneLine) {
     LUMIGRAPH_SKIP_WITHOUT_MPI();
     LUMIGRAPH_REQUIRE_CLI();

@@ -78,10 +78,8 @@ void run_depth(const DepthOptions& o) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::size_t nodes = 0;
     for (const Slab& s : light_field.slabs()) nodes += std::size_t(s.geometry().ns) * s.geometry().nt;
-    fmt::print("estimated depth of {} node images by plane sweep (disparity {} .. {} step {}, window {}) in {:.2f} s "
-               "({} threads)\n",
-               nodes, o.sweep.min_disparity, o.sweep.max_disparity, o.sweep.step, o.sweep.window, seconds,
-               pool.thread_count());
+    fmt::print("estimated depth of {} node images by plane sweep ({}) in {:.2f} s ({} threads)\n", nodes,
+               describe(o.sweep), seconds, pool.thread_count());
     write_light_field(output, with_depth);
     fmt::print("wrote {} (samples and depth maps)\n", output);
     if (truth) {

@@ -100,9 +100,8 @@ void run_evaluate(const EvaluateArgs& a) {
     fmt::print("{} {}: {} held-out views from a {}x{} kept grid in {:.2f} s\n", r.method, basis_name(r.basis),
                r.views.size(), r.kept_ns, r.kept_nt, r.seconds);
     if (r.estimated_depth)
-        fmt::print("depth:             estimated from the kept views by plane sweep in {:.2f} s (disparity {} .. {} "
-                   "step {}, window {})\n",
-                   r.depth_seconds, a.sweep.min_disparity, a.sweep.max_disparity, a.sweep.step, a.sweep.window);
+        fmt::print("depth:             estimated from the kept views by plane sweep in {:.2f} s ({})\n",
+                   r.depth_seconds, describe(a.sweep));
     fmt::print("reconstruction:    mean PSNR {:.2f} dB (worst {:.2f}), mean SSIM {:.4f}\n", r.mean_psnr, r.worst_psnr,
                r.mean_ssim);
     fmt::print("nearest kept view: mean PSNR {:.2f} dB (worst {:.2f}), mean SSIM {:.4f}\n", r.baseline_mean_psnr,

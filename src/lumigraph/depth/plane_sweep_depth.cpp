@@ -239,8 +239,9 @@ void check_options(const LightField& lf, const PlaneSweepOptions& o) {
     if (o.shift_radius < 0 || o.shift_radius > o.window / 2)
         fail("depth: shift radius {} must be 0..{} (half the window {}: every window taken holds the sample)",
              o.shift_radius, o.window / 2, o.window);
-    if (!std::isfinite(o.truncation) || o.truncation < 0)
-        fail("depth: truncation {} must be 0 (none) or a positive cost in 8-bit levels summed over RGB", o.truncation);
+    if (!std::isfinite(o.truncation) || (o.truncation != 0 && !(o.truncation >= 1)) || o.truncation > 765)
+        fail("depth: truncation {} must be 0 (none) or a cost of 1 .. 765 (8-bit levels summed over RGB)",
+             o.truncation);
     for (const Slab& s : lf.slabs()) {
         const SlabGeometry& g = s.geometry();
         const double delta = o.min_disparity * (g.uv.width() / g.nu) / (g.st.width() / (g.ns - 1));
@@ -251,6 +252,15 @@ void check_options(const LightField& lf, const PlaneSweepOptions& o) {
 }
 
 } // namespace
+
+std::string describe(const PlaneSweepOptions& o) {
+    std::string text =
+        fmt::format("disparity {} .. {} step {}, window {}", o.min_disparity, o.max_disparity, o.step, o.window);
+    if (o.baselines > 1) text += fmt::format(", {} baselines", o.baselines);
+    if (o.shift_radius > 0) text += fmt::format(", shift radius {}", o.shift_radius);
+    if (o.truncation > 0) text += fmt::format(", costs truncated at {}", o.truncation);
+    return text;
+}
 
 std::vector<std::vector<float>> estimate_depth_plane_sweep(const LightField& lf, const PlaneSweepOptions& options,
                                                            WorkerPool& pool,

@@ -7,6 +7,7 @@
 #include "lumigraph/parallel/worker_pool.h"
 
 #include <functional>
+#include <string>
 
 namespace lumigraph {
 
@@ -31,6 +32,9 @@ struct PlaneSweepOptions {
     /// off by default.
     double truncation = 0;
 };
+
+/// The options as a user reads them ("disparity -4 .. 4 step 0.25, window 7", then what differs from the defaults).
+std::string describe(const PlaneSweepOptions& options);
 
 /// Why a plane sweep: a light field's nodes are a regular grid of rectified views, so each candidate depth moves a
 /// neighbour's whole node image by one constant sub-sample shift (the line from node N through the point at depth z of

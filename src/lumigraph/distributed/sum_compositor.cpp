@@ -35,6 +35,9 @@ CompositeTimes SumCompositor::composite(const MpiWorld& world, SumImage& sums, I
     // rt's coverage bytes are the slab rule's, the same on every rank of one job (they run one SIMD target, as
     // bit-identical sums need anyway): each rank reads its band's from its own sums; only the words are summed.
     const std::size_t w = std::size_t(sums.width), row_words = sums.row_words();
+    if (!sums.coverage.empty() && sums.coverage.size() != w * std::size_t(sums.height))
+        fail("distributed compositing: {} coverage bytes for a {}x{} image", sums.coverage.size(), sums.width,
+             sums.height);
     if (std::size_t(sums.height) * row_words > std::size_t(std::numeric_limits<int>::max()))
         fail("distributed compositing: an image of {} words exceeds MPI's int counts", sums.height * row_words);
     std::vector<int> first_row = std::vector<int>(std::size_t(ranks) + 1);

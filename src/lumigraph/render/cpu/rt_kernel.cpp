@@ -137,6 +137,8 @@ FetchCounts sum_block_for(const RtFrame& f, int x0, int x1, int y0, int y1, std:
                 const auto m = hn::RebindMask(du, l.covered);
                 hn::StoreU(hn::IfThenElseZero(m, l.sums.rb), du, dst[0]);
                 hn::StoreU(hn::IfThenElseZero(m, l.sums.ga), du, dst[1]);
+                // The coverage bytes go straight to the row: x is the lanes' position in it even where dst is the
+                // tail's buffer, and only the lanes before x1 are written.
                 HWY_ALIGN std::uint32_t lanes[hn::MaxLanes(du)];
                 hn::Store(hn::IfThenElseZero(m, hn::Set(du, 1u)), du, lanes);
                 const int in_row = std::min(int(hn::Lanes(d)), x1 - x);
