@@ -363,26 +363,44 @@ TEST(DepthMap, PlaneSweepRecoversAKnownPlanesDepth) {
               view.width * view.height / 100);
 }
 
+/// Samples whose estimate (`options`) is more than 0.03 off the ray-traced depth stored in `lf`'s one slab.
+int samples_off_the_depth(const LightField& lf, const PlaneSweepOptions& options, WorkerPool& pool) {
+    const std::vector<float> depth = estimate_depth_plane_sweep(lf, options, pool)[0];
+    const float* truth = lf.slab(0).depth();
+    int count = 0;
+    for (std::size_t n = 0; n < depth.size(); ++n) count += std::fabs(depth[n] - truth[n]) > 0.03;
+    return count;
+}
+
+/// Expects `better` to leave under 3/4 of the samples that `base` leaves off the ray-traced depth; records both.
+void expect_closer_to_the_truth(const LightField& lf, const PlaneSweepOptions& base, const PlaneSweepOptions& better,
+                                WorkerPool& pool, const std::string& what) {
+    const int base_off = samples_off_the_depth(lf, base, pool), better_off = samples_off_the_depth(lf, better, pool);
+    ::testing::Test::RecordProperty("off_without_" + what, base_off);
+    ::testing::Test::RecordProperty("off_with_" + what, better_off);
+    EXPECT_LT(better_off, base_off * 3 / 4) << what << ": " << better_off << " samples off, " << base_off << " without";
+}
+
+PlaneSweepOptions with_truncation(PlaneSweepOptions o, double truncation) {
+    o.truncation = truncation;
+    return o;
+}
+
+/// The card before a wall, 8x8x64x64, with its ray-traced depth.
+LightField card_light_field(WorkerPool& pool) {
+    return synthesize_light_field(card_scene(), {benchmark_slab_geometry(8, 8, 64, 64)}, pool, {}, true);
+}
+
 TEST(DepthMap, ShiftableWindowsPlaceDepthEdgesCloserToTheTruth) {
     // A card before a wall: a plain window that straddles the card's silhouette gives the card's depth to wall samples
     // beside it (edge fattening); the best window within the radius keeps them on the wall.
     WorkerPool pool(2);
-    const LightField lf = synthesize_light_field(card_scene(), {benchmark_slab_geometry(8, 8, 64, 64)}, pool, {}, true);
-    const float* truth = lf.slab(0).depth();
-    auto wrong = [&](const std::vector<float>& depth) {
-        int count = 0;
-        for (std::size_t n = 0; n < depth.size(); ++n) count += std::fabs(depth[n] - truth[n]) > 0.03;
-        return count;
-    };
+    const LightField lf = card_light_field(pool);
     PlaneSweepOptions plain;
     plain.window = 7;
     PlaneSweepOptions shifted = plain;
     shifted.shift_radius = 3;
-    const int plain_wrong = wrong(estimate_depth_plane_sweep(lf, plain, pool)[0]);
-    const int shifted_wrong = wrong(estimate_depth_plane_sweep(lf, shifted, pool)[0]);
-    RecordProperty("wrong_plain", plain_wrong);
-    RecordProperty("wrong_shifted", shifted_wrong);
-    EXPECT_LT(shifted_wrong, plain_wrong * 3 / 4) << plain_wrong << " samples off with plain windows";
+    expect_closer_to_the_truth(lf, plain, shifted, pool, "shiftable_windows");
     shifted.shift_radius = 4; // a window of 7 shifted by 4 would no longer hold the sample
     EXPECT_THROW(estimate_depth_plane_sweep(lf, shifted, pool), Error);
 }
@@ -391,30 +409,17 @@ TEST(DepthMap, TruncatedCostsKeepOccludedSamplesFromOutvotingTheWindow) {
     // The card before a wall again, with a small window: at the card's silhouette one neighbour sees the wall where
     // the node sees the card; untruncated, that one large difference decides the window's sum.
     WorkerPool pool(2);
-    const LightField lf = synthesize_light_field(card_scene(), {benchmark_slab_geometry(8, 8, 64, 64)}, pool, {}, true);
-    const float* truth = lf.slab(0).depth();
-    auto wrong = [&](const std::vector<float>& depth) {
-        int count = 0;
-        for (std::size_t n = 0; n < depth.size(); ++n) count += std::fabs(depth[n] - truth[n]) > 0.03;
-        return count;
-    };
+    const LightField lf = card_light_field(pool);
+    for (const int baselines : {1, 2}) { // the far neighbours' costs are capped too
+        PlaneSweepOptions o;
+        o.window = 3;
+        o.baselines = baselines;
+        expect_closer_to_the_truth(lf, o, with_truncation(o, 30), pool, fmt::format("truncation_{}", baselines));
+    }
+    // A cap at every difference's largest (3 x 255) is no cap: the same bits as none.
     PlaneSweepOptions plain;
     plain.window = 3;
-    PlaneSweepOptions truncated = plain;
-    truncated.truncation = 30;
-    const int plain_wrong = wrong(estimate_depth_plane_sweep(lf, plain, pool)[0]);
-    const int truncated_wrong = wrong(estimate_depth_plane_sweep(lf, truncated, pool)[0]);
-    RecordProperty("wrong_plain", plain_wrong);
-    RecordProperty("wrong_truncated", truncated_wrong);
-    EXPECT_LT(truncated_wrong, plain_wrong * 3 / 4) << plain_wrong << " samples off untruncated";
-    // The far neighbours' costs are capped too.
-    PlaneSweepOptions two = plain, two_truncated = truncated;
-    two.baselines = two_truncated.baselines = 2;
-    const int two_wrong = wrong(estimate_depth_plane_sweep(lf, two, pool)[0]);
-    const int two_truncated_wrong = wrong(estimate_depth_plane_sweep(lf, two_truncated, pool)[0]);
-    EXPECT_LT(two_truncated_wrong, two_wrong * 3 / 4) << two_wrong << " samples off untruncated, two baselines";
-    // A cap at every difference's largest (3 x 255) is no cap: the same bits as none.
-    truncated.truncation = 765;
+    PlaneSweepOptions truncated = with_truncation(plain, 765);
     EXPECT_EQ(estimate_depth_plane_sweep(lf, truncated, pool)[0], estimate_depth_plane_sweep(lf, plain, pool)[0]);
     for (double bad : {-1.0, 0.5, 766.0, double(NAN), double(INFINITY)}) {
         truncated.truncation = bad;
