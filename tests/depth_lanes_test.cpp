@@ -51,47 +51,57 @@ TEST(DepthLanes, EveryRayHasThePerRayCodesBitsUnderEveryTarget) {
         Camera::look_at({0.1, 0.05, 0.8}, {0, 0, -0.3}, {0, 1, 0}, 60, 32, 30), // between the planes
         Camera::look_at({0.1, 0.05, 1.0}, {0, 0, 0}, {0, 1, 0}, 60, 32, 30),    // on the ST plane
     };
+    // Every basis with the default vote; bilinear with the narrowest vote (2x2 nodes, unsharpened) and a wide one.
+    const std::vector<std::pair<int, std::vector<Basis>>> votes = {
+        {default_depth_vote_radius, {all_bases.begin(), all_bases.end()}},
+        {1, {Basis::bilinear}},
+        {5, {Basis::bilinear}}};
     for_each_simd_target([&](const std::string&) {
-        for (const auto& [name, lf] :
-             {std::pair{"fruit", &fruit}, std::pair{"depth", &depth}, std::pair{"noisy", &noisy_depth}})
-            for (Basis b : all_bases) {
-                std::int64_t rays = 0, voted = 0;
+        for (const auto& [radius, bases] : votes)
+            for (const auto& [name, lf] :
+                 {std::pair{"fruit", &fruit}, std::pair{"depth", &depth}, std::pair{"noisy", &noisy_depth}})
+                for (Basis b : bases) {
+                    std::int64_t rays = 0, voted = 0;
+                    for (const Camera& c : views) {
+                        const std::vector<SlabHit> hits = hits_of(*lf, c);
+                        std::vector<std::uint32_t> got(hits.size());
+                        voted += detail::shade_hits_with_depth(lf->slab(0), b, radius, hits.data(), int(hits.size()),
+                                                               got.data());
+                        rays += std::int64_t(hits.size());
+                        int wrong = 0;
+                        for (std::size_t n = 0; n < hits.size(); ++n)
+                            wrong += got[n] !=
+                                     pack_rgba(rounded_rgba8(shade_with_depth(lf->slab(0), b, hits[n], radius), {}));
+                        EXPECT_EQ(wrong, 0)
+                            << name << " " << basis_name(b) << " vote " << radius << " of " << hits.size();
+                    }
+                    // Both kinds of ray, in vectors of their own: with the vote (edges, misses beside surfaces) and
+                    // without (inside a surface, or where no node knows a depth).
+                    EXPECT_GT(voted, 0) << name << " " << basis_name(b);
+                    EXPECT_LT(voted, rays) << name << " " << basis_name(b);
+                    std::printf("[ VOTES ] %-5s %-8s vote %d: %5.1f %% of %lld rays\n", name, basis_name(b), radius,
+                                100.0 * double(voted) / double(rays), static_cast<long long>(rays));
+                }
+        // The depths alone (gl's per-pixel pass): ray_depth's bits, both kinds of ray again.
+        for (const int radius : {default_depth_vote_radius, 3})
+            for (const auto& [name, lf] :
+                 {std::pair{"fruit", &fruit}, std::pair{"depth", &depth}, std::pair{"noisy", &noisy_depth}}) {
+                int voted = 0, divided = 0;
                 for (const Camera& c : views) {
                     const std::vector<SlabHit> hits = hits_of(*lf, c);
-                    std::vector<std::uint32_t> got(hits.size());
-                    voted += detail::shade_hits_with_depth(lf->slab(0), b, hits.data(), int(hits.size()), got.data());
-                    rays += std::int64_t(hits.size());
+                    std::vector<RayDepth> got(hits.size());
+                    voted += detail::depths_of_hits(lf->slab(0), radius, hits.data(), int(hits.size()), got.data());
                     int wrong = 0;
-                    for (std::size_t n = 0; n < hits.size(); ++n)
-                        wrong += got[n] != pack_rgba(rounded_rgba8(shade_with_depth(lf->slab(0), b, hits[n]), {}));
-                    EXPECT_EQ(wrong, 0) << name << " " << basis_name(b) << " of " << hits.size();
+                    for (std::size_t n = 0; n < hits.size(); ++n) {
+                        const RayDepth want = ray_depth(lf->slab(0), hits[n], radius);
+                        wrong += std::memcmp(&got[n], &want, sizeof want) != 0;
+                        divided += want.front_weight > 0;
+                    }
+                    EXPECT_EQ(wrong, 0) << name << " vote " << radius << " depths of " << hits.size();
                 }
-                // Both kinds of ray, in vectors of their own: with the vote (edges, misses beside surfaces) and
-                // without (inside a surface, or where no node knows a depth).
-                EXPECT_GT(voted, 0) << name << " " << basis_name(b);
-                EXPECT_LT(voted, rays) << name << " " << basis_name(b);
-                std::printf("[ VOTES ] %-5s %-8s %5.1f %% of %lld rays\n", name, basis_name(b),
-                            100.0 * double(voted) / double(rays), static_cast<long long>(rays));
+                EXPECT_GT(voted, 0) << name;
+                EXPECT_GT(divided, 0) << name;
             }
-        // The depths alone (gl's per-pixel pass): ray_depth's bits, both kinds of ray again.
-        for (const auto& [name, lf] :
-             {std::pair{"fruit", &fruit}, std::pair{"depth", &depth}, std::pair{"noisy", &noisy_depth}}) {
-            int voted = 0, divided = 0;
-            for (const Camera& c : views) {
-                const std::vector<SlabHit> hits = hits_of(*lf, c);
-                std::vector<RayDepth> got(hits.size());
-                voted += detail::depths_of_hits(lf->slab(0), hits.data(), int(hits.size()), got.data());
-                int wrong = 0;
-                for (std::size_t n = 0; n < hits.size(); ++n) {
-                    const RayDepth want = ray_depth(lf->slab(0), hits[n]);
-                    wrong += std::memcmp(&got[n], &want, sizeof want) != 0;
-                    divided += want.front_weight > 0;
-                }
-                EXPECT_EQ(wrong, 0) << name << " depths of " << hits.size();
-            }
-            EXPECT_GT(voted, 0) << name;
-            EXPECT_GT(divided, 0) << name;
-        }
     });
 }
 
@@ -101,10 +111,11 @@ TEST(DepthLanes, AnyCountOfRaysIncludingNoneAndAShortTail) {
     ASSERT_GT(hits.size(), 20u);
     for (int count : {0, 1, 3, 7, 9, 17}) {
         std::vector<std::uint32_t> got(std::size_t(count) + 1, 0xDEADBEEFu);
-        detail::shade_hits_with_depth(lf.slab(0), Basis::bilinear, hits.data(), count, got.data());
+        detail::shade_hits_with_depth(lf.slab(0), Basis::bilinear, 3, hits.data(), count, got.data());
         for (int n = 0; n < count; ++n)
-            EXPECT_EQ(got[std::size_t(n)],
-                      pack_rgba(rounded_rgba8(shade_with_depth(lf.slab(0), Basis::bilinear, hits[std::size_t(n)]), {})))
+            EXPECT_EQ(
+                got[std::size_t(n)],
+                pack_rgba(rounded_rgba8(shade_with_depth(lf.slab(0), Basis::bilinear, hits[std::size_t(n)], 3), {})))
                 << count << " " << n;
         EXPECT_EQ(got[std::size_t(count)], 0xDEADBEEFu) << count; // nothing written past the end
     }

@@ -170,10 +170,11 @@ TEST(DepthMap, HostileDepthDatasetsAreRefusedNamingTheFile) {
 }
 
 Image render_with(const char* method, const LightField& lf, const Camera& camera, DepthSource depth,
-                  Basis basis = Basis::bilinear, int threads = 2) {
+                  Basis basis = Basis::bilinear, int threads = 2, int vote_radius = default_depth_vote_radius) {
     RenderOptions options;
     options.depth = depth;
     options.basis = basis;
+    options.depth_vote_radius = vote_radius;
     WorkerPool pool(threads);
     Image out;
     make_renderer(method, lf, options, pool)->render(camera, out);
@@ -288,6 +289,39 @@ TEST(DepthMap, SilhouettesAreWhereTheRayTracedTruthHasThem) {
     EXPECT_LE(test::max_channel_difference(render_rt(lf, view, DepthSource::stored),
                                            reconstruct_reference_with_depth(lf, Basis::bilinear, view)),
               1);
+}
+
+TEST(DepthMap, AWiderVotePlacesExactSilhouettesCloser) {
+    // The nodes see an edge at different phases; more of them place it closer (docs/depth.md, "Vote"). The card
+    // scene's ray-traced depth maps are exact, so every voter is right about its own samples.
+    WorkerPool pool(2);
+    const Scene scene = card_scene();
+    const LightField lf = synthesize_light_field(scene, {benchmark_slab_geometry(16, 16, 96, 96)}, pool, {}, true);
+    const Camera view = Camera::look_at({0.3, -0.2, 2.6}, {0, 0, -0.2}, {0, 1, 0}, 30, 96, 96);
+    const Image truth = render_truth(scene, view, pool);
+    double by_radius[5] = {};
+    for (int r : {1, 2, 4}) {
+        const Image rt = render_with("rt", lf, view, DepthSource::stored, Basis::bilinear, 2, r);
+        by_radius[r] = psnr(rt, truth);
+        RecordProperty("psnr_vote_" + std::to_string(r), std::to_string(by_radius[r]));
+        std::printf("[ VOTE ] radius %d: %.2f dB\n", r, by_radius[r]);
+        EXPECT_LE(test::max_channel_difference(rt, reconstruct_reference_with_depth(lf, Basis::bilinear, view, {}, r)),
+                  1)
+            << "radius " << r;
+        for (const char* method : {"sw", "gl"}) {
+            if (std::string(method) == "gl" && !test::gl_usable(nullptr)) continue;
+            // Each method follows the option (sw: its warp's own softening of silhouettes; gl: rt's rays).
+            EXPECT_GT(psnr(render_with(method, lf, view, DepthSource::stored, Basis::bilinear, 2, r), rt), 30)
+                << method << " radius " << r;
+        }
+    }
+    // Measured: 32.19 dB (radius 1), 32.85 (2, the default), 35.29 (4).
+    EXPECT_GT(by_radius[2], by_radius[1] + 0.3);
+    EXPECT_GT(by_radius[4], by_radius[2] + 1.5);
+    // Out of range: one clear refusal, whatever the depth source.
+    for (int r : {0, -1, max_depth_vote_radius + 1})
+        for (DepthSource d : {DepthSource::stored, DepthSource::plane})
+            EXPECT_THROW(render_with("rt", lf, view, d, Basis::bilinear, 2, r), Error) << r;
 }
 
 TEST(DepthMap, NoisyDepthMapsStillRenderTheSurface) {

@@ -31,6 +31,7 @@ struct EvaluateArgs {
     int threads = 0;
     bool json = false;
     std::string depth = "none";
+    int depth_vote = default_depth_vote_radius;
     std::string baseline = "nearest";
     PlaneSweepOptions sweep;
 };
@@ -59,7 +60,7 @@ void run_evaluate(const EvaluateArgs& a) {
         ProgressBar bar("evaluate");
         try {
             r = evaluate_held_out(
-                lf, a.method, basis, pool, [&](double f) { bar.update(f); }, estimate);
+                lf, a.method, basis, pool, [&](double f) { bar.update(f); }, estimate, a.depth_vote);
         } catch (const Interrupted&) {
             throw;
         } catch (const Error& e) { // the library's message names no file
@@ -87,6 +88,7 @@ void run_evaluate(const EvaluateArgs& a) {
                                {"baseline_worst_psnr", number(r.baseline_worst_psnr)},
                                {"baseline_mean_ssim", r.baseline_mean_ssim},
                                {"depth", a.depth},
+                               {"depth_vote", a.depth_vote},
                                {"depth_seconds", r.depth_seconds},
                                {"seconds", r.seconds},
                                {"views", views}};
@@ -100,8 +102,8 @@ void run_evaluate(const EvaluateArgs& a) {
     fmt::print("{} {}: {} held-out views from a {}x{} kept grid in {:.2f} s\n", r.method, basis_name(r.basis),
                r.views.size(), r.kept_ns, r.kept_nt, r.seconds);
     if (r.estimated_depth)
-        fmt::print("depth:             estimated from the kept views by plane sweep in {:.2f} s ({})\n",
-                   r.depth_seconds, describe(a.sweep));
+        fmt::print("depth:             estimated from the kept views by plane sweep in {:.2f} s ({}); vote radius {}\n",
+                   r.depth_seconds, describe(a.sweep), a.depth_vote);
     fmt::print("reconstruction:    mean PSNR {:.2f} dB (worst {:.2f}), mean SSIM {:.4f}\n", r.mean_psnr, r.worst_psnr,
                r.mean_ssim);
     fmt::print("nearest kept view: mean PSNR {:.2f} dB (worst {:.2f}), mean SSIM {:.4f}\n", r.baseline_mean_psnr,
@@ -140,6 +142,7 @@ void add_evaluate_command(CLI::App& app) {
     cmd->add_option("--depth-shift-radius", args->sweep.shift_radius,
                     "--depth estimate: shiftable windows (lumigraph depth --shift-radius)")
         ->capture_default_str();
+    cmd->add_option("--depth-vote", args->depth_vote, depth_vote_help)->capture_default_str();
     cmd->add_option("--depth-truncate", args->sweep.truncation,
                     "--depth estimate: truncated costs (lumigraph depth --truncate)")
         ->capture_default_str();

@@ -36,6 +36,7 @@ struct RenderArgs {
     std::string method = "rt";
     std::string basis = "bilinear";
     std::string depth = "plane";
+    int depth_vote = default_depth_vote_radius;
     int threads = 0;
     std::string path_file;
     std::string output;
@@ -68,6 +69,7 @@ void run_render(const RenderArgs& a) {
     const RenderableLightField lf(a.input, method.name, decode, a.decode.budget_bytes(), pool.thread_count(),
                                   memory_limit_option(a.memory_limit));
     options.depth = depth_source_option(a.depth, lf.light_field(), a.input);
+    options.depth_vote_radius = a.depth_vote;
     const auto renderer = lf.make_renderer(method.name, options, pool);
     std::vector<double> ms;
     std::vector<FrameStats> stats;
@@ -192,6 +194,7 @@ void add_render_command(CLI::App& app) {
            "--depth", args->depth,
            "focus of each node's UV lookup: plane (the UV plane) or stored (the file's depth maps; rt, sw, gl)")
         ->capture_default_str();
+    cmd->add_option("--depth-vote", args->depth_vote, depth_vote_help)->capture_default_str();
     cmd->add_option("--threads", args->threads, "worker threads (0 = all cores)")->capture_default_str();
     cmd->add_option("--path", args->path_file, "camera path JSON: renders every camera into the -o folder");
     cmd->add_option("-o,--output", args->output,

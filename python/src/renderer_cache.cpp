@@ -13,7 +13,7 @@ std::string cache_key(const std::string& method, const RenderOptions& options, i
         fmt::format("{}|{}|{}|{},{},{},{}", method, basis_name(options.basis), threads, options.background.r,
                     options.background.g, options.background.b, options.background.a);
     for (const auto& [name, value] : options.method.values()) key += fmt::format("|{}={}", name, value);
-    if (options.depth == DepthSource::stored) key += "|depth";
+    if (options.depth == DepthSource::stored) key += fmt::format("|depth vote {}", options.depth_vote_radius);
     return key;
 }
 

@@ -61,11 +61,12 @@ Camera st_plane_camera(const SlabGeometry& g, double s, double t) {
 
 HeldOutReport evaluate_held_out(const LightField& light_field, const std::string& method, Basis basis, WorkerPool& pool,
                                 const std::function<void(double)>& progress,
-                                const std::optional<PlaneSweepOptions>& estimate_depth) {
+                                const std::optional<PlaneSweepOptions>& estimate_depth, int depth_vote_radius) {
     const auto start = std::chrono::steady_clock::now();
     LightField kept = even_node_light_field(light_field);
     double depth_seconds = 0;
     RenderOptions options{basis, {}};
+    options.depth_vote_radius = depth_vote_radius;
     if (estimate_depth) {
         kept = with_estimated_depth(kept, *estimate_depth, pool);
         depth_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

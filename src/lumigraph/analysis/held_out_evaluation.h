@@ -49,9 +49,11 @@ struct HeldOutReport {
 /// the metrics then run in parallel across views.
 /// `progress(fraction)` is called from the calling thread.
 /// With `estimate_depth`, the kept light field's depth maps are first estimated from the kept views alone
-/// (estimate_depth_plane_sweep; the held-out views are never seen) and every view is rendered with DepthSource::stored.
+/// (estimate_depth_plane_sweep; the held-out views are never seen) and every view is rendered with DepthSource::stored
+/// and `depth_vote_radius` (RenderOptions).
 HeldOutReport evaluate_held_out(const LightField& light_field, const std::string& method, Basis basis, WorkerPool& pool,
                                 const std::function<void(double fraction)>& progress = {},
-                                const std::optional<PlaneSweepOptions>& estimate_depth = std::nullopt);
+                                const std::optional<PlaneSweepOptions>& estimate_depth = std::nullopt,
+                                int depth_vote_radius = default_depth_vote_radius);
 
 } // namespace lumigraph

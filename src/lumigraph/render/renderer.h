@@ -26,6 +26,10 @@ namespace lumigraph {
 /// render/cpu/depth_corrected_reconstruction.h).
 enum class DepthSource { plane, stored };
 
+/// The reach of the depth path's vote on each ray's surface, in ST node spacings (RenderOptions::depth_vote_radius;
+/// docs/depth.md, "Vote"): 2 suits estimated depth maps; exact (ray-traced) ones place silhouettes closer with 4.
+inline constexpr int default_depth_vote_radius = 2, max_depth_vote_radius = 8;
+
 /// What a renderer of a share of a light field's ST nodes must know of the whole (distributed rendering).
 struct NodeShare {
     /// [slab][k * ns + i]: 1 where the node is this renderer's; its light field holds zeros at the others.
@@ -39,10 +43,11 @@ struct NodeShare {
 /// What every method takes, plus the values of the method's own options (validated by make_renderer).
 struct RenderOptions {
     Basis basis = Basis::bilinear;
-    Rgba8 background{0, 0, 0, 0};             ///< colour of pixels no slab covers
-    MethodOptions method{};                   ///< the method's own options by name (renderer_registry.h lists them)
-    DepthSource depth = DepthSource::plane;   ///< where each node's UV lookup focuses
-    std::shared_ptr<const NodeShare> share{}; ///< null: every node is this renderer's
+    Rgba8 background{0, 0, 0, 0};           ///< colour of pixels no slab covers
+    MethodOptions method{};                 ///< the method's own options by name (renderer_registry.h lists them)
+    DepthSource depth = DepthSource::plane; ///< where each node's UV lookup focuses
+    int depth_vote_radius = default_depth_vote_radius; ///< --depth stored: 1 .. max_depth_vote_radius
+    std::shared_ptr<const NodeShare> share{};          ///< null: every node is this renderer's
 };
 
 /// A method's own per-frame figures by name, in the order it first set them (printed by --stats and bench --json).

@@ -122,7 +122,7 @@ double node_fixed_point(const Slab& slab, const RayInSlab& r, int i, int k, doub
     return std::abs(depth_seen(z) - z) <= edge ? z : NAN;
 }
 
-RayDepth depth_proxy(const Slab& slab, const SlabHit& hit, const RayInSlab& r) {
+RayDepth depth_proxy(const Slab& slab, const SlabHit& hit, const RayInSlab& r, int vote_radius) {
     RayDepth out;
     if (!slab.has_depth()) return out;
     const SlabGeometry& g = slab.geometry();
@@ -130,12 +130,13 @@ RayDepth depth_proxy(const Slab& slab, const SlabHit& hit, const RayInSlab& r) {
     // Candidates: each of the four nodes around the ray's ST point contributes the surface it finds on the ray (its
     // fixed point) and the depth it sees at the ray's UV point. The ray meets the nearest (largest z) that is there:
     // a node that sees past a foreground edge must not hide it. Whether a surface is there is put to a vote of the
-    // 4x4 nodes around the ray's ST point, each weighted by a tent of radius 2 in sigma and tau (continuous as the ray
-    // moves; nodes past the grid's edge repeat its last), each of its samples by its bilinear weight where the node
-    // looks for the surface: a sample at the surface's depth votes for it, one farther (or a miss) against, one nearer
-    // (occluding the surface from that node) abstains. A node's map places an edge only to within a sample; the
-    // nodes see it at different phases (their disparity), so their votes together place it to a fraction of one: the
-    // share falls from 1 to 0 over about a sample across the edge, sharpened to half a sample (docs/depth.md).
+    // (2 r)^2 nodes around the ray's ST point (r = vote_radius), each weighted by a tent of radius r in sigma and tau
+    // (continuous as the ray moves; nodes past the grid's edge repeat its last), each of its samples by its bilinear
+    // weight where the node looks for the surface: a sample at the surface's depth votes for it, one farther (or a
+    // miss) against, one nearer (occluding the surface from that node) abstains. A node's map places an edge only to
+    // within a sample; the nodes see it at different phases (their disparity), so their votes together place it to a
+    // fraction of one, the finer the more nodes vote: the share falls from 1 to 0 over about a sample across the edge,
+    // sharpened by r (docs/depth.md).
     const int i0 = std::clamp(int(std::floor(hit.sigma)), 0, g.ns - 2),
               k0 = std::clamp(int(std::floor(hit.tau)), 0, g.nt - 2);
     double candidates[8];
@@ -166,11 +167,14 @@ RayDepth depth_proxy(const Slab& slab, const SlabHit& hit, const RayInSlab& r) {
         Vote v;
         v.behind = far_z(g);
         const DepthPoint at = depth_point(g, r, z);
-        for (int n = 0; n < 16; ++n) {
+        const int side = 2 * vote_radius, first = 1 - vote_radius; // the nodes i0 + first .. i0 + vote_radius
+        const double reach = vote_radius;
+        for (int n = 0; n < side * side; ++n) {
             double mu = 0, nu = 0;
-            const int i = std::clamp(i0 - 1 + n % 4, 0, g.ns - 1), k = std::clamp(k0 - 1 + n / 4, 0, g.nt - 1);
-            const double node = std::max(0.0, 2 - std::abs(i0 - 1 + n % 4 - hit.sigma)) *
-                                std::max(0.0, 2 - std::abs(k0 - 1 + n / 4 - hit.tau));
+            const int ui = i0 + first + n % side, uk = k0 + first + n / side;
+            const int i = std::clamp(ui, 0, g.ns - 1), k = std::clamp(uk, 0, g.nt - 1);
+            const double node =
+                std::max(0.0, reach - std::abs(ui - hit.sigma)) * std::max(0.0, reach - std::abs(uk - hit.tau));
             node_lookup(g, at, i, k, mu, nu);
             if (!(mu >= -0.5 && mu <= g.nu - 0.5 && nu >= -0.5 && nu <= g.nv - 0.5)) continue; // outside its image
             const float* d = slab.node_depth(i, k);
@@ -187,7 +191,7 @@ RayDepth depth_proxy(const Slab& slab, const SlabHit& hit, const RayInSlab& r) {
             }
         }
         v.counted = yes + no > 0;
-        v.share = v.counted ? std::clamp(0.5 + 2 * (yes / (yes + no) - 0.5), 0.0, 1.0) : 0.0;
+        v.share = v.counted ? std::clamp(0.5 + reach * (yes / (yes + no) - 0.5), 0.0, 1.0) : 0.0;
         return v;
     };
     out.z = far_z(g);
@@ -256,10 +260,10 @@ Color4 surface_at(const Slab& slab, Basis basis, const SlabHit& hit, const RayIn
 
 } // namespace
 
-Color4 shade_with_depth(const Slab& slab, Basis basis, const SlabHit& hit) {
+Color4 shade_with_depth(const Slab& slab, Basis basis, const SlabHit& hit, int vote_radius) {
     if (!slab.has_depth()) return shade_plain(slab, basis, hit);
     const RayInSlab r = ray_in_slab(slab.geometry(), hit);
-    const RayDepth d = depth_proxy(slab, hit, r);
+    const RayDepth d = depth_proxy(slab, hit, r, vote_radius);
     Color4 c = surface_at(slab, basis, hit, r, d.z);
     if (d.front_weight > 0) {
         // An edge the nodes place within a sample: the expected colour over their vote, not a guess at one side.
@@ -269,24 +273,27 @@ Color4 shade_with_depth(const Slab& slab, Basis basis, const SlabHit& hit) {
     return c;
 }
 
-RayDepth ray_depth(const Slab& slab, const SlabHit& hit) {
+RayDepth ray_depth(const Slab& slab, const SlabHit& hit, int vote_radius) {
     if (!slab.has_depth()) return {};
-    return depth_proxy(slab, hit, ray_in_slab(slab.geometry(), hit));
+    return depth_proxy(slab, hit, ray_in_slab(slab.geometry(), hit), vote_radius);
 }
 
-std::optional<Color4> reconstruct_ray_with_depth(const LightField& lf, Basis basis, const Vec3& eye, const Vec3& ray) {
+std::optional<Color4> reconstruct_ray_with_depth(const LightField& lf, Basis basis, const Vec3& eye, const Vec3& ray,
+                                                 int vote_radius) {
     SlabHit hit{};
     const int best = choose_slab(lf, eye, ray, hit);
     if (best < 0) return std::nullopt;
-    return shade_with_depth(lf.slab(best), basis, hit);
+    return shade_with_depth(lf.slab(best), basis, hit, vote_radius);
 }
 
-Image reconstruct_reference_with_depth(const LightField& lf, Basis basis, const Camera& camera, Rgba8 background) {
+Image reconstruct_reference_with_depth(const LightField& lf, Basis basis, const Camera& camera, Rgba8 background,
+                                       int vote_radius) {
     Image out(camera.width, camera.height);
     for (int y = 0; y < camera.height; ++y)
         for (int x = 0; x < camera.width; ++x)
             out.at(x, y) = rounded_rgba8(
-                reconstruct_ray_with_depth(lf, basis, camera.eye, camera.ray_direction(x + 0.5, y + 0.5)), background);
+                reconstruct_ray_with_depth(lf, basis, camera.eye, camera.ray_direction(x + 0.5, y + 0.5), vote_radius),
+                background);
     return out;
 }
 
@@ -316,7 +323,7 @@ void block_hits(const LightField& lf, const std::vector<Camera>& slab_cameras, i
         }
 }
 
-std::int64_t reconstruct_block_with_depth(const LightField& lf, Basis basis, const Camera& camera,
+std::int64_t reconstruct_block_with_depth(const LightField& lf, Basis basis, int vote_radius, const Camera& camera,
                                           std::uint32_t background, int x0, int x1, int y0, int y1,
                                           std::uint32_t* out) {
     // Each slab's rays shaded together (detail::shade_hits_with_depth: SIMD lanes where they can).
@@ -331,7 +338,7 @@ std::int64_t reconstruct_block_with_depth(const LightField& lf, Basis basis, con
     for (std::size_t s = 0; s < block.hits.size(); ++s) {
         const std::vector<SlabHit>& hits = block.hits[s];
         words.resize(hits.size());
-        detail::shade_hits_with_depth(lf.slab(int(s)), basis, hits.data(), int(hits.size()), words.data());
+        detail::shade_hits_with_depth(lf.slab(int(s)), basis, vote_radius, hits.data(), int(hits.size()), words.data());
         for (std::size_t n = 0; n < words.size(); ++n) out[block.pixels[s][n]] = words[n];
         covered += std::int64_t(hits.size());
     }

@@ -9,7 +9,7 @@
 
 namespace lumigraph {
 
-DepthFilm depth_film(const LightField& lf, const Camera& camera, WorkerPool& pool) {
+DepthFilm depth_film(const LightField& lf, int vote_radius, const Camera& camera, WorkerPool& pool) {
     DepthFilm film;
     film.width = camera.width;
     film.height = camera.height;
@@ -31,7 +31,8 @@ DepthFilm depth_film(const LightField& lf, const Camera& camera, WorkerPool& poo
             for (std::size_t s = 0; s < block.hits.size(); ++s) {
                 const std::vector<SlabHit>& hits = block.hits[s];
                 depths.resize(hits.size());
-                voted += detail::depths_of_hits(lf.slab(int(s)), hits.data(), int(hits.size()), depths.data());
+                voted +=
+                    detail::depths_of_hits(lf.slab(int(s)), vote_radius, hits.data(), int(hits.size()), depths.data());
                 covered += std::int64_t(hits.size());
                 for (std::size_t n = 0; n < hits.size(); ++n) {
                     float* r = &film.ray[std::size_t(block.pixels[s][n]) * 4];

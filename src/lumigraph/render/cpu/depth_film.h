@@ -23,8 +23,8 @@ struct DepthFilm {
     std::int64_t voted = 0;   ///< of those, the rays whose depth needed the vote of the nodes around
 };
 
-/// The film of `camera` over `lf`, by the slab rule and detail::depths_of_hits (ray_depth's bits before rounding),
-/// rows spread over the pool's workers.
-DepthFilm depth_film(const LightField& lf, const Camera& camera, WorkerPool& pool);
+/// The film of `camera` over `lf`, by the slab rule and detail::depths_of_hits (ray_depth's bits before rounding; the
+/// vote of depth_corrected_reconstruction.h with `vote_radius`), rows spread over the pool's workers.
+DepthFilm depth_film(const LightField& lf, int vote_radius, const Camera& camera, WorkerPool& pool);
 
 } // namespace lumigraph

@@ -358,28 +358,31 @@ struct LaneDepth {
     V z, front_z, front_weight;
 };
 
-/// vote_for per lane: the share of the 4x4 nodes' vote for a surface at z, the depth behind it, whether any sample
-/// voted.
+/// vote_for per lane: the share of the (2 vote_radius)^2 nodes' vote for a surface at z, the depth behind it, whether
+/// any sample voted.
 struct LaneVote {
     V share, behind;
     M counted;
 };
 
-HWY_INLINE LaneVote lane_vote_for(const Slab& slab, const LaneCandidates& c, V sigma, V tau, V z, V edge) {
+HWY_INLINE LaneVote lane_vote_for(const Slab& slab, int vote_radius, const LaneCandidates& c, V sigma, V tau, V z,
+                                  V edge) {
     const D d;
     const SlabGeometry& g = slab.geometry();
-    const V zero = hn::Zero(d), two = hn::Set(d, 2.0), far = hn::Set(d, depth_rule::far_z(g));
+    const V zero = hn::Zero(d), reach = hn::Set(d, double(vote_radius)), far = hn::Set(d, depth_rule::far_z(g));
     const V last_i = hn::Set(d, double(g.ns - 1)), last_k = hn::Set(d, double(g.nt - 1));
     const V lo_u = hn::Set(d, -0.5), hi_u = hn::Set(d, g.nu - 0.5), hi_v = hn::Set(d, g.nv - 0.5);
     V yes = zero, no = zero, largest_no = zero;
     LaneVote v;
     v.behind = far;
     const LanePoint at = lane_point(g, c.ray, z);
-    for (int n = 0; n < 16; ++n) {
-        const V ui = hn::Add(c.i0, hn::Set(d, double(n % 4 - 1))), uk = hn::Add(c.k0, hn::Set(d, double(n / 4 - 1)));
+    const int side = 2 * vote_radius, first = 1 - vote_radius;
+    for (int n = 0; n < side * side; ++n) {
+        const V ui = hn::Add(c.i0, hn::Set(d, double(first + n % side)));
+        const V uk = hn::Add(c.k0, hn::Set(d, double(first + n / side)));
         const V i = hn::Min(hn::Max(ui, zero), last_i), k = hn::Min(hn::Max(uk, zero), last_k);
-        const V node = hn::Mul(hn::Max(zero, hn::Sub(two, hn::Abs(hn::Sub(ui, sigma)))),
-                               hn::Max(zero, hn::Sub(two, hn::Abs(hn::Sub(uk, tau)))));
+        const V node = hn::Mul(hn::Max(zero, hn::Sub(reach, hn::Abs(hn::Sub(ui, sigma)))),
+                               hn::Max(zero, hn::Sub(reach, hn::Abs(hn::Sub(uk, tau)))));
         V mu, nu;
         lane_lookup(g, at, i, k, mu, nu);
         const M inside =
@@ -403,7 +406,7 @@ HWY_INLINE LaneVote lane_vote_for(const Slab& slab, const LaneCandidates& c, V s
     v.counted = hn::Gt(both, zero);
     const V half = hn::Set(d, 0.5);
     const V share =
-        hn::Min(hn::Max(hn::Add(half, hn::Mul(two, hn::Sub(hn::Div(yes, both), half))), zero), hn::Set(d, 1.0));
+        hn::Min(hn::Max(hn::Add(half, hn::Mul(reach, hn::Sub(hn::Div(yes, both), half))), zero), hn::Set(d, 1.0));
     v.share = hn::IfThenElseZero(v.counted, share);
     return v;
 }
@@ -429,7 +432,8 @@ HWY_INLINE M lane_depth_without_vote(const SlabGeometry& g, const LaneCandidates
 
 /// depth_proxy per lane from its candidates, for rays that lane_depth_without_vote left undecided: the nearest
 /// candidate its vote finds there.
-HWY_INLINE LaneDepth lane_depth_proxy(const Slab& slab, const LaneCandidates& c, V sigma, V tau, V edge) {
+HWY_INLINE LaneDepth lane_depth_proxy(const Slab& slab, int vote_radius, const LaneCandidates& c, V sigma, V tau,
+                                      V edge) {
     const D d;
     const SlabGeometry& g = slab.geometry();
     const V neg_inf = hn::Set(d, -std::numeric_limits<double>::infinity()), zero = hn::Zero(d);
@@ -459,7 +463,7 @@ HWY_INLINE LaneDepth lane_depth_proxy(const Slab& slab, const LaneCandidates& c,
         if (k > 0) here = hn::AndNot(hn::Le(hn::Sub(cand[k - 1], cand[k]), dedup), here);
         if (hn::AllFalse(d, here)) continue;
         // (Lanes not voting here look up depth 0, inside every image, not their -infinity.)
-        const LaneVote v = lane_vote_for(slab, c, sigma, tau, hn::IfThenElseZero(here, cand[k]), edge);
+        const LaneVote v = lane_vote_for(slab, vote_radius, c, sigma, tau, hn::IfThenElseZero(here, cand[k]), edge);
         // A winner: the lane is decided.
         const M wins = hn::And(here, hn::Ge(v.share, half));
         if (!hn::AllFalse(d, wins)) {
@@ -493,9 +497,10 @@ HWY_INLINE LaneDepth lane_depth_proxy(const Slab& slab, const LaneCandidates& c,
 }
 
 /// shade_with_depth per lane, from the candidates of rays that need the vote.
-HWY_INLINE void shade_lanes(const Slab& slab, Basis basis, V sigma, V tau, const LaneCandidates& c, V edge, V rgba[4]) {
+HWY_INLINE void shade_lanes(const Slab& slab, Basis basis, int vote_radius, V sigma, V tau, const LaneCandidates& c,
+                            V edge, V rgba[4]) {
     const D d;
-    const LaneDepth depth = lane_depth_proxy(slab, c, sigma, tau, edge);
+    const LaneDepth depth = lane_depth_proxy(slab, vote_radius, c, sigma, tau, edge);
     lane_surface_at(slab, basis, sigma, tau, c.ray, depth.z, hn::FirstN(d, hn::Lanes(d)), rgba);
     const M divided = hn::Gt(depth.front_weight, hn::Zero(d));
     if (hn::AllFalse(d, divided)) return;
@@ -587,9 +592,11 @@ HWY_INLINE int for_each_ray_depth(const Slab& slab, const SlabHit* hits, int cou
 
 } // namespace depth_lanes
 
-int ShadeHitsWithDepth(const Slab& slab, Basis basis, const SlabHit* hits, int count, std::uint32_t* out) {
+int ShadeHitsWithDepth(const Slab& slab, Basis basis, int vote_radius, const SlabHit* hits, int count,
+                       std::uint32_t* out) {
     if (!slab.has_depth()) {
-        for (int n = 0; n < count; ++n) out[n] = pack_rgba(rounded_rgba8(shade_with_depth(slab, basis, hits[n]), {}));
+        for (int n = 0; n < count; ++n)
+            out[n] = pack_rgba(rounded_rgba8(shade_with_depth(slab, basis, hits[n], vote_radius), {}));
         return 0;
     }
     using namespace depth_lanes;
@@ -606,12 +613,12 @@ int ShadeHitsWithDepth(const Slab& slab, Basis basis, const SlabHit* hits, int c
         },
         [&](V sigma, V tau, const LaneCandidates& c, int size, const int* at) {
             V rgba[4];
-            shade_lanes(slab, basis, sigma, tau, c, edge, rgba);
+            shade_lanes(slab, basis, vote_radius, sigma, tau, c, edge, rgba);
             store_lanes(rgba, size, every, at, out);
         });
 }
 
-int DepthsOfHits(const Slab& slab, const SlabHit* hits, int count, RayDepth* out) {
+int DepthsOfHits(const Slab& slab, int vote_radius, const SlabHit* hits, int count, RayDepth* out) {
     if (!slab.has_depth()) {
         for (int n = 0; n < count; ++n) out[n] = RayDepth{};
         return 0;
@@ -633,7 +640,7 @@ int DepthsOfHits(const Slab& slab, const SlabHit* hits, int count, RayDepth* out
             store(LaneDepth{z, hn::Zero(d), hn::Zero(d)}, here, mask, at);
         },
         [&](V sigma, V tau, const LaneCandidates& c, int size, const int* at) {
-            store(lane_depth_proxy(slab, c, sigma, tau, edge), size, ~std::uint64_t(0), at);
+            store(lane_depth_proxy(slab, vote_radius, c, sigma, tau, edge), size, ~std::uint64_t(0), at);
         });
 }
 
@@ -646,12 +653,13 @@ namespace lumigraph::detail {
 HWY_EXPORT(ShadeHitsWithDepth);
 HWY_EXPORT(DepthsOfHits);
 
-int shade_hits_with_depth(const Slab& slab, Basis basis, const SlabHit* hits, int count, std::uint32_t* out) {
-    return HWY_DYNAMIC_DISPATCH(ShadeHitsWithDepth)(slab, basis, hits, count, out);
+int shade_hits_with_depth(const Slab& slab, Basis basis, int vote_radius, const SlabHit* hits, int count,
+                          std::uint32_t* out) {
+    return HWY_DYNAMIC_DISPATCH(ShadeHitsWithDepth)(slab, basis, vote_radius, hits, count, out);
 }
 
-int depths_of_hits(const Slab& slab, const SlabHit* hits, int count, RayDepth* out) {
-    return HWY_DYNAMIC_DISPATCH(DepthsOfHits)(slab, hits, count, out);
+int depths_of_hits(const Slab& slab, int vote_radius, const SlabHit* hits, int count, RayDepth* out) {
+    return HWY_DYNAMIC_DISPATCH(DepthsOfHits)(slab, vote_radius, hits, count, out);
 }
 
 } // namespace lumigraph::detail

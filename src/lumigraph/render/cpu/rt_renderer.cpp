@@ -94,8 +94,8 @@ FrameStats RtRenderer::render_with_depth(const Camera& camera, Image& out, Clock
     const std::uint32_t background = pack_rgba(m_options.background);
     std::vector<detail::FetchCounts> covered(std::size_t(m_pool.thread_count()));
     const GuidedForResult run = for_each_film_block(m_pool, camera, [&](int x0, int x1, int y0, int y1, int worker) {
-        covered[std::size_t(worker)].covered +=
-            reconstruct_block_with_depth(m_light_field, m_options.basis, camera, background, x0, x1, y0, y1, pixels);
+        covered[std::size_t(worker)].covered += reconstruct_block_with_depth(
+            m_light_field, m_options.basis, m_options.depth_vote_radius, camera, background, x0, x1, y0, y1, pixels);
     });
     return frame_stats(camera, detail::FetchCounts::sum(covered), run, start, false);
 }

@@ -29,7 +29,7 @@ FetchCounts sw_reconstruct_block_with_depth(const SwFrame& frame, int slab, int 
             hit.nu = g.nu_of(uy);
         }
         // The row's texels together: SIMD lanes where they can (depth_lanes.h), the bits of shade_with_depth.
-        shade_hits_with_depth(s, frame.rt.basis, hits.data(), int(hits.size()),
+        shade_hits_with_depth(s, frame.rt.basis, frame.vote_radius, hits.data(), int(hits.size()),
                               w.pixels + std::size_t(y) * std::size_t(w.width) + std::size_t(x0));
     }
     return {};

@@ -6,6 +6,7 @@
 #include "lumigraph/lightfield/basis.h"
 #include "lumigraph/lightfield/light_field.h"
 #include "lumigraph/render/cpu/rt_frame.h"
+#include "lumigraph/render/renderer.h"
 #include "lumigraph/render/slab_contrast.h"
 
 #include <algorithm>
@@ -69,6 +70,7 @@ struct SwFrame {
     /// field's depth maps (depth_corrected_reconstruction.h, a row of texels at a time in SIMD lanes, no pieces); the
     /// warp is unchanged.
     const LightField* depth_maps = nullptr;
+    int vote_radius = default_depth_vote_radius; ///< with depth_maps: RenderOptions::depth_vote_radius
 };
 
 /// How much a slab's neighbouring node images differ: the RMS over RGB channels, over pairs of nodes next to each other

@@ -90,6 +90,7 @@ SwRenderer::Phases SwRenderer::reconstruct(const Camera& camera, std::vector<Sum
     p.frame = detail::make_sw_frame(m_light_field, camera, m_options.basis, pack_rgba(m_options.background), m_scale,
                                     m_contrasts, depth);
     detail::SwFrame& frame = p.frame;
+    frame.vote_radius = m_options.depth_vote_radius;
     frame.rt.texel_windows = m_texel_windows;
     if (sums && m_options.share)
         for (std::size_t n = 0; n < frame.rt.slabs.size(); ++n)

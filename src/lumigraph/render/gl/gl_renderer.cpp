@@ -204,7 +204,7 @@ GlRenderer::GlRenderer(const LightField& light_field, const RenderOptions& optio
       m_gl(GlOptions::from(options.method)), m_pool(pool),
       m_layout(geometries_of(light_field), tiles_of(m_gl, options)),
       m_assignment(pipe_assignment(light_field, options.share.get(), m_gl.pipes)),
-      m_depth(options.depth == DepthSource::stored),
+      m_depth(options.depth == DepthSource::stored), m_vote_radius(options.depth_vote_radius),
       m_opaque(m_gl.texture_filter && !options.share && !m_depth && every_sample_opaque(light_field)),
       m_pipes(std::make_unique<Pipes>()) {
     if (m_depth && options.share)
@@ -282,7 +282,7 @@ void GlRenderer::submit_frame(const Camera& camera, bool sums) {
             fail("gl --depth stored has no lens yet (focal plane {}, aperture {}): the depth maps set each ray's focus",
                  camera.focal_plane_z, camera.aperture);
         // On the pool while the pipes may still draw the frame before (whose compositing waits for collect()).
-        f.film = std::make_shared<const DepthFilm>(depth_film(m_light_field, camera, m_pool));
+        f.film = std::make_shared<const DepthFilm>(depth_film(m_light_field, m_vote_radius, camera, m_pool));
         f.film_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - f.start).count();
     }
     if (!m_frames.empty()) {

@@ -59,6 +59,7 @@ class GlRenderer final : public Renderer {
     std::vector<std::vector<int>> m_assignment;
     /// --depth stored: each frame's depth film made on the pool (render/cpu/depth_film.h) before the pipes draw it.
     bool m_depth = false;
+    int m_vote_radius = default_depth_vote_radius; ///< RenderOptions::depth_vote_radius
     /// texture-filter with every sample opaque and no share: frames without a lens take one target, the weight in
     /// alpha.
     bool m_opaque = false;
