@@ -36,6 +36,7 @@ TEST(BadInput, EveryRefusedInputGetsExitOneAndOneLineNamingTheProblem) {
     const std::string d = dir.string();
     // A valid small light field, and damaged copies of it.
     ASSERT_EQ(run_cli("synth --scene plane --st 4x4 --uv 16x16 -o " + d + "/good.h5").exit_code, 0);
+    ASSERT_EQ(run_cli("compress " + d + "/good.h5 --codec bc1 -o " + d + "/bc1.h5").exit_code, 0);
     {
         const std::string bytes = read_bytes(d + "/good.h5");
         write_text_atomically(d + "/truncated.h5", bytes.substr(0, bytes.size() / 2));
@@ -89,6 +90,12 @@ TEST(BadInput, EveryRefusedInputGetsExitOneAndOneLineNamingTheProblem) {
         {"render {dir}/good.h5 --method rt --pipes 2" + cam, "--pipes is an option of method gl, not of rt"},
         {"render {dir}/good.h5 --method rt --sw-scale 2" + cam, "--sw-scale is an option of method sw, not of rt"},
         {"render {dir}/good.h5 --method rt --dump-intermediate {dir}/i.png" + cam, "--dump-intermediate"},
+        {"render {dir}/good.h5 --depth-vote 0" + cam, "--depth-vote 0: the depth vote's radius must be 1 .. 8"},
+        {"render {dir}/good.h5 --depth-vote 9" + cam, "--depth-vote 9"},
+        {"render {dir}/bc1.h5 --depth-vote 0" + cam, "--depth-vote 0"}, // compressed: the decoded-tile path
+        {"render {dir}/good.h5 --method sw --depth-vote -1" + cam, "--depth-vote -1"},
+        {"evaluate {dir}/good.h5 --depth estimate --depth-vote 9", "--depth-vote 9"},
+        {"view {dir}/good.h5 --depth-vote 0", "--depth-vote 0"}, // before any window opens
         {"synth --scene fruit --slabs 7 -o {dir}/x.h5", "--slabs 7"},
         {"synth --scene fruit --slabs 0 -o {dir}/x.h5", "--slabs 0"},
         {"synth --scene fruit --st 1x1 -o {dir}/x.h5", "--st 1x1"},

@@ -51,11 +51,13 @@ TEST(DepthLanes, EveryRayHasThePerRayCodesBitsUnderEveryTarget) {
         Camera::look_at({0.1, 0.05, 0.8}, {0, 0, -0.3}, {0, 1, 0}, 60, 32, 30), // between the planes
         Camera::look_at({0.1, 0.05, 1.0}, {0, 0, 0}, {0, 1, 0}, 60, 32, 30),    // on the ST plane
     };
-    // Every basis with the default vote; bilinear with the narrowest vote (2x2 nodes, unsharpened) and a wide one.
+    // Every basis with the default vote; bilinear with the narrowest vote (2x2 nodes, unsharpened), an odd and the
+    // widest one (wider than the 8x7 grid: nodes past its edges repeat).
     const std::vector<std::pair<int, std::vector<Basis>>> votes = {
         {default_depth_vote_radius, {all_bases.begin(), all_bases.end()}},
         {1, {Basis::bilinear}},
-        {5, {Basis::bilinear}}};
+        {5, {Basis::bilinear}},
+        {max_depth_vote_radius, {Basis::bilinear}}};
     for_each_simd_target([&](const std::string&) {
         for (const auto& [radius, bases] : votes)
             for (const auto& [name, lf] :

@@ -308,11 +308,16 @@ TEST(DepthMap, AWiderVotePlacesExactSilhouettesCloser) {
         EXPECT_LE(test::max_channel_difference(rt, reconstruct_reference_with_depth(lf, Basis::bilinear, view, {}, r)),
                   1)
             << "radius " << r;
-        for (const char* method : {"sw", "gl"}) {
-            if (std::string(method) == "gl" && !test::gl_usable(nullptr)) continue;
-            // Each method follows the option (sw: its warp's own softening of silhouettes; gl: rt's rays).
-            EXPECT_GT(psnr(render_with(method, lf, view, DepthSource::stored, Basis::bilinear, 2, r), rt), 30)
-                << method << " radius " << r;
+        // gl takes rt's depths (its depth film), to float rounding; sw follows the option in its intermediate.
+        if (test::gl_usable(nullptr)) {
+            EXPECT_GT(psnr(render_with("gl", lf, view, DepthSource::stored, Basis::bilinear, 2, r), rt), 55)
+                << "radius " << r;
+        }
+        const Image sw = render_with("sw", lf, view, DepthSource::stored, Basis::bilinear, 2, r);
+        EXPECT_GT(psnr(sw, rt), 30) << "radius " << r;
+        if (r != default_depth_vote_radius) {
+            EXPECT_GT(test::max_channel_difference(sw, render_with("sw", lf, view, DepthSource::stored)), 0)
+                << "sw ignores radius " << r;
         }
     }
     // Measured: 32.19 dB (radius 1), 32.85 (2, the default), 35.29 (4).

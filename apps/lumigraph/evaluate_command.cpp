@@ -44,6 +44,7 @@ void run_evaluate(const EvaluateArgs& a) {
     const Basis basis = basis_option(a.basis);
     if (a.depth != "none" && a.depth != "estimate") fail("--depth '{}' is not one of: none, estimate", a.depth);
     if (a.baseline != "nearest") fail("--baseline '{}' is not one of: nearest", a.baseline);
+    depth_vote_option(a.depth_vote); // before any depth is estimated
     std::optional<PlaneSweepOptions> estimate;
     if (a.depth == "estimate") estimate = a.sweep;
     WorkerPool pool(threads_option(a.threads));
@@ -142,7 +143,7 @@ void add_evaluate_command(CLI::App& app) {
     cmd->add_option("--depth-shift-radius", args->sweep.shift_radius,
                     "--depth estimate: shiftable windows (lumigraph depth --shift-radius)")
         ->capture_default_str();
-    cmd->add_option("--depth-vote", args->depth_vote, depth_vote_help)->capture_default_str();
+    cmd->add_option("--depth-vote", args->depth_vote, depth_vote_help("--depth estimate"))->capture_default_str();
     cmd->add_option("--depth-truncate", args->sweep.truncation,
                     "--depth estimate: truncated costs (lumigraph depth --truncate)")
         ->capture_default_str();

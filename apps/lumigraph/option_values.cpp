@@ -29,6 +29,19 @@ DepthSource depth_source_option(const std::string& text, const LightField& light
     fail("--depth stored: {} has no depth maps (make them with `synth --depth` or `lumigraph depth`)", file);
 }
 
+std::string depth_vote_help(const char* when) {
+    return fmt::format("{}: nodes within this many ST spacings vote on each ray's surface (1..{}; 4 places "
+                       "silhouettes closer from exact, ray-traced depth maps, and is slower; docs/depth.md)",
+                       when, max_depth_vote_radius);
+}
+
+int depth_vote_option(int radius) {
+    RenderOptions options;
+    options.depth_vote_radius = radius;
+    check_render_options(options);
+    return radius;
+}
+
 Basis basis_option(const std::string& text, const char* option) {
     const auto basis = parse_basis(text);
     if (!basis) fail("{} '{}' is not one of: {}", option, text, basis_names());

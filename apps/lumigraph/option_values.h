@@ -20,10 +20,10 @@ namespace lumigraph::cli {
 Basis basis_option(const std::string& text, const char* option = "--basis");
 /// `--depth plane|stored`; with `stored`, `light_field` (read from `file`) must hold depth maps.
 DepthSource depth_source_option(const std::string& text, const LightField& light_field, const std::string& file);
-/// The help of every subcommand's --depth-vote (RenderOptions::depth_vote_radius).
-inline constexpr const char* depth_vote_help =
-    "--depth stored: nodes within this many ST spacings vote on each ray's surface (1..8; 4 places silhouettes closer "
-    "from exact, ray-traced depth maps, slower; docs/depth.md)";
+/// The help of a subcommand's --depth-vote (RenderOptions::depth_vote_radius), which applies `when` ("--depth stored").
+std::string depth_vote_help(const char* when);
+/// `radius` if it is a vote's radius (check_render_options), else throws lumigraph::Error naming --depth-vote.
+int depth_vote_option(int radius);
 
 /// The method `name` (--method); throws lumigraph::Error naming --method and listing the methods otherwise.
 const MethodSpec& method_option(const std::string& name);

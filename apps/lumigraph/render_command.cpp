@@ -55,6 +55,8 @@ void run_render(const RenderArgs& a) {
     options.basis = basis_option(a.basis);
     const MethodSpec& method = method_option(a.method);
     options.method = a.method_flags.values_for(method);
+    options.depth_vote_radius = a.depth_vote;
+    check_render_options(options); // before the light field is read
     const bool has_intermediate =
         std::find(method.layers.begin(), method.layers.end(), "intermediate") != method.layers.end();
     if (a.output.empty() && a.stats_file.empty())
@@ -69,7 +71,6 @@ void run_render(const RenderArgs& a) {
     const RenderableLightField lf(a.input, method.name, decode, a.decode.budget_bytes(), pool.thread_count(),
                                   memory_limit_option(a.memory_limit));
     options.depth = depth_source_option(a.depth, lf.light_field(), a.input);
-    options.depth_vote_radius = a.depth_vote;
     const auto renderer = lf.make_renderer(method.name, options, pool);
     std::vector<double> ms;
     std::vector<FrameStats> stats;
@@ -127,6 +128,8 @@ void render_distributed_on(const MpiWorld& world, const RenderArgs& a) {
         options.basis = basis_option(a.basis);
         method = &method_option(a.method);
         options.method = a.method_flags.values_for(*method);
+        options.depth_vote_radius = a.depth_vote;
+        check_render_options(options);
         const bool has_intermediate =
             std::find(method->layers.begin(), method->layers.end(), "intermediate") != method->layers.end();
         if (!a.dump_intermediate.empty() && !has_intermediate)
@@ -194,7 +197,7 @@ void add_render_command(CLI::App& app) {
            "--depth", args->depth,
            "focus of each node's UV lookup: plane (the UV plane) or stored (the file's depth maps; rt, sw, gl)")
         ->capture_default_str();
-    cmd->add_option("--depth-vote", args->depth_vote, depth_vote_help)->capture_default_str();
+    cmd->add_option("--depth-vote", args->depth_vote, depth_vote_help("--depth stored"))->capture_default_str();
     cmd->add_option("--threads", args->threads, "worker threads (0 = all cores)")->capture_default_str();
     cmd->add_option("--path", args->path_file, "camera path JSON: renders every camera into the -o folder");
     cmd->add_option("-o,--output", args->output,

@@ -25,6 +25,7 @@ struct ViewArgs {
     std::string method = "rt";
     std::string basis = "bilinear";
     std::string depth = "plane";
+    int depth_vote = default_depth_vote_radius;
     std::string size = "512x512";
     int threads = 0;
     double fov_deg = 36;
@@ -48,6 +49,7 @@ void run_view(const ViewArgs& a) {
     s.width = size.a;
     s.height = size.b;
     s.threads = threads_option(a.threads);
+    s.depth_vote = depth_vote_option(a.depth_vote);
     if (!(a.fov_deg >= 1 && a.fov_deg <= 170)) fail("--fov {} is outside [1, 170] degrees", a.fov_deg);
     s.fov_deg = a.fov_deg;
     std::vector<Camera> lens_holder(1);
@@ -111,6 +113,7 @@ void add_view_command(CLI::App& app) {
     cmd->add_option("--depth", args->depth,
                     "first depth (Z toggles): plane (the UV plane) or stored (the file's depth maps; no lens then)")
         ->capture_default_str();
+    cmd->add_option("--depth-vote", args->depth_vote, depth_vote_help("with the depth maps"))->capture_default_str();
     cmd->add_option("--size", args->size, "window and full-size frame WxH (the frame follows the window)")
         ->capture_default_str();
     cmd->add_option("--threads", args->threads, "worker threads (0 = all cores)")->capture_default_str();

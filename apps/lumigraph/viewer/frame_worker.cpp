@@ -70,6 +70,7 @@ void FrameWorker::run() {
     std::string renderer_method;
     Basis renderer_basis = Basis::bilinear;
     DepthSource renderer_depth = DepthSource::plane;
+    int renderer_vote = default_depth_vote_radius;
     for (;;) {
         FrameRequest r;
         {
@@ -83,16 +84,19 @@ void FrameWorker::run() {
         std::optional<std::string> error;
         FinishedFrame f;
         try {
-            if (!renderer || renderer_method != r.method || renderer_basis != r.basis || renderer_depth != r.depth) {
+            if (!renderer || renderer_method != r.method || renderer_basis != r.basis || renderer_depth != r.depth ||
+                renderer_vote != r.depth_vote) {
                 RenderOptions options;
                 options.basis = r.basis;
                 options.depth = r.depth;
+                options.depth_vote_radius = r.depth_vote;
                 if (auto it = m_options.find(r.method); it != m_options.end()) options.method = it->second;
                 auto made = make_renderer(r.method, m_light_field, options, pool);
                 renderer = std::move(made);
                 renderer_method = r.method;
                 renderer_basis = r.basis;
                 renderer_depth = r.depth;
+                renderer_vote = r.depth_vote;
             }
             renderer->submit(r.camera);
             renderer->collect(f.image, f.stats);

@@ -29,11 +29,12 @@ struct FrameRequest {
     Camera camera;
     std::string method;
     Basis basis = Basis::bilinear;
-    DepthSource depth = DepthSource::plane;    ///< --depth: the UV plane or the file's depth maps
-    int divisor = 1;                           ///< the camera is 1/divisor of the window's size per side
-    std::optional<Clock::time_point> input_at; ///< the first input this view answers that no frame shown yet did
-    Clock::time_point requested_at;            ///< when the window asked for it
-    std::uint64_t id = 0;                      ///< set by FrameWorker::request, increasing
+    DepthSource depth = DepthSource::plane;     ///< --depth: the UV plane or the file's depth maps
+    int depth_vote = default_depth_vote_radius; ///< --depth-vote (RenderOptions::depth_vote_radius)
+    int divisor = 1;                            ///< the camera is 1/divisor of the window's size per side
+    std::optional<Clock::time_point> input_at;  ///< the first input this view answers that no frame shown yet did
+    Clock::time_point requested_at;             ///< when the window asked for it
+    std::uint64_t id = 0;                       ///< set by FrameWorker::request, increasing
 };
 
 struct FinishedFrame {

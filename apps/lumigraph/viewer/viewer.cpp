@@ -260,6 +260,7 @@ void Viewer::request_if_changed(Clock::time_point now) {
     r.method = m_method;
     r.basis = m_basis;
     r.depth = m_depth;
+    r.depth_vote = m_settings.depth_vote;
     r.divisor = d;
     if (m_requested && same_camera(r.camera, m_last_request.camera) && r.method == m_last_request.method &&
         r.basis == m_last_request.basis && r.depth == m_last_request.depth)
@@ -434,6 +435,7 @@ void Viewer::run_replay() {
         r.method = m_method;
         r.basis = m_basis;
         r.depth = m_depth;
+        r.depth_vote = m_settings.depth_vote;
         r.requested_at = Clock::now();
         return m_worker.request(std::move(r));
     };

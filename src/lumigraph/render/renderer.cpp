@@ -8,6 +8,12 @@
 
 namespace lumigraph {
 
+void check_render_options(const RenderOptions& options) {
+    if (options.depth_vote_radius < 1 || options.depth_vote_radius > max_depth_vote_radius)
+        fail("--depth-vote {}: the depth vote's radius must be 1 .. {} node spacings", options.depth_vote_radius,
+             max_depth_vote_radius);
+}
+
 void FrameCounters::add(std::string_view name, double value) {
     for (auto& [n, v] : m_entries)
         if (n == name) {

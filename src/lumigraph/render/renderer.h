@@ -50,6 +50,10 @@ struct RenderOptions {
     std::shared_ptr<const NodeShare> share{};          ///< null: every node is this renderer's
 };
 
+/// Throws lumigraph::Error naming the option where `options` holds a value that no method takes (depth_vote_radius
+/// outside 1 .. max_depth_vote_radius, whatever the depth source). Every renderer's factory calls it.
+void check_render_options(const RenderOptions& options);
+
 /// A method's own per-frame figures by name, in the order it first set them (printed by --stats and bench --json).
 class FrameCounters {
   public:

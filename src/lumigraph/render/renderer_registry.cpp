@@ -38,9 +38,7 @@ const MethodSpec& renderer_method(std::string_view name) {
 
 std::unique_ptr<Renderer> make_renderer(std::string_view method, const LightField& light_field,
                                         const RenderOptions& options, WorkerPool& pool) {
-    if (options.depth_vote_radius < 1 || options.depth_vote_radius > max_depth_vote_radius)
-        fail("--depth-vote {}: the depth vote's radius must be 1 .. {} node spacings", options.depth_vote_radius,
-             max_depth_vote_radius);
+    check_render_options(options);
     if (options.depth == DepthSource::stored) {
         if (method != "rt" && method != "sw" && method != "gl")
             fail("--depth stored: method '{}' has no depth correction yet; use rt, sw or gl", method);

@@ -2,7 +2,7 @@
 // The depth path a SIMD vector of rays at a time, in double precision: every function here is the lane-wise twin of
 // one in depth_corrected_reconstruction.cpp, with the same operations in the same order (no contraction into fused
 // multiply-adds: both files are built with -ffp-contract=off), so each lane gets the per-ray code's bits. Rays whose
-// candidates need the vote of the 4x4 nodes wait in a queue until they fill a vector of their own.
+// candidates need the vote of the nodes around wait in a queue until they fill a vector of their own.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "lumigraph/render/cpu/depth_lanes.cpp"
 #include <hwy/foreach_target.h> // IWYU pragma: keep

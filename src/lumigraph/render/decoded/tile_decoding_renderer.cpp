@@ -21,6 +21,7 @@ TileDecodingRenderer::TileDecodingRenderer(std::string_view method, DecodedTileC
     : m_cache(cache), m_options(options), m_pool(pool), m_sw(method == "sw") {
     if (!method_decodes_tiles(method))
         fail("method '{}' cannot render from a decoded-tile cache (rt and sw can)", method);
+    check_render_options(options);
     // The cache decodes the bands a frame's plain lookups reach; depth-corrected lookups reach others.
     if (options.depth == DepthSource::stored)
         fail("--depth stored cannot render from a decoded-tile cache yet; use --decode whole");
