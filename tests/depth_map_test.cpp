@@ -268,12 +268,28 @@ Scene card_scene() {
     return scene;
 }
 
-TEST(DepthMap, SilhouettesAreWhereTheRayTracedTruthHasThem) {
+/// The card scene's 16x16x96x96 light field with its ray-traced depth, an off-axis view of it and that view's truth.
+struct CardView {
+    LightField lf;
+    Camera view;
+    Image truth;
+};
+
+CardView card_view() {
     WorkerPool pool(2);
     const Scene scene = card_scene();
-    const LightField lf = synthesize_light_field(scene, {benchmark_slab_geometry(16, 16, 96, 96)}, pool, {}, true);
-    const Camera view = Camera::look_at({0.3, -0.2, 2.6}, {0, 0, -0.2}, {0, 1, 0}, 30, 96, 96);
-    const Image truth = render_truth(scene, view, pool);
+    CardView c;
+    c.lf = synthesize_light_field(scene, {benchmark_slab_geometry(16, 16, 96, 96)}, pool, {}, true);
+    c.view = Camera::look_at({0.3, -0.2, 2.6}, {0, 0, -0.2}, {0, 1, 0}, 30, 96, 96);
+    c.truth = render_truth(scene, c.view, pool);
+    return c;
+}
+
+TEST(DepthMap, SilhouettesAreWhereTheRayTracedTruthHasThem) {
+    const CardView card = card_view();
+    const LightField& lf = card.lf;
+    const Camera& view = card.view;
+    const Image& truth = card.truth;
     const double plain = psnr(render_rt(lf, view, DepthSource::plane), truth);
     const double rt = psnr(render_rt(lf, view, DepthSource::stored), truth);
     const double sw = psnr(render_with("sw", lf, view, DepthSource::stored), truth);
@@ -294,11 +310,10 @@ TEST(DepthMap, SilhouettesAreWhereTheRayTracedTruthHasThem) {
 TEST(DepthMap, AWiderVotePlacesExactSilhouettesCloser) {
     // The nodes see an edge at different phases; more of them place it closer (docs/depth.md, "Vote"). The card
     // scene's ray-traced depth maps are exact, so every voter is right about its own samples.
-    WorkerPool pool(2);
-    const Scene scene = card_scene();
-    const LightField lf = synthesize_light_field(scene, {benchmark_slab_geometry(16, 16, 96, 96)}, pool, {}, true);
-    const Camera view = Camera::look_at({0.3, -0.2, 2.6}, {0, 0, -0.2}, {0, 1, 0}, 30, 96, 96);
-    const Image truth = render_truth(scene, view, pool);
+    const CardView card = card_view();
+    const LightField& lf = card.lf;
+    const Camera& view = card.view;
+    const Image& truth = card.truth;
     double by_radius[5] = {};
     for (int r : {1, 2, 4}) {
         const Image rt = render_with("rt", lf, view, DepthSource::stored, Basis::bilinear, 2, r);
