@@ -21,10 +21,6 @@ inline constexpr double same_surface = 0.03;
 inline constexpr double fixed_point_tolerance = 1e-4;
 /// ... within this many steps (then one more lookup checks the last depth to same_surface).
 inline constexpr int fixed_point_steps = 3;
-/// The vote's reach (RenderOptions::depth_vote_radius): the (2 r)^2 nodes around a ray's ST point vote, each
-/// weighted by a tent of radius r node spacings, and the share is sharpened by r about one half.
-inline constexpr int default_vote_radius = default_depth_vote_radius;
-inline constexpr int max_vote_radius = max_depth_vote_radius;
 /// The weight of a node that sees a surface clearly nearer to it than the ray's is divided by this.
 inline constexpr float occluded_weight_divisor = 64;
 /// The depth that stands for a miss (a NaN sample): beyond what any depth map may hold (max_depth_behind_uv), so no
@@ -55,14 +51,14 @@ struct RayDepth {
 /// the depth a node sees at the ray's UV point, then look its map up where the line from it through the ray's point
 /// at the current depth meets the UV plane, up to three times; kept where the map then agrees to 0.03 st_z) and those
 /// start depths. The ray meets the nearest candidate (largest z) that a vote of the (2 vote_radius)^2 nodes around
-/// (1 .. depth_rule::max_vote_radius) finds there
+/// (1 .. max_depth_vote_radius; each weighted by a tent of that radius, the share sharpened by it) finds there
 /// (docs/depth.md), or where all eight agree (inside a surface) that one without a vote; where none wins, the best
 /// supported one, or a miss (the samples of one) where that lost to a miss. Where the vote about an edge was split
 /// (it lies within a sample), the colour is the expected one: each side's colour weighted by its share. A node
 /// whose own depth map sees a surface clearly nearer to it than the ray's (occluded from it) gets its weight cut to
 /// 1/64; the weights are renormalised to sum to one. Slabs without depth give reconstruct_ray's result.
 std::optional<Color4> reconstruct_ray_with_depth(const LightField& lf, Basis basis, const Vec3& eye, const Vec3& ray,
-                                                 int vote_radius = depth_rule::default_vote_radius);
+                                                 int vote_radius = default_depth_vote_radius);
 
 /// The same for a ray already known to meet `slab` at `hit` (continuous indices; sigma and tau within the node grid):
 /// the colour reconstruct_ray_with_depth gives when the slab rule picks `slab`; what rt's and sw's depth paths compute
@@ -74,7 +70,7 @@ RayDepth ray_depth(const Slab& slab, const SlabHit& hit, int vote_radius);
 
 /// Every pixel of `camera` through reconstruct_ray_with_depth (the oracle of rt --depth stored), rounded to RGBA8.
 Image reconstruct_reference_with_depth(const LightField& lf, Basis basis, const Camera& camera, Rgba8 background = {},
-                                       int vote_radius = depth_rule::default_vote_radius);
+                                       int vote_radius = default_depth_vote_radius);
 
 /// The rays of pixels [x0, x1) x [y0, y1) of `camera` that some slab covers, by the slab rule, grouped by slab: the
 /// hits and the pixels' indices (y * camera.width + x) of each. `slab_cameras`: slab_camera of each slab.
