@@ -10,9 +10,10 @@
 namespace lumigraph::viewer {
 
 FrameWorker::FrameWorker(const LightField& light_field, int threads,
-                         std::map<std::string, MethodOptions> options_by_method, std::function<void()> wake)
-    : m_light_field(light_field), m_threads(threads), m_options(std::move(options_by_method)), m_wake(std::move(wake)),
-      m_thread([this] { run(); }) {}
+                         std::map<std::string, MethodOptions> options_by_method, int depth_vote,
+                         std::function<void()> wake)
+    : m_light_field(light_field), m_threads(threads), m_options(std::move(options_by_method)), m_depth_vote(depth_vote),
+      m_wake(std::move(wake)), m_thread([this] { run(); }) {}
 
 FrameWorker::~FrameWorker() {
     {
@@ -70,7 +71,6 @@ void FrameWorker::run() {
     std::string renderer_method;
     Basis renderer_basis = Basis::bilinear;
     DepthSource renderer_depth = DepthSource::plane;
-    int renderer_vote = default_depth_vote_radius;
     for (;;) {
         FrameRequest r;
         {
@@ -84,19 +84,17 @@ void FrameWorker::run() {
         std::optional<std::string> error;
         FinishedFrame f;
         try {
-            if (!renderer || renderer_method != r.method || renderer_basis != r.basis || renderer_depth != r.depth ||
-                renderer_vote != r.depth_vote) {
+            if (!renderer || renderer_method != r.method || renderer_basis != r.basis || renderer_depth != r.depth) {
                 RenderOptions options;
                 options.basis = r.basis;
                 options.depth = r.depth;
-                options.depth_vote_radius = r.depth_vote;
+                options.depth_vote_radius = m_depth_vote;
                 if (auto it = m_options.find(r.method); it != m_options.end()) options.method = it->second;
                 auto made = make_renderer(r.method, m_light_field, options, pool);
                 renderer = std::move(made);
                 renderer_method = r.method;
                 renderer_basis = r.basis;
                 renderer_depth = r.depth;
-                renderer_vote = r.depth_vote;
             }
             renderer->submit(r.camera);
             renderer->collect(f.image, f.stats);

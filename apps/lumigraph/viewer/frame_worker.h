@@ -29,12 +29,11 @@ struct FrameRequest {
     Camera camera;
     std::string method;
     Basis basis = Basis::bilinear;
-    DepthSource depth = DepthSource::plane;     ///< --depth: the UV plane or the file's depth maps
-    int depth_vote = default_depth_vote_radius; ///< --depth-vote (RenderOptions::depth_vote_radius)
-    int divisor = 1;                            ///< the camera is 1/divisor of the window's size per side
-    std::optional<Clock::time_point> input_at;  ///< the first input this view answers that no frame shown yet did
-    Clock::time_point requested_at;             ///< when the window asked for it
-    std::uint64_t id = 0;                       ///< set by FrameWorker::request, increasing
+    DepthSource depth = DepthSource::plane;    ///< --depth: the UV plane or the file's depth maps
+    int divisor = 1;                           ///< the camera is 1/divisor of the window's size per side
+    std::optional<Clock::time_point> input_at; ///< the first input this view answers that no frame shown yet did
+    Clock::time_point requested_at;            ///< when the window asked for it
+    std::uint64_t id = 0;                      ///< set by FrameWorker::request, increasing
 };
 
 struct FinishedFrame {
@@ -46,10 +45,11 @@ struct FinishedFrame {
 
 class FrameWorker {
   public:
-    /// `options_by_method` holds each method's own options (MethodOptions); `wake` is called from the render thread
-    /// after each finished frame or error (glfwPostEmptyEvent). `light_field` must outlive the worker.
+    /// `options_by_method` holds each method's own options (MethodOptions); `depth_vote` is every renderer's
+    /// RenderOptions::depth_vote_radius; `wake` is called from the render thread after each finished frame or error
+    /// (glfwPostEmptyEvent). `light_field` must outlive the worker.
     FrameWorker(const LightField& light_field, int threads, std::map<std::string, MethodOptions> options_by_method,
-                std::function<void()> wake);
+                int depth_vote, std::function<void()> wake);
     ~FrameWorker();
     FrameWorker(const FrameWorker&) = delete;
     FrameWorker& operator=(const FrameWorker&) = delete;
@@ -72,6 +72,7 @@ class FrameWorker {
     const LightField& m_light_field;
     const int m_threads;
     const std::map<std::string, MethodOptions> m_options;
+    const int m_depth_vote;
     const std::function<void()> m_wake;
 
     mutable std::mutex m_mutex;

@@ -55,7 +55,8 @@ class Viewer final : public InputHandler {
         : m_light_field(light_field), m_settings(s), m_home(home_view(light_field, s)), m_view(m_home),
           m_method(s.method), m_basis(s.basis), m_depth(s.depth), m_panel_visible(s.panel), m_overlay(s.overlay),
           m_window(s.width, s.height, "lumigraph view", *this), m_panel(m_window.handle()),
-          m_worker(light_field, s.threads, s.options_by_method, [] { Window::wake(); }), m_recorder(s.output_folder) {
+          m_worker(light_field, s.threads, s.options_by_method, s.depth_vote, [] { Window::wake(); }),
+          m_recorder(s.output_folder) {
         m_readout.gl_version = m_window.gl_version();
     }
 
@@ -260,7 +261,6 @@ void Viewer::request_if_changed(Clock::time_point now) {
     r.method = m_method;
     r.basis = m_basis;
     r.depth = m_depth;
-    r.depth_vote = m_settings.depth_vote;
     r.divisor = d;
     if (m_requested && same_camera(r.camera, m_last_request.camera) && r.method == m_last_request.method &&
         r.basis == m_last_request.basis && r.depth == m_last_request.depth)
@@ -435,7 +435,6 @@ void Viewer::run_replay() {
         r.method = m_method;
         r.basis = m_basis;
         r.depth = m_depth;
-        r.depth_vote = m_settings.depth_vote;
         r.requested_at = Clock::now();
         return m_worker.request(std::move(r));
     };
