@@ -12,9 +12,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <string>
+#include <utility>
 
 using namespace lumigraph;
 using namespace lumigraph::test;
@@ -70,6 +72,65 @@ TEST(SwRenderer, WindowsAndTheSeparableWarpAgreeWithGathersAndTheGeneralWarp) {
                     << basis_name(b);
             }
         }
+}
+
+/// Views square to the slab planes rolled about the view axis (sw_frame.h: flat_block_covered), one wider than the
+/// slab.
+std::vector<Camera> flat_rolled_views() {
+    std::vector<Camera> v;
+    for (const double degrees : {1.0, 30.0, 90.0, 200.0}) {
+        const double a = degrees * M_PI / 180;
+        v.push_back(Camera::look_at({0.1, -0.05, 3.0}, {0.1, -0.05, 0}, {std::sin(a), std::cos(a), 0}, 25, 150, 130));
+    }
+    v.push_back(Camera::look_at({0.3, 0.2, 2.5}, {0.3, 0.2, 0}, {1, 2, 0}, 70, 160, 120));
+    return v;
+}
+
+TEST(SwRenderer, RolledFlatFilmsGiveTheGeneralWarpsBits) {
+    // Blocks wholly covered skip the slab rule per pixel; the texels and weights stay those of the general warp.
+    const LightField lf = noise_light_field({benchmark_slab_geometry(9, 7, 24, 20)}, 5);
+    for (Basis b : all_bases)
+        for (const Camera& c : flat_rolled_views()) {
+            FrameStats fast, general;
+            const Image a = render("sw", lf, b, c, 2, 1.0, true, &fast),
+                        g = render("sw", lf, b, c, 2, 1.0, false, &general);
+            EXPECT_EQ(a, g) << basis_name(b);
+            EXPECT_EQ(fast.covered, general.covered) << basis_name(b);
+        }
+}
+
+TEST(SwRenderer, AFlatBlockCountsAsCoveredOnlyWhereRtCoversEveryPixel) {
+    const LightField lf = noise_light_field({benchmark_slab_geometry(9, 7, 24, 20)}, 6);
+    std::vector<Camera> views = flat_rolled_views();
+    for (const Camera& c : test_cameras()) views.push_back(c);
+    int flat = 0, partly = 0;
+    for (const Camera& c : views) {
+        const Image rt = render("rt", lf, Basis::bilinear, c, 1);
+        const detail::SwFrame f = detail::make_sw_frame(lf, c, Basis::bilinear, 0, 1.0);
+        for (const auto& [bw, bh] : {std::pair{64, 16}, std::pair{7, 5}})
+            for (int y0 = 0; y0 < c.height; y0 += bh)
+                for (int x0 = 0; x0 < c.width; x0 += bw) {
+                    const int x1 = std::min(x0 + bw, c.width), y1 = std::min(y0 + bh, c.height);
+                    int covered = 0;
+                    for (int y = y0; y < y1; ++y)
+                        for (int x = x0; x < x1; ++x) covered += rt.at(x, y).a != 0;
+                    if (!detail::flat_block_covered(f, x0, x1, y0, y1)) {
+                        partly += covered > 0 && covered < (x1 - x0) * (y1 - y0);
+                        continue;
+                    }
+                    ++flat;
+                    ASSERT_EQ(covered, (x1 - x0) * (y1 - y0)) << "block at " << x0 << ", " << y0;
+                }
+    }
+    EXPECT_GT(flat, 100);
+    EXPECT_GT(partly, 10); // blocks across a coverage edge, left to the per-pixel rule
+    // A constant basis's pieces and a tilted film take the general warp.
+    EXPECT_FALSE(detail::flat_block_covered(detail::make_sw_frame(lf, flat_rolled_views()[1], Basis::constant, 0, 1.0),
+                                            70, 80, 60, 70));
+    EXPECT_FALSE(detail::flat_block_covered(detail::make_sw_frame(lf, rolled_view({64, 64}), Basis::bilinear, 0, 1.0),
+                                            30, 34, 30, 34));
+    EXPECT_TRUE(detail::flat_block_covered(detail::make_sw_frame(lf, flat_rolled_views()[1], Basis::bilinear, 0, 1.0),
+                                           70, 80, 60, 70));
 }
 
 TEST(SwRenderer, CoversExactlyThePixelsRtCovers) {

@@ -47,6 +47,14 @@ HWY_INLINE hn::Vec<DF> piece_offset(DF df, hn::Vec<DF> x, const std::vector<std:
     return hn::ConvertTo(df, hn::GatherIndex(di, offsets.data(), hn::Max(node, hn::Zero(di))));
 }
 
+/// Stores film pixels v at dst: whole cache lines past the caches (nothing here reads them again).
+template <class DU> HWY_INLINE void store_film(DU du, hn::Vec<DU> v, std::uint32_t* dst) {
+    if constexpr (hn::MaxLanes(du) * 4 == cache_line_bytes) {
+        if (reinterpret_cast<std::uintptr_t>(dst) % cache_line_bytes == 0) return hn::Stream(v, du, dst);
+    }
+    hn::StoreU(v, du, dst);
+}
+
 /// What each film column of a block needs: its left intermediate column (minus `c_lo`), the Q15 weights of that
 /// column and the next, and whether the s half of the slab rule covers it. The same for every row when the film is
 /// parallel to the slab planes (the rays' x and z do not change along a film column either).
@@ -197,12 +205,7 @@ HWY_INLINE std::int64_t warp_row_separable(DF df, const SwFrame& f, const Separa
             acc.rb = hn::Add(q15_mul(hn::GatherIndex(dun, rb, i0), wl), q15_mul(hn::GatherIndex(dun, rb, i1), wr));
             acc.ga = hn::Add(q15_mul(hn::GatherIndex(dun, ga, i0), wl), q15_mul(hn::GatherIndex(dun, ga, i1), wr));
         }
-        const auto result = hn::IfThenElse(covered, acc.pack(), bg);
-        if constexpr (hn::MaxLanes(d) * 4 == cache_line_bytes) {
-            // Whole cache lines of film: stream them past the caches (nothing here reads them again).
-            if (reinterpret_cast<std::uintptr_t>(dst) % cache_line_bytes == 0) return hn::Stream(result, dun, dst);
-        }
-        hn::StoreU(result, dun, dst);
+        store_film(dun, hn::IfThenElse(covered, acc.pack(), bg), dst);
     };
     return for_row_vectors(df, x0, x1, out, pixels);
 }
