@@ -133,6 +133,45 @@ TEST(SwRenderer, AFlatBlockCountsAsCoveredOnlyWhereRtCoversEveryPixel) {
                                            70, 80, 60, 70));
 }
 
+/// Film `c` warped by sw's kernels from intermediates reconstructed within the rows' spans, or (`whole`) everywhere,
+/// texels outside what the reconstruction fills left at a value no render has.
+std::vector<std::uint32_t> warp_of(const LightField& lf, const Camera& c, Basis b, bool whole) {
+    detail::SwFrame f = detail::make_sw_frame(lf, c, b, 0, 1.0);
+    std::vector<std::vector<std::uint32_t>> texels(f.slabs.size());
+    for (std::size_t n = 0; n < f.slabs.size(); ++n) {
+        detail::SwSlabSetup& w = f.slabs[n];
+        if (w.width == 0) continue;
+        if (whole) w.row_begin.clear(), w.row_end.clear();
+        texels[n].assign(std::size_t(w.width) * std::size_t(w.height), 0x01020304u);
+        w.pixels = texels[n].data();
+        detail::sw_reconstruct_block(f, int(n), 0, w.width, 0, w.height);
+    }
+    std::vector<std::uint32_t> out(std::size_t(c.width) * std::size_t(c.height));
+    for (int y0 = 0; y0 < c.height; y0 += detail::sw_film_block_height)
+        for (int x0 = 0; x0 < c.width; x0 += detail::sw_film_block_width)
+            detail::sw_warp_block(f, x0, std::min(x0 + detail::sw_film_block_width, c.width), y0,
+                                  std::min(y0 + detail::sw_film_block_height, c.height), out.data());
+    return out;
+}
+
+TEST(SwRenderer, TheIntermediateIsReconstructedOnlyWhereTheFilmsFootprintReaches) {
+    // The film warped from the rows' spans gives the bits of the whole intermediate's warp.
+    const LightField lf = noise_light_field({benchmark_slab_geometry(9, 7, 24, 20)}, 7);
+    std::vector<Camera> views = flat_rolled_views();
+    for (const Camera& c : test_cameras()) views.push_back(c);
+    views.push_back(Camera::look_at({0.1, 0.05, 0.8}, {0, 0, 0}, {0, 1, 0}, 60, 40, 36)); // eye between the planes
+    for (Basis b : all_bases)
+        for (const Camera& c : views) EXPECT_EQ(warp_of(lf, c, b, false), warp_of(lf, c, b, true)) << basis_name(b);
+    const LightField box = noise_light_field(box_slab_geometries(6, 6, 5, 16, 12), 8);
+    for (const Camera& c : box_views({40, 32}))
+        EXPECT_EQ(warp_of(box, c, Basis::bilinear, false), warp_of(box, c, Basis::bilinear, true));
+    // A roll of 30 degrees: the footprint, a square turned inside its bounding box, leaves about half of the grid.
+    const detail::SwFrame rolled = detail::make_sw_frame(lf, flat_rolled_views()[1], Basis::bilinear, 0, 1.0);
+    const detail::SwSlabSetup& w = rolled.slabs[0];
+    EXPECT_LT(double(detail::reconstructed_texels(w)), 0.75 * w.width * w.height);
+    EXPECT_GT(double(detail::reconstructed_texels(w)), 0.3 * w.width * w.height);
+}
+
 TEST(SwRenderer, CoversExactlyThePixelsRtCovers) {
     const LightField lf = smooth_light_field({benchmark_slab_geometry(9, 7, 24, 20)});
     for (Basis b : all_bases)
@@ -263,7 +302,9 @@ TEST(SwRenderer, ReportsTheIntermediateAndTheTimeSplit) {
     const Image* inter = r.layer("intermediate");
     ASSERT_NE(inter, nullptr);
     EXPECT_EQ(r.layer("sheared"), nullptr);
-    EXPECT_EQ(s.counters.get("intermediate_texels"), double(inter->width()) * inter->height());
+    const detail::SwFrame frame = detail::make_sw_frame(lf, benchmark_camera(64, 64), Basis::bilinear, 0, 1.0);
+    EXPECT_EQ(s.counters.get("intermediate_texels"), double(detail::reconstructed_texels(frame.slabs[0])));
+    EXPECT_LE(s.counters.get("intermediate_texels"), double(inter->width()) * inter->height());
     EXPECT_GT(s.counters.get("intermediate_ms"), 0);
     EXPECT_GT(s.counters.get("warp_ms"), 0);
     EXPECT_NEAR(s.milliseconds, s.counters.get("intermediate_ms") + s.counters.get("warp_ms"), 1e-6);

@@ -52,9 +52,9 @@ HWY_INLINE hn::Mask<DF> covers_along_t(DF df, const SlabRaySetup& s, hn::Vec<DF>
 /// The lanes' indices in slab `s` for rays (rx, ry, rz) and which lanes it covers; uncovered lanes are pinned to index
 /// 0.
 template <class DF>
-HWY_INLINE SlabLanes<DF> intersect(DF df, const SlabRaySetup& s, hn::Vec<DF> rx, hn::Vec<DF> ry, hn::Vec<DF> rz,
-                                   hn::Vec<DF> inv) {
+HWY_INLINE SlabLanes<DF> intersect(DF df, const SlabRaySetup& s, hn::Vec<DF> rx, hn::Vec<DF> ry, hn::Vec<DF> rz) {
     SlabLanes<DF> l;
+    const auto inv = hn::Div(hn::Set(df, 1.0f), rz);
     const auto q = hn::Mul(rx, inv), p = hn::Mul(ry, inv);
     l.sigma = hn::MulAdd(hn::Set(df, s.sigma_b), q, hn::Set(df, s.sigma_a));
     l.tau = hn::MulAdd(hn::Set(df, s.tau_b), p, hn::Set(df, s.tau_a));
@@ -70,12 +70,6 @@ HWY_INLINE SlabLanes<DF> intersect(DF df, const SlabRaySetup& s, hn::Vec<DF> rx,
     l.q = hn::IfThenElseZero(m, q);
     l.p = hn::IfThenElseZero(m, p);
     return l;
-}
-
-/// The same, 1 / rz computed here.
-template <class DF>
-HWY_INLINE SlabLanes<DF> intersect(DF df, const SlabRaySetup& s, hn::Vec<DF> rx, hn::Vec<DF> ry, hn::Vec<DF> rz) {
-    return intersect(df, s, rx, ry, rz, hn::Div(hn::Set(df, 1.0f), rz));
 }
 
 /// The slab rule for several slabs: chosen[i] holds the lanes whose ray slab i covers and faces most squarely

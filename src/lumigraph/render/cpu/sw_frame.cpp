@@ -96,7 +96,53 @@ int texels_per_sample(double st_step_per_sample, double contrast) {
     return int(std::clamp(std::ceil(st_step_per_sample * contrast / sw_blend_budget), 1.0, sw_max_texels_per_sample));
 }
 
+/// SwSlabSetup::row_begin and row_end for the film of `c` (slab space): the film's footprint on the UV plane is the
+/// convex quadrilateral of its corner pixels' rays (all four reach the plane: the rays' z is affine over the film), and
+/// a pixel reads grid rows floor(gy) and floor(gy) + 1, so row j serves the pixels with gy in (j - 1, j + 1); one more
+/// row and sw_margin_texels columns either way cover float's rounding of the warp's coordinates.
+void cut_rows_to_footprint(const Camera& c, SwSlabSetup& w) {
+    struct Point {
+        double x, y;
+    };
+    Point quad[4];
+    const double corners[4][2] = {
+        {0.5, 0.5}, {c.width - 0.5, 0.5}, {c.width - 0.5, c.height - 0.5}, {0.5, c.height - 0.5}};
+    for (int n = 0; n < 4; ++n) {
+        const Vec3 ray = c.ray_direction(corners[n][0], corners[n][1]);
+        if (!(ray.z < 0)) return;
+        const double t = -c.eye.z / ray.z;
+        quad[n] = {(c.eye.x + t * ray.x - w.origin_x) / w.pitch_x, (c.eye.y + t * ray.y - w.origin_y) / w.pitch_y};
+        if (!std::isfinite(quad[n].x) || !std::isfinite(quad[n].y)) return;
+    }
+    w.row_begin.assign(std::size_t(w.height), 0);
+    w.row_end.assign(std::size_t(w.height), 0);
+    for (int j = 0; j < w.height; ++j) {
+        const double ya = j - 2.0, yb = j + 2.0;
+        double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+        for (int n = 0; n < 4; ++n) {
+            const Point p = quad[n], q = quad[(n + 1) % 4];
+            if (p.y >= ya && p.y <= yb) lo = std::min(lo, p.x), hi = std::max(hi, p.x);
+            for (const double y : {ya, yb})
+                if ((p.y - y) * (q.y - y) < 0) {
+                    const double x = p.x + (y - p.y) * (q.x - p.x) / (q.y - p.y);
+                    lo = std::min(lo, x), hi = std::max(hi, x);
+                }
+        }
+        if (!(lo <= hi)) continue; // the band misses the footprint
+        const double begin = std::floor(lo) - sw_margin_texels, end = std::floor(hi) + 2 + sw_margin_texels;
+        w.row_begin[std::size_t(j)] = std::int32_t(std::clamp(begin, 0.0, double(w.width)));
+        w.row_end[std::size_t(j)] = std::int32_t(std::clamp(end, double(w.row_begin[std::size_t(j)]), double(w.width)));
+    }
+}
+
 } // namespace
+
+std::int64_t reconstructed_texels(const SwSlabSetup& w) {
+    if (w.row_begin.empty()) return std::int64_t(w.width) * w.height;
+    std::int64_t n = 0;
+    for (std::size_t j = 0; j < w.row_begin.size(); ++j) n += w.row_end[j] - w.row_begin[j];
+    return n;
+}
 
 std::size_t node_contrast_stride(const SlabGeometry& g) {
     const std::size_t pairs = std::size_t(g.ns - 1) * g.nt + std::size_t(g.nt - 1) * g.ns;
@@ -260,6 +306,8 @@ SwFrame make_sw_frame(const LightField& lf, const Camera& camera, Basis basis, s
         if (pieced) {
             w.width = cut_pieces(ax, g.ns, w.column_sigma, w.column_mu, w.column_offset);
             w.height = cut_pieces(ay, g.nt, w.row_tau, w.row_nu, w.row_offset);
+        } else {
+            cut_rows_to_footprint(c, w);
         }
         f.slabs.push_back(w);
     }

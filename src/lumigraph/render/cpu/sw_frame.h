@@ -57,11 +57,19 @@ struct SwSlabSetup {
     /// for the constant basis under depth correction or through a lens with a widened kernel.
     std::vector<float> column_sigma, column_mu, row_tau, row_nu;
     std::vector<std::int32_t> column_offset, row_offset; ///< per node column (ns) and row (nt)
+    /// Per grid row j, the columns [row_begin[j], row_end[j]) that the warp can read: those within reach of the film's
+    /// footprint on the UV plane (its corner pixels' rays), sw_margin_texels beyond it. The others hold the background
+    /// (pixels) or zero (sums), not reconstructed: a rolled or oblique film's footprint fills only part of its bounding
+    /// box. Empty: every column of every row (the constant basis's pieces, a corner ray that misses the UV plane).
+    std::vector<std::int32_t> row_begin, row_end;
     std::uint32_t* pixels = nullptr; ///< width * height RGBA8 words, row 0 at the lowest t; set by the renderer
     /// Where set, the reconstruction writes fixed-point sums here instead of pixels (distributed rendering): row j
     /// holds the planes R|B and G|A (rt_sum_block's form), width words each. The warp always reads pixels.
     std::uint32_t* sums = nullptr;
 };
+
+/// The texels that the reconstruction fills (the rows' spans; every texel without them).
+std::int64_t reconstructed_texels(const SwSlabSetup& w);
 
 struct SwFrame {
     RtFrame rt; ///< per-slab ray set-up: the warp decides coverage and the slab exactly as rt does

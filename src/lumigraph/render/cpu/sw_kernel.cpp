@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 HWY_BEFORE_NAMESPACE();
 namespace lumigraph::detail::HWY_NAMESPACE {
@@ -282,9 +283,37 @@ HWY_EXPORT(SwReconstructBlock);
 HWY_EXPORT(SwWarpBlock);
 HWY_EXPORT(SwTargetName);
 
-FetchCounts sw_reconstruct_block(const SwFrame& frame, int slab, int x0, int x1, int y0, int y1) {
+namespace {
+FetchCounts reconstruct_texels(const SwFrame& frame, int slab, int x0, int x1, int y0, int y1) {
     if (frame.depth_maps) return sw_reconstruct_block_with_depth(frame, slab, x0, x1, y0, y1);
     return HWY_DYNAMIC_DISPATCH(SwReconstructBlock)(frame, slab, x0, x1, y0, y1);
+}
+} // namespace
+
+FetchCounts sw_reconstruct_block(const SwFrame& frame, int slab, int x0, int x1, int y0, int y1) {
+    const SwSlabSetup& w = frame.slabs[std::size_t(slab)];
+    if (w.row_begin.empty()) return reconstruct_texels(frame, slab, x0, x1, y0, y1);
+    // Each row cut to the texels the warp can read (runs of rows cut alike at once); the rest of a pixels row gets the
+    // background.
+    auto cut = [&](int y) {
+        const int a = std::clamp(int(w.row_begin[std::size_t(y)]), x0, x1);
+        return std::pair{a, std::clamp(int(w.row_end[std::size_t(y)]), a, x1)};
+    };
+    FetchCounts counts;
+    for (int y = y0; y < y1;) {
+        const auto [a, b] = cut(y);
+        int next = y + 1;
+        while (next < y1 && cut(next) == std::pair{a, b}) ++next;
+        if (a < b) counts += reconstruct_texels(frame, slab, a, b, y, next);
+        if (w.pixels)
+            for (int r = y; r < next; ++r) {
+                std::uint32_t* row = w.pixels + std::size_t(r) * std::size_t(w.width);
+                std::fill(row + x0, row + a, frame.rt.background);
+                std::fill(row + b, row + x1, frame.rt.background);
+            }
+        y = next;
+    }
+    return counts;
 }
 
 FetchCounts sw_warp_block(const SwFrame& frame, int x0, int x1, int y0, int y1, std::uint32_t* out) {

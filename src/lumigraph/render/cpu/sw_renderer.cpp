@@ -116,7 +116,7 @@ SwRenderer::Phases SwRenderer::reconstruct(const Camera& camera, std::vector<Sum
             }
             tx = (w.width + tile_width - 1) / tile_width;
             ty = (w.height + tile_height - 1) / tile_height;
-            p.intermediate_texels += (long long)w.width * w.height;
+            p.intermediate_texels += detail::reconstructed_texels(w);
             if (m_shown < 0) m_shown = int(n);
         }
         tiles_x.push_back(tx);
