@@ -293,11 +293,14 @@ FetchCounts reconstruct_texels(const SwFrame& frame, int slab, int x0, int x1, i
 FetchCounts sw_reconstruct_block(const SwFrame& frame, int slab, int x0, int x1, int y0, int y1) {
     const SwSlabSetup& w = frame.slabs[std::size_t(slab)];
     if (w.row_begin.empty()) return reconstruct_texels(frame, slab, x0, x1, y0, y1);
-    // Each row cut to the texels the warp can read (runs of rows cut alike at once); the rest of a pixels row gets the
-    // background.
+    // Each row cut to the texels the warp can read, widened to whole vectors of the widest target from x0 (a vector
+    // costs the same however few of its lanes are wanted; a short tail goes lane by lane), runs of rows cut alike at
+    // once; the rest of a pixels row gets the background.
+    constexpr int vector = 16;
     auto cut = [&](int y) {
-        const int a = std::clamp(int(w.row_begin[std::size_t(y)]), x0, x1);
-        return std::pair{a, std::clamp(int(w.row_end[std::size_t(y)]), a, x1)};
+        const int a = x0 + (std::clamp(int(w.row_begin[std::size_t(y)]), x0, x1) - x0) / vector * vector;
+        const int b = std::clamp(int(w.row_end[std::size_t(y)]), a, x1);
+        return std::pair{a, std::min(x1, a + (b - a + vector - 1) / vector * vector)};
     };
     FetchCounts counts;
     for (int y = y0; y < y1;) {
