@@ -102,7 +102,9 @@ TEST(DepthMap, RoundTripsThroughTheContainerRawAndCompressed) {
 
     const test::CliResult r = test::run_cli("info '" + dir.file("d.h5") + "'");
     EXPECT_EQ(r.exit_code, 0) << r.output;
-    EXPECT_NE(r.output.find("depth           float32 [3, 3, 8, 8]"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("depth           float32 [3, 3, 8, 8] (slab-space z per sample), ray-traced"),
+              std::string::npos)
+        << r.output;
 }
 
 /// Replaces /slabs/0/depth of `path` by a float32 dataset of `dims` filled with `value`.
@@ -167,6 +169,45 @@ TEST(DepthMap, HostileDepthDatasetsAreRefusedNamingTheFile) {
     write_light_field(path, plane_light_field(3, 8, false));
     replace_depth(path, {3, 3, 8, 8}, 0);
     expect_refused(path, "needs schema version 2");
+}
+
+TEST(DepthMap, TheDepthMapsOriginTravelsWithThem) {
+    // synth's maps are ray-traced, the plane sweep's estimated; the container keeps it raw and compressed, and a
+    // depth dataset without the attribute (an older file, another tool's) is of unknown origin.
+    test::TempFolder dir;
+    const LightField traced = plane_light_field(3, 8, true);
+    EXPECT_EQ(traced.depth_origin(), DepthOrigin::ray_traced);
+    WorkerPool pool(2);
+    PlaneSweepOptions sweep;
+    sweep.min_disparity = -1;
+    sweep.max_disparity = 1;
+    const LightField estimated = with_estimated_depth(plane_light_field(3, 8, false), sweep, pool);
+    EXPECT_EQ(estimated.depth_origin(), DepthOrigin::estimated);
+    EXPECT_EQ(plane_light_field(3, 8, false).depth_origin(), DepthOrigin::unknown);
+    for (const LightField* lf : {&traced, &estimated}) {
+        write_light_field(dir.file("o.h5"), *lf);
+        EXPECT_EQ(read_container_info(dir.file("o.h5")).slab_depth_origins[0], lf->depth_origin());
+        EXPECT_EQ(read_light_field(dir.file("o.h5")).depth_origin(), lf->depth_origin());
+        write_compressed_light_field(dir.file("oc.h5"), {encode_bc1(lf->slab(0), Bc1Options{}, pool)});
+        EXPECT_EQ(read_light_field(dir.file("oc.h5")).depth_origin(), lf->depth_origin());
+    }
+    write_light_field(dir.file("u.h5"), traced);
+    replace_depth(dir.file("u.h5"), {3, 3, 8, 8}, 0);
+    EXPECT_EQ(read_light_field(dir.file("u.h5")).depth_origin(), DepthOrigin::unknown);
+    // A name that is no origin: one clear refusal.
+    const hid_t file = H5Fopen(dir.file("u.h5").c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    const hid_t ds = H5Dopen2(file, "/slabs/0/depth", H5P_DEFAULT);
+    const hid_t type = H5Tcopy(H5T_C_S1);
+    H5Tset_size(type, 8);
+    const hid_t space = H5Screate(H5S_SCALAR);
+    const hid_t a = H5Acreate2(ds, "origin", type, space, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(a, type, "guessed");
+    H5Aclose(a);
+    H5Sclose(space);
+    H5Tclose(type);
+    H5Dclose(ds);
+    H5Fclose(file);
+    expect_refused(dir.file("u.h5"), "'guessed', expected 'ray-traced', 'estimated' or 'unknown'");
 }
 
 Image render_with(const char* method, const LightField& lf, const Camera& camera, DepthSource depth,
@@ -339,9 +380,32 @@ TEST(DepthMap, AWiderVotePlacesExactSilhouettesCloser) {
     EXPECT_GT(by_radius[2], by_radius[1] + 0.3);
     EXPECT_GT(by_radius[4], by_radius[2] + 1.5);
     // Out of range: one clear refusal, whatever the depth source.
-    for (int r : {0, -1, max_depth_vote_radius + 1})
+    for (int r : {-1, max_depth_vote_radius + 1})
         for (DepthSource d : {DepthSource::stored, DepthSource::plane})
             EXPECT_THROW(render_with("rt", lf, view, d, Basis::bilinear, 2, r), Error) << r;
+}
+
+TEST(DepthMap, TheDefaultVoteFollowsTheDepthMapsOrigin) {
+    // Ray-traced maps take the wider vote, 4; the same maps of unknown origin (or estimated ones) take 2.
+    const CardView card = card_view();
+    ASSERT_EQ(card.lf.depth_origin(), DepthOrigin::ray_traced);
+    std::vector<Slab> slabs = card.lf.slabs();
+    slabs[0].set_depth(slabs[0].shared_depth(), DepthOrigin::unknown, "test");
+    const LightField unknown(std::move(slabs));
+    for (const char* method : {"rt", "sw"}) {
+        SCOPED_TRACE(method);
+        const Image wide = render_with(method, card.lf, card.view, DepthSource::stored, Basis::bilinear, 2, 4);
+        const Image narrow = render_with(method, card.lf, card.view, DepthSource::stored, Basis::bilinear, 2, 2);
+        ASSERT_GT(test::max_channel_difference(wide, narrow), 0);
+        EXPECT_EQ(
+            render_with(method, card.lf, card.view, DepthSource::stored, Basis::bilinear, 2, auto_depth_vote_radius),
+            wide);
+        EXPECT_EQ(
+            render_with(method, unknown, card.view, DepthSource::stored, Basis::bilinear, 2, auto_depth_vote_radius),
+            narrow);
+    }
+    EXPECT_EQ(RenderOptions{}.depth_vote_radius, auto_depth_vote_radius);
+    EXPECT_EQ(depth_vote_radius_for(DepthOrigin::estimated), default_depth_vote_radius);
 }
 
 TEST(DepthMap, NoisyDepthMapsStillRenderTheSurface) {

@@ -81,7 +81,7 @@ TEST(DisparityScores, TheCentreNodesDepthComesBackAsTheBenchmarksDisparity) {
         (*depth)[n] = float(hci_z_of_disparity(p, -1.5 + 0.2 * double(node) + 0.001 * double(x)));
     }
     (*depth)[4 * g.node_pixels() + 5] = NAN;
-    slab.set_depth(depth, "test");
+    slab.set_depth(depth, DepthOrigin::unknown, "test");
     const FloatImage d = hci_centre_disparity(slab, p, "test");
     ASSERT_EQ(d.width, 64);
     ASSERT_EQ(d.height, 56);

@@ -77,7 +77,7 @@ TEST(GlDepth, AgreesWithRtsDepthPathForEveryBasisOneSlabAndABoxOfSlabs) {
     const LightField box = scene_with_depth("fruit", box_slab_geometries(6, 6, 6, 32, 32));
     // Some slabs without depth maps (a container may hold them so): those take the plain reconstruction, in both.
     std::vector<Slab> slabs = box.slabs();
-    for (std::size_t s = 0; s < slabs.size(); s += 2) slabs[s].set_depth(nullptr, "test");
+    for (std::size_t s = 0; s < slabs.size(); s += 2) slabs[s].set_depth(nullptr, DepthOrigin::unknown, "test");
     const LightField mixed(std::move(slabs));
     // Estimated maps are noisy: noise beyond the same-surface tolerance splits votes and the per-node surface tests.
     const LightField noisy_depth = with_noisy_depth(depth, 0.1f, 5);
@@ -147,7 +147,7 @@ TEST(GlDepth, AnS3tcLightFieldsFilteredTexturesGiveItsDecodedSamplesImage) {
     slabs.push_back(decode_compressed_slab(c, pool, "test"));
     slabs[0].set_depth(std::make_shared<const std::vector<float>>(
                            raw.slab(0).depth(), raw.slab(0).depth() + raw.slab(0).geometry().sample_count()),
-                       "test");
+                       raw.slab(0).depth_origin(), "test");
     const LightField lf(std::move(slabs));
     ASSERT_TRUE(lf.slab(0).s3tc_blocks().bytes);
     GlOptions filtered;

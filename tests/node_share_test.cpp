@@ -254,7 +254,7 @@ TEST(NodeShare, AShareSlabReadsEveryNodesDepth) {
     Slab share = Slab::share(g, owned);
     auto depth = std::make_shared<std::vector<float>>(g.sample_count());
     for (std::size_t n = 0; n < depth->size(); ++n) (*depth)[n] = -float(n / g.node_pixels()) * 0.01f;
-    share.set_depth(depth, "test");
+    share.set_depth(depth, DepthOrigin::unknown, "test");
     for (int k = 0; k < g.nt; ++k)
         for (int i = 0; i < g.ns; ++i)
             EXPECT_EQ(share.node_depth(i, k)[g.node_pixels() - 1], -float(k * g.ns + i) * 0.01f) << i << "," << k;

@@ -31,7 +31,7 @@ struct EvaluateArgs {
     int threads = 0;
     bool json = false;
     std::string depth = "none";
-    int depth_vote = default_depth_vote_radius;
+    int depth_vote = auto_depth_vote_radius;
     std::string baseline = "nearest";
     PlaneSweepOptions sweep;
 };
@@ -45,6 +45,9 @@ void run_evaluate(const EvaluateArgs& a) {
     if (a.depth != "none" && a.depth != "estimate") fail("--depth '{}' is not one of: none, estimate", a.depth);
     if (a.baseline != "nearest") fail("--baseline '{}' is not one of: nearest", a.baseline);
     depth_vote_option(a.depth_vote); // before any depth is estimated
+    // (What the estimated depth maps' vote reaches: auto resolves by their origin.)
+    const int vote =
+        a.depth_vote != auto_depth_vote_radius ? a.depth_vote : depth_vote_radius_for(DepthOrigin::estimated);
     std::optional<PlaneSweepOptions> estimate;
     if (a.depth == "estimate") estimate = a.sweep;
     WorkerPool pool(threads_option(a.threads));
@@ -89,7 +92,7 @@ void run_evaluate(const EvaluateArgs& a) {
                                {"baseline_worst_psnr", number(r.baseline_worst_psnr)},
                                {"baseline_mean_ssim", r.baseline_mean_ssim},
                                {"depth", a.depth},
-                               {"depth_vote", a.depth_vote},
+                               {"depth_vote", vote},
                                {"depth_seconds", r.depth_seconds},
                                {"seconds", r.seconds},
                                {"views", views}};
@@ -104,7 +107,7 @@ void run_evaluate(const EvaluateArgs& a) {
                r.views.size(), r.kept_ns, r.kept_nt, r.seconds);
     if (r.estimated_depth)
         fmt::print("depth:             estimated from the kept views by plane sweep in {:.2f} s ({}); vote radius {}\n",
-                   r.depth_seconds, describe(a.sweep), a.depth_vote);
+                   r.depth_seconds, describe(a.sweep), vote);
     fmt::print("reconstruction:    mean PSNR {:.2f} dB (worst {:.2f}), mean SSIM {:.4f}\n", r.mean_psnr, r.worst_psnr,
                r.mean_ssim);
     fmt::print("nearest kept view: mean PSNR {:.2f} dB (worst {:.2f}), mean SSIM {:.4f}\n", r.baseline_mean_psnr,

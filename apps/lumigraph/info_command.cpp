@@ -45,7 +45,8 @@ nlohmann::json info_json(const std::string& file, const ContainerInfo& info) {
              {"codec", info.slab_codecs[i]},
              {"ratio", double(g.sample_bytes()) / double(std::max<std::uint64_t>(1, info.slab_stored_bytes[i]))},
              {"stored_bytes", info.slab_stored_bytes[i]},
-             {"depth", bool(info.slab_has_depth[i])}});
+             {"depth", bool(info.slab_has_depth[i])},
+             {"depth_origin", depth_origin_name(info.slab_depth_origins[i])}});
     }
     return {{"file", utf8_or_escaped(file)},
             {"schema_version", info.schema_version},
@@ -78,9 +79,9 @@ void print_text(const std::string& file, const ContainerInfo& info) {
         fmt::print("  codec           {} ({:.2f}:1 on disk)\n", info.slab_codecs[i],
                    double(g.sample_bytes()) / double(std::max<std::uint64_t>(1, info.slab_stored_bytes[i])));
         fmt::print("  depth           {}\n",
-                   info.slab_has_depth[i]
-                       ? fmt::format("float32 [{}, {}, {}, {}] (slab-space z per sample)", g.nt, g.ns, g.nv, g.nu)
-                       : std::string("none"));
+                   info.slab_has_depth[i] ? fmt::format("float32 [{}, {}, {}, {}] (slab-space z per sample), {}", g.nt,
+                                                        g.ns, g.nv, g.nu, depth_origin_name(info.slab_depth_origins[i]))
+                                          : std::string("none"));
     }
 }
 

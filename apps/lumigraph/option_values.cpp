@@ -30,9 +30,10 @@ DepthSource depth_source_option(const std::string& text, const LightField& light
 }
 
 std::string depth_vote_help(const char* when) {
-    return fmt::format("{}: nodes within this many ST spacings vote on each ray's surface (1..{}; 4 places "
-                       "silhouettes closer from exact, ray-traced depth maps, and is slower; docs/depth.md)",
-                       when, max_depth_vote_radius);
+    return fmt::format("{}: nodes within this many ST spacings vote on each ray's surface (1..{}; 0 = from the depth "
+                       "maps' origin: {} for ray-traced ones, which it places silhouettes closer from, else {}, which "
+                       "is faster; docs/depth.md)",
+                       when, max_depth_vote_radius, ray_traced_depth_vote_radius, default_depth_vote_radius);
 }
 
 int depth_vote_option(int radius) {

@@ -36,7 +36,7 @@ struct RenderArgs {
     std::string method = "rt";
     std::string basis = "bilinear";
     std::string depth = "plane";
-    int depth_vote = default_depth_vote_radius;
+    int depth_vote = auto_depth_vote_radius;
     int threads = 0;
     std::string path_file;
     std::string output;

@@ -25,7 +25,7 @@ struct ViewArgs {
     std::string method = "rt";
     std::string basis = "bilinear";
     std::string depth = "plane";
-    int depth_vote = default_depth_vote_radius;
+    int depth_vote = auto_depth_vote_radius;
     std::string size = "512x512";
     int threads = 0;
     double fov_deg = 36;

@@ -210,6 +210,14 @@ Raises ValueError for a wrong shape or an invalid geometry.)")
                 return out;
             },
             "The slabs (list of Slab), each with .geometry and .samples.")
+        .def_property_readonly(
+            "depth_origin",
+            [](const LightFieldHandle& h) -> py::object {
+                if (!h.light_field->has_depth_maps()) return py::none();
+                return py::str(depth_origin_name(h.light_field->depth_origin()));
+            },
+            "Where the depth maps came from: 'ray-traced', 'estimated' or 'unknown' (the container's depth origin); "
+            "None without depth maps. render(depth=\"stored\")'s default vote follows it.")
         .def("__len__", [](const LightFieldHandle& h) { return h.light_field->slab_count(); })
         .def_property_readonly(
             "sample_bytes", [](const LightFieldHandle& h) { return h.light_field->sample_bytes(); },

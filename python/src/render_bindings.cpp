@@ -39,8 +39,9 @@ RenderRequest render_request(const std::string& method, const std::string& basis
         r.options.basis = *b;
         if (depth != "plane" && depth != "stored") fail("depth '{}' is not one of: plane, stored", depth);
         r.options.depth = depth == "stored" ? DepthSource::stored : DepthSource::plane;
-        if (depth_vote < 1 || depth_vote > max_depth_vote_radius)
-            fail("depth_vote {} is outside 1..{} (ST node spacings)", depth_vote, max_depth_vote_radius);
+        if (depth_vote < 0 || depth_vote > max_depth_vote_radius)
+            fail("depth_vote {} is outside 0..{} (ST node spacings; 0 = from the depth maps' origin)", depth_vote,
+                 max_depth_vote_radius);
         r.options.depth_vote_radius = depth_vote;
         if (threads < 0 || threads > WorkerPool::max_threads)
             fail("threads {} is outside 0..{} (0 = all cores)", threads, WorkerPool::max_threads);
@@ -113,8 +114,9 @@ out: an array (height, width, 4) of uint8, C-contiguous and writable, to render 
     one (saves the allocation when rendering many frames).
 depth: "plane" (each node looks up the UV plane, or the camera's lens) or "stored" (the light field's depth maps
     focus each ray on its surface: the CLI's --depth stored; every method; no lens).
-depth_vote: with depth="stored", the nodes within this many ST spacings vote on each ray's surface (1..8, default 2;
-    4 places silhouettes closer from exact, ray-traced depth maps, and is slower: the CLI's --depth-vote).
+depth_vote: with depth="stored", the nodes within this many ST spacings vote on each ray's surface (1..8; the default
+    0 takes 4 for ray-traced depth maps, which it places silhouettes closer from, else 2, which is faster: the CLI's
+    --depth-vote).
 **kwargs: the method options, the method's own options by name, with '_' for '-' (rt, sw: windows=0|1; sw: sw_scale=S;
     gl: pipes=N, tiles=N, cache_mb=M, max_textures=N), as the CLI's flags.
 
@@ -144,7 +146,7 @@ void bind_render(py::module_& m) {
         },
         py::arg("camera"), py::arg("method") = "rt", py::arg("basis") = "bilinear", py::arg("threads") = 0,
         py::arg("background") = std::array<int, 4>{0, 0, 0, 0}, py::arg("out") = py::none(), py::arg("depth") = "plane",
-        py::arg("depth_vote") = default_depth_vote_radius, render_doc);
+        py::arg("depth_vote") = auto_depth_vote_radius, render_doc);
 
     cls.def(
         "render_many",
@@ -170,7 +172,7 @@ void bind_render(py::module_& m) {
         },
         py::arg("cameras"), py::arg("method") = "rt", py::arg("basis") = "bilinear", py::arg("threads") = 0,
         py::arg("background") = std::array<int, 4>{0, 0, 0, 0}, py::arg("depth") = "plane",
-        py::arg("depth_vote") = default_depth_vote_radius,
+        py::arg("depth_vote") = auto_depth_vote_radius,
         R"(Renders a sequence of cameras (e.g. lumigraph.camera_path(...)); returns a list of images as render() does.
 
 Arguments as for render(). Methods that overlap frames (gl's pipes) render the next frame while this one is
@@ -183,7 +185,7 @@ copied out. Ctrl-C stops between frames with KeyboardInterrupt.)");
         [](const LightFieldHandle& h, const Camera& camera, int frames, const std::string& method,
            const std::string& basis, int threads, bool thread_cpu, bool copy_out) {
             const RenderRequest r =
-                render_request(method, basis, threads, {0, 0, 0, 0}, "plane", default_depth_vote_radius, py::kwargs());
+                render_request(method, basis, threads, {0, 0, 0, 0}, "plane", auto_depth_vote_radius, py::kwargs());
             std::vector<double> seconds;
             std::vector<std::uint8_t> copy(copy_out ? std::size_t(camera.width) * camera.height * 4 : 0);
             with_renderer(h, r, [&](CachedRenderer& c) {

@@ -155,16 +155,19 @@ def test_depth_maps_render_as_the_cli_flag(cli, view, tmp_path, method):
     run_cli(cli, "render", path, "--method", method, "--depth", "stored", "--camera", camera_file, "-o", png)
     assert np.array_equal(image, lumigraph.read_image(str(png)))
     assert not np.array_equal(image, lf.render(view, method=method, threads=2))
-    # The vote's radius, as --depth-vote: another image at the silhouettes, the same as the CLI's.
-    wide = lf.render(view, method=method, depth="stored", depth_vote=4, threads=2)
-    assert not np.array_equal(wide, image)
-    run_cli(cli, "render", path, "--method", method, "--depth", "stored", "--depth-vote", "4", "--camera", camera_file,
+    # The vote's radius, as --depth-vote: ray-traced maps take 4 by default; 2 is another image at the silhouettes,
+    # the same as the CLI's.
+    assert lf.depth_origin == "ray-traced"
+    assert np.array_equal(image, lf.render(view, method=method, depth="stored", depth_vote=4, threads=2))
+    narrow = lf.render(view, method=method, depth="stored", depth_vote=2, threads=2)
+    assert not np.array_equal(narrow, image)
+    run_cli(cli, "render", path, "--method", method, "--depth", "stored", "--depth-vote", "2", "--camera", camera_file,
             "-o", png)
-    assert np.array_equal(wide, lumigraph.read_image(str(png)))
+    assert np.array_equal(narrow, lumigraph.read_image(str(png)))
     with pytest.raises(ValueError, match="depth 'nowhere'"):
         lf.render(view, depth="nowhere")
-    with pytest.raises(ValueError, match="depth_vote 0 is outside 1..8"):
-        lf.render(view, depth="stored", depth_vote=0)
+    with pytest.raises(ValueError, match="depth_vote 9 is outside 0..8"):
+        lf.render(view, depth="stored", depth_vote=9)
 
 
 def test_depth_stored_without_depth_maps_is_a_value_error(fruit, view):

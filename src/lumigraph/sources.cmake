@@ -41,6 +41,7 @@ set(LUMIGRAPH_FOUNDATION_SOURCES
   lightfield/aperture_kernel.cpp
   lightfield/basis.cpp
   lightfield/camera_paths.cpp
+  lightfield/depth_origin.cpp
   lightfield/light_field.cpp
   lightfield/slab.cpp
   parallel/node_assignment.cpp

@@ -25,7 +25,7 @@ struct ViewerSettings {
     /// The initial depth (render --depth); Z toggles it where the file has depth maps. With the depth maps the view
     /// has no lens (they set each ray's focus).
     DepthSource depth = DepthSource::plane;
-    int depth_vote = default_depth_vote_radius;             ///< with the depth maps (RenderOptions::depth_vote_radius)
+    int depth_vote = auto_depth_vote_radius;                ///< with the depth maps (RenderOptions::depth_vote_radius)
     std::map<std::string, MethodOptions> options_by_method; ///< every method's own options
     std::vector<std::string> methods;                       ///< what M cycles through, in order
     std::string output_folder = ".";                        ///< where S and P write

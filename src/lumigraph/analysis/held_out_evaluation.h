@@ -54,6 +54,6 @@ struct HeldOutReport {
 HeldOutReport evaluate_held_out(const LightField& light_field, const std::string& method, Basis basis, WorkerPool& pool,
                                 const std::function<void(double fraction)>& progress = {},
                                 const std::optional<PlaneSweepOptions>& estimate_depth = std::nullopt,
-                                int depth_vote_radius = default_depth_vote_radius);
+                                int depth_vote_radius = auto_depth_vote_radius);
 
 } // namespace lumigraph

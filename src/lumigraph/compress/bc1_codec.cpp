@@ -31,6 +31,7 @@ CompressedSlab encode_s3tc(const Slab& slab, Codec codec, const Bc1Options& opti
     CompressedSlab out;
     out.geometry = g;
     out.depth = slab.shared_depth();
+    out.depth_origin = slab.depth_origin();
     out.codec = codec;
     out.s3tc_blocks.resize(s3tc_slab_bytes(g, codec));
     const int bu = bc1_blocks_along(g.nu), bv = bc1_blocks_along(g.nv);

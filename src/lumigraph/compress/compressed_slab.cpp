@@ -23,7 +23,7 @@ Slab decode_samples(const CompressedSlab& slab, WorkerPool& pool, const std::str
         decode_s3tc(slab, out, pool, source);
     else
         decode_vq(slab, out, pool, source);
-    out.set_depth(slab.depth, source);
+    out.set_depth(slab.depth, slab.depth_origin, source);
     return out;
 }
 } // namespace

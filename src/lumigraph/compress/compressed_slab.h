@@ -45,6 +45,7 @@ struct CompressedSlab {
 
     /// The slab's depth map, kept uncompressed (Slab::depth; nullptr: none).
     std::shared_ptr<const std::vector<float>> depth;
+    DepthOrigin depth_origin = DepthOrigin::unknown; ///< Slab::depth_origin
     /// Bytes of the compressed payload as held here (before zstd).
     std::uint64_t payload_bytes() const;
 };

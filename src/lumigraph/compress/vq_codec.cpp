@@ -251,6 +251,7 @@ CompressedSlab encode_vq(const Slab& slab, const VqOptions& options, WorkerPool&
     CompressedSlab out;
     out.geometry = g;
     out.depth = slab.shared_depth();
+    out.depth_origin = slab.depth_origin();
     out.codec = Codec::vq;
     out.block = b;
     out.codebook_size = tree.leaves();

@@ -301,7 +301,8 @@ LightField with_estimated_depth(const LightField& light_field, const PlaneSweepO
     throw_if_interrupted("depth estimation stopped; nothing written");
     std::vector<Slab> slabs = light_field.slabs();
     for (std::size_t s = 0; s < slabs.size(); ++s)
-        slabs[s].set_depth(std::make_shared<const std::vector<float>>(std::move(depth[s])), "depth estimation");
+        slabs[s].set_depth(std::make_shared<const std::vector<float>>(std::move(depth[s])), DepthOrigin::estimated,
+                           "depth estimation");
     return LightField(std::move(slabs));
 }
 

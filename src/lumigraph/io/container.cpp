@@ -38,6 +38,7 @@ constexpr const char* slabs_group = "slabs";
 constexpr const char* samples_name = "samples";
 // Optional per slab, raw or compressed (schema version 2): float32 [nt, ns, nv, nu], the z each sample sees.
 constexpr const char* depth_name = "depth";
+constexpr const char* depth_origin_attribute = "origin";
 // The compressed form of a slab's samples (schema version 2; docs/container.md).
 constexpr const char* bc1_blocks_name = "bc1_blocks";
 constexpr const char* bc3_blocks_name = "bc3_blocks";
@@ -238,7 +239,8 @@ struct SlabRecord {
     int codebook_size = 0;
     bool zstd_indices = false;
     std::uint64_t zstd_bytes = 0;
-    Hdf5Handle depth; ///< the optional depth dataset, validated but unread
+    Hdf5Handle depth;                                ///< the optional depth dataset, validated but unread
+    DepthOrigin depth_origin = DepthOrigin::unknown; ///< its "origin" attribute
 };
 
 /// Reads an integer array attribute of exactly `n` values.
@@ -445,6 +447,16 @@ void read_depth_record(const Reader& r, hid_t group, const std::string& group_pa
         fail("{}: {}: shape {}, expected {} (nt, ns, nv, nu of the samples)", r.path, field, shape_text(got),
              shape_text(want));
     check_storage_kind(r, slab.depth.get(), field, "stored in external files, expected it inside this file");
+    if (r.checked(H5Aexists(slab.depth.get(), depth_origin_attribute), attribute_field(field, depth_origin_attribute),
+                  "look up") > 0) {
+        const std::string name = read_string_attribute(r, slab.depth.get(), field, depth_origin_attribute);
+        const std::optional<DepthOrigin> origin = parse_depth_origin(name);
+        if (!origin)
+            fail("{}: {}: '{}', expected '{}', '{}' or '{}'", r.path, attribute_field(field, depth_origin_attribute),
+                 name, depth_origin_name(DepthOrigin::ray_traced), depth_origin_name(DepthOrigin::estimated),
+                 depth_origin_name(DepthOrigin::unknown));
+        slab.depth_origin = *origin;
+    }
 }
 
 /// Reads and checks the depth map of `record`, if it has one.
@@ -695,11 +707,16 @@ void write_dataset(const Writer& w, hid_t group, const std::string& group_path, 
 }
 
 void write_depth(const Writer& w, hid_t group, const std::string& group_path, const SlabGeometry& g,
-                 const std::vector<float>* depth) {
+                 const std::vector<float>* depth, DepthOrigin origin) {
     if (!depth) return;
     if (depth->size() != g.sample_count()) fail("{}: {}: depth map does not match the samples", w.path, group_path);
     write_dataset(w, group, group_path, depth_name, H5T_IEEE_F32LE, H5T_NATIVE_FLOAT,
                   {hsize_t(g.nt), hsize_t(g.ns), hsize_t(g.nv), hsize_t(g.nu)}, depth->data());
+    if (origin == DepthOrigin::unknown) return;
+    const std::string what = group_path + "/" + depth_name;
+    Hdf5Handle ds = w.handle(H5Dopen2(group, depth_name, H5P_DEFAULT), H5Dclose, what);
+    w.string_attribute(ds.get(), depth_origin_attribute, depth_origin_name(origin));
+    if (!ds.close()) w.hdf5_failed(what);
 }
 
 void write_compressed_slab(const Writer& w, hid_t slabs, int index, const CompressedSlab& slab) {
@@ -716,7 +733,7 @@ void write_compressed_slab(const Writer& w, hid_t slabs, int index, const Compre
                       {hsize_t(g.nt), hsize_t(g.ns), hsize_t(bc1_blocks_along(g.nv)), hsize_t(bc1_blocks_along(g.nu)),
                        s3tc_block_bytes(slab.codec)},
                       slab.s3tc_blocks.data());
-        write_depth(w, group.get(), group_path, g, slab.depth.get());
+        write_depth(w, group.get(), group_path, g, slab.depth.get(), slab.depth_origin);
         return;
     }
     const VqBlockShape& b = slab.block;
@@ -738,7 +755,7 @@ void write_compressed_slab(const Writer& w, hid_t slabs, int index, const Compre
                        hsize_t(vq_blocks_along(g.nv, b.bv)), hsize_t(vq_blocks_along(g.nu, b.bu))},
                       slab.indices.data());
     }
-    write_depth(w, group.get(), group_path, g, slab.depth.get());
+    write_depth(w, group.get(), group_path, g, slab.depth.get(), slab.depth_origin);
 }
 
 void write_slab(const Writer& w, hid_t slabs, int index, const Slab& slab) {
@@ -761,7 +778,8 @@ void write_slab(const Writer& w, hid_t slabs, int index, const Slab& slab) {
                  H5Dclose, what);
     w.checked(H5Dwrite(ds.get(), H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, slab.samples()), what);
     if (!ds.close()) w.hdf5_failed(what);
-    if (slab.has_depth()) write_depth(w, group.get(), slab_path(index), g, slab.shared_depth().get());
+    if (slab.has_depth())
+        write_depth(w, group.get(), slab_path(index), g, slab.shared_depth().get(), slab.depth_origin());
 }
 
 /// Writes either `light_field` (raw samples, schema version 1) or `compressed` (schema version 2).
@@ -1085,6 +1103,7 @@ StoredLightField read_container_slabs_in_process(const std::string& path) {
         if (record.codec) {
             parts.compressed[i] = read_compressed_payload(c.reader, record, int(i));
             parts.compressed[i]->depth = std::move(depth);
+            parts.compressed[i]->depth_origin = record.depth_origin;
             slabs.emplace_back();
             continue;
         } else if (record.file_offset) {
@@ -1105,7 +1124,8 @@ StoredLightField read_container_slabs_in_process(const std::string& path) {
                              field, "read the samples");
             slabs.push_back(std::move(slab));
         }
-        slabs.back().set_depth(std::move(depth), path + ": " + slab_path(int(i)) + "/" + depth_name);
+        slabs.back().set_depth(std::move(depth), record.depth_origin,
+                               path + ": " + slab_path(int(i)) + "/" + depth_name);
     }
     return parts;
 }
@@ -1122,6 +1142,7 @@ ContainerInfo read_container_info_in_process(const std::string& path) {
         info.slab_stored_bytes.push_back(s.stored_bytes);
         info.slab_codecs.push_back(!s.codec ? "raw" : s.zstd_indices ? "vq+zstd" : codec_name(*s.codec));
         info.slab_has_depth.push_back(s.depth.valid());
+        info.slab_depth_origins.push_back(s.depth_origin);
         info.sample_bytes += s.geometry.sample_bytes();
     }
     return info;

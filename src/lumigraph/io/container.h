@@ -59,6 +59,8 @@ struct ContainerInfo {
     std::vector<std::string> slab_codecs;
     /// Whether each slab stores a depth map (Slab::depth).
     std::vector<bool> slab_has_depth;
+    /// And where it came from (its "origin" attribute; unknown without one).
+    std::vector<DepthOrigin> slab_depth_origins;
     std::uint64_t file_bytes = 0;   ///< size of the file
     std::uint64_t sample_bytes = 0; ///< all slabs' samples in memory (RGBA8)
 };

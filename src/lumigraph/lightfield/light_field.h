@@ -4,6 +4,7 @@
 
 #include "lumigraph/lightfield/slab.h"
 
+#include <optional>
 #include <vector>
 
 namespace lumigraph {
@@ -20,6 +21,16 @@ class LightField {
         for (const Slab& s : m_slabs)
             if (s.has_depth()) return true;
         return false;
+    }
+    /// The origin of the depth maps: the slabs' own where every slab with depth maps says the same, else unknown.
+    DepthOrigin depth_origin() const {
+        std::optional<DepthOrigin> common;
+        for (const Slab& s : m_slabs)
+            if (s.has_depth()) {
+                if (common && *common != s.depth_origin()) return DepthOrigin::unknown;
+                common = s.depth_origin();
+            }
+        return common.value_or(DepthOrigin::unknown);
     }
     const Slab& slab(int i) const { return m_slabs[i]; }
     std::size_t sample_bytes() const;

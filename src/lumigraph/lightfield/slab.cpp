@@ -138,7 +138,7 @@ Camera slab_camera(const SlabGeometry& g, const Camera& world_camera) {
     return world_camera.transformed(g.world_from_slab.inverse());
 }
 
-void Slab::set_depth(std::shared_ptr<const std::vector<float>> depth, const std::string& source) {
+void Slab::set_depth(std::shared_ptr<const std::vector<float>> depth, DepthOrigin origin, const std::string& source) {
     if (depth) {
         if (depth->size() != m_geometry.sample_count())
             fail("{}: depth map holds {} values, expected {} (one per sample)", source, depth->size(),
@@ -146,6 +146,7 @@ void Slab::set_depth(std::shared_ptr<const std::vector<float>> depth, const std:
         validate_depth_values(m_geometry, depth->data(), depth->size(), source);
     }
     m_depth = std::move(depth);
+    m_depth_origin = m_depth ? origin : DepthOrigin::unknown;
 }
 
 void validate_depth_values(const SlabGeometry& g, const float* depth, std::size_t count, const std::string& source) {

@@ -5,6 +5,7 @@
 #include "lumigraph/core/camera.h"
 #include "lumigraph/core/image.h"
 #include "lumigraph/core/transform.h"
+#include "lumigraph/lightfield/depth_origin.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -118,8 +119,11 @@ class Slab {
         return depth() + (std::size_t(k) * m_geometry.ns + i) * m_geometry.node_pixels();
     }
     const std::shared_ptr<const std::vector<float>>& shared_depth() const { return m_depth; }
-    /// Attaches `depth` (sample_count() values, checked by validate_depth_values); nullptr removes it.
-    void set_depth(std::shared_ptr<const std::vector<float>> depth, const std::string& source);
+    /// Where the depth map came from (unknown without one).
+    DepthOrigin depth_origin() const { return m_depth ? m_depth_origin : DepthOrigin::unknown; }
+    /// Attaches `depth` (sample_count() values, checked by validate_depth_values; `source` names it in errors) of
+    /// `origin`; nullptr removes it.
+    void set_depth(std::shared_ptr<const std::vector<float>> depth, DepthOrigin origin, const std::string& source);
 
     /// The S3TC blocks the samples were decoded from (gl uploads them instead of the samples); none for raw data.
     const S3tcBlocks& s3tc_blocks() const { return m_s3tc; }
@@ -141,6 +145,7 @@ class Slab {
     std::int64_t m_zero_texel = -1;
     Rgba8* m_mutable = nullptr;
     std::shared_ptr<const std::vector<float>> m_depth;
+    DepthOrigin m_depth_origin = DepthOrigin::unknown;
     S3tcBlocks m_s3tc;
 };
 

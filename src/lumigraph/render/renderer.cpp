@@ -3,15 +3,26 @@
 #include "lumigraph/render/renderer.h"
 
 #include "lumigraph/core/error.h"
+#include "lumigraph/lightfield/light_field.h"
 
 #include <algorithm>
 
 namespace lumigraph {
 
 void check_render_options(const RenderOptions& options) {
-    if (options.depth_vote_radius < 1 || options.depth_vote_radius > max_depth_vote_radius)
-        fail("--depth-vote {}: the depth vote's radius must be 1 .. {} node spacings", options.depth_vote_radius,
-             max_depth_vote_radius);
+    if (options.depth_vote_radius < 0 || options.depth_vote_radius > max_depth_vote_radius)
+        fail("--depth-vote {}: the depth vote's radius must be 1 .. {} node spacings (0: from the depth maps' origin)",
+             options.depth_vote_radius, max_depth_vote_radius);
+}
+
+int depth_vote_radius_for(DepthOrigin origin) {
+    return origin == DepthOrigin::ray_traced ? ray_traced_depth_vote_radius : default_depth_vote_radius;
+}
+
+int resolved_depth_vote_radius(const RenderOptions& options, const LightField& light_field) {
+    check_render_options(options);
+    return options.depth_vote_radius != auto_depth_vote_radius ? options.depth_vote_radius
+                                                               : depth_vote_radius_for(light_field.depth_origin());
 }
 
 void FrameCounters::add(std::string_view name, double value) {

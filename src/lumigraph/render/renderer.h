@@ -6,6 +6,7 @@
 #include "lumigraph/core/camera.h"
 #include "lumigraph/core/image.h"
 #include "lumigraph/lightfield/basis.h"
+#include "lumigraph/lightfield/depth_origin.h"
 #include "lumigraph/render/method_options.h"
 #include "lumigraph/render/slab_contrast.h"
 #include "lumigraph/render/sum_image.h"
@@ -21,14 +22,22 @@
 
 namespace lumigraph {
 
+class LightField;
+
 /// Where a ray's UV lookups focus: on the UV plane for every node (`plane`, the classic two-plane reconstruction) or
 /// at the depth the slab's stored depth maps give the ray (`stored`: depth-corrected, rt only;
 /// render/cpu/depth_corrected_reconstruction.h).
 enum class DepthSource { plane, stored };
 
 /// The reach of the depth path's vote on each ray's surface, in ST node spacings (RenderOptions::depth_vote_radius;
-/// docs/depth.md, "Vote"): 2 suits estimated depth maps; exact (ray-traced) ones place silhouettes closer with 4.
-inline constexpr int default_depth_vote_radius = 2, max_depth_vote_radius = 8;
+/// docs/depth.md, "Vote"): 2 suits estimated depth maps (and those of unknown origin); exact (ray-traced) ones place
+/// silhouettes closer with 4. auto_depth_vote_radius (0) takes the one that suits the light field's depth maps.
+inline constexpr int default_depth_vote_radius = 2, ray_traced_depth_vote_radius = 4, max_depth_vote_radius = 8;
+inline constexpr int auto_depth_vote_radius = 0;
+
+/// The vote's radius that suits depth maps of `origin`: ray_traced_depth_vote_radius for ray-traced ones, else
+/// default_depth_vote_radius (an estimate's far voters err more, with their longer baselines).
+int depth_vote_radius_for(DepthOrigin origin);
 
 /// What a renderer of a share of a light field's ST nodes must know of the whole (distributed rendering).
 struct NodeShare {
@@ -46,13 +55,18 @@ struct RenderOptions {
     Rgba8 background{0, 0, 0, 0};           ///< colour of pixels no slab covers
     MethodOptions method{};                 ///< the method's own options by name (renderer_registry.h lists them)
     DepthSource depth = DepthSource::plane; ///< where each node's UV lookup focuses
-    int depth_vote_radius = default_depth_vote_radius; ///< --depth stored: 1 .. max_depth_vote_radius
-    std::shared_ptr<const NodeShare> share{};          ///< null: every node is this renderer's
+    /// --depth stored: 1 .. max_depth_vote_radius, or auto_depth_vote_radius (resolved_depth_vote_radius)
+    int depth_vote_radius = auto_depth_vote_radius;
+    std::shared_ptr<const NodeShare> share{}; ///< null: every node is this renderer's
 };
 
 /// Throws lumigraph::Error naming the option where `options` holds a value that no method takes (depth_vote_radius
-/// outside 1 .. max_depth_vote_radius, whatever the depth source). Every renderer's factory calls it.
+/// outside 0 .. max_depth_vote_radius, whatever the depth source). Every renderer's factory calls it.
 void check_render_options(const RenderOptions& options);
+
+/// options.depth_vote_radius, or where it is auto_depth_vote_radius, the radius that suits `light_field`'s depth maps
+/// (depth_vote_radius_for its depth_origin). Every renderer resolves its options with it when it is made.
+int resolved_depth_vote_radius(const RenderOptions& options, const LightField& light_field);
 
 /// A method's own per-frame figures by name, in the order it first set them (printed by --stats and bench --json).
 class FrameCounters {

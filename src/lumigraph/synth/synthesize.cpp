@@ -76,7 +76,8 @@ LightField synthesize_light_field(const Scene& scene, const std::vector<SlabGeom
     if (progress) progress(1.0);
     if (with_depth)
         for (std::size_t s = 0; s < slabs.size(); ++s)
-            slabs[s].set_depth(std::make_shared<const std::vector<float>>(std::move(depths[s])), "synthesize");
+            slabs[s].set_depth(std::make_shared<const std::vector<float>>(std::move(depths[s])),
+                               DepthOrigin::ray_traced, "synthesize");
     return LightField(std::move(slabs));
 }
 

@@ -30,6 +30,7 @@ RtRenderer::RtRenderer(const LightField& light_field, const RenderOptions& optio
     : m_light_field(light_field), m_options(options), m_pool(pool) {
     apply_simd_limit_from_environment();
     m_options.method = resolve_method_options("rt", {detail::texel_windows_option()}, options.method);
+    m_options.depth_vote_radius = resolved_depth_vote_radius(options, light_field);
     m_texel_windows = m_options.method.get_flag("windows");
     for (const Slab& s : light_field.slabs())
         if (std::max(s.geometry().sample_count(), s.stored_texels()) >

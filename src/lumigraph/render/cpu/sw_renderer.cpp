@@ -46,6 +46,7 @@ SwRenderer::SwRenderer(const LightField& light_field, const RenderOptions& optio
     const bool measure = m_contrasts.empty();
     apply_simd_limit_from_environment();
     m_options.method = resolve_method_options("sw", sw_options(), options.method);
+    m_options.depth_vote_radius = resolved_depth_vote_radius(options, light_field);
     m_scale = m_options.method.get("sw-scale");
     m_texel_windows = m_options.method.get_flag("windows");
     for (const Slab& s : light_field.slabs()) {

@@ -86,7 +86,8 @@ DecodedTileCache::DecodedTileCache(StoredLightField stored, std::size_t budget_b
         validate_compressed_payload(*c, slab_source);
         auto r = std::make_shared<Reservation>(c->geometry.sample_bytes(), slab_source, decoded_bytes <= budget_bytes);
         slabs.push_back(Slab::view(c->geometry, static_cast<const Rgba8*>(r->base), r));
-        if (c->depth) slabs.back().set_depth(c->depth, slab_source); // depth maps are stored uncompressed
+        if (c->depth)
+            slabs.back().set_depth(c->depth, c->depth_origin, slab_source); // depth maps are stored uncompressed
         m_reservations.push_back(std::move(r));
         geometries.push_back(c->geometry);
         int band = rows_per_band > 0 ? rows_per_band : default_rows_per_band(c->geometry);

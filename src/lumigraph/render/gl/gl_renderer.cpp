@@ -204,7 +204,7 @@ GlRenderer::GlRenderer(const LightField& light_field, const RenderOptions& optio
       m_gl(GlOptions::from(options.method)), m_pool(pool),
       m_layout(geometries_of(light_field), tiles_of(m_gl, options)),
       m_assignment(pipe_assignment(light_field, options.share.get(), m_gl.pipes)),
-      m_depth(options.depth == DepthSource::stored), m_vote_radius(options.depth_vote_radius),
+      m_depth(options.depth == DepthSource::stored), m_vote_radius(resolved_depth_vote_radius(options, light_field)),
       m_opaque(m_gl.texture_filter && !options.share && !m_depth && every_sample_opaque(light_field)),
       m_pipes(std::make_unique<Pipes>()) {
     if (m_depth && options.share)
