@@ -74,7 +74,31 @@ TEST(SwRenderer, WindowsAndTheSeparableWarpAgreeWithGathersAndTheGeneralWarp) {
         }
 }
 
-/// Views square to the slab planes rolled about the view axis (sw_frame.h: flat_block_covered), one wider than the
+/// Film `c` warped by sw's kernels from intermediates reconstructed within the rows' spans, or (`whole`) everywhere,
+/// texels outside what the reconstruction fills left at a value no render has; `warp_windows` false: the general
+/// warp everywhere, by gathers (the intermediate is the same either way).
+std::vector<std::uint32_t> warp_of(const LightField& lf, const Camera& c, Basis b, bool whole,
+                                   bool warp_windows = true) {
+    detail::SwFrame f = detail::make_sw_frame(lf, c, b, 0, 1.0);
+    std::vector<std::vector<std::uint32_t>> texels(f.slabs.size());
+    for (std::size_t n = 0; n < f.slabs.size(); ++n) {
+        detail::SwSlabSetup& w = f.slabs[n];
+        if (w.width == 0) continue;
+        if (whole) w.row_begin.clear(), w.row_end.clear();
+        texels[n].assign(std::size_t(w.width) * std::size_t(w.height), 0x01020304u);
+        w.pixels = texels[n].data();
+        detail::sw_reconstruct_block(f, int(n), 0, w.width, 0, w.height);
+    }
+    f.rt.texel_windows = warp_windows;
+    std::vector<std::uint32_t> out(std::size_t(c.width) * std::size_t(c.height));
+    for (int y0 = 0; y0 < c.height; y0 += detail::sw_film_block_height)
+        for (int x0 = 0; x0 < c.width; x0 += detail::sw_film_block_width)
+            detail::sw_warp_block(f, x0, std::min(x0 + detail::sw_film_block_width, c.width), y0,
+                                  std::min(y0 + detail::sw_film_block_height, c.height), out.data());
+    return out;
+}
+
+/// Views square to the slab planes rolled about the view axis (sw_frame.h: block_covered), one wider than the
 /// slab.
 std::vector<Camera> flat_rolled_views() {
     std::vector<Camera> v;
@@ -86,25 +110,32 @@ std::vector<Camera> flat_rolled_views() {
     return v;
 }
 
-TEST(SwRenderer, RolledFlatFilmsGiveTheGeneralWarpsBits) {
+/// flat_rolled_views, then views whose film is tilted to the slab planes (the square ones take the separable warp).
+std::vector<Camera> covered_block_views() {
+    std::vector<Camera> v = flat_rolled_views();
+    for (const Camera& c : {off_axis_view({96, 72}), rolled_view({80, 80}), oblique_view({80, 64})}) v.push_back(c);
+    v.push_back(Camera::look_at({0.1, 0.05, 0.8}, {0, 0, 0}, {0, 1, 0}, 60, 40, 36)); // eye between the planes
+    return v;
+}
+
+TEST(SwRenderer, CoveredBlocksGiveTheGeneralWarpsBits) {
     // Blocks wholly covered skip the slab rule per pixel; the texels and weights stay those of the general warp.
     const LightField lf = noise_light_field({benchmark_slab_geometry(9, 7, 24, 20)}, 5);
     for (Basis b : all_bases)
-        for (const Camera& c : flat_rolled_views()) {
+        for (const Camera& c : covered_block_views()) {
+            EXPECT_EQ(warp_of(lf, c, b, false), warp_of(lf, c, b, false, false))
+                << basis_name(b) << " " << c.width << "x" << c.height;
             FrameStats fast, general;
-            const Image a = render("sw", lf, b, c, 2, 1.0, true, &fast),
-                        g = render("sw", lf, b, c, 2, 1.0, false, &general);
-            EXPECT_EQ(a, g) << basis_name(b);
+            render("sw", lf, b, c, 2, 1.0, true, &fast);
+            render("sw", lf, b, c, 2, 1.0, false, &general);
             EXPECT_EQ(fast.covered, general.covered) << basis_name(b);
         }
 }
 
-TEST(SwRenderer, AFlatBlockCountsAsCoveredOnlyWhereRtCoversEveryPixel) {
+TEST(SwRenderer, ABlockCountsAsCoveredOnlyWhereRtCoversEveryPixel) {
     const LightField lf = noise_light_field({benchmark_slab_geometry(9, 7, 24, 20)}, 6);
-    std::vector<Camera> views = flat_rolled_views();
-    for (const Camera& c : test_cameras()) views.push_back(c);
-    int flat = 0, partly = 0;
-    for (const Camera& c : views) {
+    int covered_blocks = 0, partly = 0;
+    for (const Camera& c : covered_block_views()) {
         const Image rt = render("rt", lf, Basis::bilinear, c, 1);
         const detail::SwFrame f = detail::make_sw_frame(lf, c, Basis::bilinear, 0, 1.0);
         for (const auto& [bw, bh] : {std::pair{64, 16}, std::pair{7, 5}})
@@ -114,44 +145,23 @@ TEST(SwRenderer, AFlatBlockCountsAsCoveredOnlyWhereRtCoversEveryPixel) {
                     int covered = 0;
                     for (int y = y0; y < y1; ++y)
                         for (int x = x0; x < x1; ++x) covered += rt.at(x, y).a != 0;
-                    if (!detail::flat_block_covered(f, x0, x1, y0, y1)) {
+                    if (!detail::block_covered(f, x0, x1, y0, y1)) {
                         partly += covered > 0 && covered < (x1 - x0) * (y1 - y0);
                         continue;
                     }
-                    ++flat;
+                    ++covered_blocks;
                     ASSERT_EQ(covered, (x1 - x0) * (y1 - y0)) << "block at " << x0 << ", " << y0;
                 }
     }
-    EXPECT_GT(flat, 100);
+    EXPECT_GT(covered_blocks, 100);
     EXPECT_GT(partly, 10); // blocks across a coverage edge, left to the per-pixel rule
-    // A constant basis's pieces and a tilted film take the general warp.
-    EXPECT_FALSE(detail::flat_block_covered(detail::make_sw_frame(lf, flat_rolled_views()[1], Basis::constant, 0, 1.0),
-                                            70, 80, 60, 70));
-    EXPECT_FALSE(detail::flat_block_covered(detail::make_sw_frame(lf, rolled_view({64, 64}), Basis::bilinear, 0, 1.0),
-                                            30, 34, 30, 34));
-    EXPECT_TRUE(detail::flat_block_covered(detail::make_sw_frame(lf, flat_rolled_views()[1], Basis::bilinear, 0, 1.0),
-                                           70, 80, 60, 70));
-}
-
-/// Film `c` warped by sw's kernels from intermediates reconstructed within the rows' spans, or (`whole`) everywhere,
-/// texels outside what the reconstruction fills left at a value no render has.
-std::vector<std::uint32_t> warp_of(const LightField& lf, const Camera& c, Basis b, bool whole) {
-    detail::SwFrame f = detail::make_sw_frame(lf, c, b, 0, 1.0);
-    std::vector<std::vector<std::uint32_t>> texels(f.slabs.size());
-    for (std::size_t n = 0; n < f.slabs.size(); ++n) {
-        detail::SwSlabSetup& w = f.slabs[n];
-        if (w.width == 0) continue;
-        if (whole) w.row_begin.clear(), w.row_end.clear();
-        texels[n].assign(std::size_t(w.width) * std::size_t(w.height), 0x01020304u);
-        w.pixels = texels[n].data();
-        detail::sw_reconstruct_block(f, int(n), 0, w.width, 0, w.height);
-    }
-    std::vector<std::uint32_t> out(std::size_t(c.width) * std::size_t(c.height));
-    for (int y0 = 0; y0 < c.height; y0 += detail::sw_film_block_height)
-        for (int x0 = 0; x0 < c.width; x0 += detail::sw_film_block_width)
-            detail::sw_warp_block(f, x0, std::min(x0 + detail::sw_film_block_width, c.width), y0,
-                                  std::min(y0 + detail::sw_film_block_height, c.height), out.data());
-    return out;
+    // A constant basis's pieces take the general warp; the middle of a tilted, rolled view is covered.
+    EXPECT_FALSE(detail::block_covered(detail::make_sw_frame(lf, flat_rolled_views()[1], Basis::constant, 0, 1.0), 70,
+                                       80, 60, 70));
+    EXPECT_TRUE(detail::block_covered(detail::make_sw_frame(lf, rolled_view({64, 64}), Basis::bilinear, 0, 1.0), 30, 34,
+                                      30, 34));
+    EXPECT_TRUE(detail::block_covered(detail::make_sw_frame(lf, flat_rolled_views()[1], Basis::bilinear, 0, 1.0), 70,
+                                      80, 60, 70));
 }
 
 TEST(SwRenderer, TheIntermediateIsReconstructedOnlyWhereTheFilmsFootprintReaches) {

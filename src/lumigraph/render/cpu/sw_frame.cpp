@@ -191,13 +191,11 @@ SlabContrast slab_contrast(const Slab& slab) {
     return slab_contrast_of(slab.geometry(), [&](int i, int k, std::size_t n) { return slab.node_image(i, k)[n]; });
 }
 
-bool flat_block_covered(const SwFrame& f, int x0, int x1, int y0, int y1) {
+bool block_covered(const SwFrame& f, int x0, int x1, int y0, int y1) {
     if (f.rt.slabs.size() != 1 || f.slabs.size() != 1 || x0 >= x1 || y0 >= y1) return false;
     const SlabRaySetup& s = f.rt.slabs[0];
     const SwSlabSetup& w = f.slabs[0];
     if (!s.eye_can_see || w.width < 2 || w.height < 2 || !w.column_offset.empty()) return false;
-    if (s.dx[2] != 0.0f || s.dy[2] != 0.0f || !(s.r0[2] < 0.0f)) return false;
-    const double rz = s.r0[2];
     // a + b v within [lo, hi] with room for float's rounding of both terms.
     auto inside = [](double a, double b, double v, double lo, double hi) {
         const double x = a + b * v, room = 1e-3 + 1e-5 * (std::abs(a) + std::abs(b * v));
@@ -206,8 +204,11 @@ bool flat_block_covered(const SwFrame& f, int x0, int x1, int y0, int y1) {
     for (const int y : {y0, y1 - 1})
         for (const int x : {x0, x1 - 1}) {
             // film_ray's components: r0 + y dy + x dx.
-            const double q = (double(s.r0[0]) + double(y) * s.dy[0] + double(x) * s.dx[0]) / rz;
-            const double p = (double(s.r0[1]) + double(y) * s.dy[1] + double(x) * s.dx[1]) / rz;
+            auto ray = [&](int axis) { return double(s.r0[axis]) + double(y) * s.dy[axis] + double(x) * s.dx[axis]; };
+            const double rz = ray(2);
+            if (!(rz < -1e-6 * (std::abs(double(s.r0[2])) + std::abs(double(s.dx[2])) + std::abs(double(s.dy[2])))))
+                return false;
+            const double q = ray(0) / rz, p = ray(1) / rz;
             if (!inside(s.sigma_a, s.sigma_b, q, 0, s.ns - 1) || !inside(s.tau_a, s.tau_b, p, 0, s.nt - 1) ||
                 !inside(s.mu_a, s.mu_b, q, -0.5, s.nu - 0.5) || !inside(s.nu_a, s.nu_b, p, -0.5, s.nv - 0.5))
                 return false;

@@ -167,10 +167,11 @@ SwFrame make_sw_frame(const LightField& lf, const Camera& camera, Basis basis, s
                       const std::vector<SlabContrast>& contrasts = {}, bool depth_corrected = false);
 
 /// Whether the warp may take film block [x0, x1) x [y0, y1) as wholly covered by the frame's one slab, with no test per
-/// pixel: a film parallel to the slab planes (R.z the same for every pixel, as for any roll of a view square to them)
-/// makes the slab rule's indices affine over the block, so its corners bound them; each must lie inside its range by a
-/// margin far above float rounding. False for several slabs and for the constant basis's pieces.
-bool flat_block_covered(const SwFrame& frame, int x0, int x1, int y0, int y1);
+/// pixel. The rays' components are affine in the pixel position, so where R.z < 0 at the block's corners it is
+/// negative all over the block, and each of the slab rule's indices (a + b R.x / R.z, ...) is a ratio of affine
+/// functions whose denominator keeps its sign: its extremes over the block lie at the corners. Each corner's must lie
+/// inside its range by a margin far above float rounding. False for several slabs and for the constant basis's pieces.
+bool block_covered(const SwFrame& frame, int x0, int x1, int y0, int y1);
 
 /// Reconstructs intermediate texels [x0, x1) x [y0, y1) of slab `slab` into frame.slabs[slab].pixels (or .sums).
 FetchCounts sw_reconstruct_block(const SwFrame& frame, int slab, int x0, int x1, int y0, int y1);

@@ -220,17 +220,19 @@ HWY_INLINE std::int64_t warp_lanes(DF df, const SwFrame& f, int x, int x_end, in
     return covered;
 }
 
-/// Film pixels x .. x + Lanes(df) - 1 of row y of a block that flat_block_covered holds: every lane covered, 1 / R.z
-/// (`inv`) the same in each, so the rays need no slab rule; the very texels and weights of warp_lanes.
+/// Film pixels x .. x + Lanes(df) - 1 of row y of a block that block_covered holds: every lane covered, so the rays
+/// need no slab rule; the very texels and weights of warp_lanes. `flat_inv`: 1 / R.z where it is the same for every
+/// pixel (a film parallel to the slab planes), else 0 (each lane divides, as intersect() does).
 template <class DF>
-HWY_INLINE void warp_lanes_covered(DF df, const SwFrame& f, float inv, int x, int y, std::uint32_t* out,
+HWY_INLINE void warp_lanes_covered(DF df, const SwFrame& f, float flat_inv, int x, int y, std::uint32_t* out,
                                    WindowUse& windows) {
     const SlabRaySetup& s = f.rt.slabs[0];
     const auto xf = hn::Add(hn::Iota(df, 0.0f), hn::Set(df, float(x)));
     const float yf = float(y);
+    const auto inv = flat_inv != 0 ? hn::Set(df, flat_inv) : hn::Div(hn::Set(df, 1.0f), film_ray(df, s, xf, yf, 2));
     SlabLanes<DF> h;
-    h.q = hn::Mul(film_ray(df, s, xf, yf, 0), hn::Set(df, inv));
-    h.p = hn::Mul(film_ray(df, s, xf, yf, 1), hn::Set(df, inv));
+    h.q = hn::Mul(film_ray(df, s, xf, yf, 0), inv);
+    h.p = hn::Mul(film_ray(df, s, xf, yf, 1), inv);
     h.sigma = h.tau = h.mu = h.nu = hn::Zero(df); // (read only by the constant basis's pieces, which take warp_lanes)
     h.covered = hn::FirstN(df, hn::Lanes(df));
     store_film(hn::RebindToUnsigned<DF>(), sample(df, f.slabs[0], h, h.covered, windows), out);
@@ -250,18 +252,21 @@ FetchCounts SwWarpBlock(const SwFrame& f, int x0, int x1, int y0, int y1, std::u
     // A view square to the slab: the separable warp (texel_windows off: the general one everywhere, for tests).
     if (windows.enabled && sw::separable_warp_applies(f, x0, x1)) {
         vectors += sw::warp_block_separable(df, f, x0, x1, y0, y1, out, windows, covered, general_row);
-    } else if (windows.enabled && flat_block_covered(f, x0, x1, y0, y1)) {
-        // The same view rolled: every pixel covered, rows climbing through the intermediate. Windows are tried only
-        // where a vector's lanes climb less than a row (a slight roll); steeper, the attempt costs more than it wins.
+    } else if (windows.enabled && block_covered(f, x0, x1, y0, y1)) {
+        // Every pixel covered. On a film parallel to the slab planes (the benchmark view rolled) 1 / R.z is one
+        // number, and windows are tried only where a vector's lanes climb less than an intermediate row (a slight
+        // roll): steeper, the attempt costs more than it wins.
         const SlabRaySetup& s = f.rt.slabs[0];
-        const float inv = 1.0f / s.r0[2]; // (the division of every lane: IEEE rounds both alike)
-        const double climb = std::abs(double(f.slabs[0].gy_b) * s.dx[1] * inv) * double(hn::Lanes(df));
-        WindowUse rolled{climb < 1.0};
+        const bool flat = s.dx[2] == 0.0f && s.dy[2] == 0.0f;
+        const float flat_inv = flat ? 1.0f / s.r0[2] : 0.0f; // (every lane's division: IEEE rounds both alike)
+        const double climb = std::abs(double(f.slabs[0].gy_b) * s.dx[1] * flat_inv) * double(hn::Lanes(df));
+        WindowUse covered_windows{!flat || climb < 1.0};
         for (int y = y0; y < y1; ++y)
-            vectors += for_row_vectors(
-                df, x0, x1, out + std::size_t(y) * std::size_t(f.rt.width),
-                [&](auto d, int x, std::uint32_t* dst) { sw::warp_lanes_covered(d, f, inv, x, y, dst, rolled); });
-        windows.vectors += rolled.vectors;
+            vectors += for_row_vectors(df, x0, x1, out + std::size_t(y) * std::size_t(f.rt.width),
+                                       [&](auto d, int x, std::uint32_t* dst) {
+                                           sw::warp_lanes_covered(d, f, flat_inv, x, y, dst, covered_windows);
+                                       });
+        windows.vectors += covered_windows.vectors;
         covered += std::int64_t(x1 - x0) * (y1 - y0);
     } else {
         for (int y = y0; y < y1; ++y) general_row(y);
