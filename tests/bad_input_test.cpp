@@ -90,7 +90,8 @@ TEST(BadInput, EveryRefusedInputGetsExitOneAndOneLineNamingTheProblem) {
         {"render {dir}/good.h5 --method rt --pipes 2" + cam, "--pipes is an option of method gl, not of rt"},
         {"render {dir}/good.h5 --method rt --sw-scale 2" + cam, "--sw-scale is an option of method sw, not of rt"},
         {"render {dir}/good.h5 --method rt --dump-intermediate {dir}/i.png" + cam, "--dump-intermediate"},
-        {"render {dir}/good.h5 --depth-vote 9" + cam, "--depth-vote 9: the depth vote's radius must be 1 .. 8"},
+        {"render {dir}/good.h5 --depth-vote 9" + cam,
+         "--depth-vote 9: the depth vote's radius must be 1 .. 8 node spacings, or 0"},
         {"render {dir}/bc1.h5 --depth-vote 9" + cam, "--depth-vote 9"}, // compressed: the decoded-tile path
         {"render {dir}/good.h5 --method sw --depth-vote -1" + cam, "--depth-vote -1"},
         {"evaluate {dir}/good.h5 --depth estimate --depth-vote 9", "--depth-vote 9"},

@@ -74,12 +74,12 @@ TEST(SwRenderer, WindowsAndTheSeparableWarpAgreeWithGathersAndTheGeneralWarp) {
         }
 }
 
-/// Film `c` warped by sw's kernels from intermediates reconstructed within the rows' spans, or (`whole`) everywhere,
-/// texels outside what the reconstruction fills left at a value no render has; `warp_windows` false: the general
+/// Film `c` warped by sw's kernels from intermediates reconstructed in the renderer's tiles within the rows' spans
+/// (the rest: the background, here a colour no texel has), or (`whole`) everywhere; `warp_windows` false: the general
 /// warp everywhere, by gathers (the intermediate is the same either way).
 std::vector<std::uint32_t> warp_of(const LightField& lf, const Camera& c, Basis b, bool whole,
                                    bool warp_windows = true) {
-    detail::SwFrame f = detail::make_sw_frame(lf, c, b, 0, 1.0);
+    detail::SwFrame f = detail::make_sw_frame(lf, c, b, 0x01020304u, 1.0);
     std::vector<std::vector<std::uint32_t>> texels(f.slabs.size());
     for (std::size_t n = 0; n < f.slabs.size(); ++n) {
         detail::SwSlabSetup& w = f.slabs[n];
@@ -87,7 +87,10 @@ std::vector<std::uint32_t> warp_of(const LightField& lf, const Camera& c, Basis 
         if (whole) w.row_begin.clear(), w.row_end.clear();
         texels[n].assign(std::size_t(w.width) * std::size_t(w.height), 0x01020304u);
         w.pixels = texels[n].data();
-        detail::sw_reconstruct_block(f, int(n), 0, w.width, 0, w.height);
+        for (int y0 = 0; y0 < w.height; y0 += SwRenderer::tile_height)
+            for (int x0 = 0; x0 < w.width; x0 += SwRenderer::tile_width)
+                detail::sw_reconstruct_block(f, int(n), x0, std::min(x0 + SwRenderer::tile_width, w.width), y0,
+                                             std::min(y0 + SwRenderer::tile_height, w.height));
     }
     f.rt.texel_windows = warp_windows;
     std::vector<std::uint32_t> out(std::size_t(c.width) * std::size_t(c.height));
@@ -138,6 +141,7 @@ TEST(SwRenderer, ABlockCountsAsCoveredOnlyWhereRtCoversEveryPixel) {
     for (const Camera& c : covered_block_views()) {
         const Image rt = render("rt", lf, Basis::bilinear, c, 1);
         const detail::SwFrame f = detail::make_sw_frame(lf, c, Basis::bilinear, 0, 1.0);
+        const int before = covered_blocks;
         for (const auto& [bw, bh] : {std::pair{64, 16}, std::pair{7, 5}})
             for (int y0 = 0; y0 < c.height; y0 += bh)
                 for (int x0 = 0; x0 < c.width; x0 += bw) {
@@ -152,6 +156,8 @@ TEST(SwRenderer, ABlockCountsAsCoveredOnlyWhereRtCoversEveryPixel) {
                     ++covered_blocks;
                     ASSERT_EQ(covered, (x1 - x0) * (y1 - y0)) << "block at " << x0 << ", " << y0;
                 }
+        EXPECT_GT(covered_blocks, before)
+            << "a view whose blocks the covered path never takes, " << c.width << "x" << c.height;
     }
     EXPECT_GT(covered_blocks, 100);
     EXPECT_GT(partly, 10); // blocks across a coverage edge, left to the per-pixel rule

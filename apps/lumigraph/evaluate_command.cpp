@@ -146,7 +146,11 @@ void add_evaluate_command(CLI::App& app) {
     cmd->add_option("--depth-shift-radius", args->sweep.shift_radius,
                     "--depth estimate: shiftable windows (lumigraph depth --shift-radius)")
         ->capture_default_str();
-    cmd->add_option("--depth-vote", args->depth_vote, depth_vote_help("--depth estimate"))->capture_default_str();
+    cmd->add_option("--depth-vote", args->depth_vote,
+                    fmt::format("--depth estimate: nodes within this many ST spacings vote on each ray's surface "
+                                "(1..{}; 0 = {}, the radius for estimated depth maps; docs/depth.md)",
+                                max_depth_vote_radius, depth_vote_radius_for(DepthOrigin::estimated)))
+        ->capture_default_str();
     cmd->add_option("--depth-truncate", args->sweep.truncation,
                     "--depth estimate: truncated costs (lumigraph depth --truncate)")
         ->capture_default_str();

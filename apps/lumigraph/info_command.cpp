@@ -46,7 +46,8 @@ nlohmann::json info_json(const std::string& file, const ContainerInfo& info) {
              {"ratio", double(g.sample_bytes()) / double(std::max<std::uint64_t>(1, info.slab_stored_bytes[i]))},
              {"stored_bytes", info.slab_stored_bytes[i]},
              {"depth", bool(info.slab_has_depth[i])},
-             {"depth_origin", depth_origin_name(info.slab_depth_origins[i])}});
+             {"depth_origin", info.slab_has_depth[i] ? nlohmann::json(depth_origin_name(info.slab_depth_origins[i]))
+                                                     : nlohmann::json(nullptr)}});
     }
     return {{"file", utf8_or_escaped(file)},
             {"schema_version", info.schema_version},

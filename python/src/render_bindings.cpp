@@ -40,8 +40,9 @@ RenderRequest render_request(const std::string& method, const std::string& basis
         if (depth != "plane" && depth != "stored") fail("depth '{}' is not one of: plane, stored", depth);
         r.options.depth = depth == "stored" ? DepthSource::stored : DepthSource::plane;
         if (depth_vote < 0 || depth_vote > max_depth_vote_radius)
-            fail("depth_vote {} is outside 0..{} (ST node spacings; 0 = from the depth maps' origin)", depth_vote,
-                 max_depth_vote_radius);
+            fail("depth_vote {}: the depth vote's radius must be 1 .. {} node spacings, or 0 (from the depth maps' "
+                 "origin)",
+                 depth_vote, max_depth_vote_radius);
         r.options.depth_vote_radius = depth_vote;
         if (threads < 0 || threads > WorkerPool::max_threads)
             fail("threads {} is outside 0..{} (0 = all cores)", threads, WorkerPool::max_threads);

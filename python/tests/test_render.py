@@ -166,7 +166,7 @@ def test_depth_maps_render_as_the_cli_flag(cli, view, tmp_path, method):
     assert np.array_equal(narrow, lumigraph.read_image(str(png)))
     with pytest.raises(ValueError, match="depth 'nowhere'"):
         lf.render(view, depth="nowhere")
-    with pytest.raises(ValueError, match="depth_vote 9 is outside 0..8"):
+    with pytest.raises(ValueError, match="depth_vote 9: the depth vote's radius must be 1 .. 8 node spacings, or 0"):
         lf.render(view, depth="stored", depth_vote=9)
 
 

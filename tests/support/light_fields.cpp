@@ -126,7 +126,8 @@ LightField with_noisy_depth(const LightField& lf, float amplitude, unsigned seed
         std::uniform_real_distribution<float> noise(-amplitude, amplitude);
         for (float& z : noisy)
             if (!std::isnan(z)) z += noise(random);
-        slabs[s].set_depth(std::make_shared<const std::vector<float>>(std::move(noisy)), slabs[s].depth_origin(),
+        // (The noise stands in for an estimate's errors.)
+        slabs[s].set_depth(std::make_shared<const std::vector<float>>(std::move(noisy)), DepthOrigin::estimated,
                            "noisy");
     }
     return LightField(std::move(slabs));

@@ -11,7 +11,8 @@ namespace lumigraph {
 
 void check_render_options(const RenderOptions& options) {
     if (options.depth_vote_radius < 0 || options.depth_vote_radius > max_depth_vote_radius)
-        fail("--depth-vote {}: the depth vote's radius must be 1 .. {} node spacings (0: from the depth maps' origin)",
+        fail("--depth-vote {}: the depth vote's radius must be 1 .. {} node spacings, or 0 (from the depth maps' "
+             "origin)",
              options.depth_vote_radius, max_depth_vote_radius);
 }
 

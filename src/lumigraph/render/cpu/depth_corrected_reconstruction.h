@@ -68,7 +68,8 @@ Color4 shade_with_depth(const Slab& slab, Basis basis, const SlabHit& hit, int v
 /// The depth shade_with_depth gives the ray (the candidates and their vote above); (0, 0, 0) for a slab without depth.
 RayDepth ray_depth(const Slab& slab, const SlabHit& hit, int vote_radius);
 
-/// Every pixel of `camera` through reconstruct_ray_with_depth (the oracle of rt --depth stored), rounded to RGBA8.
+/// Every pixel of `camera` through reconstruct_ray_with_depth (the oracle of rt --depth stored at the same radius;
+/// RenderOptions' default resolves the radius by the depth maps' origin, this one takes it as given), rounded to RGBA8.
 Image reconstruct_reference_with_depth(const LightField& lf, Basis basis, const Camera& camera, Rgba8 background = {},
                                        int vote_radius = default_depth_vote_radius);
 

@@ -196,21 +196,30 @@ bool block_covered(const SwFrame& f, int x0, int x1, int y0, int y1) {
     const SlabRaySetup& s = f.rt.slabs[0];
     const SwSlabSetup& w = f.slabs[0];
     if (!s.eye_can_see || w.width < 2 || w.height < 2 || !w.column_offset.empty()) return false;
-    // a + b v within [lo, hi] with room for float's rounding of both terms.
-    auto inside = [](double a, double b, double v, double lo, double hi) {
-        const double x = a + b * v, room = 1e-3 + 1e-5 * (std::abs(a) + std::abs(b * v));
+    // Float's rounding, with room to spare: of a ray component (the sum of its three terms' sizes m) and of q = R.x /
+    // R.z (err_q), then of the index a + b q.
+    constexpr double eps = 8 * 0x1p-24;
+    auto inside = [](double a, double b, double q, double err_q, double lo, double hi) {
+        const double x = a + b * q, room = 1e-3 + 1e-5 * (std::abs(a) + std::abs(b * q)) + std::abs(b) * err_q;
         return x >= lo + room && x <= hi - room;
     };
     for (const int y : {y0, y1 - 1})
         for (const int x : {x0, x1 - 1}) {
             // film_ray's components: r0 + y dy + x dx.
-            auto ray = [&](int axis) { return double(s.r0[axis]) + double(y) * s.dy[axis] + double(x) * s.dx[axis]; };
-            const double rz = ray(2);
-            if (!(rz < -1e-6 * (std::abs(double(s.r0[2])) + std::abs(double(s.dx[2])) + std::abs(double(s.dy[2])))))
-                return false;
-            const double q = ray(0) / rz, p = ray(1) / rz;
-            if (!inside(s.sigma_a, s.sigma_b, q, 0, s.ns - 1) || !inside(s.tau_a, s.tau_b, p, 0, s.nt - 1) ||
-                !inside(s.mu_a, s.mu_b, q, -0.5, s.nu - 0.5) || !inside(s.nu_a, s.nu_b, p, -0.5, s.nv - 0.5))
+            double r[3], m[3];
+            for (int axis = 0; axis < 3; ++axis) {
+                r[axis] = double(s.r0[axis]) + double(y) * s.dy[axis] + double(x) * s.dx[axis];
+                m[axis] =
+                    std::abs(double(s.r0[axis])) + std::abs(double(y) * s.dy[axis]) + std::abs(double(x) * s.dx[axis]);
+            }
+            if (!(r[2] < -1e3 * eps * m[2])) return false; // R.z < 0 however it rounds
+            const double q = r[0] / r[2], p = r[1] / r[2];
+            const double err_q = eps * (m[0] + std::abs(q) * m[2]) / std::abs(r[2]);
+            const double err_p = eps * (m[1] + std::abs(p) * m[2]) / std::abs(r[2]);
+            if (!inside(s.sigma_a, s.sigma_b, q, err_q, 0, s.ns - 1) ||
+                !inside(s.tau_a, s.tau_b, p, err_p, 0, s.nt - 1) ||
+                !inside(s.mu_a, s.mu_b, q, err_q, -0.5, s.nu - 0.5) ||
+                !inside(s.nu_a, s.nu_b, p, err_p, -0.5, s.nv - 0.5))
                 return false;
         }
     return true;

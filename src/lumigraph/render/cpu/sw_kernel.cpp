@@ -18,6 +18,9 @@
 
 #include <algorithm>
 #include <cmath>
+#if HWY_ARCH_X86
+#include <xmmintrin.h> // _mm_sfence
+#endif
 #include <utility>
 
 HWY_BEFORE_NAMESPACE();
@@ -271,6 +274,9 @@ FetchCounts SwWarpBlock(const SwFrame& f, int x0, int x1, int y0, int y1, std::u
     } else {
         for (int y = y0; y < y1; ++y) general_row(y);
     }
+#if HWY_ARCH_X86
+    _mm_sfence(); // (the film's streamed stores, ordered before the work queue says the block is done)
+#endif
     return {vectors, windows.vectors, covered};
 }
 
@@ -303,8 +309,9 @@ FetchCounts sw_reconstruct_block(const SwFrame& frame, int slab, int x0, int x1,
     // once; the rest of a pixels row gets the background.
     constexpr int vector = 16;
     auto cut = [&](int y) {
-        const int a = x0 + (std::clamp(int(w.row_begin[std::size_t(y)]), x0, x1) - x0) / vector * vector;
-        const int b = std::clamp(int(w.row_end[std::size_t(y)]), a, x1);
+        const int begin = w.row_begin[std::size_t(y)], end = w.row_end[std::size_t(y)];
+        if (begin >= x1 || end <= x0 || begin >= end) return std::pair{x0, x0}; // nothing of this tile
+        const int a = x0 + (std::max(begin, x0) - x0) / vector * vector, b = std::min(end, x1);
         return std::pair{a, std::min(x1, a + (b - a + vector - 1) / vector * vector)};
     };
     FetchCounts counts;
