@@ -12,18 +12,15 @@ namespace {
 /// z = `z` (slab space); `r` unchanged where a corner ray does not reach the plane (the footprint is unbounded).
 Rect clip_to_frustum(Rect r, const Camera& c, double z, double inset) {
     constexpr double inf = std::numeric_limits<double>::infinity();
-    const Vec3 e = c.eye;
+    double corners[4][2];
+    if (!film_corners_on_plane(c, z, inset, corners)) return r;
     Rect box{inf, -inf, inf, -inf};
-    for (const double py : {inset, c.height - inset})
-        for (const double px : {inset, c.width - inset}) {
-            const Vec3 ray = c.ray_direction(px, py);
-            if (!(ray.z < 0)) return r;
-            const double t = (z - e.z) / ray.z;
-            box.x0 = std::min(box.x0, e.x + t * ray.x);
-            box.x1 = std::max(box.x1, e.x + t * ray.x);
-            box.y0 = std::min(box.y0, e.y + t * ray.y);
-            box.y1 = std::max(box.y1, e.y + t * ray.y);
-        }
+    for (const auto& p : corners) {
+        box.x0 = std::min(box.x0, p[0]);
+        box.x1 = std::max(box.x1, p[0]);
+        box.y0 = std::min(box.y0, p[1]);
+        box.y1 = std::max(box.y1, p[1]);
+    }
     r.x0 = std::max(r.x0, box.x0);
     r.x1 = std::min(r.x1, box.x1);
     r.y0 = std::max(r.y0, box.y0);
@@ -32,6 +29,20 @@ Rect clip_to_frustum(Rect r, const Camera& c, double z, double inset) {
 }
 
 } // namespace
+
+bool film_corners_on_plane(const Camera& c, double z, double inset, double out[4][2]) {
+    const double px[4] = {inset, c.width - inset, c.width - inset, inset};
+    const double py[4] = {inset, inset, c.height - inset, c.height - inset};
+    const Vec3 e = c.eye;
+    for (int n = 0; n < 4; ++n) {
+        const Vec3 ray = c.ray_direction(px[n], py[n]);
+        if (!(ray.z < 0)) return false;
+        const double t = (z - e.z) / ray.z;
+        out[n][0] = e.x + t * ray.x;
+        out[n][1] = e.y + t * ray.y;
+    }
+    return true;
+}
 
 Rect visible_st_region(const SlabGeometry& g, const Camera& c, double inset) {
     const Vec3 e = c.eye;

@@ -104,14 +104,11 @@ void cut_rows_to_footprint(const Camera& c, SwSlabSetup& w) {
     struct Point {
         double x, y;
     };
+    double corners[4][2];
+    if (!film_corners_on_plane(c, 0.0, 0.5, corners)) return;
     Point quad[4];
-    const double corners[4][2] = {
-        {0.5, 0.5}, {c.width - 0.5, 0.5}, {c.width - 0.5, c.height - 0.5}, {0.5, c.height - 0.5}};
     for (int n = 0; n < 4; ++n) {
-        const Vec3 ray = c.ray_direction(corners[n][0], corners[n][1]);
-        if (!(ray.z < 0)) return;
-        const double t = -c.eye.z / ray.z;
-        quad[n] = {(c.eye.x + t * ray.x - w.origin_x) / w.pitch_x, (c.eye.y + t * ray.y - w.origin_y) / w.pitch_y};
+        quad[n] = {(corners[n][0] - w.origin_x) / w.pitch_x, (corners[n][1] - w.origin_y) / w.pitch_y};
         if (!std::isfinite(quad[n].x) || !std::isfinite(quad[n].y)) return;
     }
     w.row_begin.assign(std::size_t(w.height), 0);
