@@ -6,6 +6,7 @@ set(LUMIGRAPH_FOUNDATION_SOURCES
   compress/bc1_codec.cpp
   compress/compressed_rows.cpp
   compress/s3tc_block_decoder.cpp
+  compress/s3tc_block_rows.cpp
   compress/compressed_slab.cpp
   compress/sample_error.cpp
   compress/vq_codec.cpp

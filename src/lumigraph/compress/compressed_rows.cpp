@@ -3,6 +3,7 @@
 
 #include "lumigraph/compress/bc1_codec.h"
 #include "lumigraph/compress/s3tc_block_decoder.h"
+#include "lumigraph/compress/s3tc_block_rows.h"
 #include "lumigraph/compress/vq_codec.h"
 #include "lumigraph/core/error.h"
 
@@ -71,11 +72,16 @@ void decode_node_rows(const CompressedSlab& slab, int i, int k, int v0, int v1, 
         const int bu = bc1_blocks_along(g.nu);
         const std::uint8_t* blocks = s3tc_node_blocks(slab, i, k);
         const std::size_t block_bytes = s3tc_block_bytes(slab.codec);
-        for (int by = v0 / 4; by * 4 < v1; ++by)
-            for (int bx = 0; bx < bu; ++bx)
-                decode_s3tc_block(slab.codec, blocks + (std::size_t(by) * bu + bx) * block_bytes,
-                                  node_image + std::size_t(by * 4) * g.nu + bx * 4, std::size_t(g.nu),
-                                  std::min(4, g.nu - bx * 4), std::min(4, v1 - by * 4));
+        for (int by = v0 / 4; by * 4 < v1; ++by) {
+            const std::uint8_t* row = blocks + std::size_t(by) * bu * block_bytes;
+            Rgba8* out = node_image + std::size_t(by * 4) * g.nu;
+            const int height = std::min(4, v1 - by * 4);
+            const int whole = height == 4 ? g.nu / 4 : 0; // the blocks of 4x4 texels inside the image
+            decode_s3tc_block_row(slab.codec, row, whole, out, std::size_t(g.nu));
+            for (int bx = whole; bx < bu; ++bx)
+                decode_s3tc_block(slab.codec, row + std::size_t(bx) * block_bytes, out + bx * 4, std::size_t(g.nu),
+                                  std::min(4, g.nu - bx * 4), height);
+        }
         return;
     }
     const VqGrid grid(slab);
