@@ -22,13 +22,32 @@ struct VqGrid {
           bv(vq_blocks_along(s.geometry.nv, s.block.bv)), bu(vq_blocks_along(s.geometry.nu, s.block.bu)) {}
 };
 
+/// Where UV row l of node (i, k) lies in the VQ blocks: the index of its first block (the rest follow along u) and
+/// the row's offset inside each of their codewords.
+struct VqRow {
+    std::size_t first_block, offset;
+};
+
+VqRow vq_row_at(const CompressedSlab& s, const VqGrid& grid, int i, int k, int l) {
+    const VqBlockShape& b = s.block;
+    return {((std::size_t(k / b.bt) * grid.bs + i / b.bs) * grid.bv + l / b.bv) * grid.bu,
+            ((std::size_t(k % b.bt) * b.bs + i % b.bs) * b.bv + l % b.bv) * b.bu * 4};
+}
+
 /// The codeword row of node (i, k), UV row l, starting at UV block ju: bu samples.
 const std::uint8_t* vq_row(const CompressedSlab& s, const VqGrid& grid, int i, int k, int l, int ju) {
-    const VqBlockShape& b = s.block;
-    const std::size_t n = ((std::size_t(k / b.bt) * grid.bs + i / b.bs) * grid.bv + l / b.bv) * grid.bu + ju;
-    const std::size_t dims = std::size_t(b.samples()) * 4;
-    return s.codebook.data() + s.indices[n] * dims +
-           ((std::size_t(k % b.bt) * b.bs + i % b.bs) * b.bv + l % b.bv) * b.bu * 4;
+    const VqRow r = vq_row_at(s, grid, i, k, l);
+    return s.codebook.data() + s.indices[r.first_block + std::size_t(ju)] * std::size_t(s.block.samples()) * 4 +
+           r.offset;
+}
+
+/// Row `r`'s blocks 0 .. count - 1 into out, bu samples each (Bu: bu where the compiler may know it, else 0).
+template <int Bu> void copy_codeword_rows(const CompressedSlab& s, const VqRow& r, int count, Rgba8* out) {
+    const std::size_t bytes = std::size_t(Bu > 0 ? Bu : s.block.bu) * 4, dims = std::size_t(s.block.samples()) * 4;
+    const std::uint8_t* row = s.codebook.data() + r.offset;
+    const std::uint16_t* index = s.indices.data() + r.first_block;
+    auto* dst = reinterpret_cast<std::uint8_t*>(out);
+    for (int ju = 0; ju < count; ++ju) std::memcpy(dst + std::size_t(ju) * bytes, row + index[ju] * dims, bytes);
 }
 
 const std::uint8_t* s3tc_node_blocks(const CompressedSlab& s, int i, int k) {
@@ -85,13 +104,24 @@ void decode_node_rows(const CompressedSlab& slab, int i, int k, int v0, int v1, 
         return;
     }
     const VqGrid grid(slab);
-    const int bu = slab.block.bu;
-    for (int l = v0; l < v1; ++l)
-        for (int ju = 0; ju < grid.bu; ++ju) {
-            const int w = std::min(bu, g.nu - ju * bu);
-            std::memcpy(node_image + std::size_t(l) * g.nu + std::size_t(ju) * bu, vq_row(slab, grid, i, k, l, ju),
-                        std::size_t(w) * 4);
+    const int bu = slab.block.bu, whole = g.nu / bu; // the blocks wholly inside a row
+    for (int l = v0; l < v1; ++l) {
+        const VqRow r = vq_row_at(slab, grid, i, k, l);
+        Rgba8* out = node_image + std::size_t(l) * g.nu;
+        switch (bu) { // copies of a size the compiler knows: one move each
+        case 2:
+            copy_codeword_rows<2>(slab, r, whole, out);
+            break;
+        case 4:
+            copy_codeword_rows<4>(slab, r, whole, out);
+            break;
+        default:
+            copy_codeword_rows<0>(slab, r, whole, out);
+            break;
         }
+        for (int ju = whole; ju < grid.bu; ++ju)
+            std::memcpy(out + std::size_t(ju) * bu, vq_row(slab, grid, i, k, l, ju), std::size_t(g.nu - ju * bu) * 4);
+    }
 }
 
 Rgba8 decode_sample(const CompressedSlab& slab, int i, int k, std::size_t n) {
