@@ -110,31 +110,38 @@ TEST(DecodedTileCache, RtAndSwGiveTheBitsOfTheWholeDecodedSlab) {
     const std::vector<Camera> views = moving_views();
     for (const Encoded& e : encodings()) {
         const LightField whole({decode_compressed_slab(e.slab, pool, e.name)});
-        for (const char* method : {"rt", "sw"})
-            for (const Basis basis : {Basis::bilinear, Basis::constant, Basis::linear, Basis::cubic}) {
-                RenderOptions o;
-                o.basis = basis;
-                // A budget of a few bands: most frames evict and decode again.
-                DecodedTileCache cache(stored(e.slab), 6 * 42 * 4 * 4, "test", 4);
-                TileDecodingRenderer cached(method, cache, o, pool);
-                const auto reference = make_renderer(method, whole, o, pool);
-                std::int64_t decoded = 0, evicted = 0;
-                for (std::size_t n = 0; n < views.size(); ++n) {
-                    Image a, b;
-                    reference->render(views[n], a);
-                    const FrameStats s = cached.render(views[n], b);
-                    EXPECT_TRUE(same_image(a, b))
-                        << e.name << " " << method << " " << basis_name(basis) << " view " << n;
-                    decoded += std::int64_t(s.counters.get("decoded_tiles"));
-                    evicted += std::int64_t(s.counters.get("evicted_tiles"));
-                    EXPECT_TRUE(s.counters.has("decode_ms"));
-                    if (s.counters.get("over_budget") == 0) {
-                        EXPECT_LE(cache.resident_bytes(), cache.budget_bytes()) << "view " << n;
+        // A budget of a few bands (most frames evict and decode again), and one that holds every band (the whole
+        // reservation committed up front, in huge pages).
+        for (const bool all_bands : {false, true})
+            for (const char* method : {"rt", "sw"})
+                for (const Basis basis : {Basis::bilinear, Basis::constant, Basis::linear, Basis::cubic}) {
+                    SCOPED_TRACE(all_bands ? "every band" : "a few bands");
+                    RenderOptions o;
+                    o.basis = basis;
+                    DecodedTileCache cache(stored(e.slab), all_bands ? e.slab.geometry.sample_bytes() : 6 * 42 * 4 * 4,
+                                           "test", 4);
+                    TileDecodingRenderer cached(method, cache, o, pool);
+                    const auto reference = make_renderer(method, whole, o, pool);
+                    std::int64_t decoded = 0, evicted = 0;
+                    for (std::size_t n = 0; n < views.size(); ++n) {
+                        Image a, b;
+                        reference->render(views[n], a);
+                        const FrameStats s = cached.render(views[n], b);
+                        EXPECT_TRUE(same_image(a, b))
+                            << e.name << " " << method << " " << basis_name(basis) << " view " << n;
+                        decoded += std::int64_t(s.counters.get("decoded_tiles"));
+                        evicted += std::int64_t(s.counters.get("evicted_tiles"));
+                        EXPECT_TRUE(s.counters.has("decode_ms"));
+                        if (s.counters.get("over_budget") == 0) {
+                            EXPECT_LE(cache.resident_bytes(), cache.budget_bytes()) << "view " << n;
+                        }
                     }
+                    EXPECT_GT(decoded, 0);
+                    if (all_bands)
+                        EXPECT_EQ(evicted, 0);
+                    else
+                        EXPECT_GT(evicted, 0) << "the budget was meant to force evictions";
                 }
-                EXPECT_GT(decoded, 0);
-                EXPECT_GT(evicted, 0) << "the budget was meant to force evictions";
-            }
     }
 }
 

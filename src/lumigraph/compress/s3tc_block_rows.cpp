@@ -24,8 +24,7 @@ using V = hn::Vec<D>;
 using M = hn::Mask<D>;
 
 /// x / divisor for 0 <= x <= 255 * divisor, as (x * multiplier) >> shift (exact there: s3tc_block_rows_test).
-template <unsigned Multiplier, int Shift>
-HWY_INLINE V divide(V x) {
+template <unsigned Multiplier, int Shift> HWY_INLINE V divide(V x) {
     return hn::ShiftRight<Shift>(hn::Mul(x, hn::Set(D(), Multiplier)));
 }
 HWY_INLINE V third(V x) {
@@ -74,8 +73,7 @@ HWY_INLINE void palette(V endpoints, bool bc3, V p[4]) {
 }
 
 /// Texel t's colour: palette entry (indices >> 2t) & 3.
-template <int T>
-HWY_INLINE V colour_of(V indices, const V p[4]) {
+template <int T> HWY_INLINE V colour_of(V indices, const V p[4]) {
     const D d;
     const M lo = hn::TestBit(indices, hn::Set(d, 1u << (2 * T))), hi = hn::TestBit(indices, hn::Set(d, 2u << (2 * T)));
     return hn::IfThenElse(hi, hn::IfThenElse(lo, p[3], p[2]), hn::IfThenElse(lo, p[1], p[0]));
@@ -88,9 +86,11 @@ HWY_INLINE void alpha_palette(V ends, V alpha[8]) {
     const M six = hn::Gt(a0, a1); // six interpolated alphas; else four, then 0 and 255
     alpha[0] = a0;
     alpha[1] = a1;
-    auto mix = [&](unsigned wa, unsigned wb) { return hn::Add(hn::Mul(a0, hn::Set(d, wa)), hn::Mul(a1, hn::Set(d, wb))); };
+    auto mix = [&](unsigned wa, unsigned wb) {
+        return hn::Add(hn::Mul(a0, hn::Set(d, wa)), hn::Mul(a1, hn::Set(d, wb)));
+    };
     for (unsigned i = 1; i < 7; ++i) {
-        const V sixth = divide<2341, 14>(mix(7 - i, i)); // / 7
+        const V sixth = divide<2341, 14>(mix(7 - i, i));                                          // / 7
         const V fifth = i < 5 ? divide<1639, 13>(mix(5 - i, i)) : hn::Set(d, i == 5 ? 0u : 255u); // / 5
         alpha[1 + i] = hn::IfThenElse(six, sixth, fifth);
     }
@@ -98,8 +98,7 @@ HWY_INLINE void alpha_palette(V ends, V alpha[8]) {
 
 /// Texel t's alpha: alpha palette entry of the 3 bits at bit 3t of the 48 index bits (bits 0-15 in the high half
 /// of `lo`, 16-47 in `hi`).
-template <int T>
-HWY_INLINE V alpha_of(V lo, V hi, const V alpha[8]) {
+template <int T> HWY_INLINE V alpha_of(V lo, V hi, const V alpha[8]) {
     const D d;
     constexpr int bit = 3 * T;
     V index;
@@ -117,8 +116,7 @@ HWY_INLINE V alpha_of(V lo, V hi, const V alpha[8]) {
     return hn::IfThenElse(b2, high, low);
 }
 
-template <bool Bc3>
-HWY_INLINE void decode_vector(const std::uint8_t* blocks, std::uint32_t* dst, std::size_t stride) {
+template <bool Bc3> HWY_INLINE void decode_vector(const std::uint8_t* blocks, std::uint32_t* dst, std::size_t stride) {
     const D d;
     V endpoints, indices, alpha_lo, alpha_hi;
     const auto* words = reinterpret_cast<const std::uint32_t*>(blocks);
@@ -135,14 +133,17 @@ HWY_INLINE void decode_vector(const std::uint8_t* blocks, std::uint32_t* dst, st
     auto texel = [&](auto t) {
         constexpr int T = decltype(t)::value;
         const V c = colour_of<T>(indices, p);
-        if constexpr (!Bc3) return c;
-        else return hn::Or(hn::And(c, rgb), hn::ShiftLeft<24>(alpha_of<T>(alpha_lo, alpha_hi, alpha)));
+        if constexpr (!Bc3)
+            return c;
+        else
+            return hn::Or(hn::And(c, rgb), hn::ShiftLeft<24>(alpha_of<T>(alpha_lo, alpha_hi, alpha)));
     };
     using std::integral_constant;
     auto row = [&](auto y) {
         constexpr int Y = decltype(y)::value;
-        hn::StoreInterleaved4(texel(integral_constant<int, 4 * Y>()), texel(integral_constant<int, 4 * Y + 1>()), texel(integral_constant<int, 4 * Y + 2>()),
-                              texel(integral_constant<int, 4 * Y + 3>()), d, dst + Y * stride);
+        hn::StoreInterleaved4(texel(integral_constant<int, 4 * Y>()), texel(integral_constant<int, 4 * Y + 1>()),
+                              texel(integral_constant<int, 4 * Y + 2>()), texel(integral_constant<int, 4 * Y + 3>()), d,
+                              dst + Y * stride);
     };
     row(integral_constant<int, 0>());
     row(integral_constant<int, 1>());

@@ -28,21 +28,26 @@ constexpr int populate_write = 23; // Linux's value; older headers lack it
 struct DecodedTileCache::Reservation {
     void* base = nullptr;
     std::size_t bytes = 0;
-    /// `huge`: the budget holds every band, so whole 2 MiB pages cannot make the resident set exceed it.
-    Reservation(std::size_t n, const std::string& source, bool huge) : bytes(std::max<std::size_t>(n, 1)) {
+    bool whole = false; ///< every page committed when the reservation was made
+    /// `all_bands`: the budget holds every band, so the whole range may be committed.
+    Reservation(std::size_t n, const std::string& source, bool all_bands) : bytes(std::max<std::size_t>(n, 1)) {
         base = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
         if (base == MAP_FAILED)
             fail("{}: cannot reserve {} MiB of address space for decoded samples: {}", source, bytes >> 20,
                  std::strerror(errno));
-        // Otherwise a 16 KiB band must not commit a 2 MiB huge page. Where it may, the commits cost far less: on
-        // this project's VMs a moving path's bands (fruit, sw, 512^2) decode in 0.65 ms a frame instead of 2.3.
-        madvise(base, bytes, huge ? MADV_HUGEPAGE : MADV_NOHUGEPAGE);
+        // Where the budget holds every band, the whole range is committed now, in 2 MiB pages, as reading a raw
+        // slab would (fruit's 256 MiB: 12-14 ms on this project's VMs): committed as bands first decode, the same
+        // pages cost fruit's first frame about 200 ms and later frames of a moving path 12-25 ms wherever they
+        // reached new ones (docs/compression.md). Otherwise a 16 KiB band must not commit a 2 MiB huge page.
+        madvise(base, bytes, all_bands ? MADV_HUGEPAGE : MADV_NOHUGEPAGE);
+        if (all_bands) whole = madvise(base, bytes, populate_write) == 0; // (MADV_POPULATE_WRITE: Linux 5.14)
     }
     ~Reservation() { munmap(base, bytes); }
     /// Commits the pages of [p, p + n) in one call: on this project's VMs a page fault costs about 100 us, a page
     /// committed by MADV_POPULATE_WRITE in a long run about 2.4 us (docs/compression.md). Where the kernel lacks it
     /// (before 5.14), the decode's own writes fault the pages in.
     void commit(const void* p, std::size_t n) const {
+        if (whole) return;
         const std::uintptr_t page = std::uintptr_t(sysconf(_SC_PAGESIZE));
         const std::uintptr_t lo = std::uintptr_t(p) / page * page;
         const std::uintptr_t hi = (std::uintptr_t(p) + n + page - 1) / page * page;
