@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // One BC1 (DXT1) or BC3 (DXT5) block decoded straight into rows of texels, bit for bit what libsquish's Decompress
-// gives (its arithmetic, not the GL's), with no intermediate block: 1.33x its rate here, for the decoded-tile cache,
-// which decodes a moving path's new bands every frame.
+// gives (its arithmetic, not the GL's), with no intermediate block: the oracle of the SIMD rows of blocks
+// (s3tc_block_rows.h), and the decoder of partial blocks at an image's edge and of single samples.
 #pragma once
 
 #include "lumigraph/compress/compressed_slab.h"
