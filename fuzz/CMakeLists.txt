@@ -22,6 +22,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(hwy REQUIRED)
 find_package(PkgConfig REQUIRED)
 # Debian's libsquish.pc names an include folder of "/include" (empty prefix): find the library directly.
 find_path(SQUISH_INCLUDE_DIR squish.h REQUIRED)
@@ -45,9 +46,11 @@ list(TRANSFORM LUMIGRAPH_FOUNDATION_SOURCES PREPEND ${lumigraph_src}/lumigraph/)
 add_library(lumigraph_io STATIC ${LUMIGRAPH_FOUNDATION_SOURCES})
 target_include_directories(lumigraph_io PUBLIC ${lumigraph_src})
 target_compile_options(lumigraph_io PRIVATE -fsanitize=fuzzer-no-link ${sanitizers})
+# The SIMD decoders (compress/s3tc_block_rows.cpp) for the targets the main sanitizer builds keep: AVX2, AVX-512, scalar.
+target_compile_definitions(lumigraph_io PRIVATE "HWY_DISABLED_TARGETS=(HWY_SSSE3|HWY_SSE4|HWY_AVX3_DL)")
 target_link_libraries(lumigraph_io
-  PUBLIC fmt::fmt nlohmann_json::nlohmann_json Threads::Threads PNG::PNG JPEG::JPEG hdf5::hdf5 squish::squish PkgConfig::ZSTD PkgConfig::DEFLATE
-         ${CMAKE_DL_LIBS}
+  PUBLIC fmt::fmt nlohmann_json::nlohmann_json Threads::Threads PNG::PNG JPEG::JPEG hdf5::hdf5 squish::squish hwy::hwy
+         PkgConfig::ZSTD PkgConfig::DEFLATE ${CMAKE_DL_LIBS}
   PRIVATE lumigraph_fuzz_warnings)
 
 # lumigraph_fuzzer(NAME): fuzz/NAME.cpp linked with libFuzzer's main.
