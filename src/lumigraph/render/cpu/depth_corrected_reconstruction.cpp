@@ -52,9 +52,10 @@ std::optional<Color4> surface_colour(const Slab& slab, int i, int k, const Bilin
         total = 1;
     }
     Color4 c{};
+    const double inverse = 1 / total; // (one division, not four)
     for (int t = 0; t < 4; ++t) {
         const Rgba8 p = img[taps.at[t]];
-        const double f = w[t] / total;
+        const double f = w[t] * inverse;
         c[0] += f * p.r;
         c[1] += f * p.g;
         c[2] += f * p.b;
@@ -79,26 +80,30 @@ using depth_rule::far_z;
 using depth_rule::is_far;
 using depth_rule::same_surface;
 
-/// The ray's point at depth z as the nodes look it up: the line parameter of uv_for_node from a node through it is the
-/// same for every node (all lie on the ST plane), so it is found once per depth.
+/// The ray's point at depth z as the nodes look it up. The line from node n (on the ST plane) through it meets the UV
+/// plane at k p + (1 - k) n, k = st_z / (st_z - z) the same for every node, so each node's continuous sample indices
+/// are affine in its indices: mu = mu0 + i mu_step, nu = nu0 + k nu_step, found once per depth instead of a node
+/// position and two divisions per node (docs/depth.md).
 struct DepthPoint {
     double x = 0, y = 0, z = 0, k = 1;
+    double mu0 = 0, mu_step = 0, nu0 = 0, nu_step = 0;
 };
 
 DepthPoint depth_point(const SlabGeometry& g, const RayInSlab& r, double z) {
-    return {r.x_at(z, g.st_z), r.y_at(z, g.st_z), z, g.st_z / (g.st_z - z)};
+    DepthPoint p{r.x_at(z, g.st_z), r.y_at(z, g.st_z), z, g.st_z / (g.st_z - z)};
+    const double su = g.nu / g.uv.width(), sv = g.nv / g.uv.height();
+    const double node_dx = g.st.width() / (g.ns - 1), node_dy = g.st.height() / (g.nt - 1);
+    p.mu0 = (p.k * p.x + (1 - p.k) * g.st.x0 - g.uv.x0) * su - 0.5;
+    p.mu_step = (1 - p.k) * node_dx * su;
+    p.nu0 = (p.k * p.y + (1 - p.k) * g.st.y0 - g.uv.y0) * sv - 0.5;
+    p.nu_step = (1 - p.k) * node_dy * sv;
+    return p;
 }
 
-/// Node (i, k)'s continuous sample indices of p: uv_for_node's arithmetic.
-void node_lookup(const SlabGeometry& g, const DepthPoint& p, int i, int k, double& mu, double& nu) {
-    double x = p.x, y = p.y;
-    if (p.z != 0) {
-        const Vec3 n = g.node_position(i, k);
-        x = n.x + p.k * (p.x - n.x);
-        y = n.y + p.k * (p.y - n.y);
-    }
-    mu = g.mu_of(x);
-    nu = g.nu_of(y);
+/// Node (i, k)'s continuous sample indices of p.
+void node_lookup(const DepthPoint& p, int i, int k, double& mu, double& nu) {
+    mu = p.mu0 + i * p.mu_step;
+    nu = p.nu0 + k * p.nu_step;
 }
 
 /// Node (i, k)'s fixed point along the ray: a depth z at which the node's own map, looked up where the line from it
@@ -109,7 +114,7 @@ double node_fixed_point(const Slab& slab, const RayInSlab& r, int i, int k, doub
     const float* d = slab.node_depth(i, k);
     auto depth_seen = [&](double z) {
         double mu = 0, nu = 0;
-        node_lookup(g, depth_point(g, r, z), i, k, mu, nu);
+        node_lookup(depth_point(g, r, z), i, k, mu, nu);
         return depth_over_taps(d, bilinear_taps(g, mu, nu), edge);
     };
     double z = start;
@@ -175,7 +180,7 @@ RayDepth depth_proxy(const Slab& slab, const SlabHit& hit, const RayInSlab& r, i
             const int i = std::clamp(ui, 0, g.ns - 1), k = std::clamp(uk, 0, g.nt - 1);
             const double node =
                 std::max(0.0, reach - std::abs(ui - hit.sigma)) * std::max(0.0, reach - std::abs(uk - hit.tau));
-            node_lookup(g, at, i, k, mu, nu);
+            node_lookup(at, i, k, mu, nu);
             if (!(mu >= -0.5 && mu <= g.nu - 0.5 && nu >= -0.5 && nu <= g.nv - 0.5)) continue; // outside its image
             const float* d = slab.node_depth(i, k);
             const BilinearTaps taps = bilinear_taps(g, mu, nu);
@@ -243,7 +248,7 @@ Color4 surface_at(const Slab& slab, Basis basis, const SlabHit& hit, const RayIn
     for (int j = 0; j < n; ++j) {
         if (w[j].weight == 0) continue;
         double mu = 0, nu = 0;
-        node_lookup(g, at, w[j].i, w[j].k, mu, nu);
+        node_lookup(at, w[j].i, w[j].k, mu, nu);
         const BilinearTaps taps = bilinear_taps(g, mu, nu);
         const std::optional<Color4> c = surface_colour(slab, w[j].i, w[j].k, taps, z, edge, far);
         if (!c) continue; // a miss this node has no sample of
@@ -254,7 +259,7 @@ Color4 surface_at(const Slab& slab, Basis basis, const SlabHit& hit, const RayIn
         total += weight;
     }
     if (total > 0)
-        for (double& c : sum) c /= total;
+        for (double& c : sum) c *= 1 / total;
     return sum; // a miss no node has a sample of: (0, 0, 0, 0), as a miss's samples are
 }
 

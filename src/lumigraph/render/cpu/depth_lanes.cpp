@@ -179,30 +179,35 @@ HWY_INLINE LaneRay lane_ray(const SlabGeometry& g, V sigma, V tau, V mu, V nu) {
 /// DepthPoint per lane.
 struct LanePoint {
     V x, y, z, k;
+    V mu0, mu_step, nu0, nu_step;
 };
 
 HWY_INLINE LanePoint lane_point(const SlabGeometry& g, const LaneRay& r, V z) {
     const D d;
-    const V st_z = hn::Set(d, g.st_z), f = hn::Div(z, st_z);
-    return {hn::Add(r.uv_x, hn::Mul(f, hn::Sub(r.st_x, r.uv_x))), hn::Add(r.uv_y, hn::Mul(f, hn::Sub(r.st_y, r.uv_y))),
-            z, hn::Div(st_z, hn::Sub(st_z, z))};
+    const V st_z = hn::Set(d, g.st_z), f = hn::Div(z, st_z), one = hn::Set(d, 1.0), half = hn::Set(d, 0.5);
+    LanePoint p;
+    p.x = hn::Add(r.uv_x, hn::Mul(f, hn::Sub(r.st_x, r.uv_x)));
+    p.y = hn::Add(r.uv_y, hn::Mul(f, hn::Sub(r.st_y, r.uv_y)));
+    p.z = z;
+    p.k = hn::Div(st_z, hn::Sub(st_z, z));
+    const V su = hn::Set(d, g.nu / g.uv.width()), sv = hn::Set(d, g.nv / g.uv.height());
+    const V node_dx = hn::Set(d, g.st.width() / (g.ns - 1)), node_dy = hn::Set(d, g.st.height() / (g.nt - 1));
+    const V rest = hn::Sub(one, p.k);
+    p.mu0 = hn::Sub(
+        hn::Mul(hn::Sub(hn::Add(hn::Mul(p.k, p.x), hn::Mul(rest, hn::Set(d, g.st.x0))), hn::Set(d, g.uv.x0)), su),
+        half);
+    p.mu_step = hn::Mul(hn::Mul(rest, node_dx), su);
+    p.nu0 = hn::Sub(
+        hn::Mul(hn::Sub(hn::Add(hn::Mul(p.k, p.y), hn::Mul(rest, hn::Set(d, g.st.y0))), hn::Set(d, g.uv.y0)), sv),
+        half);
+    p.nu_step = hn::Mul(hn::Mul(rest, node_dy), sv);
+    return p;
 }
 
 /// node_lookup per lane: node (i, k)'s continuous sample indices of p.
-HWY_INLINE void lane_lookup(const SlabGeometry& g, const LanePoint& p, V i, V k, V& mu, V& nu) {
-    const D d;
-    const V nx =
-        hn::Add(hn::Set(d, g.st.x0), hn::Div(hn::Mul(i, hn::Set(d, g.st.width())), hn::Set(d, double(g.ns - 1))));
-    const V ny =
-        hn::Add(hn::Set(d, g.st.y0), hn::Div(hn::Mul(k, hn::Set(d, g.st.height())), hn::Set(d, double(g.nt - 1))));
-    const M on_uv = hn::Eq(p.z, hn::Zero(d));
-    const V x = hn::IfThenElse(on_uv, p.x, hn::Add(nx, hn::Mul(p.k, hn::Sub(p.x, nx))));
-    const V y = hn::IfThenElse(on_uv, p.y, hn::Add(ny, hn::Mul(p.k, hn::Sub(p.y, ny))));
-    const V half = hn::Set(d, 0.5);
-    mu = hn::Sub(hn::Mul(hn::Div(hn::Sub(x, hn::Set(d, g.uv.x0)), hn::Set(d, g.uv.width())), hn::Set(d, double(g.nu))),
-                 half);
-    nu = hn::Sub(hn::Mul(hn::Div(hn::Sub(y, hn::Set(d, g.uv.y0)), hn::Set(d, g.uv.height())), hn::Set(d, double(g.nv))),
-                 half);
+HWY_INLINE void lane_lookup(const LanePoint& p, V i, V k, V& mu, V& nu) {
+    mu = hn::Add(p.mu0, hn::Mul(i, p.mu_step));
+    nu = hn::Add(p.nu0, hn::Mul(k, p.nu_step));
 }
 
 /// node_fixed_point per lane for the four nodes around each lane's ray at once (nodes[n]: i0 + n % 2, k0 + n / 2),
@@ -214,7 +219,7 @@ HWY_INLINE void lane_fixed_points(const Slab& slab, const LaneRay& r, const V i[
     const V tolerance = hn::Set(d, depth_rule::fixed_point_tolerance * g.st_z);
     auto depth_seen = [&](int n, V z) {
         V mu, nu;
-        lane_lookup(g, lane_point(g, r, z), i[n], k[n], mu, nu);
+        lane_lookup(lane_point(g, r, z), i[n], k[n], mu, nu);
         const LaneTaps t = lane_taps(g, mu, nu);
         V seen[4];
         LaneTexels(g, i[n], k[n], t).depths(slab, seen);
@@ -316,7 +321,7 @@ HWY_INLINE void lane_surface_at(const Slab& slab, Basis basis, V sigma, V tau, c
         if (hn::AllFalse(d, use)) continue;
         const V i = hn::LoadU(d, node_i[j]), k = hn::LoadU(d, node_k[j]);
         V node_mu, node_nu;
-        lane_lookup(g, at, i, k, node_mu, node_nu);
+        lane_lookup(at, i, k, node_mu, node_nu);
         const LaneTaps taps = lane_taps(g, node_mu, node_nu);
         const LaneTexels texels(g, i, k, taps);
         V depth[4], rgba[4][4];
@@ -335,14 +340,17 @@ HWY_INLINE void lane_surface_at(const Slab& slab, Basis basis, V sigma, V tau, c
         for (int t = 0; t < 4; ++t) tw[t] = hn::IfThenElse(all_four, taps.w[t], tw[t]);
         tap_total = hn::IfThenElse(all_four, one, tap_total);
         V c[4] = {hn::Zero(d), hn::Zero(d), hn::Zero(d), hn::Zero(d)};
+        const V inverse = hn::Div(one, tap_total);
         for (int t = 0; t < 4; ++t) {
-            const V f = hn::Div(tw[t], tap_total);
+            const V f = hn::Mul(tw[t], inverse);
             for (int ch = 0; ch < 4; ++ch) c[ch] = hn::Add(c[ch], hn::Mul(f, rgba[t][ch]));
         }
         // Occluded from this node: its weight cut (in float, as the per-ray code divides the float weight).
         const V seen = lane_depth_over_taps(depth, taps.w, edge);
         const M occluded = hn::AndNot(far, hn::Gt(seen, hn::Add(z, edge)));
-        const V cut = hn::PromoteTo(d, hn::Div(wf, hn::Set(df, depth_rule::occluded_weight_divisor)));
+        // (The divisor is a power of two: multiplying by its inverse gives the quotient's bits.)
+        static_assert(depth_rule::occluded_weight_divisor == 64);
+        const V cut = hn::PromoteTo(d, hn::Mul(wf, hn::Set(df, 1.0f / 64)));
         const V weight = hn::IfThenElse(occluded, cut, w);
         const M adds = hn::AndNot(hn::And(none, far), use);
         for (int ch = 0; ch < 4; ++ch)
@@ -350,7 +358,8 @@ HWY_INLINE void lane_surface_at(const Slab& slab, Basis basis, V sigma, V tau, c
         total = hn::IfThenElse(adds, hn::Add(total, weight), total);
     }
     const M some = hn::Gt(total, hn::Zero(d));
-    for (int ch = 0; ch < 4; ++ch) out[ch] = hn::IfThenElse(some, hn::Div(sum[ch], total), sum[ch]);
+    const V inverse = hn::Div(one, total);
+    for (int ch = 0; ch < 4; ++ch) out[ch] = hn::IfThenElse(some, hn::Mul(sum[ch], inverse), sum[ch]);
 }
 
 /// RayDepth per lane.
@@ -384,7 +393,7 @@ HWY_INLINE LaneVote lane_vote_for(const Slab& slab, int vote_radius, const LaneC
         const V node = hn::Mul(hn::Max(zero, hn::Sub(reach, hn::Abs(hn::Sub(ui, sigma)))),
                                hn::Max(zero, hn::Sub(reach, hn::Abs(hn::Sub(uk, tau)))));
         V mu, nu;
-        lane_lookup(g, at, i, k, mu, nu);
+        lane_lookup(at, i, k, mu, nu);
         const M inside =
             hn::And(hn::And(hn::Ge(mu, lo_u), hn::Le(mu, hi_u)), hn::And(hn::Ge(nu, lo_u), hn::Le(nu, hi_v)));
         if (hn::AllFalse(d, inside)) continue;
