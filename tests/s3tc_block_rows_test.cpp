@@ -1,9 +1,13 @@
 // SPDX-License-Identifier: MIT
 // decode_s3tc_block_row against decode_s3tc_block (itself checked against libsquish), under every SIMD target: rows of
 // random blocks of every length around the vector sizes, every endpoint pair of every channel and every alpha pair
-// (the palette's divisions over their whole range), and nothing written outside the row's four texel rows.
+// (the palette's divisions over their whole range), and nothing written outside the row's four texel rows; the
+// cache's band decode (decode_node_rows) of node images whose sides are not multiples of 4, block by block.
+#include "lumigraph/compress/bc1_codec.h"
+#include "lumigraph/compress/compressed_rows.h"
 #include "lumigraph/compress/s3tc_block_decoder.h"
 #include "lumigraph/compress/s3tc_block_rows.h"
+#include "lumigraph/lightfield/light_field.h"
 #include "support/simd_targets.h"
 
 #include <gtest/gtest.h>
@@ -84,6 +88,40 @@ TEST(S3tcBlockRows, EveryEndpointPairAndAlphaPairDecodesAsEachBlockDoes) {
                                                      blocks.begin() + std::ptrdiff_t((row + 1) * 64 * size));
                 ASSERT_EQ(differences(codec, part, 64, 4 * 64), 0)
                     << (codec == Codec::bc1 ? "bc1" : "bc3") << ", row " << row;
+            }
+        }
+    });
+}
+
+TEST(S3tcBlockRows, BandsOfImagesWithPartialBlocksDecodeBlockByBlock) {
+    // 151 x 14 samples: 37 whole blocks and a 3-texel one along u (so AVX-512's 16 blocks a vector run twice with a
+    // tail), three whole block rows and a 2-row one along v; bands of 4 and 8 rows.
+    std::mt19937 rng(13);
+    for_each_simd_target([&](const std::string&) {
+        for (const Codec codec : {Codec::bc1, Codec::bc3}) {
+            CompressedSlab c;
+            c.geometry = benchmark_slab_geometry(2, 1, 151, 14);
+            c.codec = codec;
+            c.s3tc_blocks = random_blocks(codec, int(s3tc_slab_bytes(c.geometry, codec) / block_bytes(codec)), rng);
+            const SlabGeometry& g = c.geometry;
+            const int bu = bc1_blocks_along(g.nu), bv = bc1_blocks_along(g.nv);
+            for (int i = 0; i < g.ns; ++i) {
+                std::vector<Rgba8> want(g.node_pixels());
+                const std::uint8_t* node = c.s3tc_blocks.data() + std::size_t(i) * bu * bv * block_bytes(codec);
+                for (int by = 0; by < bv; ++by)
+                    for (int bx = 0; bx < bu; ++bx)
+                        decode_s3tc_block(codec, node + std::size_t(by * bu + bx) * block_bytes(codec),
+                                          want.data() + std::size_t(by * 4) * g.nu + bx * 4, std::size_t(g.nu),
+                                          std::min(4, g.nu - bx * 4), std::min(4, g.nv - by * 4));
+                for (const int rows : {4, 8}) {
+                    std::vector<Rgba8> got(g.node_pixels());
+                    for (int v0 = 0; v0 < g.nv; v0 += rows)
+                        decode_node_rows(c, i, 0, v0, std::min(g.nv, v0 + rows), got.data());
+                    int differing = 0;
+                    for (std::size_t t = 0; t < want.size(); ++t) differing += !(want[t] == got[t]);
+                    EXPECT_EQ(differing, 0)
+                        << (codec == Codec::bc1 ? "bc1" : "bc3") << " node " << i << ", bands of " << rows;
+                }
             }
         }
     });
