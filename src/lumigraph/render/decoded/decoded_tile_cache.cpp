@@ -39,8 +39,12 @@ struct DecodedTileCache::Reservation {
         // slab would (fruit's 256 MiB: 12-14 ms on this project's VMs): committed as bands first decode, the same
         // pages cost fruit's first frame about 200 ms and later frames of a moving path 12-25 ms wherever they
         // reached new ones (docs/compression.md). Otherwise a 16 KiB band must not commit a 2 MiB huge page.
+        // (Not where the range is more than half the memory free now: a budget set high to mean "no limit" must not
+        // commit a slab that does not fit; there the bands commit as they decode.)
+        const std::size_t free_bytes = std::size_t(sysconf(_SC_AVPHYS_PAGES)) * std::size_t(sysconf(_SC_PAGESIZE));
         madvise(base, bytes, all_bands ? MADV_HUGEPAGE : MADV_NOHUGEPAGE);
-        if (all_bands) whole = madvise(base, bytes, populate_write) == 0; // (MADV_POPULATE_WRITE: Linux 5.14)
+        if (all_bands && bytes <= free_bytes / 2)
+            whole = madvise(base, bytes, populate_write) == 0; // (MADV_POPULATE_WRITE: Linux 5.14)
     }
     ~Reservation() { munmap(base, bytes); }
     /// Commits the pages of [p, p + n) in one call: on this project's VMs a page fault costs about 100 us, a page
