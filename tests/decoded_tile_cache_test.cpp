@@ -145,6 +145,54 @@ TEST(DecodedTileCache, RtAndSwGiveTheBitsOfTheWholeDecodedSlab) {
     }
 }
 
+TEST(DecodedTileCache, StoredDepthRendersTheBitsOfTheWholeDecodedSlab) {
+    // Depth-corrected lookups follow each ray's depth across whole node images (the depth scene's parallax takes them
+    // outside the plain lookups' bands: with those alone, most of these renders differ): the cache decodes the plain
+    // nodes' whole images (whole_node_bands). A budget of a few node images forces evictions.
+    WorkerPool pool(2);
+    const LightField with_depth =
+        synthesize_light_field(*make_scene("depth"), {benchmark_slab_geometry(7, 6, 42, 36)}, pool, {}, true);
+    VqOptions vq;
+    vq.codebook_size = 256;
+    const std::vector<Encoded> codecs{{"bc1", encode_bc1(with_depth.slab(0), {}, pool)},
+                                      {"vq", encode_vq(with_depth.slab(0), vq, pool)}};
+    std::vector<Camera> views;
+    for (const Camera& c : moving_views())
+        if (c.focal_plane_z == 0 && c.aperture == 0) views.push_back(c); // (depth correction has no lens)
+    for (const Encoded& e : codecs) {
+        ASSERT_TRUE(e.slab.depth) << e.name;
+        const LightField whole({decode_compressed_slab(e.slab, pool, e.name)});
+        for (const bool all_bands : {false, true})
+            for (const char* method : {"rt", "sw"})
+                for (const Basis basis : {Basis::bilinear, Basis::constant})
+                    for (const int radius : {0, 1}) { // the default (4: ray-traced maps) and the narrowest
+                        SCOPED_TRACE(std::string(e.name) + " " + method + " " + basis_name(basis) + " radius " +
+                                     std::to_string(radius) + (all_bands ? ", every band" : ", a few bands"));
+                        RenderOptions o;
+                        o.basis = basis;
+                        o.depth = DepthSource::stored;
+                        o.depth_vote_radius = radius;
+                        const std::size_t node = std::size_t(42) * 36 * 4;
+                        DecodedTileCache cache(stored(e.slab), all_bands ? e.slab.geometry.sample_bytes() : 12 * node,
+                                               "test", 4);
+                        TileDecodingRenderer cached(method, cache, o, pool);
+                        const auto reference = make_renderer(method, whole, o, pool);
+                        std::int64_t evicted = 0;
+                        for (std::size_t n = 0; n < views.size(); ++n) {
+                            Image a, b;
+                            reference->render(views[n], a);
+                            const FrameStats s = cached.render(views[n], b);
+                            EXPECT_TRUE(same_image(a, b)) << "view " << n;
+                            evicted += std::int64_t(s.counters.get("evicted_tiles"));
+                        }
+                        if (all_bands)
+                            EXPECT_EQ(evicted, 0);
+                        else
+                            EXPECT_GT(evicted, 0) << "the budget was meant to force evictions";
+                    }
+    }
+}
+
 TEST(DecodedTileCache, AViewOfFewNodesDecodesPartOfTheSlabAndAReplayDecodesNothing) {
     WorkerPool pool(2);
     const CompressedSlab& c = encodings()[1].slab;

@@ -58,7 +58,7 @@ std::vector<std::size_t> sw_frame_bands(const detail::SwFrame& frame, const std:
             continue;
         }
         const TileGrid& vg = layout.v_grid(s);
-        const bool pieces = basis == Basis::constant; // make_sw_frame cuts pieces for the constant basis here
+        const bool pieces = !w.column_sigma.empty(); // make_sw_frame's pieces of the constant basis
         // Node columns: every stored texel column's sigma (the UV columns are whole rows of a band).
         std::vector<std::uint8_t> columns(std::size_t(g.ns), 0);
         for (int c = 0; c < w.width; ++c)
@@ -82,6 +82,26 @@ std::vector<std::size_t> sw_frame_bands(const detail::SwFrame& frame, const std:
                 if (rows[std::size_t(k) * vg.count + b])
                     for (int i = 0; i < g.ns; ++i)
                         if (columns[std::size_t(i)]) out.push_back(layout.tile_id(s, i, k, 0, b));
+    }
+    return out;
+}
+
+std::vector<std::size_t> whole_node_bands(const std::vector<SlabGeometry>& slabs, const TileLayout& layout,
+                                          const std::vector<std::size_t>& bands) {
+    std::vector<std::vector<std::uint8_t>> nodes(slabs.size());
+    for (std::size_t s = 0; s < slabs.size(); ++s) nodes[s].assign(std::size_t(slabs[s].ns) * slabs[s].nt, 0);
+    for (const std::size_t b : bands) {
+        if (b >= layout.tile_count()) continue;
+        const TileAddress a = layout.locate(b);
+        nodes[std::size_t(a.slab)][std::size_t(a.k) * slabs[std::size_t(a.slab)].ns + a.i] = 1;
+    }
+    std::vector<std::size_t> out;
+    for (int s = 0; s < int(slabs.size()); ++s) {
+        const SlabGeometry& g = slabs[std::size_t(s)];
+        for (int k = 0; k < g.nt; ++k)
+            for (int i = 0; i < g.ns; ++i)
+                if (nodes[std::size_t(s)][std::size_t(k) * g.ns + i])
+                    for (int ty = 0; ty < layout.v_grid(s).count; ++ty) out.push_back(layout.tile_id(s, i, k, 0, ty));
     }
     return out;
 }

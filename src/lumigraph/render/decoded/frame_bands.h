@@ -25,4 +25,11 @@ std::vector<std::size_t> rt_frame_bands(const std::vector<SlabGeometry>& slabs, 
 std::vector<std::size_t> sw_frame_bands(const detail::SwFrame& frame, const std::vector<SlabGeometry>& slabs,
                                         const TileLayout& layout, Basis basis);
 
+/// Every band of each node image that some band of `bands` belongs to: what the depth-corrected lookups of the same
+/// frame read (depth_corrected_reconstruction.h). They weight the plain lookups' nodes, but each looks up where the
+/// line from the node through the ray's point at its depth meets the UV plane, anywhere in the node's image; the
+/// vote and the fixed points read only depth maps, which a compressed slab keeps raw.
+std::vector<std::size_t> whole_node_bands(const std::vector<SlabGeometry>& slabs, const TileLayout& layout,
+                                          const std::vector<std::size_t>& bands);
+
 } // namespace lumigraph

@@ -22,9 +22,7 @@ TileDecodingRenderer::TileDecodingRenderer(std::string_view method, DecodedTileC
     if (!method_decodes_tiles(method))
         fail("method '{}' cannot render from a decoded-tile cache (rt and sw can)", method);
     check_render_options(options);
-    // The cache decodes the bands a frame's plain lookups reach; depth-corrected lookups reach others.
-    if (options.depth == DepthSource::stored)
-        fail("--depth stored cannot render from a decoded-tile cache yet; use --decode whole");
+    m_depth = options.depth == DepthSource::stored; // (whole images of the plain lookups' nodes: whole_node_bands)
     for (const Slab& s : cache.light_field().slabs()) m_geometries.push_back(s.geometry());
     if (m_sw) {
         const MethodSpec& spec = renderer_method("sw");
@@ -39,11 +37,12 @@ TileDecodingRenderer::TileDecodingRenderer(std::string_view method, DecodedTileC
 FrameStats TileDecodingRenderer::render(const Camera& camera, Image& out) {
     const auto start = std::chrono::steady_clock::now();
     camera.validate(m_sw ? "sw camera" : "rt camera");
-    const std::vector<std::size_t> bands =
-        m_sw ? sw_frame_bands(
-                   detail::make_sw_frame(m_cache.light_field(), camera, m_options.basis, 0, m_sw_scale, m_contrasts),
-                   m_geometries, m_cache.layout(), m_options.basis)
+    std::vector<std::size_t> bands =
+        m_sw ? sw_frame_bands(detail::make_sw_frame(m_cache.light_field(), camera, m_options.basis, 0, m_sw_scale,
+                                                    m_contrasts, m_depth),
+                              m_geometries, m_cache.layout(), m_options.basis)
              : rt_frame_bands(m_geometries, m_cache.layout(), camera, m_options.basis);
+    if (m_depth) bands = whole_node_bands(m_geometries, m_cache.layout(), bands);
     const FrameDecode d = m_cache.make_resident(bands, m_pool);
     FrameStats stats = m_inner->render(camera, out);
     stats.counters.add("needed_tiles", double(d.needed));

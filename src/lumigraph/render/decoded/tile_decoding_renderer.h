@@ -30,6 +30,7 @@ class TileDecodingRenderer final : public Renderer {
     WorkerPool& m_pool;
     bool m_sw = false;
     double m_sw_scale = 1;
+    bool m_depth = false; ///< --depth stored
     std::vector<SlabContrast> m_contrasts;
     std::vector<SlabGeometry> m_geometries;
     std::unique_ptr<Renderer> m_inner;
