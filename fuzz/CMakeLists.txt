@@ -46,7 +46,8 @@ list(TRANSFORM LUMIGRAPH_FOUNDATION_SOURCES PREPEND ${lumigraph_src}/lumigraph/)
 add_library(lumigraph_io STATIC ${LUMIGRAPH_FOUNDATION_SOURCES})
 target_include_directories(lumigraph_io PUBLIC ${lumigraph_src})
 target_compile_options(lumigraph_io PRIVATE -fsanitize=fuzzer-no-link ${sanitizers})
-# The SIMD decoders (compress/s3tc_block_rows.cpp) for the targets the main sanitizer builds keep: AVX2, AVX-512, scalar.
+# The SIMD decoders (compress/s3tc_block_rows.cpp) for the targets the main sanitizer builds keep: AVX2, AVX-512 and
+# the portable fallback.
 target_compile_definitions(lumigraph_io PRIVATE "HWY_DISABLED_TARGETS=(HWY_SSSE3|HWY_SSE4|HWY_AVX3_DL)")
 target_link_libraries(lumigraph_io
   PUBLIC fmt::fmt nlohmann_json::nlohmann_json Threads::Threads PNG::PNG JPEG::JPEG hdf5::hdf5 squish::squish hwy::hwy

@@ -17,7 +17,7 @@ set_property(SOURCE lumigraph/render/cpu/depth_corrected_reconstruction.cpp lumi
 # GCC compiles the Highway kernels under AddressSanitizer and UBSan together many times slower than under either alone
 # (rt_kernel.cpp, three targets: 1207 s against 216 s with ASan alone and 70 s with TSan + UBSan), which was most of
 # CI's time. So the asan build checks their memory (every fast test) and the tsan build their undefined behaviour
-# (the renderers' tests and the per-target kernel tests, SimdTargets, DepthLanes and S3tcBlockRows).
+# (the renderers' tests and the per-target kernel tests, SimdTargets, DepthLanes, S3tcBlockRows and DecodedTileCache).
 set(LUMIGRAPH_SIMD_KERNEL_SOURCES lumigraph/render/cpu/rt_kernel.cpp lumigraph/render/cpu/sw_kernel.cpp
   lumigraph/render/cpu/depth_lanes.cpp lumigraph/compress/s3tc_block_rows.cpp)
 if(LUMIGRAPH_SANITIZE STREQUAL "address")

@@ -37,6 +37,7 @@ endfunction()
 
 lumigraph_test(basis_test fast)
 lumigraph_test(camera_test fast)
+lumigraph_test(available_memory_test fast)
 lumigraph_test(worker_pool_test fast)
 lumigraph_test(rt_renderer_test fast)
 lumigraph_test(camera_paths_test fast)

@@ -12,6 +12,7 @@ set(LUMIGRAPH_FOUNDATION_SOURCES
   compress/vq_codec.cpp
   compress/zstd_index_coding.cpp
   core/atomic_file.cpp
+  core/available_memory.cpp
   core/camera.cpp
   core/camera_json.cpp
   core/contact_sheet.cpp

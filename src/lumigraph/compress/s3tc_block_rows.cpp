@@ -46,8 +46,8 @@ HWY_INLINE V pack(V r, V g, V b, V a) {
     return hn::Or(hn::Or(r, hn::ShiftLeft<8>(g)), hn::Or(hn::ShiftLeft<16>(b), hn::ShiftLeft<24>(a)));
 }
 
-/// The four palette colours of each lane's colour block (endpoints: colour 0 in the low 16 bits); `four`: the
-/// four-colour mode (always for bc3's colour blocks; for bc1 where colour 0 > colour 1).
+/// The four palette colours of each lane's colour block (endpoints: colour 0 in the low 16 bits): four colours for
+/// bc3's colour blocks always, for bc1's where colour 0 > colour 1, else three and transparent black.
 HWY_INLINE void palette(V endpoints, bool bc3, V p[4]) {
     const D d;
     const V c0 = hn::And(endpoints, hn::Set(d, 0xFFFF)), c1 = hn::ShiftRight<16>(endpoints);

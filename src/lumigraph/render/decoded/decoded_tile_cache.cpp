@@ -2,6 +2,7 @@
 #include "lumigraph/render/decoded/decoded_tile_cache.h"
 
 #include "lumigraph/compress/compressed_rows.h"
+#include "lumigraph/core/available_memory.h"
 #include "lumigraph/core/error.h"
 #include "lumigraph/parallel/guided_for.h"
 #include "lumigraph/render/cpu/sw_frame.h"
@@ -29,8 +30,10 @@ struct DecodedTileCache::Reservation {
     void* base = nullptr;
     std::size_t bytes = 0;
     bool whole = false; ///< every page committed when the reservation was made
-    /// `all_bands`: the budget holds every band, so the whole range may be committed.
-    Reservation(std::size_t n, const std::string& source, bool all_bands) : bytes(std::max<std::size_t>(n, 1)) {
+    /// `all_bands`: the budget holds every band, so 2 MiB pages cannot make the resident set exceed it; `up_front`:
+    /// and the memory available holds every compressed slab decoded twice, so the whole range is committed now.
+    Reservation(std::size_t n, const std::string& source, bool all_bands, bool up_front)
+        : bytes(std::max<std::size_t>(n, 1)) {
         base = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
         if (base == MAP_FAILED)
             fail("{}: cannot reserve {} MiB of address space for decoded samples: {}", source, bytes >> 20,
@@ -39,12 +42,10 @@ struct DecodedTileCache::Reservation {
         // slab would (fruit's 256 MiB: 12-14 ms on this project's VMs): committed as bands first decode, the same
         // pages cost fruit's first frame about 200 ms and later frames of a moving path 12-25 ms wherever they
         // reached new ones (docs/compression.md). Otherwise a 16 KiB band must not commit a 2 MiB huge page.
-        // (Not where the range is more than half the memory free now: a budget set high to mean "no limit" must not
-        // commit a slab that does not fit; there the bands commit as they decode.)
-        const std::size_t free_bytes = std::size_t(sysconf(_SC_AVPHYS_PAGES)) * std::size_t(sysconf(_SC_PAGESIZE));
+        // (Not where that would take more than half the memory available: a budget set high to mean "no limit" must
+        // not commit slabs that do not fit; there the bands commit as they decode.)
         madvise(base, bytes, all_bands ? MADV_HUGEPAGE : MADV_NOHUGEPAGE);
-        if (all_bands && bytes <= free_bytes / 2)
-            whole = madvise(base, bytes, populate_write) == 0; // (MADV_POPULATE_WRITE: Linux 5.14)
+        if (all_bands && up_front) whole = madvise(base, bytes, populate_write) == 0; // (MADV_POPULATE_WRITE: 5.14)
     }
     ~Reservation() { munmap(base, bytes); }
     /// Commits the pages of [p, p + n) in one call: on this project's VMs a page fault costs about 100 us, a page
@@ -82,6 +83,7 @@ DecodedTileCache::DecodedTileCache(StoredLightField stored, std::size_t budget_b
     std::size_t decoded_bytes = 0; // of every compressed slab, decoded
     for (const auto& c : m_stored.compressed)
         if (c) decoded_bytes += c->geometry.sample_bytes();
+    const std::uint64_t available = available_memory_bytes(); // (for every slab at once)
     for (std::size_t n = 0; n < m_stored.raw.size(); ++n) {
         const auto& c = m_stored.compressed[n];
         if (!c) {
@@ -93,7 +95,8 @@ DecodedTileCache::DecodedTileCache(StoredLightField stored, std::size_t budget_b
         }
         const std::string slab_source = fmt::format("{}: slab {}", source, n);
         validate_compressed_payload(*c, slab_source);
-        auto r = std::make_shared<Reservation>(c->geometry.sample_bytes(), slab_source, decoded_bytes <= budget_bytes);
+        auto r = std::make_shared<Reservation>(c->geometry.sample_bytes(), slab_source, decoded_bytes <= budget_bytes,
+                                               decoded_bytes <= budget_bytes && decoded_bytes <= available / 2);
         slabs.push_back(Slab::view(c->geometry, static_cast<const Rgba8*>(r->base), r));
         if (c->depth)
             slabs.back().set_depth(c->depth, c->depth_origin, slab_source); // depth maps are stored uncompressed

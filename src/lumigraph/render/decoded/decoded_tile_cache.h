@@ -38,9 +38,10 @@ struct FrameDecode {
 
 /// Each compressed slab's samples live in an address range of their raw size, reserved but not committed: a band's
 /// pages are committed by decoding into them and given back (madvise) when the band is evicted; the rest reads as
-/// zeros. So light_field() is the raw light field's layout, and the rt and sw kernels read it unchanged, but only the
-/// resident bands hold the decoded samples. Raw slabs of the container are used as they are (always resident).
-/// Not thread-safe: one renderer at a time.
+/// zeros. (Where the budget holds every band and the memory available does twice, every page is committed up front
+/// instead, as reading a raw slab would: docs/compression.md.) So light_field() is the raw light field's layout, and
+/// the rt and sw kernels read it unchanged, but only the resident bands hold the decoded samples. Raw slabs of the
+/// container are used as they are (always resident). Not thread-safe: one renderer at a time.
 class DecodedTileCache {
   public:
     /// `budget_bytes` bounds the resident decoded bands between frames. `rows_per_band` (0: about 16 KiB per band,
