@@ -86,6 +86,30 @@ bool same_image(const Image& a, const Image& b) {
            std::memcmp(a.data(), b.data(), std::size_t(a.width()) * a.height() * 4) == 0;
 }
 
+/// Renders `views` with `reference` and through `cached` (over `cache`), expecting the same bytes in each frame,
+/// where a frame alone fits the budget the resident bands within it, and evictions where `evicts` (else none).
+void expect_the_same_renders(Renderer& reference, TileDecodingRenderer& cached, const DecodedTileCache& cache,
+                             const std::vector<Camera>& views, bool evicts) {
+    std::int64_t decoded = 0, evicted = 0;
+    for (std::size_t n = 0; n < views.size(); ++n) {
+        Image a, b;
+        reference.render(views[n], a);
+        const FrameStats s = cached.render(views[n], b);
+        EXPECT_TRUE(same_image(a, b)) << "view " << n;
+        decoded += std::int64_t(s.counters.get("decoded_tiles"));
+        evicted += std::int64_t(s.counters.get("evicted_tiles"));
+        EXPECT_TRUE(s.counters.has("decode_ms"));
+        if (s.counters.get("over_budget") == 0) {
+            EXPECT_LE(cache.resident_bytes(), cache.budget_bytes()) << "view " << n;
+        }
+    }
+    EXPECT_GT(decoded, 0);
+    if (evicts)
+        EXPECT_GT(evicted, 0) << "the budget was meant to force evictions";
+    else
+        EXPECT_EQ(evicted, 0);
+}
+
 TEST(DecodedTileCache, RowDecodeEqualsWholeDecode) {
     WorkerPool pool(2);
     for (const Encoded& e : encodings()) {
@@ -122,25 +146,8 @@ TEST(DecodedTileCache, RtAndSwGiveTheBitsOfTheWholeDecodedSlab) {
                                            "test", 4);
                     TileDecodingRenderer cached(method, cache, o, pool);
                     const auto reference = make_renderer(method, whole, o, pool);
-                    std::int64_t decoded = 0, evicted = 0;
-                    for (std::size_t n = 0; n < views.size(); ++n) {
-                        Image a, b;
-                        reference->render(views[n], a);
-                        const FrameStats s = cached.render(views[n], b);
-                        EXPECT_TRUE(same_image(a, b))
-                            << e.name << " " << method << " " << basis_name(basis) << " view " << n;
-                        decoded += std::int64_t(s.counters.get("decoded_tiles"));
-                        evicted += std::int64_t(s.counters.get("evicted_tiles"));
-                        EXPECT_TRUE(s.counters.has("decode_ms"));
-                        if (s.counters.get("over_budget") == 0) {
-                            EXPECT_LE(cache.resident_bytes(), cache.budget_bytes()) << "view " << n;
-                        }
-                    }
-                    EXPECT_GT(decoded, 0);
-                    if (all_bands)
-                        EXPECT_EQ(evicted, 0);
-                    else
-                        EXPECT_GT(evicted, 0) << "the budget was meant to force evictions";
+                    SCOPED_TRACE(e.name + " " + method + " " + basis_name(basis));
+                    expect_the_same_renders(*reference, cached, cache, views, !all_bands);
                 }
     }
 }
@@ -177,18 +184,7 @@ TEST(DecodedTileCache, StoredDepthRendersTheBitsOfTheWholeDecodedSlab) {
                                                "test", 4);
                         TileDecodingRenderer cached(method, cache, o, pool);
                         const auto reference = make_renderer(method, whole, o, pool);
-                        std::int64_t evicted = 0;
-                        for (std::size_t n = 0; n < views.size(); ++n) {
-                            Image a, b;
-                            reference->render(views[n], a);
-                            const FrameStats s = cached.render(views[n], b);
-                            EXPECT_TRUE(same_image(a, b)) << "view " << n;
-                            evicted += std::int64_t(s.counters.get("evicted_tiles"));
-                        }
-                        if (all_bands)
-                            EXPECT_EQ(evicted, 0);
-                        else
-                            EXPECT_GT(evicted, 0) << "the budget was meant to force evictions";
+                        expect_the_same_renders(*reference, cached, cache, views, !all_bands);
                     }
     }
 }
