@@ -83,7 +83,9 @@ DecodedTileCache::DecodedTileCache(StoredLightField stored, std::size_t budget_b
     std::size_t decoded_bytes = 0; // of every compressed slab, decoded
     for (const auto& c : m_stored.compressed)
         if (c) decoded_bytes += c->geometry.sample_bytes();
-    const std::uint64_t available = available_memory_bytes(); // (for every slab at once)
+    // (Decided for every slab at once.)
+    const bool all_bands = decoded_bytes <= budget_bytes,
+               up_front = all_bands && decoded_bytes <= available_memory_bytes() / 2;
     for (std::size_t n = 0; n < m_stored.raw.size(); ++n) {
         const auto& c = m_stored.compressed[n];
         if (!c) {
@@ -95,8 +97,7 @@ DecodedTileCache::DecodedTileCache(StoredLightField stored, std::size_t budget_b
         }
         const std::string slab_source = fmt::format("{}: slab {}", source, n);
         validate_compressed_payload(*c, slab_source);
-        auto r = std::make_shared<Reservation>(c->geometry.sample_bytes(), slab_source, decoded_bytes <= budget_bytes,
-                                               decoded_bytes <= budget_bytes && decoded_bytes <= available / 2);
+        auto r = std::make_shared<Reservation>(c->geometry.sample_bytes(), slab_source, all_bands, up_front);
         slabs.push_back(Slab::view(c->geometry, static_cast<const Rgba8*>(r->base), r));
         if (c->depth)
             slabs.back().set_depth(c->depth, c->depth_origin, slab_source); // depth maps are stored uncompressed
