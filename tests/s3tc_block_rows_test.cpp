@@ -22,17 +22,13 @@ using namespace lumigraph::test;
 
 namespace {
 
-std::size_t block_bytes(Codec codec) {
-    return codec == Codec::bc3 ? 16 : 8;
-}
-
 /// Decodes `count` blocks both ways into rows of `stride` texels (one guard row above and below, guard columns right)
 /// and returns how many channels differ anywhere, guards included.
 int differences(Codec codec, const std::vector<std::uint8_t>& blocks, int count, int stride) {
     const Rgba8 guard{1, 2, 3, 4};
     std::vector<Rgba8> want(std::size_t(stride) * 6, guard), got = want;
     for (int n = 0; n < count; ++n)
-        decode_s3tc_block(codec, blocks.data() + std::size_t(n) * block_bytes(codec), want.data() + stride + 4 * n,
+        decode_s3tc_block(codec, blocks.data() + std::size_t(n) * s3tc_block_bytes(codec), want.data() + stride + 4 * n,
                           std::size_t(stride), 4, 4);
     decode_s3tc_block_row(codec, blocks.data(), count, got.data() + stride, std::size_t(stride));
     int n = 0;
@@ -42,7 +38,7 @@ int differences(Codec codec, const std::vector<std::uint8_t>& blocks, int count,
 }
 
 std::vector<std::uint8_t> random_blocks(Codec codec, int count, std::mt19937& rng) {
-    std::vector<std::uint8_t> out(std::size_t(count) * block_bytes(codec));
+    std::vector<std::uint8_t> out(std::size_t(count) * s3tc_block_bytes(codec));
     for (std::uint8_t& b : out) b = std::uint8_t(rng());
     return out;
 }
@@ -71,7 +67,7 @@ TEST(S3tcBlockRows, EveryEndpointPairAndAlphaPairDecodesAsEachBlockDoes) {
     std::mt19937 rng(9);
     for_each_simd_target([&](const std::string&) {
         for (const Codec codec : {Codec::bc1, Codec::bc3}) {
-            const std::size_t size = block_bytes(codec), colour = codec == Codec::bc3 ? 8 : 0;
+            const std::size_t size = s3tc_block_bytes(codec), colour = codec == Codec::bc3 ? 8 : 0;
             const int count = codec == Codec::bc3 ? 256 * 256 : 64 * 64;
             std::vector<std::uint8_t> blocks = random_blocks(codec, count, rng);
             for (int n = 0; n < count; ++n) {
@@ -102,15 +98,16 @@ TEST(S3tcBlockRows, BandsOfImagesWithPartialBlocksDecodeBlockByBlock) {
             CompressedSlab c;
             c.geometry = benchmark_slab_geometry(2, 1, 151, 14);
             c.codec = codec;
-            c.s3tc_blocks = random_blocks(codec, int(s3tc_slab_bytes(c.geometry, codec) / block_bytes(codec)), rng);
+            c.s3tc_blocks =
+                random_blocks(codec, int(s3tc_slab_bytes(c.geometry, codec) / s3tc_block_bytes(codec)), rng);
             const SlabGeometry& g = c.geometry;
             const int bu = bc1_blocks_along(g.nu), bv = bc1_blocks_along(g.nv);
             for (int i = 0; i < g.ns; ++i) {
                 std::vector<Rgba8> want(g.node_pixels());
-                const std::uint8_t* node = c.s3tc_blocks.data() + std::size_t(i) * bu * bv * block_bytes(codec);
+                const std::uint8_t* node = c.s3tc_blocks.data() + std::size_t(i) * bu * bv * s3tc_block_bytes(codec);
                 for (int by = 0; by < bv; ++by)
                     for (int bx = 0; bx < bu; ++bx)
-                        decode_s3tc_block(codec, node + std::size_t(by * bu + bx) * block_bytes(codec),
+                        decode_s3tc_block(codec, node + std::size_t(by * bu + bx) * s3tc_block_bytes(codec),
                                           want.data() + std::size_t(by * 4) * g.nu + bx * 4, std::size_t(g.nu),
                                           std::min(4, g.nu - bx * 4), std::min(4, g.nv - by * 4));
                 for (const int rows : {4, 8}) {

@@ -8,6 +8,7 @@
 
 #include <hwy/highway.h>
 
+#include "lumigraph/compress/bc1_codec.h"
 #include "lumigraph/compress/s3tc_block_decoder.h"
 #include "lumigraph/compress/s3tc_block_rows.h"
 
@@ -157,7 +158,7 @@ void DecodeBlockRow(Codec codec, const std::uint8_t* blocks, int count, Rgba8* d
     using namespace s3tc_rows;
     const int lanes = int(hn::Lanes(D()));
     const bool bc3 = codec == Codec::bc3;
-    const std::size_t block_bytes = bc3 ? 16 : 8;
+    const std::size_t block_bytes = s3tc_block_bytes(codec);
     auto* words = reinterpret_cast<std::uint32_t*>(dst);
     int n = 0;
     for (; n + lanes <= count; n += lanes) {

@@ -3,9 +3,7 @@
 
 #include <algorithm>
 #include <fstream>
-#include <limits>
 #include <optional>
-#include <sstream>
 #include <string>
 
 namespace lumigraph {
