@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <string>
+#include <tuple>
 #include <utility>
 
 using namespace lumigraph;
@@ -77,8 +78,8 @@ TEST(SwRenderer, WindowsAndTheSeparableWarpAgreeWithGathersAndTheGeneralWarp) {
 /// Film `c` warped by sw's kernels from intermediates reconstructed in the renderer's tiles within the rows' spans
 /// (the rest: the background, here a colour no texel has), or (`whole`) everywhere; `warp_windows` false: the general
 /// warp everywhere, by gathers (the intermediate is the same either way).
-std::vector<std::uint32_t> warp_of(const LightField& lf, const Camera& c, Basis b, bool whole,
-                                   bool warp_windows = true) {
+std::vector<std::uint32_t> warp_of(const LightField& lf, const Camera& c, Basis b, bool whole, bool warp_windows = true,
+                                   detail::FetchCounts* warp_counts = nullptr) {
     detail::SwFrame f = detail::make_sw_frame(lf, c, b, 0x01020304u, 1.0);
     std::vector<std::vector<std::uint32_t>> texels(f.slabs.size());
     for (std::size_t n = 0; n < f.slabs.size(); ++n) {
@@ -95,9 +96,12 @@ std::vector<std::uint32_t> warp_of(const LightField& lf, const Camera& c, Basis 
     f.rt.texel_windows = warp_windows;
     std::vector<std::uint32_t> out(std::size_t(c.width) * std::size_t(c.height));
     for (int y0 = 0; y0 < c.height; y0 += detail::sw_film_block_height)
-        for (int x0 = 0; x0 < c.width; x0 += detail::sw_film_block_width)
-            detail::sw_warp_block(f, x0, std::min(x0 + detail::sw_film_block_width, c.width), y0,
-                                  std::min(y0 + detail::sw_film_block_height, c.height), out.data());
+        for (int x0 = 0; x0 < c.width; x0 += detail::sw_film_block_width) {
+            const detail::FetchCounts n =
+                detail::sw_warp_block(f, x0, std::min(x0 + detail::sw_film_block_width, c.width), y0,
+                                      std::min(y0 + detail::sw_film_block_height, c.height), out.data());
+            if (warp_counts) *warp_counts += n;
+        }
     return out;
 }
 
@@ -132,6 +136,37 @@ TEST(SwRenderer, CoveredBlocksGiveTheGeneralWarpsBits) {
             render("sw", lf, b, c, 2, 1.0, true, &fast);
             render("sw", lf, b, c, 2, 1.0, false, &general);
             EXPECT_EQ(fast.covered, general.covered) << basis_name(b);
+        }
+}
+
+TEST(SwRenderer, RolledBlocksWarpByTilesWithTheGeneralWarpsBits) {
+    // Covered blocks of a rolled flat film warp by patches of 4 x Lanes / 4 pixels, each read from one tile of 4 or 8
+    // intermediate rows where its footprint fits (the film at most a little coarser than the intermediate), else by
+    // gathers: the general warp's bits either way. Tiles need 8 lanes or more (the AVX targets here).
+    const bool tiles = std::string(detail::sw_simd_target()).rfind("AVX", 0) == 0;
+    const LightField coarse = noise_light_field({benchmark_slab_geometry(9, 7, 24, 20)}, 9);
+    const LightField fine = noise_light_field({benchmark_slab_geometry(5, 5, 192, 160)}, 10);
+    for (Basis b : all_bases)
+        for (const double degrees : {30.0, 135.0, 200.0, 301.0}) {
+            const double a = degrees * M_PI / 180;
+            auto view = [&](int width, int height) {
+                return Camera::look_at({0.1, -0.05, 3.0}, {0.1, -0.05, 0}, {std::sin(a), std::cos(a), 0}, 25, width,
+                                       height);
+            };
+            // The coarse intermediate magnified (4-row tiles), the fine one at about the film's pitch (8-row tiles
+            // for most patches), then at a fifth of it (a patch spans more than 8 of its rows: gathers).
+            for (const auto& [lf, c, tiled] :
+                 {std::tuple{&coarse, view(300, 260), true}, std::tuple{&fine, view(240, 240), true},
+                  std::tuple{&fine, view(100, 100), true}, std::tuple{&fine, view(42, 38), false}}) {
+                detail::FetchCounts counts;
+                EXPECT_EQ(warp_of(*lf, c, b, false, true, &counts), warp_of(*lf, c, b, false, false))
+                    << basis_name(b) << " " << degrees << " " << c.width;
+                if (!tiles || b == Basis::constant) continue; // (the constant basis's pieces take the general warp)
+                if (tiled)
+                    EXPECT_GT(counts.windowed, counts.vectors * 9 / 10) << basis_name(b) << " " << c.width;
+                else
+                    EXPECT_EQ(counts.windowed, 0) << basis_name(b) << " " << c.width;
+            }
         }
 }
 

@@ -241,6 +241,67 @@ HWY_INLINE void warp_lanes_covered(DF df, const SwFrame& f, float flat_inv, int 
     store_film(hn::RebindToUnsigned<DF>(), sample(df, f.slabs[0], h, h.covered, windows), out);
 }
 
+/// Film rows of a patch: warp_patch_covered's lanes are 4 columns by Lanes / 4 rows.
+template <class DF> constexpr int patch_rows(DF) {
+    return int(hn::MaxLanes(DF()) / 4);
+}
+
+/// A patch of 4 x patch_rows film pixels from (x, y) of a block that block_covered holds, on a film parallel to the
+/// slab planes (`inv` = 1 / R.z): lane i is pixel (x + i % 4, y + i / 4), with the very texels and weights of
+/// warp_lanes_covered. A rolled view's row of lanes climbs across intermediate rows; a patch's footprint fits a tile of
+/// `TileRows` intermediate rows (one load per row, then permutes instead of gathers) where the intermediate is not
+/// much finer than the film. Stores into `film` (row stride `stride`); returns whether the tile held the footprint.
+template <int TileRows, class DF>
+HWY_INLINE bool warp_patch_covered(DF df, const SwFrame& f, float inv, int x, int y, std::uint32_t* film,
+                                   std::size_t stride) {
+    constexpr int rows = patch_rows(DF());
+    const SlabRaySetup& s = f.rt.slabs[0];
+    const SwSlabSetup& w = f.slabs[0];
+    const hn::RebindToSigned<DF> di;
+    const hn::RebindToUnsigned<DF> du;
+    const auto xf = hn::Add(hn::ConvertTo(df, hn::And(hn::Iota(di, 0), hn::Set(di, 3))), hn::Set(df, float(x)));
+    // film_ray's row term, a number per film row as in warp_lanes_covered.
+    HWY_ALIGN float row_q[hn::MaxLanes(df)], row_p[hn::MaxLanes(df)];
+    for (int r = 0; r < rows; ++r) {
+        const float yf = float(y + r);
+        for (int i = 0; i < 4; ++i) {
+            row_q[4 * r + i] = s.r0[0] + yf * s.dy[0];
+            row_p[4 * r + i] = s.r0[1] + yf * s.dy[1];
+        }
+    }
+    const auto vinv = hn::Set(df, inv);
+    const auto q = hn::Mul(hn::MulAdd(xf, hn::Set(df, s.dx[0]), hn::Load(df, row_q)), vinv);
+    const auto p = hn::Mul(hn::MulAdd(xf, hn::Set(df, s.dx[1]), hn::Load(df, row_p)), vinv);
+    const auto gx = hn::MulAdd(q, hn::Set(df, w.gx_b), hn::Set(df, w.gx_a));
+    const auto gy = hn::MulAdd(p, hn::Set(df, w.gy_b), hn::Set(df, w.gy_a));
+    const UvTaps<DF> uv = bilinear_taps(df, gx, gy, w.width, w.height);
+    RgbaQ15<DF> acc(df);
+    UvTile tile;
+    constexpr std::size_t corners[4] = {0, 3, 4 * rows - 4, 4 * rows - 1};
+    const bool tiled = find_uv_tile<TileRows>(df, uv, w.width, w.height, corners, tile);
+    if (tiled)
+        add_quad_tiled<TileRows>(df, w.pixels, w.width, uv, tile, acc);
+    else
+        add_quad_gathered(df, w.pixels, uv.index, uv.step_u, uv.step_v, uv.w00, uv.w10, uv.w01, uv.w11, acc);
+    HWY_ALIGN std::uint32_t words[hn::MaxLanes(du)];
+    hn::Store(acc.pack(), du, words);
+    for (int r = 0; r < rows; ++r) std::copy(words + 4 * r, words + 4 * r + 4, film + std::size_t(y + r) * stride + x);
+    return tiled;
+}
+
+/// The rows of the tile that holds a patch's footprint on a flat film (`inv` = 1 / R.z), or 0 where none would: the
+/// footprint's extent along the intermediate's rows and columns is the same for every patch (the map is affine);
+/// one of extent e meets at most floor(e) + 2 rows (+1 for the bilinear's upper row).
+template <class DF> int patch_tile_rows(DF df, const SwFrame& f, float inv) {
+    const SlabRaySetup& s = f.rt.slabs[0];
+    const SwSlabSetup& w = f.slabs[0];
+    const double up = patch_rows(df) - 1, columns = double(hn::Lanes(df) / 2);
+    const double rows_extent = std::abs(double(w.gy_b) * inv) * (3 * std::abs(s.dx[1]) + up * std::abs(s.dy[1]));
+    const double columns_extent = std::abs(double(w.gx_b) * inv) * (3 * std::abs(s.dx[0]) + up * std::abs(s.dy[0]));
+    if (columns_extent + 2 >= columns) return 0;
+    return rows_extent + 2 < 4 ? 4 : rows_extent + 2 < 8 ? 8 : 0;
+}
+
 } // namespace sw
 
 FetchCounts SwWarpBlock(const SwFrame& f, int x0, int x1, int y0, int y1, std::uint32_t* out) {
@@ -257,14 +318,37 @@ FetchCounts SwWarpBlock(const SwFrame& f, int x0, int x1, int y0, int y1, std::u
         vectors += sw::warp_block_separable(df, f, x0, x1, y0, y1, out, windows, covered, general_row);
     } else if (windows.enabled && block_covered(f, x0, x1, y0, y1)) {
         // Every pixel covered. On a film parallel to the slab planes (the benchmark view rolled) 1 / R.z is one
-        // number, and windows are tried only where a vector's lanes climb less than an intermediate row (a slight
-        // roll): steeper, the attempt costs more than it wins.
+        // number, and a row's windows are tried only where a vector's lanes climb less than an intermediate row (a
+        // slight roll): steeper, the attempt costs more than it wins.
         const SlabRaySetup& s = f.rt.slabs[0];
         const bool flat = s.dx[2] == 0.0f && s.dy[2] == 0.0f;
         const float flat_inv = flat ? 1.0f / s.r0[2] : 0.0f; // (every lane's division: IEEE rounds both alike)
         const double climb = std::abs(double(f.slabs[0].gy_b) * s.dx[1] * flat_inv) * double(hn::Lanes(df));
         WindowUse covered_windows{!flat || climb < 1.0};
-        for (int y = y0; y < y1; ++y)
+        int patch_y1 = y0; // rows warped by patches, whose columns up to patch_x1
+        if constexpr (hn::MaxLanes(df) >= 8) {
+            // Better still, on a flat film, patches of 4 x patch_rows pixels, whose footprint fits a tile of a few
+            // intermediate rows at any roll.
+            constexpr int rows = sw::patch_rows(df);
+            const int tile_rows = flat ? sw::patch_tile_rows(df, f, flat_inv) : 0;
+            if (tile_rows > 0 && x1 - x0 >= 4 && y1 - y0 >= rows) {
+                const int patch_x1 = x0 + (x1 - x0) / 4 * 4;
+                patch_y1 = y0 + (y1 - y0) / rows * rows;
+                const std::size_t stride = std::size_t(f.rt.width);
+                for (int y = y0; y < patch_y1; y += rows)
+                    for (int x = x0; x < patch_x1; x += 4, ++vectors)
+                        windows.vectors += tile_rows == 4
+                                               ? sw::warp_patch_covered<4>(df, f, flat_inv, x, y, out, stride)
+                                               : sw::warp_patch_covered<8>(df, f, flat_inv, x, y, out, stride);
+                // The columns right of the patches, row by row.
+                for (int y = y0; y < patch_y1 && patch_x1 < x1; ++y)
+                    vectors += for_row_vectors(df, patch_x1, x1, out + std::size_t(y) * std::size_t(f.rt.width),
+                                               [&](auto d, int x, std::uint32_t* dst) {
+                                                   sw::warp_lanes_covered(d, f, flat_inv, x, y, dst, covered_windows);
+                                               });
+            }
+        }
+        for (int y = patch_y1; y < y1; ++y)
             vectors += for_row_vectors(df, x0, x1, out + std::size_t(y) * std::size_t(f.rt.width),
                                        [&](auto d, int x, std::uint32_t* dst) {
                                            sw::warp_lanes_covered(d, f, flat_inv, x, y, dst, covered_windows);

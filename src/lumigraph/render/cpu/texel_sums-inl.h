@@ -297,6 +297,95 @@ HWY_INLINE void add_quad_windowed(DF, const std::uint32_t* row0, std::int32_t sv
     acc.add(upper.pick(idx1), w11);
 }
 
+#if HWY_TARGET != HWY_SCALAR
+/// `Rows` rows of Lanes / 2 consecutive texels each, `stride` texels apart, in Rows / 2 vectors: texel (row r, column
+/// c) is index r * Lanes / 2 + c. For vectors of lanes from a 2D patch of the film, whose footprint climbs across
+/// rows (a rolled view), where gathers would fetch each lane's texels.
+template <class DU, int Rows> struct TexelTile {
+    static_assert(Rows == 4 || Rows == 8);
+    hn::Vec<DU> pairs[Rows / 2]; ///< rows 2k and 2k + 1
+
+    static HWY_INLINE TexelTile load(DU du, const std::uint32_t* p, std::int32_t stride) {
+        const hn::Half<DU> dh;
+        TexelTile t;
+        for (int k = 0; k < Rows / 2; ++k)
+            t.pairs[k] = hn::Combine(du, hn::LoadU(dh, p + (2 * k + 1) * stride), hn::LoadU(dh, p + 2 * k * stride));
+        return t;
+    }
+
+    /// Texel idx (0 <= idx < Rows * Lanes / 2) in every lane.
+    HWY_INLINE hn::Vec<DU> pick(hn::Vec<hn::RebindToSigned<DU>> idx) const {
+        const TexelWindow<DU> first{pairs[0], pairs[1]};
+        if constexpr (Rows == 4) {
+            return first.pick(idx);
+        } else {
+            const DU du;
+            const hn::RebindToSigned<DU> di;
+            const std::int32_t half = std::int32_t(2 * hn::Lanes(du));
+            const TexelWindow<DU> second{pairs[2], pairs[3]};
+            const auto in_first = hn::RebindMask(du, hn::Lt(idx, hn::Set(di, half)));
+            return hn::IfThenElse(in_first, first.pick(idx), second.pick(hn::Sub(idx, hn::Set(di, half))));
+        }
+    }
+};
+#endif
+
+/// Where a vector's bilinear footprint lies in a TexelTile of `Rows` rows.
+struct UvTile {
+    std::int32_t offset = 0; ///< r0 * nx + c0: the tile's first texel
+    std::int32_t r0 = 0, c0 = 0;
+};
+
+/// The tile of `Rows` rows of uv (an nx x ny image, every lane active), if one holds every lane's four texels.
+/// `corners`: lanes whose rows and columns bound the others' where the lanes' coordinates are affine in their position
+/// (a patch's corners); every lane is then checked, so a vector that does not fit simply takes the gathers.
+template <int Rows, class DF>
+HWY_INLINE bool find_uv_tile(DF df, const UvTaps<DF>& uv, std::int32_t nx, std::int32_t ny,
+                             const std::size_t (&corners)[4], UvTile& out) {
+    const hn::RebindToSigned<DF> di;
+    const hn::RebindToUnsigned<DF> du;
+    const std::int32_t columns = std::int32_t(hn::Lanes(df) / 2);
+    if (columns < 4 || uv.step_u != 1 || uv.step_v != nx || nx < columns || ny < Rows) return false;
+    HWY_ALIGN std::int32_t j[hn::MaxLanes(di)], l[hn::MaxLanes(di)];
+    hn::Store(uv.j0, di, j);
+    hn::Store(uv.l0, di, l);
+    std::int32_t j_lo = j[corners[0]], l_lo = l[corners[0]];
+    for (const std::size_t c : corners) {
+        j_lo = j[c] < j_lo ? j[c] : j_lo;
+        l_lo = l[c] < l_lo ? l[c] : l_lo;
+    }
+    out.r0 = l_lo < ny - Rows ? l_lo : ny - Rows;
+    out.c0 = j_lo < nx - columns ? j_lo : nx - columns;
+    // Rows r0 .. r0 + Rows - 1 hold rows l0 and l0 + 1, columns c0 .. c0 + columns - 1 hold j0 and j0 + 1
+    // (unsigned: a lane below the corners' least wraps to a large value and fails too).
+    const auto dl = hn::BitCast(du, hn::Sub(uv.l0, hn::Set(di, out.r0)));
+    const auto dj = hn::BitCast(du, hn::Sub(uv.j0, hn::Set(di, out.c0)));
+    const auto outside =
+        hn::Or(hn::Gt(dl, hn::Set(du, std::uint32_t(Rows - 2))), hn::Gt(dj, hn::Set(du, std::uint32_t(columns - 2))));
+    if (!hn::AllFalse(du, outside)) return false;
+    out.offset = out.r0 * nx + out.c0;
+    return true;
+}
+
+#if HWY_TARGET != HWY_SCALAR
+/// Adds the bilinear footprint of uv from its tile (find_uv_tile) of `texels`.
+template <int Rows, class DF>
+HWY_INLINE void add_quad_tiled(DF, const std::uint32_t* texels, std::int32_t nx, const UvTaps<DF>& uv,
+                               const UvTile& tile, RgbaQ15<DF>& acc) {
+    const hn::RebindToSigned<DF> di;
+    const hn::RebindToUnsigned<DF> du;
+    const std::int32_t columns = std::int32_t(hn::Lanes(di) / 2);
+    const auto t = TexelTile<decltype(du), Rows>::load(du, texels + tile.offset, nx);
+    const auto i00 = hn::Add(hn::Mul(hn::Sub(uv.l0, hn::Set(di, tile.r0)), hn::Set(di, columns)),
+                             hn::Sub(uv.j0, hn::Set(di, tile.c0)));
+    const auto i01 = hn::Add(i00, hn::Set(di, columns)), one = hn::Set(di, 1);
+    acc.add(t.pick(i00), uv.w00);
+    acc.add(t.pick(hn::Add(i00, one)), uv.w10);
+    acc.add(t.pick(i01), uv.w01);
+    acc.add(t.pick(hn::Add(i01, one)), uv.w11);
+}
+#endif
+
 } // namespace lumigraph::detail::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
