@@ -10,8 +10,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <string>
+#include <utility>
 
 using namespace lumigraph;
 using namespace lumigraph::test;
@@ -127,4 +130,44 @@ TEST(RtRenderer, WindowedFetchesGiveTheBitsOfGathers) {
                 EXPECT_GT(used, c.width * c.height / 16 / 2) << basis_name(b); // most vectors of the benchmark view
             }
         }
+}
+
+TEST(RtRenderer, RolledFlatFilmsRenderByTilesWithTheBitsOfGathers) {
+    // A flat film rolled so that a row of lanes climbs across UV rows renders by patches of 4 x Lanes / 4 pixels,
+    // each node read from one tile of 4 or 8 UV rows where the patch's footprint fits (node images at about the
+    // film's pitch or coarser), else by gathers: the bits of gathers (cubic: within a level at the grid border, as
+    // for windows). Tiles need 8 lanes or more (the AVX targets here); AVX2's tiles, 4 texels wide, hold a patch's
+    // footprint only where the film is finer than the node images.
+    const std::string target = detail::rt_simd_target();
+    const int lanes = target.rfind("AVX3", 0) == 0 ? 16 : target == "AVX2" ? 8 : 4;
+    const LightField lf = noise_light_field({benchmark_slab_geometry(5, 5, 192, 160)}, 11);
+    for (Basis b : all_bases)
+        for (const double degrees : {30.0, 135.0, 200.0, 301.0})
+            for (const auto& [size, tiled] :
+                 {std::pair{240, lanes >= 8}, std::pair{100, lanes == 16}, std::pair{42, false}}) {
+                const double a = degrees * M_PI / 180;
+                const Camera c = Camera::look_at({0.1, -0.05, 3.0}, {0.1, -0.05, 0}, {std::sin(a), std::cos(a), 0}, 25,
+                                                 size, size - 3); // (a height no patch divides)
+                detail::RtFrame f = detail::make_rt_frame(lf, c, b, 0);
+                std::vector<std::uint32_t> patches(std::size_t(c.width) * c.height), gathered(patches.size());
+                detail::FetchCounts n;
+                for (int y0 = 0; y0 < c.height; y0 += 16) // (the renderer's blocks)
+                    for (int x0 = 0; x0 < c.width; x0 += 64)
+                        n += detail::rt_render_block(f, x0, std::min(x0 + 64, c.width), y0, std::min(y0 + 16, c.height),
+                                                     patches.data());
+                f.texel_windows = false;
+                detail::rt_render_block(f, 0, c.width, 0, c.height, gathered.data());
+                int worst = 0;
+                for (std::size_t p = 0; p < patches.size(); ++p)
+                    for (int ch = 0; ch < 4; ++ch)
+                        worst = std::max(worst, std::abs(int((patches[p] >> (8 * ch)) & 0xFF) -
+                                                         int((gathered[p] >> (8 * ch)) & 0xFF)));
+                EXPECT_LE(worst, b == Basis::cubic ? 1 : 0) << basis_name(b) << " " << degrees << " " << size;
+                if (b != Basis::cubic) EXPECT_EQ(patches, gathered) << basis_name(b) << " " << degrees << " " << size;
+                if (b == Basis::linear) continue; // (the linear basis gathers)
+                if (tiled)
+                    EXPECT_GT(n.windowed, n.vectors * 9 / 10) << basis_name(b) << " " << degrees << " " << size;
+                else if (size == 42 && lanes >= 8) // (too fine for any tile; narrow vectors' rows may still fit)
+                    EXPECT_LT(n.windowed, n.vectors / 2) << basis_name(b) << " " << degrees << " " << size;
+            }
 }

@@ -130,6 +130,48 @@ HWY_INLINE bool add_nodes_windowed(DF df, const SlabRaySetup& s, const StAxis<B,
     return true;
 }
 
+#if HWY_TARGET != HWY_SCALAR
+/// The tile path for a separable basis, for the lanes of a patch (WindowUse::tile_rows), every lane active: every node
+/// that some lane weights, each read from one tile of `TileRows` UV rows. False (nothing added) where the footprint
+/// or the nodes spread too far.
+template <int TileRows, Basis B, class DF, class Rows>
+HWY_INLINE bool add_nodes_tiled(DF df, const SlabRaySetup& s, const StAxis<B, DF>& sa, const Rows& rows_t,
+                                const UvTaps<DF>& uv, hn::Mask<DF> active, RgbaQ15<DF>& acc) {
+    const hn::RebindToSigned<DF> di;
+    const std::size_t n = hn::Lanes(df);
+    const std::size_t corners[4] = {0, 3, n - 4, n - 1};
+    UvTile tile;
+    if (!hn::AllTrue(df, active) || !find_uv_tile<TileRows>(df, uv, s.nu, s.nv, corners, tile)) return false;
+    // A node index is monotonic in sigma (tau), which is affine in the pixel on a flat film: the corners bound it;
+    // every lane is checked all the same.
+    const StAxis<B, DF>& ta = rows_t.axis();
+    const LaneRange cols{corner_lanes_range(di, sa.lowest(), corners).lo,
+                         corner_lanes_range(di, sa.highest(), corners).hi};
+    const LaneRange rows{corner_lanes_range(di, ta.lowest(), corners).lo,
+                         corner_lanes_range(di, ta.highest(), corners).hi};
+    constexpr int most = StAxis<B, DF>::taps + 2;
+    if (cols.hi - cols.lo >= most || rows.hi - rows.lo >= most || cols.lo < 0 || rows.lo < 0 || cols.hi >= s.ns ||
+        rows.hi >= s.nt)
+        return false;
+    const auto all = hn::RebindMask(di, active);
+    if (!all_within(di, all, sa.lowest(), cols) || !all_within(di, all, sa.highest(), cols) ||
+        !all_within(di, all, ta.lowest(), rows) || !all_within(di, all, ta.highest(), rows))
+        return false;
+    const auto i00 = tile_index(df, uv, tile);
+    for (int k = rows.lo; k <= rows.hi; ++k) {
+        const auto wt = rows_t.weight(k);
+        for (int i = cols.lo; i <= cols.hi; ++i) {
+            if (s.owned && !s.owned[std::size_t(k) * std::size_t(s.ns) + std::size_t(i)]) continue;
+            const std::uint32_t* t = s.texels + node_texel_offset(s, i, k) + std::size_t(tile.offset);
+            const auto wn = q15_mul(sa.weight_of(i), wt);
+            add_quad_tiled<TileRows>(df, t, s.nu, i00, q15_mul(wn, uv.w00), q15_mul(wn, uv.w10), q15_mul(wn, uv.w01),
+                                     q15_mul(wn, uv.w11), acc);
+        }
+    }
+    return true;
+}
+#endif
+
 /// Adds every node of slab `s` that the active lanes weight (ST axis sa along s, rows along t, UV footprint uv).
 /// Gathers unless `windows` allows windows and the lanes fit them.
 template <Basis B, class DF, class Rows>
@@ -137,6 +179,14 @@ HWY_INLINE void add_nodes(DF df, const SlabRaySetup& s, const StAxis<B, DF>& sa,
                           hn::Mask<DF> active, WindowUse& windows, RgbaQ15<DF>& acc) {
     if constexpr (hn::MaxLanes(df) >= 4) {
         if (windows.enabled && add_nodes_windowed(df, s, sa, rows, uv, active, windows.monotone, acc)) {
+            ++windows.vectors;
+            return;
+        }
+    }
+    if constexpr (hn::MaxLanes(df) >= 8) {
+        if (windows.enabled && windows.tile_rows > 0 &&
+            (windows.tile_rows == 4 ? add_nodes_tiled<4>(df, s, sa, rows, uv, active, acc)
+                                    : add_nodes_tiled<8>(df, s, sa, rows, uv, active, acc))) {
             ++windows.vectors;
             return;
         }

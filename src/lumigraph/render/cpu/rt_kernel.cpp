@@ -8,6 +8,7 @@
 #include <hwy/highway.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "lumigraph/render/cpu/lens_sums-inl.h"
 #include "lumigraph/render/cpu/node_sums-inl.h"
@@ -19,6 +20,11 @@
 HWY_BEFORE_NAMESPACE();
 namespace lumigraph::detail::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
+
+/// UV rows a row of lanes climbs from which a flat film renders by patches (patch_tile_rows): below, most rows of
+/// lanes fit a row's window, which costs fewer loads than a tile; above, more and more of them gather (a roll of 3
+/// degrees at 512^2 over 256^2 node images climbs 0.42 rows: 2.98 -> 2.53 ms a frame by patches, 1 thread).
+constexpr double patch_climb = 0.25;
 
 /// The lanes `active` of slab `s`: through the camera's lens where it has one, else the plain basis.
 template <Basis B, class DF>
@@ -108,10 +114,79 @@ HWY_INLINE std::int64_t render_lanes(DF df, const RtFrame& f, int x, int x_end, 
     return covered;
 }
 
+/// Film rows of a patch: render_patch's lanes are 4 columns by Lanes / 4 rows.
+template <class DF> constexpr int patch_rows(DF) {
+    return int(hn::MaxLanes(DF()) / 4);
+}
+
+/// Pixels (x + i % 4, y + i / 4) of lane i, with render_lanes' bits, stored into `film` (row stride f.width); one slab.
+/// Returns how many some slab covers.
+template <Basis B, class DF>
+HWY_INLINE std::int64_t render_patch(DF df, const RtFrame& f, int x, int y, std::uint32_t* film, WindowUse& windows) {
+    constexpr int rows = patch_rows(DF());
+    const SlabRaySetup& s = f.slabs[0];
+    const hn::RebindToSigned<DF> di;
+    const hn::RebindToUnsigned<DF> du;
+    const auto xf = hn::Add(hn::ConvertTo(df, hn::And(hn::Iota(di, 0), hn::Set(di, 3))), hn::Set(df, float(x)));
+    // film_ray's row term, a number per film row.
+    HWY_ALIGN float row_term[3][hn::MaxLanes(df)];
+    for (int a = 0; a < 3; ++a)
+        for (int r = 0; r < rows; ++r)
+            for (int i = 0; i < 4; ++i) row_term[a][4 * r + i] = s.r0[a] + float(y + r) * s.dy[a];
+    auto ray = [&](int a) { return hn::MulAdd(xf, hn::Set(df, s.dx[a]), hn::Load(df, row_term[a])); };
+    const auto l = intersect(df, s, ray(0), ray(1), ray(2));
+    auto result = hn::Set(du, f.background);
+    std::int64_t covered = 0;
+    if (!hn::AllFalse(df, l.covered)) {
+        result = hn::IfThenElse(hn::RebindMask(du, l.covered), shade_lanes<B>(df, s, l, l.covered, windows), result);
+        covered = std::int64_t(hn::CountTrue(df, l.covered));
+    }
+    HWY_ALIGN std::uint32_t words[hn::MaxLanes(du)];
+    hn::Store(result, du, words);
+    for (int r = 0; r < rows; ++r)
+        std::copy(words + 4 * r, words + 4 * r + 4, film + std::size_t(y + r) * std::size_t(f.width) + x);
+    return covered;
+}
+
+/// Where a frame renders by patches, the rows of the UV tiles that hold a patch's footprint (4 or 8), else 0: one
+/// slab without a lens, a film parallel to the slab planes (the footprint's extent is then the same for every patch:
+/// one of extent e meets at most floor(e) + 2 rows, +1 for the bilinear's upper row), rolled enough that a row of
+/// lanes climbs across UV rows (unrolled, a row's window holds it).
+template <class DF> int patch_tile_rows(DF df, const RtFrame& f) {
+    if (!f.texel_windows || f.slabs.size() != 1) return 0;
+    const SlabRaySetup& s = f.slabs[0];
+    if (!s.eye_can_see || s.lens || s.dx[2] != 0.0f || s.dy[2] != 0.0f || s.r0[2] == 0.0f) return 0;
+    const double inv = 1.0 / double(s.r0[2]), up = patch_rows(df) - 1, columns = double(hn::Lanes(df) / 2);
+    const double climb = std::abs(double(s.nu_b) * s.dx[1] * inv) * double(hn::Lanes(df));
+    const double rows_extent = std::abs(double(s.nu_b) * inv) * (3 * std::abs(s.dx[1]) + up * std::abs(s.dy[1]));
+    const double columns_extent = std::abs(double(s.mu_b) * inv) * (3 * std::abs(s.dx[0]) + up * std::abs(s.dy[0]));
+    if (climb < patch_climb || columns_extent + 2 >= columns) return 0;
+    return rows_extent + 2 < 4 ? 4 : rows_extent + 2 < 8 ? 8 : 0;
+}
+
 template <Basis B> FetchCounts render_block_for(const RtFrame& f, int x0, int x1, int y0, int y1, std::uint32_t* out) {
     WindowUse windows{f.texel_windows};
+    const hn::ScalableTag<float> df;
     std::int64_t vectors = 0, covered = 0;
-    for (int y = y0; y < y1; ++y)
+    int patch_y1 = y0; // rows rendered by patches, whose columns up to patch_x1
+    if constexpr (hn::MaxLanes(df) >= 8) {
+        constexpr int rows = patch_rows(df);
+        windows.tile_rows = patch_tile_rows(df, f);
+        if (windows.tile_rows > 0 && x1 - x0 >= 4 && y1 - y0 >= rows) {
+            const int patch_x1 = x0 + (x1 - x0) / 4 * 4;
+            patch_y1 = y0 + (y1 - y0) / rows * rows;
+            for (int y = y0; y < patch_y1; y += rows)
+                for (int x = x0; x < patch_x1; x += 4, ++vectors) covered += render_patch<B>(df, f, x, y, out, windows);
+            windows.tile_rows = 0;
+            for (int y = y0; y < patch_y1 && patch_x1 < x1; ++y)
+                vectors += for_row_vectors(df, patch_x1, x1, out + std::size_t(y) * f.width,
+                                           [&](auto d, int x, std::uint32_t* dst) {
+                                               covered += render_lanes<B>(d, f, x, x1, y, dst, windows);
+                                           });
+        }
+        windows.tile_rows = 0;
+    }
+    for (int y = patch_y1; y < y1; ++y)
         vectors += for_row_vectors(
             hn::ScalableTag<float>(), x0, x1, out + std::size_t(y) * f.width,
             [&](auto d, int x, std::uint32_t* dst) { covered += render_lanes<B>(d, f, x, x1, y, dst, windows); });

@@ -280,7 +280,8 @@ HWY_INLINE bool warp_patch_covered(DF df, const SwFrame& f, float inv, int x, in
     constexpr std::size_t corners[4] = {0, 3, 4 * rows - 4, 4 * rows - 1};
     const bool tiled = find_uv_tile<TileRows>(df, uv, w.width, w.height, corners, tile);
     if (tiled)
-        add_quad_tiled<TileRows>(df, w.pixels, w.width, uv, tile, acc);
+        add_quad_tiled<TileRows>(df, w.pixels + tile.offset, w.width, tile_index(df, uv, tile), uv.w00, uv.w10, uv.w01,
+                                 uv.w11, acc);
     else
         add_quad_gathered(df, w.pixels, uv.index, uv.step_u, uv.step_v, uv.w00, uv.w10, uv.w01, uv.w11, acc);
     HWY_ALIGN std::uint32_t words[hn::MaxLanes(du)];

@@ -203,6 +203,9 @@ struct WindowUse {
     /// Every index is monotonic across a vector's lanes, all lanes active (sw's intermediate rows: affine indices), so
     /// the end lanes bound them without a check.
     bool monotone = false;
+    /// The lanes are a patch of 4 x Lanes / 4 film pixels (corners: lanes 0, 3, Lanes - 4, Lanes - 1) whose UV
+    /// footprint fits a TexelTile of this many rows (4 or 8), tried where a row's window does not hold it; 0: rows.
+    int tile_rows = 0;
     std::int64_t vectors = 0; ///< SIMD vectors that fetched by windows
 };
 
@@ -247,6 +250,18 @@ template <class DI> HWY_INLINE LaneRange end_lanes_range(DI di, hn::Vec<DI> v, s
     hn::Store(v, di, lanes);
     const std::int32_t a = lanes[first], b = lanes[last];
     return {a < b ? a : b, a < b ? b : a};
+}
+
+/// Lowest and highest value of v over the lanes `corners`.
+template <class DI> HWY_INLINE LaneRange corner_lanes_range(DI di, hn::Vec<DI> v, const std::size_t (&corners)[4]) {
+    HWY_ALIGN std::int32_t lanes[hn::MaxLanes(di)];
+    hn::Store(v, di, lanes);
+    LaneRange r{lanes[corners[0]], lanes[corners[0]]};
+    for (const std::size_t c : corners) {
+        r.lo = lanes[c] < r.lo ? lanes[c] : r.lo;
+        r.hi = lanes[c] > r.hi ? lanes[c] : r.hi;
+    }
+    return r;
 }
 
 /// Whether every active lane of v lies in [r.lo, r.hi].
@@ -346,14 +361,8 @@ HWY_INLINE bool find_uv_tile(DF df, const UvTaps<DF>& uv, std::int32_t nx, std::
     const hn::RebindToUnsigned<DF> du;
     const std::int32_t columns = std::int32_t(hn::Lanes(df) / 2);
     if (columns < 4 || uv.step_u != 1 || uv.step_v != nx || nx < columns || ny < Rows) return false;
-    HWY_ALIGN std::int32_t j[hn::MaxLanes(di)], l[hn::MaxLanes(di)];
-    hn::Store(uv.j0, di, j);
-    hn::Store(uv.l0, di, l);
-    std::int32_t j_lo = j[corners[0]], l_lo = l[corners[0]];
-    for (const std::size_t c : corners) {
-        j_lo = j[c] < j_lo ? j[c] : j_lo;
-        l_lo = l[c] < l_lo ? l[c] : l_lo;
-    }
+    const std::int32_t j_lo = corner_lanes_range(di, uv.j0, corners).lo,
+                       l_lo = corner_lanes_range(di, uv.l0, corners).lo;
     out.r0 = l_lo < ny - Rows ? l_lo : ny - Rows;
     out.c0 = j_lo < nx - columns ? j_lo : nx - columns;
     // Rows r0 .. r0 + Rows - 1 hold rows l0 and l0 + 1, columns c0 .. c0 + columns - 1 hold j0 and j0 + 1
@@ -367,22 +376,30 @@ HWY_INLINE bool find_uv_tile(DF df, const UvTaps<DF>& uv, std::int32_t nx, std::
     return true;
 }
 
+/// Each lane's texel (j0, l0) in its tile (find_uv_tile).
+template <class DF>
+HWY_INLINE hn::Vec<hn::RebindToSigned<DF>> tile_index(DF df, const UvTaps<DF>& uv, const UvTile& t) {
+    const hn::RebindToSigned<DF> di;
+    const std::int32_t columns = std::int32_t(hn::Lanes(df) / 2);
+    return hn::Add(hn::Mul(hn::Sub(uv.l0, hn::Set(di, t.r0)), hn::Set(di, columns)), hn::Sub(uv.j0, hn::Set(di, t.c0)));
+}
+
 #if HWY_TARGET != HWY_SCALAR
-/// Adds the bilinear footprint of uv from its tile (find_uv_tile) of `texels`.
+/// Adds the bilinear footprint whose texel (j0, l0) is index i00 (tile_index) of the tile of `Rows` rows at `tile`
+/// (rows `stride` texels apart), with Q15 weights w00 .. w11.
 template <int Rows, class DF>
-HWY_INLINE void add_quad_tiled(DF, const std::uint32_t* texels, std::int32_t nx, const UvTaps<DF>& uv,
-                               const UvTile& tile, RgbaQ15<DF>& acc) {
+HWY_INLINE void add_quad_tiled(DF, const std::uint32_t* tile, std::int32_t stride, hn::Vec<hn::RebindToSigned<DF>> i00,
+                               hn::Vec<hn::RebindToUnsigned<DF>> w00, hn::Vec<hn::RebindToUnsigned<DF>> w10,
+                               hn::Vec<hn::RebindToUnsigned<DF>> w01, hn::Vec<hn::RebindToUnsigned<DF>> w11,
+                               RgbaQ15<DF>& acc) {
     const hn::RebindToSigned<DF> di;
     const hn::RebindToUnsigned<DF> du;
-    const std::int32_t columns = std::int32_t(hn::Lanes(di) / 2);
-    const auto t = TexelTile<decltype(du), Rows>::load(du, texels + tile.offset, nx);
-    const auto i00 = hn::Add(hn::Mul(hn::Sub(uv.l0, hn::Set(di, tile.r0)), hn::Set(di, columns)),
-                             hn::Sub(uv.j0, hn::Set(di, tile.c0)));
-    const auto i01 = hn::Add(i00, hn::Set(di, columns)), one = hn::Set(di, 1);
-    acc.add(t.pick(i00), uv.w00);
-    acc.add(t.pick(hn::Add(i00, one)), uv.w10);
-    acc.add(t.pick(i01), uv.w01);
-    acc.add(t.pick(hn::Add(i01, one)), uv.w11);
+    const auto t = TexelTile<decltype(du), Rows>::load(du, tile, stride);
+    const auto i01 = hn::Add(i00, hn::Set(di, std::int32_t(hn::Lanes(di) / 2))), one = hn::Set(di, 1);
+    acc.add(t.pick(i00), w00);
+    acc.add(t.pick(hn::Add(i00, one)), w10);
+    acc.add(t.pick(i01), w01);
+    acc.add(t.pick(hn::Add(i01, one)), w11);
 }
 #endif
 
