@@ -15,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -86,6 +87,28 @@ TEST(SimdTargets, SwFollowsRtAndItsFastPathsItsGeneralOnes) {
                 EXPECT_LE(max_channel_difference(sw, rt), 1) << basis_name(b);
             }
         }
+    });
+}
+
+TEST(SimdTargets, RolledPatchesGiveTheBitsOfGathers) {
+    // Rolled flat films render (rt) and warp (sw) by patches read from tiles where their footprint fits, else by
+    // gathers (rt_renderer_test.cpp, sw_renderer_test.cpp): at node images coarser than, about as fine as and much
+    // finer than the film, every target gives the bits of its gathers and general warp (cubic: within a level at the
+    // grid border, as for windows).
+    const LightField lf = noise_light_field({benchmark_slab_geometry(5, 5, 192, 160)}, 5);
+    for_each_simd_target([&](const std::string& name) {
+        for (const std::string method : {"rt", "sw"})
+            for (Basis b : all_bases)
+                for (const double degrees : {30.0, 80.0, 200.0}) // (80: AVX2's 8-row tiles)
+                    for (const int size : {240, 100, 42}) {
+                        const double a = degrees * M_PI / 180;
+                        const Camera c = Camera::look_at({0.1, -0.05, 3.0}, {0.1, -0.05, 0},
+                                                         {std::sin(a), std::cos(a), 0}, 25, size, size - 3);
+                        const Image fast = render(method, lf, b, c), general = render(method, lf, b, c, false);
+                        EXPECT_LE(max_channel_difference(fast, general), b == Basis::cubic ? 1 : 0)
+                            << method << " " << basis_name(b) << " " << degrees << " " << size << " " << name;
+                        EXPECT_EQ(coverage_mismatches(fast, general), 0) << method << " " << name;
+                    }
     });
 }
 

@@ -142,8 +142,11 @@ TEST(SwRenderer, CoveredBlocksGiveTheGeneralWarpsBits) {
 TEST(SwRenderer, RolledBlocksWarpByTilesWithTheGeneralWarpsBits) {
     // Covered blocks of a rolled flat film warp by patches of 4 x Lanes / 4 pixels, each read from one tile of 4 or 8
     // intermediate rows where its footprint fits (the film at most a little coarser than the intermediate), else by
-    // gathers: the general warp's bits either way. Tiles need 8 lanes or more (the AVX targets here).
-    const bool tiles = std::string(detail::sw_simd_target()).rfind("AVX", 0) == 0;
+    // gathers: the general warp's bits either way. Tiles need 8 lanes or more (the AVX targets here); AVX2's tiles, 4
+    // texels wide, hold a patch's footprint only where the film is finer than the intermediate. (Every target:
+    // simd_targets_test.cpp.)
+    const std::string target = detail::sw_simd_target();
+    const int lanes = target.rfind("AVX3", 0) == 0 ? 16 : target == "AVX2" ? 8 : 4;
     const LightField coarse = noise_light_field({benchmark_slab_geometry(9, 7, 24, 20)}, 9);
     const LightField fine = noise_light_field({benchmark_slab_geometry(5, 5, 192, 160)}, 10);
     for (Basis b : all_bases)
@@ -156,15 +159,15 @@ TEST(SwRenderer, RolledBlocksWarpByTilesWithTheGeneralWarpsBits) {
             // The coarse intermediate magnified (4-row tiles), the fine one at about the film's pitch (8-row tiles
             // for most patches), then at a fifth of it (a patch spans more than 8 of its rows: gathers).
             for (const auto& [lf, c, tiled] :
-                 {std::tuple{&coarse, view(300, 260), true}, std::tuple{&fine, view(240, 240), true},
-                  std::tuple{&fine, view(100, 100), true}, std::tuple{&fine, view(42, 38), false}}) {
+                 {std::tuple{&coarse, view(300, 260), lanes >= 8}, std::tuple{&fine, view(240, 240), lanes >= 8},
+                  std::tuple{&fine, view(100, 100), lanes == 16}, std::tuple{&fine, view(42, 38), false}}) {
                 detail::FetchCounts counts;
                 EXPECT_EQ(warp_of(*lf, c, b, false, true, &counts), warp_of(*lf, c, b, false, false))
                     << basis_name(b) << " " << degrees << " " << c.width;
-                if (!tiles || b == Basis::constant) continue; // (the constant basis's pieces take the general warp)
+                if (b == Basis::constant) continue; // (the constant basis's pieces take the general warp)
                 if (tiled)
                     EXPECT_GT(counts.windowed, counts.vectors * 9 / 10) << basis_name(b) << " " << c.width;
-                else
+                else if (c.width == 42 && lanes >= 8)
                     EXPECT_EQ(counts.windowed, 0) << basis_name(b) << " " << c.width;
             }
         }

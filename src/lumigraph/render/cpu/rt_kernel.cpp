@@ -114,26 +114,15 @@ HWY_INLINE std::int64_t render_lanes(DF df, const RtFrame& f, int x, int x_end, 
     return covered;
 }
 
-/// Film rows of a patch: render_patch's lanes are 4 columns by Lanes / 4 rows.
-template <class DF> constexpr int patch_rows(DF) {
-    return int(hn::MaxLanes(DF()) / 4);
-}
-
-/// Pixels (x + i % 4, y + i / 4) of lane i, with render_lanes' bits, stored into `film` (row stride f.width); one slab.
-/// Returns how many some slab covers.
+/// A patch of pixels (slab_lanes-inl.h: patch_columns; xf its lanes' columns, row its rays' row terms), one slab, with
+/// render_lanes' bits, stored into `film` (the patch's first pixel; rows f.width apart). Returns how many some slab
+/// covers.
 template <Basis B, class DF>
-HWY_INLINE std::int64_t render_patch(DF df, const RtFrame& f, int x, int y, std::uint32_t* film, WindowUse& windows) {
-    constexpr int rows = patch_rows(DF());
+HWY_INLINE std::int64_t render_patch(DF df, const RtFrame& f, hn::Vec<DF> xf, const hn::Vec<DF> (&row)[3],
+                                     std::uint32_t* film, WindowUse& windows) {
     const SlabRaySetup& s = f.slabs[0];
-    const hn::RebindToSigned<DF> di;
     const hn::RebindToUnsigned<DF> du;
-    const auto xf = hn::Add(hn::ConvertTo(df, hn::And(hn::Iota(di, 0), hn::Set(di, 3))), hn::Set(df, float(x)));
-    // film_ray's row term, a number per film row.
-    HWY_ALIGN float row_term[3][hn::MaxLanes(df)];
-    for (int a = 0; a < 3; ++a)
-        for (int r = 0; r < rows; ++r)
-            for (int i = 0; i < 4; ++i) row_term[a][4 * r + i] = s.r0[a] + float(y + r) * s.dy[a];
-    auto ray = [&](int a) { return hn::MulAdd(xf, hn::Set(df, s.dx[a]), hn::Load(df, row_term[a])); };
+    auto ray = [&](int a) { return hn::MulAdd(xf, hn::Set(df, s.dx[a]), row[a]); };
     const auto l = intersect(df, s, ray(0), ray(1), ray(2));
     auto result = hn::Set(du, f.background);
     std::int64_t covered = 0;
@@ -141,10 +130,7 @@ HWY_INLINE std::int64_t render_patch(DF df, const RtFrame& f, int x, int y, std:
         result = hn::IfThenElse(hn::RebindMask(du, l.covered), shade_lanes<B>(df, s, l, l.covered, windows), result);
         covered = std::int64_t(hn::CountTrue(df, l.covered));
     }
-    HWY_ALIGN std::uint32_t words[hn::MaxLanes(du)];
-    hn::Store(result, du, words);
-    for (int r = 0; r < rows; ++r)
-        std::copy(words + 4 * r, words + 4 * r + 4, film + std::size_t(y + r) * std::size_t(f.width) + x);
+    store_patch(du, result, film, std::size_t(f.width));
     return covered;
 }
 
@@ -175,8 +161,15 @@ template <Basis B> FetchCounts render_block_for(const RtFrame& f, int x0, int x1
         if (windows.tile_rows > 0 && x1 - x0 >= 4 && y1 - y0 >= rows) {
             const int patch_x1 = x0 + (x1 - x0) / 4 * 4;
             patch_y1 = y0 + (y1 - y0) / rows * rows;
-            for (int y = y0; y < patch_y1; y += rows)
-                for (int x = x0; x < patch_x1; x += 4, ++vectors) covered += render_patch<B>(df, f, x, y, out, windows);
+            const auto columns = patch_columns(df);
+            for (int y = y0; y < patch_y1; y += rows) {
+                const hn::Vec<decltype(df)> row[3] = {patch_row_term(df, f.slabs[0], y, 0),
+                                                      patch_row_term(df, f.slabs[0], y, 1),
+                                                      patch_row_term(df, f.slabs[0], y, 2)};
+                for (int x = x0; x < patch_x1; x += 4, ++vectors)
+                    covered += render_patch<B>(df, f, hn::Add(columns, hn::Set(df, float(x))), row,
+                                               out + std::size_t(y) * f.width + std::size_t(x), windows);
+            }
             windows.tile_rows = 0;
             for (int y = y0; y < patch_y1 && patch_x1 < x1; ++y)
                 vectors += for_row_vectors(df, patch_x1, x1, out + std::size_t(y) * f.width,

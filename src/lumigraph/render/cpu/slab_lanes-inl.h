@@ -30,6 +30,20 @@ template <class DF> HWY_INLINE hn::Vec<DF> film_ray(DF df, const SlabRaySetup& s
     return hn::MulAdd(xf, hn::Set(df, s.dx[axis]), hn::Set(df, s.r0[axis] + y * s.dy[axis]));
 }
 
+/// The lanes of a patch of 4 x Lanes / 4 film pixels: lane i is pixel (x + i % 4, y + i / 4). Its rays' x offsets
+/// from the patch's column x, i % 4.
+template <class DF> HWY_INLINE hn::Vec<DF> patch_columns(DF df) {
+    const hn::RebindToSigned<DF> di;
+    return hn::ConvertTo(df, hn::And(hn::Iota(di, 0), hn::Set(di, 3)));
+}
+
+/// film_ray's row term for a patch from film row y, lane by lane: the very number film_ray adds for the lane's row.
+template <class DF> HWY_INLINE hn::Vec<DF> patch_row_term(DF df, const SlabRaySetup& s, int y, int axis) {
+    HWY_ALIGN float t[hn::MaxLanes(df)];
+    for (std::size_t i = 0; i < hn::Lanes(df); ++i) t[i] = s.r0[axis] + float(y + int(i / 4)) * s.dy[axis];
+    return hn::Load(df, t);
+}
+
 /// The slab rule's conditions on sigma and mu (slab_rule.h): the ST point on the node grid and the UV point inside the
 /// UV extent, along s.
 template <class DF>

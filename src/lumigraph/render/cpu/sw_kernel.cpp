@@ -241,42 +241,26 @@ HWY_INLINE void warp_lanes_covered(DF df, const SwFrame& f, float flat_inv, int 
     store_film(hn::RebindToUnsigned<DF>(), sample(df, f.slabs[0], h, h.covered, windows), out);
 }
 
-/// Film rows of a patch: warp_patch_covered's lanes are 4 columns by Lanes / 4 rows.
-template <class DF> constexpr int patch_rows(DF) {
-    return int(hn::MaxLanes(DF()) / 4);
-}
-
-/// A patch of 4 x patch_rows film pixels from (x, y) of a block that block_covered holds, on a film parallel to the
-/// slab planes (`inv` = 1 / R.z): lane i is pixel (x + i % 4, y + i / 4), with the very texels and weights of
-/// warp_lanes_covered. A rolled view's row of lanes climbs across intermediate rows; a patch's footprint fits a tile of
-/// `TileRows` intermediate rows (one load per row, then permutes instead of gathers) where the intermediate is not
-/// much finer than the film. Stores into `film` (row stride `stride`); returns whether the tile held the footprint.
+/// A patch of film pixels (slab_lanes-inl.h: patch_columns; xf its lanes' columns, row_q and row_p film_ray's row
+/// terms) of a block that block_covered holds, on a film parallel to the slab planes (`inv` = 1 / R.z), with the
+/// very texels and weights of warp_lanes_covered. A rolled view's row of lanes climbs across intermediate rows; a
+/// patch's footprint fits a tile of `TileRows` intermediate rows (one load per row, then permutes instead of gathers)
+/// where the intermediate is not much finer than the film. Stores into `film` (the patch's first pixel; rows `stride`
+/// apart); returns whether the tile held the footprint.
 template <int TileRows, class DF>
-HWY_INLINE bool warp_patch_covered(DF df, const SwFrame& f, float inv, int x, int y, std::uint32_t* film,
-                                   std::size_t stride) {
-    constexpr int rows = patch_rows(DF());
+HWY_INLINE bool warp_patch_covered(DF df, const SwFrame& f, hn::Vec<DF> inv, hn::Vec<DF> xf, hn::Vec<DF> row_q,
+                                   hn::Vec<DF> row_p, std::uint32_t* film, std::size_t stride) {
     const SlabRaySetup& s = f.rt.slabs[0];
     const SwSlabSetup& w = f.slabs[0];
-    const hn::RebindToSigned<DF> di;
     const hn::RebindToUnsigned<DF> du;
-    const auto xf = hn::Add(hn::ConvertTo(df, hn::And(hn::Iota(di, 0), hn::Set(di, 3))), hn::Set(df, float(x)));
-    // film_ray's row term, a number per film row as in warp_lanes_covered.
-    HWY_ALIGN float row_q[hn::MaxLanes(df)], row_p[hn::MaxLanes(df)];
-    for (int r = 0; r < rows; ++r) {
-        const float yf = float(y + r);
-        for (int i = 0; i < 4; ++i) {
-            row_q[4 * r + i] = s.r0[0] + yf * s.dy[0];
-            row_p[4 * r + i] = s.r0[1] + yf * s.dy[1];
-        }
-    }
-    const auto vinv = hn::Set(df, inv);
-    const auto q = hn::Mul(hn::MulAdd(xf, hn::Set(df, s.dx[0]), hn::Load(df, row_q)), vinv);
-    const auto p = hn::Mul(hn::MulAdd(xf, hn::Set(df, s.dx[1]), hn::Load(df, row_p)), vinv);
+    const auto q = hn::Mul(hn::MulAdd(xf, hn::Set(df, s.dx[0]), row_q), inv);
+    const auto p = hn::Mul(hn::MulAdd(xf, hn::Set(df, s.dx[1]), row_p), inv);
     const auto gx = hn::MulAdd(q, hn::Set(df, w.gx_b), hn::Set(df, w.gx_a));
     const auto gy = hn::MulAdd(p, hn::Set(df, w.gy_b), hn::Set(df, w.gy_a));
     const UvTaps<DF> uv = bilinear_taps(df, gx, gy, w.width, w.height);
     RgbaQ15<DF> acc(df);
     UvTile tile;
+    constexpr int rows = patch_rows(DF());
     constexpr std::size_t corners[4] = {0, 3, 4 * rows - 4, 4 * rows - 1};
     const bool tiled = find_uv_tile<TileRows>(df, uv, w.width, w.height, corners, tile);
     if (tiled)
@@ -284,9 +268,7 @@ HWY_INLINE bool warp_patch_covered(DF df, const SwFrame& f, float inv, int x, in
                                  uv.w11, acc);
     else
         add_quad_gathered(df, w.pixels, uv.index, uv.step_u, uv.step_v, uv.w00, uv.w10, uv.w01, uv.w11, acc);
-    HWY_ALIGN std::uint32_t words[hn::MaxLanes(du)];
-    hn::Store(acc.pack(), du, words);
-    for (int r = 0; r < rows; ++r) std::copy(words + 4 * r, words + 4 * r + 4, film + std::size_t(y + r) * stride + x);
+    store_patch(du, acc.pack(), film, stride);
     return tiled;
 }
 
@@ -330,17 +312,23 @@ FetchCounts SwWarpBlock(const SwFrame& f, int x0, int x1, int y0, int y1, std::u
         if constexpr (hn::MaxLanes(df) >= 8) {
             // Better still, on a flat film, patches of 4 x patch_rows pixels, whose footprint fits a tile of a few
             // intermediate rows at any roll.
-            constexpr int rows = sw::patch_rows(df);
+            constexpr int rows = patch_rows(df);
             const int tile_rows = flat ? sw::patch_tile_rows(df, f, flat_inv) : 0;
             if (tile_rows > 0 && x1 - x0 >= 4 && y1 - y0 >= rows) {
                 const int patch_x1 = x0 + (x1 - x0) / 4 * 4;
                 patch_y1 = y0 + (y1 - y0) / rows * rows;
                 const std::size_t stride = std::size_t(f.rt.width);
-                for (int y = y0; y < patch_y1; y += rows)
-                    for (int x = x0; x < patch_x1; x += 4, ++vectors)
+                const auto inv = hn::Set(df, flat_inv), columns = patch_columns(df);
+                for (int y = y0; y < patch_y1; y += rows) {
+                    const auto row_q = patch_row_term(df, s, y, 0), row_p = patch_row_term(df, s, y, 1);
+                    for (int x = x0; x < patch_x1; x += 4, ++vectors) {
+                        const auto xf = hn::Add(columns, hn::Set(df, float(x)));
+                        std::uint32_t* film = out + std::size_t(y) * stride + std::size_t(x);
                         windows.vectors += tile_rows == 4
-                                               ? sw::warp_patch_covered<4>(df, f, flat_inv, x, y, out, stride)
-                                               : sw::warp_patch_covered<8>(df, f, flat_inv, x, y, out, stride);
+                                               ? sw::warp_patch_covered<4>(df, f, inv, xf, row_q, row_p, film, stride)
+                                               : sw::warp_patch_covered<8>(df, f, inv, xf, row_q, row_p, film, stride);
+                    }
+                }
                 // The columns right of the patches, row by row.
                 for (int y = y0; y < patch_y1 && patch_x1 < x1; ++y)
                     vectors += for_row_vectors(df, patch_x1, x1, out + std::size_t(y) * std::size_t(f.rt.width),
