@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -106,6 +107,12 @@ void expect_shares_match(const std::string& method, int slabs, const MethodOptio
     WorkerPool pool(2);
     std::vector<Camera> views =
         slabs == 1 ? std::vector<Camera>{off_axis_view({40, 32}), oblique_view({37, 29})} : box_views({40, 32});
+    if (slabs == 1)
+        for (const double degrees : {30.0, 80.0}) { // flat films rolled: rt's patches and tiles (rt_kernel.cpp)
+            const double a = degrees * M_PI / 180;
+            views.push_back(
+                Camera::look_at({0.1, -0.05, 3.0}, {0.1, -0.05, 0}, {std::sin(a), std::cos(a), 0}, 70, 42, 37));
+        }
     if (method == "gl") {
         // gl's sums carry a lens (rt's and sw's refuse one): a focal plane off UV and a wide aperture, whose
         // weights near the grid's edge need not add up to one.

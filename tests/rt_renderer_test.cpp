@@ -144,7 +144,7 @@ TEST(RtRenderer, RolledFlatFilmsRenderByTilesWithTheBitsOfGathers) {
     for (Basis b : all_bases)
         for (const double degrees : {30.0, 135.0, 200.0, 301.0})
             for (const auto& [size, tiled] :
-                 {std::pair{240, lanes >= 8}, std::pair{100, lanes == 16}, std::pair{42, false}}) {
+                 {std::pair{242, lanes >= 8}, std::pair{102, lanes == 16}, std::pair{42, false}}) {
                 const double a = degrees * M_PI / 180;
                 const Camera c = Camera::look_at({0.1, -0.05, 3.0}, {0.1, -0.05, 0}, {std::sin(a), std::cos(a), 0}, 25,
                                                  size, size - 3); // (a height no patch divides)

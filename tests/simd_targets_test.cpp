@@ -95,19 +95,34 @@ TEST(SimdTargets, RolledPatchesGiveTheBitsOfGathers) {
     // gathers (rt_renderer_test.cpp, sw_renderer_test.cpp): at node images coarser than, about as fine as and much
     // finer than the film, every target gives the bits of its gathers and general warp (cubic: within a level at the
     // grid border, as for windows).
-    const LightField lf = noise_light_field({benchmark_slab_geometry(5, 5, 192, 160)}, 5);
+    // Node images smaller than a tile (6x3) gather.
+    const LightField fine = noise_light_field({benchmark_slab_geometry(5, 5, 192, 160)}, 5);
+    const LightField tiny = noise_light_field({benchmark_slab_geometry(5, 5, 6, 3)}, 6);
     for_each_simd_target([&](const std::string& name) {
+        const int lanes = name.rfind("AVX3", 0) == 0 ? 16 : name == "AVX2" ? 8 : 4;
         for (const std::string method : {"rt", "sw"})
             for (Basis b : all_bases)
                 for (const double degrees : {30.0, 80.0, 200.0}) // (80: AVX2's 8-row tiles)
-                    for (const int size : {240, 100, 42}) {
+                    for (const auto& [lf, size] :
+                         {std::pair{&fine, 242}, std::pair{&fine, 102}, std::pair{&fine, 42}, std::pair{&tiny, 60}}) {
                         const double a = degrees * M_PI / 180;
                         const Camera c = Camera::look_at({0.1, -0.05, 3.0}, {0.1, -0.05, 0},
                                                          {std::sin(a), std::cos(a), 0}, 25, size, size - 3);
-                        const Image fast = render(method, lf, b, c), general = render(method, lf, b, c, false);
+                        FrameStats stats;
+                        const Image fast = render(method, *lf, b, c, true, &stats),
+                                    general = render(method, *lf, b, c, false);
                         EXPECT_LE(max_channel_difference(fast, general), b == Basis::cubic ? 1 : 0)
                             << method << " " << basis_name(b) << " " << degrees << " " << size << " " << name;
                         EXPECT_EQ(coverage_mismatches(fast, general), 0) << method << " " << name;
+                        // Tiles serve the fine images' rolled patches where they fit (AVX2's 4 columns: at 242
+                        // only, and at 80 degrees its 8-row tiles at 102).
+                        const bool tiled = lf == &fine && b != Basis::linear && b != Basis::constant &&
+                                           ((size == 242 && lanes >= 8) || (size == 102 && lanes == 16) ||
+                                            (size == 102 && lanes == 8 && degrees == 80.0));
+                        if (tiled)
+                            EXPECT_GT(stats.counters.get("windowed_vectors"),
+                                      stats.counters.get("simd_vectors") * 8 / 10)
+                                << method << " " << basis_name(b) << " " << degrees << " " << size << " " << name;
                     }
     });
 }

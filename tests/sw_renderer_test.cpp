@@ -159,8 +159,8 @@ TEST(SwRenderer, RolledBlocksWarpByTilesWithTheGeneralWarpsBits) {
             // The coarse intermediate magnified (4-row tiles), the fine one at about the film's pitch (8-row tiles
             // for most patches), then at a fifth of it (a patch spans more than 8 of its rows: gathers).
             for (const auto& [lf, c, tiled] :
-                 {std::tuple{&coarse, view(300, 260), lanes >= 8}, std::tuple{&fine, view(240, 240), lanes >= 8},
-                  std::tuple{&fine, view(100, 100), lanes == 16}, std::tuple{&fine, view(42, 38), false}}) {
+                 {std::tuple{&coarse, view(302, 261), lanes >= 8}, std::tuple{&fine, view(242, 239), lanes >= 8},
+                  std::tuple{&fine, view(102, 101), lanes == 16}, std::tuple{&fine, view(42, 38), false}}) {
                 detail::FetchCounts counts;
                 EXPECT_EQ(warp_of(*lf, c, b, false, true, &counts), warp_of(*lf, c, b, false, false))
                     << basis_name(b) << " " << degrees << " " << c.width;

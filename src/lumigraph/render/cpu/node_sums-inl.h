@@ -138,8 +138,8 @@ template <int TileRows, Basis B, class DF, class Rows>
 HWY_INLINE bool add_nodes_tiled(DF df, const SlabRaySetup& s, const StAxis<B, DF>& sa, const Rows& rows_t,
                                 const UvTaps<DF>& uv, hn::Mask<DF> active, RgbaQ15<DF>& acc) {
     const hn::RebindToSigned<DF> di;
-    const std::size_t n = hn::Lanes(df);
-    const std::size_t corners[4] = {0, 3, n - 4, n - 1};
+    constexpr std::size_t n = hn::MaxLanes(DF());
+    constexpr std::size_t corners[4] = {0, 3, n - 4, n - 1};
     UvTile tile;
     if (!hn::AllTrue(df, active) || !find_uv_tile<TileRows>(df, uv, s.nu, s.nv, corners, tile)) return false;
     // A node index is monotonic in sigma (tau), which is affine in the pixel on a flat film: the corners bound it;

@@ -76,6 +76,8 @@ template <class DU> HWY_INLINE void store_patch(DU du, hn::Vec<DU> v, std::uint3
         store_patch(dh, hn::UpperHalf(dh, v), p + stride * (hn::Lanes(du) / 8), stride);
     }
 }
+#else
+template <class DU> HWY_INLINE void store_patch(DU, hn::Vec<DU>, std::uint32_t*, std::size_t) {} // (no patches)
 #endif
 
 } // namespace lumigraph::detail::HWY_NAMESPACE

@@ -114,32 +114,25 @@ HWY_INLINE std::int64_t render_lanes(DF df, const RtFrame& f, int x, int x_end, 
     return covered;
 }
 
-/// A patch of pixels (slab_lanes-inl.h: patch_columns; xf its lanes' columns, row its rays' row terms), one slab, with
-/// render_lanes' bits, stored into `film` (the patch's first pixel; rows f.width apart). Returns how many some slab
-/// covers.
+/// The lanes of a patch (slab_lanes-inl.h: patch_columns; xf their columns, row their rays' row terms) as sums over
+/// the nodes of the frame's one slab, and which lanes it covers (render_lanes' rays, so its bits).
 template <Basis B, class DF>
-HWY_INLINE std::int64_t render_patch(DF df, const RtFrame& f, hn::Vec<DF> xf, const hn::Vec<DF> (&row)[3],
-                                     std::uint32_t* film, WindowUse& windows) {
-    const SlabRaySetup& s = f.slabs[0];
-    const hn::RebindToUnsigned<DF> du;
+HWY_INLINE LaneSums<DF> patch_lanes(DF df, const SlabRaySetup& s, hn::Vec<DF> xf, const hn::Vec<DF> (&row)[3],
+                                    WindowUse& windows) {
     auto ray = [&](int a) { return hn::MulAdd(xf, hn::Set(df, s.dx[a]), row[a]); };
-    const auto l = intersect(df, s, ray(0), ray(1), ray(2));
-    auto result = hn::Set(du, f.background);
-    std::int64_t covered = 0;
-    if (!hn::AllFalse(df, l.covered)) {
-        result = hn::IfThenElse(hn::RebindMask(du, l.covered), shade_lanes<B>(df, s, l, l.covered, windows), result);
-        covered = std::int64_t(hn::CountTrue(df, l.covered));
-    }
-    store_patch(du, result, film, std::size_t(f.width));
-    return covered;
+    const SlabLanes<DF> l = intersect(df, s, ray(0), ray(1), ray(2));
+    LaneSums<DF> out{RgbaQ15<DF>(df), l.covered};
+    if (!hn::AllFalse(df, l.covered)) out.sums = reconstruct_sums<B>(df, s, l, l.covered, windows);
+    return out;
 }
 
 /// Where a frame renders by patches, the rows of the UV tiles that hold a patch's footprint (4 or 8), else 0: one
 /// slab without a lens, a film parallel to the slab planes (the footprint's extent is then the same for every patch:
 /// one of extent e meets at most floor(e) + 2 rows, +1 for the bilinear's upper row), rolled enough that a row of
-/// lanes climbs across UV rows (unrolled, a row's window holds it).
-template <class DF> int patch_tile_rows(DF df, const RtFrame& f) {
-    if (!f.texel_windows || f.slabs.size() != 1) return 0;
+/// lanes climbs across UV rows (unrolled, a row's window holds it); a separable basis (the linear one gathers
+/// anyway).
+template <Basis B, class DF> int patch_tile_rows(DF df, const RtFrame& f) {
+    if (B == Basis::linear || !f.texel_windows || f.slabs.size() != 1) return 0;
     const SlabRaySetup& s = f.slabs[0];
     if (!s.eye_can_see || s.lens || s.dx[2] != 0.0f || s.dy[2] != 0.0f || s.r0[2] == 0.0f) return 0;
     const double inv = 1.0 / double(s.r0[2]), up = patch_rows(df) - 1, columns = double(hn::Lanes(df) / 2);
@@ -150,39 +143,60 @@ template <class DF> int patch_tile_rows(DF df, const RtFrame& f) {
     return rows_extent + 2 < 4 ? 4 : rows_extent + 2 < 8 ? 8 : 0;
 }
 
-template <Basis B> FetchCounts render_block_for(const RtFrame& f, int x0, int x1, int y0, int y1, std::uint32_t* out) {
-    WindowUse windows{f.texel_windows};
+/// Walks block [x0, x1) x [y0, y1): by patches where the frame renders by them (patch(xf, row, x, y) for the patch
+/// from pixel (x, y), windows.tile_rows set meanwhile), and by rows elsewhere (rows(y, xa, xb): pixels xa .. xb - 1
+/// of row y; returns its vectors): the columns right of the patches and the rows below them. render and the sums
+/// of distributed rendering take the same paths, so the same bits. Returns the vectors run.
+template <Basis B, class Patch, class Rows>
+HWY_INLINE std::int64_t walk_block(const RtFrame& f, int x0, int x1, int y0, int y1, WindowUse& windows, Patch patch,
+                                   Rows rows) {
     const hn::ScalableTag<float> df;
-    std::int64_t vectors = 0, covered = 0;
+    std::int64_t vectors = 0;
     int patch_y1 = y0; // rows rendered by patches, whose columns up to patch_x1
     if constexpr (hn::MaxLanes(df) >= 8) {
-        constexpr int rows = patch_rows(df);
-        windows.tile_rows = patch_tile_rows(df, f);
-        if (windows.tile_rows > 0 && x1 - x0 >= 4 && y1 - y0 >= rows) {
+        constexpr int r = patch_rows(df);
+        windows.tile_rows = patch_tile_rows<B>(df, f);
+        if (windows.tile_rows > 0 && x1 - x0 >= 4 && y1 - y0 >= r) {
             const int patch_x1 = x0 + (x1 - x0) / 4 * 4;
-            patch_y1 = y0 + (y1 - y0) / rows * rows;
+            patch_y1 = y0 + (y1 - y0) / r * r;
             const auto columns = patch_columns(df);
-            for (int y = y0; y < patch_y1; y += rows) {
+            for (int y = y0; y < patch_y1; y += r) {
                 const hn::Vec<decltype(df)> row[3] = {patch_row_term(df, f.slabs[0], y, 0),
                                                       patch_row_term(df, f.slabs[0], y, 1),
                                                       patch_row_term(df, f.slabs[0], y, 2)};
                 for (int x = x0; x < patch_x1; x += 4, ++vectors)
-                    covered += render_patch<B>(df, f, hn::Add(columns, hn::Set(df, float(x))), row,
-                                               out + std::size_t(y) * f.width + std::size_t(x), windows);
+                    patch(hn::Add(columns, hn::Set(df, float(x))), row, x, y);
             }
             windows.tile_rows = 0;
-            for (int y = y0; y < patch_y1 && patch_x1 < x1; ++y)
-                vectors += for_row_vectors(df, patch_x1, x1, out + std::size_t(y) * f.width,
-                                           [&](auto d, int x, std::uint32_t* dst) {
-                                               covered += render_lanes<B>(d, f, x, x1, y, dst, windows);
-                                           });
+            for (int y = y0; y < patch_y1 && patch_x1 < x1; ++y) vectors += rows(y, patch_x1, x1);
         }
         windows.tile_rows = 0;
     }
-    for (int y = patch_y1; y < y1; ++y)
-        vectors += for_row_vectors(
-            hn::ScalableTag<float>(), x0, x1, out + std::size_t(y) * f.width,
-            [&](auto d, int x, std::uint32_t* dst) { covered += render_lanes<B>(d, f, x, x1, y, dst, windows); });
+    for (int y = patch_y1; y < y1; ++y) vectors += rows(y, x0, x1);
+    return vectors;
+}
+
+template <Basis B> FetchCounts render_block_for(const RtFrame& f, int x0, int x1, int y0, int y1, std::uint32_t* out) {
+    WindowUse windows{f.texel_windows};
+    std::int64_t covered = 0;
+    const std::size_t w = std::size_t(f.width);
+    const std::int64_t vectors = walk_block<B>(
+        f, x0, x1, y0, y1, windows,
+        [&](auto xf, const auto& row, int x, int y) {
+            const hn::ScalableTag<float> df;
+            const hn::RebindToUnsigned<decltype(df)> du;
+            const SlabRaySetup& s = f.slabs[0];
+            const LaneSums<hn::ScalableTag<float>> sums = patch_lanes<B>(df, s, xf, row, windows);
+            store_patch(du,
+                        hn::IfThenElse(hn::RebindMask(du, sums.covered), sums.sums.pack(), hn::Set(du, f.background)),
+                        out + std::size_t(y) * w + std::size_t(x), w);
+            covered += std::int64_t(hn::CountTrue(df, sums.covered));
+        },
+        [&](int y, int xa, int xb) {
+            return for_row_vectors(
+                hn::ScalableTag<float>(), xa, xb, out + std::size_t(y) * w,
+                [&](auto d, int x, std::uint32_t* dst) { covered += render_lanes<B>(d, f, x, xb, y, dst, windows); });
+        });
     return {vectors, windows.vectors, covered};
 }
 
@@ -192,28 +206,44 @@ template <Basis B>
 FetchCounts sum_block_for(const RtFrame& f, int x0, int x1, int y0, int y1, std::uint32_t* sums,
                           std::uint8_t* coverage) {
     WindowUse windows{f.texel_windows};
-    std::int64_t vectors = 0, covered = 0;
+    std::int64_t covered = 0;
     const std::size_t w = std::size_t(f.width);
-    for (int y = y0; y < y1; ++y) {
-        std::uint32_t* row = sums + std::size_t(y) * 2 * w;
-        std::uint8_t* coverage_row = coverage + std::size_t(y) * w;
-        vectors += for_row_vectors_planes<2>(
-            hn::ScalableTag<float>(), x0, x1, {row, row + w},
-            [&](auto d, int x, const std::array<std::uint32_t*, 2>& dst) {
-                const hn::RebindToUnsigned<decltype(d)> du;
-                const LaneSums<decltype(d)> l = sum_lanes<B>(d, f, x, y, windows);
-                const auto m = hn::RebindMask(du, l.covered);
-                hn::StoreU(hn::IfThenElseZero(m, l.sums.rb), du, dst[0]);
-                hn::StoreU(hn::IfThenElseZero(m, l.sums.ga), du, dst[1]);
-                // The coverage bytes go straight to the row: x is the lanes' position in it even where dst is the
-                // tail's buffer, and only the lanes before x1 are written.
-                HWY_ALIGN std::uint32_t lanes[hn::MaxLanes(du)];
-                hn::Store(hn::IfThenElseZero(m, hn::Set(du, 1u)), du, lanes);
-                const int in_row = std::min(int(hn::Lanes(d)), x1 - x);
-                for (int i = 0; i < in_row; ++i) coverage_row[x + i] = std::uint8_t(lanes[i]);
-                covered += std::int64_t(hn::CountTrue(d, hn::And(l.covered, hn::FirstN(d, std::size_t(x1 - x)))));
-            });
-    }
+    const std::int64_t vectors = walk_block<B>(
+        f, x0, x1, y0, y1, windows,
+        [&](auto xf, const auto& row, int x, int y) {
+            const hn::ScalableTag<float> df;
+            const hn::RebindToUnsigned<decltype(df)> du;
+            const LaneSums<hn::ScalableTag<float>> p = patch_lanes<B>(df, f.slabs[0], xf, row, windows);
+            const auto m = hn::RebindMask(du, p.covered);
+            std::uint32_t* at = sums + std::size_t(y) * 2 * w + std::size_t(x);
+            store_patch(du, hn::IfThenElseZero(m, p.sums.rb), at, 2 * w);
+            store_patch(du, hn::IfThenElseZero(m, p.sums.ga), at + w, 2 * w);
+            HWY_ALIGN std::uint32_t lanes[hn::MaxLanes(du)];
+            hn::Store(hn::IfThenElseZero(m, hn::Set(du, 1u)), du, lanes);
+            for (std::size_t i = 0; i < hn::Lanes(du); ++i)
+                coverage[std::size_t(y + int(i / 4)) * w + std::size_t(x) + i % 4] = std::uint8_t(lanes[i]);
+            covered += std::int64_t(hn::CountTrue(df, p.covered));
+        },
+        [&](int y, int xa, int xb) {
+            std::uint32_t* row = sums + std::size_t(y) * 2 * w;
+            std::uint8_t* coverage_row = coverage + std::size_t(y) * w;
+            return for_row_vectors_planes<2>(
+                hn::ScalableTag<float>(), xa, xb, {row, row + w},
+                [&](auto d, int x, const std::array<std::uint32_t*, 2>& dst) {
+                    const hn::RebindToUnsigned<decltype(d)> du;
+                    const LaneSums<decltype(d)> l = sum_lanes<B>(d, f, x, y, windows);
+                    const auto m = hn::RebindMask(du, l.covered);
+                    hn::StoreU(hn::IfThenElseZero(m, l.sums.rb), du, dst[0]);
+                    hn::StoreU(hn::IfThenElseZero(m, l.sums.ga), du, dst[1]);
+                    // The coverage bytes go straight to the row: x is the lanes' position in it even where dst is
+                    // the tail's buffer, and only the lanes before xb are written.
+                    HWY_ALIGN std::uint32_t lanes[hn::MaxLanes(du)];
+                    hn::Store(hn::IfThenElseZero(m, hn::Set(du, 1u)), du, lanes);
+                    const int in_row = std::min(int(hn::Lanes(d)), xb - x);
+                    for (int i = 0; i < in_row; ++i) coverage_row[x + i] = std::uint8_t(lanes[i]);
+                    covered += std::int64_t(hn::CountTrue(d, hn::And(l.covered, hn::FirstN(d, std::size_t(xb - x)))));
+                });
+        });
     return {vectors, windows.vectors, covered};
 }
 

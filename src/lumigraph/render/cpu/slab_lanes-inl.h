@@ -25,9 +25,15 @@ template <class DF> struct SlabLanes {
     hn::Mask<DF> covered;
 };
 
+/// film_ray's row term, r0 + y dy along `axis`: one expression for every path (rows and patches), so that the
+/// compiler contracts it alike everywhere.
+HWY_INLINE float film_row_term(const SlabRaySetup& s, float y, int axis) {
+    return s.r0[axis] + y * s.dy[axis];
+}
+
 /// Component `axis` of the slab-space rays through pixel centres (xf, y): r0 + x dx + y dy.
 template <class DF> HWY_INLINE hn::Vec<DF> film_ray(DF df, const SlabRaySetup& s, hn::Vec<DF> xf, float y, int axis) {
-    return hn::MulAdd(xf, hn::Set(df, s.dx[axis]), hn::Set(df, s.r0[axis] + y * s.dy[axis]));
+    return hn::MulAdd(xf, hn::Set(df, s.dx[axis]), hn::Set(df, film_row_term(s, y, axis)));
 }
 
 /// The lanes of a patch of 4 x Lanes / 4 film pixels: lane i is pixel (x + i % 4, y + i / 4). Its rays' x offsets
@@ -40,7 +46,7 @@ template <class DF> HWY_INLINE hn::Vec<DF> patch_columns(DF df) {
 /// film_ray's row term for a patch from film row y, lane by lane: the very number film_ray adds for the lane's row.
 template <class DF> HWY_INLINE hn::Vec<DF> patch_row_term(DF df, const SlabRaySetup& s, int y, int axis) {
     HWY_ALIGN float t[hn::MaxLanes(df)];
-    for (std::size_t i = 0; i < hn::Lanes(df); ++i) t[i] = s.r0[axis] + float(y + int(i / 4)) * s.dy[axis];
+    for (std::size_t i = 0; i < hn::Lanes(df); ++i) t[i] = film_row_term(s, float(y + int(i / 4)), axis);
     return hn::Load(df, t);
 }
 

@@ -301,8 +301,9 @@ FetchCounts SwWarpBlock(const SwFrame& f, int x0, int x1, int y0, int y1, std::u
         vectors += sw::warp_block_separable(df, f, x0, x1, y0, y1, out, windows, covered, general_row);
     } else if (windows.enabled && block_covered(f, x0, x1, y0, y1)) {
         // Every pixel covered. On a film parallel to the slab planes (the benchmark view rolled) 1 / R.z is one
-        // number, and a row's windows are tried only where a vector's lanes climb less than an intermediate row (a
-        // slight roll): steeper, the attempt costs more than it wins.
+        // number, and patches take the block wherever a tile holds their footprint; by rows elsewhere, a row's
+        // windows are tried only where a vector's lanes climb less than an intermediate row (a slight roll):
+        // steeper, the attempt costs more than it wins.
         const SlabRaySetup& s = f.rt.slabs[0];
         const bool flat = s.dx[2] == 0.0f && s.dy[2] == 0.0f;
         const float flat_inv = flat ? 1.0f / s.r0[2] : 0.0f; // (every lane's division: IEEE rounds both alike)
@@ -310,8 +311,8 @@ FetchCounts SwWarpBlock(const SwFrame& f, int x0, int x1, int y0, int y1, std::u
         WindowUse covered_windows{!flat || climb < 1.0};
         int patch_y1 = y0; // rows warped by patches, whose columns up to patch_x1
         if constexpr (hn::MaxLanes(df) >= 8) {
-            // Better still, on a flat film, patches of 4 x patch_rows pixels, whose footprint fits a tile of a few
-            // intermediate rows at any roll.
+            // Patches of 4 x patch_rows pixels, whose footprint fits a tile of a few intermediate rows at any roll
+            // (at a slight one as fast as a row's windows, measured).
             constexpr int rows = patch_rows(df);
             const int tile_rows = flat ? sw::patch_tile_rows(df, f, flat_inv) : 0;
             if (tile_rows > 0 && x1 - x0 >= 4 && y1 - y0 >= rows) {

@@ -203,8 +203,9 @@ struct WindowUse {
     /// Every index is monotonic across a vector's lanes, all lanes active (sw's intermediate rows: affine indices), so
     /// the end lanes bound them without a check.
     bool monotone = false;
-    /// The lanes are a patch of 4 x Lanes / 4 film pixels (corners: lanes 0, 3, Lanes - 4, Lanes - 1) whose UV
-    /// footprint fits a TexelTile of this many rows (4 or 8), tried where a row's window does not hold it; 0: rows.
+    /// rt's node sums: the lanes are a patch of 4 x Lanes / 4 film pixels (corners: lanes 0, 3, Lanes - 4,
+    /// Lanes - 1) whose UV footprint fits a TexelTile of this many rows (4 or 8), tried where a row's window does not
+    /// hold it; 0: a row of lanes. (sw's warp reads its tiles itself.)
     int tile_rows = 0;
     std::int64_t vectors = 0; ///< SIMD vectors that fetched by windows
 };
