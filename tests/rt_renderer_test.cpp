@@ -126,8 +126,10 @@ TEST(RtRenderer, WindowedFetchesGiveTheBitsOfGathers) {
             if (b == Basis::constant || b == Basis::bilinear) {
                 EXPECT_EQ(windowed, gathered) << basis_name(b);
             }
-            if (b != Basis::linear && c.height == 80) {
-                EXPECT_GT(used, c.width * c.height / 16 / 2) << basis_name(b); // most vectors of the benchmark view
+            // Most vectors of the benchmark view (windows need 4 lanes or more: none on SCALAR, which a
+            // LUMIGRAPH_SIMD cap may force).
+            if (b != Basis::linear && c.height == 80 && std::string(detail::rt_simd_target()) != "SCALAR") {
+                EXPECT_GT(used, c.width * c.height / 16 / 2) << basis_name(b);
             }
         }
 }
