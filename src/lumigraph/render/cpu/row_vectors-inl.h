@@ -60,13 +60,9 @@ HWY_INLINE std::int64_t for_row_vectors(DF df, int x0, int x1, std::uint32_t* ro
         df, x0, x1, {row}, [&](auto d, int x, const std::array<std::uint32_t*, 1>& dst) { body(d, x, dst[0]); });
 }
 
-/// Film rows of a patch (slab_lanes-inl.h: patch_columns): 4 columns by Lanes / 4 rows.
-template <class DF> constexpr int patch_rows(DF) {
-    return int(hn::MaxLanes(DF()) / 4);
-}
-
 #if HWY_TARGET != HWY_SCALAR
-/// Stores a patch's words: lanes 4r .. 4r + 3 at row r (rows `stride` words apart from `p`).
+/// Stores a patch's words (slab_lanes-inl.h: patch_columns): lanes 4r .. 4r + 3 at row r (rows `stride` words apart
+/// from `p`).
 template <class DU> HWY_INLINE void store_patch(DU du, hn::Vec<DU> v, std::uint32_t* p, std::size_t stride) {
     if constexpr (hn::MaxLanes(du) <= 4) {
         hn::StoreU(v, du, p);

@@ -126,21 +126,17 @@ HWY_INLINE LaneSums<DF> patch_lanes(DF df, const SlabRaySetup& s, hn::Vec<DF> xf
     return out;
 }
 
-/// Where a frame renders by patches, the rows of the UV tiles that hold a patch's footprint (4 or 8), else 0: one
-/// slab without a lens, a film parallel to the slab planes (the footprint's extent is then the same for every patch:
-/// one of extent e meets at most floor(e) + 2 rows, +1 for the bilinear's upper row), rolled enough that a row of
-/// lanes climbs across UV rows (unrolled, a row's window holds it); a separable basis (the linear one gathers
+/// Where a frame renders by patches, the rows of the UV tiles that hold a patch's footprint (4 or 8,
+/// patch_tile_rows_for), else 0: one slab without a lens, a film parallel to the slab planes, rolled enough that a
+/// row of lanes climbs across UV rows (unrolled, a row's window holds it); a separable basis (the linear one gathers
 /// anyway).
 template <Basis B, class DF> int patch_tile_rows(DF df, const RtFrame& f) {
     if (B == Basis::linear || !f.texel_windows || f.slabs.size() != 1) return 0;
     const SlabRaySetup& s = f.slabs[0];
     if (!s.eye_can_see || s.lens || s.dx[2] != 0.0f || s.dy[2] != 0.0f || s.r0[2] == 0.0f) return 0;
-    const double inv = 1.0 / double(s.r0[2]), up = patch_rows(df) - 1, columns = double(hn::Lanes(df) / 2);
-    const double climb = std::abs(double(s.nu_b) * s.dx[1] * inv) * double(hn::Lanes(df));
-    const double rows_extent = std::abs(double(s.nu_b) * inv) * (3 * std::abs(s.dx[1]) + up * std::abs(s.dy[1]));
-    const double columns_extent = std::abs(double(s.mu_b) * inv) * (3 * std::abs(s.dx[0]) + up * std::abs(s.dy[0]));
-    if (climb < patch_climb || columns_extent + 2 >= columns) return 0;
-    return rows_extent + 2 < 4 ? 4 : rows_extent + 2 < 8 ? 8 : 0;
+    const double inv = 1.0 / double(s.r0[2]);
+    if (std::abs(double(s.nu_b) * s.dx[1] * inv) * double(hn::Lanes(df)) < patch_climb) return 0;
+    return patch_tile_rows_for(df, s, inv, s.mu_b, s.nu_b);
 }
 
 /// Walks block [x0, x1) x [y0, y1): by patches where the frame renders by them (patch(xf, row, x, y) for the patch
@@ -154,7 +150,7 @@ HWY_INLINE std::int64_t walk_block(const RtFrame& f, int x0, int x1, int y0, int
     std::int64_t vectors = 0;
     int patch_y1 = y0; // rows rendered by patches, whose columns up to patch_x1
     if constexpr (hn::MaxLanes(df) >= 8) {
-        constexpr int r = patch_rows(df);
+        constexpr int r = patch_rows(df) > 0 ? patch_rows(df) : 1; // (checked, not run, for the narrow targets)
         windows.tile_rows = patch_tile_rows<B>(df, f);
         if (windows.tile_rows > 0 && x1 - x0 >= 4 && y1 - y0 >= r) {
             const int patch_x1 = x0 + (x1 - x0) / 4 * 4;

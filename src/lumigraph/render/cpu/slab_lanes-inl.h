@@ -14,6 +14,8 @@
 
 #include "lumigraph/render/cpu/rt_frame.h"
 
+#include <cmath>
+
 HWY_BEFORE_NAMESPACE();
 namespace lumigraph::detail::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
@@ -43,11 +45,30 @@ template <class DF> HWY_INLINE hn::Vec<DF> patch_columns(DF df) {
     return hn::ConvertTo(df, hn::And(hn::Iota(di, 0), hn::Set(di, 3)));
 }
 
+/// Film rows of a patch: 4 columns by Lanes / 4 rows.
+template <class DF> constexpr int patch_rows(DF) {
+    return int(hn::MaxLanes(DF()) / 4);
+}
+
 /// film_ray's row term for a patch from film row y, lane by lane: the very number film_ray adds for the lane's row.
 template <class DF> HWY_INLINE hn::Vec<DF> patch_row_term(DF df, const SlabRaySetup& s, int y, int axis) {
     HWY_ALIGN float t[hn::MaxLanes(df)];
     for (std::size_t i = 0; i < hn::Lanes(df); ++i) t[i] = film_row_term(s, float(y + int(i / 4)), axis);
     return hn::Load(df, t);
+}
+
+/// The rows (4 or 8) of a tile of Lanes / 2 columns that holds every patch's bilinear footprint in an image whose
+/// column and row indices are column_scale q + .. and row_scale p + .. (q, p = R.x / R.z, R.y / R.z) on a film parallel
+/// to the slab planes (`inv` = 1 / R.z), or 0 where no tile would. The map is affine there, so every patch's footprint
+/// has the same extent; one of extent e meets at most floor(e) + 2 rows, +1 for the bilinear's upper row (columns
+/// likewise).
+template <class DF>
+int patch_tile_rows_for(DF df, const SlabRaySetup& s, double inv, double column_scale, double row_scale) {
+    const double up = patch_rows(df) - 1, columns = double(hn::Lanes(df) / 2);
+    const double rows_extent = std::abs(row_scale * inv) * (3 * std::abs(s.dx[1]) + up * std::abs(s.dy[1]));
+    const double columns_extent = std::abs(column_scale * inv) * (3 * std::abs(s.dx[0]) + up * std::abs(s.dy[0]));
+    if (columns_extent + 2 >= columns) return 0;
+    return rows_extent + 2 < 4 ? 4 : rows_extent + 2 < 8 ? 8 : 0;
 }
 
 /// The slab rule's conditions on sigma and mu (slab_rule.h): the ST point on the node grid and the UV point inside the

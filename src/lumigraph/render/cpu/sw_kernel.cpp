@@ -272,19 +272,6 @@ HWY_INLINE bool warp_patch_covered(DF df, const SwFrame& f, hn::Vec<DF> inv, hn:
     return tiled;
 }
 
-/// The rows of the tile that holds a patch's footprint on a flat film (`inv` = 1 / R.z), or 0 where none would: the
-/// footprint's extent along the intermediate's rows and columns is the same for every patch (the map is affine);
-/// one of extent e meets at most floor(e) + 2 rows (+1 for the bilinear's upper row).
-template <class DF> int patch_tile_rows(DF df, const SwFrame& f, float inv) {
-    const SlabRaySetup& s = f.rt.slabs[0];
-    const SwSlabSetup& w = f.slabs[0];
-    const double up = patch_rows(df) - 1, columns = double(hn::Lanes(df) / 2);
-    const double rows_extent = std::abs(double(w.gy_b) * inv) * (3 * std::abs(s.dx[1]) + up * std::abs(s.dy[1]));
-    const double columns_extent = std::abs(double(w.gx_b) * inv) * (3 * std::abs(s.dx[0]) + up * std::abs(s.dy[0]));
-    if (columns_extent + 2 >= columns) return 0;
-    return rows_extent + 2 < 4 ? 4 : rows_extent + 2 < 8 ? 8 : 0;
-}
-
 } // namespace sw
 
 FetchCounts SwWarpBlock(const SwFrame& f, int x0, int x1, int y0, int y1, std::uint32_t* out) {
@@ -314,7 +301,7 @@ FetchCounts SwWarpBlock(const SwFrame& f, int x0, int x1, int y0, int y1, std::u
             // Patches of 4 x patch_rows pixels, whose footprint fits a tile of a few intermediate rows at any roll
             // (at a slight one as fast as a row's windows, measured).
             constexpr int rows = patch_rows(df);
-            const int tile_rows = flat ? sw::patch_tile_rows(df, f, flat_inv) : 0;
+            const int tile_rows = flat ? patch_tile_rows_for(df, s, flat_inv, f.slabs[0].gx_b, f.slabs[0].gy_b) : 0;
             if (tile_rows > 0 && x1 - x0 >= 4 && y1 - y0 >= rows) {
                 const int patch_x1 = x0 + (x1 - x0) / 4 * 4;
                 patch_y1 = y0 + (y1 - y0) / rows * rows;
