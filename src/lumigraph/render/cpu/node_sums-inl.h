@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 
 HWY_BEFORE_NAMESPACE();
 namespace lumigraph::detail::HWY_NAMESPACE {
@@ -116,17 +117,27 @@ HWY_INLINE bool add_nodes_windowed(DF df, const SlabRaySetup& s, const StAxis<B,
     // (Share slabs take the same decision as the dense layout, so that both choose the same path.)
     if (last_texel > std::int64_t(s.ns) * s.nt * s.node_texels) return false;
 
-    const auto idx0 = hn::Sub(uv.j0, hn::Set(di, win.j_lo)), idx1 = hn::Add(idx0, hn::Set(di, uv.step_u));
-    for (int k = rows.lo; k <= rows.hi; ++k) {
-        const auto wt = rows_t.weight(k);
-        for (int i = cols.lo; i <= cols.hi; ++i) {
-            if (s.owned && !s.owned[std::size_t(k) * std::size_t(s.ns) + std::size_t(i)]) continue;
-            const std::uint32_t* row0 = s.texels + node_texel_offset(s, i, k) + std::size_t(win.offset);
-            const auto wn = q15_mul(sa.weight_of(i), wt);
-            add_quad_windowed(df, row0, uv.step_v, idx0, idx1, q15_mul(wn, uv.w00), q15_mul(wn, uv.w10),
-                              q15_mul(wn, uv.w01), q15_mul(wn, uv.w11), acc);
+    const auto idx0 = hn::Sub(uv.j0, hn::Set(di, win.j_lo));
+    auto add_all = [&](auto narrow) {
+        for (int k = rows.lo; k <= rows.hi; ++k) {
+            const auto wt = rows_t.weight(k);
+            for (int i = cols.lo; i <= cols.hi; ++i) {
+                if (s.owned && !s.owned[std::size_t(k) * std::size_t(s.ns) + std::size_t(i)]) continue;
+                const std::uint32_t* row0 = s.texels + node_texel_offset(s, i, k) + std::size_t(win.offset);
+                const auto wn = q15_mul(sa.weight_of(i), wt);
+                add_quad_windowed<decltype(narrow)::value>(df, row0, uv.step_u, uv.step_v, idx0, q15_mul(wn, uv.w00),
+                                                           q15_mul(wn, uv.w10), q15_mul(wn, uv.w01),
+                                                           q15_mul(wn, uv.w11), acc);
+            }
+        }
+    };
+    if constexpr (hn::MaxLanes(df) <= 8) { // (UvWindow::narrow)
+        if (win.narrow) {
+            add_all(std::true_type());
+            return true;
         }
     }
+    add_all(std::false_type());
     return true;
 }
 

@@ -172,8 +172,13 @@ HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> sample(DF df, const SwSlabSetup& w,
         std::size_t first = 0, last = 0;
         if (windows.enabled && find_active_uv_window(df, q, active, w.width, false, win, first, last) &&
             std::int64_t(win.offset) + q.step_v + 2 * std::int64_t(hn::Lanes(df)) <= std::int64_t(w.width) * w.height) {
-            const auto idx0 = hn::Sub(q.j0, hn::Set(di, win.j_lo)), idx1 = hn::Add(idx0, hn::Set(di, q.step_u));
-            add_quad_windowed(df, w.pixels + win.offset, q.step_v, idx0, idx1, q.w00, q.w10, q.w01, q.w11, acc);
+            const auto idx0 = hn::Sub(q.j0, hn::Set(di, win.j_lo));
+            if (hn::MaxLanes(df) <= 8 && win.narrow)
+                add_quad_windowed<true>(df, w.pixels + win.offset, q.step_u, q.step_v, idx0, q.w00, q.w10, q.w01, q.w11,
+                                        acc);
+            else
+                add_quad_windowed<false>(df, w.pixels + win.offset, q.step_u, q.step_v, idx0, q.w00, q.w10, q.w01,
+                                         q.w11, acc);
             ++windows.vectors;
             return acc.pack();
         }

@@ -190,15 +190,22 @@ HWY_INLINE std::int64_t warp_row_separable(DF df, const SwFrame& f, const Separa
             const int nl = int(hn::Lanes(d));
             const std::int32_t a = c.left[k], b = c.left[k + std::size_t(nl) - 1];
             const std::int32_t lo = std::min(a, b), hi = std::max(a, b);
-            if (hi + 1 - lo < 2 * nl) {
-                const auto idx0 = hn::Sub(i0, hn::Set(din, lo)), idx1 = hn::Add(idx0, hn::Set(din, 1));
+            const auto idx0 = hn::Sub(i0, hn::Set(din, lo));
+            if (hn::MaxLanes(d) <= 8 && hi - lo < nl) { // (magnified: one vector holds the lanes' left columns)
+                const auto rbw = TexelRuns<decltype(dun)>::load(dun, rb + lo, 1);
+                const auto gaw = TexelRuns<decltype(dun)>::load(dun, ga + lo, 1);
+                acc.rb = hn::Add(q15_mul(rbw.pick(idx0), wl), q15_mul(rbw.pick_next(idx0), wr));
+                acc.ga = hn::Add(q15_mul(gaw.pick(idx0), wl), q15_mul(gaw.pick_next(idx0), wr));
+                windowed = true;
+            } else if (hi + 1 - lo < 2 * nl) {
+                const auto idx1 = hn::Add(idx0, hn::Set(din, 1));
                 const auto rbw = TexelWindow<decltype(dun)>::load(dun, rb + lo);
                 const auto gaw = TexelWindow<decltype(dun)>::load(dun, ga + lo);
                 acc.rb = hn::Add(q15_mul(rbw.pick(idx0), wl), q15_mul(rbw.pick(idx1), wr));
                 acc.ga = hn::Add(q15_mul(gaw.pick(idx0), wl), q15_mul(gaw.pick(idx1), wr));
                 windowed = true;
-                ++windows.vectors;
             }
+            if (windowed) ++windows.vectors;
         }
         if (!windowed) {
             const auto i1 = hn::Add(i0, hn::Set(din, 1));

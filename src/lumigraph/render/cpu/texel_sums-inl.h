@@ -210,6 +210,25 @@ struct WindowUse {
     std::int64_t vectors = 0; ///< SIMD vectors that fetched by windows
 };
 
+/// Lanes consecutive texels of one row and the Lanes after each of them (`step` further: 1, or 0 in a one-column
+/// image): a lane's column idx and the next one, one permute each, where a vector's columns span fewer than Lanes
+/// texels (UvWindow::narrow).
+template <class DU> struct TexelRuns {
+    hn::Vec<DU> at, next;
+
+    static HWY_INLINE TexelRuns load(DU du, const std::uint32_t* p, std::int32_t step) {
+        return {hn::LoadU(du, p), hn::LoadU(du, p + step)};
+    }
+
+    /// Texel idx and the next one (0 <= idx < Lanes) in every lane.
+    HWY_INLINE hn::Vec<DU> pick(hn::Vec<hn::RebindToSigned<DU>> idx) const {
+        return hn::TableLookupLanes(at, hn::IndicesFromVec(DU(), idx));
+    }
+    HWY_INLINE hn::Vec<DU> pick_next(hn::Vec<hn::RebindToSigned<DU>> idx) const {
+        return hn::TableLookupLanes(next, hn::IndicesFromVec(DU(), idx));
+    }
+};
+
 /// 2 * Lanes consecutive texels of one row, and the texel of each lane's index into them.
 template <class DU> struct TexelWindow {
     hn::Vec<DU> lo, hi;
@@ -238,6 +257,7 @@ template <class DU> struct TexelWindow {
 struct UvWindow {
     std::int32_t offset = 0; ///< l0 * nu + j_lo: the window's first texel within a node image
     std::int32_t j_lo = 0;
+    bool narrow = false; ///< every lane's column j0 lies in the first Lanes of them (TexelRuns)
 };
 
 /// Lowest and highest value of some index over a vector's lanes.
@@ -283,6 +303,8 @@ HWY_INLINE bool find_uv_window(DF df, const UvTaps<DF>& uv, hn::Mask<DF> active_
     if (!monotone && (!all_within(di, active, uv.l0, rows) || !all_within(di, active, uv.j0, cols))) return false;
     out.offset = rows.lo * nu + cols.lo;
     out.j_lo = cols.lo;
+    // (With 16 lanes a window's two-register permute costs what a run's does, and rt measured slower by runs.)
+    out.narrow = hn::MaxLanes(df) <= 8 && cols.hi - cols.lo < std::int32_t(hn::Lanes(df));
     return true;
 }
 
@@ -297,20 +319,32 @@ HWY_INLINE bool find_active_uv_window(DF df, const UvTaps<DF>& uv, hn::Mask<DF> 
     return find_uv_window(df, uv, active, first, last, nu, monotone, out);
 }
 
-/// Adds the bilinear footprint of the window starting at row0 (and row0 + sv for the upper row), the lanes' columns
-/// idx0 and idx1 within it, with Q15 weights w00 .. w11.
-template <class DF>
-HWY_INLINE void add_quad_windowed(DF, const std::uint32_t* row0, std::int32_t sv, hn::Vec<hn::RebindToSigned<DF>> idx0,
-                                  hn::Vec<hn::RebindToSigned<DF>> idx1, hn::Vec<hn::RebindToUnsigned<DF>> w00,
+/// Adds the bilinear footprint of the window starting at row0 (and row0 + sv for the upper row; su to the next
+/// column), the lanes' columns idx0 within it, with Q15 weights w00 .. w11; `Narrow`: the window is narrow
+/// (UvWindow::narrow).
+template <bool Narrow, class DF>
+HWY_INLINE void add_quad_windowed(DF, const std::uint32_t* row0, std::int32_t su, std::int32_t sv,
+                                  hn::Vec<hn::RebindToSigned<DF>> idx0, hn::Vec<hn::RebindToUnsigned<DF>> w00,
                                   hn::Vec<hn::RebindToUnsigned<DF>> w10, hn::Vec<hn::RebindToUnsigned<DF>> w01,
                                   hn::Vec<hn::RebindToUnsigned<DF>> w11, RgbaQ15<DF>& acc) {
     const hn::RebindToUnsigned<DF> du;
-    const auto lower = TexelWindow<decltype(du)>::load(du, row0);
-    const auto upper = TexelWindow<decltype(du)>::load(du, row0 + sv);
-    acc.add(lower.pick(idx0), w00);
-    acc.add(lower.pick(idx1), w10);
-    acc.add(upper.pick(idx0), w01);
-    acc.add(upper.pick(idx1), w11);
+    if constexpr (Narrow) {
+        const auto lower = TexelRuns<decltype(du)>::load(du, row0, su);
+        const auto upper = TexelRuns<decltype(du)>::load(du, row0 + sv, su);
+        acc.add(lower.pick(idx0), w00);
+        acc.add(lower.pick_next(idx0), w10);
+        acc.add(upper.pick(idx0), w01);
+        acc.add(upper.pick_next(idx0), w11);
+    } else {
+        const hn::RebindToSigned<DF> di;
+        const auto idx1 = hn::Add(idx0, hn::Set(di, su));
+        const auto lower = TexelWindow<decltype(du)>::load(du, row0);
+        const auto upper = TexelWindow<decltype(du)>::load(du, row0 + sv);
+        acc.add(lower.pick(idx0), w00);
+        acc.add(lower.pick(idx1), w10);
+        acc.add(upper.pick(idx0), w01);
+        acc.add(upper.pick(idx1), w11);
+    }
 }
 
 #if HWY_TARGET != HWY_SCALAR
