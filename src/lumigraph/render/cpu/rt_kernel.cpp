@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "lumigraph/render/cpu/lens_sums-inl.h"
 #include "lumigraph/render/cpu/node_sums-inl.h"
@@ -26,12 +27,34 @@ namespace hn = hwy::HWY_NAMESPACE;
 /// degrees at 512^2 over 256^2 node images climbs 0.42 rows: 2.98 -> 2.53 ms a frame by patches, 1 thread).
 constexpr double patch_climb = 0.25;
 
-/// The lanes `active` of slab `s`: through the camera's lens where it has one, else the plain basis.
+/// The lanes `active` of slab `s`: through the camera's lens where it has one, else the plain basis (its t axis
+/// from `rows` where the row has one for every lane, else from each lane's tau).
 template <Basis B, class DF>
 HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> shade_lanes(DF df, const SlabRaySetup& s, const SlabLanes<DF>& l,
-                                                         hn::Mask<DF> active, WindowUse& windows) {
+                                                         hn::Mask<DF> active, WindowUse& windows,
+                                                         const std::common_type_t<UniformRows<B, DF>>* rows) {
     if (s.lens) return reconstruct_lens_lanes<B>(df, s, l.sigma, l.tau, l.mu, l.nu, active);
+    if (rows) return reconstruct_sums<B>(df, s, l, active, windows, *rows).pack();
     return reconstruct_sums<B>(df, s, l, active, windows).pack();
+}
+
+/// Whether every pixel of a film row has the same tau (and nu): one slab, no lens, the film's rows parallel to the
+/// slab's s axis (an unrolled view whose film is parallel to the slab planes, or tilted only about its rows). Then
+/// the row's t axis is found once (UniformRows) instead of in every vector.
+inline bool rows_share_tau(const RtFrame& f) {
+    if (f.slabs.size() != 1) return false;
+    const SlabRaySetup& s = f.slabs[0];
+    return s.eye_can_see && !s.lens && s.dx[1] == 0.0f && s.dx[2] == 0.0f;
+}
+
+/// The tau of every pixel of film row y where rows_share_tau: intersect's very operations, on lanes that all hold it.
+template <class DF> HWY_INLINE float row_tau(DF df, const SlabRaySetup& s, float y) {
+    const auto x = hn::Zero(df);
+    const auto inv = hn::Div(hn::Set(df, 1.0f), film_ray(df, s, x, y, 2));
+    const auto p = hn::Mul(film_ray(df, s, x, y, 1), inv);
+    const float tau = hn::GetLane(hn::MulAdd(hn::Set(df, s.tau_b), p, hn::Set(df, s.tau_a)));
+    // A covered row's tau lies on the grid (covers_along_t); any other row's (NaN, huge) is clamped onto it, unused.
+    return tau >= 0.0f ? std::min(tau, float(s.nt - 1)) : 0.0f;
 }
 
 /// Fixed-point sums of a vector of pixels and which lanes some slab covers.
@@ -76,7 +99,7 @@ HWY_INLINE LaneSums<DF> sum_lanes(DF df, const RtFrame& f, int x, int y, WindowU
 /// Pixels x .. x + Lanes(df) - 1 of row y; returns how many of those before x_end some slab covers.
 template <Basis B, class DF>
 HWY_INLINE std::int64_t render_lanes(DF df, const RtFrame& f, int x, int x_end, int y, std::uint32_t* out,
-                                     WindowUse& windows) {
+                                     WindowUse& windows, const std::common_type_t<UniformRows<B, DF>>* rows) {
     using DU = hn::RebindToUnsigned<DF>;
     const DU du;
     const auto xf = hn::Add(hn::Iota(df, 0.0f), hn::Set(df, float(x)));
@@ -90,8 +113,8 @@ HWY_INLINE std::int64_t render_lanes(DF df, const RtFrame& f, int x, int x_end, 
             const auto l =
                 intersect(df, s, film_ray(df, s, xf, yf, 0), film_ray(df, s, xf, yf, 1), film_ray(df, s, xf, yf, 2));
             if (!hn::AllFalse(df, l.covered)) {
-                result =
-                    hn::IfThenElse(hn::RebindMask(du, l.covered), shade_lanes<B>(df, s, l, l.covered, windows), result);
+                result = hn::IfThenElse(hn::RebindMask(du, l.covered),
+                                        shade_lanes<B>(df, s, l, l.covered, windows, rows), result);
                 covered = std::int64_t(hn::CountTrue(df, hn::And(l.covered, in_row)));
             }
         }
@@ -107,7 +130,7 @@ HWY_INLINE std::int64_t render_lanes(DF df, const RtFrame& f, int x, int x_end, 
     for (std::size_t i = 0; i < f.slabs.size(); ++i) {
         if (hn::AllFalse(df, chosen[i])) continue;
         result = hn::IfThenElse(hn::RebindMask(du, chosen[i]),
-                                shade_lanes<B>(df, f.slabs[i], lanes[i], chosen[i], windows), result);
+                                shade_lanes<B>(df, f.slabs[i], lanes[i], chosen[i], windows, nullptr), result);
         covered += std::int64_t(hn::CountTrue(df, hn::And(chosen[i], in_row)));
     }
     hn::StoreU(result, du, out);
@@ -174,6 +197,7 @@ HWY_INLINE std::int64_t walk_block(const RtFrame& f, int x0, int x1, int y0, int
 
 template <Basis B> FetchCounts render_block_for(const RtFrame& f, int x0, int x1, int y0, int y1, std::uint32_t* out) {
     WindowUse windows{f.texel_windows};
+    const bool uniform = B != Basis::linear && rows_share_tau(f);
     std::int64_t covered = 0;
     const std::size_t w = std::size_t(f.width);
     const std::int64_t vectors = walk_block<B>(
@@ -189,9 +213,22 @@ template <Basis B> FetchCounts render_block_for(const RtFrame& f, int x0, int x1
             covered += std::int64_t(hn::CountTrue(df, sums.covered));
         },
         [&](int y, int xa, int xb) {
-            return for_row_vectors(
-                hn::ScalableTag<float>(), xa, xb, out + std::size_t(y) * w,
-                [&](auto d, int x, std::uint32_t* dst) { covered += render_lanes<B>(d, f, x, xb, y, dst, windows); });
+            const hn::ScalableTag<float> df;
+            const hn::CappedTag<float, 1> d1;
+            std::uint32_t* row = out + std::size_t(y) * w;
+            if (!uniform)
+                return for_row_vectors(df, xa, xb, row, [&](auto d, int x, std::uint32_t* dst) {
+                    covered += render_lanes<B>(d, f, x, xb, y, dst, windows, nullptr);
+                });
+            const float tau = row_tau(df, f.slabs[0], float(y));
+            const UniformRows<B, hn::ScalableTag<float>> rows(df, tau, f.slabs[0].nt);
+            const UniformRows<B, hn::CappedTag<float, 1>> rows1(d1, tau, f.slabs[0].nt);
+            return for_row_vectors(df, xa, xb, row, [&](auto d, int x, std::uint32_t* dst) {
+                if constexpr (hn::MaxLanes(d) == 1)
+                    covered += render_lanes<B>(d, f, x, xb, y, dst, windows, &rows1);
+                else
+                    covered += render_lanes<B>(d, f, x, xb, y, dst, windows, &rows);
+            });
         });
     return {vectors, windows.vectors, covered};
 }

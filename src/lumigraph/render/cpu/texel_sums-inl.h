@@ -267,6 +267,10 @@ struct LaneRange {
 
 /// Lowest and highest value of v over lanes `first` and `last`.
 template <class DI> HWY_INLINE LaneRange end_lanes_range(DI di, hn::Vec<DI> v, std::size_t first, std::size_t last) {
+    if (first == 0 && last + 1 == hn::Lanes(di)) { // (a full vector: two moves, no trip through memory)
+        const std::int32_t a = hn::GetLane(v), b = hn::GetLane(hn::Reverse(di, v));
+        return {a < b ? a : b, a < b ? b : a};
+    }
     HWY_ALIGN std::int32_t lanes[hn::MaxLanes(di)];
     hn::Store(v, di, lanes);
     const std::int32_t a = lanes[first], b = lanes[last];
