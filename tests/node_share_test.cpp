@@ -108,7 +108,9 @@ void expect_shares_match(const std::string& method, int slabs, const MethodOptio
     std::vector<Camera> views =
         slabs == 1 ? std::vector<Camera>{off_axis_view({40, 32}), oblique_view({37, 29})} : box_views({40, 32});
     if (slabs == 1)
-        for (const double degrees : {30.0, 80.0}) { // flat films rolled: rt's patches and tiles (rt_kernel.cpp)
+        // Flat films: unrolled (rt's rows share one t axis, which its sums find per lane), then rolled (rt's
+        // patches and tiles; rt_kernel.cpp).
+        for (const double degrees : {0.0, 30.0, 80.0}) {
             const double a = degrees * M_PI / 180;
             views.push_back(
                 Camera::look_at({0.1, -0.05, 3.0}, {0.1, -0.05, 0}, {std::sin(a), std::cos(a), 0}, 70, 42, 37));
