@@ -165,10 +165,11 @@ TEST(SwRenderer, RolledBlocksWarpByTilesWithTheGeneralWarpsBits) {
                 EXPECT_EQ(warp_of(*lf, c, b, false, true, &counts), warp_of(*lf, c, b, false, false))
                     << basis_name(b) << " " << degrees << " " << c.width;
                 if (b == Basis::constant) continue; // (the constant basis's pieces take the general warp)
-                if (tiled)
+                if (tiled) {
                     EXPECT_GT(counts.windowed, counts.vectors * 9 / 10) << basis_name(b) << " " << c.width;
-                else if (c.width == 42 && lanes >= 8)
+                } else if (c.width == 42 && lanes >= 8) {
                     EXPECT_EQ(counts.windowed, 0) << basis_name(b) << " " << c.width;
+                }
             }
         }
 }

@@ -220,9 +220,10 @@ template <Basis B> FetchCounts render_block_for(const RtFrame& f, int x0, int x1
                 return for_row_vectors(df, xa, xb, row, [&](auto d, int x, std::uint32_t* dst) {
                     covered += render_lanes<B>(d, f, x, xb, y, dst, windows, nullptr);
                 });
-            const float tau = row_tau(df, f.slabs[0], float(y));
-            const UniformRows<B, hn::ScalableTag<float>> rows(df, tau, f.slabs[0].nt);
-            const UniformRows<B, hn::CappedTag<float, 1>> rows1(d1, tau, f.slabs[0].nt);
+            // (Each vector width finds tau with its own operations, as its lanes do.)
+            const SlabRaySetup& s = f.slabs[0];
+            const UniformRows<B, hn::ScalableTag<float>> rows(df, row_tau(df, s, float(y)), s.nt);
+            const UniformRows<B, hn::CappedTag<float, 1>> rows1(d1, row_tau(d1, s, float(y)), s.nt);
             return for_row_vectors(df, xa, xb, row, [&](auto d, int x, std::uint32_t* dst) {
                 if constexpr (hn::MaxLanes(d) == 1)
                     covered += render_lanes<B>(d, f, x, xb, y, dst, windows, &rows1);

@@ -210,9 +210,9 @@ struct WindowUse {
     std::int64_t vectors = 0; ///< SIMD vectors that fetched by windows
 };
 
-/// Lanes consecutive texels of one row and the Lanes after each of them (`step` further: 1, or 0 in a one-column
-/// image): a lane's column idx and the next one, one permute each, where a vector's columns span fewer than Lanes
-/// texels (UvWindow::narrow).
+/// Two runs of Lanes consecutive texels of one row, the second `step` texels after the first (1, or 0 in a one-column
+/// image): a lane's column idx from the first and the next column from the second, one permute each, where a
+/// vector's columns j0 span fewer than Lanes texels (UvWindow::narrow).
 template <class DU> struct TexelRuns {
     hn::Vec<DU> at, next;
 
@@ -220,12 +220,19 @@ template <class DU> struct TexelRuns {
         return {hn::LoadU(du, p), hn::LoadU(du, p + step)};
     }
 
-    /// Texel idx and the next one (0 <= idx < Lanes) in every lane.
+    /// Texel idx (0 <= idx < Lanes; an inactive lane's index, which may lie anywhere, is wrapped) in every lane, and
+    /// the one after it.
     HWY_INLINE hn::Vec<DU> pick(hn::Vec<hn::RebindToSigned<DU>> idx) const {
-        return hn::TableLookupLanes(at, hn::IndicesFromVec(DU(), idx));
+        return hn::TableLookupLanes(at, hn::IndicesFromVec(DU(), wrapped(idx)));
     }
     HWY_INLINE hn::Vec<DU> pick_next(hn::Vec<hn::RebindToSigned<DU>> idx) const {
-        return hn::TableLookupLanes(next, hn::IndicesFromVec(DU(), idx));
+        return hn::TableLookupLanes(next, hn::IndicesFromVec(DU(), wrapped(idx)));
+    }
+
+  private:
+    static HWY_INLINE hn::Vec<hn::RebindToSigned<DU>> wrapped(hn::Vec<hn::RebindToSigned<DU>> idx) {
+        const hn::RebindToSigned<DU> di;
+        return hn::And(idx, hn::Set(di, std::int32_t(hn::Lanes(di)) - 1));
     }
 };
 
@@ -267,7 +274,7 @@ struct LaneRange {
 
 /// Lowest and highest value of v over lanes `first` and `last`.
 template <class DI> HWY_INLINE LaneRange end_lanes_range(DI di, hn::Vec<DI> v, std::size_t first, std::size_t last) {
-    if (first == 0 && last + 1 == hn::Lanes(di)) { // (a full vector: two moves, no trip through memory)
+    if (first == 0 && last + 1 == hn::Lanes(di)) { // (a full vector: a move and a permute, not a trip through memory)
         const std::int32_t a = hn::GetLane(v), b = hn::GetLane(hn::Reverse(di, v));
         return {a < b ? a : b, a < b ? b : a};
     }
