@@ -11,6 +11,7 @@
 #include <cmath>
 #include <type_traits>
 
+#include "lumigraph/render/cpu/film_columns-inl.h"
 #include "lumigraph/render/cpu/lens_sums-inl.h"
 #include "lumigraph/render/cpu/node_sums-inl.h"
 #include "lumigraph/render/cpu/row_vectors-inl.h"
@@ -195,26 +196,39 @@ HWY_INLINE std::int64_t walk_block(const RtFrame& f, int x0, int x1, int y0, int
     return vectors;
 }
 
+/// Film columns of vectors a block keeps (FilmColumn): a 64-pixel block's with 4 lanes or more.
+constexpr int max_film_columns = 16;
+
 template <Basis B> FetchCounts render_block_for(const RtFrame& f, int x0, int x1, int y0, int y1, std::uint32_t* out) {
+    using DF = hn::ScalableTag<float>;
+    const DF df;
     WindowUse windows{f.texel_windows};
     const bool uniform = B != Basis::linear && rows_share_tau(f);
+    // Where the film is parallel to the slab and unrolled, the block's columns of vectors are found once.
+    FilmColumn<B, DF> columns[max_film_columns];
+    int film_columns = 0;
+    if constexpr (hn::MaxLanes(df) >= 4) {
+        const int n = int(hn::Lanes(df));
+        if (uniform && f.texel_windows && film_parallel_unrolled(f.slabs[0]) && x1 - x0 <= max_film_columns * n) {
+            // The vectors of df that for_row_vectors runs: the full ones, and a tail of 4 lanes or more.
+            for (int x = x0; x + n <= x1 || (n > 4 && x1 - x >= 4); x += n)
+                columns[film_columns++] = FilmColumn<B, DF>(df, f.slabs[0], x);
+        }
+    }
     std::int64_t covered = 0;
     const std::size_t w = std::size_t(f.width);
     const std::int64_t vectors = walk_block<B>(
         f, x0, x1, y0, y1, windows,
         [&](auto xf, const auto& row, int x, int y) {
-            const hn::ScalableTag<float> df;
-            const hn::RebindToUnsigned<decltype(df)> du;
+            const hn::RebindToUnsigned<DF> du;
             const SlabRaySetup& s = f.slabs[0];
-            const LaneSums<hn::ScalableTag<float>> sums = patch_lanes<B>(df, s, xf, row, windows);
+            const LaneSums<DF> sums = patch_lanes<B>(df, s, xf, row, windows);
             store_patch(du,
                         hn::IfThenElse(hn::RebindMask(du, sums.covered), sums.sums.pack(), hn::Set(du, f.background)),
                         out + std::size_t(y) * w + std::size_t(x), w);
             covered += std::int64_t(hn::CountTrue(df, sums.covered));
         },
         [&](int y, int xa, int xb) {
-            const hn::ScalableTag<float> df;
-            const hn::CappedTag<float, 1> d1;
             std::uint32_t* row = out + std::size_t(y) * w;
             if (!uniform)
                 return for_row_vectors(df, xa, xb, row, [&](auto d, int x, std::uint32_t* dst) {
@@ -222,13 +236,35 @@ template <Basis B> FetchCounts render_block_for(const RtFrame& f, int x0, int x1
                 });
             // (Each vector width finds tau with its own operations, as its lanes do.)
             const SlabRaySetup& s = f.slabs[0];
-            const UniformRows<B, hn::ScalableTag<float>> rows(df, row_tau(df, s, float(y)), s.nt);
-            const UniformRows<B, hn::CappedTag<float, 1>> rows1(d1, row_tau(d1, s, float(y)), s.nt);
+            const UniformRows<B, DF> rows(df, row_tau(df, s, float(y)), s.nt);
+            const bool by_columns = film_columns > 0 && xa == x0 && xb == x1;
+            const FilmRow<DF> film_row = by_columns ? FilmRow<DF>(df, s, float(y)) : FilmRow<DF>();
             return for_row_vectors(df, xa, xb, row, [&](auto d, int x, std::uint32_t* dst) {
-                if constexpr (hn::MaxLanes(d) == 1)
+                if constexpr (hn::MaxLanes(d) == 1) {
+                    const UniformRows<B, decltype(d)> rows1(d, row_tau(d, s, float(y)), s.nt);
                     covered += render_lanes<B>(d, f, x, xb, y, dst, windows, &rows1);
-                else
+                } else {
+                    const int column = (x - x0) / int(hn::Lanes(d));
+                    if (by_columns && column < film_columns) {
+                        const FilmColumn<B, DF>& c = columns[column];
+                        const hn::RebindToUnsigned<DF> du;
+                        if (!film_row.covered || !c.any) {
+                            hn::StoreU(hn::Set(du, f.background), du, dst);
+                            return;
+                        }
+                        RgbaQ15<DF> acc(df);
+                        if (add_film_nodes<B>(df, s, c, film_row, rows, acc)) {
+                            ++windows.vectors;
+                            hn::StoreU(
+                                hn::IfThenElse(hn::RebindMask(du, c.covered), acc.pack(), hn::Set(du, f.background)),
+                                du, dst);
+                            covered += std::int64_t(
+                                hn::CountTrue(df, hn::And(c.covered, hn::FirstN(df, std::size_t(xb - x)))));
+                            return;
+                        }
+                    }
                     covered += render_lanes<B>(d, f, x, xb, y, dst, windows, &rows);
+                }
             });
         });
     return {vectors, windows.vectors, covered};

@@ -106,26 +106,41 @@ template <class DF> struct UvTaps {
     std::int32_t step_v = 0; ///< to texel l0 + 1: 0 where the image has one row, else nu
 };
 
-/// The bilinear footprint at continuous texel coordinates (x, y) of an nx x ny image, clamped to its edge.
-template <class DF> HWY_INLINE UvTaps<DF> bilinear_taps(DF df, hn::Vec<DF> x, hn::Vec<DF> y, int nx, int ny) {
+/// One axis of a bilinear footprint: each lane's lower texel index and the Q15 weights of the next texel (f) and of
+/// the lower one (g), at continuous coordinate x along an axis of n texels, clamped to its edge.
+template <class DF> struct LinearTaps {
+    hn::Vec<hn::RebindToSigned<DF>> lower;
+    hn::Vec<hn::RebindToUnsigned<DF>> f, g;
+};
+
+template <class DF> HWY_INLINE LinearTaps<DF> linear_taps(DF df, hn::Vec<DF> x, int n) {
+    const hn::RebindToSigned<DF> di;
+    const auto c = hn::Min(hn::Max(x, hn::Zero(df)), hn::Set(df, float(n - 1)));
+    const auto c0 = hn::Min(hn::Floor(c), hn::Set(df, float(n > 1 ? n - 2 : 0)));
+    const auto f = q15(df, hn::Sub(c, c0));
+    return {hn::ConvertTo(di, c0), f, q15_complement(f)};
+}
+
+/// The bilinear footprint of the taps along x (columns) and y (rows) of an nx x ny image.
+template <class DF>
+HWY_INLINE UvTaps<DF> bilinear_taps(DF, const LinearTaps<DF>& x, const LinearTaps<DF>& y, int nx, int ny) {
     const hn::RebindToSigned<DF> di;
     UvTaps<DF> t;
-    const auto cx = hn::Min(hn::Max(x, hn::Zero(df)), hn::Set(df, float(nx - 1)));
-    const auto cy = hn::Min(hn::Max(y, hn::Zero(df)), hn::Set(df, float(ny - 1)));
-    const auto x0 = hn::Min(hn::Floor(cx), hn::Set(df, float(nx > 1 ? nx - 2 : 0)));
-    const auto y0 = hn::Min(hn::Floor(cy), hn::Set(df, float(ny > 1 ? ny - 2 : 0)));
-    const auto fx = q15(df, hn::Sub(cx, x0)), fy = q15(df, hn::Sub(cy, y0));
-    const auto gx = q15_complement(fx), gy = q15_complement(fy);
-    t.w00 = q15_mul(gx, gy);
-    t.w10 = q15_mul(fx, gy);
-    t.w01 = q15_mul(gx, fy);
-    t.w11 = q15_mul(fx, fy);
-    t.j0 = hn::ConvertTo(di, x0);
-    t.l0 = hn::ConvertTo(di, y0);
+    t.w00 = q15_mul(x.g, y.g);
+    t.w10 = q15_mul(x.f, y.g);
+    t.w01 = q15_mul(x.g, y.f);
+    t.w11 = q15_mul(x.f, y.f);
+    t.j0 = x.lower;
+    t.l0 = y.lower;
     t.index = hn::Add(hn::Mul(t.l0, hn::Set(di, nx)), t.j0);
     t.step_u = nx > 1 ? 1 : 0;
     t.step_v = ny > 1 ? nx : 0;
     return t;
+}
+
+/// The bilinear footprint at continuous texel coordinates (x, y) of an nx x ny image, clamped to its edge.
+template <class DF> HWY_INLINE UvTaps<DF> bilinear_taps(DF df, hn::Vec<DF> x, hn::Vec<DF> y, int nx, int ny) {
+    return bilinear_taps(df, linear_taps(df, x, nx), linear_taps(df, y, ny), nx, ny);
 }
 
 /// The texels at index i (per lane) of `texels` and the ones after them (i + 1).
