@@ -11,7 +11,7 @@
 #include <cmath>
 #include <type_traits>
 
-#include "lumigraph/render/cpu/film_columns-inl.h"
+#include "lumigraph/render/cpu/column_taps-inl.h"
 #include "lumigraph/render/cpu/lens_sums-inl.h"
 #include "lumigraph/render/cpu/node_sums-inl.h"
 #include "lumigraph/render/cpu/row_vectors-inl.h"
@@ -56,6 +56,34 @@ template <class DF> HWY_INLINE float row_tau(DF df, const SlabRaySetup& s, float
     const float tau = hn::GetLane(hn::MulAdd(hn::Set(df, s.tau_b), p, hn::Set(df, s.tau_a)));
     // A covered row's tau lies on the grid (covers_along_t); any other row's (NaN, huge) is clamped onto it, unused.
     return tau >= 0.0f ? std::min(tau, float(s.nt - 1)) : 0.0f;
+}
+
+/// Whether the film is also parallel to the slab planes and unrolled: R.z is the same for every pixel and R.x depends
+/// on the column only, so the pixels of a film column share sigma and mu too (column_taps-inl.h).
+inline bool film_parallel_unrolled(const RtFrame& f) {
+    return rows_share_tau(f) && f.slabs[0].dy[0] == 0.0f && f.slabs[0].dy[2] == 0.0f;
+}
+
+/// The ColumnTaps of film pixels x .. x + Lanes - 1 where film_parallel_unrolled: intersect's operations along s, the
+/// same in every row.
+template <Basis B, class DF> HWY_INLINE ColumnTaps<B, DF> film_column(DF df, const SlabRaySetup& s, int x) {
+    const auto xf = hn::Add(hn::Iota(df, 0.0f), hn::Set(df, float(x)));
+    const auto inv = hn::Div(hn::Set(df, 1.0f), film_ray(df, s, xf, 0.0f, 2));
+    const auto q = hn::Mul(film_ray(df, s, xf, 0.0f, 0), inv);
+    const auto sigma = hn::MulAdd(hn::Set(df, s.sigma_b), q, hn::Set(df, s.sigma_a));
+    const auto mu = hn::MulAdd(hn::Set(df, s.mu_b), q, hn::Set(df, s.mu_a));
+    const auto covered = covers_along_s(df, s, sigma, mu);
+    return {df, s, hn::IfThenElseZero(covered, sigma), hn::IfThenElseZero(covered, mu), covered, false};
+}
+
+/// The RowTaps of film row y there: intersect's operations along t, the same in every column.
+template <class DF> HWY_INLINE RowTaps<DF> film_row(DF df, const SlabRaySetup& s, float y) {
+    const auto x = hn::Zero(df);
+    const auto rz = film_ray(df, s, x, y, 2);
+    const auto p = hn::Mul(film_ray(df, s, x, y, 1), hn::Div(hn::Set(df, 1.0f), rz));
+    const auto tau = hn::MulAdd(hn::Set(df, s.tau_b), p, hn::Set(df, s.tau_a));
+    const auto nu = hn::MulAdd(hn::Set(df, s.nu_b), p, hn::Set(df, s.nu_a));
+    return {df, s, nu, hn::AllTrue(df, covers_along_t(df, s, rz, tau, nu))};
 }
 
 /// Fixed-point sums of a vector of pixels and which lanes some slab covers.
@@ -196,23 +224,20 @@ HWY_INLINE std::int64_t walk_block(const RtFrame& f, int x0, int x1, int y0, int
     return vectors;
 }
 
-/// Film columns of vectors a block keeps (FilmColumn): a 64-pixel block's with 4 lanes or more.
-constexpr int max_film_columns = 16;
-
 template <Basis B> FetchCounts render_block_for(const RtFrame& f, int x0, int x1, int y0, int y1, std::uint32_t* out) {
     using DF = hn::ScalableTag<float>;
     const DF df;
     WindowUse windows{f.texel_windows};
     const bool uniform = B != Basis::linear && rows_share_tau(f);
     // Where the film is parallel to the slab and unrolled, the block's columns of vectors are found once.
-    FilmColumn<B, DF> columns[max_film_columns];
+    ColumnTaps<B, DF> columns[max_column_taps];
     int film_columns = 0;
     if constexpr (hn::MaxLanes(df) >= 4) {
         const int n = int(hn::Lanes(df));
-        if (uniform && f.texel_windows && film_parallel_unrolled(f.slabs[0]) && x1 - x0 <= max_film_columns * n) {
+        if (uniform && f.texel_windows && film_parallel_unrolled(f) && x1 - x0 <= max_column_taps * n) {
             // The vectors of df that for_row_vectors runs: the full ones, and a tail of 4 lanes or more.
             for (int x = x0; x + n <= x1 || (n > 4 && x1 - x >= 4); x += n)
-                columns[film_columns++] = FilmColumn<B, DF>(df, f.slabs[0], x);
+                columns[film_columns++] = film_column<B>(df, f.slabs[0], x);
         }
     }
     std::int64_t covered = 0;
@@ -238,7 +263,7 @@ template <Basis B> FetchCounts render_block_for(const RtFrame& f, int x0, int x1
             const SlabRaySetup& s = f.slabs[0];
             const UniformRows<B, DF> rows(df, row_tau(df, s, float(y)), s.nt);
             const bool by_columns = film_columns > 0 && xa == x0 && xb == x1;
-            const FilmRow<DF> film_row = by_columns ? FilmRow<DF>(df, s, float(y)) : FilmRow<DF>();
+            const RowTaps<DF> row_taps = by_columns ? film_row(df, s, float(y)) : RowTaps<DF>();
             return for_row_vectors(df, xa, xb, row, [&](auto d, int x, std::uint32_t* dst) {
                 if constexpr (hn::MaxLanes(d) == 1) {
                     const UniformRows<B, decltype(d)> rows1(d, row_tau(d, s, float(y)), s.nt);
@@ -246,14 +271,14 @@ template <Basis B> FetchCounts render_block_for(const RtFrame& f, int x0, int x1
                 } else {
                     const int column = (x - x0) / int(hn::Lanes(d));
                     if (by_columns && column < film_columns) {
-                        const FilmColumn<B, DF>& c = columns[column];
+                        const ColumnTaps<B, DF>& c = columns[column];
                         const hn::RebindToUnsigned<DF> du;
-                        if (!film_row.covered || !c.any) {
+                        if (!row_taps.covered || !c.any) {
                             hn::StoreU(hn::Set(du, f.background), du, dst);
                             return;
                         }
                         RgbaQ15<DF> acc(df);
-                        if (add_film_nodes<B>(df, s, c, film_row, rows, acc)) {
+                        if (add_column_nodes<B>(df, s, c, row_taps, rows, acc)) {
                             ++windows.vectors;
                             hn::StoreU(
                                 hn::IfThenElse(hn::RebindMask(du, c.covered), acc.pack(), hn::Set(du, f.background)),

@@ -7,6 +7,7 @@
 
 #include <hwy/highway.h>
 
+#include "lumigraph/render/cpu/column_taps-inl.h"
 #include "lumigraph/render/cpu/lens_sums-inl.h"
 #include "lumigraph/render/cpu/node_sums-inl.h"
 #include "lumigraph/render/cpu/row_vectors-inl.h"
@@ -31,25 +32,31 @@ namespace sw {
 
 // ---- Reconstruction on the ST plane --------------------------------------------------------------------------------
 
-/// Intermediate texels i .. i + Lanes(df) - 1 of row j: the indices are affine in the column (no division), tau and nu
-/// constant along the row, and every lane is reconstructed with rt's code (node_sums-inl.h). Indices clamp to the grid
-/// (the margin lies partly outside it). `rows`: the row's node rows and weights, found once per row.
+/// sigma and mu of intermediate columns i .. i + Lanes(df) - 1, the same in every row: affine in the column (no
+/// division) and clamped to the grid (the margin lies partly outside it), or the constant basis's pieces' tables.
+template <Basis B, class DF>
+HWY_INLINE void intermediate_columns(DF df, const SlabRaySetup& s, const SwSlabSetup& w, int i, hn::Vec<DF>& sigma,
+                                     hn::Vec<DF>& mu) {
+    if constexpr (B == Basis::constant) {
+        // The pieces' columns (SwSlabSetup), padded by the renderer for the row's last vector.
+        sigma = hn::LoadU(df, w.column_sigma.data() + i);
+        mu = hn::LoadU(df, w.column_mu.data() + i);
+    } else {
+        const auto fi = hn::Add(hn::Iota(df, 0.0f), hn::Set(df, float(i)));
+        sigma = hn::Min(hn::Max(hn::MulAdd(fi, hn::Set(df, w.sigma_b), hn::Set(df, w.sigma_a)), hn::Zero(df)),
+                        hn::Set(df, float(s.ns - 1)));
+        mu = hn::MulAdd(fi, hn::Set(df, w.mu_b), hn::Set(df, w.mu_a));
+    }
+}
+
+/// Intermediate texels i .. i + Lanes(df) - 1 of a row: tau and nu constant along it, and every lane reconstructed
+/// with rt's code (node_sums-inl.h). `rows`: the row's node rows and weights, found once per row.
 template <Basis B, class DF>
 HWY_INLINE RgbaQ15<DF> intermediate_lanes(DF df, const SlabRaySetup& s, const SwSlabSetup& w,
                                           const UniformRows<B, DF>& rows, float tau, float nu, int i,
                                           WindowUse& windows) {
-    const auto zero = hn::Zero(df);
     SlabLanes<DF> l;
-    if constexpr (B == Basis::constant) {
-        // The pieces' columns (SwSlabSetup), padded by the renderer for the row's last vector.
-        l.sigma = hn::LoadU(df, w.column_sigma.data() + i);
-        l.mu = hn::LoadU(df, w.column_mu.data() + i);
-    } else {
-        const auto fi = hn::Add(hn::Iota(df, 0.0f), hn::Set(df, float(i)));
-        l.sigma = hn::Min(hn::Max(hn::MulAdd(fi, hn::Set(df, w.sigma_b), hn::Set(df, w.sigma_a)), zero),
-                          hn::Set(df, float(s.ns - 1)));
-        l.mu = hn::MulAdd(fi, hn::Set(df, w.mu_b), hn::Set(df, w.mu_a));
-    }
+    intermediate_columns<B>(df, s, w, i, l.sigma, l.mu);
     l.tau = hn::Set(df, tau);
     l.nu = hn::Set(df, nu);
     l.covered = hn::FirstN(df, hn::Lanes(df));
@@ -82,6 +89,22 @@ template <Basis B> FetchCounts reconstruct_block_for(const SwFrame& f, int slab,
     const hn::CappedTag<float, 1> d1;
     const SlabRaySetup& s = f.rt.slabs[std::size_t(slab)];
     const SwSlabSetup& w = f.slabs[std::size_t(slab)];
+    using DF = hn::ScalableTag<float>;
+    // Every row of the tile shares its columns' sigma and mu: their taps are found once (column_taps-inl.h).
+    ColumnTaps<B, DF> columns[max_column_taps];
+    int tile_columns = 0;
+    if constexpr (hn::MaxLanes(df) >= 4 && B != Basis::linear) {
+        const int n = int(hn::Lanes(df));
+        if (!s.lens && windows.enabled && x1 - x0 <= max_column_taps * n) {
+            // The vectors of df that for_row_vectors runs: the full ones, and a tail of 4 lanes or more.
+            for (int x = x0; x + n <= x1 || (n > 4 && x1 - x >= 4); x += n) {
+                hn::Vec<DF> sigma, mu;
+                intermediate_columns<B>(df, s, w, x, sigma, mu);
+                columns[tile_columns++] =
+                    ColumnTaps<B, DF>(df, s, sigma, mu, hn::FirstN(df, hn::Lanes(df)), windows.monotone);
+            }
+        }
+    }
     std::int64_t vectors = 0;
     for (int y = y0; y < y1; ++y) {
         float tau = 0, nu = 0;
@@ -103,10 +126,19 @@ template <Basis B> FetchCounts reconstruct_block_for(const SwFrame& f, int slab,
         }
         const UniformRows<B, hn::ScalableTag<float>> rows(df, tau, s.nt);
         const UniformRows<B, hn::CappedTag<float, 1>> rows1(d1, tau, s.nt);
+        const RowTaps<DF> row_taps = tile_columns > 0 ? RowTaps<DF>(df, s, hn::Set(df, nu), true) : RowTaps<DF>();
         auto lanes = [&](auto d, int x) {
             if constexpr (hn::MaxLanes(d) == 1) {
                 return intermediate_lanes<B>(d, s, w, rows1, tau, nu, x, windows);
             } else {
+                const int column = (x - x0) / int(hn::Lanes(d));
+                if (column < tile_columns) {
+                    RgbaQ15<DF> acc(df);
+                    if (add_column_nodes<B>(df, s, columns[column], row_taps, rows, acc)) {
+                        ++windows.vectors;
+                        return acc;
+                    }
+                }
                 return intermediate_lanes<B>(d, s, w, rows, tau, nu, x, windows);
             }
         };
