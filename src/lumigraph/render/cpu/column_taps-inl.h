@@ -67,9 +67,18 @@ template <Basis B, class DF> struct ColumnTaps {
                (monotone || (all_within(di, act, u.lower, js) && all_within(di, act, sa.lowest(), nodes) &&
                              all_within(di, act, sa.highest(), nodes)));
         if (!fits) return;
+        const std::int32_t n = std::int32_t(hn::Lanes(df));
         j_lo = js.lo;
-        narrow = hn::MaxLanes(df) <= 8 && js.hi - js.lo < std::int32_t(hn::Lanes(df));
-        idx0 = hn::Sub(u.lower, hn::Set(di, js.lo));
+        narrow = hn::MaxLanes(df) <= 8 && js.hi - js.lo < n;
+        // Where every node image's rows start at the same offset within a vector's bytes, the window starts at a
+        // vector boundary if the lanes still fit it: its loads then split no cache line.
+        if (!narrow && !s.node_base && s.node_texels % n == 0 && s.nu % n == 0) {
+            const auto m =
+                std::int32_t((reinterpret_cast<std::uintptr_t>(s.texels) / sizeof(std::uint32_t)) % std::uintptr_t(n));
+            const std::int32_t aligned = js.lo - (js.lo + m) % n;
+            if (aligned >= 0 && js.hi + (s.nu > 1 ? 1 : 0) - aligned < 2 * n) j_lo = aligned;
+        }
+        idx0 = hn::Sub(u.lower, hn::Set(di, j_lo));
         for (int i = nodes.lo; i <= nodes.hi; ++i) weights[i - nodes.lo] = sa.weight_of(i);
     }
 };
