@@ -68,16 +68,9 @@ template <Basis B, class DF> struct ColumnTaps {
                              all_within(di, act, sa.highest(), nodes)));
         if (!fits) return;
         const std::int32_t n = std::int32_t(hn::Lanes(df));
-        j_lo = js.lo;
         narrow = hn::MaxLanes(df) <= 8 && js.hi - js.lo < n;
-        // Where every node image's rows start at the same offset within a vector's bytes, the window starts at a
-        // vector boundary if the lanes still fit it: its loads then split no cache line.
-        if (!narrow && !s.node_base && s.node_texels % n == 0 && s.nu % n == 0) {
-            const auto m =
-                std::int32_t((reinterpret_cast<std::uintptr_t>(s.texels) / sizeof(std::uint32_t)) % std::uintptr_t(n));
-            const std::int32_t aligned = js.lo - (js.lo + m) % n;
-            if (aligned >= 0 && js.hi + (s.nu > 1 ? 1 : 0) - aligned < 2 * n) j_lo = aligned;
-        }
+        const std::int32_t phase = s.node_base ? -1 : texel_phase(s.texels, s.node_texels, s.nu, n);
+        j_lo = narrow ? js.lo : window_start(js.lo, js.hi + (s.nu > 1 ? 1 : 0), n, phase);
         idx0 = hn::Sub(u.lower, hn::Set(di, j_lo));
         for (int i = nodes.lo; i <= nodes.hi; ++i) weights[i - nodes.lo] = sa.weight_of(i);
     }

@@ -103,7 +103,9 @@ HWY_INLINE bool add_nodes_windowed(DF df, const SlabRaySetup& s, const StAxis<B,
     const hn::RebindToSigned<DF> di;
     UvWindow win;
     std::size_t f = 0, last = 0;
-    if (!find_active_uv_window(df, uv, active, s.nu, monotone, win, f, last)) return false;
+    const std::int32_t phase =
+        s.node_base ? -1 : texel_phase(s.texels, s.node_texels, s.nu, std::int32_t(hn::Lanes(df)));
+    if (!find_active_uv_window(df, uv, active, s.nu, monotone, phase, win, f, last)) return false;
     const LaneRange cols{end_lanes_range(di, sa.lowest(), f, last).lo, end_lanes_range(di, sa.highest(), f, last).hi};
     const LaneRange rows = rows_t.range(f, last);
     constexpr int most = StAxis<B, DF>::taps + 2; // up to two cell boundaries inside the vector

@@ -63,6 +63,14 @@ HWY_INLINE RgbaQ15<DF> intermediate_lanes(DF df, const SlabRaySetup& s, const Sw
     return reconstruct_sums<B>(df, s, l, l.covered, windows, rows);
 }
 
+/// intermediate_lanes out of line: the few vectors that the columns' taps do not fit, kept apart from their loop.
+template <Basis B, class DF>
+HWY_NOINLINE RgbaQ15<DF> intermediate_lanes_apart(DF df, const SlabRaySetup& s, const SwSlabSetup& w,
+                                                  const UniformRows<B, DF>& rows, float tau, float nu, int i,
+                                                  WindowUse& windows) {
+    return intermediate_lanes<B>(df, s, w, rows, tau, nu, i, windows);
+}
+
 /// The same through the camera's lens, as RGBA8 words: the per-node path of rt (lens_sums-inl.h), the indices affine
 /// in the column or, for the constant basis's pieces (a lens without a widened kernel), the pieces' tables.
 template <Basis B, class DF>
@@ -138,6 +146,7 @@ template <Basis B> FetchCounts reconstruct_block_for(const SwFrame& f, int slab,
                         ++windows.vectors;
                         return acc;
                     }
+                    return intermediate_lanes_apart<B>(d, s, w, rows, tau, nu, x, windows);
                 }
                 return intermediate_lanes<B>(d, s, w, rows, tau, nu, x, windows);
             }
@@ -202,7 +211,9 @@ HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> sample(DF df, const SwSlabSetup& w,
     if constexpr (hn::MaxLanes(df) >= 4) {
         UvWindow win;
         std::size_t first = 0, last = 0;
-        if (windows.enabled && find_active_uv_window(df, q, active, w.width, false, win, first, last) &&
+        if (windows.enabled &&
+            find_active_uv_window(df, q, active, w.width, false,
+                                  texel_phase(w.pixels, 0, w.width, std::int32_t(hn::Lanes(df))), win, first, last) &&
             std::int64_t(win.offset) + q.step_v + 2 * std::int64_t(hn::Lanes(df)) <= std::int64_t(w.width) * w.height) {
             const auto idx0 = hn::Sub(q.j0, hn::Set(di, win.j_lo));
             if (hn::MaxLanes(df) <= 8 && win.narrow)

@@ -317,32 +317,51 @@ template <class DI> HWY_INLINE bool all_within(DI di, hn::Mask<DI> active, hn::V
     return hn::AllFalse(di, hn::And(outside, active));
 }
 
-/// The window of uv for the active lanes (first and last given), if one row and 2 * Lanes columns hold them all.
+/// Where every row of a set of images (`image_texels` apart, rows of `row_texels`; 0: one image) starts at the same
+/// texel within a vector of n texels (n a power of two), that texel: windows that start n - phase texels past a row's
+/// start (mod n) then split no cache line. Else -1.
+HWY_INLINE std::int32_t texel_phase(const std::uint32_t* texels, std::int64_t image_texels, std::int32_t row_texels,
+                                    std::int32_t n) {
+    if (image_texels % n != 0 || row_texels % n != 0) return -1;
+    return std::int32_t((reinterpret_cast<std::uintptr_t>(texels) / sizeof(std::uint32_t)) & std::uintptr_t(n - 1));
+}
+
+/// The first column of a window of 2n texels that holds columns lo .. last (the highest lane's right neighbour): at a
+/// vector boundary (texel_phase) where they still fit from there, else lo.
+HWY_INLINE std::int32_t window_start(std::int32_t lo, std::int32_t last, std::int32_t n, std::int32_t phase) {
+    if (phase < 0) return lo;
+    const std::int32_t aligned = lo - ((lo + phase) & (n - 1));
+    return aligned >= 0 && last - aligned < 2 * n ? aligned : lo;
+}
+
+/// The window of uv for the active lanes (first and last given), if one row and 2 * Lanes columns hold them all;
+/// `phase`: the images' texel_phase (-1: none).
 template <class DF>
 HWY_INLINE bool find_uv_window(DF df, const UvTaps<DF>& uv, hn::Mask<DF> active_f, std::size_t first, std::size_t last,
-                               std::int32_t nu, bool monotone, UvWindow& out) {
+                               std::int32_t nu, bool monotone, std::int32_t phase, UvWindow& out) {
     const hn::RebindToSigned<DF> di;
     const auto active = hn::RebindMask(di, active_f);
     const LaneRange rows = end_lanes_range(di, uv.l0, first, last);
     const LaneRange cols = end_lanes_range(di, uv.j0, first, last);
     if (rows.lo != rows.hi || cols.hi + uv.step_u - cols.lo >= std::int32_t(2 * hn::Lanes(df))) return false;
     if (!monotone && (!all_within(di, active, uv.l0, rows) || !all_within(di, active, uv.j0, cols))) return false;
-    out.offset = rows.lo * nu + cols.lo;
-    out.j_lo = cols.lo;
+    const std::int32_t n = std::int32_t(hn::Lanes(df));
     // (With 16 lanes a window's two-register permute costs what a run's does, and rt measured slower by runs.)
-    out.narrow = hn::MaxLanes(df) <= 8 && cols.hi - cols.lo < std::int32_t(hn::Lanes(df));
+    out.narrow = hn::MaxLanes(df) <= 8 && cols.hi - cols.lo < n;
+    out.j_lo = out.narrow ? cols.lo : window_start(cols.lo, cols.hi + uv.step_u, n, phase);
+    out.offset = rows.lo * nu + out.j_lo;
     return true;
 }
 
 /// find_uv_window over the active lanes, whose first and last it also returns; false when none is active.
 template <class DF>
 HWY_INLINE bool find_active_uv_window(DF df, const UvTaps<DF>& uv, hn::Mask<DF> active, std::int32_t nu, bool monotone,
-                                      UvWindow& out, std::size_t& first, std::size_t& last) {
+                                      std::int32_t phase, UvWindow& out, std::size_t& first, std::size_t& last) {
     const auto f = hn::FindFirstTrue(df, active);
     if (f < 0) return false;
     first = std::size_t(f);
     last = first + hn::CountTrue(df, active) - 1;
-    return find_uv_window(df, uv, active, first, last, nu, monotone, out);
+    return find_uv_window(df, uv, active, first, last, nu, monotone, phase, out);
 }
 
 /// Adds the bilinear footprint of the window starting at row0 (and row0 + sv for the upper row; su to the next
