@@ -42,6 +42,7 @@ template <Basis B, class DF> struct ColumnTaps {
     bool any = false;                     ///< some lane is covered
     bool fits = false;                    ///< the window holds the lanes' columns and ST nodes
     bool narrow = false;                  ///< UvWindow::narrow
+    bool on_samples = false;              ///< every lane on a UV sample's column (u.f 0: sw's texels at 1 per sample)
     LaneRange nodes;                      ///< the lanes' ST nodes along s
     std::int32_t j_lo = 0;                ///< the window's first UV column
     hn::Vec<hn::RebindToSigned<DF>> idx0; ///< each lane's column j0 in the window
@@ -72,6 +73,7 @@ template <Basis B, class DF> struct ColumnTaps {
         const std::int32_t phase = s.node_base ? -1 : texel_phase(s.texels, s.node_texels, s.nu, n);
         j_lo = narrow ? js.lo : window_start(js.lo, js.hi + (s.nu > 1 ? 1 : 0), n, phase);
         idx0 = hn::Sub(u.lower, hn::Set(di, j_lo));
+        on_samples = hn::AllTrue(di, hn::Eq(hn::BitCast(di, u.f), hn::Zero(di)));
         for (int i = nodes.lo; i <= nodes.hi; ++i) weights[i - nodes.lo] = sa.weight_of(i);
     }
 };
@@ -80,6 +82,7 @@ template <Basis B, class DF> struct ColumnTaps {
 /// nu (every lane's).
 template <class DF> struct RowTaps {
     bool covered = false;
+    bool on_samples = false; ///< the row on a UV sample's row (v.f 0)
     std::int32_t l0 = 0;
     LinearTaps<DF> v;
 
@@ -87,6 +90,7 @@ template <class DF> struct RowTaps {
     RowTaps(DF df, const SlabRaySetup& s, hn::Vec<DF> nu, bool along_t)
         : covered(along_t), v(linear_taps(df, nu, s.nv)) {
         l0 = hn::GetLane(v.lower);
+        on_samples = hn::GetLane(v.f) == 0;
     }
 };
 
@@ -104,25 +108,35 @@ HWY_INLINE bool add_column_nodes(DF df, const SlabRaySetup& s, const ColumnTaps<
     if (last_texel > std::int64_t(s.ns) * s.nt * s.node_texels) return false;
     const auto w00 = q15_mul(c.u.g, r.v.g), w10 = q15_mul(c.u.f, r.v.g);
     const auto w01 = q15_mul(c.u.g, r.v.f), w11 = q15_mul(c.u.f, r.v.f);
-    auto add_all = [&](auto narrow) {
+    auto add_all = [&](auto narrow, auto right, auto up) {
         for (int k = rows.lo; k <= rows.hi; ++k) {
             const auto wt = rows_t.weight(k);
             for (int i = c.nodes.lo; i <= c.nodes.hi; ++i) {
                 if (s.owned && !s.owned[std::size_t(k) * std::size_t(s.ns) + std::size_t(i)]) continue;
                 const std::uint32_t* row0 = s.texels + node_texel_offset(s, i, k) + std::size_t(offset);
                 const auto wn = q15_mul(c.weights[i - c.nodes.lo], wt);
-                add_quad_windowed<decltype(narrow)::value>(df, row0, su, sv, c.idx0, q15_mul(wn, w00), q15_mul(wn, w10),
-                                                           q15_mul(wn, w01), q15_mul(wn, w11), acc);
+                add_quad_windowed<decltype(narrow)::value, decltype(right)::value, decltype(up)::value>(
+                    df, row0, su, sv, c.idx0, q15_mul(wn, w00), q15_mul(wn, w10), q15_mul(wn, w01), q15_mul(wn, w11),
+                    acc);
             }
         }
     };
+    // Lanes on the samples' columns or rows skip the texels of weight 0.
+    auto add_taps = [&](auto narrow) {
+        using yes = std::true_type;
+        using no = std::false_type;
+        if (c.on_samples && r.on_samples) return add_all(narrow, no(), no());
+        if (c.on_samples) return add_all(narrow, no(), yes());
+        if (r.on_samples) return add_all(narrow, yes(), no());
+        add_all(narrow, yes(), yes());
+    };
     if constexpr (hn::MaxLanes(df) <= 8) {
         if (c.narrow) {
-            add_all(std::true_type());
+            add_taps(std::true_type());
             return true;
         }
     }
-    add_all(std::false_type());
+    add_taps(std::false_type());
     return true;
 }
 
