@@ -94,49 +94,71 @@ template <class DF> struct RowTaps {
     }
 };
 
+/// The node sums of add_column_nodes: every node of rows `rows` and of the column's nodes, from the window at
+/// `offset` in each node image, by add_quad_windowed_on_samples<Narrow, Right, Up>. (A function, not a lambda: always
+/// inlined, which GCC did not do with its lambda of several variants, and rt's loop ran 8 % slower.)
+template <bool Narrow, bool Right, bool Up, Basis B, class DF>
+HWY_INLINE void add_column_quads(DF df, const SlabRaySetup& s, const ColumnTaps<B, DF>& c,
+                                 const UniformRows<B, DF>& rows_t, std::int32_t offset,
+                                 const hn::Vec<hn::RebindToUnsigned<DF>> (&w)[4], RgbaQ15<DF>& acc) {
+    const std::int32_t su = s.nu > 1 ? 1 : 0, sv = s.nv > 1 ? s.nu : 0;
+    for (int k = rows_t.nodes.lo; k <= rows_t.nodes.hi; ++k) {
+        const auto wt = rows_t.weight(k);
+        for (int i = c.nodes.lo; i <= c.nodes.hi; ++i) {
+            if (s.owned && !s.owned[std::size_t(k) * std::size_t(s.ns) + std::size_t(i)]) continue;
+            const std::uint32_t* row0 = s.texels + node_texel_offset(s, i, k) + std::size_t(offset);
+            const auto wn = q15_mul(c.weights[i - c.nodes.lo], wt);
+            add_quad_windowed_on_samples<Narrow, Right, Up>(df, row0, su, sv, c.idx0, q15_mul(wn, w[0]),
+                                                            q15_mul(wn, w[1]), q15_mul(wn, w[2]), q15_mul(wn, w[3]),
+                                                            acc);
+        }
+    }
+}
+
 /// add_nodes_windowed for the covered lanes of column c in row r (its t axis `rows_t`): the same decision and the same
-/// sums. False (nothing added) where they do not fit the window.
-template <Basis B, class DF>
+/// sums. False (nothing added) where they do not fit the window. `SkipZeroTaps`: columns and rows on the UV samples
+/// skip the texels of weight 0 (sw's intermediate, whose texels sit on them; rt's film pixels seldom do).
+template <Basis B, bool SkipZeroTaps, class DF>
 HWY_INLINE bool add_column_nodes(DF df, const SlabRaySetup& s, const ColumnTaps<B, DF>& c, const RowTaps<DF>& r,
                                  const UniformRows<B, DF>& rows_t, RgbaQ15<DF>& acc) {
     const LaneRange rows = rows_t.nodes;
     if (!c.fits || rows.hi - rows.lo >= ColumnTaps<B, DF>::most || rows.lo < 0) return false;
-    const std::int32_t su = s.nu > 1 ? 1 : 0, sv = s.nv > 1 ? s.nu : 0;
+    const std::int32_t sv = s.nv > 1 ? s.nu : 0;
     const std::int32_t offset = r.l0 * s.nu + c.j_lo;
     const std::int64_t last_texel =
         (std::int64_t(rows.hi) * s.ns + c.nodes.hi) * s.node_texels + offset + sv + 2 * std::int64_t(hn::Lanes(df));
     if (last_texel > std::int64_t(s.ns) * s.nt * s.node_texels) return false;
-    const auto w00 = q15_mul(c.u.g, r.v.g), w10 = q15_mul(c.u.f, r.v.g);
-    const auto w01 = q15_mul(c.u.g, r.v.f), w11 = q15_mul(c.u.f, r.v.f);
-    auto add_all = [&](auto narrow, auto right, auto up) {
-        for (int k = rows.lo; k <= rows.hi; ++k) {
-            const auto wt = rows_t.weight(k);
-            for (int i = c.nodes.lo; i <= c.nodes.hi; ++i) {
-                if (s.owned && !s.owned[std::size_t(k) * std::size_t(s.ns) + std::size_t(i)]) continue;
-                const std::uint32_t* row0 = s.texels + node_texel_offset(s, i, k) + std::size_t(offset);
-                const auto wn = q15_mul(c.weights[i - c.nodes.lo], wt);
-                add_quad_windowed<decltype(narrow)::value, decltype(right)::value, decltype(up)::value>(
-                    df, row0, su, sv, c.idx0, q15_mul(wn, w00), q15_mul(wn, w10), q15_mul(wn, w01), q15_mul(wn, w11),
-                    acc);
-            }
+    // w00, w10, w01, w11
+    const hn::Vec<hn::RebindToUnsigned<DF>> w[4] = {q15_mul(c.u.g, r.v.g), q15_mul(c.u.f, r.v.g), q15_mul(c.u.g, r.v.f),
+                                                    q15_mul(c.u.f, r.v.f)};
+    constexpr bool narrow_ok = hn::MaxLanes(df) <= 8;
+    if constexpr (SkipZeroTaps) {
+        if (c.on_samples && r.on_samples) {
+            if (narrow_ok && c.narrow)
+                add_column_quads<narrow_ok, false, false>(df, s, c, rows_t, offset, w, acc);
+            else
+                add_column_quads<false, false, false>(df, s, c, rows_t, offset, w, acc);
+            return true;
         }
-    };
-    // Lanes on the samples' columns or rows skip the texels of weight 0.
-    auto add_taps = [&](auto narrow) {
-        using yes = std::true_type;
-        using no = std::false_type;
-        if (c.on_samples && r.on_samples) return add_all(narrow, no(), no());
-        if (c.on_samples) return add_all(narrow, no(), yes());
-        if (r.on_samples) return add_all(narrow, yes(), no());
-        add_all(narrow, yes(), yes());
-    };
-    if constexpr (hn::MaxLanes(df) <= 8) {
-        if (c.narrow) {
-            add_taps(std::true_type());
+        if (c.on_samples || r.on_samples) {
+            if (narrow_ok && c.narrow) {
+                if (c.on_samples)
+                    add_column_quads<narrow_ok, false, true>(df, s, c, rows_t, offset, w, acc);
+                else
+                    add_column_quads<narrow_ok, true, false>(df, s, c, rows_t, offset, w, acc);
+            } else {
+                if (c.on_samples)
+                    add_column_quads<false, false, true>(df, s, c, rows_t, offset, w, acc);
+                else
+                    add_column_quads<false, true, false>(df, s, c, rows_t, offset, w, acc);
+            }
             return true;
         }
     }
-    add_taps(std::false_type());
+    if (narrow_ok && c.narrow)
+        add_column_quads<narrow_ok, true, true>(df, s, c, rows_t, offset, w, acc);
+    else
+        add_column_quads<false, true, true>(df, s, c, rows_t, offset, w, acc);
     return true;
 }
 

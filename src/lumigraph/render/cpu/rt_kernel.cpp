@@ -278,7 +278,7 @@ template <Basis B> FetchCounts render_block_for(const RtFrame& f, int x0, int x1
                             return;
                         }
                         RgbaQ15<DF> acc(df);
-                        if (add_column_nodes<B>(df, s, c, row_taps, rows, acc)) {
+                        if (add_column_nodes<B, false>(df, s, c, row_taps, rows, acc)) {
                             ++windows.vectors;
                             hn::StoreU(
                                 hn::IfThenElse(hn::RebindMask(du, c.covered), acc.pack(), hn::Set(du, f.background)),

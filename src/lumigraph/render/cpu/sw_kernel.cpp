@@ -142,7 +142,7 @@ template <Basis B> FetchCounts reconstruct_block_for(const SwFrame& f, int slab,
                 const int column = (x - x0) / int(hn::Lanes(d));
                 if (column < tile_columns) {
                     RgbaQ15<DF> acc(df);
-                    if (add_column_nodes<B>(df, s, columns[column], row_taps, rows, acc)) {
+                    if (add_column_nodes<B, true>(df, s, columns[column], row_taps, rows, acc)) {
                         ++windows.vectors;
                         return acc;
                     }

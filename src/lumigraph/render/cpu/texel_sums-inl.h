@@ -366,27 +366,58 @@ HWY_INLINE bool find_active_uv_window(DF df, const UvTaps<DF>& uv, hn::Mask<DF> 
 
 /// Adds the bilinear footprint of the window starting at row0 (and row0 + sv for the upper row; su to the next
 /// column), the lanes' columns idx0 within it, with Q15 weights w00 .. w11; `Narrow`: the window is narrow
-/// (UvWindow::narrow). `Right` false: w10 and w11 are 0 in every lane, `Up` false: w01 and w11 are (the lanes lie on
-/// the samples' columns or rows), and those texels are not read (a term of weight 0 adds 0).
-template <bool Narrow, bool Right = true, bool Up = true, class DF>
+/// (UvWindow::narrow).
+template <bool Narrow, class DF>
 HWY_INLINE void add_quad_windowed(DF, const std::uint32_t* row0, std::int32_t su, std::int32_t sv,
                                   hn::Vec<hn::RebindToSigned<DF>> idx0, hn::Vec<hn::RebindToUnsigned<DF>> w00,
                                   hn::Vec<hn::RebindToUnsigned<DF>> w10, hn::Vec<hn::RebindToUnsigned<DF>> w01,
                                   hn::Vec<hn::RebindToUnsigned<DF>> w11, RgbaQ15<DF>& acc) {
     const hn::RebindToUnsigned<DF> du;
-    auto add_row = [&](const std::uint32_t* p, hn::Vec<decltype(du)> w_at, hn::Vec<decltype(du)> w_next) {
-        if constexpr (Narrow) {
-            const auto runs = TexelRuns<decltype(du)>::load(du, p, su);
-            acc.add(runs.pick(idx0), w_at);
-            if constexpr (Right) acc.add(runs.pick_next(idx0), w_next);
-        } else {
-            const auto window = TexelWindow<decltype(du)>::load(du, p);
-            acc.add(window.pick(idx0), w_at);
-            if constexpr (Right) acc.add(window.pick(hn::Add(idx0, hn::Set(hn::RebindToSigned<DF>(), su))), w_next);
-        }
-    };
-    add_row(row0, w00, w10);
-    if constexpr (Up) add_row(row0 + sv, w01, w11);
+    if constexpr (Narrow) {
+        const auto lower = TexelRuns<decltype(du)>::load(du, row0, su);
+        const auto upper = TexelRuns<decltype(du)>::load(du, row0 + sv, su);
+        acc.add(lower.pick(idx0), w00);
+        acc.add(lower.pick_next(idx0), w10);
+        acc.add(upper.pick(idx0), w01);
+        acc.add(upper.pick_next(idx0), w11);
+    } else {
+        const hn::RebindToSigned<DF> di;
+        const auto idx1 = hn::Add(idx0, hn::Set(di, su));
+        const auto lower = TexelWindow<decltype(du)>::load(du, row0);
+        const auto upper = TexelWindow<decltype(du)>::load(du, row0 + sv);
+        acc.add(lower.pick(idx0), w00);
+        acc.add(lower.pick(idx1), w10);
+        acc.add(upper.pick(idx0), w01);
+        acc.add(upper.pick(idx1), w11);
+    }
+}
+
+/// add_quad_windowed where the lanes lie on the samples' columns (`Right` false: w10 and w11 are 0 in every lane) or
+/// rows (`Up` false: w01 and w11 are): the texels of weight 0 are not read (such a term adds 0: the same sums).
+template <bool Narrow, bool Right, bool Up, class DF>
+HWY_INLINE void
+add_quad_windowed_on_samples(DF df, const std::uint32_t* row0, std::int32_t su, std::int32_t sv,
+                             hn::Vec<hn::RebindToSigned<DF>> idx0, hn::Vec<hn::RebindToUnsigned<DF>> w00,
+                             hn::Vec<hn::RebindToUnsigned<DF>> w10, hn::Vec<hn::RebindToUnsigned<DF>> w01,
+                             hn::Vec<hn::RebindToUnsigned<DF>> w11, RgbaQ15<DF>& acc) {
+    if constexpr (Right && Up) {
+        add_quad_windowed<Narrow>(df, row0, su, sv, idx0, w00, w10, w01, w11, acc);
+    } else {
+        const hn::RebindToUnsigned<DF> du;
+        auto add_row = [&](const std::uint32_t* p, hn::Vec<decltype(du)> w_at, hn::Vec<decltype(du)> w_next) {
+            if constexpr (Narrow) {
+                const auto runs = TexelRuns<decltype(du)>::load(du, p, su);
+                acc.add(runs.pick(idx0), w_at);
+                if constexpr (Right) acc.add(runs.pick_next(idx0), w_next);
+            } else {
+                const auto window = TexelWindow<decltype(du)>::load(du, p);
+                acc.add(window.pick(idx0), w_at);
+                if constexpr (Right) acc.add(window.pick(hn::Add(idx0, hn::Set(hn::RebindToSigned<DF>(), su))), w_next);
+            }
+        };
+        add_row(row0, w00, w10);
+        if constexpr (Up) add_row(row0 + sv, w01, w11);
+    }
 }
 
 #if HWY_TARGET != HWY_SCALAR
