@@ -94,6 +94,24 @@ HWY_INLINE void add_node_gathered_if_held(DF df, const SlabRaySetup& s, const Uv
     add_node_gathered(df, s.texels, uv, node_offset, w, acc);
 }
 
+/// The node sums of add_nodes_windowed: nodes rows x cols, each from its image's window at `offset` (the lanes'
+/// columns idx0 in it). A function, not a lambda: always inlined (column_taps-inl.h: add_column_quads).
+template <bool Narrow, Basis B, class DF, class Rows>
+HWY_INLINE void add_window_quads(DF df, const SlabRaySetup& s, const StAxis<B, DF>& sa, const Rows& rows_t,
+                                 const UvTaps<DF>& uv, LaneRange rows, LaneRange cols, std::int32_t offset,
+                                 hn::Vec<hn::RebindToSigned<DF>> idx0, RgbaQ15<DF>& acc) {
+    for (int k = rows.lo; k <= rows.hi; ++k) {
+        const auto wt = rows_t.weight(k);
+        for (int i = cols.lo; i <= cols.hi; ++i) {
+            if (s.owned && !s.owned[std::size_t(k) * std::size_t(s.ns) + std::size_t(i)]) continue;
+            const std::uint32_t* row0 = s.texels + node_texel_offset(s, i, k) + std::size_t(offset);
+            const auto wn = q15_mul(sa.weight_of(i), wt);
+            add_quad_windowed<Narrow>(df, row0, uv.step_u, uv.step_v, idx0, q15_mul(wn, uv.w00), q15_mul(wn, uv.w10),
+                                      q15_mul(wn, uv.w01), q15_mul(wn, uv.w11), acc);
+        }
+    }
+}
+
 /// The window path for a separable basis: every node that any active lane weights, each read from one window per UV
 /// row. False (nothing added) when the lanes' nodes or UV footprint spread too far for it to pay. `rows` is LaneRows
 /// or UniformRows.
@@ -120,26 +138,10 @@ HWY_INLINE bool add_nodes_windowed(DF df, const SlabRaySetup& s, const StAxis<B,
     if (last_texel > std::int64_t(s.ns) * s.nt * s.node_texels) return false;
 
     const auto idx0 = hn::Sub(uv.j0, hn::Set(di, win.j_lo));
-    auto add_all = [&](auto narrow) {
-        for (int k = rows.lo; k <= rows.hi; ++k) {
-            const auto wt = rows_t.weight(k);
-            for (int i = cols.lo; i <= cols.hi; ++i) {
-                if (s.owned && !s.owned[std::size_t(k) * std::size_t(s.ns) + std::size_t(i)]) continue;
-                const std::uint32_t* row0 = s.texels + node_texel_offset(s, i, k) + std::size_t(win.offset);
-                const auto wn = q15_mul(sa.weight_of(i), wt);
-                add_quad_windowed<decltype(narrow)::value>(df, row0, uv.step_u, uv.step_v, idx0, q15_mul(wn, uv.w00),
-                                                           q15_mul(wn, uv.w10), q15_mul(wn, uv.w01),
-                                                           q15_mul(wn, uv.w11), acc);
-            }
-        }
-    };
-    if constexpr (hn::MaxLanes(df) <= 8) { // (UvWindow::narrow)
-        if (win.narrow) {
-            add_all(std::true_type());
-            return true;
-        }
-    }
-    add_all(std::false_type());
+    if (hn::MaxLanes(df) <= 8 && win.narrow) // (UvWindow::narrow)
+        add_window_quads<hn::MaxLanes(df) <= 8>(df, s, sa, rows_t, uv, rows, cols, win.offset, idx0, acc);
+    else
+        add_window_quads<false>(df, s, sa, rows_t, uv, rows, cols, win.offset, idx0, acc);
     return true;
 }
 
