@@ -69,7 +69,7 @@ template <Basis B, class DF> struct ColumnTaps {
                              all_within(di, act, sa.highest(), nodes)));
         if (!fits) return;
         const std::int32_t n = std::int32_t(hn::Lanes(df));
-        narrow = hn::MaxLanes(df) <= 8 && js.hi - js.lo < n;
+        narrow = narrow_windows(df) && js.hi - js.lo < n;
         const std::int32_t phase = s.node_base ? -1 : texel_phase(s.texels, s.node_texels, s.nu, n);
         j_lo = narrow ? js.lo : window_start(js.lo, js.hi + (s.nu > 1 ? 1 : 0), n, phase);
         idx0 = hn::Sub(u.lower, hn::Set(di, j_lo));
@@ -131,7 +131,7 @@ HWY_INLINE bool add_column_nodes(DF df, const SlabRaySetup& s, const ColumnTaps<
     // w00, w10, w01, w11
     const hn::Vec<hn::RebindToUnsigned<DF>> w[4] = {q15_mul(c.u.g, r.v.g), q15_mul(c.u.f, r.v.g), q15_mul(c.u.g, r.v.f),
                                                     q15_mul(c.u.f, r.v.f)};
-    constexpr bool narrow_ok = hn::MaxLanes(df) <= 8;
+    constexpr bool narrow_ok = narrow_windows(df);
     if constexpr (SkipZeroTaps) {
         if (c.on_samples && r.on_samples) {
             if (narrow_ok && c.narrow)

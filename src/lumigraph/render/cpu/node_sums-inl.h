@@ -138,8 +138,8 @@ HWY_INLINE bool add_nodes_windowed(DF df, const SlabRaySetup& s, const StAxis<B,
     if (last_texel > std::int64_t(s.ns) * s.nt * s.node_texels) return false;
 
     const auto idx0 = hn::Sub(uv.j0, hn::Set(di, win.j_lo));
-    if (hn::MaxLanes(df) <= 8 && win.narrow) // (UvWindow::narrow)
-        add_window_quads<hn::MaxLanes(df) <= 8>(df, s, sa, rows_t, uv, rows, cols, win.offset, idx0, acc);
+    if (narrow_windows(df) && win.narrow)
+        add_window_quads<narrow_windows(df)>(df, s, sa, rows_t, uv, rows, cols, win.offset, idx0, acc);
     else
         add_window_quads<false>(df, s, sa, rows_t, uv, rows, cols, win.offset, idx0, acc);
     return true;

@@ -191,7 +191,7 @@ HWY_INLINE std::int64_t warp_row_separable(DF df, const SwFrame& f, const Separa
             const std::int32_t a = c.left[k], b = c.left[k + std::size_t(nl) - 1];
             const std::int32_t lo = std::min(a, b), hi = std::max(a, b);
             const auto idx0 = hn::Sub(i0, hn::Set(din, lo));
-            if (hn::MaxLanes(d) <= 8 && hi - lo < nl) { // (magnified: one vector holds the lanes' left columns)
+            if (narrow_windows(d) && hi - lo < nl) { // (magnified: one vector holds the lanes' left columns)
                 const auto rbw = TexelRuns<decltype(dun)>::load(dun, rb + lo, 1);
                 const auto gaw = TexelRuns<decltype(dun)>::load(dun, ga + lo, 1);
                 acc.rb = hn::Add(q15_mul(rbw.pick(idx0), wl), q15_mul(rbw.pick_next(idx0), wr));

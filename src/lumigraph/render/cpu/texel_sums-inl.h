@@ -225,6 +225,12 @@ struct WindowUse {
     std::int64_t vectors = 0; ///< SIMD vectors that fetched by windows
 };
 
+/// Whether vectors of df read narrow windows (TexelRuns) where their columns allow: with 8 lanes or fewer. With 16, a
+/// two-register permute (vpermt2d) costs what a one-register one does, and rt measured 15-20 % slower by runs.
+template <class DF> constexpr bool narrow_windows(DF) {
+    return hn::MaxLanes(DF()) <= 8;
+}
+
 /// Two runs of Lanes consecutive texels of one row, the second `step` texels after the first (1, or 0 in a one-column
 /// image): a lane's column idx from the first and the next column from the second, one permute each, where a
 /// vector's columns j0 span fewer than Lanes texels (UvWindow::narrow).
@@ -346,8 +352,7 @@ HWY_INLINE bool find_uv_window(DF df, const UvTaps<DF>& uv, hn::Mask<DF> active_
     if (rows.lo != rows.hi || cols.hi + uv.step_u - cols.lo >= std::int32_t(2 * hn::Lanes(df))) return false;
     if (!monotone && (!all_within(di, active, uv.l0, rows) || !all_within(di, active, uv.j0, cols))) return false;
     const std::int32_t n = std::int32_t(hn::Lanes(df));
-    // (With 16 lanes a window's two-register permute costs what a run's does, and rt measured slower by runs.)
-    out.narrow = hn::MaxLanes(df) <= 8 && cols.hi - cols.lo < n;
+    out.narrow = narrow_windows(df) && cols.hi - cols.lo < n;
     out.j_lo = out.narrow ? cols.lo : window_start(cols.lo, cols.hi + uv.step_u, n, phase);
     out.offset = rows.lo * nu + out.j_lo;
     return true;
