@@ -20,9 +20,22 @@ using namespace lumigraph::test;
 
 namespace {
 
+/// A small light field for `bench` (its default synthesizes 256 MB, which the sanitizer builds take seconds over).
+const std::string& small_light_field() {
+    static const TempFolder dir;
+    static const std::string path = [] {
+        const std::string p = dir.file("small.h5");
+        const CliResult r = run_cli("synth --scene plane --st 4x4 --uv 16x16 -o " + p);
+        EXPECT_EQ(r.exit_code, 0) << r.output;
+        return p;
+    }();
+    return path;
+}
+
 /// The (rt, sw) targets `bench` reports under LUMIGRAPH_SIMD=`name`.
 std::pair<std::string, std::string> reported_targets(const std::string& name) {
-    const CliResult r = run_cli("bench rt --frames 1 --sizes 8 --threads 1", "LUMIGRAPH_SIMD=" + name + " ");
+    const CliResult r = run_cli("bench rt --frames 1 --sizes 8 --threads 1 --light-field " + small_light_field(),
+                                "LUMIGRAPH_SIMD=" + name + " ");
     EXPECT_EQ(r.exit_code, 0) << r.output;
     std::smatch m;
     if (!std::regex_search(r.output, m, std::regex("SIMD target: (\\w+) \\(rt\\), (\\w+) \\(sw\\)"))) {
@@ -86,7 +99,8 @@ TEST(SimdLimit, EveryTargetRendersTheSameImage) {
 
 TEST(SimdLimit, AnUnknownNameIsRefusedInOneLine) {
     LUMIGRAPH_REQUIRE_CLI();
-    const CliResult r = run_cli("bench rt --frames 1 --sizes 8", "LUMIGRAPH_SIMD=NEON ");
+    const CliResult r =
+        run_cli("bench rt --frames 1 --sizes 8 --light-field " + small_light_field(), "LUMIGRAPH_SIMD=NEON ");
     EXPECT_EQ(r.exit_code, 1) << r.output;
     EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
     EXPECT_NE(r.output.find("LUMIGRAPH_SIMD=NEON: not a SIMD target this build has (it has "), std::string::npos)
