@@ -115,6 +115,11 @@ void expect_shares_match(const std::string& method, int slabs, const MethodOptio
             views.push_back(
                 Camera::look_at({0.1, -0.05, 3.0}, {0.1, -0.05, 0}, {std::sin(a), std::cos(a), 0}, 70, 42, 37));
         }
+    if (slabs == 1)
+        // A film parallel to the slab, unrolled, its left columns and top rows uncovered, 45 pixels wide (a tail of
+        // 5 lanes or more for 8 and 16): rt's render finds its columns' taps once per block (column_taps-inl.h), its
+        // sums per vector.
+        views.push_back(Camera::look_at({0.45, 0.3, 2.2}, {0.45, 0.3, 0}, {0, 1, 0}, 60, 45, 31));
     if (method == "gl") {
         // gl's sums carry a lens (rt's and sw's refuse one): a focal plane off UV and a wide aperture, whose
         // weights near the grid's edge need not add up to one.

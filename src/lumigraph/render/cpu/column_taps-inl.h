@@ -22,7 +22,6 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <type_traits>
 
 HWY_BEFORE_NAMESPACE();
 namespace lumigraph::detail::HWY_NAMESPACE {
@@ -45,6 +44,7 @@ template <Basis B, class DF> struct ColumnTaps {
     bool on_samples = false;              ///< every lane on a UV sample's column (u.f 0: sw's texels at 1 per sample)
     LaneRange nodes;                      ///< the lanes' ST nodes along s
     std::int32_t j_lo = 0;                ///< the window's first UV column
+    std::int32_t j_lowest = 0;            ///< the lanes' lowest UV column (UvWindow::lowest_offset)
     hn::Vec<hn::RebindToSigned<DF>> idx0; ///< each lane's column j0 in the window
     LinearTaps<DF> u;                     ///< the lanes' UV columns
     hn::Vec<DU> weights[most];            ///< sa.weight_of(nodes.lo .. nodes.hi)
@@ -72,6 +72,7 @@ template <Basis B, class DF> struct ColumnTaps {
         narrow = narrow_windows(df) && js.hi - js.lo < n;
         const std::int32_t phase = s.node_base ? -1 : texel_phase(s.texels, s.node_texels, s.nu, n);
         j_lo = narrow ? js.lo : window_start(js.lo, js.hi + (s.nu > 1 ? 1 : 0), n, phase);
+        j_lowest = js.lo;
         idx0 = hn::Sub(u.lower, hn::Set(di, j_lo));
         on_samples = hn::AllTrue(di, hn::Eq(hn::BitCast(di, u.f), hn::Zero(di)));
         for (int i = nodes.lo; i <= nodes.hi; ++i) weights[i - nodes.lo] = sa.weight_of(i);
@@ -125,8 +126,8 @@ HWY_INLINE bool add_column_nodes(DF df, const SlabRaySetup& s, const ColumnTaps<
     if (!c.fits || rows.hi - rows.lo >= ColumnTaps<B, DF>::most || rows.lo < 0) return false;
     const std::int32_t sv = s.nv > 1 ? s.nu : 0;
     const std::int32_t offset = r.l0 * s.nu + c.j_lo;
-    const std::int64_t last_texel =
-        (std::int64_t(rows.hi) * s.ns + c.nodes.hi) * s.node_texels + offset + sv + 2 * std::int64_t(hn::Lanes(df));
+    const std::int64_t last_texel = (std::int64_t(rows.hi) * s.ns + c.nodes.hi) * s.node_texels + r.l0 * s.nu +
+                                    c.j_lowest + sv + 2 * std::int64_t(hn::Lanes(df));
     if (last_texel > std::int64_t(s.ns) * s.nt * s.node_texels) return false;
     // w00, w10, w01, w11
     const hn::Vec<hn::RebindToUnsigned<DF>> w[4] = {q15_mul(c.u.g, r.v.g), q15_mul(c.u.f, r.v.g), q15_mul(c.u.g, r.v.f),

@@ -21,7 +21,6 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
-#include <type_traits>
 
 HWY_BEFORE_NAMESPACE();
 namespace lumigraph::detail::HWY_NAMESPACE {
@@ -132,8 +131,8 @@ HWY_INLINE bool add_nodes_windowed(DF df, const SlabRaySetup& s, const StAxis<B,
     if (!monotone && (!all_within(di, act, sa.lowest(), cols) || !all_within(di, act, sa.highest(), cols) ||
                       !rows_t.within(act, rows)))
         return false;
-    const std::int64_t last_texel = (std::int64_t(rows.hi) * s.ns + cols.hi) * s.node_texels + win.offset + uv.step_v +
-                                    2 * std::int64_t(hn::Lanes(df));
+    const std::int64_t last_texel = (std::int64_t(rows.hi) * s.ns + cols.hi) * s.node_texels + win.lowest_offset +
+                                    uv.step_v + 2 * std::int64_t(hn::Lanes(df));
     // (Share slabs take the same decision as the dense layout, so that both choose the same path.)
     if (last_texel > std::int64_t(s.ns) * s.nt * s.node_texels) return false;
 

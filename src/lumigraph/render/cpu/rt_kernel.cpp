@@ -224,6 +224,53 @@ HWY_INLINE std::int64_t walk_block(const RtFrame& f, int x0, int x1, int y0, int
     return vectors;
 }
 
+/// render_lanes out of line, for the vectors of a row by columns that their taps do not fit.
+template <Basis B, class DF>
+HWY_NOINLINE std::int64_t render_lanes_apart(DF df, const RtFrame& f, int x, int x_end, int y, std::uint32_t* out,
+                                             WindowUse& windows, const UniformRows<B, DF>* rows) {
+    return render_lanes<B>(df, f, x, x_end, y, out, windows, rows);
+}
+
+/// Pixels [x0, x1) of film row y of a frame whose film is parallel to the slab and unrolled, by the block's columns'
+/// taps: the vectors for_row_vectors would run (the full ones, a tail of 4 lanes or more, then single lanes), in a
+/// loop of their own whose fallback is out of line (inlined, it cost this loop 6 %). Returns the vectors of df run.
+template <Basis B, class DF>
+HWY_INLINE std::int64_t render_row_by_columns(DF df, const RtFrame& f, const ColumnTaps<B, DF>* columns,
+                                              int film_columns, const RowTaps<DF>& row_taps,
+                                              const UniformRows<B, DF>& rows, int y, int x0, int x1, std::uint32_t* row,
+                                              WindowUse& windows, std::int64_t& covered) {
+    const hn::RebindToUnsigned<DF> du;
+    const SlabRaySetup& s = f.slabs[0];
+    const int n = int(hn::Lanes(df));
+    const auto background = hn::Set(du, f.background);
+    for (int k = 0; k < film_columns; ++k) {
+        const int x = x0 + k * n;
+        const bool full = x + n <= x1;
+        HWY_ALIGN std::uint32_t tail[hn::MaxLanes(df)];
+        std::uint32_t* dst = full ? row + x : tail;
+        const ColumnTaps<B, DF>& c = columns[k];
+        RgbaQ15<DF> acc(df);
+        if (!row_taps.covered || !c.any) {
+            hn::StoreU(background, du, dst);
+        } else if (add_column_nodes<B, false>(df, s, c, row_taps, rows, acc)) {
+            ++windows.vectors;
+            hn::StoreU(hn::IfThenElse(hn::RebindMask(du, c.covered), acc.pack(), background), du, dst);
+            covered += std::int64_t(hn::CountTrue(df, hn::And(c.covered, hn::FirstN(df, std::size_t(x1 - x)))));
+        } else {
+            covered += render_lanes_apart<B>(df, f, x, x1, y, dst, windows, &rows);
+        }
+        // (Nothing at or past x1 is written: another thread may own it.)
+        if (!full) std::copy(tail, tail + (x1 - x), row + x);
+    }
+    const hn::CappedTag<float, 1> d1;
+    const int x_single = x0 + film_columns * n;
+    if (x_single < x1) {
+        const UniformRows<B, hn::CappedTag<float, 1>> rows1(d1, row_tau(d1, s, float(y)), s.nt);
+        for (int x = x_single; x < x1; ++x) covered += render_lanes<B>(d1, f, x, x1, y, row + x, windows, &rows1);
+    }
+    return film_columns;
+}
+
 template <Basis B> FetchCounts render_block_for(const RtFrame& f, int x0, int x1, int y0, int y1, std::uint32_t* out) {
     using DF = hn::ScalableTag<float>;
     const DF df;
@@ -262,32 +309,14 @@ template <Basis B> FetchCounts render_block_for(const RtFrame& f, int x0, int x1
             // (Each vector width finds tau with its own operations, as its lanes do.)
             const SlabRaySetup& s = f.slabs[0];
             const UniformRows<B, DF> rows(df, row_tau(df, s, float(y)), s.nt);
-            const bool by_columns = film_columns > 0 && xa == x0 && xb == x1;
-            const RowTaps<DF> row_taps = by_columns ? film_row(df, s, float(y)) : RowTaps<DF>();
+            if (film_columns > 0 && xa == x0 && xb == x1)
+                return render_row_by_columns<B>(df, f, columns, film_columns, film_row(df, s, float(y)), rows, y, x0,
+                                                x1, row, windows, covered);
             return for_row_vectors(df, xa, xb, row, [&](auto d, int x, std::uint32_t* dst) {
                 if constexpr (hn::MaxLanes(d) == 1) {
                     const UniformRows<B, decltype(d)> rows1(d, row_tau(d, s, float(y)), s.nt);
                     covered += render_lanes<B>(d, f, x, xb, y, dst, windows, &rows1);
                 } else {
-                    const int column = (x - x0) / int(hn::Lanes(d));
-                    if (by_columns && column < film_columns) {
-                        const ColumnTaps<B, DF>& c = columns[column];
-                        const hn::RebindToUnsigned<DF> du;
-                        if (!row_taps.covered || !c.any) {
-                            hn::StoreU(hn::Set(du, f.background), du, dst);
-                            return;
-                        }
-                        RgbaQ15<DF> acc(df);
-                        if (add_column_nodes<B, false>(df, s, c, row_taps, rows, acc)) {
-                            ++windows.vectors;
-                            hn::StoreU(
-                                hn::IfThenElse(hn::RebindMask(du, c.covered), acc.pack(), hn::Set(du, f.background)),
-                                du, dst);
-                            covered += std::int64_t(
-                                hn::CountTrue(df, hn::And(c.covered, hn::FirstN(df, std::size_t(xb - x)))));
-                            return;
-                        }
-                    }
                     covered += render_lanes<B>(d, f, x, xb, y, dst, windows, &rows);
                 }
             });

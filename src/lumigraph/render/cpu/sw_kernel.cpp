@@ -214,7 +214,8 @@ HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> sample(DF df, const SwSlabSetup& w,
         if (windows.enabled &&
             find_active_uv_window(df, q, active, w.width, false,
                                   texel_phase(w.pixels, 0, w.width, std::int32_t(hn::Lanes(df))), win, first, last) &&
-            std::int64_t(win.offset) + q.step_v + 2 * std::int64_t(hn::Lanes(df)) <= std::int64_t(w.width) * w.height) {
+            std::int64_t(win.lowest_offset) + q.step_v + 2 * std::int64_t(hn::Lanes(df)) <=
+                std::int64_t(w.width) * w.height) {
             const auto idx0 = hn::Sub(q.j0, hn::Set(di, win.j_lo));
             if (narrow_windows(df) && win.narrow)
                 add_quad_windowed<true>(df, w.pixels + win.offset, q.step_u, q.step_v, idx0, q.w00, q.w10, q.w01, q.w11,

@@ -285,6 +285,10 @@ template <class DU> struct TexelWindow {
 struct UvWindow {
     std::int32_t offset = 0; ///< l0 * nu + j_lo: the window's first texel within a node image
     std::int32_t j_lo = 0;
+    /// l0 * nu + the lanes' lowest column: what the bounds checks decide on, wherever window_start put the window
+    /// (its reads end there or before), so that a window's start, which depends on the buffer's address, never
+    /// changes the choice between window and gathers (the cubic's folded border weights round differently).
+    std::int32_t lowest_offset = 0;
     bool narrow = false; ///< every lane's column j0 lies in the first Lanes of them (TexelRuns)
 };
 
@@ -355,6 +359,7 @@ HWY_INLINE bool find_uv_window(DF df, const UvTaps<DF>& uv, hn::Mask<DF> active_
     out.narrow = narrow_windows(df) && cols.hi - cols.lo < n;
     out.j_lo = out.narrow ? cols.lo : window_start(cols.lo, cols.hi + uv.step_u, n, phase);
     out.offset = rows.lo * nu + out.j_lo;
+    out.lowest_offset = rows.lo * nu + cols.lo;
     return true;
 }
 
@@ -410,10 +415,13 @@ add_quad_windowed_on_samples(DF df, const std::uint32_t* row0, std::int32_t su, 
     } else {
         const hn::RebindToUnsigned<DF> du;
         auto add_row = [&](const std::uint32_t* p, hn::Vec<decltype(du)> w_at, hn::Vec<decltype(du)> w_next) {
-            if constexpr (Narrow) {
+            if constexpr (Narrow && Right) {
                 const auto runs = TexelRuns<decltype(du)>::load(du, p, su);
                 acc.add(runs.pick(idx0), w_at);
-                if constexpr (Right) acc.add(runs.pick_next(idx0), w_next);
+                acc.add(runs.pick_next(idx0), w_next);
+            } else if constexpr (Narrow) {
+                const TexelRuns<decltype(du)> runs{hn::LoadU(du, p), hn::Zero(du)}; // (no next run to read)
+                acc.add(runs.pick(idx0), w_at);
             } else {
                 const auto window = TexelWindow<decltype(du)>::load(du, p);
                 acc.add(window.pick(idx0), w_at);
